@@ -1,0 +1,97 @@
+"""Options and output shared by every simulation subcommand (--json, --out, --plot, --method, --dt)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+
+from ..core.errors import InputError
+
+
+def add_output_options(p: argparse.ArgumentParser):
+    g = p.add_argument_group("output")
+    g.add_argument("--json", action="store_true", help="print a JSON summary to stdout")
+    g.add_argument("--out", metavar="FILE", help="write the trajectory: .csv, .json (or .parquet with pyarrow)")
+    g.add_argument("--plot", metavar="FILE", help="write a plot: .png or .svg")
+
+
+def add_method_options(p: argparse.ArgumentParser, method: str, dt: float):
+    from ..core.methods import METHODS
+
+    g = p.add_argument_group("numerics")
+    g.add_argument("--method", default=method, choices=list(METHODS), help=f"integration method (default {method})")
+    g.add_argument("--dt", type=positive_float("--dt", "s"), default=dt, help=f"step in s (default {dt})")
+
+
+def positive_float(name, unit=""):
+    def conv(text):
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} = {text!r}: expected a number{' in ' + unit if unit else ''}")
+        if not math.isfinite(v) or v <= 0:
+            raise argparse.ArgumentTypeError(f"{name} = {text!r}: expected a number > 0{' ' + unit if unit else ''}")
+        return v
+    return conv
+
+
+def finite_float(name, unit=""):
+    def conv(text):
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} = {text!r}: expected a number{' in ' + unit if unit else ''}")
+        if not math.isfinite(v):
+            raise argparse.ArgumentTypeError(f"{name} = {text!r}: expected a finite number")
+        return v
+    return conv
+
+
+def check_output_names(args):
+    """Refuse bad --out/--plot names before running anything."""
+    out = getattr(args, "out", None)
+    if out and not out.endswith((".csv", ".json", ".parquet")):
+        raise InputError("--out", out, "a file name ending in .csv, .json or .parquet")
+    plot = getattr(args, "plot", None)
+    if plot and not plot.endswith((".png", ".svg", ".pdf")):
+        raise InputError("--plot", plot, "a file name ending in .png, .svg or .pdf")
+
+
+def emit(result, args, text=None, summary=None, plot_columns=None):
+    """Write --out / --plot, then print the JSON summary or the human text."""
+    if getattr(args, "out", None):
+        result.save(args.out)
+    if getattr(args, "plot", None):
+        result.plot(columns=plot_columns, path=args.plot)
+    if getattr(args, "json", False):
+        data = summary if summary is not None else result.summary_json()
+        from ..core.results import _clean
+
+        print(json.dumps(_clean(data), indent=2))
+    elif text is not None:
+        text() if callable(text) else print(text)
+
+
+def print_table(rows, headers, title=None):
+    """A rich table to the terminal (plain when not a terminal)."""
+    from rich.console import Console
+    from rich.table import Table
+
+    t = Table(title=title)
+    for h in headers:
+        t.add_column(h, justify="right")
+    for r in rows:
+        t.add_row(*[fmt(v) for v in r])
+    Console(soft_wrap=True).print(t)
+
+
+def fmt(v):
+    if isinstance(v, float):
+        return f"{v:.6g}"
+    return str(v)
+
+
+def warn(msg: str):
+    print(f"warning: {msg}", file=sys.stderr)

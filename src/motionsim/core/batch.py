@@ -1,0 +1,47 @@
+"""Many runs of one model in one compiled, parallel loop (summaries, not trajectories)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .methods import get_method
+from .simulate import check_step, method_arrays
+
+
+def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, atol=1e-12, dt_max=math.inf):
+    """Run rows of ``P`` (parameters) from rows of ``Y0`` (initial states) sharing ``tab``.
+
+    Returns a dict of arrays: status, t_end, y_end (runs x n), ev_t (runs x events,
+    first occurrence, NaN if none), ev_y (runs x events x n), out_max, out_min,
+    out_rms (runs x outputs), steps.
+    """
+    method = get_method(method)
+    check_step(dt, t0, t1)
+    kern = model.kernels()
+    P = np.ascontiguousarray(P, float)
+    Y0 = np.ascontiguousarray(Y0, float)
+    runs = P.shape[0]
+    n = model.n_pos + model.n_vel
+    n_ev = max(len(model.events), 1)
+    n_out = max(len(model.outputs), 1)
+    A, b, c, berr = method_arrays(method)
+    ev_dir = np.array([e.direction for e in model.events] or [0], np.int64)
+    ev_term = np.array([e.terminal for e in model.events] or [False], np.bool_)
+    status = np.empty(runs, np.int64)
+    t_end = np.empty(runs)
+    y_end = np.empty((runs, n))
+    ev_t = np.empty((runs, n_ev))
+    ev_y = np.empty((runs, n_ev, n))
+    ostats = np.empty((runs, 3, n_out))
+    steps = np.empty(runs, np.int64)
+    kern.batch(Y0, float(t0), float(t1), float(dt), P, np.asarray(tab, float), method.kind_code,
+               method.start_code, A, b, c, berr, rtol if method.adaptive else 0.0, atol, float(dt_max),
+               ev_dir, ev_term, status, t_end, y_end, ev_t, ev_y, ostats, steps)
+    dur = np.maximum(t_end - t0, 1e-300)
+    return {
+        "status": status, "t_end": t_end, "y_end": y_end, "ev_t": ev_t, "ev_y": ev_y,
+        "out_max": ostats[:, 0, :], "out_min": ostats[:, 1, :],
+        "out_rms": np.sqrt(ostats[:, 2, :] / dur[:, None]), "steps": steps,
+    }

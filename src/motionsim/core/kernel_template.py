@@ -1,0 +1,406 @@
+"""The compiled driver: steppers, event location and the batch loop.
+
+This file is a *template*.  :mod:`motionsim.core.kernels` binds it to one
+model by writing a small module that imports the model's scalar physics
+functions under the names below and then this source, so that numba sees the
+model's functions as module globals (which it can inline and cache on disk;
+functions passed as arguments cannot be cached).  The physics is never copied:
+the generated module imports it.
+
+Names the binding provides:
+    DERIV(t, y, p, tab, a)    fill a[:N_VEL] with dv/dt (forces / mass)
+    EVENTS(t, y, p, tab, g)   fill g[:N_EV] with event functions (zero = event)
+    OUTPUTS(t, y, p, tab, o)  fill o[:N_OUT] with derived outputs (speed, ...)
+    N_POS, N_VEL, N_EV, N_OUT integers
+
+Status codes returned by the driver: 0 reached t1, 1 stopped by a terminal
+event, 2 a non-finite value appeared, 3 trajectory storage full,
+4 adaptive step underflow.
+"""
+
+import numpy as np
+from numba import njit, prange
+
+N = N_POS + N_VEL  # noqa: F821  (bound by the generated header)
+
+ST_DONE = 0
+ST_EVENT = 1
+ST_NONFINITE = 2
+ST_FULL = 3
+ST_UNDERFLOW = 4
+
+
+@njit(cache=True)
+def _f(t, y, p, tab, dy):
+    """Full first-order derivative: dq/dt = v[:N_POS], dv/dt = DERIV."""
+    DERIV(t, y, p, tab, dy[N_POS:])  # noqa: F821
+    for i in range(N_POS):  # noqa: F821
+        dy[i] = y[N_POS + i]  # noqa: F821
+
+
+@njit(cache=True)
+def _erk(t, y, f0, h, p, tab, A, b, c, berr, K, ytmp, y1, f1, err):
+    s = b.size
+    for j in range(N):
+        K[0, j] = f0[j]
+    for i in range(1, s):
+        for j in range(N):
+            acc = 0.0
+            for m in range(i):
+                acc += A[i, m] * K[m, j]
+            ytmp[j] = y[j] + h * acc
+        _f(t + c[i] * h, ytmp, p, tab, K[i])
+    for j in range(N):
+        acc = 0.0
+        e = 0.0
+        for i in range(s):
+            acc += b[i] * K[i, j]
+            e += berr[i] * K[i, j]
+        y1[j] = y[j] + h * acc
+        err[j] = h * e
+    _f(t + h, y1, p, tab, f1)
+
+
+@njit(cache=True)
+def _semi_implicit_euler(t, y, f0, h, p, tab, y1, f1):
+    for i in range(N_VEL):  # noqa: F821
+        y1[N_POS + i] = y[N_POS + i] + h * f0[N_POS + i]  # noqa: F821
+    for i in range(N_POS):  # noqa: F821
+        y1[i] = y[i] + h * y1[N_POS + i]  # noqa: F821
+    _f(t + h, y1, p, tab, f1)
+
+
+@njit(cache=True)
+def _seed_pc2(t, y, f0, h, p, tab, yp, fp, y1, f1):
+    # predictor: Euler on everything
+    for j in range(N):
+        yp[j] = y[j] + h * f0[j]
+    _f(t + h, yp, p, tab, fp)
+    # corrector: speeds by the trapezoid rule ...
+    for i in range(N_VEL):  # noqa: F821
+        k = N_POS + i  # noqa: F821
+        y1[k] = y[k] + 0.5 * h * (f0[k] + fp[k])
+    # ... then positions with the corrected speed (the listings' order)
+    for i in range(N_POS):  # noqa: F821
+        y1[i] = y[i] + 0.5 * h * (y[N_POS + i] + y1[N_POS + i])  # noqa: F821
+    _f(t + h, y1, p, tab, f1)
+
+
+@njit(cache=True)
+def _seed_abm4(t, y, hist, h, p, tab, yp, fp, y1, f1):
+    """hist[0] = f_n, hist[1] = f_{n-1}, hist[2] = f_{n-2}, hist[3] = f_{n-3}."""
+    for j in range(N):
+        yp[j] = y[j] + h / 24.0 * (55.0 * hist[0, j] - 59.0 * hist[1, j] + 37.0 * hist[2, j] - 9.0 * hist[3, j])
+    _f(t + h, yp, p, tab, fp)
+    for i in range(N_VEL):  # noqa: F821
+        k = N_POS + i  # noqa: F821
+        y1[k] = y[k] + h / 24.0 * (9.0 * fp[k] + 19.0 * hist[0, k] - 5.0 * hist[1, k] + hist[2, k])
+    for i in range(N_POS):  # noqa: F821
+        k = N_POS + i  # noqa: F821
+        # position corrected with the corrected speed, as listing 2 line 330
+        y1[i] = y[i] + h / 24.0 * (9.0 * y1[k] + 19.0 * hist[0, i] - 5.0 * hist[1, i] + hist[2, i])
+    _f(t + h, y1, p, tab, f1)
+
+
+@njit(cache=True)
+def _hermite(t0, y0, f0, t1, y1, f1, t, out):
+    """Cubic Hermite interpolation of the state inside a step (exact for cubics)."""
+    h = t1 - t0
+    s = (t - t0) / h
+    h00 = 2 * s**3 - 3 * s**2 + 1
+    h10 = s**3 - 2 * s**2 + s
+    h01 = -2 * s**3 + 3 * s**2
+    h11 = s**3 - s**2
+    for j in range(N):
+        out[j] = h00 * y0[j] + h10 * h * f0[j] + h01 * y1[j] + h11 * h * f1[j]
+
+
+@njit(cache=True)
+def _locate(k, t0, y0, f0, g0k, t1, y1, f1, g1k, p, tab, yt, gt):
+    """Time of the zero of event k inside [t0, t1] (Illinois false position)."""
+    a, b = t0, t1
+    ga, gb = g0k, g1k
+    side = 0
+    tm = t1
+    for _ in range(100):
+        if gb == ga:
+            tm = 0.5 * (a + b)
+        else:
+            tm = (a * gb - b * ga) / (gb - ga)
+        if tm <= a or tm >= b:
+            tm = 0.5 * (a + b)
+        _hermite(t0, y0, f0, t1, y1, f1, tm, yt)
+        EVENTS(tm, yt, p, tab, gt)  # noqa: F821
+        gm = gt[k]
+        if gm == 0.0 or (b - a) < 1e-14 * (1.0 + abs(t1)):
+            break
+        if (gm > 0) == (gb > 0):
+            b, gb = tm, gm
+            if side == 1:
+                ga *= 0.5
+            side = 1
+        else:
+            a, ga = tm, gm
+            if side == -1:
+                gb *= 0.5
+            side = -1
+    return tm
+
+
+@njit(cache=True)
+def _crossed(g0, g1, direction):
+    if direction > 0:
+        return g0 < 0.0 and g1 >= 0.0
+    if direction < 0:
+        return g0 > 0.0 and g1 <= 0.0
+    return (g0 < 0.0 and g1 >= 0.0) or (g0 > 0.0 and g1 <= 0.0)
+
+
+@njit(cache=True)
+def _all_finite(y):
+    """False at NaN, inf or a magnitude past 1e100 (a run that has diverged)."""
+    for j in range(y.size):
+        if not np.isfinite(y[j]) or abs(y[j]) > 1e100:
+            return False
+    return True
+
+
+@njit(cache=True)
+def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
+          ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats):
+    """Integrate from t0 to t1 (or a terminal event).
+
+    store: keep every accepted step in ts/ys (capacity ts.size).
+    ev_t/ev_y/ev_k: event log (capacity ev_t.size): time, state, event index.
+    ostats[3, N_OUT]: running max, min and sum of squares (time weighted) of OUTPUTS.
+    Returns (status, n_stored, n_events, t_end, n_steps).
+    """
+    y = y0.copy()
+    t = t0
+    f0 = np.empty(N)
+    f1 = np.empty(N)
+    y1 = np.empty(N)
+    yp = np.empty(N)
+    fp = np.empty(N)
+    err = np.empty(N)
+    ytmp = np.empty(N)
+    K = np.empty((max(b.size, 4), N))
+    hist = np.empty((4, N))
+    g0 = np.empty(max(N_EV, 1))  # noqa: F821
+    g1 = np.empty(max(N_EV, 1))  # noqa: F821
+    gt = np.empty(max(N_EV, 1))  # noqa: F821
+    yt = np.empty(N)
+    o = np.empty(max(N_OUT, 1))  # noqa: F821
+    rk4_a = np.zeros((4, 4))
+    rk4_a[1, 0] = 0.5
+    rk4_a[2, 1] = 0.5
+    rk4_a[3, 2] = 1.0
+    rk4_b = np.array([1 / 6, 1 / 3, 1 / 3, 1 / 6])
+    rk4_c = np.array([0.0, 0.5, 0.5, 1.0])
+    rk4_e = np.zeros(4)
+
+    _f(t, y, p, tab, f0)
+    EVENTS(t, y, p, tab, g0)  # noqa: F821
+    OUTPUTS(t, y, p, tab, o)  # noqa: F821
+    for j in range(N_OUT):  # noqa: F821
+        ostats[0, j] = o[j]
+        ostats[1, j] = o[j]
+        ostats[2, j] = 0.0
+    for r in range(4):
+        for j in range(N):
+            hist[r, j] = f0[j]
+    n_stored = 0
+    if store:
+        ts[0] = t
+        for j in range(N):
+            ys[0, j] = y[j]
+        n_stored = 1
+    n_ev = 0
+    n_steps = 0
+    status = ST_DONE
+    adaptive = kind == 0 and rtol > 0.0
+    hh = h
+    span = t1 - t0
+    en = 1.0
+    while True:
+        remaining = t1 - t
+        if remaining <= 1e-12 * max(1.0, abs(t1)):
+            break
+        if adaptive:
+            hh = min(hh, hmax, remaining)
+        else:
+            # fixed step: the last step may be shortened to land on t1
+            hh = h if remaining > h * (1.0 + 1e-9) else remaining
+        # ---- one step ---------------------------------------------------
+        if kind == 0:
+            _erk(t, y, f0, hh, p, tab, A, b, c, berr, K, ytmp, y1, f1, err)
+            if adaptive:
+                en = 0.0
+                for j in range(N):
+                    sc = atol + rtol * max(abs(y[j]), abs(y1[j]))
+                    en += (err[j] / sc) ** 2
+                en = np.sqrt(en / N)
+                if not np.isfinite(en):
+                    en = 1e10
+                if en > 1.0:
+                    hh = hh * max(0.2, 0.9 * en ** (-0.2))
+                    if hh < 1e-14 * max(1.0, abs(span)):
+                        status = ST_UNDERFLOW
+                        break
+                    continue
+        elif kind == 1:
+            _semi_implicit_euler(t, y, f0, hh, p, tab, y1, f1)
+        elif kind == 2:
+            _seed_pc2(t, y, f0, hh, p, tab, yp, fp, y1, f1)
+        else:
+            if start == 1 and n_steps < 3:
+                _erk(t, y, f0, hh, p, tab, rk4_a, rk4_b, rk4_c, rk4_e, K, ytmp, y1, f1, err)
+            else:
+                _seed_abm4(t, y, hist, hh, p, tab, yp, fp, y1, f1)
+        t_new = t + hh
+        n_steps += 1
+        if not _all_finite(y1) or not _all_finite(f1):
+            status = ST_NONFINITE
+            break
+        # ---- events inside the step ---------------------------------------
+        EVENTS(t_new, y1, p, tab, g1)  # noqa: F821
+        t_stop = t_new
+        stop = False
+        for k in range(N_EV):  # noqa: F821
+            if _crossed(g0[k], g1[k], ev_dir[k]):
+                te = _locate(k, t, y, f0, g0[k], t_new, y1, f1, g1[k], p, tab, yt, gt)
+                if ev_term[k] and te <= t_stop:
+                    t_stop = te
+                    stop = True
+                if n_ev < ev_t.size:
+                    ev_t[n_ev] = te
+                    ev_k[n_ev] = k
+                    _hermite(t, y, f0, t_new, y1, f1, te, yt)
+                    for j in range(N):
+                        ev_y[n_ev, j] = yt[j]
+                    n_ev += 1
+        if stop:
+            # keep only events up to the terminal one, end on its state
+            kept = 0
+            for e in range(n_ev):
+                if ev_t[e] <= t_stop:
+                    ev_t[kept] = ev_t[e]
+                    ev_k[kept] = ev_k[e]
+                    for j in range(N):
+                        ev_y[kept, j] = ev_y[e, j]
+                    kept += 1
+            n_ev = kept
+            _hermite(t, y, f0, t_new, y1, f1, t_stop, yt)
+            for j in range(N):
+                y1[j] = yt[j]
+            _f(t_stop, y1, p, tab, f1)
+            t_new = t_stop
+            status = ST_EVENT
+        # ---- output statistics --------------------------------------------
+        OUTPUTS(t_new, y1, p, tab, o)  # noqa: F821
+        for j in range(N_OUT):  # noqa: F821
+            if o[j] > ostats[0, j]:
+                ostats[0, j] = o[j]
+            if o[j] < ostats[1, j]:
+                ostats[1, j] = o[j]
+            ostats[2, j] += o[j] * o[j] * (t_new - t)
+        # ---- accept -------------------------------------------------------
+        if kind == 3:
+            for r in range(3, 0, -1):
+                for j in range(N):
+                    hist[r, j] = hist[r - 1, j]
+            for j in range(N):
+                hist[0, j] = f1[j]
+        for j in range(N):
+            y[j] = y1[j]
+            f0[j] = f1[j]
+        for k in range(N_EV):  # noqa: F821
+            g0[k] = g1[k]
+        t = t_new
+        if store:
+            if n_stored >= ts.size:
+                status = ST_FULL
+                break
+            ts[n_stored] = t
+            for j in range(N):
+                ys[n_stored, j] = y[j]
+            n_stored += 1
+        if adaptive:
+            en = max(en, 1e-10)
+            hh = hh * min(5.0, 0.9 * en ** (-0.2))
+        if status == ST_EVENT:
+            break
+    if not store:
+        ts[0] = t
+        for j in range(N):
+            ys[0, j] = y[j]
+    return status, n_stored, n_ev, t, n_steps
+
+
+@njit(cache=True)
+def step_once(t, y, h, p, tab, kind, A, b, c, berr, y1):
+    """One fixed step from (t, y); the real-time shell's building block."""
+    f0 = np.empty(N)
+    f1 = np.empty(N)
+    yp = np.empty(N)
+    fp = np.empty(N)
+    err = np.empty(N)
+    ytmp = np.empty(N)
+    K = np.empty((max(b.size, 1), N))
+    _f(t, y, p, tab, f0)
+    if kind == 0:
+        _erk(t, y, f0, h, p, tab, A, b, c, berr, K, ytmp, y1, f1, err)
+    elif kind == 1:
+        _semi_implicit_euler(t, y, f0, h, p, tab, y1, f1)
+    else:
+        _seed_pc2(t, y, f0, h, p, tab, yp, fp, y1, f1)
+
+
+@njit(cache=True)
+def events_at(t, y, p, tab, g):
+    EVENTS(t, y, p, tab, g)  # noqa: F821
+
+
+@njit(cache=True)
+def outputs_at(t, y, p, tab, o):
+    OUTPUTS(t, y, p, tab, o)  # noqa: F821
+
+
+@njit(cache=True)
+def deriv_at(t, y, p, tab, dy):
+    _f(t, y, p, tab, dy)
+
+
+@njit(cache=True, parallel=True)
+def batch(Y0, t0, t1, h, P, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
+          ev_dir, ev_term, status, t_end, y_end, ev_first_t, ev_first_y, ostats, n_steps):
+    """Run many parameter sets (rows of P, initial states rows of Y0), in parallel.
+
+    Summaries only: final state, first occurrence of each event (time and
+    state, NaN if none), output statistics.
+    """
+    n_runs = P.shape[0]
+    cap = 4 * max(N_EV, 1) + 4  # noqa: F821
+    for r in prange(n_runs):
+        ts = np.empty(1)
+        ys = np.empty((1, N))
+        ev_t = np.empty(cap)
+        ev_y = np.empty((cap, N))
+        ev_k = np.empty(cap, np.int64)
+        st, _, n_ev, te, ns = drive(Y0[r], t0, t1, h, P[r], tab, kind, start, A, b, c, berr,
+                                    rtol, atol, hmax, ev_dir, ev_term, False, ts, ys,
+                                    ev_t, ev_y, ev_k, ostats[r])
+        status[r] = st
+        t_end[r] = te
+        n_steps[r] = ns
+        for j in range(N):
+            y_end[r, j] = ys[0, j]
+        for k in range(N_EV):  # noqa: F821
+            ev_first_t[r, k] = np.nan
+            for j in range(N):
+                ev_first_y[r, k, j] = np.nan
+        for e in range(n_ev - 1, -1, -1):
+            k = ev_k[e]
+            ev_first_t[r, k] = ev_t[e]
+            for j in range(N):
+                ev_first_y[r, k, j] = ev_y[e, j]

@@ -1,0 +1,91 @@
+"""What a model is, to the core.
+
+A model module (``motionsim/models/<name>.py``) holds:
+
+* plain scalar physics functions, compiled with ``numba.njit`` and read like
+  the article: ``deriv(t, y, p, tab, a)`` fills the accelerations (forces summed,
+  divided by mass), ``events(t, y, p, tab, g)`` fills the event functions,
+  ``outputs(t, y, p, tab, o)`` fills derived outputs;
+* a frozen :class:`~motionsim.core.params.Params` dataclass;
+* a :class:`Model` instance that names the state, events and outputs and packs
+  parameters into the arrays the compiled functions read.
+
+The state is ``y = [q, v]``: ``n_pos`` positions, then ``len(speeds)`` speeds
+(``dq_i/dt = v_i``; speeds past ``n_pos`` are first-order states such as mass).
+The same functions serve a single run, the real-time stepper and the batch.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Var:
+    name: str
+    unit: str
+    help: str = ""
+
+
+@dataclass(frozen=True)
+class EventSpec:
+    """An end condition or marker: event function g crosses zero.
+
+    direction: +1 only rising crossings, -1 only falling, 0 both.
+    terminal: the run stops there.
+    """
+
+    name: str
+    direction: int = 0
+    terminal: bool = False
+    help: str = ""
+
+
+@dataclass
+class Packed:
+    """Arrays the compiled physics reads."""
+
+    p: np.ndarray
+    tab: np.ndarray
+    y0: np.ndarray
+    t0: float = 0.0
+    t1: float = 60.0
+    notes: list = field(default_factory=list)
+
+
+class Model:
+    """Base class of the five models (and of test problems)."""
+
+    name: str = "model"
+    module: str = ""          # module holding deriv/events/outputs
+    positions: tuple[Var, ...] = ()
+    speeds: tuple[Var, ...] = ()
+    events: tuple[EventSpec, ...] = ()
+    outputs: tuple[Var, ...] = ()
+    Params: type = None
+
+    @property
+    def n_pos(self) -> int:
+        return len(self.positions)
+
+    @property
+    def n_vel(self) -> int:
+        return len(self.speeds)
+
+    @property
+    def state_vars(self) -> tuple[Var, ...]:
+        return self.positions + self.speeds
+
+    def pack(self, params) -> Packed:  # pragma: no cover - each model defines it
+        raise NotImplementedError
+
+    def kernels(self):
+        from .kernels import kernels_for
+
+        return kernels_for(self.module, self.n_pos, self.n_vel, len(self.events), len(self.outputs))
+
+    def summary(self, result) -> dict:
+        """Key figures of a run (models extend this)."""
+        return {}

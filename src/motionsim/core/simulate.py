@@ -1,0 +1,122 @@
+"""The one entry point: ``simulate(model, params, method=..., dt=..., t1=...)``.
+
+The model (its physics and events), the method (a :class:`~.methods.Method`),
+the step control and the saving are separate small things; this function
+packs them for the compiled driver and unpacks a :class:`~.results.Result`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .errors import InputError, SimulationError
+from .methods import get_method
+from .results import EventRecord, Result
+
+ST_DONE, ST_EVENT, ST_NONFINITE, ST_FULL, ST_UNDERFLOW = range(5)
+STATUS_TEXT = {
+    ST_DONE: "reached the end time",
+    ST_EVENT: "stopped by an end condition",
+    ST_NONFINITE: "a non-finite value appeared",
+    ST_FULL: "trajectory storage full",
+    ST_UNDERFLOW: "adaptive step underflow",
+}
+
+
+def method_arrays(method):
+    A, b, c, berr = method.tableau_arrays()
+    return A, b, c, berr
+
+
+def check_step(dt, t0, t1):
+    if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
+        raise InputError("dt", dt, "a step > 0 s")
+    if t1 is not None and dt > (t1 - t0):
+        raise InputError("dt", dt, f"a step no longer than the run ({t1 - t0:g} s)")
+
+
+def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol=1e-12,
+             dt_max=math.inf, packed=None, outputs=True, max_events=4096) -> Result:
+    """Run ``model`` with ``params`` and return its :class:`Result`.
+
+    method: a method name or object (see ``motionsim.core.methods.METHODS``).
+    dt: the fixed step, or the first step of an adaptive method (s).
+    t1: end time (s); default from the model's parameters.
+    """
+    params = params if params is not None else model.Params()
+    method = get_method(method)
+    pk = packed if packed is not None else model.pack(params)
+    t0 = pk.t0
+    t_end = pk.t1 if t1 is None else float(t1)
+    if not (math.isfinite(t_end) and t_end > t0):
+        raise InputError("t_end", t_end, f"an end time after the start ({t0:g} s)")
+    check_step(dt, t0, t_end)
+    kern = model.kernels()
+    A, b, c, berr = method_arrays(method)
+    n_ev = len(model.events)
+    ev_dir = np.array([e.direction for e in model.events] or [0], np.int64)
+    ev_term = np.array([e.terminal for e in model.events] or [False], np.bool_)
+    n = model.n_pos + model.n_vel
+    rt = rtol if method.adaptive else 0.0
+    cap = int(math.ceil((t_end - t0) / dt)) + 3 if not method.adaptive else 20000
+    while True:
+        ts = np.empty(cap)
+        ys = np.empty((cap, n))
+        ev_t = np.empty(max_events)
+        ev_y = np.empty((max_events, n))
+        ev_k = np.empty(max_events, np.int64)
+        ostats = np.empty((3, max(len(model.outputs), 1)))
+        status, n_st, n_e, t_stop, n_steps = kern.drive(
+            np.asarray(pk.y0, float), float(t0), float(t_end), float(dt), pk.p, pk.tab,
+            method.kind_code, method.start_code, A, b, c, berr, rt, atol, float(dt_max),
+            ev_dir, ev_term, True, ts, ys, ev_t, ev_y, ev_k, ostats)
+        if status == ST_FULL and cap < 50_000_000:
+            cap *= 4
+            continue
+        break
+    names = [v.name for v in model.state_vars]
+    ts, ys = ts[:n_st], ys[:n_st]
+    if status in (ST_NONFINITE, ST_UNDERFLOW):
+        last = {nm: float(ys[-1, j]) for j, nm in enumerate(names)}
+        advice = model.advice(params, method, dt) if hasattr(model, "advice") else ""
+        raise SimulationError(
+            f"{model.name}: {STATUS_TEXT[status]} ({method.name}, dt = {dt:g} s)",
+            t=float(ts[-1]), state=last,
+            advice=advice or "the step is probably too long for the model's fastest motion: try a step 4x smaller or method dopri5",
+        )
+    columns = {nm: ys[:, j].copy() for j, nm in enumerate(names)}
+    units = {v.name: v.unit for v in model.state_vars}
+    if outputs and model.outputs:
+        o = np.empty(len(model.outputs))
+        out = np.empty((n_st, len(model.outputs)))
+        for i in range(n_st):
+            kern.outputs_at(ts[i], ys[i], pk.p, pk.tab, o)
+            out[i] = o
+        for j, v in enumerate(model.outputs):
+            columns[v.name] = out[:, j]
+            units[v.name] = v.unit
+    events = []
+    for e in range(n_e):
+        spec = model.events[int(ev_k[e])]
+        events.append(EventRecord(spec.name, float(ev_t[e]), {nm: float(ev_y[e, j]) for j, nm in enumerate(names)}))
+    meta = {
+        "model": model.name,
+        "method": method.name,
+        "method_order": method.order,
+        "dt": dt,
+        "t_end": float(t_stop),
+        "steps": int(n_steps),
+        "status": STATUS_TEXT[status],
+        "params": params.as_dict() if hasattr(params, "as_dict") else {},
+        "units": {"t": "s", **units},
+        "notes": list(pk.notes),
+    }
+    if method.adaptive:
+        meta.update(rtol=rtol, atol=atol)
+    res = Result(t=ts.copy(), columns=columns, units=units, events=events, meta=meta)
+    res.summary = model.summary(res) if hasattr(model, "summary") else {}
+    res.summary.setdefault("method", method.name)
+    res.summary.setdefault("dt_s", dt)
+    return res

@@ -1,0 +1,53 @@
+"""Atomic file writing: a crash at any moment leaves the old file or the new one."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+
+def atomic_write(path, data, mode="w"):
+    path = Path(path)
+    folder = path.parent if str(path.parent) else Path(".")
+    folder.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, mode) as fh:
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+
+
+def atomic_write_parquet(path, df):
+    import io
+
+    buf = io.BytesIO()
+    try:
+        df.to_parquet(buf)
+    except ImportError:
+        from .core.errors import InputError
+
+        raise InputError("--out", str(path), "a .csv or .json file (.parquet needs pyarrow: pip install pyarrow)") from None
+    atomic_write(path, buf.getvalue(), mode="wb")
+
+
+def save_figure(fig, path):
+    import io
+
+    path = str(path)
+    fmt = path.rsplit(".", 1)[-1].lower()
+    if fmt not in ("png", "svg", "pdf"):
+        from .core.errors import InputError
+
+        raise InputError("--plot", path, "a file name ending in .png, .svg or .pdf")
+    buf = io.BytesIO()
+    fig.savefig(buf, format=fmt, dpi=110)
+    atomic_write(path, buf.getvalue(), mode="wb")

@@ -1,0 +1,1 @@
+"""One module per physical system: its parameters, forces, events and classic variant."""

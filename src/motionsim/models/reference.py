@@ -1,0 +1,74 @@
+"""Reference problem with closed-form solutions, for testing the core.
+
+Description
+    One degree of freedom: ``a = f - k x - c v``.  With k = c = 0 it is free
+    fall with constant thrust (f = F/m - g); with c = 0 an undamped harmonic
+    oscillator (k = omega^2); with k = 0 the speed decays exponentially
+    (dv/dt = -c v).
+State
+    x (m), v (m/s).
+Parameters
+    See :class:`ReferenceParams`.
+Forces
+    constant f, spring -k x, damper -c v (per unit mass).
+Events
+    ``ground``: x falls through ``ground`` (terminal when ``stop_at_ground``).
+Source article
+    Part 1's free fall and part 2's spring and damper, reduced to closed forms.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from ..core.model import EventSpec, Model, Packed, Var
+from ..core.params import Params, param
+from dataclasses import dataclass
+
+F, K, C, GROUND, USE_GROUND = 0, 1, 2, 3, 4
+
+
+@njit(cache=True)
+def deriv(t, y, p, tab, a):
+    x = y[0]
+    v = y[1]
+    a[0] = p[F] - p[K] * x - p[C] * v
+
+
+@njit(cache=True)
+def events(t, y, p, tab, g):
+    g[0] = y[0] - p[GROUND] if p[USE_GROUND] > 0 else 1.0
+
+
+@njit(cache=True)
+def outputs(t, y, p, tab, o):
+    o[0] = 0.5 * y[1] ** 2 + 0.5 * p[K] * y[0] ** 2  # energy per unit mass
+
+
+@dataclass(frozen=True)
+class ReferenceParams(Params):
+    f: float = param(0.0, "m/s^2", help="constant acceleration")
+    k: float = param(0.0, "1/s^2", lo=0, help="spring constant per unit mass")
+    c: float = param(0.0, "1/s", lo=0, help="damping per unit mass")
+    x0: float = param(0.0, "m", help="initial position")
+    v0: float = param(0.0, "m/s", help="initial speed")
+    ground: float | None = param(None, "m", help="height of the ground event (None: no ground)")
+    t_end: float = param(10.0, "s", lo=0, lo_open=True, help="end time")
+
+
+class ReferenceModel(Model):
+    name = "reference"
+    module = __name__
+    positions = (Var("x", "m"),)
+    speeds = (Var("v", "m/s"),)
+    events = (EventSpec("ground", direction=-1, terminal=True),)
+    outputs = (Var("energy", "J/kg"),)
+    Params = ReferenceParams
+
+    def pack(self, prm: ReferenceParams) -> Packed:
+        p = np.array([prm.f, prm.k, prm.c, prm.ground or 0.0, prm.ground is not None])
+        return Packed(p=p, tab=np.zeros((2, 2)), y0=np.array([prm.x0, prm.v0]), t1=prm.t_end)
+
+
+MODEL = ReferenceModel()

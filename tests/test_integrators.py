@@ -1,0 +1,168 @@
+"""Order of convergence of every integrator on problems with closed-form solutions."""
+
+import math
+
+import numpy as np
+import pytest
+
+from motionsim import simulate
+from motionsim.core.methods import METHODS
+from motionsim.models.reference import MODEL, ReferenceParams
+
+# (method, expected order)
+ORDERS = {
+    "euler": 1, "semi-implicit-euler": 1, "heun": 2, "seed-pc2": 2, "rk4": 4,
+    "seed-abm4-rk4start": 4,
+}
+
+T = 2.0
+
+
+def oscillator():
+    # x'' = -x, x(0)=1, v(0)=0 -> x = cos t
+    return ReferenceParams(k=1.0, x0=1.0, v0=0.0, t_end=T), lambda t: math.cos(t)
+
+
+def decay():
+    # v' = -0.7 v, v(0)=2 -> v = 2 exp(-0.7 t); x = x0 + 2/0.7 (1 - exp(-0.7 t))
+    return ReferenceParams(c=0.7, x0=0.0, v0=2.0, t_end=T), lambda t: 2 / 0.7 * (1 - math.exp(-0.7 * t))
+
+
+def free_fall_thrust():
+    # x'' = F/m - g = 3.2, x = 100 - 5 t + 1.6 t^2
+    return ReferenceParams(f=3.2, x0=100.0, v0=-5.0, t_end=T), lambda t: 100 - 5 * t + 1.6 * t * t
+
+
+PROBLEMS = {"oscillator": oscillator, "decay": decay, "free-fall-thrust": free_fall_thrust}
+
+
+def error_at(method, problem, dt):
+    prm, exact = PROBLEMS[problem]()
+    r = simulate(MODEL, prm, method=method, dt=dt)
+    assert abs(r.t[-1] - T) < 1e-12
+    return abs(r.final["x"] - exact(T))
+
+
+def measured_order(method, problem, dts):
+    errs = [error_at(method, problem, h) for h in dts]
+    return math.log2(errs[-2] / errs[-1]), errs
+
+
+@pytest.mark.parametrize("method", ORDERS)
+@pytest.mark.parametrize("problem", PROBLEMS)
+def test_order_of_convergence(method, problem):
+    expected = ORDERS[method]
+    dts = [0.05, 0.025, 0.0125] if expected == 4 else [0.02, 0.01, 0.005]
+    errs = [error_at(method, problem, h) for h in dts]
+    if problem == "free-fall-thrust" and expected >= 2:
+        # a constant acceleration is integrated exactly by every method of order >= 2
+        assert max(errs) < 1e-10
+        return
+    p = math.log2(errs[-2] / errs[-1])
+    print(f"{method} on {problem}: errors {errs}, observed order {p:.3f}")
+    assert abs(p - expected) <= 0.2, (method, problem, p, errs)
+
+
+def test_abm4_copied_history_start_costs_order():
+    """Listing 2 starts ABM4 from copied history; that start converges at a lower order."""
+    p_copy, _ = measured_order("seed-abm4", "oscillator", [0.1, 0.05, 0.025])
+    p_rk4, _ = measured_order("seed-abm4-rk4start", "oscillator", [0.1, 0.05, 0.025])
+    assert p_rk4 > 3.8
+    assert p_copy < 3.0
+
+
+def test_dopri5_is_accurate():
+    prm, exact = oscillator()
+    r = simulate(MODEL, prm.replace(t_end=20.0), method="dopri5", dt=0.1, rtol=1e-10, atol=1e-12)
+    assert abs(r.final["x"] - math.cos(20.0)) < 1e-8
+    assert r.meta["steps"] < 2000
+
+
+def energy(r):
+    return 0.5 * r["v"] ** 2 + 0.5 * 4.0 * r["x"] ** 2
+
+
+def test_seed_pc2_keeps_oscillator_energy_bounded_where_heun_grows():
+    """SEED-NOTES: correcting position with the corrected speed is neutrally stable."""
+    dt = 0.1  # omega = 2 rad/s, omega * dt = 0.2
+    prm = ReferenceParams(k=4.0, x0=0.5, t_end=10_000 * dt)
+    seed = simulate(MODEL, prm, method="seed-pc2", dt=dt)
+    heun = simulate(MODEL, prm, method="heun", dt=dt)
+    assert len(seed) == 10_001
+    e_seed = energy(seed)
+    e_heun = energy(heun)
+    print(f"energy after 10000 steps: seed-pc2 {e_seed[-1]:.4f}, heun {e_heun[-1]:.4f} (start 0.5)")
+    e0 = e_seed[0]
+    assert e_seed.max() < e0 * 1.05 and e_seed.min() > e0 * 0.95
+    assert abs(e_seed[-1000:].mean() / e_seed[:1000].mean() - 1) < 0.01
+    assert e_heun[-1] > e0 * 10
+
+
+def test_every_method_is_listed_with_an_order():
+    for m in METHODS.values():
+        assert m.order >= 1 and m.description
+
+
+def test_lander_worked_example_semi_implicit_euler():
+    """Part 1: 1000 kg, 10 000 N, g 1.62, dt 0.1: speed -100 -> -99.162, altitude 10 000 -> 9990.0838."""
+    prm = ReferenceParams(f=10_000 / 1000 - 1.62, x0=10_000.0, v0=-100.0, t_end=0.1)
+    r = simulate(MODEL, prm, method="semi-implicit-euler", dt=0.1)
+    assert r.final["v"] == pytest.approx(-99.162, abs=1e-9)
+    assert r.final["x"] == pytest.approx(9990.0838, abs=1e-9)
+    # horizontal: -10 m/s with +5000 N on 1000 kg -> -9.5 m/s, 100 -> 99.05 m
+    h = simulate(MODEL, ReferenceParams(f=5.0, x0=100.0, v0=-10.0, t_end=0.1), method="semi-implicit-euler", dt=0.1)
+    assert h.final["v"] == pytest.approx(-9.5, abs=1e-12)
+    assert h.final["x"] == pytest.approx(99.05, abs=1e-12)
+
+
+def test_free_fall_event_located_inside_the_step():
+    """Free fall from 100 m, RK4 (exact here), dt 0.01: contact time and speed within 1e-6."""
+    g = 9.8
+    r = simulate(MODEL, ReferenceParams(f=-g, x0=100.0, ground=0.0, t_end=10.0), method="rk4", dt=0.01)
+    ev = r.event("ground")
+    t_exact = math.sqrt(2 * 100 / g)
+    assert ev is not None
+    assert abs(ev.t - t_exact) < 1e-6
+    assert abs(ev.state["v"] + g * t_exact) < 1e-6
+    # the crossing is not at a sample: t_exact is not a multiple of 0.01
+    assert abs(round(t_exact / 0.01) * 0.01 - t_exact) > 1e-4
+    assert r.t[-1] == pytest.approx(ev.t)
+    assert r.meta["status"] == "stopped by an end condition"
+
+
+def test_results_carry_units_method_and_step(tmp_path):
+    r = simulate(MODEL, ReferenceParams(k=1.0, x0=1.0, t_end=1.0), method="seed-pc2", dt=0.05)
+    assert r.units["x"] == "m" and r.units["v"] == "m/s"
+    assert r.meta["method"] == "seed-pc2" and r.meta["dt"] == 0.05
+    df = r.to_dataframe()
+    assert list(df.columns[:3]) == ["t", "x", "v"] and len(df) == 21
+    r.save(tmp_path / "r.csv")
+    lines = (tmp_path / "r.csv").read_text().splitlines()
+    assert lines[0] == "t_s,x_m,v_m/s,energy_J/kg" and len(lines) == 22
+    r.save(tmp_path / "r.json")
+    r.plot(path=tmp_path / "r.png")
+    assert (tmp_path / "r.png").stat().st_size > 1000
+
+
+def test_nonfinite_run_stops_with_time_and_advice():
+    from motionsim.core.errors import SimulationError
+
+    # a stiff spring (omega = 100 rad/s) with explicit Euler at dt = 0.1 s blows up
+    with pytest.raises(SimulationError) as exc:
+        simulate(MODEL, ReferenceParams(k=1e4, x0=1.0, t_end=1e6), method="euler", dt=0.1)
+    msg = str(exc.value)
+    assert "non-finite" in msg and "t = " in msg and "step" in msg
+
+
+def test_batch_matches_single_runs():
+    from motionsim.core.batch import run_batch
+
+    ks = np.array([0.5, 1.0, 2.0, 4.0])
+    prms = [ReferenceParams(k=k, x0=1.0, t_end=3.0) for k in ks]
+    packs = [MODEL.pack(p) for p in prms]
+    out = run_batch(MODEL, np.array([pk.p for pk in packs]), np.array([pk.y0 for pk in packs]), packs[0].tab,
+                    t1=3.0, method="rk4", dt=0.01)
+    for i, prm in enumerate(prms):
+        single = simulate(MODEL, prm, method="rk4", dt=0.01)
+        assert out["y_end"][i, 0] == pytest.approx(single.final["x"], abs=1e-12)
+    assert (out["status"] == 0).all()

@@ -1,0 +1,67 @@
+import math
+
+import numpy as np
+import pytest
+
+from motionsim.core.errors import InputError
+from motionsim.core.tables import Table, slope
+from motionsim.data import seed_road
+
+
+def test_seed_road_interpolates_at_11():
+    """Part 2: x = 11 lies halfway between (10, 0) and (12, 0.08): 0.04."""
+    road = seed_road()
+    assert road(11.0) == pytest.approx(0.04, abs=1e-15)
+    assert road(12.5) == pytest.approx(0.08)
+    assert road(50.5) == pytest.approx(0.05)
+
+
+def test_wheel_speed_by_difference():
+    """Part 2: the wheel from 0.08 m to 0.04 m in 0.01 s moves at -4.0 m/s."""
+    wheel = Table("t_s", ("height_m",), np.array([[0.0, 0.08], [0.01, 0.04]]))
+    assert slope(wheel.data, 1, 0.005) == pytest.approx(-4.0)
+    assert (wheel(0.01) - wheel(0.0)) / 0.01 == pytest.approx(-4.0)
+
+
+def test_bad_row_is_named(tmp_path):
+    f = tmp_path / "road.csv"
+    f.write_text("x_m,height_m\n0,0\n10,0\n9,0.1\n")
+    with pytest.raises(InputError) as exc:
+        Table.from_csv(f, "x_m", ["height_m"])
+    msg = str(exc.value)
+    assert "row 3" in msg and "strictly increasing" in msg and "9.0" in msg
+
+
+def test_non_number_names_line(tmp_path):
+    f = tmp_path / "road.csv"
+    f.write_text("x_m,height_m\n0,0\n10,abc\n")
+    with pytest.raises(InputError) as exc:
+        Table.from_csv(f, "x_m", ["height_m"])
+    assert "line 3" in str(exc.value) and "'abc'" in str(exc.value)
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf])
+def test_non_finite_rejected(bad):
+    with pytest.raises(InputError, match="row 2"):
+        Table("x", ("y",), np.array([[0, 0], [1, bad]]))
+
+
+def test_too_few_rows():
+    with pytest.raises(InputError, match="at least 2 rows"):
+        Table("x", ("y",), np.array([[0.0, 0.0]]))
+
+
+def test_policies_past_the_ends():
+    d = np.array([[0.0, 0.0], [1.0, 2.0]])
+    assert Table("x", ("y",), d, policy="hold")(3.0) == 2.0
+    assert Table("x", ("y",), d, policy="extrapolate")(3.0) == pytest.approx(6.0)
+    with pytest.raises(InputError, match="within the table"):
+        Table("x", ("y",), d, policy="error")(3.0)
+
+
+def test_step_too_long_for_spacing_gives_numbers():
+    road = seed_road()  # shortest interval 1 m
+    msg = road.spacing_warning(rate=10.0, dt=0.2, what="m")
+    assert msg is not None
+    assert "2" in msg and "shortest interval is 1" in msg and "below 0.1 s" in msg
+    assert road.spacing_warning(rate=10.0, dt=0.05) is None
