@@ -55,7 +55,6 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     check_step(dt, t0, t_end)
     kern = model.kernels()
     A, b, c, berr = method_arrays(method)
-    n_ev = len(model.events)
     ev_dir = np.array([e.direction for e in model.events] or [0], np.int64)
     ev_term = np.array([e.terminal for e in model.events] or [False], np.bool_)
     n = model.n_pos + model.n_vel
