@@ -1,0 +1,66 @@
+"""``motionsim serve``: the local web app (FastAPI on uvicorn), loopback by default."""
+
+from __future__ import annotations
+
+import ipaddress
+import sys
+
+from ..core.errors import InputError
+
+
+def is_loopback(host: str) -> bool:
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
+
+
+def register(sub, help_text):
+    p = sub.add_parser("serve", help=help_text, description=(
+        "Start the local web app: play the lander with keyboard or gamepad, run and watch every simulation. "
+        "The physics runs in this process; the browser only draws."))
+    p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1, loopback only)")
+    p.add_argument("--port", type=int, default=8000, help="port (default 8000; 0 picks a free one)")
+    p.add_argument("--open", action="store_true", help="open the app in the default browser")
+    p.add_argument("--allow-remote", action="store_true",
+                   help="allow a non-loopback --host (anyone who can reach it can use the app)")
+    p.set_defaults(func=cmd_serve)
+
+
+def cmd_serve(args) -> int:
+    if not 0 <= args.port <= 65535:
+        raise InputError("--port", args.port, "a port number in [0, 65535]")
+    if not is_loopback(args.host):
+        if not args.allow_remote:
+            raise InputError("--host", args.host, "a loopback address (127.0.0.1, ::1, localhost), "
+                                                  "or add --allow-remote to listen beyond this machine")
+        print(f"warning: listening on {args.host}: anyone who can reach this address can use the app "
+              "(no authentication, no encryption)", file=sys.stderr)
+    try:
+        import uvicorn
+
+        from ..web import create_app
+    except ImportError as exc:
+        raise InputError("serve", exc.name, 'the web extra: pip install "motionsim[web]"') from None
+
+    app = create_app()
+    config = uvicorn.Config(app, host=args.host, port=args.port, log_level="warning", ws_max_size=16384)
+    server = uvicorn.Server(config)
+    if args.open:
+        import threading
+        import time
+        import webbrowser
+
+        def opener():
+            while not server.started:
+                time.sleep(0.05)
+            port = server.servers[0].sockets[0].getsockname()[1] if server.servers else args.port
+            host = "127.0.0.1" if args.host in ("0.0.0.0", "::") else args.host
+            webbrowser.open(f"http://{'[' + host + ']' if ':' in host else host}:{port}/")
+
+        threading.Thread(target=opener, daemon=True).start()
+    print(f"motionsim web app on http://{args.host}:{args.port}/ (Ctrl-C to stop)", file=sys.stderr)
+    server.run()
+    return 0

@@ -1,0 +1,324 @@
+"""The FastAPI app: pages, the JSON API under /api and the lander's WebSocket."""
+
+
+import importlib
+import threading
+from pathlib import Path
+
+from fastapi import FastAPI, Request, WebSocket
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import FileResponse, HTMLResponse, JSONResponse, PlainTextResponse, Response
+from fastapi.staticfiles import StaticFiles
+
+from .. import __version__
+from ..core.errors import InputError, SimulationError
+from . import runner
+from .jobs import Busy, Jobs
+from .lander_session import LanderAdapter, LanderHub, serve_socket
+from .limits import MAX_BODY_BYTES, BodySizeLimit
+from .programs import SIM_PROGRAMS, StudyRequest, discover
+
+STATIC = Path(__file__).with_name("static")
+PAGES = {"/": "index.html", "/lander": "lander.html", "/evel": "evel.html", "/suspension": "sim.html",
+         "/rocket": "sim.html", "/boat": "sim.html", "/study/suspension": "study.html",
+         "/study/rocket": "study.html", "/study/boat": "study.html", "/about": "index.html"}
+
+
+def plotly_js() -> Path | None:
+    """plotly.min.js from the installed plotly package (nothing from the internet)."""
+    try:
+        import plotly
+    except ImportError:
+        return None
+    base = Path(plotly.__file__).parent
+    for cand in (base / "package_data" / "plotly.min.js", *base.rglob("plotly.min.js")):
+        if cand.is_file():
+            return cand
+    return None
+
+
+def _field_error(field: str, msg: str, loc_prefix=("body", "params"), value=None):
+    loc = list(loc_prefix) + [p for p in str(field).split(".") if p]
+    return JSONResponse(status_code=422, content={"detail": [{"type": "value_error", "loc": loc, "msg": msg,
+                                                              "field": field}]})
+
+
+def _input_error_response(exc: InputError, prefix=("body", "params")):
+    field = exc.field
+    if field in ("dt", "method"):
+        prefix = ("body",)
+    return _field_error(field, str(exc), prefix)
+
+
+def default_logbook(lander_module):
+    """The lander's SQLite logbook, if the lander module provides one: a callable (flight, verdict) -> entry."""
+    lb = None
+    for modname in ("motionsim.models.lander_logbook", "motionsim.logbook", "motionsim.lander.logbook",
+                    "motionsim.models.logbook"):
+        try:
+            lb = importlib.import_module(modname)
+            break
+        except ModuleNotFoundError:
+            continue
+    if lb is None and lander_module is not None and hasattr(lander_module, "Logbook"):
+        lb = lander_module
+    if lb is None:
+        return None, None
+    cls = getattr(lb, "Logbook", None)
+    if cls is None:
+        return None, None
+    book = cls()
+
+    def record(flight, verdict):
+        fn = getattr(book, "record_web", None) or getattr(book, "add", None) or getattr(book, "record", None)
+        if fn is None:
+            return None
+        try:
+            return fn(verdict=verdict, start=flight.start, source="web")
+        except TypeError:
+            return fn(verdict)
+
+    def listing(limit=50):
+        for name in ("flights", "list", "entries"):
+            fn = getattr(book, name, None)
+            if callable(fn):
+                try:
+                    return list(fn(limit=limit))
+                except TypeError:
+                    return list(fn())[:limit]
+        return []
+
+    def best(limit=10):
+        for name in ("best", "best_scores", "high_scores"):
+            fn = getattr(book, name, None)
+            if callable(fn):
+                try:
+                    return list(fn(limit=limit))
+                except TypeError:
+                    return list(fn())[:limit]
+        return []
+
+    record.listing = listing
+    record.best = best
+    return record, book
+
+
+def create_app(lander_module=None, logbook="default", include_reference=True) -> FastAPI:
+    """Build the web app.
+
+    lander_module: the module giving ``LanderSession`` (default ``motionsim.models.lander`` if it exists;
+    tests may pass a stand-in).  logbook: "default" (the lander's SQLite logbook if present), None,
+    or a callable ``(flight, verdict) -> entry`` with ``.listing()`` and ``.best()``.
+    """
+    progs = discover(include_reference=include_reference)
+    if lander_module is None and progs["lander"].module is not None and hasattr(progs["lander"].module, "LanderSession"):
+        lander_module = progs["lander"].module
+    if logbook == "default":
+        logbook, _ = default_logbook(lander_module)
+    app = FastAPI(title="motionsim", version=__version__,
+                  description="Simulation of motion after the BYTE series (1977-78): the same parameters and "
+                              "summaries as the CLI's --json. Every request is validated: unknown fields are refused.")
+    app.add_middleware(BodySizeLimit, limit=MAX_BODY_BYTES)
+    app.state.programs = progs
+    app.state.jobs = Jobs()
+    app.state.hub = LanderHub(lander_module, logbook=logbook) if lander_module is not None else None
+    app.state.preview_cache = {}
+    app.state.preview_lock = threading.Lock()
+
+    @app.exception_handler(InputError)
+    async def _input_error(request: Request, exc: InputError):
+        return _input_error_response(exc)
+
+    @app.exception_handler(SimulationError)
+    async def _sim_error(request: Request, exc: SimulationError):
+        return _field_error("simulation", str(exc), ("body",))
+
+    @app.exception_handler(RequestValidationError)
+    async def _validation(request: Request, exc: RequestValidationError):
+        errs = []
+        for e in exc.errors():
+            e = {k: v for k, v in e.items() if k in ("type", "loc", "msg", "input")}
+            e["loc"] = list(e.get("loc", ()))
+            names = [str(p) for p in e["loc"] if p not in ("body", "params")]
+            e["field"] = ".".join(names)
+            e["msg"] = f"{e['field'] or 'body'}: {e['msg']}"
+            if not isinstance(e.get("input"), (int, float, str, bool, type(None))):
+                e.pop("input", None)
+            errs.append(e)
+        return JSONResponse(status_code=422, content={"detail": errs})
+
+    # ---------------------------------------------------------------- pages and static files
+    js = plotly_js()
+
+    @app.get("/static/plotly.min.js", include_in_schema=False)
+    def _plotly():
+        if js is None:
+            return PlainTextResponse("// plotly is not installed: pip install plotly\n", media_type="text/javascript")
+        return FileResponse(js, media_type="text/javascript")
+
+    app.mount("/static", StaticFiles(directory=STATIC), name="static")
+
+    def page(name):
+        def handler():
+            return HTMLResponse((STATIC / name).read_text(encoding="utf-8"))
+        return handler
+
+    for route, name in PAGES.items():
+        app.add_api_route(route, page(name), methods=["GET"], include_in_schema=False, response_class=HTMLResponse)
+
+    @app.get("/favicon.ico", include_in_schema=False)
+    def _favicon():
+        return Response(status_code=204)
+
+    # ---------------------------------------------------------------- API
+    @app.get("/api/programs", tags=["programs"], summary="The programs, their parameters and availability")
+    def programs():
+        out = []
+        for p in progs.values():
+            out.append({"name": p.name, "title": p.title, "blurb": p.blurb, "available": p.available,
+                        "page": "/evel" if p.name == "jump" else f"/{p.name}",
+                        "realtime": p.name == "lander",
+                        "params": p.describe(), "presets": p.presets,
+                        "study": p.name in SIM_PROGRAMS})
+        return {"version": __version__, "programs": out,
+                "lander_session": app.state.hub is not None,
+                "limits": {"max_steps": runner.MAX_STEPS, "max_points": runner.MAX_POINTS,
+                           "max_study_runs": runner.MAX_STUDY_RUNS, "max_body_bytes": MAX_BODY_BYTES}}
+
+    def add_program_routes(p):
+        Req = p.request_model
+
+        def do_run(req):
+            params = runner.make_params(p, req.params.model_dump(exclude_unset=False))
+            return runner.run(p, params, method=req.method, dt=req.dt)
+
+        def run_endpoint(req: Req):  # type: ignore[valid-type]
+            return runner.run_payload(p, do_run(req))
+
+        def csv_endpoint(req: Req):  # type: ignore[valid-type]
+            res = do_run(req)
+            return Response(runner.to_csv(res), media_type="text/csv",
+                            headers={"Content-Disposition": f'attachment; filename="{p.name}.csv"'})
+
+        def summary_endpoint(req: Req):  # type: ignore[valid-type]
+            return runner.summary_of(do_run(req))
+
+        def params_endpoint():
+            return {"program": p.name, "params": p.describe(), "presets": p.presets,
+                    "schema": p.params_model.model_json_schema()}
+
+        def study_endpoint(req: StudyRequest):
+            base = p.params_model.model_validate(req.params).model_dump()
+            names = set(base)
+            points = runner.study_points(req.grid, names)
+            checked = []
+            for i, pt in enumerate(points):  # validate every point before starting
+                try:
+                    vals = p.params_model.model_validate({**base, **pt}).model_dump()
+                    prm = runner.make_params(p, vals)
+                    runner.check_size(p, prm, req.dt)
+                except InputError:
+                    raise
+                except Exception as exc:  # pydantic ValidationError: name the grid field
+                    errs = getattr(exc, "errors", lambda: [])()
+                    fld = ".".join(str(x) for x in errs[0]["loc"]) if errs else "grid"
+                    raise InputError(f"grid.{fld}", pt.get(fld), errs[0]["msg"] if errs else str(exc)) from None
+                checked.append((pt, prm))
+            metrics = list(req.metrics)
+
+            def work(job):
+                for pt, prm in checked:
+                    if job["cancel"]:
+                        return
+                    try:
+                        s = runner.summary_of(runner.run(p, prm, method=req.method, dt=req.dt))
+                        row = {"point": pt, "summary": {k: s.get(k) for k in metrics} if metrics else s}
+                    except (InputError, SimulationError) as exc:
+                        row = {"point": pt, "error": str(exc)}
+                    job["rows"].append(row)
+                    job["done"] += 1
+
+            try:
+                jid = app.state.jobs.submit(len(checked), work)
+            except Busy:
+                return JSONResponse(status_code=429, content={"detail": [{"type": "busy", "loc": ["body"], "field": "",
+                                                                          "msg": "two studies are running: try again soon"}]})
+            return JSONResponse(status_code=202, content={"job": jid, "total": len(checked), "status": f"/api/jobs/{jid}"})
+
+        def preview_endpoint():
+            with app.state.preview_lock:
+                if p.name not in app.state.preview_cache:
+                    res = runner.run(p, p.params_cls())
+                    app.state.preview_cache[p.name] = runner.run_payload(p, res, limit=300)
+            return app.state.preview_cache[p.name]
+
+        tag = [p.name]
+        app.add_api_route(f"/api/{p.name}/params", params_endpoint, methods=["GET"], tags=tag,
+                          summary=f"{p.title}: parameters (unit, range, help) and presets")
+        app.add_api_route(f"/api/{p.name}/run", run_endpoint, methods=["POST"], tags=tag,
+                          summary=f"{p.title}: run; the summary equals the CLI's --json, plus the trajectory")
+        app.add_api_route(f"/api/{p.name}/summary", summary_endpoint, methods=["POST"], tags=tag,
+                          summary=f"{p.title}: run; exactly the CLI's --json summary")
+        app.add_api_route(f"/api/{p.name}/csv", csv_endpoint, methods=["POST"], tags=tag,
+                          summary=f"{p.title}: run; the trajectory as CSV", response_class=Response)
+        app.add_api_route(f"/api/{p.name}/preview", preview_endpoint, methods=["GET"], tags=tag,
+                          summary=f"{p.title}: the default run, small (for the home page)")
+        if p.name in SIM_PROGRAMS or p.name == "reference":
+            app.add_api_route(f"/api/{p.name}/study", study_endpoint, methods=["POST"], tags=tag, status_code=202,
+                              summary=f"{p.title}: a grid of runs in the background (poll /api/jobs/{{id}})")
+
+    for p in progs.values():
+        if p.available:
+            add_program_routes(p)
+
+    @app.get("/api/jobs/{job_id}", tags=["studies"], summary="Progress and rows of a study")
+    def job(job_id: str):
+        j = app.state.jobs.get(job_id) if len(job_id) == 32 else None
+        if j is None:
+            return JSONResponse(status_code=404, content={"detail": [{"type": "not_found", "loc": ["path", "job_id"],
+                                                                      "field": "job_id", "msg": "no such study"}]})
+        return {k: j[k] for k in ("id", "state", "done", "total", "rows", "error")}
+
+    @app.delete("/api/jobs/{job_id}", tags=["studies"], summary="Cancel a study")
+    def cancel(job_id: str):
+        j = app.state.jobs.get(job_id)
+        if j is None:
+            return JSONResponse(status_code=404, content={"detail": [{"type": "not_found", "loc": ["path", "job_id"],
+                                                                      "field": "job_id", "msg": "no such study"}]})
+        j["cancel"] = True
+        return {"id": job_id, "state": "cancelling"}
+
+    @app.get("/api/lander/options", tags=["lander"], summary="Scenarios, bodies and difficulties for a flight")
+    def lander_options():
+        hub = app.state.hub
+        if hub is None:
+            return {"available": False, "scenarios": [], "bodies": [], "difficulties": []}
+        return {"available": True, **LanderAdapter.options(hub.module)}
+
+    @app.get("/api/lander/logbook", tags=["lander"], summary="Recent flights and best scores")
+    def lander_logbook(limit: int = 20):
+        if not 1 <= limit <= 200:
+            raise InputError("limit", limit, "an integer in [1, 200]")
+        hub = app.state.hub
+        lb = hub.logbook if hub is not None else None
+        if lb is None or not hasattr(lb, "listing"):
+            return {"available": False, "flights": [], "best": []}
+        from .lander_session import _safe
+
+        return {"available": True, "flights": _safe(lb.listing(limit)), "best": _safe(lb.best(min(limit, 20)))}
+
+    @app.websocket("/ws/lander")
+    async def lander_socket(ws: WebSocket):
+        hub = app.state.hub
+        if hub is None:
+            await ws.accept()
+            await ws.send_json({"type": "error", "field": "lander", "msg": "the lander model is not installed yet"})
+            await ws.close(code=1011)
+            return
+        await serve_socket(ws, hub)
+
+    @app.on_event("shutdown")
+    def _shutdown():
+        app.state.jobs.shutdown()
+
+    return app

@@ -1,0 +1,453 @@
+"""The lander over a WebSocket: the model steps on the server, the browser draws.
+
+Physics at 100 Hz paced to the wall clock (:class:`motionsim.core.realtime.Pacer`),
+state frames at 50 Hz, the latest input wins, the flight pauses while the tab
+is hidden or the socket is gone (a dropped session is parked and can be
+resumed with its token for ``PARK_SECONDS``).
+
+Protocol (JSON text messages)
+    client -> server: ``{"type": "start", "scenario", "body", "difficulty", "seed", "autopilot"}``,
+    ``{"type": "input", "vertical": 0..1, "horizontal": -1..1}``, ``{"type": "pause"}``,
+    ``{"type": "resume"}``, ``{"type": "autopilot", "on": bool}``, ``{"type": "reattach", "token"}``,
+    ``{"type": "abort"}``.
+    server -> client: ``{"type": "hello", "options"}``, ``{"type": "started", "token", "info"}``,
+    ``{"type": "state", ...}`` 50 times a second, ``{"type": "paused"}``, ``{"type": "verdict",
+    "verdict", "history"}``, ``{"type": "error", "field", "msg"}``.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import inspect
+import json
+import math
+import time
+import uuid
+
+from ..core.errors import InputError, MotionsimError
+from ..core.realtime import Pacer
+from .limits import WS_MAX_MESSAGE_BYTES, RateLimiter
+
+PHYSICS_DT = 0.01
+FRAME_DT = 0.02
+PARK_SECONDS = 120.0
+MAX_PARKED = 200
+MAX_SESSIONS = 64
+MAX_FLIGHT_S = 1800.0
+HISTORY_EVERY = 5         # one history sample every 5 physics steps (20 Hz)
+
+# names the lander model may use for the figures the HUD shows -> the names the browser reads
+STATE_KEYS = {
+    "altitude_m": ("altitude_m", "altitude", "y", "alt"),
+    "vspeed_mps": ("vspeed_mps", "vspeed", "v", "vertical_speed"),
+    "range_m": ("range_m", "range", "x"),
+    "hspeed_mps": ("hspeed_mps", "hspeed", "u", "horizontal_speed"),
+    "fuel_kg": ("fuel_kg", "fuel", "fuel_left_kg"),
+    "fuel_frac": ("fuel_frac", "fuel_fraction", "fuel_pct"),
+    "hover_s": ("hover_s", "hover_left_s", "hover_time_s"),
+    "mass_kg": ("mass_kg", "mass", "m"),
+    "t": ("t", "time", "t_s", "flight_time_s"),
+    "throttle_v": ("throttle_v", "vertical", "throttle"),
+    "throttle_h": ("throttle_h", "horizontal"),
+    "thrust_n": ("thrust_n", "vertical_thrust_n"),
+    "max_thrust_n": ("max_thrust_n",),
+    "gravity_mps2": ("gravity_mps2", "g"),
+    "low_fuel": ("low_fuel",),
+}
+
+
+def _pick(d: dict, names):
+    for n in names:
+        if n in d and d[n] is not None:
+            return d[n]
+    return None
+
+
+def normalise_state(raw: dict) -> dict:
+    out = {}
+    for key, names in STATE_KEYS.items():
+        v = _pick(raw, names)
+        if isinstance(v, bool):
+            out[key] = v
+        elif isinstance(v, (int, float)):
+            out[key] = float(v) if math.isfinite(float(v)) else None
+    for k, v in raw.items():  # anything else the model reports, for the HUD's extras
+        if k not in out and isinstance(v, (int, float, str, bool)) and not (isinstance(v, float) and not math.isfinite(v)):
+            out.setdefault(k, v)
+    return out
+
+
+def _call_with(fn, **kw):
+    """Call ``fn`` with those keyword arguments it accepts."""
+    try:
+        sig = inspect.signature(fn)
+    except (TypeError, ValueError):
+        return fn(**kw)
+    if any(p.kind == p.VAR_KEYWORD for p in sig.parameters.values()):
+        return fn(**kw)
+    return fn(**{k: v for k, v in kw.items() if k in sig.parameters and v is not None})
+
+
+class LanderAdapter:
+    """A thin wrapper over ``motionsim.models.lander.LanderSession`` (names adapted here only)."""
+
+    def __init__(self, module, scenario=None, body=None, difficulty=None, seed=None):
+        self.module = module
+        cls = getattr(module, "LanderSession")
+        self.session = _call_with(cls, scenario=scenario, body=body, difficulty=difficulty, seed=seed)
+        self._autopilot = None
+        self.inputs = (0.0, 0.0)
+
+    @staticmethod
+    def options(module) -> dict:
+        opts = {}
+        fn = getattr(module, "web_options", None)
+        if callable(fn):
+            opts.update(fn())
+        scen = getattr(module, "SCENARIOS", None)
+        if scen and "scenarios" not in opts:
+            opts["scenarios"] = list(scen)
+        diff = getattr(module, "DIFFICULTIES", None)
+        if diff and "difficulties" not in opts:
+            opts["difficulties"] = list(diff)
+        if "bodies" not in opts:
+            try:
+                from ..data import read_csv
+
+                opts["bodies"] = [r["body"] for r in read_csv("gravity.csv")]
+            except Exception:
+                opts["bodies"] = ["moon"]
+        return opts
+
+    def set_input(self, vertical: float, horizontal: float):
+        self.inputs = (vertical, horizontal)
+        self.session.set_input(vertical, horizontal)
+
+    def step(self):
+        self.session.step()
+
+    @property
+    def done(self) -> bool:
+        d = getattr(self.session, "done")
+        return bool(d() if callable(d) else d)
+
+    def state(self) -> dict:
+        s = normalise_state(dict(self.session.state()))
+        s.setdefault("throttle_v", self.inputs[0])
+        s.setdefault("throttle_h", self.inputs[1])
+        return s
+
+    def verdict(self) -> dict:
+        for name in ("result", "verdict"):
+            fn = getattr(self.session, name, None)
+            if fn is not None:
+                v = fn() if callable(fn) else fn
+                if v is not None:
+                    return dict(v) if not hasattr(v, "as_dict") else v.as_dict()
+        return {}
+
+    def info(self) -> dict:
+        fn = getattr(self.session, "info", None)
+        if callable(fn):
+            return dict(fn())
+        return {}
+
+    def autopilot_input(self):
+        """The model's guidance law for the current state, as (vertical, horizontal)."""
+        s = self.session
+        for name in ("autopilot_input", "autopilot"):
+            fn = getattr(s, name, None)
+            if callable(fn):
+                return tuple(fn())
+        if self._autopilot is None:
+            ap = getattr(self.module, "Autopilot", None)
+            if ap is not None:
+                self._autopilot = _call_with(ap, session=s)
+            else:
+                fn = getattr(self.module, "autopilot", None)
+                if fn is None:
+                    raise InputError("autopilot", True, "a lander model with an autopilot")
+                self._autopilot = fn
+        ap = self._autopilot
+        if hasattr(ap, "command"):
+            return tuple(ap.command(s.state()))
+        if hasattr(ap, "__call__"):
+            try:
+                return tuple(ap(s))
+            except TypeError:
+                return tuple(ap(s.state()))
+        raise InputError("autopilot", True, "a lander model with an autopilot")
+
+
+def clamp(x, lo, hi):
+    return lo if x < lo else hi if x > hi else x
+
+
+class Flight:
+    """One flight: a session, its pacer, the latest input and the recorded history."""
+
+    def __init__(self, adapter, autopilot=False, start=None):
+        self.adapter = adapter
+        self.token = uuid.uuid4().hex
+        self.pacer = Pacer(PHYSICS_DT)
+        self.pacer.pause()
+        self.vertical = 0.0
+        self.horizontal = 0.0
+        self.autopilot = bool(autopilot)
+        self.steps = 0
+        self.history = {k: [] for k in ("t", "altitude_m", "range_m", "vspeed_mps", "hspeed_mps", "fuel_kg",
+                                          "throttle_v", "throttle_h")}
+        self.frames = []          # replay: (t, altitude, range, throttle_v, throttle_h) at 20 Hz
+        self.start = start or {}
+        self.parked_at = None
+        self.finished = False
+
+    def set_input(self, vertical, horizontal):
+        self.vertical = clamp(float(vertical), 0.0, 1.0)
+        self.horizontal = clamp(float(horizontal), -1.0, 1.0)
+
+    def advance_due(self):
+        n = self.pacer.due()
+        a = self.adapter
+        for _ in range(n):
+            if a.done:
+                break
+            if self.autopilot:
+                v, h = a.autopilot_input()
+                a.set_input(clamp(float(v), 0.0, 1.0), clamp(float(h), -1.0, 1.0))
+            else:
+                a.set_input(self.vertical, self.horizontal)
+            a.step()
+            self.pacer.advance()
+            self.steps += 1
+            if self.steps % HISTORY_EVERY == 0 or a.done:
+                self.record()
+        if self.pacer.sim_time > MAX_FLIGHT_S and not a.done:
+            raise InputError("flight_time", self.pacer.sim_time, f"a flight of at most {MAX_FLIGHT_S:g} s")
+        return n
+
+    def record(self):
+        s = self.adapter.state()
+        s.setdefault("t", self.pacer.sim_time)
+        for k, col in self.history.items():
+            v = s.get(k)
+            col.append(v if isinstance(v, (int, float)) else None)
+
+    def frame(self) -> dict:
+        s = self.adapter.state()
+        s.setdefault("t", self.pacer.sim_time)
+        s["type"] = "state"
+        s["sim_t"] = self.pacer.sim_time
+        s["lag_s"] = self.pacer.lag() if self.pacer.paused_at is None else 0.0
+        s["autopilot"] = self.autopilot
+        s["steps"] = self.steps
+        return s
+
+
+class LanderHub:
+    """Live and parked flights of one app."""
+
+    def __init__(self, module, logbook=None):
+        self.module = module
+        self.parked: dict[str, Flight] = {}
+        self.live = 0
+        self.logbook = logbook
+
+    def expire(self):
+        now = time.monotonic()
+        for k in [k for k, f in self.parked.items() if now - f.parked_at > PARK_SECONDS]:
+            del self.parked[k]
+        while len(self.parked) > MAX_PARKED:
+            del self.parked[min(self.parked, key=lambda k: self.parked[k].parked_at)]
+
+    def new_flight(self, msg: dict) -> Flight:
+        opts = LanderAdapter.options(self.module)
+        scenario = msg.get("scenario")
+        body = msg.get("body")
+        difficulty = msg.get("difficulty")
+        seed = msg.get("seed")
+        for name, val, allowed in (("scenario", scenario, opts.get("scenarios")), ("body", body, opts.get("bodies")),
+                                   ("difficulty", difficulty, opts.get("difficulties"))):
+            if val is not None and (not isinstance(val, str) or (allowed and val not in allowed)):
+                raise InputError(name, val, "one of " + ", ".join(map(str, allowed or [])))
+        if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**63):
+            raise InputError("seed", seed, "an integer in [0, 2**63)")
+        adapter = LanderAdapter(self.module, scenario=scenario, body=body, difficulty=difficulty, seed=seed)
+        return Flight(adapter, autopilot=bool(msg.get("autopilot")),
+                      start={"scenario": scenario, "body": body, "difficulty": difficulty, "seed": seed})
+
+    def log(self, flight: Flight, verdict: dict):
+        if self.logbook is None:
+            return None
+        try:
+            return self.logbook(flight, verdict)
+        except Exception:
+            return None
+
+
+def parse(text) -> dict:
+    if not isinstance(text, str) or len(text) > WS_MAX_MESSAGE_BYTES:
+        raise InputError("message", f"{len(text) if isinstance(text, str) else '?'} bytes",
+                         f"a JSON text message of at most {WS_MAX_MESSAGE_BYTES} bytes")
+    try:
+        msg = json.loads(text)
+    except ValueError:
+        raise InputError("message", text[:40], "a JSON object") from None
+    if not isinstance(msg, dict) or not isinstance(msg.get("type"), str):
+        raise InputError("type", msg if not isinstance(msg, dict) else msg.get("type"), "a JSON object with a 'type'")
+    return msg
+
+
+def _num(msg, key, lo, hi):
+    v = msg.get(key, 0.0)
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or not lo <= v <= hi:
+        raise InputError(key, v, f"a number in [{lo}, {hi}]")
+    return float(v)
+
+
+async def serve_socket(ws, hub: LanderHub):
+    """Run one WebSocket connection (FastAPI WebSocket)."""
+    from starlette.websockets import WebSocketDisconnect
+
+    await ws.accept()
+    if hub.live >= MAX_SESSIONS:
+        await ws.send_json({"type": "error", "field": "session", "msg": f"at most {MAX_SESSIONS} flights at once"})
+        await ws.close(code=1013)
+        return
+    hub.live += 1
+    limiter = RateLimiter()
+    flight: Flight | None = None
+    wake = asyncio.Event()
+    closed = False
+    hidden = False
+
+    async def send(obj):
+        await ws.send_text(json.dumps(obj, allow_nan=False, default=float))
+
+    async def error(exc: InputError):
+        await send({"type": "error", "field": exc.field, "msg": str(exc)})
+
+    async def receiver():
+        nonlocal flight, closed, hidden
+        try:
+            while True:
+                text = await ws.receive_text()
+                if not limiter.allow():
+                    await send({"type": "error", "field": "rate", "msg": "too many messages: slow down"})
+                    await ws.close(code=1008)
+                    break
+                try:
+                    msg = parse(text)
+                    kind = msg["type"]
+                    if kind == "input":
+                        if flight is not None:
+                            flight.set_input(_num(msg, "vertical", 0, 1), _num(msg, "horizontal", -1, 1))
+                    elif kind == "start":
+                        hub.expire()
+                        if flight is not None and not flight.finished:
+                            flight.finished = True
+                        flight = await asyncio.to_thread(hub.new_flight, msg)
+                        if not hidden:
+                            flight.pacer.resume()
+                        await send({"type": "started", "token": flight.token, "info": flight.adapter.info(),
+                                    "start": flight.start, "state": flight.frame()})
+                    elif kind == "reattach":
+                        hub.expire()
+                        f = hub.parked.pop(str(msg.get("token")), None)
+                        if f is None:
+                            raise InputError("token", msg.get("token"), "the token of a flight parked in the last "
+                                                                          f"{PARK_SECONDS:g} s")
+                        flight = f
+                        flight.parked_at = None
+                        await send({"type": "started", "token": flight.token, "info": flight.adapter.info(),
+                                    "start": flight.start, "state": flight.frame(), "reattached": True})
+                        await send({"type": "paused"})
+                    elif kind == "pause":
+                        hidden = True
+                        if flight is not None:
+                            flight.pacer.pause()
+                            await send({"type": "paused"})
+                    elif kind == "resume":
+                        hidden = False
+                        if flight is not None:
+                            flight.pacer.resume()
+                            await send({"type": "resumed"})
+                    elif kind == "autopilot":
+                        if flight is not None:
+                            flight.autopilot = bool(msg.get("on"))
+                    elif kind == "abort":
+                        flight = None
+                    elif kind == "ping":
+                        await send({"type": "pong", "t": msg.get("t") if isinstance(msg.get("t"), (int, float)) else None})
+                    else:
+                        raise InputError("type", kind, "one of start, input, pause, resume, autopilot, reattach, abort, ping")
+                except InputError as exc:
+                    await error(exc)
+                wake.set()
+        except (WebSocketDisconnect, RuntimeError):
+            pass
+        finally:
+            closed = True
+            wake.set()
+
+    async def stepper():
+        nonlocal flight
+        next_frame = time.monotonic()
+        try:
+            while not closed:
+                f = flight
+                if f is None or f.pacer.paused_at is not None or f.finished:
+                    wake.clear()
+                    try:
+                        await asyncio.wait_for(wake.wait(), 0.5)
+                    except asyncio.TimeoutError:
+                        pass
+                    next_frame = time.monotonic()
+                    continue
+                try:
+                    f.advance_due()
+                except (MotionsimError, ValueError) as exc:
+                    await send({"type": "error", "field": getattr(exc, "field", "flight"), "msg": str(exc)})
+                    f.finished = True
+                    continue
+                await send(f.frame())
+                if f.adapter.done:
+                    f.finished = True
+                    verdict = f.adapter.verdict()
+                    entry = hub.log(f, verdict)
+                    await send({"type": "verdict", "verdict": _safe(verdict), "logbook": _safe(entry),
+                                "history": _safe(f.history), "start": f.start})
+                    continue
+                next_frame += FRAME_DT
+                delay = next_frame - time.monotonic()
+                if delay < -0.1:  # far behind (a stall): resynchronise the frame clock
+                    next_frame = time.monotonic()
+                    delay = 0
+                await asyncio.sleep(max(delay, 0))
+        except (RuntimeError, OSError):
+            pass
+        except Exception:
+            pass
+
+    try:
+        await asyncio.gather(receiver(), stepper())
+    finally:
+        hub.live -= 1
+        if flight is not None and not flight.finished:  # the socket dropped mid-flight: park it, paused
+            flight.pacer.pause()
+            flight.parked_at = time.monotonic()
+            hub.parked[flight.token] = flight
+            hub.expire()
+
+
+def _safe(obj):
+    from ..core.results import _clean
+
+    obj = _clean(obj)
+    if isinstance(obj, dict):
+        return {str(k): _safe(v) for k, v in obj.items()}
+    if isinstance(obj, list):
+        return [_safe(v) for v in obj]
+    if isinstance(obj, (int, float, str, bool)) or obj is None:
+        return obj
+    return str(obj)

@@ -1,0 +1,223 @@
+"""The programs the web app offers, found at start-up, and their request schemas.
+
+Each simulation program is a module ``motionsim.models.<name>`` with ``MODEL``,
+its Params dataclass (``MODEL.Params``) and ``run(params, method=None, dt=None,
+**options) -> Result`` (the front-end contract).  A model that has not been
+written yet is simply absent: its page says so and its API routes are not made.
+
+Request bodies are pydantic models built from the Params dataclass, field by
+field (type, unit, accepted range, help), with ``extra="forbid"`` so that a
+misspelt parameter is refused instead of running silently with its default.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import importlib
+import math
+import typing
+from dataclasses import dataclass, field
+
+from pydantic import BaseModel, ConfigDict, Field, create_model
+
+from ..core.methods import METHODS
+
+# Bounds on what one request may ask the server to compute.
+MAX_STEPS = 400_000          # fixed steps in one run
+MAX_POINTS = 4000            # trajectory points sent back as JSON
+MAX_STUDY_RUNS = 240         # runs in one study
+MAX_CSV_ROWS = 400_000
+
+
+@dataclass
+class Program:
+    name: str                    # url name: lander, jump, suspension, rocket, boat, reference
+    title: str
+    blurb: str
+    modules: tuple               # candidate module names, first found wins
+    page: str                    # html page
+    module: object = None
+    model: object = None
+    params_cls: type = None
+    request_model: type = None
+    params_model: type = None
+    presets: dict = field(default_factory=dict)
+
+    @property
+    def available(self) -> bool:
+        return self.module is not None and self.params_cls is not None
+
+    def describe(self) -> list[dict]:
+        if not self.available:
+            return []
+        out = []
+        for f in dataclasses.fields(self.params_cls):
+            if not f.metadata:
+                continue
+            m = f.metadata
+            default = f.default if f.default is not dataclasses.MISSING else None
+            if isinstance(default, tuple):
+                default = list(default)
+            out.append({
+                "name": f.name, "default": _json_safe(default), "unit": m.get("unit", ""),
+                "lo": m.get("lo"), "hi": m.get("hi"), "help": m.get("help", ""),
+                "choices": list(m["choices"]) if m.get("choices") else None,
+                "type": _kind(f),
+            })
+        return out
+
+
+PROGRAMS: dict[str, Program] = {p.name: p for p in [
+    Program("lander", "Lunar lander", "Part 1: land the LEM in real time, with keyboard or gamepad.",
+            ("motionsim.models.lander",), "lander.html"),
+    Program("jump", "EVEL", "Part 3: leap a motorcycle over cars, buses or the Snake River Canyon.",
+            ("motionsim.models.jump", "motionsim.models.evel"), "evel.html"),
+    Program("suspension", "Car suspension", "Part 2: a car body on its spring and shock absorber over a road.",
+            ("motionsim.models.suspension", "motionsim.models.quarter_car"), "sim.html"),
+    Program("rocket", "Model rocket", "Part 3: a model rocket in the pitch plane, with its launch rod and the wind.",
+            ("motionsim.models.rocket",), "sim.html"),
+    Program("boat", "Boat in waves", "Part 4: a hull of bottles heaving and rolling in the waves.",
+            ("motionsim.models.boat",), "sim.html"),
+]}
+
+# The core's reference problem: always present, a closed-form check of the whole path.
+REFERENCE = Program("reference", "Reference problem", "Free fall, spring and damper with closed forms.",
+                    ("motionsim.models.reference",), "sim.html")
+
+SIM_PROGRAMS = ("suspension", "rocket", "boat")
+
+
+def _json_safe(v):
+    if isinstance(v, float) and not math.isfinite(v):
+        return None
+    if isinstance(v, (list, tuple)):
+        return [_json_safe(x) for x in v]
+    if isinstance(v, (int, float, str, bool)) or v is None:
+        return v
+    return str(v)
+
+
+def _annotation_text(f) -> str:
+    a = f.type
+    return a if isinstance(a, str) else getattr(a, "__name__", str(a))
+
+
+def _kind(f) -> str:
+    """float, int, bool, str, list or any, from the annotation (or the default)."""
+    text = _annotation_text(f).replace("typing.", "")
+    d = f.default
+    if f.metadata.get("choices"):
+        return "choice"
+    for name in ("bool", "int", "float", "str"):
+        if text.split("|")[0].strip() == name:
+            return name
+    if text.startswith(("tuple", "list", "Tuple", "List")):
+        return "list"
+    if isinstance(d, bool):
+        return "bool"
+    if isinstance(d, int):
+        return "int"
+    if isinstance(d, float):
+        return "float"
+    if isinstance(d, str):
+        return "str"
+    if isinstance(d, (tuple, list)):
+        return "list"
+    return "any"
+
+
+def _pyd_field(f):
+    """(annotation, Field) for one Params field."""
+    m = f.metadata
+    kind = _kind(f)
+    optional = "None" in _annotation_text(f) or f.default is None
+    kw = {"description": (m.get("help", "") + (f" [{m['unit']}]" if m.get("unit") else "")).strip()}
+    if kind in ("float", "int"):
+        lo, hi = m.get("lo"), m.get("hi")
+        if lo is not None:
+            kw["gt" if m.get("lo_open") else "ge"] = lo
+        if hi is not None:
+            kw["lt" if m.get("hi_open") else "le"] = hi
+    if kind == "choice":
+        choices = tuple(m["choices"])
+        ann = typing.Literal[choices] if all(isinstance(c, (str, int, bool)) for c in choices) else typing.Any
+    elif kind == "float":
+        ann = float
+        kw["allow_inf_nan"] = False
+    elif kind == "int":
+        ann = int
+    elif kind == "bool":
+        ann = bool
+    elif kind == "str":
+        ann = typing.Annotated[str, Field(max_length=200)]
+    elif kind == "list":
+        ann = typing.Annotated[list[typing.Union[float, str]], Field(max_length=1000)]
+    else:
+        ann = typing.Union[float, int, str, bool, None]
+    if optional:
+        ann = typing.Optional[ann]
+    default = f.default if f.default is not dataclasses.MISSING else None
+    if isinstance(default, tuple):
+        default = list(default)
+    if isinstance(default, float) and not math.isfinite(default):
+        default = None
+        ann = typing.Optional[ann]
+    return ann, Field(default, **kw)
+
+
+def build_models(prog: Program):
+    """Make the pydantic params model and the run-request model for a program."""
+    cls = prog.params_cls
+    fields = {f.name: _pyd_field(f) for f in dataclasses.fields(cls) if f.metadata}
+    base = prog.name.capitalize()
+    forbid = ConfigDict(extra="forbid")
+    params_model = create_model(f"{base}Params", __config__=forbid, __doc__=(cls.__doc__ or "").strip()[:500], **fields)
+    method_ann = typing.Optional[typing.Literal[tuple(METHODS)]]
+    request = create_model(
+        f"{base}RunRequest", __config__=forbid,
+        params=(params_model, Field(default_factory=params_model, description="model parameters (SI units, degrees in *_deg)")),
+        method=(method_ann, Field(None, description="integration method (default: the model's)")),
+        dt=(typing.Optional[float], Field(None, gt=0, le=10, allow_inf_nan=False, description="step in s (default: the model's)")),
+    )
+    return params_model, request
+
+
+class StudyRequest(BaseModel):
+    """A grid of runs around a base set of parameters (the study pages use it)."""
+
+    model_config = ConfigDict(extra="forbid")
+    params: dict = Field(default_factory=dict, description="base parameters (validated like a run)")
+    grid: dict[str, list[typing.Union[float, int, str, bool]]] = Field(
+        ..., description="parameter name -> values; the runs are the product of the lists")
+    metrics: list[str] = Field(default_factory=list, max_length=20, description="summary keys to collect (default: all)")
+    method: typing.Optional[typing.Literal[tuple(METHODS)]] = None
+    dt: typing.Optional[float] = Field(None, gt=0, le=10, allow_inf_nan=False)
+
+
+def load(prog: Program) -> Program:
+    prog.module = prog.model = prog.params_cls = None
+    for modname in prog.modules:
+        try:
+            mod = importlib.import_module(modname)
+        except ModuleNotFoundError as exc:
+            if exc.name and modname.startswith(exc.name) or exc.name == modname:
+                continue
+            raise
+        model = getattr(mod, "MODEL", None)
+        params_cls = getattr(model, "Params", None) if model is not None else None
+        if params_cls is None:
+            continue
+        prog.module, prog.model, prog.params_cls = mod, model, params_cls
+        prog.params_model, prog.request_model = build_models(prog)
+        presets = getattr(mod, "PRESETS", None) or getattr(mod, "WEB_PRESETS", None)
+        if isinstance(presets, dict):
+            prog.presets = {str(k): (v.as_dict() if hasattr(v, "as_dict") else dict(v)) for k, v in presets.items()}
+        break
+    return prog
+
+
+def discover(include_reference=True) -> dict[str, Program]:
+    progs = {name: load(dataclasses.replace(p)) for name, p in PROGRAMS.items()}
+    if include_reference:
+        progs["reference"] = load(dataclasses.replace(REFERENCE))
+    return progs

@@ -1,0 +1,115 @@
+"""Run a program for the web: the same ``run()`` the CLI calls, bounded in size."""
+
+from __future__ import annotations
+
+import csv
+import io
+import itertools
+import math
+
+import numpy as np
+
+from ..core.errors import InputError
+from ..core.results import _clean
+from .programs import MAX_CSV_ROWS, MAX_POINTS, MAX_STEPS, MAX_STUDY_RUNS, Program
+
+
+def make_params(prog: Program, values: dict):
+    """Params from a validated request dict (unset optional fields keep their defaults)."""
+    cls = prog.params_cls
+    kw = {}
+    import dataclasses
+
+    for f in dataclasses.fields(cls):
+        if f.name in values:
+            v = values[f.name]
+            if isinstance(f.default, tuple) and isinstance(v, list):
+                v = tuple(v)
+            kw[f.name] = v
+    return cls(**kw)
+
+
+def check_size(prog: Program, params, dt):
+    """Refuse runs beyond MAX_STEPS fixed steps, with the field to change."""
+    try:
+        pk = prog.model.pack(params)
+    except InputError:
+        raise
+    except Exception:  # a model may pack lazily; the run itself will tell
+        return
+    span = float(pk.t1) - float(pk.t0)
+    if not math.isfinite(span):
+        raise InputError("t_end", span, "a finite run length")
+    step = dt if dt is not None else getattr(prog.module, "DEFAULT_DT", None)
+    if step and span / step > MAX_STEPS:
+        raise InputError("dt", step, f"a step of at least {span / MAX_STEPS:.3g} s for this run of {span:g} s "
+                                      f"(the web app runs at most {MAX_STEPS} steps; use the CLI for longer runs)")
+
+
+def run(prog: Program, params, method=None, dt=None):
+    check_size(prog, params, dt)
+    runner = getattr(prog.module, "run", None)
+    if runner is not None:
+        return runner(params, method=method, dt=dt)
+    from ..core.simulate import simulate
+
+    method = method or "rk4"
+    dt = dt or 0.01
+    res = simulate(prog.model, params, method=method, dt=dt)
+    res.summary = {**prog.model.summary(res), "method": method, "dt_s": dt}
+    return res
+
+
+def summary_of(res) -> dict:
+    return _clean(dict(res.summary))
+
+
+def downsample_index(n: int, limit: int = MAX_POINTS) -> np.ndarray:
+    if n <= limit:
+        return np.arange(n)
+    return np.unique(np.linspace(0, n - 1, limit).round().astype(int))
+
+
+def trajectory(res, limit: int = MAX_POINTS) -> dict:
+    idx = downsample_index(len(res.t), limit)
+    cols = {k: np.asarray(v)[idx].tolist() for k, v in res.columns.items()}
+    return _clean({"t": np.asarray(res.t)[idx].tolist(), "columns": cols, "units": dict(res.units),
+                   "n_points": int(len(res.t))})
+
+
+def events_of(res) -> list:
+    return _clean([e.as_dict() for e in res.events])
+
+
+def run_payload(prog: Program, res, limit: int = MAX_POINTS) -> dict:
+    return {"program": prog.name, "summary": summary_of(res), "events": events_of(res),
+            "trajectory": trajectory(res, limit), "meta": _clean(dict(res.meta))}
+
+
+def to_csv(res) -> str:
+    if len(res.t) > MAX_CSV_ROWS:
+        raise InputError("dt", res.meta.get("dt"), f"a run of at most {MAX_CSV_ROWS} rows for CSV download")
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    w.writerow(res.header())
+    cols = [np.asarray(res.t), *[np.asarray(c) for c in res.columns.values()]]
+    for row in zip(*cols):
+        w.writerow([repr(float(x)) for x in row])
+    return buf.getvalue()
+
+
+def study_points(grid: dict, names: set) -> list[dict]:
+    for k, vals in grid.items():
+        if k not in names:
+            raise InputError(f"grid.{k}", k, "a parameter of the model: " + ", ".join(sorted(names)))
+        if not vals:
+            raise InputError(f"grid.{k}", vals, "a non-empty list of values")
+    n = 1
+    for vals in grid.values():
+        n *= len(vals)
+    if n > MAX_STUDY_RUNS:
+        raise InputError("grid", n, f"at most {MAX_STUDY_RUNS} runs in one study")
+    if n == 0 or not grid:
+        raise InputError("grid", grid, "at least one parameter with values")
+    keys = list(grid)
+    return [dict(zip(keys, combo)) for combo in itertools.product(*(grid[k] for k in keys))]
