@@ -21,7 +21,8 @@ from .programs import SIM_PROGRAMS, StudyRequest, discover
 STATIC = Path(__file__).with_name("static")
 PAGES = {"/": "index.html", "/lander": "lander.html", "/evel": "evel.html", "/suspension": "sim.html",
          "/rocket": "sim.html", "/boat": "sim.html", "/study/suspension": "study.html",
-         "/study/rocket": "study.html", "/study/boat": "study.html", "/about": "index.html"}
+         "/study/rocket": "study.html", "/study/boat": "study.html", "/reference": "sim.html",
+         "/study/reference": "study.html"}
 
 
 def plotly_js() -> Path | None:
@@ -294,6 +295,21 @@ def create_app(lander_module=None, logbook="default", include_reference=True) ->
         if hub is None:
             return {"available": False, "scenarios": [], "bodies": [], "difficulties": []}
         return {"available": True, **LanderAdapter.options(hub.module)}
+
+    @app.get("/api/lander/preview", tags=["lander"], summary="An autopilot flight, stepped at full speed (for the home page)")
+    def lander_preview():
+        hub = app.state.hub
+        if hub is None:
+            return JSONResponse(status_code=404, content={"detail": [{"type": "not_found", "loc": ["path"], "field": "lander",
+                                                                      "msg": "the lander model is not installed yet"}]})
+        with app.state.preview_lock:
+            if "lander" not in app.state.preview_cache:
+                flight = hub.new_flight({"autopilot": True, "seed": 7})
+                flight.run_unpaced()
+                from .lander_session import _safe
+
+                app.state.preview_cache["lander"] = {"history": _safe(flight.history), "verdict": _safe(flight.adapter.verdict())}
+        return app.state.preview_cache["lander"]
 
     @app.get("/api/lander/logbook", tags=["lander"], summary="Recent flights and best scores")
     def lander_logbook(limit: int = 20):

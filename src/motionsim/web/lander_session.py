@@ -226,6 +226,21 @@ class Flight:
             raise InputError("flight_time", self.pacer.sim_time, f"a flight of at most {MAX_FLIGHT_S:g} s")
         return n
 
+    def run_unpaced(self, max_steps: int = int(MAX_FLIGHT_S / PHYSICS_DT)):
+        """Fly to the end as fast as the computer allows (previews and tests; no pacing)."""
+        a = self.adapter
+        while not a.done and self.steps < max_steps:
+            if self.autopilot:
+                v, h = a.autopilot_input()
+                a.set_input(clamp(float(v), 0.0, 1.0), clamp(float(h), -1.0, 1.0))
+            else:
+                a.set_input(self.vertical, self.horizontal)
+            a.step()
+            self.steps += 1
+            if self.steps % HISTORY_EVERY == 0 or a.done:
+                self.record()
+        return a.done
+
     def record(self):
         s = self.adapter.state()
         s.setdefault("t", self.pacer.sim_time)

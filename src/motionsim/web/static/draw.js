@@ -1,0 +1,235 @@
+// Pictures of the server's trajectories.  Nothing here computes motion: every position drawn
+// is a sample the server sent (interpolated between samples for smooth frames).
+"use strict";
+ms.scenes = {};
+ms.lerpAt = function (t, arr, time) {  // value of arr at time `time` by linear interpolation of samples
+  if (!arr) return null;
+  let lo = 0, hi = t.length - 1;
+  if (time <= t[0]) return arr[0];
+  if (time >= t[hi]) return arr[hi];
+  while (hi - lo > 1) { const m = (lo + hi) >> 1; if (t[m] <= time) lo = m; else hi = m; }
+  const a = arr[lo], b = arr[hi];
+  if (a === null || b === null) return a;
+  const f = (time - t[lo]) / (t[hi] - t[lo] || 1);
+  return a + (b - a) * f;
+};
+ms.indexAt = function (t, time) { let i = 0; while (i < t.length - 1 && t[i + 1] <= time) i++; return i; };
+function finiteRange(arr) { let lo = Infinity, hi = -Infinity; for (const v of arr || []) if (v !== null && isFinite(v)) { if (v < lo) lo = v; if (v > hi) hi = v; } return [lo, hi]; }
+function toRad(v, unit) { return unit && unit.startsWith("deg") ? v * Math.PI / 180 : v; }
+function sky(ctx, w, h, top, bottom) { const g = ctx.createLinearGradient(0, 0, 0, h); g.addColorStop(0, top); g.addColorStop(1, bottom); ctx.fillStyle = g; ctx.fillRect(0, 0, w, h); }
+function label(ctx, text, x, y, size, color) { ctx.fillStyle = color || "#e6edf3"; ctx.font = `${size || 12}px system-ui, sans-serif`; ctx.fillText(text, x, y); }
+function paramOf(payload, names, dflt) {
+  const p = (payload.params || {}), s = payload.summary || {};
+  for (const n of names) { if (p[n] !== undefined && p[n] !== null) return p[n]; if (s[n] !== undefined && s[n] !== null) return s[n]; }
+  return dflt;
+}
+
+// ---------------------------------------------------------------- rocket: the arc with the wind
+ms.scenes.rocket = {
+  prepare(payload) {
+    const tr = payload.trajectory, c = tr.columns, u = tr.units;
+    const xk = ms.pick(c, ["x", "x_m", "downrange", "range"], Object.keys(c)[0]);
+    const yk = ms.pick(c, ["y", "z", "altitude", "height", "h"], Object.keys(c)[1]);
+    const th = ms.pick(c, ["theta", "pitch", "theta_rad", "attitude"]);
+    return { t: tr.t, x: c[xk], y: c[yk], th: th ? c[th] : null, thUnit: th ? u[th] : "rad",
+      wind: paramOf(payload, ["wind_mps", "wind", "wind_speed_mps"], 0), xr: finiteRange(c[xk]), yr: finiteRange(c[yk]), summary: payload.summary || {} };
+  },
+  draw(ctx, w, h, s, time) {
+    sky(ctx, w, h, "#0b1d3a", "#2d5a8a");
+    const pad = 30, xr = [Math.min(s.xr[0], 0) - 5, Math.max(s.xr[1], 0) + 5], ymax = Math.max(s.yr[1], 10) * 1.08;
+    const k = Math.min((w - 2 * pad) / (xr[1] - xr[0]), (h - 2 * pad) / ymax);
+    const X = x => pad + (x - xr[0]) * k + ((w - 2 * pad) - (xr[1] - xr[0]) * k) / 2, Y = y => h - pad - y * k;
+    ctx.fillStyle = "#274d1e"; ctx.fillRect(0, Y(0), w, h - Y(0));
+    ctx.strokeStyle = "#aaa"; ctx.lineWidth = 2; ctx.beginPath(); ctx.moveTo(X(0), Y(0)); ctx.lineTo(X(0), Y(0) - 14); ctx.stroke();
+    const i = ms.indexAt(s.t, time);
+    ctx.strokeStyle = "rgba(240,180,41,.9)"; ctx.lineWidth = 2; ctx.beginPath();
+    for (let j = 0; j <= i; j++) { if (s.y[j] === null) continue; j ? ctx.lineTo(X(s.x[j]), Y(s.y[j])) : ctx.moveTo(X(s.x[j]), Y(s.y[j])); }
+    ctx.stroke();
+    const x = ms.lerpAt(s.t, s.x, time), y = ms.lerpAt(s.t, s.y, time);
+    let ang = s.th ? toRad(ms.lerpAt(s.t, s.th, time), s.thUnit) : Math.PI / 2;
+    ctx.save(); ctx.translate(X(x), Y(y)); ctx.rotate(-ang);
+    ctx.fillStyle = "#fff"; ctx.beginPath(); ctx.moveTo(10, 0); ctx.lineTo(-8, -3); ctx.lineTo(-8, 3); ctx.closePath(); ctx.fill();
+    ctx.restore();
+    // wind arrow (wind blows toward -x)
+    const wv = Number(s.wind) || 0;
+    label(ctx, `wind ${ms.fmt(wv, 1)} m/s`, w - 120, 20, 12);
+    if (wv) { ctx.strokeStyle = "#9cf"; ctx.lineWidth = 2; ctx.beginPath(); ctx.moveTo(w - 30, 32); ctx.lineTo(w - 30 - Math.min(80, 8 * wv), 32); ctx.stroke();
+      ctx.beginPath(); ctx.moveTo(w - 30 - Math.min(80, 8 * wv), 32); ctx.lineTo(w - 22 - Math.min(80, 8 * wv), 27); ctx.lineTo(w - 22 - Math.min(80, 8 * wv), 37); ctx.fill(); }
+    label(ctx, `t ${ms.fmt(time, 2)} s   height ${ms.fmt(y, 1)} m   downrange ${ms.fmt(x, 1)} m`, 10, 20, 12);
+  },
+};
+
+// ---------------------------------------------------------------- boat: the hull rolling in the waves
+ms.scenes.boat = {
+  prepare(payload) {
+    const tr = payload.trajectory, c = tr.columns, u = tr.units;
+    const zk = ms.pick(c, ["z", "heave", "y", "heave_m"], Object.keys(c)[0]);
+    const rk = ms.pick(c, ["phi", "roll", "theta", "angle", "roll_rad", "roll_deg"], Object.keys(c)[1]);
+    const wk = ms.pick(c, ["wave", "eta", "wave_m", "water"]);
+    return { t: tr.t, z: c[zk], r: rk ? c[rk] : null, rUnit: rk ? u[rk] : "rad", wave: wk ? c[wk] : null,
+      H: paramOf(payload, ["wave_height_m", "height_m", "height"], 0.3), L: paramOf(payload, ["wave_length_m", "length_m", "length"], 6),
+      P: paramOf(payload, ["wave_period_s", "period_s", "period"], 2), beam: paramOf(payload, ["beam_m", "half_beam_m"], 1.2) };
+  },
+  draw(ctx, w, h, s, time) {
+    sky(ctx, w, h, "#1b2d44", "#4f7aa6");
+    const span = Math.max(4 * s.beam, Math.min(Number(s.L) || 6, 12)), k = w / span, cy = h * 0.55;
+    const X = x => w / 2 + x * k, Y = y => cy - y * k;
+    const z = ms.lerpAt(s.t, s.z, time) || 0, ang = s.r ? toRad(ms.lerpAt(s.t, s.r, time) || 0, s.rUnit) : 0;
+    // water surface: the sea state the server ran (a sine of its height, length and period)
+    const A = (Number(s.H) || 0) / 2, L = Number(s.L) || 6, P = Number(s.P) || 2, w0 = s.wave ? ms.lerpAt(s.t, s.wave, time) : null;
+    const water = () => { ctx.beginPath(); ctx.moveTo(0, h);
+      for (let px = 0; px <= w; px += 4) { const x = (px - w / 2) / k; const eta = w0 !== null ? w0 : A * Math.sin(2 * Math.PI * (time / P + x / L)); ctx.lineTo(px, Y(eta)); }
+      ctx.lineTo(w, h); ctx.closePath(); };
+    ctx.fillStyle = "#0d3b66"; water(); ctx.fill();
+    // hull (a half-section mirrored), heaved and rolled
+    ctx.save(); ctx.translate(X(0), Y(z)); ctx.rotate(-ang);
+    const b = s.beam * k;
+    ctx.fillStyle = "#d9d2c5"; ctx.strokeStyle = "#222"; ctx.beginPath();
+    ctx.moveTo(-b, -0.35 * b); ctx.lineTo(b, -0.35 * b); ctx.lineTo(0.8 * b, 0.12 * b); ctx.quadraticCurveTo(0, 0.32 * b, -0.8 * b, 0.12 * b); ctx.closePath(); ctx.fill(); ctx.stroke();
+    ctx.fillStyle = "#8b4513"; ctx.fillRect(-0.04 * b, -1.3 * b, 0.08 * b, 0.95 * b);
+    ctx.restore();
+    ctx.globalAlpha = 0.55; ctx.fillStyle = "#0d3b66"; water(); ctx.fill(); ctx.globalAlpha = 1;
+    label(ctx, `t ${ms.fmt(time, 2)} s   heave ${ms.fmt(z, 3)} m   roll ${ms.fmt(ang * 180 / Math.PI, 2)}°`, 10, 20, 12);
+  },
+};
+
+// ---------------------------------------------------------------- suspension: the car body over the road
+ms.scenes.suspension = {
+  prepare(payload) {
+    const tr = payload.trajectory, c = tr.columns;
+    const zk = ms.pick(c, ["z", "body", "z_body", "zb", "y", "x_body", "body_m"], Object.keys(c)[0]);
+    const wk = ms.pick(c, ["z_wheel", "wheel", "zw", "wheel_m"]);
+    const rk = ms.pick(c, ["road", "road_m", "zr", "road_height", "road_height_m"]);
+    const sk = ms.pick(c, ["s", "distance", "position", "x_road", "s_m"]);
+    const speed = Number(paramOf(payload, ["speed_mps", "speed", "u_mps", "forward_speed_mps"], 10)) || 10;
+    const s = sk ? c[sk] : tr.t.map(t => t * speed);
+    return { t: tr.t, z: c[zk], wheel: wk ? c[wk] : null, road: rk ? c[rk] : null, s, zr: finiteRange(c[zk].concat(rk ? c[rk] : [])) };
+  },
+  draw(ctx, w, h, sc, time) {
+    sky(ctx, w, h, "#1e2530", "#39424f");
+    const view = 12, k = w / view, mag = Math.min(8, 0.25 * h / Math.max(1e-3, sc.zr[1] - sc.zr[0]) / k * 4) || 1;
+    const s0 = ms.lerpAt(sc.t, sc.s, time), base = h * 0.72;
+    const X = s => w * 0.5 + (s - s0) * k, Y = y => base - y * k * mag;
+    // the road: heights the server sampled under the wheel, laid out along the distance
+    ctx.strokeStyle = "#aaa"; ctx.lineWidth = 3; ctx.fillStyle = "#2b2b2b"; ctx.beginPath(); ctx.moveTo(0, h);
+    if (sc.road) for (let j = 0; j < sc.s.length; j++) { const px = X(sc.s[j]); if (px < -20 || px > w + 20) continue; ctx.lineTo(px, Y(sc.road[j] || 0)); }
+    else { ctx.lineTo(0, Y(0)); ctx.lineTo(w, Y(0)); }
+    ctx.lineTo(w, h); ctx.closePath(); ctx.fill(); ctx.stroke();
+    const z = ms.lerpAt(sc.t, sc.z, time) || 0, r = sc.road ? ms.lerpAt(sc.t, sc.road, time) || 0 : 0;
+    const wz = sc.wheel ? ms.lerpAt(sc.t, sc.wheel, time) : r;
+    const wheelY = Y(wz) - 0.33 * k, bodyY = Y(z) - 1.1 * k;
+    ctx.fillStyle = "#111"; ctx.strokeStyle = "#777"; ctx.lineWidth = 3;
+    ctx.beginPath(); ctx.arc(X(s0), wheelY, 0.33 * k, 0, 7); ctx.fill(); ctx.stroke();
+    // spring (zig-zag) and damper between wheel and body
+    ctx.strokeStyle = "#f0b429"; ctx.lineWidth = 2; ctx.beginPath(); const n = 8, top = bodyY + 0.1 * k, bot = wheelY;
+    for (let j = 0; j <= n; j++) { const yy = top + (bot - top) * j / n; ctx.lineTo(X(s0) + (j % 2 ? 8 : -8) * (j && j < n ? 1 : 0), yy); } ctx.stroke();
+    ctx.fillStyle = "#c0392b"; ctx.fillRect(X(s0) - 2.2 * k, bodyY - 0.55 * k, 4.4 * k, 0.65 * k);
+    ctx.fillStyle = "#7fb3d5"; ctx.fillRect(X(s0) - 1.2 * k, bodyY - 1.0 * k, 2.2 * k, 0.45 * k);
+    label(ctx, `t ${ms.fmt(time, 2)} s   body ${ms.fmt(z * 1000, 1)} mm   road ${ms.fmt(r * 1000, 1)} mm   (heights ×${ms.fmt(mag, 1)})`, 10, 20, 12);
+  },
+};
+
+// ---------------------------------------------------------------- EVEL: the jump
+ms.scenes.jump = {
+  prepare(payload) {
+    const tr = payload.trajectory, c = tr.columns, s = payload.summary || {};
+    const xk = ms.pick(c, ["x", "x_m", "distance"], Object.keys(c)[0]);
+    const yk = ms.pick(c, ["y", "z", "height", "altitude"], Object.keys(c)[1]);
+    const gap = Number(s.gap_m || s.obstacle_length_m || paramOf(payload, ["gap_m"], 0)) || null;
+    const kind = String(paramOf(payload, ["obstacle", "over", "kind"], "buses"));
+    const count = Number(paramOf(payload, ["count", "n", "number", "n_obstacles"], 1)) || 1;
+    return { t: tr.t, x: c[xk], y: c[yk], xr: finiteRange(c[xk]), yr: finiteRange(c[yk]), gap, kind, count, summary: s,
+      rampStart: Number(s.landing_ramp_start_m || s.landing_ramp_m || 0) || null };
+  },
+  draw(ctx, w, h, s, time) {
+    sky(ctx, w, h, "#f6b26b", "#fce5cd");
+    const x0 = Math.min(s.xr[0], 0) - 10, x1 = Math.max(s.xr[1], s.gap || 0) + 20, ymax = Math.max(s.yr[1], 5) * 1.25;
+    const k = Math.min(w / (x1 - x0), (h * 0.8) / ymax), base = h * 0.88;
+    const X = x => (x - x0) * k, Y = y => base - y * k;
+    ctx.fillStyle = "#8d6e63"; ctx.fillRect(0, base, w, h - base);
+    const canyon = s.kind.startsWith("canyon");
+    const gap = s.gap || (canyon ? 1451 : s.count * (s.kind.startsWith("car") ? 6 : 15));
+    if (canyon) { ctx.fillStyle = "#3e2723"; ctx.fillRect(X(0), base, X(gap) - X(0), h - base); }
+    else { const each = gap / s.count; ctx.fillStyle = s.kind.startsWith("car") ? "#1565c0" : "#f9a825";
+      for (let j = 0; j < s.count; j++) { const xa = X(j * each + 0.3), xb = X((j + 1) * each - 0.3), hh = (s.kind.startsWith("car") ? 1.4 : 3) * k; ctx.fillRect(xa, base - hh, xb - xa, hh); } }
+    ctx.fillStyle = "#5d4037"; ctx.beginPath(); ctx.moveTo(X(-8), base); ctx.lineTo(X(0), Y(Math.max(0, s.y[0] || 0))); ctx.lineTo(X(0), base); ctx.fill();
+    ctx.beginPath(); ctx.moveTo(X(gap), Y(Math.max(0, s.y[0] || 0))); ctx.lineTo(X(gap + 10), base); ctx.lineTo(X(gap), base); ctx.fill();
+    const i = ms.indexAt(s.t, time);
+    ctx.strokeStyle = "rgba(0,0,0,.45)"; ctx.setLineDash([5, 5]); ctx.beginPath();
+    for (let j = 0; j <= i; j++) j ? ctx.lineTo(X(s.x[j]), Y(s.y[j])) : ctx.moveTo(X(s.x[j]), Y(s.y[j])); ctx.stroke(); ctx.setLineDash([]);
+    const x = ms.lerpAt(s.t, s.x, time), y = ms.lerpAt(s.t, s.y, time);
+    ctx.fillStyle = "#b71c1c"; ctx.beginPath(); ctx.arc(X(x), Y(y) - 6, 6, 0, 7); ctx.fill();
+    ctx.fillStyle = "#212121"; ctx.fillRect(X(x) - 9, Y(y) - 2, 18, 4);
+    label(ctx, `t ${ms.fmt(time, 2)} s   x ${ms.fmt(x, 1)} m   height ${ms.fmt(y, 1)} m`, 10, 20, 13, "#222");
+  },
+};
+
+// ---------------------------------------------------------------- the LEM (home-page preview and replays)
+ms.scenes.lander = {
+  prepare(payload) {
+    const hsy = payload.history || {};
+    return { t: hsy.t || [], alt: hsy.altitude_m || [], rng: hsy.range_m || [], thr: hsy.throttle_v || [], yr: finiteRange(hsy.altitude_m) };
+  },
+  draw(ctx, w, h, s, time) {
+    sky(ctx, w, h, "#000", "#0a0a1a");
+    const top = Math.max(s.yr[1], 50) * 1.1, k = (h - 30) / top, base = h - 15;
+    ctx.fillStyle = "#777"; ctx.fillRect(0, base, w, h - base);
+    ctx.fillStyle = "#f0b429"; ctx.fillRect(w / 2 - 15, base - 2, 30, 3);
+    const alt = ms.lerpAt(s.t, s.alt, time) || 0, r = ms.lerpAt(s.t, s.rng, time) || 0, th = ms.lerpAt(s.t, s.thr, time) || 0;
+    ms.drawLEM(ctx, w / 2 - r * k, base - alt * k, 10, th, 0);
+    label(ctx, `altitude ${ms.fmt(alt, 0)} m`, 8, 16, 12);
+  },
+};
+ms.drawLEM = function (ctx, x, y, size, throttle, side) {
+  const s = size;
+  if (throttle > 0.01) {  // flame
+    const len = s * (0.6 + 2.2 * throttle) * (0.85 + 0.3 * Math.random());
+    const g = ctx.createLinearGradient(x, y, x, y + len); g.addColorStop(0, "rgba(255,240,180,.95)"); g.addColorStop(1, "rgba(255,80,0,0)");
+    ctx.fillStyle = g; ctx.beginPath(); ctx.moveTo(x - 0.35 * s, y); ctx.lineTo(x + 0.35 * s, y); ctx.lineTo(x, y + len); ctx.closePath(); ctx.fill();
+  }
+  if (side) {  // side thrusters: positive horizontal thrust pushes left, so the jet points right
+    const dir = side > 0 ? 1 : -1, len = s * 1.2 * Math.abs(side);
+    ctx.fillStyle = "rgba(200,220,255,.85)"; ctx.beginPath(); ctx.moveTo(x + dir * 0.9 * s, y - 1.05 * s); ctx.lineTo(x + dir * (0.9 * s + len), y - 1.25 * s); ctx.lineTo(x + dir * (0.9 * s + len), y - 0.85 * s); ctx.fill();
+  }
+  ctx.strokeStyle = "#ccc"; ctx.lineWidth = Math.max(1, s / 8);
+  ctx.beginPath(); ctx.moveTo(x - 0.6 * s, y - 0.5 * s); ctx.lineTo(x - 1.0 * s, y); ctx.moveTo(x + 0.6 * s, y - 0.5 * s); ctx.lineTo(x + 1.0 * s, y); ctx.stroke();
+  ctx.fillStyle = "#c9a227"; ctx.fillRect(x - 0.7 * s, y - 0.9 * s, 1.4 * s, 0.5 * s);
+  ctx.fillStyle = "#ddd"; ctx.beginPath(); ctx.moveTo(x - 0.55 * s, y - 0.9 * s); ctx.lineTo(x - 0.4 * s, y - 1.6 * s); ctx.lineTo(x + 0.4 * s, y - 1.6 * s); ctx.lineTo(x + 0.55 * s, y - 0.9 * s); ctx.fill();
+  ctx.fillStyle = "#223"; ctx.fillRect(x - 0.18 * s, y - 1.45 * s, 0.36 * s, 0.25 * s);
+};
+
+// ---------------------------------------------------------------- fallback: the first two columns
+ms.scenes.generic = {
+  prepare(payload) { const c = payload.trajectory.columns, ks = Object.keys(c); return { t: payload.trajectory.t, a: c[ks[0]], name: ks[0], r: finiteRange(c[ks[0]]) }; },
+  draw(ctx, w, h, s, time) {
+    sky(ctx, w, h, "#0d1117", "#161b22");
+    const v = ms.lerpAt(s.t, s.a, time) || 0, span = (s.r[1] - s.r[0]) || 1;
+    const y = h - 20 - (v - s.r[0]) / span * (h - 40);
+    ctx.fillStyle = "#f0b429"; ctx.beginPath(); ctx.arc(w / 2, y, 8, 0, 7); ctx.fill();
+    label(ctx, `${s.name} ${ms.fmt(v)}   t ${ms.fmt(time, 2)} s`, 10, 20, 12);
+  },
+};
+ms.scenes.reference = ms.scenes.generic;
+
+// play a scene in real time (speed x), looping if asked; returns a stop function
+ms.play = function (canvas, sceneName, payload, opts) {
+  opts = opts || {};
+  const sc = ms.scenes[sceneName] || ms.scenes.generic;
+  let state;
+  try { state = sc.prepare(payload); } catch (e) { state = ms.scenes.generic.prepare(payload); }
+  const t = state.t || [0], tEnd = t[t.length - 1] || 1, speed = opts.speed || Math.max(1, tEnd / (opts.maxSeconds || 1e9));
+  let start = null, stopped = false;
+  function frame(now) {
+    if (stopped) return;
+    if (start === null) start = now;
+    let time = (now - start) / 1000 * speed + (t[0] || 0);
+    if (time > tEnd) { if (opts.loop) { start = now; time = t[0] || 0; } else time = tEnd; }
+    const { w, h } = ms.fitCanvas(canvas), ctx = canvas.getContext("2d");
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    try { (ms.scenes[sceneName] || ms.scenes.generic).draw(ctx, w, h, state, time); } catch (e) { ms.scenes.generic.draw(ctx, w, h, ms.scenes.generic.prepare(payload), time); }
+    if (opts.onFrame) opts.onFrame(time);
+    if (time < tEnd || opts.loop) requestAnimationFrame(frame); else if (opts.onEnd) opts.onEnd();
+  }
+  requestAnimationFrame(frame);
+  return () => { stopped = true; };
+};

@@ -1,0 +1,81 @@
+// Suspension, rocket and boat (and the reference problem): form -> server run -> animation, figures, plots, CSV.
+"use strict";
+(async function () {
+  const name = location.pathname.split("/").filter(Boolean).pop() || "reference";
+  const $ = id => document.getElementById(id);
+  const form = $("form"), errBox = $("error");
+  const info = await ms.api("/api/programs");
+  const prog = info.programs.find(p => p.name === name);
+  document.title = `motionsim: ${prog ? prog.title : name}`;
+  $("title").textContent = prog ? prog.title : name;
+  $("blurb").textContent = prog ? prog.blurb : "";
+  ms.fillMethods($("method"));
+  if (!prog || !prog.available) { errBox.textContent = `The ${name} model is not installed yet.`; $("run").disabled = true; return; }
+  if (prog.study) { $("study-link").href = `/study/${name}`; $("study-link").textContent = "studies →"; }
+  ms.buildForm(form, prog.params);
+  for (const k of Object.keys(prog.presets || {})) $("preset").append(ms.el("option", { value: k, text: k }));
+  $("preset").addEventListener("change", () => { ms.buildForm(form, prog.params); ms.setForm(form, prog.presets[$("preset").value] || {}); });
+  let last = null, stop = null;
+  function request() {
+    const body = { params: ms.readForm(form, prog.params) };
+    if ($("method").value) body.method = $("method").value;
+    if ($("dt").value !== "") body.dt = Number($("dt").value);
+    return body;
+  }
+  function animate() {
+    if (stop) stop();
+    if (!last) return;
+    stop = ms.play($("anim"), name, last, { speed: Number($("speed").value), onEnd: () => { $("status").textContent = "done"; } });
+    $("status").textContent = "playing";
+  }
+  async function run() {
+    errBox.textContent = ""; $("run").disabled = true; $("status").textContent = "running on the server…";
+    const body = request();
+    try {
+      const data = await ms.api(`/api/${name}/run`, body);
+      data.params = body.params;
+      last = data;
+      ms.markErrors(form, null);
+      ms.figures($("figures"), data.summary);
+      $("csv").disabled = false; $("replay").disabled = false;
+      const cols = $("cols"); cols.innerHTML = "";
+      const keys = Object.keys(data.trajectory.columns);
+      keys.forEach((k, i) => cols.append(ms.el("option", { value: k, text: `${k} (${data.trajectory.units[k] || "-"})`, selected: i < 4 })));
+      plot();
+      const ev = data.events || [];
+      $("events").innerHTML = "";
+      if (ev.length) {
+        const cols2 = Object.keys(ev[0]);
+        const t = ms.el("table", { class: "data" }, ms.el("tr", {}, ...cols2.map(c => ms.el("th", { text: c }))));
+        for (const e of ev) t.append(ms.el("tr", {}, ...cols2.map(c => ms.el("td", { text: ms.fmt(e[c]) }))));
+        $("events").append(t);
+      } else $("events").textContent = "none";
+      animate();
+    } catch (e) {
+      errBox.textContent = e.message; ms.markErrors(form, e); $("status").textContent = "";
+    } finally { $("run").disabled = false; }
+  }
+  function plot() {
+    if (!last) return;
+    const sel = [...$("cols").selectedOptions].map(o => o.value);
+    const tr = last.trajectory, n = Math.max(sel.length, 1);
+    const traces = sel.map((k, i) => ({ x: tr.t, y: tr.columns[k], name: k, xaxis: "x", yaxis: i ? `y${i + 1}` : "y", line: { width: 1.6 } }));
+    const layout = ms.plotLayout({ height: 150 + 150 * n, grid: { rows: n, columns: 1, pattern: "independent", roworder: "top to bottom" } });
+    sel.forEach((k, i) => { layout[i ? `yaxis${i + 1}` : "yaxis"] = { title: { text: `${k} [${tr.units[k] || ""}]` }, gridcolor: "#30363d" };
+      layout[i ? `xaxis${i + 1}` : "xaxis"] = { title: { text: i === n - 1 ? "t [s]" : "" }, gridcolor: "#30363d", matches: i ? "x" : undefined }; });
+    traces.forEach((tr2, i) => { tr2.xaxis = i ? `x${i + 1}` : "x"; });
+    Plotly.react("plot", traces, layout, { displaylogo: false, responsive: true });
+  }
+  $("cols").addEventListener("change", plot);
+  $("run").addEventListener("click", run);
+  $("replay").addEventListener("click", animate);
+  $("csv").addEventListener("click", async () => {
+    try {
+      const r = await fetch(`/api/${name}/csv`, { method: "POST", headers: { "content-type": "application/json" }, body: JSON.stringify(request()) });
+      if (!r.ok) throw new Error(ms.errorText(await r.json()));
+      ms.download(`${name}.csv`, await r.text());
+    } catch (e) { errBox.textContent = e.message; }
+  });
+  form.addEventListener("submit", e => { e.preventDefault(); run(); });
+  run();
+})();

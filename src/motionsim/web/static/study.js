@@ -1,0 +1,88 @@
+// Studies: a grid of server runs (suspension compare, rocket best angle, boat RAO), with progress.
+"use strict";
+(async function () {
+  const name = location.pathname.split("/").filter(Boolean).pop();
+  const $ = id => document.getElementById(id), form = $("form");
+  const info = await ms.api("/api/programs");
+  const prog = info.programs.find(p => p.name === name);
+  const TITLES = { suspension: ["Suspension: compare variants", "Vehicle classes, heavy duty or not, over the same road: ranked by weighted RMS acceleration."],
+    rocket: ["Rocket: best launcher elevation", "For each wind speed, the launcher elevation that gives the highest apogee (the article's figure 3 study)."],
+    boat: ["Boat: response amplitude operator", "Wave period swept: heave and roll per unit wave height, hull against hull."] };
+  const [title, blurb] = TITLES[name] || [`${name}: study`, ""];
+  $("title").textContent = title; $("blurb").textContent = blurb; document.title = "motionsim: " + title;
+  if (!prog || !prog.available) { $("error").textContent = `The ${name} model is not installed yet.`; $("go").disabled = true; return; }
+  ms.buildForm(form, prog.params);
+  const names = prog.params.map(p => p.name), find = c => c.find(n => names.includes(n)) || "";
+  for (const p of prog.params) { $("p1").append(ms.el("option", { value: p.name, text: p.name })); $("p2").append(ms.el("option", { value: p.name, text: p.name })); }
+  const choicesOf = n => { const p = prog.params.find(q => q.name === n); return p && p.choices ? p.choices.join(",") : ""; };
+  // sensible starting studies (the study itself is generic: any parameter, any figure)
+  const D = {
+    rocket: { p1: find(["angle_deg", "elevation_deg", "launch_angle_deg"]), v1: "60:90:5", p2: find(["wind_mps", "wind"]), v2: "0:10:2", metric: "apogee_m", goal: "max" },
+    suspension: { p1: find(["vehicle", "vehicle_class"]), v1: null, p2: find(["heavy_duty"]), v2: "false,true", metric: "weighted_rms_accel_mps2", goal: "min" },
+    boat: { p1: find(["wave_period_s", "period_s", "period"]), v1: "0.6:3:0.2", p2: find(["hull"]), v2: null, metric: "max_heave_m", goal: "max" },
+  }[name] || { p1: names[0], v1: "", p2: "", v2: "", metric: "", goal: "max" };
+  $("p1").value = D.p1 || names[0]; $("v1").value = D.v1 === null ? choicesOf(D.p1) : D.v1;
+  $("p2").value = D.p2 || ""; $("v2").value = D.v2 === null ? choicesOf(D.p2) : D.v2; $("goal").value = D.goal;
+  const addMetric = m => { if (m && ![...$("metric").options].some(o => o.value === m)) $("metric").append(ms.el("option", { value: m, text: m })); };
+  addMetric(D.metric);
+  $("p1").addEventListener("change", () => { $("v1").value = choicesOf($("p1").value); });
+  $("p2").addEventListener("change", () => { $("v2").value = choicesOf($("p2").value); });
+  function parseValues(text, pname) {
+    const p = prog.params.find(q => q.name === pname);
+    text = text.trim();
+    const m = text.match(/^(-?[\d.e+-]+):(-?[\d.e+-]+):([\d.e+-]+)$/);
+    if (m) { const [a, b, s] = [Number(m[1]), Number(m[2]), Number(m[3])]; const out = []; if (s > 0) for (let x = a; x <= b + 1e-9 * Math.abs(s); x += s) out.push(Number(x.toPrecision(12))); return out; }
+    return text.split(",").map(s => s.trim()).filter(Boolean).map(s => {
+      if (p && p.type === "bool") return s === "true" || s === "1" || s === "yes";
+      if (p && p.choices) { const c = p.choices.find(c => String(c) === s); return c === undefined ? s : c; }
+      return isNaN(Number(s)) ? s : Number(s);
+    });
+  }
+  let job = null, timer = null, lastRows = [];
+  async function go() {
+    $("error").textContent = ""; $("best").innerHTML = ""; $("table").innerHTML = ""; $("bar").style.width = "0";
+    const grid = {}; grid[$("p1").value] = parseValues($("v1").value, $("p1").value);
+    if ($("p2").value) grid[$("p2").value] = parseValues($("v2").value, $("p2").value);
+    const body = { params: ms.readForm(form, prog.params), grid };
+    try {
+      const r = await ms.api(`/api/${name}/study`, body);
+      job = r.job; $("go").disabled = true; $("cancel").disabled = false; $("status").textContent = `0 / ${r.total} runs`;
+      poll();
+    } catch (e) { $("error").textContent = e.message; }
+  }
+  async function poll() {
+    if (!job) return;
+    let j;
+    try { j = await ms.api(`/api/jobs/${job}`); } catch (e) { $("error").textContent = e.message; return; }
+    $("bar").style.width = `${(100 * j.done / Math.max(1, j.total)).toFixed(0)}%`;
+    $("status").textContent = `${j.done} / ${j.total} runs · ${j.state}`;
+    const first = j.rows.find(r => r.summary);
+    if (first) for (const [k, v] of Object.entries(first.summary)) if (typeof v === "number") addMetric(k);
+    lastRows = j.rows; show(j.rows);
+    if (j.state === "queued" || j.state === "running") timer = setTimeout(poll, 300);
+    else { $("go").disabled = false; $("cancel").disabled = true; if (j.error) $("error").textContent = j.error; job = null; }
+  }
+  function show(rows) {
+    const p1 = $("p1").value, p2 = $("p2").value, metric = $("metric").value, goal = $("goal").value;
+    const groups = new Map();
+    for (const r of rows) { const g = p2 ? String(r.point[p2]) : "all"; if (!groups.has(g)) groups.set(g, []); groups.get(g).push(r); }
+    const traces = [], best = [];
+    for (const [g, rs] of groups) {
+      const ok = rs.filter(r => r.summary && typeof r.summary[metric] === "number");
+      traces.push({ x: ok.map(r => r.point[p1]), y: ok.map(r => r.summary[metric]), name: p2 ? `${p2} = ${g}` : metric, mode: "lines+markers" });
+      if (ok.length) { const b = ok.reduce((a, r) => (goal === "max" ? r.summary[metric] > a.summary[metric] : r.summary[metric] < a.summary[metric]) ? r : a); best.push([g, b.point[p1], b.summary[metric]]); }
+    }
+    Plotly.react("plot", traces, ms.plotLayout({ height: 420, xaxis: { title: { text: p1 }, gridcolor: "#30363d" }, yaxis: { title: { text: metric }, gridcolor: "#30363d" } }), { displaylogo: false, responsive: true });
+    const bt = ms.el("table", { class: "data", id: "best-table" }, ms.el("tr", {}, ms.el("th", { text: p2 || "" }), ms.el("th", { text: `best ${p1}` }), ms.el("th", { text: metric })));
+    for (const [g, x, y] of best) bt.append(ms.el("tr", {}, ms.el("td", { text: g }), ms.el("td", { text: ms.fmt(x) }), ms.el("td", { text: ms.fmt(y) })));
+    $("best").innerHTML = ""; $("best").append(bt);
+    const keys = rows.length && rows[0].summary ? Object.keys(rows[0].summary).filter(k => typeof rows[0].summary[k] !== "object").slice(0, 8) : [];
+    const t = ms.el("table", { class: "data" }, ms.el("tr", {}, ...[p1, p2].filter(Boolean).map(k => ms.el("th", { text: k })), ...keys.map(k => ms.el("th", { text: k }))));
+    for (const r of rows) t.append(ms.el("tr", {}, ...[p1, p2].filter(Boolean).map(k => ms.el("td", { text: ms.fmt(r.point[k]) })), ...(r.summary ? keys.map(k => ms.el("td", { text: ms.fmt(r.summary[k]) })) : [ms.el("td", { text: r.error || "" })])));
+    $("table").innerHTML = ""; $("table").append(t);
+  }
+  $("metric").addEventListener("change", () => show(lastRows));
+  $("goal").addEventListener("change", () => show(lastRows));
+  $("go").addEventListener("click", go);
+  $("cancel").addEventListener("click", async () => { if (job) { await fetch(`/api/jobs/${job}`, { method: "DELETE" }); } });
+})();
