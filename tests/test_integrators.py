@@ -166,3 +166,21 @@ def test_batch_matches_single_runs():
         single = simulate(MODEL, prm, method="rk4", dt=0.01)
         assert out["y_end"][i, 0] == pytest.approx(single.final["x"], abs=1e-12)
     assert (out["status"] == 0).all()
+
+
+def test_step_too_long_for_fastest_mode_warns_with_safe_step():
+    from motionsim.core.stability import step_warning
+
+    class Stiff(type(MODEL)):
+        def fastest_mode(self, prm):
+            return prm.k ** 0.5
+
+    model = Stiff()
+    r = simulate(model, ReferenceParams(k=2500.0, x0=0.01, t_end=0.2), method="seed-pc2", dt=0.05)
+    assert r.meta["warnings"] and "use dt <=" in r.meta["warnings"][0]
+    assert "warnings" in r.summary
+    ok = simulate(model, ReferenceParams(k=2500.0, x0=0.01, t_end=0.2), method="seed-pc2", dt=0.01)
+    assert not ok.meta["warnings"]
+    # the safe step the warning names is indeed stable
+    assert step_warning("rk4", 50.0, 0.02) is None
+    assert step_warning("rk4", 50.0, 0.1) is not None

@@ -86,6 +86,9 @@ class Model:
 
         return kernels_for(self.module, self.n_pos, self.n_vel, len(self.events), len(self.outputs))
 
+    # Optional: ``fastest_mode(params) -> float`` (rad/s) lets simulate() warn, with the
+    # step to use, when the step is too long for the method (core/stability.py).
+
     def summary(self, result) -> dict:
         """Key figures of a run (models extend this)."""
         return {}

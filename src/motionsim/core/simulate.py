@@ -53,6 +53,13 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     if not (math.isfinite(t_end) and t_end > t0):
         raise InputError("t_end", t_end, f"an end time after the start ({t0:g} s)")
     check_step(dt, t0, t_end)
+    warnings = []
+    if not method.adaptive and hasattr(model, "fastest_mode"):
+        from .stability import step_warning
+
+        w = step_warning(method.name, float(model.fastest_mode(params)), dt)
+        if w:
+            warnings.append(w)
     kern = model.kernels()
     A, b, c, berr = method_arrays(method)
     ev_dir = np.array([e.direction for e in model.events] or [0], np.int64)
@@ -111,6 +118,7 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
         "params": params.as_dict() if hasattr(params, "as_dict") else {},
         "units": {"t": "s", **units},
         "notes": list(pk.notes),
+        "warnings": warnings,
     }
     if method.adaptive:
         meta.update(rtol=rtol, atol=atol)
@@ -118,4 +126,6 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     res.summary = model.summary(res) if hasattr(model, "summary") else {}
     res.summary.setdefault("method", method.name)
     res.summary.setdefault("dt_s", dt)
+    if warnings:
+        res.summary.setdefault("warnings", warnings)
     return res
