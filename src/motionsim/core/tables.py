@@ -110,6 +110,8 @@ class Table:
             text = path.read_text()
         except OSError as exc:
             raise InputError("file", src, f"a readable CSV file ({exc.strerror})") from None
+        except UnicodeDecodeError as exc:
+            raise InputError("file", src, f"a UTF-8 text CSV (byte {exc.start} is not text)") from None
         rows = [r for r in csv.reader(text.splitlines()) if r and not r[0].lstrip().startswith("#")]
         if not rows:
             raise InputError("file", src, f"a CSV with a header {','.join((x_name, *columns))} and rows")
