@@ -1,6 +1,8 @@
 """The FastAPI app: pages, the JSON API under /api and the lander's WebSocket."""
 
 
+import contextlib
+import math
 import importlib
 import threading
 from pathlib import Path
@@ -104,25 +106,31 @@ def default_logbook(lander_module):
     return record, book
 
 
-def create_app(lander_module=None, logbook="default", include_reference=True) -> FastAPI:
+def create_app(lander_module=None, logbook="default", include_reference=True, lander_time_scale: float = 1.0) -> FastAPI:
     """Build the web app.
 
     lander_module: the module giving ``LanderSession`` (default ``motionsim.models.lander`` if it exists;
     tests may pass a stand-in).  logbook: "default" (the lander's SQLite logbook if present), None,
     or a callable ``(flight, verdict) -> entry`` with ``.listing()`` and ``.best()``.
+    lander_time_scale: simulated seconds per wall second of the real-time lander (1 in play; tests fly faster).
     """
     progs = discover(include_reference=include_reference)
     if lander_module is None and progs["lander"].module is not None and hasattr(progs["lander"].module, "LanderSession"):
         lander_module = progs["lander"].module
     if logbook == "default":
         logbook, _ = default_logbook(lander_module)
-    app = FastAPI(title="motionsim", version=__version__,
+    @contextlib.asynccontextmanager
+    async def lifespan(app):
+        yield
+        app.state.jobs.shutdown()
+
+    app = FastAPI(title="motionsim", lifespan=lifespan, version=__version__,
                   description="Simulation of motion after the BYTE series (1977-78): the same parameters and "
                               "summaries as the CLI's --json. Every request is validated: unknown fields are refused.")
     app.add_middleware(BodySizeLimit, limit=MAX_BODY_BYTES)
     app.state.programs = progs
     app.state.jobs = Jobs()
-    app.state.hub = LanderHub(lander_module, logbook=logbook) if lander_module is not None else None
+    app.state.hub = LanderHub(lander_module, logbook=logbook, time_scale=lander_time_scale) if lander_module is not None else None
     app.state.preview_cache = {}
     app.state.preview_lock = threading.Lock()
 
@@ -143,8 +151,11 @@ def create_app(lander_module=None, logbook="default", include_reference=True) ->
             names = [str(p) for p in e["loc"] if p not in ("body", "params")]
             e["field"] = ".".join(names)
             e["msg"] = f"{e['field'] or 'body'}: {e['msg']}"
-            if not isinstance(e.get("input"), (int, float, str, bool, type(None))):
+            inp = e.get("input")
+            if not isinstance(inp, (int, float, str, bool, type(None))):
                 e.pop("input", None)
+            elif isinstance(inp, float) and not math.isfinite(inp):
+                e["input"] = str(inp)
             errs.append(e)
         return JSONResponse(status_code=422, content={"detail": errs})
 
@@ -226,13 +237,22 @@ def create_app(lander_module=None, logbook="default", include_reference=True) ->
                     raise InputError(f"grid.{fld}", pt.get(fld), errs[0]["msg"] if errs else str(exc)) from None
                 checked.append((pt, prm))
             metrics = list(req.metrics)
+            rao = getattr(p.module, "rao", None)
+            if req.mode == "rao" and (rao is None or "period_s" not in req.grid):
+                raise InputError("mode", req.mode, "grid (rao needs a model with a response curve and period_s in the grid)")
+
+            def point(pt, prm):
+                if req.mode == "rao":
+                    r = rao(prm, [prm.period_s], method=req.method, dt=req.dt)
+                    return runner.jsonable({k: (v[0] if hasattr(v, "__len__") and not isinstance(v, str) else v) for k, v in r.items()})
+                return runner.summary_of(runner.run(p, prm, method=req.method, dt=req.dt))
 
             def work(job):
                 for pt, prm in checked:
                     if job["cancel"]:
                         return
                     try:
-                        s = runner.summary_of(runner.run(p, prm, method=req.method, dt=req.dt))
+                        s = point(pt, prm)
                         row = {"point": pt, "summary": {k: s.get(k) for k in metrics} if metrics else s}
                     except (InputError, SimulationError) as exc:
                         row = {"point": pt, "error": str(exc)}
@@ -332,9 +352,5 @@ def create_app(lander_module=None, logbook="default", include_reference=True) ->
             await ws.close(code=1011)
             return
         await serve_socket(ws, hub)
-
-    @app.on_event("shutdown")
-    def _shutdown():
-        app.state.jobs.shutdown()
 
     return app

@@ -186,10 +186,11 @@ def clamp(x, lo, hi):
 class Flight:
     """One flight: a session, its pacer, the latest input and the recorded history."""
 
-    def __init__(self, adapter, autopilot=False, start=None):
+    def __init__(self, adapter, autopilot=False, start=None, time_scale=1.0):
         self.adapter = adapter
         self.token = uuid.uuid4().hex
-        self.pacer = Pacer(PHYSICS_DT)
+        clock = time.monotonic if time_scale == 1.0 else (lambda: time.monotonic() * time_scale)
+        self.pacer = Pacer(PHYSICS_DT, clock=clock, max_catch_up=max(50, int(3 * time_scale * FRAME_DT / PHYSICS_DT)))
         self.pacer.pause()
         self.vertical = 0.0
         self.horizontal = 0.0
@@ -254,6 +255,7 @@ class Flight:
         s["type"] = "state"
         s["sim_t"] = self.pacer.sim_time
         s["lag_s"] = self.pacer.lag() if self.pacer.paused_at is None else 0.0
+        s["wall"] = time.time()
         s["autopilot"] = self.autopilot
         s["steps"] = self.steps
         return s
@@ -262,8 +264,9 @@ class Flight:
 class LanderHub:
     """Live and parked flights of one app."""
 
-    def __init__(self, module, logbook=None):
+    def __init__(self, module, logbook=None, time_scale=1.0):
         self.module = module
+        self.time_scale = float(time_scale)
         self.parked: dict[str, Flight] = {}
         self.live = 0
         self.logbook = logbook
@@ -288,7 +291,7 @@ class LanderHub:
         if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**63):
             raise InputError("seed", seed, "an integer in [0, 2**63)")
         adapter = LanderAdapter(self.module, scenario=scenario, body=body, difficulty=difficulty, seed=seed)
-        return Flight(adapter, autopilot=bool(msg.get("autopilot")),
+        return Flight(adapter, autopilot=bool(msg.get("autopilot")), time_scale=self.time_scale,
                       start={"scenario": scenario, "body": body, "difficulty": difficulty, "seed": seed})
 
     def log(self, flight: Flight, verdict: dict):
@@ -456,13 +459,6 @@ async def serve_socket(ws, hub: LanderHub):
 
 
 def _safe(obj):
-    from ..core.results import _clean
+    from .runner import jsonable
 
-    obj = _clean(obj)
-    if isinstance(obj, dict):
-        return {str(k): _safe(v) for k, v in obj.items()}
-    if isinstance(obj, list):
-        return [_safe(v) for v in obj]
-    if isinstance(obj, (int, float, str, bool)) or obj is None:
-        return obj
-    return str(obj)
+    return jsonable(obj)

@@ -18,7 +18,7 @@ import math
 import typing
 from dataclasses import dataclass, field
 
-from pydantic import BaseModel, ConfigDict, Field, create_model
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, create_model
 
 from ..core.methods import METHODS
 
@@ -43,6 +43,17 @@ class Program:
     params_model: type = None
     presets: dict = field(default_factory=dict)
 
+    def choices_of(self, f):
+        if self.params_model is not None:
+            ann = self.params_model.model_fields[f.name].annotation
+            if typing.get_origin(ann) is typing.Literal:
+                return list(typing.get_args(ann))
+            args = [a for a in typing.get_args(ann) if a is not type(None)] or [ann]
+            for a in args:
+                if typing.get_origin(a) is typing.Literal:
+                    return list(typing.get_args(a))
+        return list(f.metadata["choices"]) if f.metadata.get("choices") else None
+
     @property
     def available(self) -> bool:
         return self.module is not None and self.params_cls is not None
@@ -61,7 +72,7 @@ class Program:
             out.append({
                 "name": f.name, "default": _json_safe(default), "unit": m.get("unit", ""),
                 "lo": m.get("lo"), "hi": m.get("hi"), "help": m.get("help", ""),
-                "choices": list(m["choices"]) if m.get("choices") else None,
+                "choices": self.choices_of(f),
                 "type": _kind(f),
             })
         return out
@@ -126,10 +137,46 @@ def _kind(f) -> str:
     return "any"
 
 
-def _pyd_field(f):
+# Text fields a model may read as a file path: in the web app they accept only the shipped names.
+# (No file path from a request reaches the filesystem.)
+def _rocket_motors(mod):
+    from ..motors import shipped_names
+
+    return tuple(shipped_names())
+
+
+def _boat_hulls(mod):
+    return tuple(getattr(mod, "HULL_PRESETS", ("seed",)))
+
+
+def _boat_seas(mod):
+    from ..data import read_csv
+
+    return tuple(dict.fromkeys(r["water"] for r in read_csv("waves.csv")))
+
+
+SAFE_CHOICES = {("rocket", "motor"): _rocket_motors, ("boat", "hull"): _boat_hulls, ("boat", "sea"): _boat_seas,
+                ("suspension", "road"): None, ("lander", "scenario_file"): None}
+NAME_PATTERN = r"^[A-Za-z0-9_+-][A-Za-z0-9 _.+-]{0,63}$"
+FILE_SUFFIXES = (".csv", ".eng", ".rse", ".toml", ".json", ".txt", ".parquet", ".png", ".svg", ".py")
+
+
+def _safe_name(v):
+    if v is None:
+        return v
+    low = v.lower()
+    if ".." in v or low.endswith(FILE_SUFFIXES):
+        raise ValueError("a name, not a file (the web app reads no files named in a request)")
+    return v
+
+
+def _pyd_field(f, choices=None):
     """(annotation, Field) for one Params field."""
     m = f.metadata
     kind = _kind(f)
+    if choices is not None:
+        m = {**m, "choices": tuple(choices)}
+        kind = "choice"
     optional = "None" in _annotation_text(f) or f.default is None
     kw = {"description": (m.get("help", "") + (f" [{m['unit']}]" if m.get("unit") else "")).strip()}
     if kind in ("float", "int"):
@@ -140,6 +187,7 @@ def _pyd_field(f):
             kw["lt" if m.get("hi_open") else "le"] = hi
     if kind == "choice":
         choices = tuple(m["choices"])
+        kw["description"] += " (one of " + ", ".join(map(str, choices)) + ")"
         ann = typing.Literal[choices] if all(isinstance(c, (str, int, bool)) for c in choices) else typing.Any
     elif kind == "float":
         ann = float
@@ -149,11 +197,12 @@ def _pyd_field(f):
     elif kind == "bool":
         ann = bool
     elif kind == "str":
-        ann = typing.Annotated[str, Field(max_length=200)]
+        ann = typing.Annotated[str, Field(max_length=64, pattern=NAME_PATTERN), AfterValidator(_safe_name)]
     elif kind == "list":
-        ann = typing.Annotated[list[typing.Union[float, str]], Field(max_length=1000)]
+        ann = typing.Annotated[list[typing.Union[float, typing.Annotated[str, Field(max_length=64, pattern=NAME_PATTERN),
+                                                                           AfterValidator(_safe_name)]]], Field(max_length=1000)]
     else:
-        ann = typing.Union[float, int, str, bool, None]
+        ann = typing.Union[float, int, bool, None]
     if optional:
         ann = typing.Optional[ann]
     default = f.default if f.default is not dataclasses.MISSING else None
@@ -168,7 +217,19 @@ def _pyd_field(f):
 def build_models(prog: Program):
     """Make the pydantic params model and the run-request model for a program."""
     cls = prog.params_cls
-    fields = {f.name: _pyd_field(f) for f in dataclasses.fields(cls) if f.metadata}
+    fields = {}
+    for f in dataclasses.fields(cls):
+        if not f.metadata:
+            continue
+        key = (prog.name, f.name)
+        choices = None
+        if key in SAFE_CHOICES:
+            fn = SAFE_CHOICES[key]
+            try:
+                choices = fn(prog.module) if fn is not None else (f.default,) if isinstance(f.default, str) else None
+            except Exception:
+                choices = (f.default,) if isinstance(f.default, str) else None
+        fields[f.name] = _pyd_field(f, choices)
     base = prog.name.capitalize()
     forbid = ConfigDict(extra="forbid")
     params_model = create_model(f"{base}Params", __config__=forbid, __doc__=(cls.__doc__ or "").strip()[:500], **fields)
@@ -192,6 +253,8 @@ class StudyRequest(BaseModel):
     metrics: list[str] = Field(default_factory=list, max_length=20, description="summary keys to collect (default: all)")
     method: typing.Optional[typing.Literal[tuple(METHODS)]] = None
     dt: typing.Optional[float] = Field(None, gt=0, le=10, allow_inf_nan=False)
+    mode: typing.Literal["grid", "rao"] = Field("grid", description="grid: the run summary per point; rao (boat): "
+                                                "the model's response amplitude per wave period (the grid needs period_s)")
 
 
 def load(prog: Program) -> Program:

@@ -61,7 +61,7 @@ def run(prog: Program, params, method=None, dt=None):
 
 
 def summary_of(res) -> dict:
-    return _clean(dict(res.summary))
+    return jsonable(dict(res.summary))
 
 
 def downsample_index(n: int, limit: int = MAX_POINTS) -> np.ndarray:
@@ -81,9 +81,24 @@ def events_of(res) -> list:
     return _clean([e.as_dict() for e in res.events])
 
 
+def jsonable(obj):
+    """JSON-safe: numbers cleaned, containers walked, anything else as its text."""
+    obj = _clean(obj)
+    if isinstance(obj, dict):
+        return {str(k): jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [jsonable(v) for v in obj]
+    if isinstance(obj, (int, float, str, bool)) or obj is None:
+        return obj
+    if hasattr(obj, "tolist"):
+        return jsonable(obj.tolist())
+    return str(obj)
+
+
 def run_payload(prog: Program, res, limit: int = MAX_POINTS) -> dict:
+    meta = {k: v for k, v in dict(res.meta).items() if isinstance(v, (int, float, str, bool, list, tuple, dict)) or v is None}
     return {"program": prog.name, "summary": summary_of(res), "events": events_of(res),
-            "trajectory": trajectory(res, limit), "meta": _clean(dict(res.meta))}
+            "trajectory": trajectory(res, limit), "meta": jsonable(meta)}
 
 
 def to_csv(res) -> str:

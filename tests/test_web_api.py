@@ -1,0 +1,392 @@
+"""The web app's JSON API and lander socket, in-process (fastapi TestClient)."""
+
+import importlib
+import json
+import math
+import sys
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("fastapi")
+from fastapi.testclient import TestClient  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).parent))
+import web_standin  # noqa: E402
+
+from motionsim.web import create_app  # noqa: E402
+from motionsim.web.programs import MAX_STUDY_RUNS  # noqa: E402
+
+
+def has(mod):
+    try:
+        importlib.import_module(mod)
+        return True
+    except ModuleNotFoundError:
+        return False
+
+
+HAS_ROCKET = has("motionsim.models.rocket")
+HAS_BOAT = has("motionsim.models.boat")
+HAS_LANDER = has("motionsim.models.lander")
+
+
+@pytest.fixture(scope="module")
+def client():
+    with TestClient(create_app()) as c:
+        yield c
+
+
+@pytest.fixture(scope="module")
+def standin_client():
+    with TestClient(create_app(lander_module=web_standin, logbook=None, lander_time_scale=10.0)) as c:
+        yield c
+
+
+def available(client):
+    return [p["name"] for p in client.get("/api/programs").json()["programs"] if p["available"]]
+
+
+def detail_fields(r):
+    return [d.get("field") for d in r.json()["detail"]]
+
+
+# ---------------------------------------------------------------- pages and static files
+@pytest.mark.parametrize("path", ["/", "/lander", "/evel", "/suspension", "/rocket", "/boat", "/study/rocket",
+                                  "/study/suspension", "/study/boat", "/reference"])
+def test_pages_are_served(client, path):
+    r = client.get(path)
+    assert r.status_code == 200
+    assert "<!doctype html>" in r.text.lower()
+    for src in [s.split('"')[0] for s in r.text.split('src="')[1:]]:
+        assert client.get(src).status_code == 200, src
+
+
+def test_plotly_comes_from_the_installed_package(client):
+    from plotly.offline import get_plotlyjs_version
+
+    r = client.get("/static/plotly.min.js")
+    assert r.status_code == 200
+    assert r.headers["content-type"].startswith("text/javascript")
+    assert len(r.content) > 1_000_000
+    assert f"plotly.js v{get_plotlyjs_version()}" in r.text[:400]  # the bundled plotly.js banner
+
+
+def test_no_page_loads_anything_from_the_internet(client):
+    for name in (Path(__file__).parents[1] / "src/motionsim/web/static").iterdir():
+        if name.suffix in (".html", ".js", ".css"):
+            text = name.read_text()
+            assert "http://" not in text and "https://" not in text, name
+
+
+# ---------------------------------------------------------------- programs and parameters
+def test_programs_lists_the_five_and_their_parameters(client):
+    data = client.get("/api/programs").json()
+    names = [p["name"] for p in data["programs"]]
+    assert names[:5] == ["lander", "jump", "suspension", "rocket", "boat"]
+    ref = next(p for p in data["programs"] if p["name"] == "reference")
+    assert ref["available"]
+    k = next(q for q in ref["params"] if q["name"] == "k")
+    assert k["lo"] == 0 and k["unit"] == "1/s^2"
+
+
+def test_params_endpoint_matches_the_dataclass(client):
+    from motionsim.models.reference import ReferenceParams
+
+    for name in available(client):
+        if name == "lander":
+            continue
+        d = client.get(f"/api/{name}/params").json()
+        assert d["schema"]["additionalProperties"] is False
+    d = client.get("/api/reference/params").json()
+    assert [(q["name"], q["default"], q["unit"], q["help"]) for q in d["params"]] == [tuple(x) for x in ReferenceParams.describe()]
+
+
+def test_openapi_schema_describes_every_run_request(client):
+    spec = client.get("/openapi.json").json()
+    for name in available(client):
+        if name == "lander":
+            continue
+        assert f"/api/{name}/run" in spec["paths"]
+        body = spec["paths"][f"/api/{name}/run"]["post"]["requestBody"]["content"]["application/json"]["schema"]
+        ref = body["$ref"].split("/")[-1]
+        assert spec["components"]["schemas"][ref]["additionalProperties"] is False
+    assert "/api/lander/options" in spec["paths"]
+
+
+# ---------------------------------------------------------------- runs: the closed form, the same summary as the CLI
+def test_reference_run_lands_where_the_closed_form_says(client):
+    r = client.post("/api/reference/run", json={"params": {"f": -9.8, "x0": 100, "ground": 0}, "method": "rk4", "dt": 0.01})
+    assert r.status_code == 200
+    d = r.json()
+    ev = next(e for e in d["events"] if e["name"] == "ground")
+    assert ev["t"] == pytest.approx(math.sqrt(2 * 100 / 9.8), rel=1e-9)
+    assert d["summary"] == {"method": "rk4", "dt_s": 0.01}
+    assert d["trajectory"]["units"]["x"] == "m"
+    assert len(d["trajectory"]["t"]) == len(d["trajectory"]["columns"]["x"])
+
+
+def test_trajectory_is_downsampled_but_csv_is_complete(client):
+    body = {"params": {"k": 1.0, "x0": 1.0, "t_end": 100.0}, "method": "rk4", "dt": 0.01}
+    d = client.post("/api/reference/run", json=body).json()
+    assert d["trajectory"]["n_points"] == 10001
+    assert len(d["trajectory"]["t"]) <= 4000
+    r = client.post("/api/reference/csv", json=body)
+    assert r.status_code == 200 and r.headers["content-type"].startswith("text/csv")
+    lines = r.text.strip().splitlines()
+    assert lines[0] == "t_s,x_m,v_m/s,energy_J/kg"
+    assert len(lines) == 10002
+    t, x = map(float, lines[-1].split(",")[:2])
+    assert x == pytest.approx(math.cos(t), abs=1e-6)
+
+
+@pytest.mark.skipif(not HAS_ROCKET, reason="the rocket model has not landed in this branch yet")
+def test_rocket_summary_equals_the_cli_json(client, run_cli):
+    rc, out, err = run_cli("rocket", "--motor", "Estes_C6", "--wind", "3", "--json") if has("motionsim.cli.rocket") else (None, "", "")
+    r = client.post("/api/rocket/summary", json={"params": {"motor": "Estes_C6", "wind_mps": 3}})
+    assert r.status_code == 200
+    from motionsim.models.rocket import RocketParams, run
+
+    direct = run(RocketParams(motor="Estes_C6", wind_mps=3)).summary
+    assert r.json()["apogee_m"] == pytest.approx(direct["apogee_m"], rel=1e-12)
+    if rc == 0:
+        cli = json.loads(out)
+        for k, v in r.json().items():
+            assert cli[k] == (pytest.approx(v, rel=1e-12) if isinstance(v, float) else v), k
+
+
+@pytest.mark.skipif(not HAS_BOAT, reason="the boat model has not landed in this branch yet")
+def test_boat_run_and_rao_study(client):
+    r = client.post("/api/boat/run", json={"params": {"hull": "deep-vee", "t_end": 10}})
+    assert r.status_code == 200, r.text
+    assert r.json()["summary"]["hull"] == "deep-vee"
+    r = client.post("/api/boat/study", json={"params": {"t_end": 10}, "grid": {"period_s": [6.0]}, "mode": "rao"})
+    assert r.status_code == 202, r.text
+    job = wait(client, r.json()["job"])
+    assert job["state"] == "done"
+    assert job["rows"][0]["summary"]["heave_rao"] == pytest.approx(1.0, abs=0.1)  # long waves: the boat follows
+
+
+# ---------------------------------------------------------------- bad input: 422 naming the field
+@pytest.mark.parametrize("body,field", [
+    ({"params": {"grond": 0}}, "grond"),                  # misspelt: refused, never run with the default
+    ({"params": {"k": -1}}, "k"),                          # below the accepted range
+    ({"params": {"k": "stiff"}}, "k"),                     # not a number
+    ({"params": {"t_end": 0}}, "t_end"),                   # open lower bound
+    ({"params": {}, "method": "magic"}, "method"),
+    ({"params": {}, "dt": -0.1}, "dt"),
+    ({"params": {}, "dt": 1e-7}, "dt"),                    # more steps than the server runs
+    ({"params": {}, "speed": 3}, "speed"),                 # unknown top-level field
+    ({"params": {"ground": 1e9, "x0": float("nan")}}, "x0"),
+])
+def test_bad_input_gets_422_naming_the_field(client, body, field):
+    r = client.post("/api/reference/run", content=json.dumps(body).replace("NaN", "NaN"),
+                    headers={"content-type": "application/json"})
+    assert r.status_code == 422, r.text
+    assert field in detail_fields(r)
+    assert any(field in d["msg"] for d in r.json()["detail"])
+
+
+def test_simulation_error_is_422_not_500(client):
+    r = client.post("/api/reference/run", json={"params": {"k": 1e8, "x0": 1, "t_end": 50}, "method": "euler", "dt": 0.001})
+    assert r.status_code == 422
+    assert detail_fields(r) == ["simulation"]
+
+
+def test_body_size_limit(client):
+    r = client.post("/api/reference/run", content=b'{"params": {}, "x": "' + b"a" * 100_000 + b'"}',
+                    headers={"content-type": "application/json"})
+    assert r.status_code == 413
+
+
+def test_not_json_is_422(client):
+    r = client.post("/api/reference/run", content=b"{oops", headers={"content-type": "application/json"})
+    assert r.status_code == 422
+
+
+@pytest.mark.skipif(not HAS_ROCKET, reason="the rocket model has not landed in this branch yet")
+@pytest.mark.parametrize("motor", ["/etc/passwd", "../../motors/Estes_C6.eng", "Estes_C6.eng", "x:y"])
+def test_no_file_path_reaches_the_filesystem(client, motor):
+    r = client.post("/api/rocket/run", json={"params": {"motor": motor}})
+    assert r.status_code == 422
+    assert detail_fields(r) == ["motor"]
+
+
+@pytest.mark.skipif(not HAS_BOAT, reason="the boat model has not landed in this branch yet")
+def test_boat_hull_file_refused(client):
+    r = client.post("/api/boat/run", json={"params": {"hull": "/tmp/hull.csv"}})
+    assert r.status_code == 422 and detail_fields(r) == ["hull"]
+
+
+# ---------------------------------------------------------------- studies with progress
+def wait(client, job_id, polls=2000):
+    import time
+
+    for _ in range(polls):
+        j = client.get(f"/api/jobs/{job_id}").json()
+        if j["state"] not in ("queued", "running"):
+            return j
+        time.sleep(0.02)
+    raise AssertionError("study did not finish")
+
+
+def test_study_runs_the_grid_with_progress(client):
+    r = client.post("/api/reference/study", json={"params": {"f": -9.8, "ground": 0}, "grid": {"x0": [5, 20, 80]},
+                                                  "method": "rk4", "dt": 0.01})
+    assert r.status_code == 202
+    job = wait(client, r.json()["job"])
+    assert job["state"] == "done" and job["done"] == job["total"] == 3
+    assert [row["point"]["x0"] for row in job["rows"]] == [5, 20, 80]
+
+
+@pytest.mark.parametrize("grid,field", [({"x9": [1]}, "grid.x9"), ({"x0": []}, "grid.x0"),
+                                        ({"x0": list(range(MAX_STUDY_RUNS + 1))}, "grid"), ({"k": [1, -1]}, "grid.k")])
+def test_study_bad_grid(client, grid, field):
+    r = client.post("/api/reference/study", json={"grid": grid})
+    assert r.status_code == 422
+    assert field in detail_fields(r)
+
+
+def test_unknown_job_is_404(client):
+    assert client.get("/api/jobs/" + "0" * 32).status_code == 404
+    assert client.delete("/api/jobs/nope").status_code == 404
+
+
+def test_preview(client):
+    d = client.get("/api/reference/preview").json()
+    assert len(d["trajectory"]["t"]) <= 300
+
+
+# ---------------------------------------------------------------- the lander socket (protocol, with a stand-in session)
+def frames_until(ws, kind, limit=5000):
+    seen = []
+    for _ in range(limit):
+        m = ws.receive_json()
+        seen.append(m)
+        if m["type"] == kind:
+            return m, seen
+    raise AssertionError(f"no {kind}")
+
+
+def test_socket_flight_inputs_and_verdict(standin_client):
+    c = standin_client
+    assert c.get("/api/lander/options").json()["scenarios"] == ["short", "long"]
+    with c.websocket_connect("/ws/lander") as ws:
+        ws.send_json({"type": "start", "scenario": "short", "seed": 3})
+        started, _ = frames_until(ws, "started")
+        assert started["start"]["scenario"] == "short"
+        ws.send_json({"type": "input", "vertical": 0.5, "horizontal": -0.25})
+        state = None
+        for _ in range(200):
+            state = ws.receive_json()
+            if state["type"] == "state" and state["throttle_v"] == 0.5:
+                break
+        assert state["throttle_h"] == -0.25        # the latest input reached the session
+        ws.send_json({"type": "input", "vertical": 0.2, "horizontal": 0})
+        ws.send_json({"type": "input", "vertical": 0.0, "horizontal": 0})   # latest wins
+        verdict, seen = frames_until(ws, "verdict")
+        assert verdict["verdict"]["outcome"] in ("landed", "crashed")
+        assert verdict["history"]["t"][-1] > 0
+        ts = [m["sim_t"] for m in seen if m["type"] == "state"]
+        assert ts == sorted(ts)
+        steps = [m["steps"] for m in seen if m["type"] == "state"]
+        assert verdict["verdict"]["steps"] == steps[-1]
+        assert [m["throttle_v"] for m in seen if m["type"] == "state"][-1] == 0.0
+
+
+def test_socket_pause_stops_the_clock_and_reattach(standin_client):
+    c = standin_client
+    with c.websocket_connect("/ws/lander") as ws:
+        ws.send_json({"type": "start", "scenario": "long"})
+        started, _ = frames_until(ws, "started")
+        token = started["token"]
+        ws.send_json({"type": "pause"})
+        _, seen = frames_until(ws, "paused")
+        t_paused = [m for m in seen if m["type"] == "state"][-1]["sim_t"] if any(m["type"] == "state" for m in seen) else 0
+        ws.send_json({"type": "ping", "t": 1})
+        pong, seen = frames_until(ws, "pong")
+        assert all(m["type"] != "state" for m in seen)   # no physics while paused
+    # the socket dropped mid-flight: the flight is parked, paused, and comes back with its token
+    with c.websocket_connect("/ws/lander") as ws:
+        ws.send_json({"type": "reattach", "token": token})
+        again, _ = frames_until(ws, "started")
+        assert again["reattached"] and again["state"]["sim_t"] >= t_paused
+        frames_until(ws, "paused")
+        ws.send_json({"type": "resume"})
+        m, _ = frames_until(ws, "state")
+        assert m["sim_t"] >= again["state"]["sim_t"]
+
+
+@pytest.mark.parametrize("msg,field", [
+    ({"type": "start", "scenario": "moon-base"}, "scenario"),
+    ({"type": "start", "seed": -1}, "seed"),
+    ({"type": "launch"}, "type"),
+    ({"type": "reattach", "token": "x"}, "token"),
+])
+def test_socket_bad_messages_name_the_field(standin_client, msg, field):
+    with standin_client.websocket_connect("/ws/lander") as ws:
+        ws.send_json(msg)
+        err, _ = frames_until(ws, "error")
+        assert err["field"] == field
+
+
+def test_socket_bad_input_values(standin_client):
+    with standin_client.websocket_connect("/ws/lander") as ws:
+        ws.send_json({"type": "start"})
+        frames_until(ws, "started")
+        ws.send_json({"type": "input", "vertical": 2, "horizontal": 0})
+        err, _ = frames_until(ws, "error")
+        assert err["field"] == "vertical"
+        ws.send_text("x" * 5000)
+        err, _ = frames_until(ws, "error")
+        assert err["field"] == "message"
+
+
+def test_socket_rate_limit_closes_a_flood(standin_client):
+    from starlette.websockets import WebSocketDisconnect
+
+    with standin_client.websocket_connect("/ws/lander") as ws:
+        for _ in range(2000):
+            ws.send_json({"type": "ping"})
+        with pytest.raises(WebSocketDisconnect) as exc:
+            for _ in range(5000):
+                m = ws.receive_json()
+                if m["type"] == "error":
+                    assert m["field"] == "rate"
+        assert exc.value.code == 1008
+
+
+# ---------------------------------------------------------------- the real lander, flown by its autopilot
+@pytest.mark.skipif(not HAS_LANDER, reason="the lander model has not landed in this branch yet")
+def test_socket_lands_with_the_autopilot():
+    with TestClient(create_app(logbook=None, lander_time_scale=25.0)) as c:
+        with c.websocket_connect("/ws/lander") as ws:
+            ws.send_json({"type": "start", "seed": 11, "autopilot": True})
+            frames_until(ws, "started")
+            verdict, seen = frames_until(ws, "verdict", limit=100_000)
+    v = verdict["verdict"]
+    assert v.get("landed", v.get("outcome") in ("perfect", "good", "landed")), v
+    last = [m for m in seen if m["type"] == "state"][-1]
+    assert last["altitude_m"] < 4.5
+
+
+def test_lander_absent_is_reported():
+    with TestClient(create_app(lander_module=None, logbook=None)) as c:
+        if c.get("/api/lander/options").json()["available"]:
+            pytest.skip("the lander model is present")
+        with c.websocket_connect("/ws/lander") as ws:
+            assert ws.receive_json()["field"] == "lander"
+
+
+# ---------------------------------------------------------------- motionsim serve
+def test_serve_refuses_a_remote_host_without_the_flag(run_cli):
+    rc, out, err = run_cli("serve", "--host", "0.0.0.0")
+    assert rc == 2
+    assert "--allow-remote" in err
+
+
+def test_loopback_detection():
+    from motionsim.cli.serve import is_loopback
+
+    assert is_loopback("127.0.0.1") and is_loopback("::1") and is_loopback("localhost") and is_loopback("127.8.0.1")
+    assert not is_loopback("0.0.0.0") and not is_loopback("192.168.1.2") and not is_loopback("example.org")
