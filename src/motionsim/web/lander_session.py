@@ -449,6 +449,8 @@ async def serve_socket(ws, hub: LanderHub):
 
     try:
         await asyncio.gather(receiver(), stepper())
+    except asyncio.CancelledError:  # the server or the test client tore the connection down
+        pass
     finally:
         hub.live -= 1
         if flight is not None and not flight.finished:  # the socket dropped mid-flight: park it, paused
