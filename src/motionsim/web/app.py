@@ -115,8 +115,9 @@ def create_app(lander_module=None, logbook="default", include_reference=True, la
     lander_time_scale: simulated seconds per wall second of the real-time lander (1 in play; tests fly faster).
     """
     progs = discover(include_reference=include_reference)
-    if lander_module is None and progs["lander"].module is not None and hasattr(progs["lander"].module, "LanderSession"):
-        lander_module = progs["lander"].module
+    lm = progs["lander"].module
+    if lander_module is None and lm is not None and (hasattr(lm, "LanderSession") or hasattr(lm, "make_scenario")):
+        lander_module = lm
     if logbook == "default":
         logbook, _ = default_logbook(lander_module)
     @contextlib.asynccontextmanager

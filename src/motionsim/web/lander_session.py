@@ -93,8 +93,10 @@ class LanderAdapter:
 
     def __init__(self, module, scenario=None, body=None, difficulty=None, seed=None):
         self.module = module
-        cls = getattr(module, "LanderSession")
-        self.session = _call_with(cls, scenario=scenario, body=body, difficulty=difficulty, seed=seed)
+        if hasattr(module, "LanderSession"):
+            self.session = _call_with(module.LanderSession, scenario=scenario, body=body, difficulty=difficulty, seed=seed)
+        else:
+            self.session = StepperLander(module, scenario=scenario, body=body, difficulty=difficulty, seed=seed)
         self._autopilot = None
         self.inputs = (0.0, 0.0)
 
@@ -110,6 +112,11 @@ class LanderAdapter:
         diff = getattr(module, "DIFFICULTIES", None)
         if diff and "difficulties" not in opts:
             opts["difficulties"] = list(diff)
+        if "difficulties" not in opts and not hasattr(module, "LanderSession"):
+            opts["difficulties"] = list(DIFFICULTY_SAFETY)
+            opts.setdefault("default_difficulty", "normal")
+        if "bodies" not in opts and callable(getattr(module, "bodies", None)):
+            opts["bodies"] = list(module.bodies())
         if "bodies" not in opts:
             try:
                 from ..data import read_csv
@@ -152,6 +159,14 @@ class LanderAdapter:
             return dict(fn())
         return {}
 
+    def set_autopilot(self, on: bool) -> bool:
+        """Hand the controls to the model's own autopilot if it has one inside its physics; True if so."""
+        fn = getattr(self.session, "set_autopilot", None)
+        if callable(fn):
+            fn(bool(on))
+            return True
+        return False
+
     def autopilot_input(self):
         """The model's guidance law for the current state, as (vertical, horizontal)."""
         s = self.session
@@ -179,6 +194,85 @@ class LanderAdapter:
         raise InputError("autopilot", True, "a lander model with an autopilot")
 
 
+DIFFICULTY_SAFETY = {"easy": 2.0, "normal": 1.3, "hard": 1.0}   # fuel margin of the random start (--safety)
+
+
+class StepperLander:
+    """A session over the lander model's own compiled step (core.realtime.Stepper), for a lander
+    module that gives ``make_scenario``, ``MODEL`` and ``flight_summary`` but no ``LanderSession``."""
+
+    def __init__(self, module, scenario=None, body=None, difficulty=None, seed=None):
+        from ..core.realtime import Stepper
+
+        self.m = module
+        safety = DIFFICULTY_SAFETY.get(difficulty or "normal", 1.3)
+        if seed is None:
+            import random
+
+            seed = random.randrange(2**31)
+        self.prm = module.make_scenario(scenario or "fair", seed=seed, safety=safety, body=body)
+        self.stepper = Stepper(module.MODEL, module.MODEL.pack(self.prm, PHYSICS_DT), method="semi-implicit-euler", dt=PHYSICS_DT)
+        self.prev = self.stepper.y.copy()
+        self.touch = None
+        self.done = False
+        self.inputs = (0.0, 0.0)
+
+    def set_input(self, vertical, horizontal):
+        p = self.stepper.p
+        p[self.m.THR_V] = vertical
+        p[self.m.THR_H] = horizontal
+        self.inputs = (vertical, horizontal)
+
+    def set_autopilot(self, on: bool):
+        self.stepper.p[self.m.AUTO] = 1.0 if on else 0.0
+
+    def step(self):
+        if self.done:
+            return
+        st = self.stepper
+        self.prev[:] = st.y
+        t0 = st.t
+        crossed = st.step()
+        if "touchdown" in crossed:
+            land = self.prm.land_alt_m
+            a0, a1 = self.prev[0], st.y[0]
+            f = (a0 - land) / (a0 - a1) if a0 != a1 else 1.0
+            y = self.prev + f * (st.y - self.prev)          # the state where the altitude crossed the line
+            self.touch = (t0 + f * st.dt, y)
+            self.done = True
+        elif st.t >= self.prm.t_end_s:
+            self.done = True
+
+    def _dict(self, y):
+        names = [v.name for v in self.m.MODEL.state_vars]
+        return {n: float(y[i]) for i, n in enumerate(names)}
+
+    def state(self) -> dict:
+        st = self.stepper
+        y = self.touch[1] if self.touch else st.y
+        d = self._dict(y)
+        dry = self.prm.dry_kg
+        fuel = max(0.0, d["mass"] - dry)
+        uv, uh = self.m.throttles(y, st.p)
+        q = self.prm.burn_rate
+        hover = fuel / (q * d["mass"] * self.prm.gravity_mps2) if q > 0 else None
+        return {"t": self.touch[0] if self.touch else st.t, "altitude_m": d["altitude"], "range_m": d["range"],
+                "vspeed_mps": d["vspeed"], "hspeed_mps": d["hspeed"], "mass_kg": d["mass"], "fuel_kg": fuel,
+                "fuel_frac": fuel / self.prm.fuel_kg if self.prm.fuel_kg > 0 else 0.0, "hover_s": hover,
+                "throttle_v": float(uv), "throttle_h": float(uh), "max_thrust_n": self.prm.max_thrust_n,
+                "gravity_mps2": self.prm.gravity_mps2, "low_fuel": bool(hover is not None and hover < 10.0)}
+
+    def result(self) -> dict:
+        if self.touch:
+            return self.m.flight_summary(self.prm, self._dict(self.touch[1]), self.touch[0], touched=True)
+        return self.m.flight_summary(self.prm, self._dict(self.stepper.y), self.stepper.t, touched=False)
+
+    def info(self) -> dict:
+        return {"scenario": self.prm.scenario, "seed": self.prm.seed, "body": self.prm.body,
+                "gravity_mps2": self.prm.gravity_mps2, "mass_kg": self.prm.mass_kg, "fuel_kg": self.prm.fuel_kg,
+                "max_thrust_n": self.prm.max_thrust_n, "altitude_m": self.prm.altitude_m}
+
+
 def clamp(x, lo, hi):
     return lo if x < lo else hi if x > hi else x
 
@@ -194,14 +288,34 @@ class Flight:
         self.pacer.pause()
         self.vertical = 0.0
         self.horizontal = 0.0
-        self.autopilot = bool(autopilot)
         self.steps = 0
+        self._native_ap = False
+        self.autopilot = bool(autopilot)
         self.history = {k: [] for k in ("t", "altitude_m", "range_m", "vspeed_mps", "hspeed_mps", "fuel_kg",
                                           "throttle_v", "throttle_h")}
         self.frames = []          # replay: (t, altitude, range, throttle_v, throttle_h) at 20 Hz
         self.start = start or {}
         self.parked_at = None
         self.finished = False
+
+    @property
+    def autopilot(self):
+        return self._autopilot
+
+    @autopilot.setter
+    def autopilot(self, on):
+        self._autopilot = bool(on)
+        self._native_ap = self.adapter.set_autopilot(self._autopilot) and self._autopilot
+
+    def _inputs(self):
+        a = self.adapter
+        if self._native_ap:
+            return
+        if self._autopilot:
+            v, h = a.autopilot_input()
+            a.set_input(clamp(float(v), 0.0, 1.0), clamp(float(h), -1.0, 1.0))
+        else:
+            a.set_input(self.vertical, self.horizontal)
 
     def set_input(self, vertical, horizontal):
         self.vertical = clamp(float(vertical), 0.0, 1.0)
@@ -213,11 +327,7 @@ class Flight:
         for _ in range(n):
             if a.done:
                 break
-            if self.autopilot:
-                v, h = a.autopilot_input()
-                a.set_input(clamp(float(v), 0.0, 1.0), clamp(float(h), -1.0, 1.0))
-            else:
-                a.set_input(self.vertical, self.horizontal)
+            self._inputs()
             a.step()
             self.pacer.advance()
             self.steps += 1
@@ -231,11 +341,7 @@ class Flight:
         """Fly to the end as fast as the computer allows (previews and tests; no pacing)."""
         a = self.adapter
         while not a.done and self.steps < max_steps:
-            if self.autopilot:
-                v, h = a.autopilot_input()
-                a.set_input(clamp(float(v), 0.0, 1.0), clamp(float(h), -1.0, 1.0))
-            else:
-                a.set_input(self.vertical, self.horizontal)
+            self._inputs()
             a.step()
             self.steps += 1
             if self.steps % HISTORY_EVERY == 0 or a.done:
