@@ -6,8 +6,9 @@ ms.buildForm = function (form, params) {
     let input;
     if (p.choices) {
       input = ms.el("select", { name: p.name });
+      if (p.default === null) input.append(ms.el("option", { value: "", text: "(none)" }));
       for (const c of p.choices) input.append(ms.el("option", { value: String(c), text: String(c) }));
-      if (p.default !== null) input.value = String(p.default);
+      input.value = p.default === null ? "" : String(p.default);
     } else if (p.type === "bool") {
       input = ms.el("input", { type: "checkbox", name: p.name, checked: !!p.default });
     } else if (p.type === "float" || p.type === "int") {
@@ -28,6 +29,7 @@ ms.readForm = function (form, params) {
     if (!input) continue;
     const kind = input.dataset.kind;
     if (kind === "bool") out[p.name] = input.checked;
+    else if (kind === "choice" && input.value === "" && p.default === null) out[p.name] = null;
     else if (kind === "choice") { const c = p.choices.find(c => String(c) === input.value); out[p.name] = c === undefined ? input.value : c; }
     else if (kind === "float" || kind === "int") { if (input.value === "") { if (p.default === null) out[p.name] = null; } else out[p.name] = Number(input.value); }
     else if (kind === "list") out[p.name] = input.value.split(",").map(s => s.trim()).filter(Boolean).map(s => isNaN(Number(s)) ? s : Number(s));

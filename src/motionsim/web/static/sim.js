@@ -35,6 +35,7 @@
       const data = await ms.api(`/api/${name}/run`, body);
       data.params = body.params;
       last = data;
+      window.simRuns = (window.simRuns || 0) + 1; document.body.dataset.runs = window.simRuns;
       ms.markErrors(form, null);
       ms.figures($("figures"), data.summary);
       $("csv").disabled = false; $("replay").disabled = false;

@@ -1,0 +1,226 @@
+"""The web app in a real browser: Debian's chromium driven by Playwright (headless, no browser download).
+
+Each page loads without console errors; a rocket run shows a plot and the apogee; the lander is
+flown by a scripted keyboard and by a stubbed navigator.getGamepads until a verdict appears.
+Screenshots go to artifacts/ (gitignored).
+"""
+
+import importlib
+import shutil
+import socket
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+pytestmark = pytest.mark.browser
+
+ROOT = Path(__file__).resolve().parents[1]
+ART = ROOT / "artifacts"
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
+        "--disable-sync", "--no-first-run", "--disable-quic"]
+TIME_SCALE = 20.0   # the test server's lander runs 20 simulated seconds per wall second (pacing unchanged otherwise)
+
+
+def has(mod):
+    try:
+        importlib.import_module(mod)
+        return True
+    except ModuleNotFoundError:
+        return False
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def server():
+    uvicorn = pytest.importorskip("uvicorn")
+    from motionsim.web import create_app
+
+    port = free_port()
+    app = create_app(logbook=None, lander_time_scale=TIME_SCALE)
+    srv = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning"))
+    th = threading.Thread(target=srv.run, daemon=True)
+    th.start()
+    for _ in range(400):
+        if srv.started:
+            break
+        time.sleep(0.05)
+    assert srv.started, "uvicorn did not start"
+    yield f"http://127.0.0.1:{port}"
+    srv.should_exit = True
+    th.join(10)
+
+
+@pytest.fixture(scope="module")
+def browser():
+    if CHROMIUM is None:
+        pytest.skip("chromium is not installed (apt-get install chromium); browser tests need it")
+    sync_api = pytest.importorskip("playwright.sync_api")
+    with sync_api.sync_playwright() as pw:
+        b = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
+        yield b
+        b.close()
+
+
+@pytest.fixture
+def page(browser):
+    ctx = browser.new_context(viewport={"width": 1360, "height": 900})
+    pg = ctx.new_page()
+    pg.errors = []
+    pg.on("console", lambda m: pg.errors.append(f"console.{m.type}: {m.text}") if m.type == "error" else None)
+    pg.on("pageerror", lambda e: pg.errors.append(f"pageerror: {e}"))
+    yield pg
+    ctx.close()
+
+
+def shot(pg, name):
+    ART.mkdir(exist_ok=True)
+    pg.screenshot(path=str(ART / f"{name}.png"))
+
+
+PAGES = ["/", "/lander", "/evel", "/suspension", "/rocket", "/boat", "/study/suspension", "/study/rocket", "/study/boat", "/reference"]
+
+
+@pytest.mark.parametrize("path", PAGES)
+def test_page_loads_without_console_errors(server, page, path):
+    page.goto(server + path, wait_until="load")
+    page.wait_for_load_state("networkidle")
+    page.wait_for_timeout(300)   # let the first animation frames run
+    assert page.title().startswith("motionsim")
+    shot(page, "page" + path.replace("/", "_"))
+    assert page.errors == []
+
+
+@pytest.mark.skipif(not has("motionsim.models.rocket"), reason="the rocket model has not landed in this branch yet")
+def test_rocket_run_shows_a_plot_and_the_apogee(server, page):
+    page.goto(server + "/rocket", wait_until="networkidle")
+    page.wait_for_function("window.simRuns >= 1")   # the page's first run (defaults) is done
+    page.select_option("select[name=motor]", "Estes_C6")
+    page.fill("input[name=wind_mps]", "4")
+    page.click("#run")
+    page.wait_for_function("window.simRuns >= 2", timeout=60_000)
+    apogee = page.locator('.figure[data-key="apogee_m"] .v')
+    value = float(apogee.text_content())
+    from motionsim.models.rocket import RocketParams, run
+
+    assert value == pytest.approx(run(RocketParams(motor="Estes_C6", wind_mps=4)).summary["apogee_m"], abs=0.1)
+    page.locator("#plot .main-svg").first.wait_for(timeout=20_000)
+    assert page.locator("#plot .scatterlayer .trace").count() >= 1
+    page.wait_for_timeout(1500)
+    shot(page, "rocket_run")
+    assert page.errors == []
+
+
+def test_bad_value_is_named_on_the_form(server, page):
+    page.goto(server + "/reference", wait_until="networkidle")
+    page.fill("input[name=k]", "-3")
+    page.click("#run")
+    page.wait_for_function("document.getElementById('error').textContent.includes('k')")
+    assert "bad" in page.get_attribute("input[name=k]", "class")
+
+
+needs_lander = pytest.mark.skipif(not has("motionsim.models.lander"), reason="the lander model has not landed in this branch yet")
+
+
+def hud_throttle(page):
+    return int(page.text_content("#hud-throttle").strip().rstrip("%").strip())
+
+
+@needs_lander
+def test_lander_flown_by_keyboard_until_a_verdict(server, page):
+    page.goto(server + "/lander", wait_until="networkidle")
+    page.wait_for_function("document.getElementById('conn').textContent === 'connected'")
+    page.select_option("#scenario", "fair")
+    page.fill("#seed", "5")
+    page.evaluate("document.activeElement.blur()")   # keys go to the page, not the seed box
+    page.keyboard.press("Enter")     # start
+    page.wait_for_function("window.landerDebug.frames > 5")
+    page.keyboard.down("KeyW")       # hold to ramp the throttle up (by event.code)
+    page.wait_for_timeout(600)
+    page.keyboard.up("KeyW")
+    page.wait_for_timeout(150)
+    thr = hud_throttle(page)
+    assert 20 <= thr <= 100
+    page.keyboard.down("ArrowLeft")  # side thrust while held
+    page.wait_for_timeout(300)
+    side = int(page.text_content("#hud-side").strip().rstrip("%").strip())
+    page.keyboard.up("ArrowLeft")
+    assert side > 0                  # left pushes left: positive
+    page.keyboard.press("KeyX")      # cut the engine: the LEM falls to a verdict
+    page.wait_for_timeout(200)
+    assert hud_throttle(page) == 0
+    shot(page, "lander_flight_keyboard")
+    page.wait_for_selector("#verdict-title", timeout=120_000)
+    title = page.text_content("#verdict-title")
+    assert title.strip()
+    assert page.text_content("#score").startswith("score")
+    page.locator("#graphs .main-svg").first.wait_for(timeout=10_000)
+    shot(page, "lander_verdict_keyboard")
+    assert page.errors == []
+
+
+GAMEPAD_STUB = """
+(() => {
+  const buttons = Array.from({length: 17}, () => ({pressed: false, touched: false, value: 0}));
+  window.__pad = {id: 'Stub pad (STANDARD GAMEPAD)', index: 0, connected: true, mapping: 'standard', timestamp: 0,
+                  axes: [0, 0, 0, 0], buttons};
+  navigator.getGamepads = () => [window.__pad, null, null, null];
+})();
+"""
+
+
+@needs_lander
+def test_lander_flown_by_a_stubbed_gamepad_until_a_verdict(server, page):
+    page.add_init_script(GAMEPAD_STUB)
+    page.goto(server + "/lander", wait_until="networkidle")
+    page.wait_for_function("document.getElementById('conn').textContent === 'connected'")
+    assert page.is_visible("#pad-prompt")              # "press a button to connect"
+    page.select_option("#scenario", "fair")
+    page.fill("#seed", "9")
+    page.evaluate("window.__pad.buttons[0].pressed = true; window.__pad.buttons[0].value = 1")
+    page.wait_for_function("document.getElementById('pad-prompt').classList.contains('hidden')")
+    page.evaluate("window.__pad.buttons[0].pressed = false; window.__pad.buttons[0].value = 0")
+    assert "Stub pad" in page.text_content("#pad-status")
+    page.evaluate("window.__pad.buttons[0].pressed = true; window.__pad.buttons[0].value = 1")   # a button starts the flight
+    page.wait_for_function("window.landerDebug.frames > 5")
+    page.evaluate("window.__pad.buttons[0].pressed = false; window.__pad.buttons[0].value = 0")
+    page.evaluate("window.__pad.buttons[7].value = 0.6; window.__pad.axes[0] = 0.08")   # trigger 60 %, stick inside the dead zone
+    page.wait_for_function("window.landerDebug.latest && Math.abs(window.landerDebug.latest.throttle_v - 0.6) < 1e-9")
+    assert hud_throttle(page) == 60
+    assert page.text_content("#hud-side").strip() == "0 %"
+    page.evaluate("window.__pad.axes[0] = 1.0")     # stick fully right: thrust toward the right (negative)
+    page.wait_for_function("window.landerDebug.latest && window.landerDebug.latest.throttle_h === -1")
+    page.evaluate("window.__pad.axes[0] = 0; window.__pad.buttons[7].value = 0")
+    page.wait_for_function("window.landerDebug.latest && window.landerDebug.latest.throttle_v === 0")
+    page.wait_for_selector("#verdict-title", timeout=120_000)
+    assert page.text_content("#score").startswith("score")
+    shot(page, "lander_verdict_gamepad")
+    assert page.errors == []
+
+
+@needs_lander
+def test_lander_autopilot_and_replay(server, page):
+    page.goto(server + "/lander", wait_until="networkidle")
+    page.wait_for_function("document.getElementById('conn').textContent === 'connected'")
+    page.check("#autopilot")
+    page.fill("#seed", "11")
+    page.click("#start")
+    page.wait_for_selector("#verdict-title", timeout=120_000)
+    assert page.text_content("#verdict-title").strip() in ("perfect", "good")
+    page.keyboard.press("KeyR")   # replay: the recorded flight drawn again
+    page.wait_for_function("document.getElementById('overlay').classList.contains('hidden')")
+    page.wait_for_timeout(500)
+    shot(page, "lander_replay")
+    assert page.errors == []
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(pytest.main([__file__, "-v"]))
