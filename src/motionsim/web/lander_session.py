@@ -139,6 +139,8 @@ class LanderAdapter:
         return bool(d() if callable(d) else d)
 
     def state(self) -> dict:
+        if isinstance(self.session, StepperLander):  # already in the browser's names
+            return self.session.state()
         s = normalise_state(dict(self.session.state()))
         s.setdefault("throttle_v", self.inputs[0])
         s.setdefault("throttle_h", self.inputs[1])
@@ -213,6 +215,8 @@ class StepperLander:
         self.prm = module.make_scenario(scenario or "fair", seed=seed, safety=safety, body=body)
         self.stepper = Stepper(module.MODEL, module.MODEL.pack(self.prm, PHYSICS_DT), method="semi-implicit-euler", dt=PHYSICS_DT)
         self.prev = self.stepper.y.copy()
+        self._names = [v.name for v in module.MODEL.state_vars]
+        self._dry, self._q, self._g, self._fuel0 = self.prm.dry_kg, self.prm.burn_rate, self.prm.gravity_mps2, self.prm.fuel_kg
         self.touch = None
         self.done = False
         self.inputs = (0.0, 0.0)
@@ -244,23 +248,22 @@ class StepperLander:
             self.done = True
 
     def _dict(self, y):
-        names = [v.name for v in self.m.MODEL.state_vars]
-        return {n: float(y[i]) for i, n in enumerate(names)}
+        return {n: float(y[i]) for i, n in enumerate(self._names)}
 
     def state(self) -> dict:
         st = self.stepper
         y = self.touch[1] if self.touch else st.y
-        d = self._dict(y)
-        dry = self.prm.dry_kg
-        fuel = max(0.0, d["mass"] - dry)
-        uv, uh = self.m.throttles(y, st.p)
-        q = self.prm.burn_rate
-        hover = fuel / (q * d["mass"] * self.prm.gravity_mps2) if q > 0 else None
-        return {"t": self.touch[0] if self.touch else st.t, "altitude_m": d["altitude"], "range_m": d["range"],
-                "vspeed_mps": d["vspeed"], "hspeed_mps": d["hspeed"], "mass_kg": d["mass"], "fuel_kg": fuel,
-                "fuel_frac": fuel / self.prm.fuel_kg if self.prm.fuel_kg > 0 else 0.0, "hover_s": hover,
-                "throttle_v": float(uv), "throttle_h": float(uh), "max_thrust_n": self.prm.max_thrust_n,
-                "gravity_mps2": self.prm.gravity_mps2, "low_fuel": bool(hover is not None and hover < 10.0)}
+        alt, rng, vs, hs, mass = (float(v) for v in y[:5])
+        fuel = max(0.0, mass - self._dry)
+        if st.p[self.m.AUTO] > 0:
+            uv, uh = self.m.throttles(y, st.p)
+        else:
+            uv, uh = self.inputs
+        hover = fuel / (self._q * mass * self._g) if self._q > 0 else None
+        return {"t": self.touch[0] if self.touch else st.t, "altitude_m": alt, "range_m": rng,
+                "vspeed_mps": vs, "hspeed_mps": hs, "mass_kg": mass, "fuel_kg": fuel,
+                "fuel_frac": fuel / self._fuel0 if self._fuel0 > 0 else 0.0, "hover_s": hover,
+                "throttle_v": float(uv), "throttle_h": float(uh), "low_fuel": bool(hover is not None and hover < 10.0)}
 
     def result(self) -> dict:
         if self.touch:
@@ -376,6 +379,32 @@ class LanderHub:
         self.parked: dict[str, Flight] = {}
         self.live = 0
         self.logbook = logbook
+        self.ticks = set()
+        self.task = None
+
+    # one ticker for every connection: a wake-up every 20 ms sends all the frames due
+    def register(self, tick):
+        self.ticks.add(tick)
+        if self.task is None or self.task.done():
+            self.task = asyncio.get_running_loop().create_task(self._run())
+
+    def unregister(self, tick):
+        self.ticks.discard(tick)
+
+    async def _run(self):
+        next_frame = time.monotonic()
+        while self.ticks:
+            ticks = list(self.ticks)
+            results = await asyncio.gather(*(t() for t in ticks), return_exceptions=True)
+            for t, r in zip(ticks, results):
+                if isinstance(r, BaseException):  # a socket gone mid-send: that connection stops ticking
+                    self.ticks.discard(t)
+            next_frame += FRAME_DT
+            delay = next_frame - time.monotonic()
+            if delay < -0.1:  # far behind (a stall): resynchronise the frame clock
+                next_frame = time.monotonic()
+                delay = 0.0
+            await asyncio.sleep(delay if delay > 0 else 0)
 
     def expire(self):
         now = time.monotonic()
@@ -514,44 +543,36 @@ async def serve_socket(ws, hub: LanderHub):
             closed = True
             wake.set()
 
+    async def tick():
+        """One frame of this connection, run by the hub's shared 50 Hz ticker."""
+        f = flight
+        if closed or f is None or f.pacer.paused_at is not None or f.finished:
+            return
+        try:
+            f.advance_due()
+        except (MotionsimError, ValueError) as exc:
+            f.finished = True
+            await send({"type": "error", "field": getattr(exc, "field", "flight"), "msg": str(exc)})
+            return
+        await send(f.frame())
+        if f.adapter.done:
+            f.finished = True
+            verdict = f.adapter.verdict()
+            entry = hub.log(f, verdict)
+            await send({"type": "verdict", "verdict": _safe(verdict), "logbook": _safe(entry),
+                        "history": _safe(f.history), "start": f.start})
+
     async def stepper():
-        nonlocal flight
-        next_frame = time.monotonic()
+        hub.register(tick)
         try:
             while not closed:
-                f = flight
-                if f is None or f.pacer.paused_at is not None or f.finished:
-                    wake.clear()
-                    try:
-                        await asyncio.wait_for(wake.wait(), 0.5)
-                    except asyncio.TimeoutError:
-                        pass
-                    next_frame = time.monotonic()
-                    continue
+                wake.clear()
                 try:
-                    f.advance_due()
-                except (MotionsimError, ValueError) as exc:
-                    await send({"type": "error", "field": getattr(exc, "field", "flight"), "msg": str(exc)})
-                    f.finished = True
-                    continue
-                await send(f.frame())
-                if f.adapter.done:
-                    f.finished = True
-                    verdict = f.adapter.verdict()
-                    entry = hub.log(f, verdict)
-                    await send({"type": "verdict", "verdict": _safe(verdict), "logbook": _safe(entry),
-                                "history": _safe(f.history), "start": f.start})
-                    continue
-                next_frame += FRAME_DT
-                delay = next_frame - time.monotonic()
-                if delay < -0.1:  # far behind (a stall): resynchronise the frame clock
-                    next_frame = time.monotonic()
-                    delay = 0
-                await asyncio.sleep(max(delay, 0))
-        except (RuntimeError, OSError):
-            pass
-        except Exception:
-            pass
+                    await asyncio.wait_for(wake.wait(), 1.0)
+                except asyncio.TimeoutError:
+                    pass
+        finally:
+            hub.unregister(tick)
 
     try:
         await asyncio.gather(receiver(), stepper())

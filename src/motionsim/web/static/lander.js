@@ -163,7 +163,8 @@
   function render(s, inp) {
     const { w, h } = ms.fitCanvas(view), ctx = view.getContext("2d");
     const alt = s ? s.altitude_m || 0 : 100, rng = s ? s.range_m || 0 : 0;
-    maxAlt = Math.max(maxAlt * 0.995, alt * 1.25, 120);
+    const target = Math.max(alt * 1.25, 120);
+    maxAlt = target > maxAlt ? target : maxAlt + (target - maxAlt) * 0.06;   // zoom in smoothly as the LEM comes down
     const k = (h * 0.82) / maxAlt;
     const lemX = -rng; let camX = lemX / 2;
     if (Math.abs(lemX) * k > w * 0.8) camX = lemX - Math.sign(lemX) * 0.4 * w / k;
@@ -217,7 +218,11 @@
     const v = m.verdict || {};
     const title = String(v.outcome || v.verdict || v.grade || "Flight over").replace(/_/g, " ");
     const rows = ms.el("table", { class: "data", id: "verdict-table" });
-    for (const [k, val] of Object.entries(v)) if (typeof val !== "object" || val === null) rows.append(ms.el("tr", {}, ms.el("td", { text: ms.label(k) }), ms.el("td", { text: ms.fmt(val) })));
+    const KEYS = ["touchdown_speed_mps", "touchdown_vspeed_mps", "touchdown_hspeed_mps", "range_m", "fuel_left_kg", "fuel_left_pct",
+      "flight_time_s", "crater_depth_m", "landable", "scenario", "seed", "body"];
+    const shown = KEYS.filter(k => k in v);
+    for (const k of (shown.length ? shown : Object.keys(v).filter(k => typeof v[k] !== "object" && !["outcome", "message", "score"].includes(k))))
+      if (!(k === "crater_depth_m" && !v[k])) rows.append(ms.el("tr", {}, ms.el("td", { text: ms.label(k) }), ms.el("td", { text: ms.fmt(v[k]) })));
     const btns = ms.el("div", { class: "row", style: "justify-content:center" },
       ms.el("button", { class: "primary", type: "button", text: "Fly again (Enter)", onclick: start }),
       ms.el("button", { type: "button", text: "Replay (R)", onclick: replay }));
