@@ -29,10 +29,26 @@ NOTE = ("note: the moment of inertia is summed as the listing prints it, I = sum
         "the physical value is sum(2*m*x^2), which `motionsim boat` uses")
 
 
+def nonnegative_float(name, unit):
+    import argparse
+
+    from .common import finite_float
+
+    base = finite_float(name, unit)
+
+    def conv(text):
+        v = base(text)
+        if v < 0:
+            raise argparse.ArgumentTypeError(f"{name} = {text!r}: expected a number >= 0 {unit}")
+        return v
+    return conv
+
+
 def register(sub, help_text):
     p = sub.add_parser("boat", help=help_text, description=__doc__.split("\n\n")[0],
                        epilog=__doc__.split("\n\n", 1)[1])
-    p.add_argument("--height", type=positive_float("--height", "m"), default=0.2, help="wave height H in m (listing: 0.2)")
+    p.add_argument("--height", type=nonnegative_float("--height", "m"), default=0.2,
+                   help="wave height H in m (listing: 0.2; 0: calm water)")
     p.add_argument("--length", type=positive_float("--length", "m"), default=5.0, help="wave length L in m (listing: 5)")
     p.add_argument("--period", type=positive_float("--period", "s"), default=2.0, help="wave period P in s (listing: 2)")
     p.add_argument("--dt", type=positive_float("--dt", "s"), default=0.1, help="step D in s (listing: 0.1)")

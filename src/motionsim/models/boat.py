@@ -689,13 +689,36 @@ def damping_ratio_from_decay(t, x) -> float | None:
     return delta / math.sqrt(4 * math.pi ** 2 + delta ** 2)
 
 
+def wf_sos(fs: float):
+    """ISO 2631-1 W_f weighting (motion sickness) as second-order sections at sample rate fs.
+
+    Band limits 0.08 and 0.63 Hz (Q 0.71), acceleration-velocity transition 0.25 Hz (Q 0.86),
+    upward step 0.0625 / 0.1 Hz (Q 0.80); each section discretised by the bilinear transform.
+    |W_f| is about 1.0 at 0.16 Hz, 0.39 at 0.4 Hz, 0.12 at 0.63 Hz.
+    """
+    from scipy import signal
+
+    w = lambda f: 2 * math.pi * f
+    w1, w2, w4, w5, w6 = w(0.08), w(0.63), w(0.25), w(0.0625), w(0.1)
+    sections = [
+        ([1.0, 0.0, 0.0], [1.0, w1 / 0.71, w1 * w1]),                      # high pass
+        ([0.0, 0.0, w2 * w2], [1.0, w2 / 0.71, w2 * w2]),                  # low pass
+        ([0.0, 0.0, 1.0], [1 / w4 ** 2, 1 / (0.86 * w4), 1.0]),            # a-v transition
+        ([1.0, w5 / 0.80, w5 * w5], [1.0, w6 / 0.80, w6 * w6]),            # upward step
+    ]
+    sos = []
+    for num, den in sections:
+        bz, az = signal.bilinear(num, den, fs=fs)
+        bz = np.concatenate([np.zeros(3 - bz.size), bz]) if bz.size < 3 else bz
+        sos.append(np.concatenate([bz / az[0], az / az[0]]))
+    return np.array(sos)
+
+
 def msdv(t, accel) -> float:
     """Motion sickness dose value (m/s^1.5) after ISO 2631-1: sqrt(integral a_w^2 dt).
 
-    a_w is the vertical acceleration of the CG weighted by W_f: band limits 0.08 and 0.63 Hz
-    (Q 0.71), acceleration-velocity transition 0.25 Hz (Q 0.86), upward step 0.0625/0.1 Hz
-    (Q 0.80), gain 1; each second-order section is discretised by the bilinear transform.
-    A post-processing figure: the physics is the model's output ``accel_z``.
+    a_w is the vertical acceleration of the CG (the model's output ``accel_z``) weighted by
+    W_f (:func:`wf_sos`): a post-processing figure, not physics.
     """
     from scipy import signal
 
@@ -703,23 +726,8 @@ def msdv(t, accel) -> float:
     a = np.asarray(accel, float)
     if t.size < 8:
         return 0.0
-    a = a - a.mean()
     dt = float(np.median(np.diff(t)))
-    fs = 1.0 / dt
-    w = lambda f: 2 * math.pi * f
-    w1, w2, w4, w5, w6 = w(0.08), w(0.63), w(0.25), w(0.0625), w(0.1)
-    sections = [
-        ([1.0, 0.0, 0.0], [1.0, w1 / 0.71, w1 * w1]),                              # high pass
-        ([0.0, 0.0, w2 * w2], [1.0, w2 / 0.71, w2 * w2]),                          # low pass
-        ([0.0, 0.0, 1.0], [1 / w4 ** 2, 1 / (0.86 * w4), 1.0]),                    # a-v transition
-        ([1 / w5 ** 2, 1 / (0.80 * w5), 1.0], [1 / w6 ** 2, 1 / (0.80 * w6), 1.0]),  # upward step
-    ]
-    sos = []
-    for num, den in sections:
-        bz, az = signal.bilinear(num, den, fs=fs)
-        bz = np.pad(bz, (3 - bz.size, 0)) if bz.size < 3 else bz
-        sos.append(np.concatenate([bz / az[0], az / az[0]]))
-    aw = signal.sosfilt(np.array(sos), a)
+    aw = signal.sosfilt(wf_sos(1.0 / dt), a - a.mean())
     return float(math.sqrt(np.sum(aw ** 2) * dt))
 
 
@@ -773,7 +781,11 @@ def summarize(res, prm: BoatParams, info: BoatInfo, method: str, dt: float) -> d
         s["hs_m"] = info.wave["hs_m"]
         s["tp_s"] = info.wave["tp_s"]
         s["msdv_m_s1_5"] = msdv(t, res["accel_z"])
-    s["notes"] = list(info.notes)
+    notes = list(info.notes)
+    if s[f"max_{a}_deg"] > 45:
+        notes.append(f"warning: the {a} angle reached {s[f'max_{a}_deg']:.0f} deg: the bottle model (vertical bottles, "
+                     "no deck edge) is not meant for such angles; the boat would capsize or ship water (try damping)")
+    s["notes"] = notes
     s["method"] = method
     s["dt_s"] = dt
     return s

@@ -1,0 +1,254 @@
+"""``motionsim boat``: a hull of "bottles" in waves (part 4), heave and roll (or pitch).
+
+Actions:
+  run (default)  one run in a regular wave, a sea state of part 4's table 1
+                 (--sea inlet --wind 5) or an irregular sea (--spectrum pm|jonswap)
+  rao            sweep the wave period and plot heave and roll amplitude per unit
+                 wave height (response amplitude operator) for one or several --hull
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+
+from .common import add_method_options, add_output_options, check_output_names, finite_float, positive_float
+
+EPILOG = """examples:
+  motionsim boat --sea inlet --wind 5
+  motionsim boat --hull deep-vee --period 1.2 --roll-damping linear --roll-zeta 0.05 --json
+  motionsim boat --spectrum jonswap --hs 0.5 --tp 3 --t-end 300 --json
+  motionsim boat rao --hull seed --hull deep-vee --plot rao.png
+
+hulls: seed (part 4 figure 3), flat-bottom, deep-vee, catamaran, trihull, or a CSV file with
+columns x,draft[,area] (m, m, m^2; a half-section, mirrored).  The moment of inertia is
+sum(m x^2) (listing 4 summed 2 m x: see `motionsim classic boat`).  Damping: none as the seed
+unless asked for; natural periods come from the hydrostatics (heave 2 pi sqrt(m / (rho g sum A)),
+roll 2 pi sqrt(I / (rho g sum A x^2))), with a warning when the wave period is within 15 %."""
+
+
+def register(sub, help_text):
+    p = sub.add_parser("boat", help=help_text, description=__doc__.split("\n\n")[0], epilog=EPILOG,
+                       formatter_class=__import__("argparse").RawDescriptionHelpFormatter)
+    p.add_argument("action", nargs="?", choices=["run", "rao"], default="run",
+                   help="run (default): one run; rao: response curves over wave period")
+    h = p.add_argument_group("hull")
+    h.add_argument("--hull", action="append", metavar="NAME|CSV",
+                   help="seed, flat-bottom, deep-vee, catamaran, trihull or x,draft[,area] CSV (rao: repeat to compare)")
+    h.add_argument("--bottle-area", type=positive_float("--bottle-area", "m^2"), help="area of each bottle in m^2")
+    h.add_argument("--section-length", type=positive_float("--section-length", "m"), default=1.0,
+                   help="length of hull the section stands for, m (default 1)")
+    h.add_argument("--grid-length", type=positive_float("--grid-length", "m"),
+                   help="3-D grid hull: extrude the section over this length (heave, roll and pitch)")
+    h.add_argument("--axis", choices=["roll", "pitch"], default="roll",
+                   help="roll (lateral section) or pitch (longitudinal section: the angle is pitch)")
+    h.add_argument("--mass", type=positive_float("--mass", "kg"), help="mass in kg (default: the displaced water)")
+    h.add_argument("--radius-of-gyration", type=positive_float("--radius-of-gyration", "m"),
+                   help="roll radius of gyration in m (default: sum m x^2)")
+    h.add_argument("--rho", type=positive_float("--rho", "kg/m^3"), default=1025.0, help="water density (default 1025)")
+    w = p.add_argument_group("waves")
+    w.add_argument("--sea", choices=["river", "lake", "inlet", "bay", "open-sea"], help="body of water (part 4 table 1)")
+    w.add_argument("--wind", type=positive_float("--wind", "m/s"), help="wind speed of table 1: 2, 5, 10 or 20 m/s")
+    w.add_argument("--height", type=finite_float("--height", "m"), default=0.2, help="wave height in m (default 0.2; 0: calm)")
+    w.add_argument("--length", type=positive_float("--length", "m"), help="wave length in m (default: from period and depth)")
+    w.add_argument("--period", type=positive_float("--period", "s"), default=2.0, help="wave period in s (default 2)")
+    w.add_argument("--depth", type=positive_float("--depth", "m"), help="water depth in m (default: deep water)")
+    w.add_argument("--heading", type=finite_float("--heading", "deg"), default=0.0,
+                   help="wave direction in degrees: 0 across the hull (beam seas), 90 along it (grid hulls)")
+    w.add_argument("--spectrum", choices=["none", "pm", "jonswap"], default="none",
+                   help="irregular sea: Pierson-Moskowitz or JONSWAP (Hs, Tp default to the wave height and period)")
+    w.add_argument("--hs", type=positive_float("--hs", "m"), help="significant wave height, m")
+    w.add_argument("--tp", type=positive_float("--tp", "s"), help="peak period, s")
+    w.add_argument("--gamma", type=positive_float("--gamma"), default=3.3, help="JONSWAP peak enhancement (3.3)")
+    w.add_argument("--components", type=int, default=64, help="sine components of an irregular sea (64)")
+    w.add_argument("--seed", type=int, default=1, help="random seed of an irregular sea (1)")
+    d = p.add_argument_group("damping")
+    d.add_argument("--heave-zeta", type=finite_float("--heave-zeta"), default=0.0, help="heave damping ratio (default 0: none)")
+    d.add_argument("--roll-damping", choices=["none", "linear", "quadratic"], default="none",
+                   help="roll damping: none (the seed, default), linear, quadratic (linear + quadratic)")
+    d.add_argument("--roll-zeta", type=finite_float("--roll-zeta"), default=0.05, help="linear roll damping ratio (0.05)")
+    d.add_argument("--roll-quad", type=finite_float("--roll-quad", "1/rad"), default=0.0,
+                   help="quadratic roll damping, moment = -k I q|q| (1/rad)")
+    s = p.add_argument_group("start and end")
+    s.add_argument("--z0", type=finite_float("--z0", "m"), default=0.0, help="initial heave from equilibrium, m")
+    s.add_argument("--roll0", type=finite_float("--roll0", "deg"), default=0.0, help="initial roll, degrees")
+    s.add_argument("--t-end", type=positive_float("--t-end", "s"), default=60.0, help="end time in s (default 60)")
+    r = p.add_argument_group("rao")
+    r.add_argument("--periods", metavar="A:B:N", default="0.6:4:35",
+                   help="rao: wave periods from A to B s in N steps (default 0.6:4:35)")
+    r.add_argument("--rao-height", type=positive_float("--rao-height", "m"), default=0.02,
+                   help="rao: wave height in m (small: a linear response; default 0.02)")
+    add_method_options(p, "seed-pc2", 0.01)
+    add_output_options(p)
+    p.set_defaults(func=cmd)
+
+
+def params_from(args, hull=None):
+    from ..models.boat import BoatParams
+
+    return BoatParams(
+        hull=hull or (args.hull or ["seed"])[-1], bottle_area_m2=args.bottle_area, section_length_m=args.section_length,
+        grid_length_m=args.grid_length, axis=args.axis, rho=args.rho, mass_kg=args.mass,
+        radius_of_gyration_m=args.radius_of_gyration, height_m=args.height, length_m=args.length,
+        period_s=args.period, depth_m=args.depth, heading_deg=args.heading, sea=args.sea, wind_mps=args.wind,
+        spectrum=args.spectrum, hs_m=args.hs, tp_s=args.tp, gamma=args.gamma, components=args.components,
+        seed=args.seed, heave_zeta=args.heave_zeta, roll_damping=args.roll_damping, roll_zeta=args.roll_zeta,
+        roll_quad=args.roll_quad, z0_m=args.z0, roll0_deg=args.roll0, t_end=args.t_end)
+
+
+def cmd(args) -> int:
+    check_output_names(args)
+    if args.action == "rao":
+        return cmd_rao(args)
+    from ..core.errors import InputError
+
+    if args.hull and len(args.hull) > 1:
+        raise InputError("--hull", args.hull, "one hull for a run (several only with `motionsim boat rao`)")
+    from ..models import boat
+
+    prm = params_from(args)
+    res = boat.run(prm, method=args.method, dt=args.dt)
+    s = res.summary
+    info = res.meta["boat"]
+    ang = prm.axis
+    cols = ["z", "roll_deg", "wave_m", "bottles_out"] + (["pitch_deg"] if info.pitch_period else [])
+
+    def text():
+        print(f"boat: hull {info.hull.name} ({info.hull.note})")
+        print(f"  mass {info.mass:.4g} kg, {ang} inertia {info.inertia_r:.4g} kg m^2 (sum m x^2"
+              + (", from the radius of gyration" if prm.radius_of_gyration_m else "") + ")")
+        nat = f"  natural periods: heave {info.heave_period:.3f} s, {ang} {info.roll_period:.3f} s"
+        if info.pitch_period:
+            nat += f", pitch {info.pitch_period:.3f} s"
+        print(nat)
+        wv = info.wave
+        if prm.spectrum == "none":
+            print(f"  wave: height {wv['height_m']:g} m, period {wv['period_s']:g} s, length {wv['length_m']:.4g} m ({wv['source']})")
+        else:
+            print(f"  sea: {prm.spectrum} spectrum, Hs {wv['hs_m']:g} m, Tp {wv['tp_s']:g} s, "
+                  f"{prm.components} components, seed {prm.seed}")
+        dmp = info.damping
+        droll = "none (as the seed)" if dmp["roll"] == "none" else (
+            f"linear, zeta {dmp['roll_zeta']:g}" + (f" + quadratic {dmp['roll_quad_per_rad']:g}/rad" if dmp["roll"] == "quadratic" else ""))
+        dheave = "none (as the seed)" if prm.heave_zeta == 0 else f"linear, zeta {prm.heave_zeta:g}"
+        print(f"  damping: {ang} {droll}; heave {dheave}")
+        print(f"  {res.meta['method']}, dt {res.meta['dt']:g} s, {res.t[-1]:g} s")
+        for n in s["notes"]:
+            print(n)
+        print(f"max heave {s['max_heave_m']:.4g} m (rms {s['rms_heave_m']:.4g}), max {ang} {s[f'max_{ang}_deg']:.4g} deg "
+              f"(rms {s[f'rms_{ang}_deg']:.4g})")
+        hp, rp = s["heave_period_s"], s[f"{ang}_period_s"]
+        print("observed periods: heave " + (f"{hp:.3f} s" if hp else "-") + f", {ang} " + (f"{rp:.3f} s" if rp else "-"))
+        if s["left_water"]:
+            print(f"bottles left the water (first at {s['first_bottle_out_s']:.3f} s, at most {s['max_bottles_out']} at once)")
+        else:
+            print("no bottle left the water")
+        if s["hull_left_water"]:
+            print(f"the whole hull left the water at {s['hull_left_water_s']:.3f} s: the boat leaps")
+        if "msdv_m_s1_5" in s:
+            print(f"motion sickness dose value (ISO 2631-1 W_f, vertical at the CG): {s['msdv_m_s1_5']:.3g} m/s^1.5")
+
+    if args.json:
+        for n in s["notes"]:
+            print(n, file=sys.stderr)
+    from .common import emit
+
+    emit(res, args, text=text, summary=s, plot_columns=cols)
+    return 0
+
+
+def parse_periods(text):
+    from ..core.errors import InputError
+
+    try:
+        a, b, n = text.split(":")
+        a, b, n = float(a), float(b), int(n)
+    except ValueError:
+        raise InputError("--periods", text, "A:B:N, e.g. 0.6:4:35 (periods A to B s in N steps)") from None
+    if not (0 < a < b and math.isfinite(b) and 2 <= n <= 400):
+        raise InputError("--periods", text, "0 < A < B and 2 <= N <= 400")
+    import numpy as np
+
+    return np.linspace(a, b, n)
+
+
+def cmd_rao(args) -> int:
+    from ..models import boat
+
+    periods = parse_periods(args.periods)
+    hulls = args.hull or ["seed"]
+    curves = []
+    for h in hulls:
+        prm = params_from(args, hull=h).replace(sea=None, wind_mps=None, spectrum="none")
+        curves.append(boat.rao(prm, periods, method=args.method, dt=args.dt, height_m=args.rao_height))
+    if args.plot:
+        plot_rao(curves, args.plot, args.rao_height)
+    if args.out:
+        write_rao_csv(curves, args.out)
+    if args.json:
+        data = {"wave_height_m": args.rao_height, "method": args.method, "dt_s": args.dt, "hulls": [
+            {k: (v.tolist() if hasattr(v, "tolist") else v) for k, v in c.items()} for c in curves]}
+        print(json.dumps(data, indent=2))
+        return 0
+    from .common import print_table
+
+    for c in curves:
+        print(f"{c['hull']}: natural periods heave {c['natural_heave_period_s']:.3f} s, "
+              f"{args.axis} {c['natural_roll_period_s']:.3f} s; peak heave RAO {c['heave_rao'].max():.3g} at "
+              f"{c['period_s'][c['heave_rao'].argmax()]:.3g} s, peak {args.axis} {c['roll_deg_per_m'].max():.3g} deg/m at "
+              f"{c['period_s'][c['roll_deg_per_m'].argmax()]:.3g} s")
+    headers = ["period s"] + [f"{c['hull']} heave" for c in curves] + [f"{c['hull']} {args.axis} deg/m" for c in curves]
+    rows = []
+    for i, T in enumerate(periods):
+        rows.append([float(T)] + [float(c["heave_rao"][i]) for c in curves] + [float(c["roll_deg_per_m"][i]) for c in curves])
+    print_table(rows, headers, title=f"response per unit wave height (wave height {args.rao_height:g} m, "
+                + ("deep water)" if args.depth is None else f"depth {args.depth:g} m)"))
+    if args.plot:
+        print(f"plot written to {args.plot}")
+    return 0
+
+
+def write_rao_csv(curves, path):
+    import io
+
+    from ..core.errors import InputError
+    from ..io import atomic_write
+
+    if not str(path).endswith(".csv"):
+        raise InputError("--out", path, "a .csv file for `boat rao`")
+    buf = io.StringIO()
+    buf.write("hull,period_s,length_m,heave_rao,roll_deg_per_m,roll_rao_slope\n")
+    for c in curves:
+        for i in range(len(c["period_s"])):
+            buf.write(f"{c['hull']},{c['period_s'][i]!r},{c['length_m'][i]!r},{c['heave_rao'][i]!r},"
+                      f"{c['roll_deg_per_m'][i]!r},{c['roll_rao_slope'][i]!r}\n")
+    atomic_write(path, buf.getvalue())
+
+
+def plot_rao(curves, path, height):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ..io import save_figure
+
+    fig, (a1, a2) = plt.subplots(2, 1, sharex=True, figsize=(7, 6))
+    for c in curves:
+        line, = a1.plot(c["period_s"], c["heave_rao"], marker=".", label=c["hull"])
+        a1.axvline(c["natural_heave_period_s"], color=line.get_color(), ls=":", lw=0.8)
+        line2, = a2.plot(c["period_s"], c["roll_deg_per_m"], marker=".", label=c["hull"])
+        a2.axvline(c["natural_roll_period_s"], color=line2.get_color(), ls=":", lw=0.8)
+    a1.set_ylabel("heave / wave height [-]")
+    a2.set_ylabel("roll amplitude per m of wave height [deg/m]")
+    a2.set_xlabel("wave period [s]")
+    for a in (a1, a2):
+        a.grid(alpha=0.3)
+        a.legend()
+    a1.set_yscale("log")
+    a2.set_yscale("log")
+    fig.suptitle(f"response amplitude operator (wave height {height:g} m; dotted: natural periods)")
+    fig.tight_layout()
+    save_figure(fig, path)
+    plt.close(fig)
