@@ -1,0 +1,84 @@
+"""`motionsim boat` and `motionsim boat rao` from the command line."""
+
+import json
+
+import pytest
+
+
+def test_boat_inlet_wind_5_uses_the_table_and_prints_the_implied_depth(run_cli):
+    rc, out, err = run_cli("boat", "--sea", "inlet", "--wind", "5")
+    assert rc == 0, err
+    assert "height 0.2 m, period 2 s, length 5 m (part 4 table 1: inlet, wind 5 m/s)" in out
+    assert "implies a water depth of 0.877 m" in out and "deep water gives 6.24 m" in out
+    assert "natural periods: heave 1.250 s, roll 1.112 s" in out
+    assert "damping: roll none (as the seed); heave none (as the seed)" in out
+    assert "max heave" in out and "max roll" in out
+
+
+def test_boat_json_summary(run_cli, tmp_path):
+    out_csv = tmp_path / "run.csv"
+    plot = tmp_path / "run.png"
+    rc, out, err = run_cli("boat", "--sea", "inlet", "--wind", "5", "--roll-damping", "linear", "--roll-zeta", "0.1",
+                           "--heave-zeta", "0.1", "--t-end", "30", "--json", "--out", str(out_csv), "--plot", str(plot))
+    assert rc == 0, err
+    s = json.loads(out)
+    for key in ("max_heave_m", "max_roll_deg", "rms_roll_deg", "heave_period_s", "roll_period_s", "left_water",
+                "natural_heave_period_s", "natural_roll_period_s", "method", "dt_s"):
+        assert key in s
+    assert s["method"] == "seed-pc2" and s["dt_s"] == 0.01
+    assert s["damping"] == {"heave_zeta": 0.1, "roll": "linear", "roll_zeta": 0.1, "roll_quad_per_rad": 0.0}
+    assert s["natural_heave_period_s"] == pytest.approx(1.25, abs=0.005)
+    # a forced run settles to the wave's period
+    assert s["heave_period_s"] == pytest.approx(2.0, rel=0.05)
+    assert "implies a water depth" in err
+    assert out_csv.read_text().splitlines()[0].startswith("t_s,z_m,roll_rad")
+    assert plot.stat().st_size > 1000
+
+
+def test_boat_rao_writes_a_comparison_plot(run_cli, tmp_path):
+    plot = tmp_path / "rao.png"
+    rc, out, err = run_cli("boat", "rao", "--hull", "seed", "--hull", "deep-vee", "--plot", str(plot))
+    assert rc == 0, err
+    assert plot.stat().st_size > 5000
+    assert "seed: natural periods heave 1.250 s, roll 1.112 s" in out
+    assert "deep-vee: natural periods heave 1.250 s, roll 0.961 s" in out
+    assert f"plot written to {plot}" in out
+
+
+def test_boat_rao_json_and_csv(run_cli, tmp_path):
+    f = tmp_path / "rao.csv"
+    rc, out, err = run_cli("boat", "rao", "--hull", "catamaran", "--periods", "2:20:3", "--json", "--out", str(f))
+    assert rc == 0, err
+    d = json.loads(out)
+    (c,) = d["hulls"]
+    assert c["hull"] == "catamaran" and c["period_s"] == [2.0, 11.0, 20.0]
+    assert c["heave_rao"][-1] == pytest.approx(1.0, abs=0.02)
+    assert len(f.read_text().splitlines()) == 4
+
+
+def test_boat_irregular_sea(run_cli):
+    rc, out, err = run_cli("boat", "--spectrum", "pm", "--hs", "0.3", "--tp", "3", "--components", "16",
+                           "--roll-damping", "linear", "--heave-zeta", "0.1", "--t-end", "30")
+    assert rc == 0, err
+    assert "pm spectrum, Hs 0.3 m, Tp 3 s" in out and "motion sickness dose value" in out
+
+
+@pytest.mark.parametrize("argv, field", [
+    (("boat", "--hull", "canoe"), "hull"),
+    (("boat", "--sea", "inlet"), "wind"),
+    (("boat", "--sea", "inlet", "--wind", "7"), "wind"),
+    (("boat", "--hull", "seed", "--hull", "deep-vee"), "--hull"),
+    (("boat", "rao", "--periods", "3:1:5"), "--periods"),
+    (("boat", "--roll-zeta", "-1", "--roll-damping", "linear"), "roll_zeta"),
+    (("boat", "--out", "x.txt"), "--out"),
+])
+def test_boat_bad_input_is_one_line_and_exit_2(run_cli, argv, field):
+    rc, out, err = run_cli(*argv)
+    assert rc == 2
+    lines = [ln for ln in err.strip().splitlines() if ln]
+    assert len(lines) == 1 and field in lines[0] and "Traceback" not in err
+
+
+def test_boat_help_mentions_actions(run_cli):
+    rc, out, _ = run_cli("boat", "--help")
+    assert rc == 0 and "rao" in out and "--sea" in out and "--roll-damping" in out
