@@ -100,6 +100,24 @@ def test_calm_water_equilibrium_seed_pc2_holds_heun_drifts(mass):
     assert d_heun_end > 1e-7
 
 
+def test_cg_off_the_centre_line_floats_heeled_and_stays_there():
+    prm = BoatParams(**CALM, cg_offset_m=0.05, t_end=60.0)
+    res = boat.run(prm, method="seed-pc2", dt=0.1)
+    info = res.meta["boat"]
+    assert info.r_eq < 0                      # CG to the right: the right side sinks
+    assert res.summary["static_heel_deg"] == pytest.approx(math.degrees(info.r_eq))
+    assert max(np.max(np.abs(res["z"] - info.z_eq)), np.max(np.abs(res["roll"] - info.r_eq))) < 1e-9
+    # at rest: buoyancy balances the weight and the moment about the CG vanishes
+    pk = boat.MODEL.pack(prm)
+    f, g, *_ = boat.forces(0.0, np.array([info.z_eq, info.r_eq, 0.0, 0.0, 0.0, 0.0]), pk.p, pk.tab)
+    assert f == pytest.approx(info.mass * 9.8, rel=1e-12) and abs(g) < 1e-9
+    # free decay: periods of the coupled linearised system within 1 %
+    r = boat.run(prm.replace(roll0_deg=0.2, t_end=30.0))
+    assert boat.observed_period(r.t, r["roll"]) == pytest.approx(info.roll_period, rel=0.01)
+    h = boat.run(prm.replace(z0_m=0.001, t_end=30.0))
+    assert boat.observed_period(h.t, h["z"]) == pytest.approx(info.heave_period, rel=0.01)
+
+
 # ---- hydrostatic natural periods and free decay -----------------------------------
 
 def test_seed_hull_natural_periods():

@@ -41,6 +41,9 @@ def register(sub, help_text):
                    help="length of hull the section stands for, m (default 1)")
     h.add_argument("--grid-length", type=positive_float("--grid-length", "m"),
                    help="3-D grid hull: extrude the section over this length (heave, roll and pitch)")
+    h.add_argument("--grid-stations", type=int, default=10, help="stations along a grid hull (10)")
+    h.add_argument("--cg-offset", type=finite_float("--cg-offset", "m"), default=0.0,
+                   help="CG across the hull from the centre line in m, + right (the boat floats heeled)")
     h.add_argument("--axis", choices=["roll", "pitch"], default="roll",
                    help="roll (lateral section) or pitch (longitudinal section: the angle is pitch)")
     h.add_argument("--mass", type=positive_float("--mass", "kg"), help="mass in kg (default: the displaced water)")
@@ -70,9 +73,11 @@ def register(sub, help_text):
     d.add_argument("--roll-zeta", type=finite_float("--roll-zeta"), default=0.05, help="linear roll damping ratio (0.05)")
     d.add_argument("--roll-quad", type=finite_float("--roll-quad", "1/rad"), default=0.0,
                    help="quadratic roll damping, moment = -k I q|q| (1/rad)")
+    d.add_argument("--pitch-zeta", type=finite_float("--pitch-zeta"), default=0.0, help="pitch damping ratio (grid hulls)")
     s = p.add_argument_group("start and end")
     s.add_argument("--z0", type=finite_float("--z0", "m"), default=0.0, help="initial heave from equilibrium, m")
     s.add_argument("--roll0", type=finite_float("--roll0", "deg"), default=0.0, help="initial roll, degrees")
+    s.add_argument("--pitch0", type=finite_float("--pitch0", "deg"), default=0.0, help="initial pitch, degrees (grid hulls)")
     s.add_argument("--t-end", type=positive_float("--t-end", "s"), default=60.0, help="end time in s (default 60)")
     r = p.add_argument_group("rao")
     r.add_argument("--periods", metavar="A:B:N", default="0.6:4:35",
@@ -89,12 +94,13 @@ def params_from(args, hull=None):
 
     return BoatParams(
         hull=hull or (args.hull or ["seed"])[-1], bottle_area_m2=args.bottle_area, section_length_m=args.section_length,
-        grid_length_m=args.grid_length, axis=args.axis, rho=args.rho, mass_kg=args.mass,
+        grid_length_m=args.grid_length, grid_stations=args.grid_stations, cg_offset_m=args.cg_offset, axis=args.axis, rho=args.rho, mass_kg=args.mass,
         radius_of_gyration_m=args.radius_of_gyration, height_m=args.height, length_m=args.length,
         period_s=args.period, depth_m=args.depth, heading_deg=args.heading, sea=args.sea, wind_mps=args.wind,
         spectrum=args.spectrum, hs_m=args.hs, tp_s=args.tp, gamma=args.gamma, components=args.components,
         seed=args.seed, heave_zeta=args.heave_zeta, roll_damping=args.roll_damping, roll_zeta=args.roll_zeta,
-        roll_quad=args.roll_quad, z0_m=args.z0, roll0_deg=args.roll0, t_end=args.t_end)
+        roll_quad=args.roll_quad, pitch_zeta=args.pitch_zeta, z0_m=args.z0, roll0_deg=args.roll0,
+        pitch0_deg=args.pitch0, t_end=args.t_end)
 
 
 def cmd(args) -> int:
@@ -138,6 +144,10 @@ def cmd(args) -> int:
             print(n)
         print(f"max heave {s['max_heave_m']:.4g} m (rms {s['rms_heave_m']:.4g}), max {ang} {s[f'max_{ang}_deg']:.4g} deg "
               f"(rms {s[f'rms_{ang}_deg']:.4g})")
+        if info.pitch_period:
+            print(f"max pitch {s['max_pitch_deg']:.4g} deg (rms {s['rms_pitch_deg']:.4g})")
+        if info.r_eq:
+            print(f"static heel {s['static_heel_deg']:.3g} deg")
         hp, rp = s["heave_period_s"], s[f"{ang}_period_s"]
         print("observed periods: heave " + (f"{hp:.3f} s" if hp else "-") + f", {ang} " + (f"{rp:.3f} s" if rp else "-"))
         if s["left_water"]:

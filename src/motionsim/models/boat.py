@@ -393,6 +393,8 @@ class BoatParams(Params):
     g: float = param(9.8, "m/s^2", lo=0, lo_open=True, help="gravity (the seed's 9.8)")
     mass_kg: float | None = param(None, "kg", lo=0, lo_open=True,
                                   help="mass (default: the displaced water at the equilibrium drafts)")
+    cg_offset_m: float = param(0.0, "m", lo=-10, hi=10,
+                               help="CG across the hull from the centre line (+ right): the boat floats heeled")
     radius_of_gyration_m: float | None = param(None, "m", lo=0, lo_open=True,
                                                help="roll radius of gyration (default: sum m x^2, mass spread like the displaced water)")
     inertia_rule: str = param("physical", "", choices=("physical", "listing"),
@@ -458,6 +460,7 @@ class BoatInfo:
     wave: dict
     damping: dict
     notes: list
+    r_eq: float = 0.0
 
 
 def _equilibrium_z(draft, kb, weight) -> float:
@@ -473,6 +476,61 @@ def _equilibrium_z(draft, kb, weight) -> float:
         if hi - lo < 1e-15:
             break
     return 0.5 * (lo + hi)
+
+
+def _equilibrium_heeled(bott, weight, z0):
+    """(z, r) where buoyancy balances the weight and the moment about the CG vanishes (calm water; Newton)."""
+    p = np.zeros(N_P)
+    p[NB] = bott.shape[0]
+    p[NW] = 0
+    p[TWO_PI] = TWO_PI_TRUE
+    p[COS_HEAD] = 1.0
+    tab = np.ascontiguousarray(bott, dtype=float)
+    span = float(np.max(np.abs(bott[:, X])))
+
+    def res(z, r):
+        f, g, _, _, _, _ = forces(0.0, np.array([z, r, 0.0, 0.0, 0.0, 0.0]), p, tab)
+        return np.array([(f - weight) / weight, g / (weight * span)])
+
+    z, r = z0, 0.0
+    for _ in range(100):
+        f0 = res(z, r)
+        if np.max(np.abs(f0)) < 1e-14:
+            break
+        h = 1e-7
+        J = np.column_stack([(res(z + h, r) - res(z - h, r)) / (2 * h), (res(z, r + h) - res(z, r - h)) / (2 * h)])
+        try:
+            dz, dr = np.linalg.solve(J, -f0)
+        except np.linalg.LinAlgError:
+            break
+        lim = 0.2
+        scale = min(1.0, lim / max(abs(dz), abs(dr), 1e-300))
+        z += scale * dz
+        r += scale * dr
+    if not (np.max(np.abs(res(z, r))) < 1e-9 and abs(r) < math.radians(60)):
+        return None
+    return float(z), float(r)
+
+
+def _coupled_periods(bott, z, r, mass, inertia):
+    """Periods (heave-like, roll-like) of the heave-roll system linearised at (z, r) in calm water."""
+    p = np.zeros(N_P)
+    p[NB] = bott.shape[0]
+    p[TWO_PI] = TWO_PI_TRUE
+    p[COS_HEAD] = 1.0
+    tab = np.ascontiguousarray(bott, dtype=float)
+
+    def fg(zz, rr):
+        f, g, _, _, _, _ = forces(0.0, np.array([zz, rr, 0.0, 0.0, 0.0, 0.0]), p, tab)
+        return np.array([f, g])
+
+    h = 1e-7
+    K = -np.column_stack([(fg(z + h, r) - fg(z - h, r)) / (2 * h), (fg(z, r + h) - fg(z, r - h)) / (2 * h)])
+    s = np.diag([1 / math.sqrt(mass), 1 / math.sqrt(inertia)])
+    w2, vec = np.linalg.eigh(s @ (0.5 * (K + K.T)) @ s)
+    periods = [2 * math.pi / math.sqrt(v) if v > 0 else math.inf for v in w2]
+    heave_first = abs(vec[0, 0]) >= abs(vec[0, 1])
+    return (periods[0], periods[1]) if heave_first else (periods[1], periods[0])
 
 
 def resolve_wave(prm: BoatParams) -> tuple[dict, list]:
@@ -519,17 +577,21 @@ def pack_info(prm: BoatParams) -> tuple[Packed, BoatInfo]:
     mass_disp = 0.0
     inertia = 0.0
     inertia_p = 0.0
+    off = prm.cg_offset_m
     for j in range(n):
         kb = area[j] * prm.rho * prm.g                 # B = "bottle area" * density * 9.8 (line 200)
         m1 = kb / prm.g * hull.draft[j]                # M1 = B / 9.8 * Y(J)       (line 214)
         mass_disp = mass_disp + m1 * 2                 # M = M + M1 * 2            (line 216)
         if prm.inertia_rule == "listing":
             inertia = inertia + m1 * hull.x[j] * 2     # I = I + M1 * X(J) * 2     (line 218, as printed)
-        else:
+        elif off == 0.0:
             inertia = inertia + m1 * hull.x[j] * hull.x[j] * 2
+        else:                                          # about the CG
+            inertia = inertia + m1 * ((hull.x[j] - off) ** 2 + (hull.x[j] + off) ** 2)
         inertia_p = inertia_p + m1 * yl[j] * yl[j] * 2
         for side in (1.0, -1.0):
-            rows.append((side * hull.x[j], yl[j], hull.draft[j], kb, 0.0))
+            # x is measured from the CG (the listing: from the centre line, CG on it)
+            rows.append((side * hull.x[j] - off, yl[j], hull.draft[j], kb, 0.0))
     bott = np.array(rows)
     mass = mass_disp if prm.mass_kg is None else float(prm.mass_kg)
     notes = []
@@ -544,12 +606,20 @@ def pack_info(prm: BoatParams) -> tuple[Packed, BoatInfo]:
     if pitch_on and inertia_p <= 0:
         raise InputError("hull", prm.hull, "a grid with bottles along the hull")
     kb_all = bott[:, KB]
-    z_eq = 0.0 if prm.mass_kg is None else _equilibrium_z(bott[:, DRAFT], kb_all, mass * prm.g)
     if kb_all.sum() * (bott[:, DRAFT].max() + 1.0) < mass * prm.g:
         raise InputError("mass_kg", prm.mass_kg, "a mass the hull can float")
-    wet = bott[:, DRAFT] - z_eq > 0
+    z_eq = 0.0 if prm.mass_kg is None else _equilibrium_z(bott[:, DRAFT], kb_all, mass * prm.g)
+    r_eq = 0.0
+    if off != 0.0:
+        eq = _equilibrium_heeled(bott, mass * prm.g, z_eq)
+        if eq is None:
+            raise InputError("cg_offset_m", off, "a CG position the hull floats with (no equilibrium within 60 deg of heel)")
+        z_eq, r_eq = eq
+        notes.append(f"note: the CG {off:+g} m off the centre line heels the boat {math.degrees(r_eq):+.3g} deg at rest")
+    d_eq = bott[:, DRAFT] - z_eq - math.sin(r_eq) * bott[:, X]
+    wet = d_eq > 0
     k_heave = float(np.sum(kb_all[wet]))
-    k_roll = float(np.sum(kb_all[wet] * bott[wet, X] ** 2))
+    k_roll = float(np.sum(kb_all[wet] * bott[wet, X] ** 2)) * math.cos(r_eq)
     k_pitch = float(np.sum(kb_all[wet] * bott[wet, YL] ** 2))
     i_phys = inertia
     if prm.inertia_rule == "listing":
@@ -557,6 +627,11 @@ def pack_info(prm: BoatParams) -> tuple[Packed, BoatInfo]:
                      "the physical value is sum(2 m x^2); `motionsim boat` uses that")
     heave_period = 2 * math.pi * math.sqrt(mass / k_heave)
     roll_period = 2 * math.pi * math.sqrt(i_phys / k_roll) if k_roll > 0 else math.inf
+    if off != 0.0:
+        # heeled: heave and roll are coupled; periods of the linearised 2 x 2 system at rest
+        heave_period, roll_period = _coupled_periods(bott, z_eq, r_eq, mass, i_phys)
+        notes.append("note: heeled at rest, heave and roll are coupled: the natural periods are those of the "
+                     "linearised coupled system")
     pitch_period = 2 * math.pi * math.sqrt(inertia_p / k_pitch) if pitch_on and k_pitch > 0 else None
     # waves
     wave, wnotes = resolve_wave(prm)
@@ -602,7 +677,7 @@ def pack_info(prm: BoatParams) -> tuple[Packed, BoatInfo]:
     p[PITCH_ON] = 1.0 if pitch_on else 0.0
     p[COS_HEAD] = 1.0 if prm.heading_deg == 0 else math.cos(hd)
     p[SIN_HEAD] = 0.0 if prm.heading_deg == 0 else math.sin(hd)
-    y0 = np.array([z_eq + prm.z0_m, math.radians(prm.roll0_deg), math.radians(prm.pitch0_deg) if pitch_on else 0.0,
+    y0 = np.array([z_eq + prm.z0_m, r_eq + math.radians(prm.roll0_deg), math.radians(prm.pitch0_deg) if pitch_on else 0.0,
                    0.0, 0.0, 0.0])
     # the seed's warning about resonance, made real
     if prm.spectrum == "none" and wave["height_m"] > 0:
@@ -613,7 +688,7 @@ def pack_info(prm: BoatParams) -> tuple[Packed, BoatInfo]:
                              f"{tn:.3g} s (resonance" + (": without damping the boat will leap out of the water, as the "
                                                           "seed warns)" if undamped else ")"))
     info = BoatInfo(hull, mass, inertia, inertia_p, z_eq, k_heave, k_roll, k_pitch, heave_period, roll_period,
-                    pitch_period, wave, damping, notes)
+                    pitch_period, wave, damping, notes, r_eq)
     return Packed(p=p, tab=tab, y0=y0, t1=prm.t_end, notes=notes), info
 
 
@@ -744,6 +819,7 @@ def summarize(res, prm: BoatParams, info: BoatInfo, method: str, dt: float) -> d
         "mass_kg": info.mass,
         "inertia_kg_m2": info.inertia_r,
         "inertia_rule": prm.inertia_rule,
+        "static_heel_deg": math.degrees(info.r_eq),
         "max_heave_m": float(np.max(np.abs(z))),
         f"max_{a}_deg": float(np.max(np.abs(ang))),
         "rms_heave_m": float(np.sqrt(np.mean(z ** 2))),
