@@ -94,7 +94,8 @@ def params_from(args, hull=None):
 
     return BoatParams(
         hull=hull or (args.hull or ["seed"])[-1], bottle_area_m2=args.bottle_area, section_length_m=args.section_length,
-        grid_length_m=args.grid_length, grid_stations=args.grid_stations, cg_offset_m=args.cg_offset, axis=args.axis, rho=args.rho, mass_kg=args.mass,
+        grid_length_m=args.grid_length, grid_stations=args.grid_stations, cg_offset_m=args.cg_offset, axis=args.axis,
+        rho=args.rho, mass_kg=args.mass,
         radius_of_gyration_m=args.radius_of_gyration, height_m=args.height, length_m=args.length,
         period_s=args.period, depth_m=args.depth, heading_deg=args.heading, sea=args.sea, wind_mps=args.wind,
         spectrum=args.spectrum, hs_m=args.hs, tp_s=args.tp, gamma=args.gamma, components=args.components,
