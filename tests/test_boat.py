@@ -381,4 +381,5 @@ def test_run_front_end_contract():
                 "natural_heave_period_s", "natural_roll_period_s", "method", "dt_s"):
         assert key in s
     assert s["method"] == "rk4" and s["dt_s"] == 0.02
-    assert isinstance(simulate(boat.MODEL, BoatParams(t_end=1.0), method="seed-pc2", dt=0.1).t, np.ndarray)
+    direct = simulate(boat.MODEL, BoatParams(t_end=5.0), method="rk4", dt=0.02)
+    assert direct.summary == s

@@ -708,6 +708,16 @@ class BoatModel(Model):
     def pack(self, params: BoatParams) -> Packed:
         return pack_info(params)[0]
 
+    def summary(self, result) -> dict:
+        """Key figures when run through ``simulate`` directly (``run`` gives the same dict)."""
+        try:
+            prm = BoatParams(**result.meta.get("params", {}))
+        except (TypeError, InputError):
+            return {}
+        _, info = pack_info(prm)
+        result.meta["boat"] = info
+        return summarize(result, prm, info, result.meta.get("method", ""), result.meta.get("dt", 0.0))
+
     def advice(self, params, method, dt):
         return ("the boat left the water or the step is too long: try a smaller --dt, damping "
                 "(--roll-damping linear, --heave-zeta 0.1) or a wave period away from the natural periods")
@@ -876,8 +886,8 @@ def run(params: BoatParams | None = None, method=None, dt=None, **options):
     dt = dt or DEFAULT_DT
     packed, info = pack_info(prm)
     res = simulate(MODEL, prm, method=method, dt=dt, packed=packed, **options)
-    res.summary = summarize(res, prm, info, getattr(method, "name", method), dt)
     res.meta["boat"] = info
+    res.summary = summarize(res, prm, info, getattr(method, "name", method), dt)
     return res
 
 
