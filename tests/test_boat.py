@@ -85,14 +85,14 @@ def test_calm_water_equilibrium_seed_pc2_holds_heun_drifts(mass):
     prm = BoatParams(**CALM, mass_kg=mass, t_end=60.0)
     for dt in (0.1, 0.01):
         res = boat.run(prm, method="seed-pc2", dt=dt)
-        info = res.meta["boat"]
+        info = res.boat_info
         assert res.t[-1] == pytest.approx(60.0)
         assert _max_dev(res, info) < 1e-9
         assert not res.summary["left_water"]
     nudged = prm.replace(z0_m=1e-9, roll0_deg=math.degrees(1e-9))
     seed = boat.run(nudged, method="seed-pc2", dt=0.1)
     heun = boat.run(nudged, method="heun", dt=0.1)
-    info = seed.meta["boat"]
+    info = seed.boat_info
     d_seed = _max_dev(seed, info)
     d_heun_end = max(abs(heun["z"][-1] - info.z_eq), abs(heun["roll"][-1]))
     print(f"mass {mass}: seed-pc2 max deviation {d_seed:.3g}, heun at 60 s {d_heun_end:.3g}")
@@ -103,7 +103,7 @@ def test_calm_water_equilibrium_seed_pc2_holds_heun_drifts(mass):
 def test_cg_off_the_centre_line_floats_heeled_and_stays_there():
     prm = BoatParams(**CALM, cg_offset_m=0.05, t_end=60.0)
     res = boat.run(prm, method="seed-pc2", dt=0.1)
-    info = res.meta["boat"]
+    info = res.boat_info
     assert info.r_eq < 0                      # CG to the right: the right side sinks
     assert res.summary["static_heel_deg"] == pytest.approx(math.degrees(info.r_eq))
     assert max(np.max(np.abs(res["z"] - info.z_eq)), np.max(np.abs(res["roll"] - info.r_eq))) < 1e-9
@@ -137,7 +137,7 @@ def test_free_decay_periods_within_one_percent_of_hydrostatics(hull):
     h = BoatParams(hull=hull, **CALM, z0_m=0.002, t_end=30.0)
     rh = boat.run(h)
     r = boat.run(h.replace(z0_m=0.0, roll0_deg=0.2))
-    info = rh.meta["boat"]
+    info = rh.boat_info
     th = boat.observed_period(rh.t, rh["z"] - info.z_eq)
     tr = boat.observed_period(r.t, r["roll"])
     print(f"{hull}: heave {th:.4f} s (hydrostatic {info.heave_period:.4f}), roll {tr:.4f} s ({info.roll_period:.4f})")
@@ -148,7 +148,7 @@ def test_free_decay_periods_within_one_percent_of_hydrostatics(hull):
 def test_radius_of_gyration_and_given_mass():
     prm = BoatParams(**CALM, mass_kg=600.0, radius_of_gyration_m=0.7, roll0_deg=0.2, t_end=30.0)
     res = boat.run(prm)
-    info = res.meta["boat"]
+    info = res.boat_info
     assert info.inertia_r == pytest.approx(600.0 * 0.49)
     # lighter than the displaced water: rises by (795.4 - 600) / (rho sum A)
     assert info.z_eq == pytest.approx((795.4 - 600.0) / (1025 * 2.0), rel=1e-9)
@@ -350,7 +350,7 @@ def test_pitch_from_a_longitudinal_section_is_the_same_model(tmp_path):
 def test_grid_hull_heave_roll_and_pitch_together():
     prm = BoatParams(grid_length_m=4.0, **CALM, pitch0_deg=0.3, roll0_deg=0.2, z0_m=0.002, t_end=30.0)
     res = boat.run(prm)
-    info = res.meta["boat"]
+    info = res.boat_info
     assert info.pitch_period is not None
     assert boat.observed_period(res.t, res["pitch"]) == pytest.approx(info.pitch_period, rel=0.01)
     assert boat.observed_period(res.t, res["roll"]) == pytest.approx(info.roll_period, rel=0.01)

@@ -17,6 +17,7 @@ def test_boat_inlet_wind_5_uses_the_table_and_prints_the_implied_depth(run_cli):
 
 def test_boat_json_summary(run_cli, tmp_path):
     out_csv = tmp_path / "run.csv"
+    out_json = tmp_path / "run.json"
     plot = tmp_path / "run.png"
     rc, out, err = run_cli("boat", "--sea", "inlet", "--wind", "5", "--roll-damping", "linear", "--roll-zeta", "0.1",
                            "--heave-zeta", "0.1", "--t-end", "30", "--json", "--out", str(out_csv), "--plot", str(plot))
@@ -33,6 +34,11 @@ def test_boat_json_summary(run_cli, tmp_path):
     assert "implies a water depth" in err
     assert out_csv.read_text().splitlines()[0].startswith("t_s,z_m,roll_rad")
     assert plot.stat().st_size > 1000
+    rc, _, err = run_cli("boat", "--t-end", "2", "--out", str(out_json))
+    assert rc == 0, err
+    saved = json.loads(out_json.read_text())
+    assert saved["meta"]["hydrostatics"]["natural_heave_period_s"] == pytest.approx(1.2502, abs=1e-4)
+    assert len(saved["trajectory"]["t"]) == 201
 
 
 def test_boat_rao_writes_a_comparison_plot(run_cli, tmp_path):

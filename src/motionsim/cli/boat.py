@@ -117,7 +117,7 @@ def cmd(args) -> int:
     prm = params_from(args)
     res = boat.run(prm, method=args.method, dt=args.dt)
     s = res.summary
-    info = res.meta["boat"]
+    info = res.boat_info
     ang = prm.axis
     cols = ["z", "roll_deg", "wave_m", "bottles_out"] + (["pitch_deg"] if info.pitch_period else [])
 

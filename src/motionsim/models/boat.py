@@ -715,7 +715,7 @@ class BoatModel(Model):
         except (TypeError, InputError):
             return {}
         _, info = pack_info(prm)
-        result.meta["boat"] = info
+        attach(result, info)
         return summarize(result, prm, info, result.meta.get("method", ""), result.meta.get("dt", 0.0))
 
     def advice(self, params, method, dt):
@@ -877,6 +877,17 @@ def summarize(res, prm: BoatParams, info: BoatInfo, method: str, dt: float) -> d
     return s
 
 
+def attach(res, info: BoatInfo):
+    """Keep the hydrostatics on the result: ``res.boat_info`` (object) and ``res.meta['hydrostatics']`` (JSON)."""
+    res.boat_info = info
+    res.meta["hydrostatics"] = {
+        "mass_kg": info.mass, "inertia_roll_kg_m2": info.inertia_r, "z_eq_m": info.z_eq,
+        "heel_eq_deg": math.degrees(info.r_eq), "natural_heave_period_s": info.heave_period,
+        "natural_roll_period_s": info.roll_period, "natural_pitch_period_s": info.pitch_period,
+        "hull": info.hull.name, "wave": info.wave, "damping": info.damping,
+    }
+
+
 def run(params: BoatParams | None = None, method=None, dt=None, **options):
     """Run the boat; ``result.summary`` is the ``--json`` dict; ``result.meta['boat']`` the BoatInfo."""
     from ..core.simulate import simulate
@@ -886,7 +897,7 @@ def run(params: BoatParams | None = None, method=None, dt=None, **options):
     dt = dt or DEFAULT_DT
     packed, info = pack_info(prm)
     res = simulate(MODEL, prm, method=method, dt=dt, packed=packed, **options)
-    res.meta["boat"] = info
+    attach(res, info)
     res.summary = summarize(res, prm, info, getattr(method, "name", method), dt)
     return res
 
@@ -927,7 +938,7 @@ def rao(params: BoatParams, periods, method=None, dt=None, cycles=30, height_m=N
         prm = params.replace(period_s=float(T), length_m=L, height_m=h, sea=None, wind_mps=None, spectrum="none",
                              t_end=t_end)
         res = run(prm, method=method, dt=dt)
-        info = res.meta["boat"]
+        info = res.boat_info
         info0 = info0 or info
         sel = res.t >= t_end * 0.25
         t = res.t[sel]
