@@ -229,6 +229,8 @@ def parse_eng(text: str, source: str = "<text>") -> list[Motor]:
     lines = text.replace("\r\n", "\n").replace("\r", "\n").split("\n")
     for n, raw in enumerate(lines, start=1):
         line = raw.strip()
+        if line:
+            last_line = n
         if not line or line.startswith(";"):
             continue
         if ";" in line:  # trailing comment
@@ -236,7 +238,6 @@ def parse_eng(text: str, source: str = "<text>") -> list[Motor]:
             if not line:
                 continue
         fields = line.split()
-        last_line = n
         if _looks_like_header(fields):
             finish()
             if len(fields) < 7:

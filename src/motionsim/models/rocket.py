@@ -64,7 +64,7 @@ from ..core.tables import lookup
 # ---- parameter indices ------------------------------------------------------
 (MODE, GRAV, WIND, ATM, RHO_C, SITE_ALT, CDA, CM_RHO, CHUTE_CDA, T_DEPLOY, T_EJECT, T_BURN,
  ROD_LEN, ROD_EX, ROD_EZ, MASS_FROM_IMPULSE, M_LOADED, M_PROP, I_TOT, THRUST_SCALE, Z_GROUND,
- NP) = range(22)
+ ZETA, NP) = range(23)
 # ---- table columns ----------------------------------------------------------
 C_THRUST, C_IMPULSE, C_MASS, C_INERTIA = 1, 2, 3, 4
 # ---- state ------------------------------------------------------------------
@@ -166,7 +166,11 @@ def forces(t, y, p, tab):
     elif on_rod:
         qdot = 0.0
     else:
-        qdot = p[CM_RHO] * rho * v2 * math.sin(th - gama) / inertia
+        k = p[CM_RHO] * rho
+        qdot = k * v2 * math.sin(th - gama) / inertia
+        if p[ZETA] > 0.0:
+            # pitch damping as a damping ratio of the weathercock oscillation (independent of speed)
+            qdot -= 2.0 * p[ZETA] * math.sqrt(abs(k) / inertia) * v * y[IQ]
     # ---- the launch rod ----------------------------------------------------
     roddot = 0.0
     if on_rod:
@@ -254,6 +258,8 @@ class RocketParams(Params):
                                   help="ejection delay after burnout: one of the motor's (default its longest)")
     deploy_lag_s: float = param(0.0, "s", lo=0.0, hi=10.0, help="time from ejection to an open parachute")
     thrust_scale: float = param(1.0, "", lo=0.1, hi=3.0, help="thrust multiplier (dispersion studies)")
+    pitch_damping_ratio: float = param(0.0, "", lo=0.0, hi=2.0,
+                                       help="damping ratio of the pitch (weathercock) oscillation; the seed has none (0)")
     safe_rod_speed_mps: float = param(13.4, "m/s", lo=0.0, help="warn when the rocket leaves the rod slower (44 ft/s rule)")
     z0_m: float = param(0.0, "m", lo=0.0, hi=1000.0, help="initial altitude of the rocket (listing 3: 1 m)")
     classic: bool = param(False, help="listing 3's behaviour (see the module docstring)")
@@ -377,6 +383,7 @@ class RocketModel(Model):
         p[I_TOT] = max(motor.total_impulse, 1e-12)
         p[THRUST_SCALE] = prm.thrust_scale
         p[Z_GROUND] = 0.0
+        p[ZETA] = 0.0 if classic else prm.pitch_damping_ratio
         tab = self.table(prm, motor)
         y0 = np.array([0.0, prm.z0_m, theta0, 0.0, 0.0, 0.0, 0.0])
         weight = p[GRAV] * (tab[0, C_MASS] if classic else p[M_LOADED])
@@ -436,13 +443,41 @@ def warnings_for(res, prm: RocketParams) -> list[str]:
     return out
 
 
+def step_warnings(res, prm: RocketParams, dt: float, adaptive: bool) -> list[str]:
+    """The seed's step advice made concrete for this flight."""
+    if adaptive:
+        return []
+    out = []
+    motor = motor_of(prm)
+    gaps = np.diff(motor.time)
+    if gaps.size and dt > gaps.min():
+        out.append(f"step {dt:g} s is longer than the thrust curve's shortest interval {gaps.min():.3g} s "
+                   f"(the seed's rule: table interval > movement per step): use dt <= {gaps.min():.3g} s")
+    alpha = np.abs(res["alpha_deg"])
+    moving = res["airspeed"] > 1.0
+    if moving.any() and np.max(alpha[moving & (res["thrust"] > 0)], initial=0.0) > 1.0:
+        i = int(np.argmax(res["airspeed"] * (res["thrust"] > 0)))
+        pk = MODEL.pack(prm)
+        inertia = float(np.interp(res.t[i], pk.tab[:, 0], pk.tab[:, C_INERTIA]))
+        omega = math.sqrt(abs(pk.p[CM_RHO]) * float(res["density"][i]) / inertia) * float(res["airspeed"][i])
+        if omega * dt > 0.5:
+            out.append(f"the weathercock (pitch) oscillation runs at {omega / (2 * math.pi):.1f} Hz at "
+                       f"{float(res['airspeed'][i]):.0f} m/s: step {dt:g} s resolves it with only "
+                       f"{2 * math.pi / (omega * dt):.0f} steps a period; use dt <= {0.5 / omega:.2g} s "
+                       "for results that no longer change")
+    return out
+
+
 def run(params: RocketParams | None = None, method=None, dt=None, **options):
     """One flight; ``result.summary`` is the CLI's --json; warnings in ``result.meta['warnings']``."""
+    from ..core.methods import get_method
     from ..core.simulate import simulate
 
     params = params or RocketParams()
-    res = simulate(MODEL, params, method=method or "seed-pc2", dt=dt or 0.01, **options)
-    res.meta["warnings"] = warnings_for(res, params)
+    method = get_method(method or "seed-pc2")
+    dt = dt or 0.01
+    res = simulate(MODEL, params, method=method, dt=dt, **options)
+    res.meta["warnings"] = warnings_for(res, params) + step_warnings(res, params, dt, method.adaptive)
     return res
 
 
