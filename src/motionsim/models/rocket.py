@@ -64,7 +64,7 @@ from ..core.tables import lookup
 # ---- parameter indices ------------------------------------------------------
 (MODE, GRAV, WIND, ATM, RHO_C, SITE_ALT, CDA, CM_RHO, CHUTE_CDA, T_DEPLOY, T_EJECT, T_BURN,
  ROD_LEN, ROD_EX, ROD_EZ, MASS_FROM_IMPULSE, M_LOADED, M_PROP, I_TOT, THRUST_SCALE, Z_GROUND,
- ZETA, NP) = range(23)
+ ZETA, Z0, NP) = range(24)
 # ---- table columns ----------------------------------------------------------
 C_THRUST, C_IMPULSE, C_MASS, C_INERTIA = 1, 2, 3, 4
 # ---- state ------------------------------------------------------------------
@@ -198,7 +198,8 @@ def deriv(t, y, p, tab, a):
 
 @njit(cache=True)
 def events(t, y, p, tab, g):
-    g[EV_ROD] = y[IROD] - p[ROD_LEN]
+    # the distance along the rod from the positions (smooth inside a step, unlike the latched state)
+    g[EV_ROD] = y[IX] * p[ROD_EX] + (y[IZ] - p[Z0]) * p[ROD_EZ] - p[ROD_LEN]
     g[EV_BURN] = t - p[T_BURN]
     g[EV_APOGEE] = y[IVZ]
     g[EV_EJECT] = t - p[T_EJECT]
@@ -384,6 +385,7 @@ class RocketModel(Model):
         p[THRUST_SCALE] = prm.thrust_scale
         p[Z_GROUND] = 0.0
         p[ZETA] = 0.0 if classic else prm.pitch_damping_ratio
+        p[Z0] = prm.z0_m
         tab = self.table(prm, motor)
         y0 = np.array([0.0, prm.z0_m, theta0, 0.0, 0.0, 0.0, 0.0])
         weight = p[GRAV] * (tab[0, C_MASS] if classic else p[M_LOADED])
