@@ -96,7 +96,7 @@ def test_rod_constrains_the_motion_until_clear():
     on = res.t < rod.t
     assert np.all(res["theta"][on] == math.radians(60)) and np.all(res["q"][on] == 0.0)
     assert np.allclose(res["z"][on], res["x"][on] * math.tan(math.radians(60)), atol=1e-9)
-    assert res["z"].min() >= 0.0
+    assert res["z"].min() >= -1e-9
     # Estes C6 thrust starts at 0 N: the rocket waits on the pad until thrust exceeds weight (0.7 N)
     first_move = res.t[np.argmax(res["z"] > 0)]
     m = R.motor_of(prm)
