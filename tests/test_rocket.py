@@ -97,10 +97,12 @@ def test_rod_constrains_the_motion_until_clear():
     assert np.all(res["theta"][on] == math.radians(60)) and np.all(res["q"][on] == 0.0)
     assert np.allclose(res["z"][on], res["x"][on] * math.tan(math.radians(60)), atol=1e-9)
     assert res["z"].min() >= -1e-9
-    # Estes C6 thrust starts at 0 N: the rocket waits on the pad until thrust exceeds weight (0.7 N)
+    # Estes C6 thrust starts at 0 N: the rocket waits on the pad until thrust exceeds the weight's
+    # component along the rod (0.697 N x sin 60 deg = 0.604 N)
     first_move = res.t[np.argmax(res["z"] > 0)]
     m = R.motor_of(prm)
-    assert m.thrust_at(first_move - 0.01) < (0.048 + 0.0231) * 9.80665 <= m.thrust_at(first_move) + 1e-9
+    w_along = (0.048 + 0.0231) * 9.80665 * math.sin(math.radians(60))
+    assert m.thrust_at(first_move - 0.01) < w_along <= m.thrust_at(first_move) + 1e-9
 
 
 def test_rod_speed_warning_and_events():
