@@ -31,8 +31,8 @@ def register(sub, help_text):
     p.add_argument("--cd", type=finite_float("--cd", "kg/m"), default=0.25, help="folded drag coefficient (0.25)")
     p.add_argument("--wind", type=finite_float("--wind", "m/s"), default=0.0, help="head wind + / tail wind - (0)")
     p.add_argument("--lip-height", type=finite_float("--lip-height", "m"), default=4.0, help="ramp height, m (4)")
-    p.add_argument("--landing-slope", type=finite_float("--landing-slope", "deg"), default=20.0,
-                   help="landing ramp slope, deg (20)")
+    p.add_argument("--landing-slope", type=finite_float("--landing-slope", "deg"), default=15.0,
+                   help="landing ramp slope, deg (15)")
     p.add_argument("--no-picture", action="store_true", help="no ASCII picture")
     add_output_options(p)
     add_method_options(p, "seed-pc2", 0.01)

@@ -100,9 +100,9 @@ class JumpParams(Params):
     wind_mps: float = param(0.0, "m/s", lo=-60.0, hi=60.0, help="head wind (+) or tail wind (-)")
     lip_height_m: float = param(4.0, "m", lo=0.0, hi=100.0, help="height of the take-off lip and of the landing ramp's top")
     gap_m: float = param(2.0, "m", lo=0.0, hi=100.0, help="ground between each ramp and the obstacles")
-    landing_slope_deg: float = param(20.0, "deg", lo=2.0, hi=60.0, help="slope of the landing ramp")
+    landing_slope_deg: float = param(15.0, "deg", lo=2.0, hi=60.0, help="slope of the landing ramp")
     canyon_depth_m: float = param(150.0, "m", lo=1.0, hi=2000.0, help="depth of the canyon")
-    safe_impact_mps: float = param(7.0, "m/s", lo=0.1, help="speed across the landing ramp a rider survives unhurt")
+    safe_impact_mps: float = param(10.0, "m/s", lo=0.1, help="speed across the landing ramp a rider survives unhurt")
     t_end_s: float = param(600.0, "s", lo=0.0, lo_open=True, help="longest flight simulated")
 
     def __post_init__(self):
