@@ -87,16 +87,16 @@ def test_crlf_and_several_motors_per_file():
 GOOD_HEADER = "C6 18 70 0-3-5-7 0.0108 0.0231 Estes"
 MALFORMED = [
     # (text, line number named, words in the message)
-    (f";c\n;c\nC6 18 70 0-3 0.0108 Estes\n0.1 1\n0.2 0\n", 3, "7 fields"),
+    (";c\n;c\nC6 18 70 0-3 0.0108 Estes\n0.1 1\n0.2 0\n", 3, "7 fields"),
     (f"{GOOD_HEADER}\n0.1 4\n0.2 abc\n0.3 0\n", 3, "thrust (N)"),
     (f"{GOOD_HEADER}\n0.1 4\n0.3 5\n0.2 3\n0.4 0\n", 4, "after the previous"),
     (f"{GOOD_HEADER}\n0.1 4\n0.2 3\n", 3, "zero thrust"),
     (f";x\n0.1 4\n{GOOD_HEADER}\n0.2 0\n", 2, "header"),
     (f"{GOOD_HEADER}\n0.1 4 7\n0.2 0\n", 2, "two numbers"),
     (f"{GOOD_HEADER}\n0.1 -4\n0.2 0\n", 2, ">= 0"),
-    (f";\n\nC6 18 70 0-x-5 0.0108 0.0231 Estes\n0.1 4\n0.2 0\n", 3, "delays"),
-    (f"C6 18 70 0-3 0.03 0.0231 Estes\n0.1 4\n0.2 0\n", 1, "total mass"),
-    (f"C6 zero 70 0-3 0.01 0.0231 Estes\n0.1 4\n0.2 0\n", 1, "diameter"),
+    (";\n\nC6 18 70 0-x-5 0.0108 0.0231 Estes\n0.1 4\n0.2 0\n", 3, "delays"),
+    ("C6 18 70 0-3 0.03 0.0231 Estes\n0.1 4\n0.2 0\n", 1, "total mass"),
+    ("C6 zero 70 0-3 0.01 0.0231 Estes\n0.1 4\n0.2 0\n", 1, "diameter"),
     (f";a\n;b\n{GOOD_HEADER}\n", 3, "rows after the header"),
     (";only comments\n;\n", 2, "RASP .eng"),
     (f"{GOOD_HEADER}\r\n0.1 4\r\n0.2 nan\r\n0.3 0\r\n", 3, "finite"),

@@ -244,7 +244,6 @@ def plot_flight(res, path):
 
 
 def best_angle_cmd(args, cfg) -> int:
-    from ..models import rocket as R
     from ..rocket_studies import best_angle, parse_range
 
     winds = parse_range(args.wind if args.wind is not None else "0:10:2")
