@@ -390,3 +390,37 @@ def test_loopback_detection():
 
     assert is_loopback("127.0.0.1") and is_loopback("::1") and is_loopback("localhost") and is_loopback("127.8.0.1")
     assert not is_loopback("0.0.0.0") and not is_loopback("192.168.1.2") and not is_loopback("example.org")
+
+
+# ---------------------------------------------------------------- every program: the API's summary is the CLI's --json
+CLI_CASES = [
+    ("jump", ["jump", "--over", "12", "buses", "--angle", "30", "--speed", "45"],
+     {"count": 12, "obstacle": "buses", "angle_deg": 30, "speed_mps": 45}),
+    ("jump", ["jump", "--over", "canyon", "--angle", "45", "--speed", "150"], {"obstacle": "canyon", "angle_deg": 45, "speed_mps": 150}),
+    ("rocket", ["rocket"], {}),
+    ("rocket", ["rocket", "--motor", "Estes_C6", "--wind", "5"], {"motor": "Estes_C6", "wind_mps": 5}),
+    ("boat", ["boat"], {}),
+    ("boat", ["boat", "--sea", "inlet", "--wind", "5"], {"sea": "inlet", "wind_mps": 5}),
+    ("suspension", ["suspension"], {}),
+]
+
+
+@pytest.mark.parametrize("prog,argv,params", CLI_CASES, ids=[" ".join(c[1]) for c in CLI_CASES])
+def test_api_summary_is_the_cli_json(client, run_cli, prog, argv, params):
+    if not (has(f"motionsim.models.{prog}") and has(f"motionsim.cli.{prog}")):
+        pytest.skip(f"the {prog} model or its CLI has not landed in this branch yet")
+    rc, out, err = run_cli(*argv, "--json")
+    assert rc == 0, err
+    r = client.post(f"/api/{prog}/summary", json={"params": params})
+    assert r.status_code == 200, r.text
+    assert r.json() == json.loads(out)
+
+
+@pytest.mark.skipif(not has("motionsim.models.jump"), reason="the EVEL model has not landed in this branch yet")
+def test_evel_run_has_a_verdict_and_the_course(client):
+    d = client.post("/api/jump/run", json={"params": {"obstacle": "buses", "count": 12, "angle_deg": 30, "speed_mps": 45}}).json()
+    assert d["summary"]["outcome"] == "crashed" and "bus number 10" in d["summary"]["verdict"]
+    prof = d["meta"]["course"]["profile"]
+    assert prof[2] == [0.0, 4.0]   # the take-off lip the picture draws is the model's
+    r = client.post("/api/jump/run", json={"params": {"obstacle": "trucks"}})
+    assert r.status_code == 422 and detail_fields(r) == ["obstacle"]

@@ -95,8 +95,26 @@ def jsonable(obj):
     return str(obj)
 
 
+def _small_dataclass(v, limit=20_000):
+    import dataclasses
+
+    if not dataclasses.is_dataclass(v) or isinstance(v, type):
+        return None
+    d = {f.name: getattr(v, f.name) for f in dataclasses.fields(v)}
+    if sum(np.size(x) for x in d.values() if isinstance(x, np.ndarray)) > limit:
+        return None
+    return jsonable(d)
+
+
 def run_payload(prog: Program, res, limit: int = MAX_POINTS) -> dict:
-    meta = {k: v for k, v in dict(res.meta).items() if isinstance(v, (int, float, str, bool, list, tuple, dict)) or v is None}
+    meta = {}
+    for k, v in dict(res.meta).items():
+        if isinstance(v, (int, float, str, bool, list, tuple, dict)) or v is None:
+            meta[k] = v
+        else:
+            dc = _small_dataclass(v)   # e.g. the EVEL course: the ground profile the model flew over
+            if dc is not None:
+                meta[k] = dc
     return {"program": prog.name, "summary": summary_of(res), "events": events_of(res),
             "trajectory": trajectory(res, limit), "meta": jsonable(meta)}
 

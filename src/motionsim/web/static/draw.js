@@ -129,37 +129,41 @@ ms.scenes.suspension = {
   },
 };
 
-// ---------------------------------------------------------------- EVEL: the jump
+// ---------------------------------------------------------------- EVEL: the jump over the model's own course
 ms.scenes.jump = {
   prepare(payload) {
     const tr = payload.trajectory, c = tr.columns, s = payload.summary || {};
     const xk = ms.pick(c, ["x", "x_m", "distance"], Object.keys(c)[0]);
-    const yk = ms.pick(c, ["y", "z", "height", "altitude"], Object.keys(c)[1]);
-    const gap = Number(s.gap_m || s.obstacle_length_m || paramOf(payload, ["gap_m"], 0)) || null;
-    const kind = String(paramOf(payload, ["obstacle", "over", "kind"], "buses"));
-    const count = Number(paramOf(payload, ["count", "n", "number", "n_obstacles"], 1)) || 1;
-    return { t: tr.t, x: c[xk], y: c[yk], xr: finiteRange(c[xk]), yr: finiteRange(c[yk]), gap, kind, count, summary: s,
-      rampStart: Number(s.landing_ramp_start_m || s.landing_ramp_m || 0) || null };
+    const yk = ms.pick(c, ["z", "y", "height", "altitude"], Object.keys(c)[1]);
+    const course = (payload.meta || {}).course || null;
+    return { t: tr.t, x: c[xk], y: c[yk], xr: finiteRange(c[xk]), yr: finiteRange(c[yk]), course, summary: s };
   },
   draw(ctx, w, h, s, time) {
     sky(ctx, w, h, "#f6b26b", "#fce5cd");
-    const x0 = Math.min(s.xr[0], 0) - 10, x1 = Math.max(s.xr[1], s.gap || 0) + 20, ymax = Math.max(s.yr[1], 5) * 1.25;
-    const k = Math.min(w / (x1 - x0), (h * 0.8) / ymax), base = h * 0.88;
+    const co = s.course;
+    const end = co ? co.ramp_end : s.xr[1];
+    const x0 = Math.min(s.xr[0], -12) - 3, x1 = Math.max(s.xr[1], end) + 12;
+    const lo = co && co.height < 0 ? Math.max(co.height, -40) : 0;
+    const ymax = Math.max(s.yr[1], co ? co.lip : 5, 5) * 1.15;
+    const k = Math.min(w / (x1 - x0), (h * 0.85) / (ymax - lo)), base = h * 0.92 + lo * k;
     const X = x => (x - x0) * k, Y = y => base - y * k;
-    ctx.fillStyle = "#8d6e63"; ctx.fillRect(0, base, w, h - base);
-    const canyon = s.kind.startsWith("canyon");
-    const gap = s.gap || (canyon ? 1451 : s.count * (s.kind.startsWith("car") ? 6 : 15));
-    if (canyon) { ctx.fillStyle = "#3e2723"; ctx.fillRect(X(0), base, X(gap) - X(0), h - base); }
-    else { const each = gap / s.count; ctx.fillStyle = s.kind.startsWith("car") ? "#1565c0" : "#f9a825";
-      for (let j = 0; j < s.count; j++) { const xa = X(j * each + 0.3), xb = X((j + 1) * each - 0.3), hh = (s.kind.startsWith("car") ? 1.4 : 3) * k; ctx.fillRect(xa, base - hh, xb - xa, hh); } }
-    ctx.fillStyle = "#5d4037"; ctx.beginPath(); ctx.moveTo(X(-8), base); ctx.lineTo(X(0), Y(Math.max(0, s.y[0] || 0))); ctx.lineTo(X(0), base); ctx.fill();
-    ctx.beginPath(); ctx.moveTo(X(gap), Y(Math.max(0, s.y[0] || 0))); ctx.lineTo(X(gap + 10), base); ctx.lineTo(X(gap), base); ctx.fill();
+    // the ground profile the server's model used (take-off ramp, obstacles or canyon, landing ramp)
+    if (co && co.profile) {
+      ctx.fillStyle = "#8d6e63"; ctx.beginPath(); ctx.moveTo(X(x0), h);
+      for (const [px, pz] of co.profile) { if (px > x1 + 50) break; ctx.lineTo(X(Math.max(px, x0)), Y(Math.max(pz, lo - 5))); }
+      ctx.lineTo(X(x1), Y(0)); ctx.lineTo(X(x1), h); ctx.closePath(); ctx.fill();
+      if (co.obstacle !== "canyon") {
+        ctx.fillStyle = co.obstacle === "cars" ? "#1565c0" : "#f9a825"; ctx.strokeStyle = "#333";
+        for (let j = 0; j < co.count; j++) { const xa = X(co.first + j * co.unit + 0.15), xb = X(co.first + (j + 1) * co.unit - 0.15);
+          ctx.fillRect(xa, Y(co.height), xb - xa, co.height * k); ctx.strokeRect(xa, Y(co.height), xb - xa, co.height * k); }
+      } else { label(ctx, "Snake River Canyon", X((co.first + co.last) / 2) - 60, Y(0) + 20, 13, "#fff"); }
+    } else { ctx.fillStyle = "#8d6e63"; ctx.fillRect(0, Y(0), w, h - Y(0)); }
     const i = ms.indexAt(s.t, time);
     ctx.strokeStyle = "rgba(0,0,0,.45)"; ctx.setLineDash([5, 5]); ctx.beginPath();
     for (let j = 0; j <= i; j++) j ? ctx.lineTo(X(s.x[j]), Y(s.y[j])) : ctx.moveTo(X(s.x[j]), Y(s.y[j])); ctx.stroke(); ctx.setLineDash([]);
-    const x = ms.lerpAt(s.t, s.x, time), y = ms.lerpAt(s.t, s.y, time);
-    ctx.fillStyle = "#b71c1c"; ctx.beginPath(); ctx.arc(X(x), Y(y) - 6, 6, 0, 7); ctx.fill();
-    ctx.fillStyle = "#212121"; ctx.fillRect(X(x) - 9, Y(y) - 2, 18, 4);
+    const x = ms.lerpAt(s.t, s.x, time), y = ms.lerpAt(s.t, s.y, time), r = Math.max(4, Math.min(10, 0.9 * k));
+    ctx.fillStyle = "#212121"; ctx.beginPath(); ctx.arc(X(x) - r, Y(y) - r, r * 0.8, 0, 7); ctx.arc(X(x) + r, Y(y) - r, r * 0.8, 0, 7); ctx.fill();
+    ctx.fillStyle = "#b71c1c"; ctx.fillRect(X(x) - r, Y(y) - 2.6 * r, 2 * r, r); ctx.beginPath(); ctx.arc(X(x), Y(y) - 3.2 * r, r * 0.55, 0, 7); ctx.fill();
     label(ctx, `t ${ms.fmt(time, 2)} s   x ${ms.fmt(x, 1)} m   height ${ms.fmt(y, 1)} m`, 10, 20, 13, "#222");
   },
 };
