@@ -157,7 +157,9 @@
     ms.drawLEM(ctx, X(rng), Y(Math.max(0, alt - 4)), size, thr, side);  // touchdown is at 4 m: the legs' length
     if (detail) {  // speed vector in the zoom
       const vx = -(s.hspeed_mps || 0), vy = s.vspeed_mps || 0;
-      ctx.strokeStyle = "#58a6ff"; ctx.lineWidth = 2; ctx.beginPath(); ctx.moveTo(X(rng), Y(alt - 4) - size); ctx.lineTo(X(rng) + vx * 4, Y(alt - 4) - size - vy * 4); ctx.stroke();
+      // the velocity vector, drawn one second long
+      ctx.strokeStyle = "#58a6ff"; ctx.lineWidth = 2; ctx.beginPath(); ctx.moveTo(X(rng), Y(alt - 4) - size);
+      ctx.lineTo(X(rng) + vx * k, Y(alt - 4) - size - vy * k); ctx.stroke();
     }
   }
   function render(s, inp) {
@@ -169,12 +171,15 @@
     const lemX = -rng; let camX = lemX / 2;
     if (Math.abs(lemX) * k > w * 0.8) camX = lemX - Math.sign(lemX) * 0.4 * w / k;
     scene(ctx, w, h, s ? Object.assign({}, s, inp ? { throttle_v: s.throttle_v ?? inp.v, throttle_h: s.throttle_h ?? inp.h } : {}) : null, k, camX, 0, false);
-    // zoom near the surface
-    if (s && alt < 400) {
+    // zoom near the surface: the last 40 m at a fixed, large scale, shown while it magnifies the main view
+    const z = ms.fitCanvas(zoom), kz = z.h / 40;
+    if (s && alt < 600 && kz > 1.25 * k) {
       zoom.classList.remove("hidden");
-      const z = ms.fitCanvas(zoom), zc = zoom.getContext("2d"), kz = z.h / 70;
-      scene(zc, z.w, z.h, s, kz, -rng, Math.max(0, alt - 40), true);
-      zc.fillStyle = "#e6edf3"; zc.font = `${12 * (window.devicePixelRatio || 1)}px monospace`; zc.fillText("zoom ×" + (kz / k).toFixed(1), 6, 16 * (window.devicePixelRatio || 1));
+      const zc = zoom.getContext("2d"), dpr = window.devicePixelRatio || 1;
+      scene(zc, z.w, z.h, s, kz, -rng, 0, true);
+      zc.fillStyle = "#e6edf3"; zc.font = `${12 * dpr}px monospace`;
+      zc.fillText(`zoom ×${(kz / k).toFixed(1)}`, 6, 16 * dpr);
+      if (alt - 4 > 40 * 0.85) zc.fillText(`▲ LEM ${ms.fmt(alt, 0)} m up`, z.w / 2 - 50 * dpr, 16 * dpr);
     } else zoom.classList.add("hidden");
     hudDraw(s, inp);
   }

@@ -19,12 +19,13 @@
   const D = {
     rocket: { p1: find(["angle_deg", "elevation_deg", "launch_angle_deg"]), v1: "60:90:5", p2: find(["wind_mps", "wind"]), v2: "0:10:2", metric: "apogee_m", goal: "max" },
     suspension: { p1: find(["vehicle", "vehicle_class"]), v1: null, p2: find(["heavy_duty"]), v2: "false,true", metric: "weighted_rms_accel_mps2", goal: "min" },
-    boat: { p1: find(["wave_period_s", "period_s", "period"]), v1: "0.6:3:0.2", p2: find(["hull"]), v2: null, metric: "max_heave_m", goal: "max" },
+    boat: { p1: find(["period_s"]), v1: "0.6:3:0.2", p2: find(["hull"]), v2: null, metric: "heave_rao", goal: "max", mode: "rao" },
   }[name] || { p1: names[0], v1: "", p2: "", v2: "", metric: "", goal: "max" };
   $("p1").value = D.p1 || names[0]; $("v1").value = D.v1 === null ? choicesOf(D.p1) : D.v1;
   $("p2").value = D.p2 || ""; $("v2").value = D.v2 === null ? choicesOf(D.p2) : D.v2; $("goal").value = D.goal;
   const addMetric = m => { if (m && ![...$("metric").options].some(o => o.value === m)) $("metric").append(ms.el("option", { value: m, text: m })); };
   addMetric(D.metric);
+  if (D.mode === "rao") for (const m of ["roll_deg_per_m", "roll_rao_slope"]) addMetric(m);
   $("p1").addEventListener("change", () => { $("v1").value = choicesOf($("p1").value); });
   $("p2").addEventListener("change", () => { $("v2").value = choicesOf($("p2").value); });
   function parseValues(text, pname) {
@@ -44,6 +45,7 @@
     const grid = {}; grid[$("p1").value] = parseValues($("v1").value, $("p1").value);
     if ($("p2").value) grid[$("p2").value] = parseValues($("v2").value, $("p2").value);
     const body = { params: ms.readForm(form, prog.params), grid };
+    if (D.mode && $("p1").value === D.p1) body.mode = D.mode;   // the model's own response-curve fit
     try {
       const r = await ms.api(`/api/${name}/study`, body);
       job = r.job; $("go").disabled = true; $("cancel").disabled = false; $("status").textContent = `0 / ${r.total} runs`;
