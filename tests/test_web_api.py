@@ -31,8 +31,23 @@ HAS_BOAT = has("motionsim.models.boat")
 HAS_LANDER = has("motionsim.models.lander")
 
 
+@pytest.fixture(scope="module", autouse=True)
+def logbook_home(tmp_path_factory):
+    """The lander's logbook goes to a temporary MOTIONSIM_HOME, never the user's."""
+    import os
+
+    old = os.environ.get("MOTIONSIM_HOME")
+    home = tmp_path_factory.mktemp("home")
+    os.environ["MOTIONSIM_HOME"] = str(home)
+    yield home
+    if old is None:
+        os.environ.pop("MOTIONSIM_HOME", None)
+    else:
+        os.environ["MOTIONSIM_HOME"] = old
+
+
 @pytest.fixture(scope="module")
-def client():
+def client(logbook_home):
     with TestClient(create_app()) as c:
         yield c
 
@@ -358,16 +373,28 @@ def test_socket_rate_limit_closes_a_flood(standin_client):
 
 # ---------------------------------------------------------------- the real lander, flown by its autopilot
 @pytest.mark.skipif(not HAS_LANDER, reason="the lander model has not landed in this branch yet")
-def test_socket_lands_with_the_autopilot():
-    with TestClient(create_app(logbook=None, lander_time_scale=25.0)) as c:
+def test_socket_lands_with_the_autopilot(logbook_home):
+    with TestClient(create_app(lander_time_scale=25.0)) as c:
+        opts = c.get("/api/lander/options").json()
+        assert "fair" in opts["scenarios"] and "mars" in opts["bodies"]
         with c.websocket_connect("/ws/lander") as ws:
-            ws.send_json({"type": "start", "seed": 11, "autopilot": True})
-            frames_until(ws, "started")
+            ws.send_json({"type": "start", "scenario": "fair", "seed": 11, "autopilot": True, "difficulty": "normal"})
+            started, _ = frames_until(ws, "started")
             verdict, seen = frames_until(ws, "verdict", limit=100_000)
+        book = c.get("/api/lander/logbook").json()
     v = verdict["verdict"]
-    assert v.get("landed", v.get("outcome") in ("perfect", "good", "landed")), v
-    last = [m for m in seen if m["type"] == "state"][-1]
-    assert last["altitude_m"] < 4.5
+    assert v["outcome"] in ("perfect", "good"), v
+    states = [m for m in seen if m["type"] == "state"]
+    assert states[0]["altitude_m"] > 100 and states[-1]["altitude_m"] == pytest.approx(4.0, abs=0.5)
+    # the verdict is the model's own summary of the same flight, flown by the model's autopilot
+    import motionsim.models.lander as L
+
+    ref = L.run(L.make_scenario("fair", 11).replace(autopilot=True)).summary
+    assert v["touchdown_speed_mps"] == pytest.approx(ref["touchdown_speed_mps"], abs=1e-3)
+    assert v["range_m"] == pytest.approx(ref["range_m"], abs=1e-2)
+    if book["available"]:   # the flight is in the SQLite logbook
+        assert book["flights"][0]["score"] == v["score"]
+        assert verdict["logbook"]["id"] == book["flights"][0]["id"]
 
 
 def test_lander_absent_is_reported():

@@ -54,56 +54,23 @@ def _input_error_response(exc: InputError, prefix=("body", "params")):
 
 
 def default_logbook(lander_module):
-    """The lander's SQLite logbook, if the lander module provides one: a callable (flight, verdict) -> entry."""
-    lb = None
-    for modname in ("motionsim.models.lander_logbook", "motionsim.logbook", "motionsim.lander.logbook",
-                    "motionsim.models.logbook"):
-        try:
-            lb = importlib.import_module(modname)
-            break
-        except ModuleNotFoundError:
-            continue
-    if lb is None and lander_module is not None and hasattr(lander_module, "Logbook"):
-        lb = lander_module
-    if lb is None:
+    """The lander's SQLite logbook (``motionsim.logbook``), as a callable (flight, verdict) -> entry
+    with ``.listing(limit)`` and ``.best(limit)``; (None, None) when it is not installed."""
+    try:
+        lb = importlib.import_module("motionsim.logbook")
+    except ModuleNotFoundError:
         return None, None
-    cls = getattr(lb, "Logbook", None)
-    if cls is None:
+    if not (hasattr(lb, "add_flight") and hasattr(lb, "flights")):
         return None, None
-    book = cls()
 
     def record(flight, verdict):
-        fn = getattr(book, "record_web", None) or getattr(book, "add", None) or getattr(book, "record", None)
-        if fn is None:
-            return None
-        try:
-            return fn(verdict=verdict, start=flight.start, source="web")
-        except TypeError:
-            return fn(verdict)
+        rec = flight.adapter.record() or {"format": "web", "start": flight.start}
+        fid = lb.add_flight(verdict, rec, mode="autopilot" if flight.autopilot else "manual", pilot="web")
+        return {"id": fid}
 
-    def listing(limit=50):
-        for name in ("flights", "list", "entries"):
-            fn = getattr(book, name, None)
-            if callable(fn):
-                try:
-                    return list(fn(limit=limit))
-                except TypeError:
-                    return list(fn())[:limit]
-        return []
-
-    def best(limit=10):
-        for name in ("best", "best_scores", "high_scores"):
-            fn = getattr(book, name, None)
-            if callable(fn):
-                try:
-                    return list(fn(limit=limit))
-                except TypeError:
-                    return list(fn())[:limit]
-        return []
-
-    record.listing = listing
-    record.best = best
-    return record, book
+    record.listing = lambda limit=20: lb.flights(limit=limit)
+    record.best = lambda limit=10: lb.flights(limit=limit, best=True)
+    return record, lb
 
 
 def create_app(lander_module=None, logbook="default", include_reference=True, lander_time_scale: float = 1.0) -> FastAPI:

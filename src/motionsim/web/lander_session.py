@@ -43,10 +43,10 @@ STATE_KEYS = {
     "range_m": ("range_m", "range", "x"),
     "hspeed_mps": ("hspeed_mps", "hspeed", "u", "horizontal_speed"),
     "fuel_kg": ("fuel_kg", "fuel", "fuel_left_kg"),
-    "fuel_frac": ("fuel_frac", "fuel_fraction", "fuel_pct"),
+    "fuel_frac": ("fuel_frac", "fuel_fraction"),
     "hover_s": ("hover_s", "hover_left_s", "hover_time_s"),
     "mass_kg": ("mass_kg", "mass", "m"),
-    "t": ("t", "time", "t_s", "flight_time_s"),
+    "t": ("t_s", "t", "time", "flight_time_s"),
     "throttle_v": ("throttle_v", "vertical", "throttle"),
     "throttle_h": ("throttle_h", "horizontal"),
     "thrust_n": ("thrust_n", "vertical_thrust_n"),
@@ -71,6 +71,8 @@ def normalise_state(raw: dict) -> dict:
             out[key] = v
         elif isinstance(v, (int, float)):
             out[key] = float(v) if math.isfinite(float(v)) else None
+    if "fuel_frac" not in out and isinstance(raw.get("fuel_pct"), (int, float)):
+        out["fuel_frac"] = float(raw["fuel_pct"]) / 100.0
     for k, v in raw.items():  # anything else the model reports, for the HUD's extras
         if k not in out and isinstance(v, (int, float, str, bool)) and not (isinstance(v, float) and not math.isfinite(v)):
             out.setdefault(k, v)
@@ -94,7 +96,12 @@ class LanderAdapter:
     def __init__(self, module, scenario=None, body=None, difficulty=None, seed=None):
         self.module = module
         if hasattr(module, "LanderSession"):
-            self.session = _call_with(module.LanderSession, scenario=scenario, body=body, difficulty=difficulty, seed=seed)
+            opts = {}
+            if body is not None:
+                opts["body"] = body
+            if difficulty is not None:
+                opts["safety"] = DIFFICULTY_SAFETY[difficulty]
+            self.session = module.LanderSession(scenario or "fair", seed, **opts)
         else:
             self.session = StepperLander(module, scenario=scenario, body=body, difficulty=difficulty, seed=seed)
         self._autopilot = None
@@ -112,7 +119,7 @@ class LanderAdapter:
         diff = getattr(module, "DIFFICULTIES", None)
         if diff and "difficulties" not in opts:
             opts["difficulties"] = list(diff)
-        if "difficulties" not in opts and not hasattr(module, "LanderSession"):
+        if "difficulties" not in opts:
             opts["difficulties"] = list(DIFFICULTY_SAFETY)
             opts.setdefault("default_difficulty", "normal")
         if "bodies" not in opts and callable(getattr(module, "bodies", None)):
@@ -159,13 +166,27 @@ class LanderAdapter:
         fn = getattr(self.session, "info", None)
         if callable(fn):
             return dict(fn())
+        prm = getattr(self.session, "params", None)
+        if prm is not None and hasattr(prm, "as_dict"):
+            d = prm.as_dict()
+            return {k: d.get(k) for k in ("scenario", "seed", "body", "gravity_mps2", "mass_kg", "fuel_kg", "max_thrust_n",
+                                          "altitude_m") if k in d}
         return {}
+
+    def record(self):
+        """The session's own flight record (replays exactly), if it keeps one."""
+        r = getattr(self.session, "record", None)
+        return r() if callable(r) else r
 
     def set_autopilot(self, on: bool) -> bool:
         """Hand the controls to the model's own autopilot if it has one inside its physics; True if so."""
         fn = getattr(self.session, "set_autopilot", None)
         if callable(fn):
             fn(bool(on))
+            return True
+        fn = getattr(self.session, "set_mode", None)
+        if callable(fn):
+            fn("autopilot" if on else "manual")
             return True
         return False
 
