@@ -22,7 +22,7 @@ ART = ROOT / "artifacts"
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
         "--disable-sync", "--no-first-run", "--disable-quic"]
-TIME_SCALE = 20.0   # the test server's lander runs 20 simulated seconds per wall second (pacing unchanged otherwise)
+TIME_SCALE = 10.0   # the test server's lander runs 10 simulated seconds per wall second (pacing unchanged otherwise)
 
 
 def has(mod):
@@ -138,7 +138,7 @@ def hud_throttle(page):
 def test_lander_flown_by_keyboard_until_a_verdict(server, page):
     page.goto(server + "/lander", wait_until="networkidle")
     page.wait_for_function("document.getElementById('conn').textContent === 'connected'")
-    page.select_option("#scenario", "fair")
+    page.select_option("#scenario", "custom")   # the listing's worked-example start: 10 km up, 65 s of fall
     page.fill("#seed", "5")
     page.evaluate("document.activeElement.blur()")   # keys go to the page, not the seed box
     page.keyboard.press("Enter")     # start
