@@ -18,7 +18,7 @@ from . import runner
 from .jobs import Busy, Jobs
 from .lander_session import LanderAdapter, LanderHub, serve_socket
 from .limits import MAX_BODY_BYTES, BodySizeLimit
-from .programs import SIM_PROGRAMS, StudyRequest, discover
+from .programs import SIM_PROGRAMS, StudyRequest, discover, study_preset
 
 STATIC = Path(__file__).with_name("static")
 PAGES = {"/": "index.html", "/lander": "lander.html", "/evel": "evel.html", "/suspension": "sim.html",
@@ -71,6 +71,62 @@ def default_logbook(lander_module):
     record.listing = lambda limit=20: lb.flights(limit=limit)
     record.best = lambda limit=10: lb.flights(limit=limit, best=True)
     return record, lb
+
+
+def grid_points(p, base, req):
+    """(point, params) for every point of the grid, all validated before anything runs."""
+    points = runner.study_points(req.grid, set(base))
+    checked = []
+    for pt in points:
+        try:
+            vals = p.params_model.model_validate({**base, **pt}).model_dump()
+            prm = runner.make_params(p, vals)
+            runner.check_size(p, prm, req.dt)
+        except InputError:
+            raise
+        except Exception as exc:  # pydantic ValidationError: name the grid field
+            errs = getattr(exc, "errors", lambda: [])()
+            fld = ".".join(str(x) for x in errs[0]["loc"]) if errs else "grid"
+            raise InputError(f"grid.{fld}", pt.get(fld), errs[0]["msg"] if errs else str(exc)) from None
+        checked.append((pt, prm))
+    return checked
+
+
+def variant_points(p, base, req):
+    """The suspension's compare: vehicle classes of the seed's table x heavy duty x load, over one road,
+    built by the model's own ``ride.variants`` and run at one common step (sample by sample)."""
+    try:
+        ride = importlib.import_module(p.module.__name__.rsplit(".", 1)[0] + ".ride")
+    except ModuleNotFoundError:
+        raise InputError("mode", req.mode, "grid (variants needs the suspension's ride module)") from None
+    allowed = {"vehicle", "heavy_duty", "load"}
+    for k in req.grid:
+        if k not in allowed:
+            raise InputError(f"grid.{k}", k, "vehicle, heavy_duty or load for a comparison of variants")
+    names = req.grid.get("vehicle") or ["base", *ride.vehicles()]
+    hds = req.grid.get("heavy_duty") or [False]
+    loads = req.grid.get("load") or [0.0]
+    if len(names) * len(hds) * len(loads) > runner.MAX_STUDY_RUNS:
+        raise InputError("grid", len(names) * len(hds) * len(loads), f"at most {runner.MAX_STUDY_RUNS} runs in one study")
+    base_prm = runner.make_params(p, base)
+    checked = []
+    for nm in names:
+        for hd in hds:
+            if not isinstance(hd, bool):
+                raise InputError("grid.heavy_duty", hd, "true or false")
+            vs = ride.variants(base_prm, [str(nm)], heavy_duty=hd)
+            prm = vs[-1].params
+            for load in loads:
+                if isinstance(load, bool) or not isinstance(load, (int, float)) or not 0 <= load <= 10_000:
+                    raise InputError("grid.load", load, "a load in [0, 10000] kg")
+                q = prm.replace(load=float(load)) if load else prm
+                runner.check_size(p, q, req.dt)
+                checked.append(({"vehicle": nm, "heavy_duty": hd, "load": load,
+                                 "label": vs[-1].label + (f" +{load:g} kg" if load else "")}, q))
+    dt = None
+    if req.dt is None and hasattr(ride, "common_step"):
+        dt = ride.common_step([q for _, q in checked], req.method or "rk4")
+    return checked, dt
 
 
 def create_app(lander_module=None, logbook="default", include_reference=True, lander_time_scale: float = 1.0) -> FastAPI:
@@ -159,7 +215,7 @@ def create_app(lander_module=None, logbook="default", include_reference=True, la
                         "page": "/evel" if p.name == "jump" else f"/{p.name}",
                         "realtime": p.name == "lander",
                         "params": p.describe(), "presets": p.presets,
-                        "study": p.name in SIM_PROGRAMS})
+                        "study": p.name in SIM_PROGRAMS, "study_preset": study_preset(p)})
         return {"version": __version__, "programs": out,
                 "lander_session": app.state.hub is not None,
                 "limits": {"max_steps": runner.MAX_STEPS, "max_points": runner.MAX_POINTS,
@@ -189,21 +245,11 @@ def create_app(lander_module=None, logbook="default", include_reference=True, la
 
         def study_endpoint(req: StudyRequest):
             base = p.params_model.model_validate(req.params).model_dump()
-            names = set(base)
-            points = runner.study_points(req.grid, names)
-            checked = []
-            for i, pt in enumerate(points):  # validate every point before starting
-                try:
-                    vals = p.params_model.model_validate({**base, **pt}).model_dump()
-                    prm = runner.make_params(p, vals)
-                    runner.check_size(p, prm, req.dt)
-                except InputError:
-                    raise
-                except Exception as exc:  # pydantic ValidationError: name the grid field
-                    errs = getattr(exc, "errors", lambda: [])()
-                    fld = ".".join(str(x) for x in errs[0]["loc"]) if errs else "grid"
-                    raise InputError(f"grid.{fld}", pt.get(fld), errs[0]["msg"] if errs else str(exc)) from None
-                checked.append((pt, prm))
+            if req.mode == "variants":
+                checked, dt_common = variant_points(p, base, req)
+            else:
+                checked, dt_common = grid_points(p, base, req), None
+            dt = req.dt if req.dt is not None else dt_common
             metrics = list(req.metrics)
             rao = getattr(p.module, "rao", None)
             if req.mode == "rao" and (rao is None or "period_s" not in req.grid):
@@ -211,9 +257,9 @@ def create_app(lander_module=None, logbook="default", include_reference=True, la
 
             def point(pt, prm):
                 if req.mode == "rao":
-                    r = rao(prm, [prm.period_s], method=req.method, dt=req.dt)
+                    r = rao(prm, [prm.period_s], method=req.method, dt=dt)
                     return runner.jsonable({k: (v[0] if hasattr(v, "__len__") and not isinstance(v, str) else v) for k, v in r.items()})
-                return runner.summary_of(runner.run(p, prm, method=req.method, dt=req.dt))
+                return runner.summary_of(runner.run(p, prm, method=req.method, dt=dt))
 
             def work(job):
                 for pt, prm in checked:

@@ -149,6 +149,11 @@ def _boat_hulls(mod):
     return tuple(getattr(mod, "HULL_PRESETS", ("seed",)))
 
 
+def _suspension_roads(mod):
+    roads = importlib.import_module(mod.__name__.rsplit(".", 1)[0] + ".roads")
+    return ("seed", *roads.SHAPES, *(f"iso-{c}" for c in roads.ISO_CLASSES))
+
+
 def _boat_seas(mod):
     from ..data import read_csv
 
@@ -156,7 +161,7 @@ def _boat_seas(mod):
 
 
 SAFE_CHOICES = {("rocket", "motor"): _rocket_motors, ("boat", "hull"): _boat_hulls, ("boat", "sea"): _boat_seas,
-                ("suspension", "road"): None, ("lander", "scenario_file"): None}
+                ("suspension", "road"): _suspension_roads, ("lander", "scenario_file"): None}
 NAME_PATTERN = r"^[A-Za-z0-9_+-][A-Za-z0-9 _.+-]{0,63}$"
 FILE_SUFFIXES = (".csv", ".eng", ".rse", ".toml", ".json", ".txt", ".parquet", ".png", ".svg", ".py")
 
@@ -253,8 +258,9 @@ class StudyRequest(BaseModel):
     metrics: list[str] = Field(default_factory=list, max_length=20, description="summary keys to collect (default: all)")
     method: typing.Optional[typing.Literal[tuple(METHODS)]] = None
     dt: typing.Optional[float] = Field(None, gt=0, le=10, allow_inf_nan=False)
-    mode: typing.Literal["grid", "rao"] = Field("grid", description="grid: the run summary per point; rao (boat): "
-                                                "the model's response amplitude per wave period (the grid needs period_s)")
+    mode: typing.Literal["grid", "rao", "variants"] = Field(
+        "grid", description="grid: the run summary per point; rao (boat): the model's response amplitude per wave "
+                            "period (the grid needs period_s); variants (suspension): vehicle classes x heavy_duty x load")
 
 
 def load(prog: Program) -> Program:
@@ -284,3 +290,27 @@ def discover(include_reference=True) -> dict[str, Program]:
     if include_reference:
         progs["reference"] = load(dataclasses.replace(REFERENCE))
     return progs
+
+
+def study_preset(prog: Program) -> dict | None:
+    """The study page's starting point: suspension compare, rocket best angle, boat RAO."""
+    if not prog.available:
+        return None
+    names = {f.name for f in dataclasses.fields(prog.params_cls)}
+    if prog.name == "suspension":
+        try:
+            ride = importlib.import_module(prog.module.__name__.rsplit(".", 1)[0] + ".ride")
+            vehicles = ["base", *ride.vehicles()]
+        except ModuleNotFoundError:
+            return None
+        return {"mode": "variants", "p1": "vehicle", "v1": vehicles, "p2": "heavy_duty", "v2": [False, True],
+                "metric": "weighted_rms_accel_mps2", "goal": "min", "pseudo": ["vehicle", "heavy_duty", "load"]}
+    if prog.name == "rocket" and {"angle_deg", "wind_mps"} <= names:
+        return {"mode": "grid", "p1": "angle_deg", "v1": "60:90:5", "p2": "wind_mps", "v2": "0:10:2",
+                "metric": "apogee_m", "goal": "max"}
+    if prog.name == "boat" and "period_s" in names:
+        hulls = list(_boat_hulls(prog.module))
+        return {"mode": "rao" if hasattr(prog.module, "rao") else "grid", "p1": "period_s", "v1": "0.6:3:0.2",
+                "p2": "hull", "v2": hulls[:3], "metric": "heave_rao" if hasattr(prog.module, "rao") else "max_heave_m",
+                "goal": "max", "metrics": ["heave_rao", "roll_deg_per_m", "roll_rao_slope"]}
+    return None

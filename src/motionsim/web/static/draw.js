@@ -52,9 +52,10 @@ ms.scenes.rocket = {
     ctx.restore();
     // wind arrow (wind blows toward -x)
     const wv = Number(s.wind) || 0;
-    label(ctx, `wind ${ms.fmt(wv, 1)} m/s`, w - 120, 20, 12);
-    if (wv) { ctx.strokeStyle = "#9cf"; ctx.lineWidth = 2; ctx.beginPath(); ctx.moveTo(w - 30, 32); ctx.lineTo(w - 30 - Math.min(80, 8 * wv), 32); ctx.stroke();
-      ctx.beginPath(); ctx.moveTo(w - 30 - Math.min(80, 8 * wv), 32); ctx.lineTo(w - 22 - Math.min(80, 8 * wv), 27); ctx.lineTo(w - 22 - Math.min(80, 8 * wv), 37); ctx.fill(); }
+    const wy = h - 10, L = Math.min(80, 8 * Math.abs(wv)) * Math.sign(wv);
+    label(ctx, `wind ${ms.fmt(wv, 1)} m/s`, w - 110, wy, 12);
+    if (wv) { ctx.strokeStyle = ctx.fillStyle = "#9cf"; ctx.lineWidth = 2; ctx.beginPath(); ctx.moveTo(w - 130, wy - 4); ctx.lineTo(w - 130 - L, wy - 4); ctx.stroke();
+      ctx.beginPath(); ctx.moveTo(w - 130 - L, wy - 4); ctx.lineTo(w - 122 - L, wy - 9); ctx.lineTo(w - 122 - L, wy + 1); ctx.fill(); }
     label(ctx, `t ${ms.fmt(time, 2)} s   height ${ms.fmt(y, 1)} m   downrange ${ms.fmt(x, 1)} m`, 10, 20, 12);
   },
 };
@@ -172,7 +173,8 @@ ms.scenes.jump = {
 ms.scenes.lander = {
   prepare(payload) {
     const hsy = payload.history || {};
-    return { t: hsy.t || [], alt: hsy.altitude_m || [], rng: hsy.range_m || [], thr: hsy.throttle_v || [], yr: finiteRange(hsy.altitude_m) };
+    return { t: hsy.t || [], alt: hsy.altitude_m || [], rng: hsy.range_m || [], thr: hsy.throttle_v || [], yr: finiteRange(hsy.altitude_m),
+      outcome: (payload.verdict || {}).outcome };
   },
   draw(ctx, w, h, s, time) {
     sky(ctx, w, h, "#000", "#0a0a1a");
@@ -182,6 +184,7 @@ ms.scenes.lander = {
     const alt = ms.lerpAt(s.t, s.alt, time) || 0, r = ms.lerpAt(s.t, s.rng, time) || 0, th = ms.lerpAt(s.t, s.thr, time) || 0;
     ms.drawLEM(ctx, w / 2 - r * k, base - alt * k, 10, th, 0);
     label(ctx, `altitude ${ms.fmt(alt, 0)} m`, 8, 16, 12);
+    if (s.outcome && time >= s.t[s.t.length - 1]) label(ctx, s.outcome, w / 2 - 20, 34, 14, "#f0b429");
   },
 };
 ms.drawLEM = function (ctx, x, y, size, throttle, side) {

@@ -15,17 +15,18 @@
   const names = prog.params.map(p => p.name), find = c => c.find(n => names.includes(n)) || "";
   for (const p of prog.params) { $("p1").append(ms.el("option", { value: p.name, text: p.name })); $("p2").append(ms.el("option", { value: p.name, text: p.name })); }
   const choicesOf = n => { const p = prog.params.find(q => q.name === n); return p && p.choices ? p.choices.join(",") : ""; };
-  // sensible starting studies (the study itself is generic: any parameter, any figure)
-  const D = {
-    rocket: { p1: find(["angle_deg", "elevation_deg", "launch_angle_deg"]), v1: "60:90:5", p2: find(["wind_mps", "wind"]), v2: "0:10:2", metric: "apogee_m", goal: "max" },
-    suspension: { p1: find(["vehicle", "vehicle_class"]), v1: null, p2: find(["heavy_duty"]), v2: "false,true", metric: "weighted_rms_accel_mps2", goal: "min" },
-    boat: { p1: find(["period_s"]), v1: "0.6:3:0.2", p2: find(["hull"]), v2: null, metric: "heave_rao", goal: "max", mode: "rao" },
-  }[name] || { p1: names[0], v1: "", p2: "", v2: "", metric: "", goal: "max" };
-  $("p1").value = D.p1 || names[0]; $("v1").value = D.v1 === null ? choicesOf(D.p1) : D.v1;
-  $("p2").value = D.p2 || ""; $("v2").value = D.v2 === null ? choicesOf(D.p2) : D.v2; $("goal").value = D.goal;
+  // the server's starting study for this program (the study itself is generic: any parameter, any figure)
+  const P = prog.study_preset || {};
+  const D = { p1: P.p1 || names[0], v1: Array.isArray(P.v1) ? P.v1.join(",") : (P.v1 || ""), p2: P.p2 || "",
+    v2: Array.isArray(P.v2) ? P.v2.join(",") : (P.v2 || ""), metric: P.metric || "", goal: P.goal || "max", mode: P.mode || "grid" };
+  if (D.mode === "variants") {  // vehicle classes x heavy duty x load: the only choices of a comparison
+    for (const sel of ["p1", "p2"]) { $(sel).innerHTML = ""; if (sel === "p2") $(sel).append(ms.el("option", { value: "", text: "(nothing)" }));
+      for (const n of P.pseudo) $(sel).append(ms.el("option", { value: n, text: n })); }
+  }
+  $("p1").value = D.p1; $("v1").value = D.v1; $("p2").value = D.p2; $("v2").value = D.v2; $("goal").value = D.goal;
   const addMetric = m => { if (m && ![...$("metric").options].some(o => o.value === m)) $("metric").append(ms.el("option", { value: m, text: m })); };
   addMetric(D.metric);
-  if (D.mode === "rao") for (const m of ["roll_deg_per_m", "roll_rao_slope"]) addMetric(m);
+  for (const m of P.metrics || []) addMetric(m);
   $("p1").addEventListener("change", () => { $("v1").value = choicesOf($("p1").value); });
   $("p2").addEventListener("change", () => { $("v2").value = choicesOf($("p2").value); });
   function parseValues(text, pname) {
@@ -34,7 +35,7 @@
     const m = text.match(/^(-?[\d.e+-]+):(-?[\d.e+-]+):([\d.e+-]+)$/);
     if (m) { const [a, b, s] = [Number(m[1]), Number(m[2]), Number(m[3])]; const out = []; if (s > 0) for (let x = a; x <= b + 1e-9 * Math.abs(s); x += s) out.push(Number(x.toPrecision(12))); return out; }
     return text.split(",").map(s => s.trim()).filter(Boolean).map(s => {
-      if (p && p.type === "bool") return s === "true" || s === "1" || s === "yes";
+      if ((p && p.type === "bool") || pname === "heavy_duty") return s === "true" || s === "1" || s === "yes";
       if (p && p.choices) { const c = p.choices.find(c => String(c) === s); return c === undefined ? s : c; }
       return isNaN(Number(s)) ? s : Number(s);
     });
@@ -45,7 +46,7 @@
     const grid = {}; grid[$("p1").value] = parseValues($("v1").value, $("p1").value);
     if ($("p2").value) grid[$("p2").value] = parseValues($("v2").value, $("p2").value);
     const body = { params: ms.readForm(form, prog.params), grid };
-    if (D.mode && $("p1").value === D.p1) body.mode = D.mode;   // the model's own response-curve fit
+    if (D.mode !== "grid" && $("p1").value === D.p1) body.mode = D.mode;   // the model's own fit or variants
     try {
       const r = await ms.api(`/api/${name}/study`, body);
       job = r.job; $("go").disabled = true; $("cancel").disabled = false; $("status").textContent = `0 / ${r.total} runs`;
@@ -71,7 +72,9 @@
     const traces = [], best = [];
     for (const [g, rs] of groups) {
       const ok = rs.filter(r => r.summary && typeof r.summary[metric] === "number");
-      traces.push({ x: ok.map(r => r.point[p1]), y: ok.map(r => r.summary[metric]), name: p2 ? `${p2} = ${g}` : metric, mode: "lines+markers" });
+      traces.push({ x: ok.map(r => r.point[p1]), y: ok.map(r => r.summary[metric]), name: p2 ? `${p2} = ${g}` : metric,
+        mode: typeof (ok[0] || { point: {} }).point[p1] === "string" ? "markers" : "lines+markers", marker: { size: 9 },
+        type: "scatter" });
       if (ok.length) { const b = ok.reduce((a, r) => (goal === "max" ? r.summary[metric] > a.summary[metric] : r.summary[metric] < a.summary[metric]) ? r : a); best.push([g, b.point[p1], b.summary[metric]]); }
     }
     Plotly.react("plot", traces, ms.plotLayout({ height: 420, xaxis: { title: { text: p1 }, gridcolor: "#30363d" }, yaxis: { title: { text: metric }, gridcolor: "#30363d" } }), { displaylogo: false, responsive: true });
@@ -80,7 +83,10 @@
     $("best").innerHTML = ""; $("best").append(bt);
     const keys = rows.length && rows[0].summary ? Object.keys(rows[0].summary).filter(k => typeof rows[0].summary[k] !== "object").slice(0, 8) : [];
     const t = ms.el("table", { class: "data" }, ms.el("tr", {}, ...[p1, p2].filter(Boolean).map(k => ms.el("th", { text: k })), ...keys.map(k => ms.el("th", { text: k }))));
-    for (const r of rows) t.append(ms.el("tr", {}, ...[p1, p2].filter(Boolean).map(k => ms.el("td", { text: ms.fmt(r.point[k]) })), ...(r.summary ? keys.map(k => ms.el("td", { text: ms.fmt(r.summary[k]) })) : [ms.el("td", { text: r.error || "" })])));
+    const ranked = rows.slice().sort((a, b) => { const x = a.summary ? a.summary[metric] : null, y = b.summary ? b.summary[metric] : null;
+      if (typeof x !== "number") return 1; if (typeof y !== "number") return -1; return goal === "max" ? y - x : x - y; });
+    if (rows.length && rows[0].point.label !== undefined) keys.unshift("label");
+    for (const r of ranked) t.append(ms.el("tr", {}, ...[p1, p2].filter(Boolean).map(k => ms.el("td", { text: ms.fmt(r.point[k]) })), ...(r.summary ? keys.map(k => ms.el("td", { text: ms.fmt(k === "label" ? r.point.label : r.summary[k]) })) : [ms.el("td", { text: r.error || "" })])));
     $("table").innerHTML = ""; $("table").append(t);
   }
   $("metric").addEventListener("change", () => show(lastRows));
