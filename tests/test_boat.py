@@ -383,3 +383,11 @@ def test_run_front_end_contract():
     assert s["method"] == "rk4" and s["dt_s"] == 0.02
     direct = simulate(boat.MODEL, BoatParams(t_end=5.0), method="rk4", dt=0.02)
     assert direct.summary == s
+
+
+def test_grid_hull_rao_pitch_follows_the_wave_slope_in_long_head_seas():
+    c = boat.rao(BoatParams(grid_length_m=4.0, heading_deg=90), [10.0], height_m=0.02, cycles=6)
+    L = boat.wave_length(10.0)
+    assert c["pitch_deg_per_m"][0] == pytest.approx(math.degrees(math.pi / L), rel=0.03)
+    assert c["heave_rao"][0] == pytest.approx(1.0, abs=0.02)
+    assert c["roll_deg_per_m"][0] < 1e-6

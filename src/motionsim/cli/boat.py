@@ -245,20 +245,26 @@ def plot_rao(curves, path, height):
 
     from ..io import save_figure
 
-    fig, (a1, a2) = plt.subplots(2, 1, sharex=True, figsize=(7, 6))
+    pitch = any("pitch_deg_per_m" in c for c in curves)
+    fig, axes = plt.subplots(3 if pitch else 2, 1, sharex=True, figsize=(7, 8.5 if pitch else 6))
+    a1, a2 = axes[0], axes[1]
     for c in curves:
         line, = a1.plot(c["period_s"], c["heave_rao"], marker=".", label=c["hull"])
         a1.axvline(c["natural_heave_period_s"], color=line.get_color(), ls=":", lw=0.8)
         line2, = a2.plot(c["period_s"], c["roll_deg_per_m"], marker=".", label=c["hull"])
         a2.axvline(c["natural_roll_period_s"], color=line2.get_color(), ls=":", lw=0.8)
+        if "pitch_deg_per_m" in c:
+            line3, = axes[2].plot(c["period_s"], c["pitch_deg_per_m"], marker=".", label=c["hull"])
+            axes[2].axvline(c["natural_pitch_period_s"], color=line3.get_color(), ls=":", lw=0.8)
     a1.set_ylabel("heave / wave height [-]")
-    a2.set_ylabel("roll amplitude per m of wave height [deg/m]")
-    a2.set_xlabel("wave period [s]")
-    for a in (a1, a2):
+    a2.set_ylabel("roll per m of wave height [deg/m]")
+    if pitch:
+        axes[2].set_ylabel("pitch per m of wave height [deg/m]")
+    axes[-1].set_xlabel("wave period [s]")
+    for a in axes:
         a.grid(alpha=0.3)
         a.legend()
-    a1.set_yscale("log")
-    a2.set_yscale("log")
+        a.set_yscale("log")
     fig.suptitle(f"response amplitude operator (wave height {height:g} m; dotted: natural periods)")
     fig.tight_layout()
     save_figure(fig, path)

@@ -923,7 +923,8 @@ def rao(params: BoatParams, periods, method=None, dt=None, cycles=30, height_m=N
     by default), height ``height_m`` (default: the params' height; keep it small for a linear RAO).
     Returns a dict of arrays: period_s, length_m, heave_rao (heave amplitude / wave amplitude:
     = heave height / wave height), roll_deg_per_m (roll amplitude per metre of wave height),
-    roll_rao_slope (roll amplitude / wave slope amplitude k a), and the natural periods.
+    roll_rao_slope (roll amplitude / wave slope amplitude k a), pitch_deg_per_m (grid hulls), and the
+    natural periods.
     """
     method = method or DEFAULT_METHOD
     dt = dt or DEFAULT_DT
@@ -950,8 +951,13 @@ def rao(params: BoatParams, periods, method=None, dt=None, cycles=30, height_m=N
         out["heave_rao"].append(za / (h / 2))
         out["roll_deg_per_m"].append(math.degrees(ra) / h)
         out["roll_rao_slope"].append(ra / (2 * math.pi / L * h / 2))
+        if info.pitch_period is not None:
+            pa = _fit_amplitude(t, res["pitch"][sel], om, 2 * math.pi / info.pitch_period)
+            out.setdefault("pitch_deg_per_m", []).append(math.degrees(pa) / h)
     res_d = {k: np.array(v) for k, v in out.items()}
     res_d["natural_heave_period_s"] = info0.heave_period
     res_d["natural_roll_period_s"] = info0.roll_period
+    if info0.pitch_period is not None:
+        res_d["natural_pitch_period_s"] = info0.pitch_period
     res_d["hull"] = info0.hull.name
     return res_d
