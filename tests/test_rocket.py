@@ -115,7 +115,7 @@ def test_rod_speed_warning_and_events():
     assert res.event("ejection").t == pytest.approx(1.86 + 7, abs=1e-9)
     assert abs(res.event("apogee").state["vz"]) < 1e-6
     assert abs(res.event("landing").state["z"]) < 1e-6
-    assert "alpha_deg" in res.columns                       # angle of attack in the time series
+    assert "alpha" in res.columns                           # angle of attack in the time series
 
 
 def test_ballistic_without_parachute_and_terminal_speed_with_one():

@@ -24,7 +24,9 @@ The seed's listing 3 carries its own table (time, thrust, mass, moment of
 inertia) in DATA lines 960-970: it ships as ``data/tables/seed_c6.csv`` and is
 the built-in motor ``seed-c6``.  Its masses are those of the whole rocket, so
 as a motor it is the propellant only (12.5 g; the spent casing is in the
-listing's burnt-out 33.3 g, the default dry mass of ``motionsim rocket``).
+listing's burnt-out 33.3 g, the default dry mass of ``motionsim rocket``).  The
+listing has no ejection; ``seed-c6`` is given the delays of the Estes C6 it
+describes (0, 3, 5, 7 s) so that a parachute can be tried with it.
 """
 
 from __future__ import annotations

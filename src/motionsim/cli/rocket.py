@@ -231,7 +231,7 @@ def plot_flight(res, path):
     ax[1, 0].plot(res.t, res["airspeed"], label="airspeed", lw=0.8)
     ax[1, 0].legend()
     ax[1, 0].set_ylabel("speed [m/s]")
-    ax[1, 1].plot(res.t, res["alpha_deg"])
+    ax[1, 1].plot(res.t, res["alpha"])
     ax[1, 1].set_ylabel("angle of attack [deg]")
     for a in (ax[0, 1], ax[1, 0], ax[1, 1]):
         a.set_xlabel("t [s]")

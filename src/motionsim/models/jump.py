@@ -169,7 +169,7 @@ class JumpModel(Model):
     positions = (Var("x", "m", "from the take-off lip"), Var("z", "m", "height"))
     speeds = (Var("vx", "m/s"), Var("vz", "m/s"))
     events = (EventSpec("apex", direction=-1), EventSpec("touchdown", direction=-1, terminal=True))
-    outputs = (Var("speed", "m/s"), Var("gama_deg", "deg", "flight elevation"), Var("drag", "N"),
+    outputs = (Var("speed", "m/s"), Var("gama", "deg", "flight elevation"), Var("drag", "N"),
                Var("drag_h", "N", "horizontal component D_h"), Var("drag_v", "N", "vertical component D_v"),
                Var("clearance", "m", "height above the ground below"))
     Params = JumpParams

@@ -317,7 +317,7 @@ class RocketModel(Model):
         EventSpec("landing", direction=-1, terminal=True, help="back on the ground"),
     )
     outputs = (Var("speed", "m/s", "ground-relative"), Var("airspeed", "m/s"), Var("accel", "m/s^2"),
-               Var("alpha_deg", "deg", "angle of attack THETA - GAMA"), Var("gama_deg", "deg", "flight elevation"),
+               Var("alpha", "deg", "angle of attack THETA - GAMA"), Var("gama", "deg", "flight elevation"),
                Var("thrust", "N"), Var("mass", "kg"), Var("drag", "N"), Var("density", "kg/m^3"))
     Params = RocketParams
 
@@ -455,7 +455,7 @@ def step_warnings(res, prm: RocketParams, dt: float, adaptive: bool) -> list[str
     if gaps.size and dt > gaps.min():
         out.append(f"step {dt:g} s is longer than the thrust curve's shortest interval {gaps.min():.3g} s "
                    f"(the seed's rule: table interval > movement per step): use dt <= {gaps.min():.3g} s")
-    alpha = np.abs(res["alpha_deg"])
+    alpha = np.abs(res["alpha"])
     moving = res["airspeed"] > 1.0
     if moving.any() and np.max(alpha[moving & (res["thrust"] > 0)], initial=0.0) > 1.0:
         i = int(np.argmax(res["airspeed"] * (res["thrust"] > 0)))
