@@ -196,3 +196,16 @@ def test_bad_inputs_one_line(run_cli):
         rc, out, err = run_cli(*argv)
         assert rc == 2, argv
         assert err.startswith("motionsim: error:") and "Traceback" not in err
+
+
+def test_gust_is_the_wind_at_that_moment():
+    """A sinusoidal gust at a phase where it equals +2 m/s throughout the burn is no different from a
+    steady wind of N + 2 m/s while the rocket is still rising fast: check the model sees the sum."""
+    steady = R.MODEL.pack(R.RocketParams(wind_mps=5.0))
+    gusty = R.MODEL.pack(R.RocketParams(wind_mps=3.0, gust_mps=2.0, gust_period_s=4.0))
+    y = np.array([0.0, 50.0, 1.4, 3.0, 60.0, 0.0, 1.0])
+    from motionsim.models.rocket import forces
+    a = forces(1.0, y, steady.p, steady.tab)     # sin(2 pi 1/4) = 1: gust +2 m/s at t = 1 s
+    b = forces(1.0, y, gusty.p, gusty.tab)
+    assert np.allclose(a, b, rtol=1e-12)
+    assert R.run(R.RocketParams(wind_mps=3.0, gust_mps=2.0)).summary["apogee_m"] > 0

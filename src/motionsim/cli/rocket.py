@@ -17,7 +17,7 @@ FIELDS = {
     "atmosphere": "atmosphere", "parachute_diameter": "parachute_diameter_m", "parachute_cd": "parachute_cd",
     "delay": "delay_s", "drag_coeff": "drag_coeff_kgpm", "density": "density_kgm3",
     "site_altitude": "site_altitude_m", "deploy_lag": "deploy_lag_s", "t_end": "t_end_s",
-    "gravity": "gravity_mps2",
+    "gravity": "gravity_mps2", "gust": "gust_mps", "gust_period": "gust_period_s",
 }
 STRINGS = {"motor", "atmosphere"}
 
@@ -58,6 +58,8 @@ def register(sub, help_text):
     g.add_argument("--rod-length", type=finite_float("--rod-length", "m"), help="m (default 1)")
     g.add_argument("--angle", type=finite_float("--angle", "deg"), help="launcher elevation, deg from horizontal (default 90)")
     g.add_argument("--wind", help="m/s toward -x (default 0); best-angle: a range such as 0:10:2")
+    g.add_argument("--gust", type=finite_float("--gust", "m/s"), help="gust amplitude, m/s (0): wind N + G sin(2 pi t/T)")
+    g.add_argument("--gust-period", type=positive_float("--gust-period", "s"), help="gust period T, s (4)")
     g.add_argument("--atmosphere", choices=["constant", "isa"], help="constant density or ISA (default isa)")
     g.add_argument("--density", type=positive_float("--density", "kg/m^3"), help="constant atmosphere density (1.192)")
     g.add_argument("--site-altitude", type=finite_float("--site-altitude", "m"), help="launch site altitude for ISA")

@@ -31,7 +31,8 @@ State
 Parameters
     See :class:`RocketParams` (SI units; angles in degrees at the edge only).
 Forces
-    Wind of speed N blows toward -x: air-relative velocity (vx + N, vz),
+    Wind of speed N blows toward -x (optionally with a sinusoidal gust,
+    N + G sin(2 pi t / T)): air-relative velocity (vx + N, vz),
     speed V, GAMA its angle.  Drag 0.5 rho CdA V^2 against it (the seed's
     folded DRAG = C_d V^2 is CdA = 2 C_d / 1.192), plus the parachute's
     0.5 rho Cd_p A_p V^2 once deployed.  Thrust T(t) along theta (RASP curve
@@ -64,7 +65,7 @@ from ..core.tables import lookup
 # ---- parameter indices ------------------------------------------------------
 (MODE, GRAV, WIND, ATM, RHO_C, SITE_ALT, CDA, CM_RHO, CHUTE_CDA, T_DEPLOY, T_EJECT, T_BURN,
  ROD_LEN, ROD_EX, ROD_EZ, MASS_FROM_IMPULSE, M_LOADED, M_PROP, I_TOT, THRUST_SCALE, Z_GROUND,
- ZETA, Z0, NP) = range(24)
+ ZETA, Z0, GUST, GUST_T, NP) = range(26)
 # ---- table columns ----------------------------------------------------------
 C_THRUST, C_IMPULSE, C_MASS, C_INERTIA = 1, 2, 3, 4
 # ---- state ------------------------------------------------------------------
@@ -128,7 +129,10 @@ def forces(t, y, p, tab):
         m = lookup(tab, C_MASS, t, False)
     inertia = lookup(tab, C_INERTIA, t, False)
     rho = density(p, z)
-    ux = vx + p[WIND]
+    wind = p[WIND]
+    if p[GUST] != 0.0:
+        wind += p[GUST] * math.sin(2.0 * math.pi * t / p[GUST_T])
+    ux = vx + wind
     uz = vz
     v2 = ux * ux + uz * uz
     v = math.sqrt(v2)
@@ -248,6 +252,9 @@ class RocketParams(Params):
     angle_deg: float = param(90.0, "deg", lo=1.0, hi=179.0,
                              help="launcher elevation from the horizontal (below 90: tilted toward +x, upwind)")
     wind_mps: float = param(0.0, "m/s", lo=-50.0, hi=50.0, help="steady wind of speed N blowing toward -x")
+    gust_mps: float = param(0.0, "m/s", lo=0.0, hi=30.0,
+                            help="gust amplitude: the wind is N + gust sin(2 pi t / gust period)")
+    gust_period_s: float = param(4.0, "s", lo=0.1, hi=600.0, help="gust period")
     atmosphere: str = param("isa", choices=("constant", "isa"), help="constant density or the ISA standard atmosphere")
     density_kgm3: float = param(RHO_SEED, "kg/m^3", lo=0.01, hi=2.0, help="density of the constant atmosphere")
     site_altitude_m: float = param(0.0, "m", lo=-500.0, hi=8000.0, help="launch site altitude (ISA)")
@@ -386,6 +393,8 @@ class RocketModel(Model):
         p[Z_GROUND] = 0.0
         p[ZETA] = 0.0 if classic else prm.pitch_damping_ratio
         p[Z0] = prm.z0_m
+        p[GUST] = prm.gust_mps
+        p[GUST_T] = prm.gust_period_s
         tab = self.table(prm, motor)
         y0 = np.array([0.0, prm.z0_m, theta0, 0.0, 0.0, 0.0, 0.0])
         weight = p[GRAV] * (tab[0, C_MASS] if classic else p[M_LOADED])
