@@ -254,6 +254,10 @@ def best_angle_cmd(args, cfg) -> int:
     base = params_from(args, cfg)
     args.wind = wind_saved
     rows, grids = best_angle(base, winds, lo=lo, hi=hi, step=step, method=args.method, dt=args.dt)
+    for r in rows:
+        if min(r.best_angle_deg - lo, hi - r.best_angle_deg) < step:
+            warn(f"wind {r.wind_mps:g} m/s: the best elevation {r.best_angle_deg:g} deg is at the edge of "
+                 f"--angles {lo:g}:{hi:g}: widen the range")
     summary = {"rows": [r.as_dict() for r in rows], "method": args.method, "dt_s": args.dt,
                "angle_convention": "deg from the +x axis; the wind blows toward -x; above 90 leans downwind"}
     if args.plot:
