@@ -1,0 +1,253 @@
+"""Half car: bounce and pitch of the body on front and rear suspensions, the rear wheel a wheelbase behind.
+
+Description
+    The body is a rigid beam with mass m and pitch inertia m r^2 (r the radius
+    of gyration) about its centre of gravity; the front axle is a distance a
+    ahead of the CG, the rear axle b behind, each with its spring and shock
+    absorber. The front wheel meets the road at x, the rear wheel at x - (a + b),
+    a wheelbase (and (a + b) / speed seconds) later. Each wheel is a mass on a
+    tyre that never pulls (``wheels="tyre"``, time off the road recorded), or
+    follows the road exactly like part 2's single wheel (``wheels="road"``: the
+    two-degree-of-freedom bounce-pitch model). A load (a box in the back seat)
+    adds its mass at its position: the CG moves toward it, a and b change, and
+    the pitch inertia grows by the parallel-axis terms. Comfort is evaluated at
+    the seat (``seat_position`` ahead of the unloaded CG).
+State
+    z (m, CG height, up positive), theta (rad, pitch, nose up positive),
+    zwf, zwr (m, wheel heights; unused with wheels="road"), and their speeds.
+Parameters
+    See :class:`HalfCarParams` (per axle: spring, damper, wheel mass, tyre).
+Forces
+    front strut Ff = kf (uf - (z + a theta)) + cf (u'f - (z' + a theta')),
+    rear Fr = kr (ur - (z - b theta)) + cr (u'r - (z' - b theta')), with u the
+    wheel (or road) height; bounce m z'' = Ff + Fr - m g; pitch
+    I theta'' = a Ff - b Fr; wheels as in :mod:`.quarter_car`.
+Events
+    lift_front, land_front, lift_rear, land_rear (wheels="tyre").
+Source article
+    S. P. Smith, "Simulation of Motion" (BYTE 1977-78): part 2's suspension
+    with parts 3 and 4's rotation (pitch) added, as the series suggests.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from ..core.errors import InputError
+from ..core.model import EventSpec, Model, Packed, Var
+from ..core.params import param
+from ..core.tables import lookup, slope
+from .suspension import SuspensionParams, end_time, road_of
+
+(M, I, A, B, KF, KR, CF, CR, MWF, MWR, KTF, KTR, CTF, CTR, G, U, X0, RIGID, SEAT,
+ SSF, SSR, TSF, TSR) = range(23)
+N_P = 23
+
+
+@njit(cache=True)
+def tyre(k, c, zr, vr, zw, vw):
+    if zw >= zr:
+        return 0.0
+    f = k * (zr - zw) + c * (vr - vw)
+    return f if f > 0.0 else 0.0  # the tyre never pulls
+
+
+@njit(cache=True)
+def forces(t, y, p, tab, out):
+    """out: Ff, Fr (struts, up on the body), tyre front, tyre rear, zrf, zrr."""
+    xf = p[X0] + p[U] * t
+    xr = xf - (p[A] + p[B])
+    zrf = lookup(tab, 1, xf, False)
+    zrr = lookup(tab, 1, xr, False)
+    vrf = slope(tab, 1, xf) * p[U]
+    vrr = slope(tab, 1, xr) * p[U]
+    if p[RIGID] > 0.0:
+        uf, vuf, ur, vur = zrf, vrf, zrr, vrr
+    else:
+        uf, vuf, ur, vur = y[2], y[6], y[3], y[7]
+    zbf = y[0] + p[A] * y[1]
+    vbf = y[4] + p[A] * y[5]
+    zbr = y[0] - p[B] * y[1]
+    vbr = y[4] - p[B] * y[5]
+    out[0] = p[KF] * (uf - zbf) + p[CF] * (vuf - vbf)
+    out[1] = p[KR] * (ur - zbr) + p[CR] * (vur - vbr)
+    if p[RIGID] > 0.0:
+        out[2] = out[0] + p[MWF] * p[G]
+        out[3] = out[1] + p[MWR] * p[G]
+    else:
+        out[2] = tyre(p[KTF], p[CTF], zrf, vrf, y[2], y[6])
+        out[3] = tyre(p[KTR], p[CTR], zrr, vrr, y[3], y[7])
+    out[4] = zrf
+    out[5] = zrr
+    out[6] = zbf - uf
+    out[7] = zbr - ur
+
+
+@njit(cache=True)
+def deriv(t, y, p, tab, a):
+    f = np.empty(8)
+    forces(t, y, p, tab, f)
+    a[0] = (f[0] + f[1]) / p[M] - p[G]
+    a[1] = (p[A] * f[0] - p[B] * f[1]) / p[I]
+    if p[RIGID] > 0.0:
+        a[2] = 0.0
+        a[3] = 0.0
+    else:
+        a[2] = (f[2] - f[0]) / p[MWF] - p[G]
+        a[3] = (f[3] - f[1]) / p[MWR] - p[G]
+
+
+@njit(cache=True)
+def events(t, y, p, tab, g):
+    if p[RIGID] > 0.0:
+        for k in range(4):
+            g[k] = 1.0
+        return
+    xf = p[X0] + p[U] * t
+    xr = xf - (p[A] + p[B])
+    g[0] = lookup(tab, 1, xf, False) - y[2]
+    g[1] = g[0]
+    g[2] = lookup(tab, 1, xr, False) - y[3]
+    g[3] = g[2]
+
+
+@njit(cache=True)
+def outputs(t, y, p, tab, o):
+    f = np.empty(8)
+    forces(t, y, p, tab, f)
+    az = (f[0] + f[1]) / p[M] - p[G]
+    al = (p[A] * f[0] - p[B] * f[1]) / p[I]
+    o[0] = az + p[SEAT] * al  # vertical acceleration at the seat
+    o[1] = az
+    o[2] = al
+    o[3] = f[4]
+    o[4] = f[5]
+    o[5] = f[6] - p[SSF]
+    o[6] = f[7] - p[SSR]
+    o[7] = f[2]
+    o[8] = f[3]
+    o[9] = f[2] - p[TSF]
+    o[10] = f[3] - p[TSR]
+    o[11] = 1.0 if (p[RIGID] > 0.0 or y[2] < f[4]) else 0.0
+    o[12] = 1.0 if (p[RIGID] > 0.0 or y[3] < f[5]) else 0.0
+    o[13] = p[X0] + p[U] * t
+
+
+WHEELS = ("tyre", "road")
+
+
+@dataclass(frozen=True)
+class HalfCarParams(SuspensionParams):
+    body_mass: float = param(1000.0, "kg", lo=0, lo_open=True, help="body mass (two of listing 2's 500 kg corners)")
+    spring_front: float | None = param(None, "N/m", lo=0, lo_open=True, help="front spring (default: spring)")
+    spring_rear: float | None = param(None, "N/m", lo=0, lo_open=True, help="rear spring (default: spring)")
+    damper_front: float | None = param(None, "N s/m", lo=0, help="front damper (default: damper)")
+    damper_rear: float | None = param(None, "N s/m", lo=0, help="rear damper (default: damper)")
+    cg_to_front: float = param(1.1, "m", lo=0, lo_open=True, help="a: front axle ahead of the CG")
+    cg_to_rear: float = param(1.5, "m", lo=0, lo_open=True, help="b: rear axle behind the CG")
+    radius_of_gyration: float = param(1.2, "m", lo=0, lo_open=True, help="pitch radius of gyration (I = m r^2)")
+    wheel_mass: float = param(60.0, "kg", lo=0, lo_open=True, help="each wheel's unsprung mass")
+    tyre_stiffness: float = param(200000.0, "N/m", lo=0, lo_open=True, help="each tyre's vertical stiffness")
+    tyre_damping: float = param(0.0, "N s/m", lo=0, help="each tyre's damping")
+    wheels: str = param("tyre", "", choices=WHEELS, help="tyre: wheel masses on tyres; road: wheels follow the road (2 DOF)")
+    load_position: float = param(-0.8, "m", help="load position ahead of the CG (negative: behind; back seat)")
+    seat_position: float = param(0.0, "m", help="where comfort is evaluated, ahead of the CG")
+
+    def geometry(self):
+        """Mass, inertia, a, b, seat position with the load in place."""
+        m0 = self.body_mass
+        ml = self.load
+        m = m0 + ml
+        d = ml * self.load_position / m  # CG shift forward
+        inertia = m0 * self.radius_of_gyration ** 2 + m0 * d * d + ml * (self.load_position - d) ** 2
+        a = self.cg_to_front - d
+        b = self.cg_to_rear + d
+        if a <= 0 or b <= 0:
+            raise InputError("load_position", self.load_position, "a load that leaves the CG between the axles")
+        return m, inertia, a, b, self.seat_position - d
+
+
+class HalfCarModel(Model):
+    name = "half_car"
+    module = __name__
+    kind = "half"
+    positions = (Var("z", "m", "CG height"), Var("theta", "rad", "pitch, nose up"),
+                 Var("zwf", "m"), Var("zwr", "m"))
+    speeds = (Var("vz", "m/s"), Var("omega", "rad/s"), Var("vwf", "m/s"), Var("vwr", "m/s"))
+    events = (EventSpec("lift_front", -1), EventSpec("land_front", 1),
+              EventSpec("lift_rear", -1), EventSpec("land_rear", 1))
+    outputs = (
+        Var("body_accel", "m/s^2", "vertical acceleration at the seat"), Var("cg_accel", "m/s^2"),
+        Var("pitch_accel", "rad/s^2"), Var("road_front", "m"), Var("road_rear", "m"),
+        Var("travel_front", "m"), Var("travel_rear", "m"), Var("tyre_load_front", "N"), Var("tyre_load_rear", "N"),
+        Var("dynamic_tyre_load_front", "N"), Var("dynamic_tyre_load_rear", "N"),
+        Var("contact_front", ""), Var("contact_rear", ""), Var("x", "m"),
+    )
+    Params = HalfCarParams
+    mode_names = ("bounce", "pitch", "front wheel hop", "rear wheel hop")
+    wheel_contacts = (("front wheel", "lift_front", "land_front"), ("rear wheel", "lift_rear", "land_rear"))
+    travel_columns = ("travel_front", "travel_rear")
+    tyre_columns = ("dynamic_tyre_load_front", "dynamic_tyre_load_rear")
+
+    def pack(self, prm: HalfCarParams) -> Packed:
+        if prm.wheel_speed != "slope":
+            raise InputError("wheel_speed", prm.wheel_speed, "slope (the backward difference is listing 2's single-mass quirk)")
+        road = road_of(prm)
+        m, inertia, a, b, seat = prm.geometry()
+        p = np.zeros(N_P)
+        p[M], p[I], p[A], p[B] = m, inertia, a, b
+        p[KF] = prm.spring_front if prm.spring_front is not None else prm.spring
+        p[KR] = prm.spring_rear if prm.spring_rear is not None else prm.spring
+        p[CF] = prm.damper_front if prm.damper_front is not None else prm.damper
+        p[CR] = prm.damper_rear if prm.damper_rear is not None else prm.damper
+        p[MWF] = p[MWR] = prm.wheel_mass
+        p[KTF] = p[KTR] = prm.tyre_stiffness
+        p[CTF] = p[CTR] = prm.tyre_damping
+        p[G], p[U], p[X0] = prm.gravity, prm.speed, prm.start
+        p[RIGID] = 1.0 if prm.wheels == "road" else 0.0
+        p[SEAT] = seat
+        notes = [f"road: {road.note}", f"a = {a:.4g} m, b = {b:.4g} m, I = {inertia:.5g} kg m^2 (with the load)"]
+        pk = Packed(p=p, tab=road.table.data, y0=np.zeros(8), t1=end_time(prm, road), notes=notes)
+        pk.road = road
+        y0 = self.static_state(pk, prm.start)
+        # static strut deflections and tyre loads, from the equilibrium itself
+        f = np.empty(8)
+        q = p.copy()
+        q[U] = 0.0
+        forces(0.0, y0, q, pk.tab, f)
+        p[SSF], p[SSR], p[TSF], p[TSR] = f[6], f[7], f[2], f[3]
+        y0[0] += prm.initial_offset
+        pk.y0 = y0
+        return pk
+
+    def static_state(self, pk, x):
+        from .ride import equilibrium
+
+        p = pk.p
+        zf = float(lookup(pk.tab, 1, x, False))
+        zr = float(lookup(pk.tab, 1, x - p[A] - p[B], False))
+        w = p[M] * p[G]
+        ff, fr = w * p[B] / (p[A] + p[B]), w * p[A] / (p[A] + p[B])
+        wf = zf - (ff + p[MWF] * p[G]) / p[KTF] if p[RIGID] == 0 else zf
+        wr = zr - (fr + p[MWR] * p[G]) / p[KTR] if p[RIGID] == 0 else zr
+        bf, br = wf - ff / p[KF], wr - fr / p[KR]
+        th = (bf - br) / (p[A] + p[B])
+        guess = np.array([br + p[B] * th, th, wf, wr, 0, 0, 0, 0], float)
+        return equilibrium(self, pk, x, guess, n_free=2 if p[RIGID] > 0 else 4)
+
+    def advice(self, params, method, dt):
+        from .ride import advice_text
+
+        return advice_text(self, params, method, dt)
+
+
+MODEL = HalfCarModel()
+
+
+def run(params=None, method=None, dt=None, **options):
+    from .ride import run_ride
+
+    return run_ride(params if params is not None else HalfCarParams(), method=method, dt=dt, **options)

@@ -1,0 +1,193 @@
+"""Part 2's automobile suspension: one body on a spring and shock absorber, the wheel following the road.
+
+Description
+    The seed's model (listing 2): the body moves up and down on a spring and a
+    shock absorber whose lower end (the wheel) follows the road exactly while
+    the car drives at a constant forward speed; the road height comes from a
+    table interpolated with the seed's 2-point rule. The wheel's vertical speed
+    is the road's slope times the forward speed (modern, exact for the
+    piecewise-linear road) or, as the listing does it, the backward difference
+    of two road heights one step apart (``wheel_speed="difference"``, needs the
+    step in ``difference_step``). ``motionsim classic suspension`` is this model
+    with ``seed-abm4`` (history copied), the difference, g = 9.8 and the
+    listing's constants. This module is also the front end of the program
+    ``suspension``: :func:`run` accepts the parameters of this model, of the
+    quarter car (:mod:`.quarter_car`) and of the half car (:mod:`.half_car`).
+State
+    z (m, body height; up positive; the spring is at its free length when
+    z equals the road height), v (m/s).
+Parameters
+    See :class:`SuspensionParams` (SI units; the spring and damper constants
+    are positive: the listing stores K1 = -spring, K2 = -damper).
+Forces
+    spring (z - road) * (-k) / m, damper (v - wheel speed) * (-c) / m, gravity -g:
+    listing 2 lines 291-300, F1 = (P - I1) * K1 / M, F2 = (S - I2) * K2 / M,
+    A = F1 + F2 - 9.8.
+Events
+    none (the run ends when the car reaches the end of the road table, as the
+    listing does).
+Source article
+    S. P. Smith, "Simulation of Motion, part 2: an automobile suspension",
+    BYTE 1977; listing 2 "Automobile Suspension Simulator", tables 1 and 2.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from ..core.model import Model, Packed, Var
+from ..core.params import Params, param
+from ..core.tables import lookup, slope
+
+# indices into p
+M, K, C, G, U, X0, DT, DIFF, ZSTAT = range(9)
+N_P = 9
+
+
+@njit(cache=True)
+def road_input(t, p, tab):
+    """Road height under the wheel and the wheel's vertical speed at time t."""
+    x = p[X0] + p[U] * t
+    zr = lookup(tab, 1, x, False)
+    if p[DIFF] > 0.0:
+        # listing 2 lines 183 and 284: I2 = (Y - I1) / D, I1 the previous step's road
+        # height (0 before the first step, line 175)
+        if t < 0.5 * p[DT]:
+            prev = 0.0
+        else:
+            prev = lookup(tab, 1, x - p[U] * p[DT], False)
+        vr = (zr - prev) / p[DT]
+    else:
+        vr = slope(tab, 1, x) * p[U]
+    return zr, vr
+
+
+@njit(cache=True)
+def deriv(t, y, p, tab, a):
+    zr, vr = road_input(t, p, tab)
+    f1 = (y[0] - zr) * (-p[K]) / p[M]  # spring (listing: F1 = (P - I1) * K1 / M)
+    f2 = (y[1] - vr) * (-p[C]) / p[M]  # shock absorber (F2 = (S - I2) * K2 / M)
+    a[0] = f1 + f2 - p[G]
+
+
+@njit(cache=True)
+def events(t, y, p, tab, g):
+    g[0] = 1.0
+
+
+@njit(cache=True)
+def outputs(t, y, p, tab, o):
+    zr, vr = road_input(t, p, tab)
+    force = p[K] * (zr - y[0]) + p[C] * (vr - y[1])  # spring + damper on the body (= road on wheel)
+    o[0] = force / p[M] - p[G]  # body acceleration
+    o[1] = zr
+    o[2] = vr
+    o[3] = (y[0] - zr) - p[ZSTAT]  # suspension travel from static (extension positive)
+    o[4] = force  # road (tyre) load
+    o[5] = force - p[M] * p[G]  # dynamic tyre load
+    o[6] = p[X0] + p[U] * t
+
+
+WHEEL_SPEEDS = ("slope", "difference")
+
+
+@dataclass(frozen=True)
+class SuspensionParams(Params):
+    body_mass: float = param(500.0, "kg", lo=0, lo_open=True, help="mass supported by the spring (listing: M = 500)")
+    spring: float = param(100000.0, "N/m", lo=0, lo_open=True, help="spring constant (listing: K1 = -100000)")
+    damper: float = param(2000.0, "N s/m", lo=0, help="shock absorber damping constant (listing: K2 = -2000)")
+    speed: float = param(10.0, "m/s", lo=0, lo_open=True, help="forward speed (listing: U = 10)")
+    load: float = param(0.0, "kg", lo=0, help="extra load carried on this spring (a box in the back seat)")
+    gravity: float = param(9.80665, "m/s^2", lo=0, help="gravitational acceleration (listing: 9.8)")
+    road: str = param("seed", "", help="road: seed, a CSV file, bump, pothole, step, washboard, iso-A..iso-H")
+    road_length: float | None = param(None, "m", lo=0, lo_open=True, help="length of a generated road")
+    road_seed: int = param(0, "", lo=0, help="seed of a random (ISO 8608) road")
+    start: float = param(0.0, "m", help="position along the road at t = 0")
+    initial_offset: float = param(0.0, "m", help="body displaced from static equilibrium at t = 0 (free decay)")
+    t_end: float | None = param(None, "s", lo=0, lo_open=True, help="end time (default: when the car reaches the road's end)")
+    wheel_speed: str = param("slope", "", choices=WHEEL_SPEEDS,
+                             help="slope: road slope x speed; difference: listing 2's backward difference")
+    difference_step: float = param(0.05, "s", lo=0, lo_open=True, help="step of the backward difference (listing: D)")
+
+    @property
+    def mass(self):
+        return self.body_mass + self.load
+
+
+def road_of(prm):
+    from .roads import make_road
+
+    return make_road(prm.road, prm.road_length, prm.road_seed)
+
+
+def end_time(prm, road, rear_offset=0.0):
+    if prm.t_end is not None:
+        return prm.t_end
+    dist = road.table.x[-1] - prm.start
+    if dist <= 0:
+        from ..core.errors import InputError
+
+        raise InputError("start", prm.start, f"a position before the road's end ({road.table.x[-1]:g} m)")
+    return dist / prm.speed
+
+
+class SuspensionModel(Model):
+    name = "suspension"
+    module = __name__
+    kind = "single"
+    positions = (Var("z", "m", "body height"),)
+    speeds = (Var("v", "m/s", "body vertical speed"),)
+    events = ()
+    outputs = (
+        Var("body_accel", "m/s^2"), Var("road", "m"), Var("wheel_speed", "m/s"),
+        Var("travel", "m", "suspension extension from static"), Var("tyre_load", "N"),
+        Var("dynamic_tyre_load", "N"), Var("x", "m"),
+    )
+    Params = SuspensionParams
+    mode_names = ("body bounce",)
+    wheel_contacts = ()
+    travel_columns = ("travel",)
+    tyre_columns = ("dynamic_tyre_load",)
+
+    def pack(self, prm: SuspensionParams) -> Packed:
+        road = road_of(prm)
+        m = prm.mass
+        zstat = -(prm.gravity * m) / prm.spring
+        p = np.zeros(N_P)
+        p[M], p[K], p[C], p[G], p[U], p[X0] = m, prm.spring, prm.damper, prm.gravity, prm.speed, prm.start
+        p[DT] = prm.difference_step
+        p[DIFF] = 1.0 if prm.wheel_speed == "difference" else 0.0
+        p[ZSTAT] = zstat
+        zr0 = float(lookup(road.table.data, 1, prm.start, False))
+        # static equilibrium over the road at the start (listing line 170: P1 = 9.8 * M / K1)
+        y0 = np.array([zr0 + zstat + prm.initial_offset, 0.0])
+        notes = [f"road: {road.note}"]
+        if prm.load:
+            notes.append(f"load {prm.load:g} kg added to the {prm.body_mass:g} kg body")
+        pk = Packed(p=p, tab=road.table.data, y0=y0, t1=end_time(prm, road), notes=notes)
+        pk.road = road
+        return pk
+
+    def static_state(self, pk, x):
+        """Equilibrium state with the car standing at x (road flat under it)."""
+        zr = float(lookup(pk.tab, 1, x, False))
+        return np.array([zr + pk.p[ZSTAT], 0.0])
+
+    def advice(self, params, method, dt):
+        from .ride import advice_text
+
+        return advice_text(self, params, method, dt)
+
+
+MODEL = SuspensionModel()
+ParamsClass = SuspensionParams
+
+
+def run(params=None, method=None, dt=None, **options):
+    """Run any of the three suspension models (by the type of ``params``); see :func:`.ride.run_ride`."""
+    from .ride import run_ride
+
+    return run_ride(params if params is not None else SuspensionParams(), method=method, dt=dt, **options)
