@@ -210,6 +210,18 @@ def step_warnings(model, pk, method_name, dt, speed, rate=None) -> list[str]:
     return out
 
 
+def check_step(prm, method="rk4", dt=None) -> list[str]:
+    """The step warnings for a run of ``prm`` (empty when dt is None: the automatic step is safe)."""
+    from ..core.methods import get_method
+
+    meth = get_method(method or "rk4")
+    if dt is None or meth.adaptive:
+        return []
+    model = model_for(prm)
+    pk = model.pack(prm)
+    return step_warnings(model, pk, meth.name, dt, prm.speed)
+
+
 def auto_step(model, pk, method_name, speed, classic=False):
     rate = max_rate(model, pk)
     cands = [AUTO_DT_MAX]
@@ -477,3 +489,111 @@ def _offset(model, prm):
     y = np.zeros(model.n_pos + model.n_vel)
     y[0] = prm.initial_offset
     return y
+
+
+# ---------------------------------------------------------------------------
+# questions answered directly: variants and a spring/damper grid
+# ---------------------------------------------------------------------------
+
+
+@dataclass
+class Variant:
+    label: str
+    params: object
+    result: object = None
+
+    @property
+    def summary(self):
+        return self.result.summary if self.result is not None else {}
+
+
+def variants(base, names=None, heavy_duty=False, load=None, front=False):
+    """Variants over the same road: each vehicle class, heavy duty or not, with a load or not.
+
+    names None: every class of table 1 plus the base car itself (listing 2's by default).
+    """
+    table = vehicles()
+    out = []
+    if not names:
+        names = list(table)
+        out.append(Variant("base car", base))
+    for nm in names:
+        if nm not in table:
+            raise InputError("vehicle", nm, "one of " + ", ".join(table))
+        duties = [False, True] if heavy_duty else [False]
+        for hd in duties:
+            prm = apply_vehicle(base, nm, hd, front)
+            label = nm + (" heavy-duty" if hd else "") + (" front" if front else "")
+            out.append(Variant(label, prm))
+            if load:
+                out.append(Variant(f"{label} +{load:g} kg load", prm.replace(load=load)))
+    return out
+
+
+def common_step(prms, method_name):
+    """One step for a set of runs (the shortest of their automatic steps), so they compare sample by sample."""
+    steps = []
+    for prm in prms:
+        model = model_for(prm)
+        pk = model.pack(prm)
+        steps.append(auto_step(model, pk, method_name, prm.speed))
+    return min(steps)
+
+
+def compare(vs, method="rk4", dt=None):
+    """Run every variant; returns them ranked by weighted r.m.s. acceleration (best first)."""
+    dt = common_step([v.params for v in vs], method) if dt is None else dt
+    for v in vs:
+        v.result = run_ride(v.params, method=method, dt=dt)
+    return sorted(vs, key=lambda v: v.summary["weighted_rms_accel_mps2"])
+
+
+def grid_values(spec, base, default_lo, default_hi, n_default, name):
+    """lo:hi:n (geometric) or a comma list; default base x [default_lo, default_hi]."""
+    if spec is None:
+        return list(np.geomspace(base * default_lo, base * default_hi, n_default))
+    try:
+        if ":" in spec:
+            lo, hi, n = spec.split(":")
+            lo, hi, n = float(lo), float(hi), int(n)
+            if not (0 < lo <= hi and n >= 1 and math.isfinite(hi)):
+                raise ValueError
+            return list(np.geomspace(lo, hi, n)) if n > 1 else [lo]
+        vals = [float(v) for v in spec.split(",")]
+        if any(not (math.isfinite(v) and v >= 0) for v in vals):
+            raise ValueError
+        return vals
+    except ValueError:
+        raise InputError(name, spec, "lo:hi:n (geometric grid, 0 < lo <= hi) or a comma list of values >= 0") from None
+
+
+def tune(base, springs, dampers, travel_limit, method="rk4", dt=None):
+    """Grid search: the (spring, damper) minimising weighted r.m.s. acceleration with max travel <= travel_limit.
+
+    The half car gets the same spring and damper on both axles. Returns
+    (best row or None, all rows); a row: spring, damper, natural frequency,
+    damping ratio, weighted rms, max travel, feasible.
+    """
+    half = getattr(base, "cg_to_front", None) is not None
+
+    def with_kc(k, c):
+        if half:
+            return base.replace(spring=k, damper=c, spring_front=None, spring_rear=None, damper_front=None, damper_rear=None)
+        return base.replace(spring=k, damper=c)
+
+    prms = [with_kc(k, c) for k in springs for c in dampers]
+    dt = common_step(prms, method) if dt is None else dt
+    rows = []
+    for prm in prms:
+        r = run_ride(prm, method=method, dt=dt)
+        s = r.summary
+        rows.append({
+            "spring_npm": prm.spring, "damper_nspm": prm.damper,
+            "natural_frequency_hz": s["natural_frequency_hz"], "damping_ratio": s["damping_ratio"],
+            "weighted_rms_accel_mps2": s["weighted_rms_accel_mps2"], "max_travel_m": s["max_travel_m"],
+            "time_off_road_s": s["time_off_road_s"],
+            "feasible": s["max_travel_m"] <= travel_limit,
+        })
+    ok = [r for r in rows if r["feasible"]]
+    best = min(ok, key=lambda r: r["weighted_rms_accel_mps2"]) if ok else None
+    return best, rows, dt
