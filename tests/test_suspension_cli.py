@@ -1,0 +1,102 @@
+"""`motionsim suspension`: run, compare, tune, the step check and bad input (issue 5)."""
+
+import json
+
+import pytest
+
+
+def test_no_flags_answers_for_listing_2(run_cli):
+    rc, out, err = run_cli("suspension")
+    assert rc == 0 and err == ""
+    assert "2.25079" in out and "0.141421" in out  # natural frequency (Hz), damping ratio
+    assert "Wk-weighted" in out and "settling time" in out
+
+
+def test_json_keys(run_cli):
+    rc, out, _ = run_cli("suspension", "--model", "quarter", "--json")
+    assert rc == 0
+    s = json.loads(out)
+    for k in ("natural_frequency_hz", "damping_ratio", "max_body_accel_mps2", "rms_body_accel_mps2",
+              "weighted_rms_accel_mps2", "comfort", "max_travel_m", "rms_travel_m", "max_dynamic_tyre_load_n",
+              "time_off_road_s", "settling_time_s", "wheel_hop_frequency_hz", "method", "dt_s"):
+        assert k in s
+    assert s["wheel_hop_frequency_hz"] > 10
+
+
+def test_compare_compact_heavy_duty_prints_table_and_writes_plot(run_cli, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    rc, out, _ = run_cli("suspension", "compare", "--vehicle", "compact", "--heavy-duty")
+    assert rc == 0
+    assert "compact heavy-duty" in out and "compact" in out and "ranked" in out
+    assert "0.37" in out  # compact: 2800 N/m on 500 kg, 0.377 Hz, shown next to the preset
+    png = tmp_path / "suspension_compare.png"
+    assert png.exists() and png.read_bytes()[:4] == b"\x89PNG"
+    rc, out, _ = run_cli("suspension", "compare", "--vehicle", "compact", "--heavy-duty", "--json",
+                         "--plot", str(tmp_path / "c.svg"))
+    data = json.loads(out)
+    assert [v["variant"] for v in data["variants"]] == sorted(
+        [v["variant"] for v in data["variants"]], key=lambda n: [v["weighted_rms_accel_mps2"] for v in data["variants"]
+                                                                if v["variant"] == n][0])
+    hd = next(v for v in data["variants"] if v["variant"] == "compact heavy-duty")
+    assert hd["spring_npm"] == pytest.approx(2800 * 1.2) and hd["damper_nspm"] == pytest.approx(1000 * 1.2)
+    assert (tmp_path / "c.svg").exists()
+
+
+def test_quarter_car_at_seed_step_warns_and_names_stable_step(run_cli):
+    rc, out, err = run_cli("suspension", "--model", "quarter", "--dt", "0.05", "--method", "seed-abm4")
+    assert "warning" in err and "too long for the stiffest mode" in err and "use --dt 0.01" in err
+    assert rc == 2  # and the run does diverge, in one line with the same advice
+    assert "Traceback" not in err
+    rc, out, err = run_cli("suspension", "--model", "quarter", "--dt", "0.01", "--method", "seed-abm4")
+    assert rc == 0 and "warning" not in err
+    # the single mass is fine at the seed's step
+    rc, out, err = run_cli("suspension", "--dt", "0.05", "--method", "seed-abm4")
+    assert rc == 0 and "warning" not in err
+
+
+def test_road_spacing_warning(run_cli):
+    rc, _, err = run_cli("suspension", "--road", "bump", "--dt", "0.01")
+    assert rc == 0 and "road table" in err and "use --dt" in err
+
+
+def test_vehicle_front_and_list(run_cli):
+    rc, out, _ = run_cli("suspension", "--vehicle", "full-size", "--front", "--json")
+    s = json.loads(out)
+    assert rc == 0 and s["natural_frequency_hz"] == pytest.approx((3200 * 0.8 / 500) ** 0.5 / 6.283185307, rel=1e-6)
+    rc, out, _ = run_cli("suspension", "--list-vehicles")
+    assert rc == 0 and "subcompact" in out and "heavy-duty" in out
+
+
+def test_tune_recommends_within_travel_limit(run_cli):
+    rc, out, _ = run_cli("suspension", "tune", "--springs", "25000:100000:3", "--dampers", "1000:4000:3",
+                         "--travel-limit", "0.07", "--json")
+    assert rc == 0
+    d = json.loads(out)
+    ok = [r for r in d["grid"] if r["max_travel_m"] <= 0.07]
+    assert d["best"]["max_travel_m"] <= 0.07
+    assert d["best"]["weighted_rms_accel_mps2"] == min(r["weighted_rms_accel_mps2"] for r in ok)
+    # a softer, unconstrained choice would ride better but travel further
+    assert min(r["weighted_rms_accel_mps2"] for r in d["grid"]) <= d["best"]["weighted_rms_accel_mps2"]
+
+
+@pytest.mark.parametrize("argv,field", [
+    (["--vehicle", "tank"], "vehicle"),
+    (["--road", "cobbles"], "road"),
+    (["--wheel-mass", "40"], "--wheel-mass"),
+    (["--model", "half", "--front", "--vehicle", "compact"], "--front"),
+    (["--model", "half", "--load", "2000", "--load-position", "-5"], "load_position"),
+    (["--mass", "-3"], "--mass"),
+])
+def test_bad_input_one_line_exit_2(run_cli, argv, field):
+    rc, _, err = run_cli("suspension", *argv)
+    assert rc == 2 and field in err and "Traceback" not in err
+    last = err.strip().splitlines()[-1]
+    assert last.startswith("motionsim: error:") and field in last  # one line (argparse puts its usage above)
+
+
+def test_half_car_and_out_files(run_cli, tmp_path):
+    out_csv, plot = tmp_path / "h.csv", tmp_path / "h.png"
+    rc, out, _ = run_cli("suspension", "--model", "half", "--load", "80", "--out", str(out_csv), "--plot", str(plot))
+    assert rc == 0 and "pitch" in out
+    assert out_csv.exists() and plot.exists()
+    assert out_csv.read_text().splitlines()[0].startswith("t_s,z_m,theta_rad")
