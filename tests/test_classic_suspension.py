@@ -8,9 +8,9 @@ import pytest
 GOLDEN = Path(__file__).parent / "golden"
 
 
-def golden_rows():
+def golden_rows(name="listing2_pcbasic.txt"):
     rows = []
-    lines = (GOLDEN / "listing2_pcbasic.txt").read_text().splitlines()
+    lines = (GOLDEN / name).read_text().splitlines()
     for line in lines:
         parts = line.split()
         try:
@@ -63,3 +63,20 @@ def test_classic_options_change_the_run(run_cli, tmp_path):
     assert rows[-1][2] == pytest.approx(0.05 - 9.8 * 400 / 50000, abs=2e-3)
     rc, _, err = run_cli("classic", "suspension", "--spring", "-100000")
     assert rc == 2 and "--spring" in err
+
+
+def test_classic_matches_pcbasic_on_a_road_disturbed_from_the_start(run_cli):
+    """listing2_ramp.bas: the listing with ramp_road.csv's DATA; here the copied history start matters."""
+    from motionsim.cli.classic_suspension import listing_rows
+
+    road = str(GOLDEN / "ramp_road.csv")
+    rc, out, err = run_cli("classic", "suspension", "--format", "csv", "--road", road)
+    assert rc == 0
+    ours = np.array([[float(v) for v in ln.split(",")] for ln in out.strip().splitlines()[1:]])
+    gold, lines = golden_rows("listing2_ramp_pcbasic.txt")
+    assert lines[-1].strip() == "Out of DATA in 650"
+    assert ours.shape == gold.shape == (59, 3)  # X = 0.5 n < 30
+    assert np.max(np.abs(ours - gold)) < 1e-6
+    # the same run with the history started by RK4 steps is not the listing
+    rk, _ = listing_rows(road=road, method="seed-abm4-rk4start")
+    assert np.max(np.abs(np.array(rk) - gold)) > 1e-4

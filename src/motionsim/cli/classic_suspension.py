@@ -43,8 +43,11 @@ def register(sub, help_text):
     p.set_defaults(func=cmd)
 
 
-def listing_rows(spring=100000.0, damper=2000.0, mass=500.0, speed=10.0, dt=0.05, road=None):
-    """Run listing 2's configuration; returns (rows of (T, S1, P1), end message)."""
+def listing_rows(spring=100000.0, damper=2000.0, mass=500.0, speed=10.0, dt=0.05, road=None, method="seed-abm4"):
+    """Run listing 2's configuration; returns (rows of (T, S1, P1), end message).
+
+    ``method`` is the listing's (``seed-abm4``: history copied); other methods are for comparison.
+    """
     import numpy as np
 
     from ..core.tables import Table
@@ -77,7 +80,7 @@ def listing_rows(spring=100000.0, damper=2000.0, mass=500.0, speed=10.0, dt=0.05
     pk.y0 = np.array([9.8 * mass / (-spring), 0.0])
     from ..core.simulate import simulate
 
-    res = simulate(model, prm, method="seed-abm4", dt=dt, packed=pk)
+    res = simulate(model, prm, method=method, dt=dt, packed=pk)
     rows = [(res.t[i], res["v"][i], res["z"][i]) for i in range(1, len(res.t))]
     msg = (f"the car has reached the end of the road table at x = {x_end:g} m: the listing stops here "
            f"with \"Out of DATA\" (last row T = {rows[-1][0]:.6g})")

@@ -133,7 +133,8 @@ def register(sub, help_text):
                    help="step, s (default: chosen from the stiffest mode, the road table and the Wk band; "
                         "a longer step than the model can take gets a warning naming the step to use)")
     t = p.add_argument_group("tune")
-    t.add_argument("--travel-limit", type=pf("--travel-limit", "m"), default=0.08, help="largest suspension travel allowed, m (default 0.08)")
+    t.add_argument("--travel-limit", type=pf("--travel-limit", "m"), default=0.08,
+                   help="largest suspension travel allowed, m (default 0.08)")
     t.add_argument("--springs", metavar="LO:HI:N", help="spring grid, N/m (geometric; default 0.25-2 x the spring, 7 values)")
     t.add_argument("--dampers", metavar="LO:HI:N", help="damper grid, N s/m (geometric; default 0.25-4 x the damper, 7 values)")
     o = p.add_argument_group("output")
