@@ -181,3 +181,31 @@ def test_quarter_car_recommended_step_is_stable_and_accurate():
     with pytest.raises(SimulationError) as exc:
         quarter_car.run(prm, method="seed-abm4", dt=0.05)
     assert "0.01" in str(exc.value)
+
+
+def test_half_car_rear_wheel_sees_the_road_a_wheelbase_later():
+    prm = half_car.HalfCarParams(road="bump:height=0.05,length=1,at=5", speed=8.0)
+    r = simulate(half_car.MODEL, prm, method="rk4", dt=0.005)
+    lag = (prm.cg_to_front + prm.cg_to_rear) / prm.speed
+    t = r.t
+    later = t >= lag
+    front_then = np.interp(t[later] - lag, t, r["road_front"])
+    assert np.max(np.abs(r["road_rear"][later] - front_then)) < 1e-9
+    assert np.max(r["road_rear"]) == pytest.approx(0.05, abs=1e-3)
+
+
+def test_batch_runs_the_same_physics():
+    """run_batch (the sweep's path) gives the single run's final state for each parameter row.
+
+    One model only (the quarter car: events and the one-sided tyre): each batch kernel costs a compile.
+    """
+    from motionsim.core.batch import run_batch
+
+    mod = quarter_car
+    prms = [mod.MODEL.Params(speed=v, road="bump", t_end=3.0) for v in (5.0, 12.0)]
+    packs = [mod.MODEL.pack(p) for p in prms]
+    out = run_batch(mod.MODEL, np.array([pk.p for pk in packs]), np.array([pk.y0 for pk in packs]),
+                    packs[0].tab, 3.0, method="rk4", dt=0.002)
+    for i, prm in enumerate(prms):
+        r = simulate(mod.MODEL, prm, method="rk4", dt=0.002)
+        assert np.allclose(out["y_end"][i], [r.final[v.name] for v in mod.MODEL.state_vars], rtol=0, atol=1e-12)
