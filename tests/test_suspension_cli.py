@@ -100,3 +100,16 @@ def test_half_car_and_out_files(run_cli, tmp_path):
     assert rc == 0 and "pitch" in out
     assert out_csv.exists() and plot.exists()
     assert out_csv.read_text().splitlines()[0].startswith("t_s,z_m,theta_rad")
+
+
+def test_compare_load_and_heavy_duty_of_the_base_car(run_cli):
+    """The article's questions: heavy-duty shocks, and a box in the back seat (half car, load behind the CG)."""
+    rc, out, _ = run_cli("suspension", "compare", "--model", "half", "--vehicle", "base", "--heavy-duty",
+                         "--load", "50", "--no-plot", "--json")
+    assert rc == 0
+    v = {r["variant"]: r for r in json.loads(out)["variants"]}
+    assert set(v) == {"base car", "base car +50 kg load", "base car heavy-duty", "base car heavy-duty +50 kg load"}
+    assert v["base car +50 kg load"]["mass_kg"] == 1050.0 and v["base car"]["mass_kg"] == 1000.0
+    assert v["base car +50 kg load"]["natural_frequency_hz"] < v["base car"]["natural_frequency_hz"]
+    assert v["base car heavy-duty"]["spring_npm"] == pytest.approx(120000.0)
+    assert v["base car heavy-duty"]["max_travel_m"] < v["base car"]["max_travel_m"]

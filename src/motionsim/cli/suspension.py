@@ -43,7 +43,7 @@ FIELDS = {
 
 
 def print_table(rows, headers, title=None):
-    """A rich table, at least 150 columns wide when the output is not a terminal (so pipes see it whole)."""
+    """A rich table, 200 columns wide when the output is not a terminal (so pipes see it whole)."""
     from rich.console import Console
     from rich.table import Table
 
@@ -54,7 +54,7 @@ def print_table(rows, headers, title=None):
         t.add_row(*[fmt(v) for v in r])
     con = Console(soft_wrap=True)
     if not con.is_terminal:
-        con = Console(soft_wrap=True, width=150)
+        con = Console(soft_wrap=True, width=200)
     con.print(t)
 
 
@@ -89,7 +89,8 @@ def register(sub, help_text):
                         "masses, tyre that can leave the road; half: bounce and pitch, front and rear axles")
     g = p.add_argument_group("vehicle (part 2, table 1: very soft values; their natural frequency is shown)")
     g.add_argument("--vehicle", metavar="NAME",
-                   help="full-size, intermediate, compact, subcompact (compare: a comma list or 'all')")
+                   help="full-size, intermediate, compact, subcompact (compare: a comma list, 'base' for the car given by "
+                        "the direct values, or 'all')")
     g.add_argument("--heavy-duty", action="store_true", help="+20 %% spring and damping (compare: adds heavy-duty variants)")
     g.add_argument("--front", action="store_true", help="-20 %% spring and damping (front wheel; single and quarter)")
     g.add_argument("--list-vehicles", action="store_true", help="print table 1 with each class's natural frequency and damping ratio")
@@ -156,14 +157,16 @@ def build_params(args):
     kw = {"road": args.road}
     for opt, (field, models) in FIELDS.items():
         v = getattr(args, opt, None)
-        if v is None:
-            continue
+        if v is None or (opt == "load" and args.action == "compare"):
+            continue  # compare: --load makes loaded variants of each car
         if args.model not in models:
             raise InputError("--" + opt.replace("_", "-"), v, f"--model {' or '.join(models)}")
         kw[field] = v
     direct = {k: kw.pop(k) for k in ("spring", "damper") if k in kw}
     prm = cls(**kw)
     if args.vehicle and args.action != "compare":
+        if args.vehicle == "base":
+            raise InputError("--vehicle", "base", "a vehicle class (base is for compare)")
         prm = apply_vehicle(prm, args.vehicle, args.heavy_duty, args.front)
     elif (args.heavy_duty or args.front) and args.action != "compare":
         raise InputError("--heavy-duty/--front", True, "a --vehicle NAME to apply them to")

@@ -510,24 +510,39 @@ class Variant:
 def variants(base, names=None, heavy_duty=False, load=None, front=False):
     """Variants over the same road: each vehicle class, heavy duty or not, with a load or not.
 
-    names None: every class of table 1 plus the base car itself (listing 2's by default).
+    names: vehicle classes of table 1, or "base" for the car given by ``base`` itself (listing
+    2's by default; heavy duty is then its spring and damper +20 %). None: the base car and
+    every class.
     """
     table = vehicles()
+    names = list(names) if names else ["base", *table]
     out = []
-    if not names:
-        names = list(table)
-        out.append(Variant("base car", base))
     for nm in names:
-        if nm not in table:
-            raise InputError("vehicle", nm, "one of " + ", ".join(table))
-        duties = [False, True] if heavy_duty else [False]
-        for hd in duties:
-            prm = apply_vehicle(base, nm, hd, front)
-            label = nm + (" heavy-duty" if hd else "") + (" front" if front else "")
+        if nm != "base" and nm not in table:
+            raise InputError("vehicle", nm, "base or one of " + ", ".join(table))
+        for hd in ([False, True] if heavy_duty else [False]):
+            if nm == "base":
+                f = 1.2 if hd else 1.0
+                prm = _scale_base(base, f * (0.8 if front else 1.0))
+                label = "base car" + (" heavy-duty" if hd else "") + (" front" if front else "")
+            else:
+                prm = apply_vehicle(base, nm, hd, front)
+                label = nm + (" heavy-duty" if hd else "") + (" front" if front else "")
             out.append(Variant(label, prm))
             if load:
                 out.append(Variant(f"{label} +{load:g} kg load", prm.replace(load=load)))
     return out
+
+
+def _scale_base(prm, f):
+    if f == 1.0:
+        return prm
+    kw = {"spring": prm.spring * f, "damper": prm.damper * f}
+    for k in ("spring_front", "spring_rear", "damper_front", "damper_rear"):
+        v = getattr(prm, k, None)
+        if v is not None:
+            kw[k] = v * f
+    return prm.replace(**kw)
 
 
 def common_step(prms, method_name):
