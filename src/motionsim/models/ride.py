@@ -379,7 +379,7 @@ def settling_time(t, dev, t_from, frac=0.02, floor=1e-4):
     last = outside[-1]
     if last >= t.size - 1:
         return None
-    return float(t[last + 1] - t_from)
+    return round(float(t[last + 1] - t_from), 9)
 
 
 def _rms(x):
