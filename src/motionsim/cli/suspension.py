@@ -272,9 +272,17 @@ def _plot_columns(model):
     return ["z", "road", "body_accel", "travel"]
 
 
+def _check_table_out(args):
+    from ..core.errors import InputError
+
+    if args.out and not args.out.endswith((".csv", ".json")):
+        raise InputError("--out", args.out, "a .csv or .json file for a table")
+
+
 def cmd_compare(args, base):
     from ..models.ride import compare, variants
 
+    _check_table_out(args)
     names = None
     if args.vehicle and args.vehicle != "all":
         names = [v.strip() for v in args.vehicle.split(",") if v.strip()]
@@ -376,6 +384,7 @@ def _save_rows(rows, path):
 def cmd_tune(args, base):
     from ..models.ride import grid_values, tune
 
+    _check_table_out(args)
     springs = grid_values(args.springs, base.spring, 0.25, 2.0, 7, "--springs")
     dampers = grid_values(args.dampers, base.damper, 0.25, 4.0, 7, "--dampers")
     best, rows, dt = tune(base, springs, dampers, args.travel_limit, method=args.method, dt=args.dt)

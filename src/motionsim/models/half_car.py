@@ -238,6 +238,11 @@ class HalfCarModel(Model):
         guess = np.array([br + p[B] * th, th, wf, wr, 0, 0, 0, 0], float)
         return equilibrium(self, pk, x, guess, n_free=2 if p[RIGID] > 0 else 4)
 
+    def summary(self, result):
+        from .ride import summary_of
+
+        return summary_of(self, result)
+
     def advice(self, params, method, dt):
         from .ride import advice_text
 

@@ -139,6 +139,11 @@ class QuarterCarModel(Model):
         guess = np.array([zr - p[TSTAT] / p[KT] + p[SSTAT], zr - p[TSTAT] / p[KT], 0.0, 0.0])
         return equilibrium(self, pk, x, guess)
 
+    def summary(self, result):
+        from .ride import summary_of
+
+        return summary_of(self, result)
+
     def advice(self, params, method, dt):
         from .ride import advice_text
 

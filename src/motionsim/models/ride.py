@@ -457,32 +457,36 @@ def run_ride(prm, method=None, dt=None, check=True, **options):
     ``result.summary`` holds the figures, ``result.meta["warnings"]`` the step
     warnings (also in the summary as ``warnings``).
     """
-    from ..core.simulate import simulate
     from ..core.methods import get_method
+    from ..core.simulate import simulate
 
     model = model_for(prm)
     meth = get_method(method or "rk4")
     pk = model.pack(prm)
-    rate = max_rate(model, pk)
     if dt is None:
         dt = auto_step(model, pk, meth.name, prm.speed) if not meth.adaptive else 0.001
         warns = []
     else:
-        warns = step_warnings(model, pk, meth.name, dt, prm.speed, rate) if check and not meth.adaptive else []
+        warns = step_warnings(model, pk, meth.name, dt, prm.speed) if check and not meth.adaptive else []
     if meth.adaptive:
-        # the figures need evenly spaced samples: dopri5 steps are capped at dt
-        res = simulate(model, prm, method=meth, dt=dt, packed=pk, dt_max=dt, **options)
-    else:
-        res = simulate(model, prm, method=meth, dt=dt, packed=pk, **options)
-    mode_list = modes(model, pk, pk.y0 - _offset(model, prm))
-    summ = figures(res, model, pk, prm, mode_list)
-    summ["warnings"] = warns
-    summ["method"] = meth.name
-    summ["dt_s"] = dt
-    res.summary = summ
+        # the figures need evenly spaced samples: dopri5 steps are capped at dt (and resampled)
+        options.setdefault("dt_max", dt)
+    res = simulate(model, prm, method=meth, dt=dt, packed=pk, **options)  # summary: model.summary -> summary_of
+    res.summary["warnings"] = warns
     res.meta["warnings"] = warns
     res.meta["road"] = pk.road.note
     return res
+
+
+def summary_of(model, result):
+    """The ride figures of a finished run (``Model.summary``): re-packs its parameters for the road and modes."""
+    prm = model.Params(**result.meta["params"])
+    pk = model.pack(prm)
+    mode_list = modes(model, pk, pk.y0 - _offset(model, prm))
+    out = figures(result, model, pk, prm, mode_list)
+    out["method"] = result.meta["method"]
+    out["dt_s"] = result.meta["dt"]
+    return out
 
 
 def _offset(model, prm):

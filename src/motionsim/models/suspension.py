@@ -176,6 +176,11 @@ class SuspensionModel(Model):
         zr = float(lookup(pk.tab, 1, x, False))
         return np.array([zr + pk.p[ZSTAT], 0.0])
 
+    def summary(self, result):
+        from .ride import summary_of
+
+        return summary_of(self, result)
+
     def advice(self, params, method, dt):
         from .ride import advice_text
 
