@@ -24,6 +24,9 @@ import sys
 from .common import check_output_names, finite_float, fmt, positive_float, warn
 
 MODELS = ("single", "quarter", "half")
+# (kept here, not imported from models.roads, so that `motionsim --help` does not load numba)
+ROAD_HELP = ("seed (part 2's table, default), a CSV file (x_m,height_m), bump, pothole, step, washboard "
+             "(e.g. bump:height=0.05,length=1,at=10), or iso-A ... iso-H (ISO 8608 random road, --seed, --road-length)")
 
 # option -> (params field, models that have it)
 FIELDS = {
@@ -123,8 +126,6 @@ def register(sub, help_text):
     h.add_argument("--load-position", type=finite_float("--load-position", "m"), help="ahead of the CG, m (default -0.8: back seat)")
     h.add_argument("--seat-position", type=finite_float("--seat-position", "m"), help="where comfort is evaluated, ahead of the CG, m")
     r = p.add_argument_group("road")
-    from ..models.roads import ROAD_HELP
-
     r.add_argument("--road", default="seed", metavar="FILE|NAME", help=ROAD_HELP)
     r.add_argument("--road-length", type=pf("--road-length", "m"), help="length of a generated road, m (shapes 60, ISO 200)")
     r.add_argument("--seed", type=nonneg_int, help="random road seed (default 0)")
