@@ -188,7 +188,6 @@ class SuspensionModel(Model):
 
 
 MODEL = SuspensionModel()
-ParamsClass = SuspensionParams
 
 
 def run(params=None, method=None, dt=None, **options):
