@@ -451,3 +451,24 @@ def test_evel_run_has_a_verdict_and_the_course(client):
     assert prof[2] == [0.0, 4.0]   # the take-off lip the picture draws is the model's
     r = client.post("/api/jump/run", json={"params": {"obstacle": "trucks"}})
     assert r.status_code == 422 and detail_fields(r) == ["obstacle"]
+
+
+@pytest.mark.skipif(not has("motionsim.models.ride"), reason="the suspension model has not landed in this branch yet")
+def test_suspension_compare_ranks_the_models_own_variants(client):
+    from motionsim.models import ride
+    from motionsim.models.suspension import SuspensionParams
+
+    r = client.post("/api/suspension/study", json={"params": {}, "grid": {"vehicle": ["base", "compact"], "heavy_duty": [False, True]},
+                                                   "mode": "variants", "metrics": ["weighted_rms_accel_mps2"]})
+    assert r.status_code == 202, r.text
+    job = wait(client, r.json()["job"])
+    assert job["state"] == "done" and job["done"] == 4
+    got = {row["point"]["label"]: row["summary"]["weighted_rms_accel_mps2"] for row in job["rows"]}
+    ranked = ride.compare(ride.variants(SuspensionParams(), ["base", "compact"], heavy_duty=True))
+    assert got == {v.label: pytest.approx(v.summary["weighted_rms_accel_mps2"], rel=1e-9) for v in ranked}
+    r = client.post("/api/suspension/study", json={"grid": {"vehicle": ["limousine"]}, "mode": "variants"})
+    assert r.status_code == 422 and "vehicle" in detail_fields(r)
+    r = client.post("/api/suspension/study", json={"grid": {"spring": [1.0]}, "mode": "variants"})
+    assert r.status_code == 422 and "grid.spring" in detail_fields(r)
+    r = client.post("/api/suspension/run", json={"params": {"road": "roads/secret.csv"}})
+    assert r.status_code == 422 and detail_fields(r) == ["road"]

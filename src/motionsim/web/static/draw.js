@@ -101,10 +101,13 @@ ms.scenes.suspension = {
     const zk = ms.pick(c, ["z", "body", "z_body", "zb", "y", "x_body", "body_m"], Object.keys(c)[0]);
     const wk = ms.pick(c, ["z_wheel", "wheel", "zw", "wheel_m"]);
     const rk = ms.pick(c, ["road", "road_m", "zr", "road_height", "road_height_m"]);
-    const sk = ms.pick(c, ["s", "distance", "position", "x_road", "s_m"]);
+    const sk = ms.pick(c, ["x", "s", "distance", "position", "x_road", "s_m"]);
     const speed = Number(paramOf(payload, ["speed_mps", "speed", "u_mps", "forward_speed_mps"], 10)) || 10;
     const s = sk ? c[sk] : tr.t.map(t => t * speed);
-    return { t: tr.t, z: c[zk], wheel: wk ? c[wk] : null, road: rk ? c[rk] : null, s, zr: finiteRange(c[zk].concat(rk ? c[rk] : [])) };
+    // heights drawn from where they started: the body's static sag is not motion
+    const off = a => a ? a.map(v => v - a[0]) : null;
+    const z = off(c[zk]), road = rk ? c[rk] : null, wheel = wk ? off(c[wk]).map((v, i) => v + (road ? road[0] : 0)) : null;
+    return { t: tr.t, z: road ? z.map(v => v + road[0]) : z, wheel, road, s, zr: finiteRange(z.concat(road || [])) };
   },
   draw(ctx, w, h, sc, time) {
     sky(ctx, w, h, "#1e2530", "#39424f");
