@@ -472,3 +472,26 @@ def test_suspension_compare_ranks_the_models_own_variants(client):
     assert r.status_code == 422 and "grid.spring" in detail_fields(r)
     r = client.post("/api/suspension/run", json={"params": {"road": "roads/secret.csv"}})
     assert r.status_code == 422 and detail_fields(r) == ["road"]
+
+
+def test_presets_are_valid_parameters(client):
+    """Every preset on a form (the seed's tables, the listings' numbers) is accepted by the model's Params."""
+    from motionsim.web.programs import discover
+    from motionsim.web.runner import make_params
+
+    progs = discover()
+    seen = 0
+    for name in available(client):
+        p = progs[name]
+        for label, values in p.presets.items():
+            vals = p.params_model.model_validate(values).model_dump()
+            prm = make_params(p, vals)
+            assert all(getattr(prm, k) == (tuple(v) if isinstance(v, list) else v) for k, v in values.items()), label
+            seen += 1
+    if "suspension" in progs and progs["suspension"].available:
+        assert "compact heavy-duty (Nova, Aspen, etc; table 1)" in progs["suspension"].presets
+        assert progs["suspension"].presets["compact heavy-duty (Nova, Aspen, etc; table 1)"] == {"spring": 2800 * 1.2, "damper": 1000 * 1.2}
+        r = client.post("/api/suspension/summary", json={"params": progs["suspension"].presets["compact (Nova, Aspen, etc; table 1)"]})
+        assert r.status_code == 200 and r.json()["natural_frequency_hz"] == pytest.approx(
+            math.sqrt(2800 / 500) / (2 * math.pi), rel=1e-6)
+    assert seen or not available(client)

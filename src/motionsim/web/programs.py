@@ -281,8 +281,34 @@ def load(prog: Program) -> Program:
         presets = getattr(mod, "PRESETS", None) or getattr(mod, "WEB_PRESETS", None)
         if isinstance(presets, dict):
             prog.presets = {str(k): (v.as_dict() if hasattr(v, "as_dict") else dict(v)) for k, v in presets.items()}
+        else:
+            try:
+                prog.presets = seed_presets(prog)
+            except Exception:  # a preset the model no longer offers is simply not shown
+                prog.presets = {}
         break
     return prog
+
+
+def seed_presets(prog: Program) -> dict:
+    """Presets from the seed's tables (and the listings' own numbers), made by the models' helpers."""
+    mod, out = prog.module, {}
+    names = {f.name for f in dataclasses.fields(prog.params_cls)}
+    if callable(getattr(mod, "classic_params", None)):
+        label = {"rocket": "listing 3 (as published)", "boat": "listing 4 (as published)"}.get(prog.name, "classic listing")
+        out[label] = mod.classic_params().as_dict()
+    if prog.name == "suspension" and {"spring", "damper"} <= names:
+        ride = importlib.import_module(mod.__name__.rsplit(".", 1)[0] + ".ride")
+        for v, (k, c, example) in ride.vehicles().items():
+            for hd in (False, True):
+                k2, c2 = ride.vehicle_values(v, heavy_duty=hd)
+                out[f"{v}{' heavy-duty' if hd else ''} ({example}; table 1)"] = {"spring": k2, "damper": c2}
+    if prog.name == "boat" and {"sea", "wind_mps"} <= names:
+        from ..data import read_csv
+
+        for r in read_csv("waves.csv"):
+            out[f"{r['water']}, wind {float(r['wind_mps']):g} m/s (table 1)"] = {"sea": r["water"], "wind_mps": float(r["wind_mps"])}
+    return out
 
 
 def discover(include_reference=True) -> dict[str, Program]:

@@ -54,6 +54,7 @@ ms.figures = function (container, summary, skip) {
   for (const [k, v] of Object.entries(summary || {})) {
     if (skip && skip.includes(k)) continue;
     if (v !== null && typeof v === "object" && !Array.isArray(v)) continue;
+    if (Array.isArray(v) && (v.length === 0 || v.some(x => x !== null && typeof x === "object"))) continue;
     container.append(ms.el("div", { class: "figure", "data-key": k }, ms.el("div", { class: "k", text: ms.label(k) }), ms.el("div", { class: "v", text: ms.fmt(v) })));
   }
 };
