@@ -495,3 +495,15 @@ def test_presets_are_valid_parameters(client):
         assert r.status_code == 200 and r.json()["natural_frequency_hz"] == pytest.approx(
             math.sqrt(2800 / 500) / (2 * math.pi), rel=1e-6)
     assert seen or not available(client)
+
+
+def test_serve_warns_for_a_remote_host_with_the_flag(run_cli, monkeypatch):
+    import uvicorn
+
+    seen = {}
+    monkeypatch.setattr(uvicorn.Server, "run", lambda self: seen.setdefault("host", self.config.host))
+    rc, out, err = run_cli("serve", "--host", "0.0.0.0", "--allow-remote", "--port", "0")
+    assert rc == 0 and seen["host"] == "0.0.0.0"
+    assert "warning" in err and "anyone" in err
+    rc, out, err = run_cli("serve", "--port", "70000")
+    assert rc == 2 and "--port" in err

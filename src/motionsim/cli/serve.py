@@ -48,19 +48,27 @@ def cmd_serve(args) -> int:
     app = create_app()
     config = uvicorn.Config(app, host=args.host, port=args.port, log_level="warning", ws_max_size=16384)
     server = uvicorn.Server(config)
-    if args.open:
-        import threading
-        import time
-        import webbrowser
+    import threading
+    import time
 
-        def opener():
-            while not server.started:
-                time.sleep(0.05)
-            port = server.servers[0].sockets[0].getsockname()[1] if server.servers else args.port
-            host = "127.0.0.1" if args.host in ("0.0.0.0", "::") else args.host
-            webbrowser.open(f"http://{'[' + host + ']' if ':' in host else host}:{port}/")
+    def announce():
+        while not server.started:
+            if server.should_exit:
+                return
+            time.sleep(0.05)
+        port = args.port
+        try:
+            port = server.servers[0].sockets[0].getsockname()[1]
+        except (IndexError, AttributeError, OSError):
+            pass
+        host = "127.0.0.1" if args.host in ("0.0.0.0", "::") else args.host
+        url = f"http://{'[' + host + ']' if ':' in host else host}:{port}/"
+        print(f"motionsim web app on {url} (Ctrl-C to stop)", file=sys.stderr, flush=True)
+        if args.open:
+            import webbrowser
 
-        threading.Thread(target=opener, daemon=True).start()
-    print(f"motionsim web app on http://{args.host}:{args.port}/ (Ctrl-C to stop)", file=sys.stderr)
+            webbrowser.open(url)
+
+    threading.Thread(target=announce, daemon=True).start()
     server.run()
     return 0
