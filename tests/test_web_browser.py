@@ -154,6 +154,16 @@ def test_lander_flown_by_keyboard_until_a_verdict(server, page):
     side = int(page.text_content("#hud-side").strip().rstrip("%").strip())
     page.keyboard.up("ArrowLeft")
     assert side > 0                  # left pushes left: positive
+    # the tab is hidden: the flight pauses (no physics, no frames) until it is visible again
+    page.evaluate("""Object.defineProperty(document, 'hidden', {configurable: true, get: () => true});
+                     document.dispatchEvent(new Event('visibilitychange'))""")
+    page.wait_for_selector("#overlay-box h2:text('Paused')")
+    frames = page.evaluate("window.landerDebug.frames")
+    page.wait_for_timeout(300)
+    assert page.evaluate("window.landerDebug.frames") == frames
+    page.evaluate("""Object.defineProperty(document, 'hidden', {configurable: true, get: () => false});
+                     document.dispatchEvent(new Event('visibilitychange'))""")
+    page.wait_for_function(f"window.landerDebug.frames > {frames}")
     page.keyboard.press("KeyX")      # cut the engine: the LEM falls to a verdict
     page.wait_for_timeout(200)
     assert hud_throttle(page) == 0

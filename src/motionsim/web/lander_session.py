@@ -372,6 +372,13 @@ class Flight:
                 self.record()
         return a.done
 
+    def history_for_graphs(self, limit: int = 3000) -> dict:
+        n = len(self.history["t"])
+        if n <= limit:
+            return self.history
+        idx = [round(i * (n - 1) / (limit - 1)) for i in range(limit)]
+        return {k: [col[i] for i in idx] for k, col in self.history.items()}
+
     def record(self):
         s = self.adapter.state()
         s.setdefault("t", self.pacer.sim_time)
@@ -581,7 +588,7 @@ async def serve_socket(ws, hub: LanderHub):
             verdict = f.adapter.verdict()
             entry = hub.log(f, verdict)
             await send({"type": "verdict", "verdict": _safe(verdict), "logbook": _safe(entry),
-                        "history": _safe(f.history), "start": f.start})
+                        "history": _safe(f.history_for_graphs()), "start": f.start})
 
     async def stepper():
         hub.register(tick)
