@@ -73,13 +73,16 @@ ms.scenes.boat = {
   },
   draw(ctx, w, h, s, time) {
     sky(ctx, w, h, "#1b2d44", "#4f7aa6");
-    const span = Math.max(4 * s.beam, Math.min(Number(s.L) || 6, 12)), k = w / span, cy = h * 0.55;
+    const span = Math.max(7 * s.beam, Math.min(Number(s.L) || 6, 14)), k = Math.min(w / span, h / (1.6 * s.beam + 2 * (Number(s.H) || 0.3))), cy = h * 0.55;
     const X = x => w / 2 + x * k, Y = y => cy - y * k;
     const z = ms.lerpAt(s.t, s.z, time) || 0, ang = s.r ? toRad(ms.lerpAt(s.t, s.r, time) || 0, s.rUnit) : 0;
     // water surface: the sea state the server ran (a sine of its height, length and period)
-    const A = (Number(s.H) || 0) / 2, L = Number(s.L) || 6, P = Number(s.P) || 2, w0 = s.wave ? ms.lerpAt(s.t, s.wave, time) : null;
+    const A = (Number(s.H) || 0) / 2, L = Number(s.L) || 6, P = Number(s.P) || 2;
+    // the sea the server ran: a sine of its height, length and period, set to the model's water level at the CG
+    const sine = x => A * Math.sin(2 * Math.PI * (time / P + x / L));
+    const lift = s.wave ? (ms.lerpAt(s.t, s.wave, time) || 0) - sine(0) : 0;
     const water = () => { ctx.beginPath(); ctx.moveTo(0, h);
-      for (let px = 0; px <= w; px += 4) { const x = (px - w / 2) / k; const eta = w0 !== null ? w0 : A * Math.sin(2 * Math.PI * (time / P + x / L)); ctx.lineTo(px, Y(eta)); }
+      for (let px = 0; px <= w; px += 4) { const x = (px - w / 2) / k; ctx.lineTo(px, Y(sine(x) + lift)); }
       ctx.lineTo(w, h); ctx.closePath(); };
     ctx.fillStyle = "#0d3b66"; water(); ctx.fill();
     // hull (a half-section mirrored), heaved and rolled
