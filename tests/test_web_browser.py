@@ -119,6 +119,40 @@ def test_rocket_run_shows_a_plot_and_the_apogee(server, page):
     assert page.errors == []
 
 
+@pytest.mark.skipif(not has("motionsim.models.jump"), reason="the EVEL model has not landed in this branch yet")
+def test_evel_jump_shows_the_models_verdict(server, page):
+    page.goto(server + "/evel", wait_until="networkidle")
+    page.select_option("select[name=obstacle]", "cars")
+    page.fill("input[name=count]", "10")
+    page.fill("input[name=speed_mps]", "30")
+    page.fill("input[name=angle_deg]", "25")
+    page.click("#jump")
+    page.wait_for_function("document.getElementById('verdict').textContent.length > 5", timeout=60_000)
+    from motionsim.models.jump import JumpParams, run
+
+    want = run(JumpParams(obstacle="cars", count=10, speed_mps=30, angle_deg=25)).summary["verdict"]
+    assert page.text_content("#verdict").strip() == want
+    shot(page, "evel_jump")
+    assert page.errors == []
+
+
+@pytest.mark.skipif(not has("motionsim.models.rocket"), reason="the rocket model has not landed in this branch yet")
+def test_rocket_best_angle_study_shows_progress_and_the_best(server, page):
+    page.goto(server + "/study/rocket", wait_until="networkidle")
+    page.fill("#v1", "80,90,100")
+    page.fill("#v2", "0,8")
+    page.click("#go")
+    page.wait_for_function("document.getElementById('status').textContent.includes('6 / 6 runs · done')", timeout=120_000)
+    assert page.get_attribute("#bar", "style").replace(" ", "") == "width:100%;"
+    rows = page.locator("#best-table tr").all_text_contents()
+    assert len(rows) == 3                       # header + one row per wind
+    cells = [page.locator("#best-table tr").nth(i).locator("td").all_text_contents() for i in (1, 2)]
+    assert cells[0][0] == "0" and cells[1][0] == "8"
+    assert float(cells[0][1]) == 90 and float(cells[1][1]) == 100   # in wind the best elevation tilts away from vertical
+    shot(page, "study_rocket")
+    assert page.errors == []
+
+
 def test_bad_value_is_named_on_the_form(server, page):
     page.goto(server + "/reference", wait_until="networkidle")
     page.fill("input[name=k]", "-3")

@@ -332,7 +332,7 @@ def study_preset(prog: Program) -> dict | None:
         return {"mode": "variants", "p1": "vehicle", "v1": vehicles, "p2": "heavy_duty", "v2": [False, True],
                 "metric": "weighted_rms_accel_mps2", "goal": "min", "pseudo": ["vehicle", "heavy_duty", "load"]}
     if prog.name == "rocket" and {"angle_deg", "wind_mps"} <= names:
-        return {"mode": "grid", "p1": "angle_deg", "v1": "60:90:5", "p2": "wind_mps", "v2": "0:10:2",
+        return {"mode": "grid", "p1": "angle_deg", "v1": "60:120:5", "p2": "wind_mps", "v2": "0:10:2",
                 "metric": "apogee_m", "goal": "max"}
     if prog.name == "boat" and "period_s" in names:
         hulls = list(_boat_hulls(prog.module))
