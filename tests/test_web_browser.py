@@ -250,6 +250,46 @@ def test_lander_flown_by_a_stubbed_gamepad_until_a_verdict(server, page):
     assert page.errors == []
 
 
+NONSTANDARD_STUB = """
+(() => {
+  const buttons = Array.from({length: 8}, () => ({pressed: false, touched: false, value: 0}));
+  // a pad with no standard mapping: throttle on axis 3 resting at -1, side on axis 0
+  window.__pad = {id: 'Odd stick 1234', index: 0, connected: true, mapping: '', timestamp: 0, axes: [0, 0, 0, -1], buttons};
+  navigator.getGamepads = () => [window.__pad];
+})();
+"""
+
+
+@needs_lander
+def test_lander_calibrates_a_non_standard_pad(server, page):
+    page.add_init_script(NONSTANDARD_STUB)
+    page.goto(server + "/lander", wait_until="networkidle")
+    page.wait_for_function("document.getElementById('conn').textContent === 'connected'")
+    page.evaluate("window.__pad.buttons[2].pressed = true; window.__pad.buttons[2].value = 1")
+    page.wait_for_function("document.getElementById('pad-status').textContent.includes('calibrate it')")
+    page.evaluate("window.__pad.buttons[2].pressed = false; window.__pad.buttons[2].value = 0")
+    page.wait_for_function("!window.landerDebug.latest")     # the connecting press started no flight... yet
+    page.click("#calibrate")                                  # 1: leave the controls at rest
+    page.click("#calibrate")                                  # rest recorded
+    page.evaluate("window.__pad.axes[3] = 1")                 # 2: throttle fully
+    page.click("#calibrate")
+    page.evaluate("window.__pad.axes[3] = -1; window.__pad.axes[0] = -1")   # 3: side fully left
+    page.click("#calibrate")
+    assert page.text_content("#calib") == "calibrated: throttle axis 3, side axis 0"
+    page.evaluate("window.__pad.axes[0] = 0")
+    assert page.evaluate("JSON.parse(localStorage.getItem('motionsim.pad.Odd stick 1234')).throttle.index") == 3
+    page.select_option("#scenario", "custom")
+    page.click("#start")
+    page.wait_for_function("window.landerDebug.frames > 3")
+    page.evaluate("window.__pad.axes[3] = 0")                 # half way: 50 % throttle
+    page.wait_for_function("window.landerDebug.latest && Math.abs(window.landerDebug.latest.throttle_v - 0.5) < 1e-9")
+    page.evaluate("window.__pad.axes[0] = -1")                # fully left: +100 % (pushes left)
+    page.wait_for_function("window.landerDebug.latest && window.landerDebug.latest.throttle_h === 1")
+    page.evaluate("window.__pad.axes[3] = -1; window.__pad.axes[0] = 0")
+    page.wait_for_selector("#verdict-title", timeout=120_000)
+    assert page.errors == []
+
+
 @needs_lander
 def test_lander_autopilot_and_replay(server, page):
     page.goto(server + "/lander", wait_until="networkidle")
