@@ -65,7 +65,7 @@ async def session(url, duration, out, warm=2.0):
             if t_start is None:
                 t_start = now
             if now - t_start >= warm:
-                recv.append((now, msg["sim_t"], msg["lag_s"]))
+                recv.append((now, msg["sim_t"], msg["lag_s"], msg.get("wall", float("nan"))))
             if now - last_input > 0.05:   # a player's stick, 20 times a second
                 await ws.send(json.dumps({"type": "input", "vertical": 0.0, "horizontal": 0.0}))
                 last_input = now
@@ -95,18 +95,21 @@ async def bench(url, n, duration, pid=None):
     wall = time.monotonic() - w0
     server_cpu = (cpu_seconds(pid) - c0) / wall
     client_cpu = (time.process_time() - cl0) / wall
-    gaps, lag_server, drift_client, rates = [], [], [], []
+    gaps, sgaps, lag_server, drift_client, rates = [], [], [], [], []
     for rec in out:
         ts = [r[0] for r in rec]
         gaps += [(b - a) * 1000 for a, b in zip(ts, ts[1:])]
+        ws = [r[3] for r in rec]
+        sgaps += [(b - a) * 1000 for a, b in zip(ws, ws[1:])]
         lag_server += [abs(r[2]) * 1000 for r in rec]
         t0, s0 = rec[0][0], rec[0][1]
-        drift_client += [abs((s - s0) - (t - t0)) * 1000 for t, s, _ in rec]
+        drift_client += [abs((s - s0) - (t - t0)) * 1000 for t, s, _, _ in rec]
         rates.append((len(rec) - 1) / (ts[-1] - ts[0]))
     return {
         "sessions": n, "duration_s": duration, "frames": sum(len(r) for r in out),
         "frame_rate_hz_min": min(rates), "frame_rate_hz_mean": statistics.mean(rates),
         "gap_ms_mean": statistics.mean(gaps), "gap_ms_p95": pct(gaps, 0.95), "gap_ms_max": max(gaps),
+        "send_gap_ms_p95": pct(sgaps, 0.95),
         "server_lag_ms_p95": pct(lag_server, 0.95), "server_lag_ms_max": max(lag_server),
         "client_drift_ms_p95": pct(drift_client, 0.95), "client_drift_ms_max": max(drift_client),
         "server_cpu": server_cpu, "client_cpu": client_cpu, "load": os.getloadavg()[0],
@@ -130,7 +133,8 @@ def main(argv=None):
             good = r["gap_ms_p95"] < 25 and r["server_lag_ms_max"] < 20 and r["client_drift_ms_max"] < 20
             ok &= good
             print(f"{n:3d} session(s): {r['frames']} frames, rate {r['frame_rate_hz_mean']:.2f} Hz (min {r['frame_rate_hz_min']:.2f}); "
-                  f"gap mean {r['gap_ms_mean']:.2f} ms, p95 {r['gap_ms_p95']:.2f} ms, max {r['gap_ms_max']:.1f} ms; "
+                  f"gap mean {r['gap_ms_mean']:.2f} ms, p95 {r['gap_ms_p95']:.2f} ms, max {r['gap_ms_max']:.1f} ms "
+                  f"(as sent: p95 {r['send_gap_ms_p95']:.2f} ms); "
                   f"sim vs wall: server lag p95 {r['server_lag_ms_p95']:.2f} ms, max {r['server_lag_ms_max']:.2f} ms; "
                   f"client drift p95 {r['client_drift_ms_p95']:.2f} ms, max {r['client_drift_ms_max']:.2f} ms  "
                   f"[{'ok' if good else 'MISSED'}]; CPU: server {100 * r['server_cpu']:.0f} %, "
