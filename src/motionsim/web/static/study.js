@@ -81,11 +81,12 @@
     const bt = ms.el("table", { class: "data", id: "best-table" }, ms.el("tr", {}, ms.el("th", { text: p2 || "" }), ms.el("th", { text: `best ${p1}` }), ms.el("th", { text: metric })));
     for (const [g, x, y] of best) bt.append(ms.el("tr", {}, ms.el("td", { text: g }), ms.el("td", { text: ms.fmt(x) }), ms.el("td", { text: ms.fmt(y) })));
     $("best").innerHTML = ""; $("best").append(bt);
-    const keys = rows.length && rows[0].summary ? Object.keys(rows[0].summary).filter(k => typeof rows[0].summary[k] !== "object").slice(0, 8) : [];
+    const first = rows.find(r => r.summary);
+    const keys = first ? [metric, ...Object.keys(first.summary).filter(k => k !== metric && typeof first.summary[k] === "number")].slice(0, 8) : [];
+    if (rows.length && rows[0].point.label !== undefined) keys.unshift("label");
     const t = ms.el("table", { class: "data" }, ms.el("tr", {}, ...[p1, p2].filter(Boolean).map(k => ms.el("th", { text: k })), ...keys.map(k => ms.el("th", { text: k }))));
     const ranked = rows.slice().sort((a, b) => { const x = a.summary ? a.summary[metric] : null, y = b.summary ? b.summary[metric] : null;
       if (typeof x !== "number") return 1; if (typeof y !== "number") return -1; return goal === "max" ? y - x : x - y; });
-    if (rows.length && rows[0].point.label !== undefined) keys.unshift("label");
     for (const r of ranked) t.append(ms.el("tr", {}, ...[p1, p2].filter(Boolean).map(k => ms.el("td", { text: ms.fmt(r.point[k]) })), ...(r.summary ? keys.map(k => ms.el("td", { text: ms.fmt(k === "label" ? r.point.label : r.summary[k]) })) : [ms.el("td", { text: r.error || "" })])));
     $("table").innerHTML = ""; $("table").append(t);
   }
