@@ -22,7 +22,7 @@ ART = ROOT / "artifacts"
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
         "--disable-sync", "--no-first-run", "--disable-quic"]
-TIME_SCALE = 10.0   # the test server's lander runs 10 simulated seconds per wall second (pacing unchanged otherwise)
+TIME_SCALE = 5.0   # the test server's lander runs 5 simulated seconds per wall second (pacing unchanged otherwise)
 
 
 def has(mod):
@@ -142,7 +142,8 @@ def test_rocket_best_angle_study_shows_progress_and_the_best(server, page):
     page.fill("#v1", "80,90,100")
     page.fill("#v2", "0,8")
     page.click("#go")
-    page.wait_for_function("document.getElementById('status').textContent.includes('6 / 6 runs · done')", timeout=120_000)
+    page.wait_for_function("/ · (done|error|cancelled)/.test(document.getElementById('status').textContent)", timeout=120_000)
+    assert page.text_content("#status") == "6 / 6 runs · done", page.text_content("#error")
     assert page.get_attribute("#bar", "style").replace(" ", "") == "width:100%;"
     rows = page.locator("#best-table tr").all_text_contents()
     assert len(rows) == 3                       # header + one row per wind

@@ -56,7 +56,11 @@
   async function poll() {
     if (!job) return;
     let j;
-    try { j = await ms.api(`/api/jobs/${job}`); } catch (e) { $("error").textContent = e.message; return; }
+    try { j = await ms.api(`/api/jobs/${job}`); } catch (e) {
+      $("error").textContent = e.message;
+      if (!e.status) timer = setTimeout(poll, 1000);   // the network hiccuped: ask again
+      return;
+    }
     $("bar").style.width = `${(100 * j.done / Math.max(1, j.total)).toFixed(0)}%`;
     $("status").textContent = `${j.done} / ${j.total} runs · ${j.state}`;
     const first = j.rows.find(r => r.summary);
