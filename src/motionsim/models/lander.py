@@ -57,8 +57,8 @@ from ..core.params import Params, param
 
 # ---- parameter array indices -------------------------------------------------
 G, FMAX, FHMAX, QN, DRY, THR_V, THR_H, AUTO, ASSIST, VS_CMD, THR_MIN, THR_GAP, ABS_H, MASS_FIRST, DT, \
-    LAND_ALT, AP_VF, AP_KLO, AP_RTOL = range(19)
-NP = 19
+    LAND_ALT, AP_VF, AP_KLO, AP_RTOL, OUT_THR = range(20)
+NP = 20
 
 # state indices
 ALT, RNG, VS, HS, MASS = range(5)
@@ -174,6 +174,16 @@ def guidance(alt, rng, vs, hs, m, dry, g, F, Fh, qn, land_alt, vf, k_lo, r_tol):
         u2 = m * (g + 1.5 * (-vt - vs)) / F
         if u2 > uv:
             uv = u2
+    # low and far from base: descend no faster than the range can be closed
+    # (braking sideways at a_h), so the LEM does not land short
+    a_h = min(0.3, 0.5 * Fh / m)
+    far = abs(rng) - 100.0
+    if hh < 300.0 and far > 0.0 and a_h > 0.0:
+        t_h = 2.0 * math.sqrt(far / a_h) + max(0.0, hs * rng) / (abs(rng) * a_h)
+        vt = max(vf, hh / t_h)
+        u3 = m * (g + 1.5 * (-vt - vs)) / F
+        if u3 > uv:
+            uv = u3
     if uv < 0.0:
         uv = 0.0
     if uv > 1.0:
@@ -181,11 +191,11 @@ def guidance(alt, rng, vs, hs, m, dry, g, F, Fh, qn, land_alt, vf, k_lo, r_tol):
     # -- horizontal -------------------------------------------------------
     # time to go: coast-and-brake estimate, at least a few seconds; fly a speed that
     # closes the range in that time, no faster than one that can still be braked
-    # at 0.3 m/s^2, and come to a stop sideways over the last 60 m of height
+    # at a_h (0.3 m/s^2 or half the thruster's), and come to a stop sideways over the last 60 m of height
     vdown = max(-vs, vf)
     tgo = max(2.0 * hh / vdown, 4.0) if hh > 0.0 else 4.0
     hs_des = -rng / (0.5 * tgo)
-    lim = math.sqrt(0.6 * abs(rng))
+    lim = math.sqrt(2.0 * a_h * abs(rng))
     if hs_des > lim:
         hs_des = lim
     if hs_des < -lim:
@@ -261,7 +271,10 @@ def events(t, y, p, tab, g):
 
 @njit(cache=True)
 def outputs(t, y, p, tab, o):
-    tv, th, rate, m = thrusts(y, p)
+    if p[OUT_THR] > 0.0:
+        tv, th, rate, m = thrusts(y, p)
+    else:  # batches skip the second guidance call (outputs are not needed there)
+        tv, th = 0.0, 0.0
     o[0] = math.sqrt(y[VS] ** 2 + y[HS] ** 2)
     o[1] = max(y[MASS] - p[DRY], 0.0)
     o[2] = tv / p[FMAX] if p[FMAX] > 0 else 0.0
@@ -473,6 +486,7 @@ class LanderModel(Model):
         p[AP_VF] = prm.ap_touchdown_mps
         p[AP_KLO] = prm.ap_k_lo
         p[AP_RTOL] = prm.ap_range_tol_m
+        p[OUT_THR] = 1.0
         y0 = np.array([prm.altitude_m, prm.range_m, prm.vspeed_mps, prm.hspeed_mps, prm.mass_kg])
         notes = []
         if prm.max_thrust_n <= prm.mass_kg * prm.gravity_mps2:
@@ -569,7 +583,7 @@ def _r(x, nd=6):
     return round(float(x), nd)
 
 
-def flight_summary(prm: LanderParams, st: dict, t: float, touched: bool, aborted: bool = False) -> dict:
+def flight_summary(prm: LanderParams, st: dict, t: float, touched: bool, aborted: bool = False, mode=None) -> dict:
     """The --json summary of a flight from the state at touchdown (or the final state)."""
     mass = max(st["mass"], prm.dry_kg)
     fuel_left = mass - prm.dry_kg
@@ -589,24 +603,277 @@ def flight_summary(prm: LanderParams, st: dict, t: float, touched: bool, aborted
                landable=landable(prm), bound_speed_mps=_r(min(bound_speed(prm), 1e9), 4),
                altitude_m=_r(st["altitude"]), vspeed_mps=_r(st["vspeed"]), hspeed_mps=_r(st["hspeed"]),
                mass_kg=_r(mass), scenario=prm.scenario, seed=prm.seed, body=prm.body,
-               gravity_mps2=prm.gravity_mps2, autopilot=prm.autopilot)
+               gravity_mps2=prm.gravity_mps2, autopilot=(mode == "autopilot") if mode else prm.autopilot)
     return out
 
 
 def run(params: LanderParams | None = None, method=None, dt=None, steps=None, **options):
-    """One non-interactive flight (fixed throttles or the autopilot) through ``simulate``.
+    """One non-interactive flight (fixed throttles or the autopilot), stepped by
+    :class:`LanderSession` (the game's own loop), returned as a :class:`Result`.
 
     ``steps``: stop after that many steps (the final state is in the summary).
+    ``result.summary`` is the CLI's ``--json`` dict.
     """
-    from ..core.simulate import simulate
+    from ..core.results import EventRecord, Result
 
     prm = params or LanderParams()
-    method = method or "semi-implicit-euler"
-    dt = dt or 0.01
-    pk = MODEL.pack(prm, dt)
-    t1 = prm.t_end_s if steps is None else steps * dt
-    res = simulate(MODEL, prm, method=method, dt=dt, t1=t1, packed=pk)
+    sess = LanderSession(prm, dt=dt or 0.01, method=method or "semi-implicit-euler", keep_track=True)
+    sess.run(steps)
+    tr = np.array(sess.track)
+    names = [v.name for v in MODEL.state_vars]
+    cols = {nm: tr[:, 1 + j].copy() for j, nm in enumerate(names)}
+    units = {v.name: v.unit for v in MODEL.state_vars}
+    t = tr[:, 0].copy()
+    events = []
+    if sess.fuel_out_t is not None:
+        events.append(EventRecord("fuel_out", sess.fuel_out_t, dict(sess.fuel_out_state)))
+    if sess.touchdown is not None:
+        tt, st = sess.touchdown
+        events.append(EventRecord("touchdown", tt, dict(st)))
+        t[-1] = tt
+        for nm in names:
+            cols[nm][-1] = st[nm]
+    meta = {"model": MODEL.name, "method": sess.method, "method_order": 1, "dt": sess.dt, "t_end": float(t[-1]),
+            "steps": sess.n_steps, "status": "stopped by an end condition" if sess.done else "reached the end time",
+            "params": prm.as_dict(), "units": {"t": "s", **units}, "notes": []}
+    res = Result(t=t, columns=cols, units=units, events=events, meta=meta)
+    res.summary = sess.result()
+    res.summary["method"] = sess.method
+    res.summary["dt_s"] = sess.dt
     return res
+
+
+# ---- the game session -----------------------------------------------------------
+MODES = ("manual", "assist", "autopilot")
+
+
+class LanderSession:
+    """One flight, stepped by the caller: the terminal game, the web app and Gymnasium use it.
+
+    ``LanderSession(scenario="fair", seed=None, *, dt=0.01, method="semi-implicit-euler",
+    mode="manual", keep_track=False, **scenario_options)``
+
+    * ``scenario``: a :class:`LanderParams` (used as given) or a name for
+      :func:`make_scenario` ("fair", "classic", "apollo", "custom"); ``seed`` and
+      ``scenario_options`` (``safety``, ``body``, ``modern_gravity`` and any
+      LanderParams field) go to it.
+    * ``set_input(vertical, horizontal=0.0)``: throttles, vertical 0..1,
+      horizontal -1..1 (positive pushes left); sticky until changed, clipped.
+    * ``set_mode(mode, vs_cmd=None)``: "manual", "assist" (descent-rate hold:
+      the engine holds the commanded vertical speed ``vs_cmd`` m/s, up positive)
+      or "autopilot" (the model's :func:`guidance`); ``set_vs_command(mps)``.
+    * ``step(n=1) -> list[str]``: n physics steps of ``dt`` through
+      ``core.realtime.Stepper`` (stops early when done); returns the event names.
+    * ``run(max_steps=None)``: step to the end (or max_steps).
+    * ``state() -> dict``: t_s, altitude_m, range_m, vspeed_mps, hspeed_mps,
+      mass_kg, fuel_kg, fuel_pct, hover_s (seconds of hover left), throttle_v,
+      throttle_h (what the engines give now, after the autopilot or assist and
+      the engine's limits), mode, vs_cmd_mps, low_fuel, done, steps.
+    * ``done`` (bool), ``touchdown`` (None or (t, state dict) interpolated at the
+      crossing of the landing height), ``result()`` / ``verdict()`` -> the
+      ``--json`` summary dict (outcome, touchdown_speed_mps, range_m,
+      fuel_left_kg, flight_time_s, score, landable, final state, ...).
+    * ``record`` (dict, JSON-ready): format, version, scenario, seed, params,
+      dt, method, inputs = [[step, vertical, horizontal, mode, vs_cmd], ...]
+      (one row per step at which an input changed; inputs hold until the next
+      row), steps; ``LanderSession.replay(record)`` flies it again exactly and
+      returns the finished session.
+    * ``abort()`` ends the flight (outcome "aborted").
+    """
+
+    def __init__(self, scenario="fair", seed=None, *, dt=0.01, method="semi-implicit-euler", mode="manual",
+                 keep_track=False, **scenario_options):
+        from ..core.realtime import Stepper
+
+        if isinstance(scenario, LanderParams):
+            self.params = scenario
+        else:
+            self.params = make_scenario(scenario, seed, **scenario_options)
+        if not (isinstance(dt, (int, float)) and math.isfinite(dt) and 0 < dt <= 1.0):
+            raise InputError("dt", dt, "a step in (0, 1] s")
+        self.dt = float(dt)
+        self.method = method
+        pk = MODEL.pack(self.params, self.dt)
+        self.stepper = Stepper(MODEL, pk, method=method, dt=self.dt)
+        self.n_steps = 0
+        self.done = False
+        self.aborted = False
+        self.touchdown = None
+        self.fuel_out_t = None
+        self.fuel_out_state = None
+        self.keep_track = keep_track
+        self.track = []
+        self._inputs = []
+        self._cur = None
+        self._o = np.empty(len(MODEL.outputs))
+        self.landable = landable(self.params)
+        p = self.params
+        self._cur = (p.throttle_v, p.throttle_h, "autopilot" if p.autopilot else ("assist" if p.assist else "manual"),
+                     p.vs_cmd_mps)
+        if mode != "manual":
+            self._cur = (self._cur[0], self._cur[1], mode, self._cur[3])
+        self._apply(*self._cur)
+        self._log()
+        if keep_track:
+            self.track.append((0.0, *self.stepper.y))
+        if self.stepper.y[ALT] < p.land_alt_m:  # started below the landing height
+            self.touchdown = (0.0, self._state_dict(self.stepper.y))
+            self.done = True
+
+    # -- inputs --------------------------------------------------------------
+    def _apply(self, v, h, mode, cmd):
+        if mode not in MODES:
+            raise InputError("mode", mode, "one of " + ", ".join(MODES))
+        sp = self.stepper.p
+        sp[THR_V] = v
+        sp[THR_H] = h
+        sp[AUTO] = 1.0 if mode == "autopilot" else 0.0
+        sp[ASSIST] = 1.0 if mode == "assist" else 0.0
+        sp[VS_CMD] = cmd
+
+    def _log(self):
+        row = [self.n_steps, *self._cur]
+        if self._inputs and self._inputs[-1][0] == self.n_steps:
+            self._inputs[-1] = row
+        elif not self._inputs or self._inputs[-1][1:] != row[1:]:
+            self._inputs.append(row)
+
+    def _set(self, v=None, h=None, mode=None, cmd=None):
+        cv, ch, cm, cc = self._cur
+        self._cur = (cv if v is None else v, ch if h is None else h, cm if mode is None else mode, cc if cmd is None else cmd)
+        self._apply(*self._cur)
+        self._log()
+
+    def set_input(self, vertical: float, horizontal: float = 0.0):
+        v = min(max(float(vertical), 0.0), 1.0)
+        h = min(max(float(horizontal), -1.0), 1.0)
+        if not (math.isfinite(v) and math.isfinite(h)):
+            raise InputError("throttle", (vertical, horizontal), "finite numbers")
+        self._set(v=v, h=h)
+
+    def set_mode(self, mode: str, vs_cmd: float | None = None):
+        self._set(mode=mode, cmd=None if vs_cmd is None else float(vs_cmd))
+
+    def set_vs_command(self, vs_cmd: float):
+        self._set(cmd=float(vs_cmd))
+
+    @property
+    def inputs(self):
+        return self._cur
+
+    # -- stepping ------------------------------------------------------------
+    def step(self, n: int = 1) -> list:
+        names = []
+        st = self.stepper
+        land = self.params.land_alt_m
+        for _ in range(n):
+            if self.done:
+                break
+            y0 = st.y.copy()
+            t0 = st.t
+            crossed = st.step()
+            self.n_steps += 1
+            # the integer step count is the clock (no drift from adding dt)
+            st.t = self.n_steps * self.dt
+            y1 = st.y
+            if self.params.mass_first and y1[MASS] <= self.params.dry_kg + 1e-9 * (1 + self.params.dry_kg):
+                y1[MASS] = self.params.dry_kg  # listing line 350: M=P
+            names.extend(crossed)
+            if "fuel_out" in crossed and self.fuel_out_t is None:
+                self.fuel_out_t = st.t
+                self.fuel_out_state = self._state_dict(y1)
+            if self.keep_track:
+                self.track.append((st.t, *y1))
+            if "touchdown" in crossed or y1[ALT] < land:
+                s = (y0[ALT] - land) / (y0[ALT] - y1[ALT]) if y0[ALT] != y1[ALT] else 1.0
+                s = min(max(s, 0.0), 1.0)
+                yt = y0 + s * (y1 - y0)
+                yt[ALT] = land
+                self.touchdown = (t0 + s * self.dt, self._state_dict(yt))
+                if "touchdown" not in names:
+                    names.append("touchdown")
+                self.done = True
+            elif st.t >= self.params.t_end_s - 1e-9:
+                self.done = True
+        return names
+
+    def run(self, max_steps: int | None = None):
+        if max_steps is None:
+            while not self.done:
+                self.step(1000)
+        else:
+            left = max_steps - self.n_steps
+            while left > 0 and not self.done:
+                k = min(left, 1000)
+                self.step(k)
+                left -= k
+        return self
+
+    def abort(self):
+        self.aborted = True
+        self.done = True
+
+    # -- reading -------------------------------------------------------------
+    @staticmethod
+    def _state_dict(y):
+        return {v.name: float(y[i]) for i, v in enumerate(MODEL.state_vars)}
+
+    def state(self) -> dict:
+        y = self.stepper.y
+        p = self.params
+        if self.touchdown is not None:
+            y = np.array([self.touchdown[1][v.name] for v in MODEL.state_vars])
+        self.stepper.kern.outputs_at(self.stepper.t, y, self.stepper.p, self.stepper.tab, self._o)
+        fuel = max(y[MASS] - p.dry_kg, 0.0)
+        hover_flow = y[MASS] * p.gravity_mps2 * p.burn_rate
+        hover_s = fuel / hover_flow if hover_flow > 0 else math.inf
+        t = self.touchdown[0] if self.touchdown else self.stepper.t
+        return {
+            "t_s": t, "altitude_m": float(y[ALT]), "range_m": float(y[RNG]), "vspeed_mps": float(y[VS]),
+            "hspeed_mps": float(y[HS]), "mass_kg": float(max(y[MASS], p.dry_kg)), "fuel_kg": fuel,
+            "fuel_pct": 100.0 * fuel / p.fuel_kg if p.fuel_kg > 0 else 0.0, "hover_s": hover_s,
+            "throttle_v": float(self._o[2]), "throttle_h": float(self._o[3]),
+            "input_v": self._cur[0], "input_h": self._cur[1], "mode": self._cur[2], "vs_cmd_mps": self._cur[3],
+            "low_fuel": bool(fuel <= 0.1 * p.fuel_kg or hover_s < 15.0), "done": self.done, "steps": self.n_steps,
+        }
+
+    def result(self) -> dict:
+        if self.touchdown is not None:
+            t, st = self.touchdown
+            return flight_summary(self.params, st, t, touched=True, mode=self._cur[2])
+        return flight_summary(self.params, self._state_dict(self.stepper.y), self.stepper.t, touched=False,
+                              aborted=self.aborted, mode=self._cur[2])
+
+    verdict = result
+
+    @property
+    def record(self) -> dict:
+        return {"format": "motionsim-lander-record", "version": 1, "scenario": self.params.scenario,
+                "seed": self.params.seed, "params": self.params.as_dict(), "dt": self.dt, "method": self.method,
+                "inputs": [list(r) for r in self._inputs], "steps": self.n_steps, "aborted": self.aborted}
+
+    @classmethod
+    def replay(cls, record: dict) -> "LanderSession":
+        if not isinstance(record, dict) or record.get("format") != "motionsim-lander-record":
+            raise InputError("record", type(record).__name__, "a motionsim lander record (JSON)")
+        try:
+            prm = LanderParams(**record["params"])
+            rows = sorted(record["inputs"], key=lambda r: r[0])
+            steps = int(record["steps"])
+        except (KeyError, TypeError, ValueError) as exc:
+            raise InputError("record", str(exc), "a motionsim lander record (JSON)") from None
+        s = cls(prm, dt=record["dt"], method=record.get("method", "semi-implicit-euler"))
+        for step, v, h, mode, cmd in rows:
+            if step > s.n_steps:
+                s.step(int(step) - s.n_steps)
+            if s.done:
+                break
+            s._set(v=float(v), h=float(h), mode=mode, cmd=float(cmd))
+        if not s.done:
+            s.run(steps)
+        if record.get("aborted") and not s.done:
+            s.abort()
+        return s
 
 
 # ---- scenarios ----------------------------------------------------------------
@@ -658,40 +925,69 @@ def classic_arrays(n: int, seed: int | None, safety: float = 1.3, g: float = 1.6
 
 @njit(cache=True)
 def _fair_rate(alt, vs, m, fuel, F, g, land, safety):
-    """Burn rate (kg/(N s)) at which the fuel lasts ``safety`` times the best burn's duration."""
-    # fuel used by the best burn at rate q: F q tau(q); find q with fuel = safety * F q tau(q)
-    lo, hi = 1e-9, fuel / (F * 1e-3)
-    for _ in range(80):
-        q = math.sqrt(lo * hi)
+    """Burn rate (kg/(N s)) at which the fuel lasts ``safety`` times the best burn's duration.
+
+    Fixed point q = fuel / (safety F tau(q)), tau(q) the duration of the
+    last-moment full-thrust burn that stops at the landing height (it depends
+    weakly on q, so the iteration converges fast).
+    """
+    q = fuel / (safety * F * max(-vs / (F / m - g), 1e-3))
+    for _ in range(60):
         dist, tau, dend = _stop_burn(alt, vs, m, F, q, g, land)
-        need = safety * F * q * tau
-        if need > fuel:
-            hi = q
-        else:
-            lo = q
-        if hi / lo < 1 + 1e-9:
+        q_new = fuel / (safety * F * max(tau, 1e-6))
+        if abs(q_new - q) < 1e-10 * q:
+            q = q_new
             break
-    return lo
+        q = q_new
+    # make sure of the margin: the fuel the burn needs at this rate, times safety, fits
+    dist, tau, dend = _stop_burn(alt, vs, m, F, q, g, land)
+    if safety * F * q * tau > fuel:
+        q = fuel / (safety * F * tau)
+    return q
+
+
+@njit(cache=True)
+def _stop_gap(alt, vs, m, F, mdot, g, land, t):
+    """Height above the landing height at which a full burn ignited at t stops (unlimited fuel)."""
+    h = alt + vs * t - 0.5 * g * t * t
+    d, ta, de = burn_distance(vs - g * t, 0.0, m, m * 0.999999, F, mdot, g)
+    return h - d - land, d, ta, de
 
 
 @njit(cache=True)
 def _stop_burn(alt, vs, m, F, q, g, land):
-    """The last-moment full-thrust burn that stops exactly at the landing height (unlimited fuel)."""
+    """The last-moment full-thrust burn that stops exactly at the landing height (unlimited fuel).
+
+    Illinois false position on the ignition time.  Returns (height lost, duration, end speed).
+    """
     mdot = F * q
     t_hit = (vs + math.sqrt(vs * vs + 2.0 * g * (alt - land))) / g
-    lo, hi = 0.0, t_hit
-    dist, tau, dend = 0.0, 0.0, 0.0
-    for _ in range(80):
-        mid = 0.5 * (lo + hi)
-        h = alt + vs * mid - 0.5 * g * mid * mid
-        v = vs - g * mid
-        d, ta, de = burn_distance(v, 0.0, m, 1e300 if mdot == 0 else m * 0.999999, F, mdot, g)
-        if h - d >= land:
-            lo = mid
-            dist, tau, dend = d, ta, de
+    a, b = 0.0, t_hit
+    fa, da, ta_, ea = _stop_gap(alt, vs, m, F, mdot, g, land, a)
+    fb, db, tb, eb = _stop_gap(alt, vs, m, F, mdot, g, land, b)
+    if fa <= 0.0:
+        return da, ta_, ea
+    side = 0
+    best = (da, ta_, ea)
+    for _ in range(100):
+        t = (a * fb - b * fa) / (fb - fa) if fb != fa else 0.5 * (a + b)
+        if not (a < t < b):
+            t = 0.5 * (a + b)
+        ft, dt_, tt, et = _stop_gap(alt, vs, m, F, mdot, g, land, t)
+        if ft >= 0.0:
+            a, fa = t, ft
+            best = (dt_, tt, et)
+            if side == 1:
+                fb *= 0.5
+            side = 1
         else:
-            hi = mid
-    return dist, tau, dend
+            b, fb = t, ft
+            if side == -1:
+                fa *= 0.5
+            side = -1
+        if abs(ft) < 1e-9 * (1.0 + alt) or b - a < 1e-12 * (1.0 + t_hit):
+            break
+    return best
 
 
 def fair_arrays(n: int, seed: int | None, safety: float = 1.3, g: float = 1.62) -> dict:
@@ -752,7 +1048,7 @@ def apollo_start(**kw) -> LanderParams:
     start is 8,200 kg with 900 kg of fuel (about 2 minutes of hover), descending
     5 m/s and moving 15 m/s toward a base 400 m away.
     """
-    base = dict(gravity_mps2=1.62, mass_kg=8200.0, fuel_kg=900.0, max_thrust_n=45000.0, max_hthrust_n=4000.0,
+    base = dict(gravity_mps2=1.62, mass_kg=8200.0, fuel_kg=900.0, max_thrust_n=45000.0, max_hthrust_n=10000.0,
                 exhaust_velocity_mps=3050.0, throttle_min=0.10, throttle_gap=0.60, altitude_m=150.0,
                 vspeed_mps=-5.0, range_m=400.0, hspeed_mps=-15.0, scenario="apollo")
     base.update(kw)
@@ -789,3 +1085,64 @@ def make_scenario(name: str = "fair", seed: int | None = None, safety: float = 1
     if overrides:
         prm = prm.replace(**overrides)
     return prm
+
+
+# ---- many starts at once (tests, benchmark, sweeps) -------------------------------
+@njit(cache=True)
+def _bound_many(alt, rng, vs, hs, m, fuel, F, qn, g, land, out):
+    for i in range(alt.size):
+        out[i] = bound(alt[i], rng[i], vs[i], hs[i], m[i], fuel[i], F[i], qn[i], g[i], land)[0]
+
+
+def bound_speeds(starts: dict, land_alt: float = 4.0) -> np.ndarray:
+    """Best-burn bound touchdown speed (m/s) of every start in ``starts`` (arrays as classic_arrays)."""
+    out = np.empty(len(starts["mass"]))
+    _bound_many(*(np.ascontiguousarray(starts[k], float) for k in
+                  ("altitude", "range", "vspeed", "hspeed", "mass", "fuel", "thrust", "burn_rate", "gravity")),
+                float(land_alt), out)
+    return out
+
+
+def fly_batch(starts: dict, dt: float = 0.01, t1: float = 1200.0, method: str = "semi-implicit-euler", **param_kw) -> dict:
+    """Fly every start with the autopilot in one compiled parallel loop (``core.batch.run_batch``).
+
+    Returns arrays: touchdown time, vspeed, hspeed, range, fuel left, speed,
+    ``well`` (perfect or good: speed < 3 m/s and |range| < 128 m) and the batch status.
+    A start below the landing height touches down at once with its start state.
+    """
+    from ..core.batch import run_batch
+
+    n = len(starts["mass"])
+    base = MODEL.pack(LanderParams(autopilot=True, **param_kw), dt).p
+    P = np.tile(base, (n, 1))
+    P[:, OUT_THR] = 0.0
+    P[:, G] = starts["gravity"]
+    P[:, FMAX] = starts["thrust"]
+    P[:, FHMAX] = starts.get("hthrust", starts["thrust"])
+    P[:, QN] = starts["burn_rate"]
+    P[:, DRY] = starts["mass"] - starts["fuel"]
+    Y0 = np.column_stack([starts["altitude"], starts["range"], starts["vspeed"], starts["hspeed"], starts["mass"]])
+    r = run_batch(MODEL, P, Y0, np.zeros((2, 2)), t1, method=method, dt=dt)
+    y = r["ev_y"][:, 0, :].copy()
+    t = r["ev_t"][:, 0].copy()
+    below = Y0[:, ALT] < base[LAND_ALT]
+    y[below] = Y0[below]
+    t[below] = 0.0
+    speed = np.hypot(y[:, VS], y[:, HS])
+    well = (speed < PASS_SPEED) & (np.abs(y[:, RNG]) < PASS_RANGE)
+    well &= np.isfinite(t)
+    return {"t": t, "vspeed": y[:, VS], "hspeed": y[:, HS], "range": y[:, RNG], "fuel_left": y[:, MASS] - P[:, DRY],
+            "speed": speed, "well": well, "status": r["status"]}
+
+
+def landability_study(n: int, seed: int = 1, kind: str = "classic", safety: float = 1.3, dt: float = 0.01) -> dict:
+    """Fractions over n seeded starts: landable by the bound, landed well by the autopilot."""
+    starts = (classic_arrays if kind == "classic" else fair_arrays)(n, seed, safety)
+    b = bound_speeds(starts)
+    land = b < PASS_SPEED
+    fl = fly_batch(starts, dt=dt)
+    well = fl["well"]
+    return {"kind": kind, "n": n, "seed": seed, "safety": safety, "landable": float(land.mean()),
+            "autopilot_well": float(well.mean()),
+            "autopilot_well_of_landable": float(well[land].mean()) if land.any() else float("nan"),
+            "autopilot_well_not_landable": int((well & ~land).sum()), "landable_count": int(land.sum())}
