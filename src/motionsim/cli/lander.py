@@ -184,7 +184,8 @@ def body_line(prm):
     return None
 
 
-def print_summary(s, prm, out=sys.stdout):
+def print_summary(s, prm, out=None):
+    out = out or sys.stdout
     line = body_line(prm)
     print(f"scenario {s['scenario']}" + (f", seed {s['seed']}" if s.get("seed") is not None else "")
           + (f"; {line}" if line else ""), file=out)

@@ -159,9 +159,14 @@ def guidance(alt, rng, vs, hs, m, dry, g, F, Fh, qn, land_alt, vf, k_lo, r_tol):
     if -vs <= vf or hh <= 0.0:
         uv = uv_hold
     else:
-        # quick test first: with all the fuel already gone the braking would be the
-        # hardest; if even that needs much less height than is left, keep coasting
-        a_hi = F / max(dry, 1e-9) - g
+        # quick test first: braking all the way at the deceleration of the burn's
+        # lightest mass needs less height than any real burn; if even that needs
+        # much less height than is left, keep coasting
+        a0 = F / m - g
+        m_end = dry
+        if a0 > 0.0:
+            m_end = max(dry, m - mdot * (-vs - vf) / a0)  # the constant-mass burn is the longest
+        a_hi = F / max(m_end, 1e-9) - g
         s_lo = (vs * vs - vf * vf) / (2.0 * a_hi) if a_hi > 0.0 else 1e30
         if s_lo < 0.5 * k_lo * hh:
             uv = 0.0

@@ -1,0 +1,302 @@
+"""The lander model, its bound, verdicts, session and CLI (issue 4)."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from motionsim.models import lander as L
+
+
+@pytest.fixture(autouse=True)
+def _home(tmp_path, monkeypatch):
+    monkeypatch.setenv("MOTIONSIM_HOME", str(tmp_path / "home"))
+
+
+WORKED = ["lander", "--mass", "1000", "--max-thrust", "10000", "--fuel", "500", "--burn-rate", "0", "--altitude", "10000",
+          "--vspeed", "-100", "--range", "100", "--hspeed", "-10", "--throttle", "100,50", "--dt", "0.1", "--steps", "1",
+          "--fast", "--json"]
+
+
+def test_worked_example_cli(run_cli):
+    """Must show: the text's worked example, one 0.1 s step."""
+    rc, out, err = run_cli(*WORKED)
+    assert rc == 0, err
+    s = json.loads(out)
+    print(out)
+    assert s["vspeed_mps"] == -99.162
+    assert s["altitude_m"] == 9990.0838
+    assert s["hspeed_mps"] == -9.5
+    assert s["range_m"] == 99.05
+    assert s["mass_kg"] == 1000.0
+    for key in ("outcome", "touchdown_speed_mps", "range_m", "fuel_left_kg", "flight_time_s", "score", "landable"):
+        assert key in s
+    assert s["landable"] is True
+
+
+def test_worked_example_model_unrounded():
+    prm = L.LanderParams(mass_kg=1000, max_thrust_n=10000, fuel_kg=500, burn_rate_kg_per_ns=0, altitude_m=10000,
+                         vspeed_mps=-100, range_m=100, hspeed_mps=-10, throttle_v=1, throttle_h=0.5)
+    r = L.run(prm, dt=0.1, steps=1)
+    f = r.final
+    assert f["vspeed"] == pytest.approx(-100 + 0.1 * (10000 / 1000 - 1.62), abs=1e-12)
+    assert f["altitude"] == pytest.approx(10000 + 0.1 * f["vspeed"], abs=1e-9)  # the new speed moves the LEM
+    assert f["hspeed"] == pytest.approx(-9.5, abs=1e-12)
+    assert f["range"] == pytest.approx(99.05, abs=1e-12)
+
+
+def test_fuel_burn_rate_and_abs_horizontal():
+    # listing's burn rate: kg per N s; |horizontal| burns too (fix); as printed, negative B... refuels
+    base = dict(mass_kg=1000, max_thrust_n=10000, fuel_kg=500, burn_rate_kg_per_ns=1e-3, altitude_m=10000,
+                vspeed_mps=0, range_m=0)
+    r = L.run(L.LanderParams(throttle_v=0.5, throttle_h=-0.3, **base), dt=0.01, steps=100)
+    # 1 s of (5000 + 3000) N at 1e-3 kg/(N s) = 8 kg
+    assert r.final["mass"] == pytest.approx(1000 - 8.0, abs=1e-9)
+    r2 = L.run(L.LanderParams(throttle_v=0.5, throttle_h=-0.3, abs_h_burn=False, **base), dt=0.01, steps=100)
+    # as printed, (A+B) with B = USR(2) = -(model horizontal): +0.3*10000 adds: 5000 + 3000 as well
+    assert r2.final["mass"] == pytest.approx(1000 - 8.0, abs=1e-9)
+    r3 = L.run(L.LanderParams(throttle_v=0.1, throttle_h=0.3, abs_h_burn=False, **base), dt=0.01, steps=100)
+    # as printed, B = -3000 N: (1000 - 3000) N burns negative fuel: the tank fills up by 2 kg
+    assert r3.final["mass"] == pytest.approx(1000 + 2.0, abs=1e-9)
+
+
+def test_rocket_equation_with_exhaust_velocity():
+    """Full thrust until dry with g ~ 0: delta v = v_e ln(m0/m1) (closed form)."""
+    prm = L.LanderParams(gravity_mps2=1e-9, mass_kg=15000, fuel_kg=5000, max_thrust_n=45000, exhaust_velocity_mps=3050,
+                         altitude_m=1e6, vspeed_mps=0, range_m=0, throttle_v=1.0)
+    burn_time = 5000 / (45000 / 3050)
+    r = L.run(prm, dt=0.01, steps=int(burn_time / 0.01) + 200)
+    dv = r.final["vspeed"]
+    assert dv == pytest.approx(3050 * math.log(15000 / 10000), rel=1e-4)
+    assert r.final["mass"] == pytest.approx(10000, abs=0.2)
+    assert r.event("fuel_out").t == pytest.approx(burn_time, abs=0.02)
+
+
+def test_fuel_exhaustion_stops_thrust():
+    prm = L.LanderParams(mass_kg=1000, fuel_kg=10, max_thrust_n=10000, burn_rate_kg_per_ns=1e-3, altitude_m=5000,
+                         vspeed_mps=0, range_m=0, throttle_v=1.0)
+    s = L.LanderSession(prm)
+    s.run(200)  # fuel lasts 1 s
+    v1 = s.state()["vspeed_mps"]
+    s.step(100)
+    v2 = s.state()["vspeed_mps"]
+    assert s.state()["fuel_kg"] == 0.0
+    assert v2 - v1 == pytest.approx(-1.62, abs=1e-9)  # free fall: thrust 0 at the dry mass
+
+
+def test_touchdown_interpolated_free_fall():
+    """Free fall from rest at 100 m: the touchdown at 4 m, time and speed interpolated inside the step."""
+    prm = L.LanderParams(mass_kg=1000, fuel_kg=100, altitude_m=100, vspeed_mps=0, range_m=20, hspeed_mps=1.0)
+    s = L.LanderSession(prm, dt=0.01)
+    s.run()
+    t, st = s.touchdown
+    t_exact = math.sqrt(2 * 96 / 1.62)
+    assert st["altitude"] == 4.0
+    assert t == pytest.approx(t_exact, abs=0.02)           # first-order method, 0.01 s step
+    assert abs(t - round(t, 2)) > 1e-6                      # inside a step, not at a sample
+    assert -st["vspeed"] == pytest.approx(1.62 * t_exact, abs=0.03)
+    assert st["range"] == pytest.approx(20 + t, abs=1e-9)   # hspeed 1 m/s, interpolated with the time
+    r = s.result()
+    assert r["outcome"] == "crash" and r["crater_depth_m"] > 0
+
+
+def test_verdict_grades():
+    assert L.verdict(0.5, 5, 100, 200)["outcome"] == "perfect"
+    assert L.verdict(2.9, 127, 0, 200)["outcome"] == "good"
+    assert L.verdict(2.9, -128, 0, 200)["outcome"] == "long walk"
+    assert L.verdict(3.0, 0, 100, 200)["outcome"] == "hard"
+    c = L.verdict(20.0, 0, 100, 200, mass_kg=1500, g=1.62)
+    assert c["outcome"] == "crash" and c["score"] == 0
+    # gravity-regime scaling: depth = 0.2 (E / (rho g))^(1/4)
+    assert c["crater_depth_m"] == pytest.approx(0.2 * (0.5 * 1500 * 400 / (1500 * 1.62)) ** 0.25, abs=1e-3)
+    good_full = L.verdict(0.0, 0, 200, 200)["score"]
+    good_empty = L.verdict(0.0, 0, 0, 200)["score"]
+    assert good_full == 1500 and good_empty == 1000
+    assert L.verdict(1.5, 64, 100, 200)["score"] == round(500 + 150 + 100 + 250)
+
+
+def _brute_burn(alt, vs, m, fuel, F, q, g, land, ti, dt):
+    """Coast to ti, then full thrust integrated with small Euler steps: (hit the ground in the burn?, speed)."""
+    h = alt + vs * ti - 0.5 * g * ti * ti
+    v = vs - g * ti
+    mm, f = m, fuel
+    while h > land:
+        if f > 0:
+            dm = F * q * dt
+            a = F / mm - g
+            mm -= dm
+            f -= dm
+        else:
+            a = -g
+        v += a * dt
+        h += v * dt
+        if v >= 0:
+            return False, 0.0
+    return f > 0, abs(v)
+
+
+def _brute_best_burn(alt, vs, m, fuel, F, q, g, land, dt=1e-3):
+    """Independent reference: bisect the ignition time with numerically integrated burns."""
+    lo, hi = 0.0, (vs + math.sqrt(vs * vs + 2 * g * (alt - land))) / g
+    hit, sp = _brute_burn(alt, vs, m, fuel, F, q, g, land, lo, dt)
+    if hit:
+        return sp
+    best = abs(vs - g * hi)
+    for _ in range(30):
+        mid = 0.5 * (lo + hi)
+        hit, sp = _brute_burn(alt, vs, m, fuel, F, q, g, land, mid, dt)
+        if hit or sp > 0:
+            hi = mid
+            best = sp
+        else:
+            lo = mid
+    return best
+
+
+@pytest.mark.parametrize("i", [0, 1, 8, 3])
+def test_best_burn_against_brute_force(i):
+    a = L.classic_arrays(8, 11, 1.3)
+    args = (a["altitude"][i], a["vspeed"][i], a["mass"][i], a["fuel"][i], a["thrust"][i], a["burn_rate"][i], 1.62, 4.0)
+    sp, _ = L.best_burn(*args)
+    ref = _brute_best_burn(*args)
+    assert sp == pytest.approx(ref, abs=max(0.3, 0.02 * ref))
+
+
+def test_seed_notes_landable_fractions():
+    """SEED-NOTES: with the best burn only ~82 % of the listing's starts land at S = 1.3 (89 % at 1.0, 75 % at 2.0)."""
+    got = {}
+    for S, expect in ((1.0, 0.89), (1.3, 0.82), (2.0, 0.75)):
+        a = L.classic_arrays(4000, 7, S)
+        sp = np.array([L.best_burn(a["altitude"][i], a["vspeed"][i], a["mass"][i], a["fuel"][i], a["thrust"][i],
+                                   a["burn_rate"][i], 1.62, 4.0)[0] for i in range(4000)])
+        got[S] = float((sp < 3).mean())
+        assert got[S] == pytest.approx(expect, abs=0.02)
+    print("vertical best-burn landable fractions:", got)
+    assert got[1.0] > got[1.3] > got[2.0]  # a larger "safety factor" makes the game harder
+
+
+def test_session_replay_exact():
+    s = L.LanderSession("fair", 5)
+    s.set_input(0.3, 0.0)
+    s.step(300)
+    s.set_input(0.0, -0.2)
+    s.step(120)
+    s.set_mode("assist", -3.0)
+    s.step(500)
+    s.set_vs_command(-1.5)
+    s.run()
+    rec = json.loads(json.dumps(s.record))
+    assert rec["seed"] == 5 and rec["scenario"] == "fair"
+    assert [r[0] for r in rec["inputs"]] == [0, 300, 420, 920]
+    s2 = L.LanderSession.replay(rec)
+    assert s2.touchdown == s.touchdown
+    assert s2.result() == s.result()
+    # and a different input changes the flight (the replay is not trivially equal)
+    rec["inputs"][1][1] = 0.4
+    assert L.LanderSession.replay(rec).touchdown != s.touchdown
+
+
+def test_session_state_keys_and_hover():
+    s = L.LanderSession("classic", 3)
+    st = s.state()
+    for k in ("t_s", "altitude_m", "range_m", "vspeed_mps", "hspeed_mps", "mass_kg", "fuel_kg", "fuel_pct", "hover_s",
+              "throttle_v", "throttle_h", "mode", "low_fuel", "done"):
+        assert k in st
+    p = s.params
+    assert st["hover_s"] == pytest.approx(p.fuel_kg / (p.mass_kg * p.gravity_mps2 * p.burn_rate))
+    assert st["fuel_pct"] == 100.0
+
+
+def test_autopilot_in_session_shows_throttle():
+    s = L.LanderSession("fair", 8, mode="autopilot")
+    seen = 0.0
+    while not s.done:
+        s.step(50)
+        seen = max(seen, s.state()["throttle_v"])
+    assert seen > 0.9  # the burn rides full thrust
+    r = s.result()
+    assert r["outcome"] in ("perfect", "good") and r["autopilot"] is True
+
+
+def test_apollo_limits_and_landing():
+    p = L.apollo_start()
+    assert p.exhaust_velocity_mps == 3050 and p.max_thrust_n == 45000 and p.altitude_m == 150
+    assert L.engine_throttle(0.03, 0.1, 0.6) == 0.0
+    assert L.engine_throttle(0.07, 0.1, 0.6) == 0.1
+    assert L.engine_throttle(0.7, 0.1, 0.6) == 0.6
+    assert L.engine_throttle(0.9, 0.1, 0.6) == 1.0
+    s = L.LanderSession("apollo", mode="autopilot")
+    s.run()
+    assert s.result()["outcome"] in ("perfect", "good")
+
+
+def test_body_gravity_modern_beside_1977(run_cli):
+    rc, out, err = run_cli("lander", "--body", "mars", "--seed", "2", "--autopilot", "--fast")
+    assert rc == 0, err
+    assert "mars: gravity 3.84 m/s^2 (1977 table 3.84, modern 3.71)" in out
+    rc, out, err = run_cli("lander", "--body", "mars", "--modern-gravity", "--seed", "2", "--autopilot", "--fast", "--json")
+    assert json.loads(out)["gravity_mps2"] == 3.71
+
+
+def test_toml_scenario_and_flags_win(run_cli, tmp_path):
+    f = tmp_path / "s.toml"
+    f.write_text('start = "custom"\nmass = 2000\nfuel = 600\nmax_thrust = 12000\nburn_rate = 0.0005\n'
+                 'altitude = 500\nvspeed = -20\nrange = 30\n')
+    rc, out, err = run_cli("lander", "--scenario-file", str(f), "--altitude", "800", "--autopilot", "--fast", "--json")
+    assert rc == 0, err
+    s = json.loads(out)
+    assert s["scenario"] == "custom" and s["outcome"] in ("perfect", "good")
+    rc, out, err = run_cli("lander", "--scenario-file", str(f), "--steps", "1", "--fast", "--json", "--altitude", "800")
+    s = json.loads(out)
+    assert s["altitude_m"] == pytest.approx(800 - 0.01 * (20 + 0.01 * 1.62), abs=1e-6)
+    bad = tmp_path / "b.toml"
+    bad.write_text("masss = 3\n")
+    rc, out, err = run_cli("lander", "--scenario-file", str(bad), "--fast")
+    assert rc == 2 and "masss" in err and "Traceback" not in err
+
+
+def test_bad_input_one_line(run_cli):
+    rc, out, err = run_cli("lander", "--throttle", "120,0", "--fast")
+    assert rc == 2 and "--throttle" in err and len(err.strip().splitlines()) == 1
+    rc, out, err = run_cli("lander", "--fuel", "2000", "--mass", "1000", "--fast")
+    assert rc == 2 and "fuel_kg" in err
+
+
+def test_json_landable_and_logbook(run_cli):
+    rc, out, err = run_cli("lander", "--start", "classic", "--seed", "4", "--autopilot", "--fast", "--json")
+    s = json.loads(out)
+    assert s["landable"] is False and s["outcome"] == "crash"  # a start no burn can land
+    rc, out, err = run_cli("lander", "--seed", "4", "--autopilot", "--fast", "--json")
+    s2 = json.loads(out)
+    assert s2["landable"] is True and s2["outcome"] in ("perfect", "good")
+    rc, out, err = run_cli("logbook", "--json")
+    rows = json.loads(out)
+    assert [r["id"] for r in rows] == [s2["logbook_id"], s["logbook_id"]]
+    assert rows[0]["outcome"] == s2["outcome"] and rows[0]["score"] == s2["score"]
+    rc, out, err = run_cli("logbook", "--best", "--json")
+    assert json.loads(out)[0]["id"] == s2["logbook_id"]
+    rc, out, err = run_cli("logbook")
+    assert rc == 0 and "latest flights" in out
+
+
+def test_replay_cli_from_logbook(run_cli, tmp_path):
+    rc, out, err = run_cli("lander", "--seed", "6", "--throttle", "20,0", "--fast", "--json")
+    s = json.loads(out)
+    rec = tmp_path / "r.json"
+    rc, _, err = run_cli("logbook", "--export", str(s["logbook_id"]), "--out", str(rec))
+    assert rc == 0, err
+    for src in (str(rec), f"@{s['logbook_id']}"):
+        rc, out, err = run_cli("lander", "--replay", src, "--fast", "--json")
+        r = json.loads(out)
+        for k in ("touchdown_speed_mps", "range_m", "fuel_left_kg", "flight_time_s", "score"):
+            assert r[k] == s[k]
+
+
+def test_conventions_positive_thrust_pushes_left():
+    prm = L.LanderParams(altitude_m=1000, vspeed_mps=0, range_m=0, hspeed_mps=0, throttle_h=0.5, burn_rate_kg_per_ns=0)
+    s = L.LanderSession(prm)
+    s.step(100)
+    st = s.state()
+    assert st["hspeed_mps"] > 0 and st["range_m"] > 0       # left is positive
+    assert st["vspeed_mps"] == pytest.approx(-1.62, abs=1e-9)  # up is positive: falling
