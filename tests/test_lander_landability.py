@@ -2,13 +2,16 @@
 
 Batches run compiled and in parallel through core.batch.run_batch (the
 autopilot's guidance is called from the model's deriv), 0.01 s steps as the game.
+Marked slow (statistical) but they run in CI: nothing deselects them.
 """
 
 import numpy as np
+import pytest
 
 from motionsim.models import lander as L
 
 
+@pytest.mark.slow
 def test_classic_starts_landable_fraction_and_autopilot():
     """2,000 seeded classic starts at S = 1.3: landable by the bound, and the autopilot lands >= 99 % of those."""
     s = L.landability_study(2000, seed=1, kind="classic", safety=1.3)
@@ -20,6 +23,7 @@ def test_classic_starts_landable_fraction_and_autopilot():
     assert s["autopilot_well_of_landable"] >= 0.99
 
 
+@pytest.mark.slow
 def test_fair_starts_all_landable_and_autopilot():
     """10,000 seeded fair starts: every one landable by the bound; the autopilot lands >= 99.5 % well."""
     starts = L.fair_arrays(10000, seed=2)

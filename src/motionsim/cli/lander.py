@@ -18,7 +18,7 @@ import sys
 from .common import finite_float, positive_float
 
 KEYS_HELP = (
-    "keys: w/up s/down vertical throttle +-10 %%, a/left d/right horizontal +-10 %% (a pushes left), "
+    "keys: w/up s/down vertical throttle +-10 %, a/left d/right horizontal +-10 % (a pushes left), "
     "f full, space engines off, x horizontal off, m descent-rate assist (w/s then change the commanded "
     "rate by 0.5 m/s), t autopilot, p pause, q quit"
 )

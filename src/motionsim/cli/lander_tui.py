@@ -98,7 +98,7 @@ def apply_key(sess, key) -> str | None:
             sess.set_input(round(v + 0.1, 2), h)
     elif key in ("s", "down", "j"):
         if mode == "assist":
-            sess.set_vs_command(max(cmd - 0.5, -50.0))
+            sess.set_vs_command(max(cmd - 0.5, -5000.0))
         else:
             sess.set_input(round(v - 0.1, 2), h)
     elif key in ("a", "left", "h"):
