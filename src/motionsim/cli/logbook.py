@@ -41,12 +41,18 @@ def cmd(args) -> int:
     if not rows:
         print(f"no flights yet in {logbook.db_path()}: fly one with `motionsim lander`")
         return 0
-    from .common import print_table
+    title = ("best scores" if args.best else "latest flights") + f" ({logbook.db_path()})"
+    print(title)
+    fmt = "{:>5} {:16} {:8} {:>10} {:9} {:9} {:>9} {:>8} {:>8} {:>8} {:>5} {:>8}"
+    print(fmt.format("id", "flown at (UTC)", "scenario", "seed", "mode", "outcome", "speed m/s", "range m", "fuel kg",
+                     "time s", "score", "landable"))
 
-    headers = ["id", "flown at", "scenario", "seed", "mode", "outcome", "speed m/s", "range m", "fuel kg", "time s",
-               "score", "landable"]
-    keys = ["id", "flown_at", "scenario", "seed", "mode", "outcome", "touchdown_speed_mps", "range_m", "fuel_left_kg",
-            "flight_time_s", "score", "landable"]
-    table = [[("" if r[k] is None else (("yes" if r[k] else "no") if k == "landable" else r[k])) for k in keys] for r in rows]
-    print_table(table, headers, title=("best scores" if args.best else "latest flights") + f" ({logbook.db_path()})")
+    def num(x, nd):
+        return "" if x is None else f"{x:.{nd}f}"
+
+    for r in rows:
+        print(fmt.format(r["id"], (r["flown_at"] or "")[:16].replace("T", " "), r["scenario"] or "",
+                         "" if r["seed"] is None else r["seed"], r["mode"] or "", r["outcome"] or "",
+                         num(r["touchdown_speed_mps"], 2), num(r["range_m"], 1), num(r["fuel_left_kg"], 1),
+                         num(r["flight_time_s"], 1), r["score"], "yes" if r["landable"] else "no"))
     return 0
