@@ -156,7 +156,7 @@ def _brute_best_burn(alt, vs, m, fuel, F, q, g, land, dt=1e-3):
 
 @pytest.mark.parametrize("i", [0, 1, 8, 3])
 def test_best_burn_against_brute_force(i):
-    a = L.classic_arrays(8, 11, 1.3)
+    a = L.classic_arrays(12, 11, 1.3)
     args = (a["altitude"][i], a["vspeed"][i], a["mass"][i], a["fuel"][i], a["thrust"][i], a["burn_rate"][i], 1.62, 4.0)
     sp, _ = L.best_burn(*args)
     ref = _brute_best_burn(*args)
