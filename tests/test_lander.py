@@ -300,3 +300,26 @@ def test_conventions_positive_thrust_pushes_left():
     st = s.state()
     assert st["hspeed_mps"] > 0 and st["range_m"] > 0       # left is positive
     assert st["vspeed_mps"] == pytest.approx(-1.62, abs=1e-9)  # up is positive: falling
+
+
+def test_assist_holds_the_descent_rate_and_hud_warns_low_fuel():
+    from motionsim.cli.lander_tui import apply_key, hud_lines
+
+    prm = L.LanderParams(mass_kg=1000, fuel_kg=18, max_thrust_n=5000, burn_rate_kg_per_ns=3e-4, altitude_m=2000,
+                         vspeed_mps=-10, range_m=0)
+    s = L.LanderSession(prm)
+    assert not any("LOW FUEL" in ln for ln in hud_lines(s))
+    s.set_mode("assist", -2.0)
+    s.step(1500)
+    assert s.state()["vspeed_mps"] == pytest.approx(-2.0, abs=0.01)
+    apply_key(s, "w")                      # in assist the keys change the commanded rate
+    assert s.inputs[3] == -1.5
+    s.step(1000)
+    assert s.state()["vspeed_mps"] == pytest.approx(-1.5, abs=0.01)
+    st = s.state()
+    assert st["low_fuel"] and st["hover_s"] < 15
+    assert any("LOW FUEL" in ln for ln in hud_lines(s))
+    apply_key(s, "m")                      # back to manual: keys step the throttle again
+    apply_key(s, "w")
+    apply_key(s, "w")
+    assert s.inputs[2] == "manual" and s.inputs[0] == pytest.approx(0.2)

@@ -35,7 +35,7 @@ def hud_lines(sess, paused=False, title="MOTIONSIM LANDER") -> list[str]:
     varrow = "^" if st["vspeed_mps"] > 0.05 else ("v" if st["vspeed_mps"] < -0.05 else "-")
     harrow = "<" if st["hspeed_mps"] > 0.05 else (">" if st["hspeed_mps"] < -0.05 else "-")
     base = "base is to the right >" if st["range_m"] > 0.5 else ("< base is to the left" if st["range_m"] < -0.5 else "over the base")
-    hover = "inf" if st["hover_s"] == float("inf") else f"{st['hover_s']:5.1f}"
+    hover = "  n/a" if st["hover_s"] is None else f"{st['hover_s']:5.1f}"
     mode = st["mode"].upper()
     if st["mode"] == "assist":
         mode += f" hold {st['vs_cmd_mps']:+.1f} m/s"

@@ -671,9 +671,11 @@ class LanderSession:
       ``core.realtime.Stepper`` (stops early when done); returns the event names.
     * ``run(max_steps=None)``: step to the end (or max_steps).
     * ``state() -> dict``: t_s, altitude_m, range_m, vspeed_mps, hspeed_mps,
-      mass_kg, fuel_kg, fuel_pct, hover_s (seconds of hover left), throttle_v,
+      mass_kg, fuel_kg, fuel_pct, hover_s (seconds of hover left; None when the
+      engine burns no fuel), throttle_v,
       throttle_h (what the engines give now, after the autopilot or assist and
-      the engine's limits), mode, vs_cmd_mps, low_fuel, done, steps.
+      the engine's limits), input_v, input_h (the inputs set), mode, vs_cmd_mps,
+      low_fuel, done, steps.  All values are JSON-ready (finite or None).
     * ``done`` (bool), ``touchdown`` (None or (t, state dict) interpolated at the
       crossing of the landing height), ``result()`` / ``verdict()`` -> the
       ``--json`` summary dict (outcome, touchdown_speed_mps, range_m,
@@ -831,7 +833,7 @@ class LanderSession:
         self.stepper.kern.outputs_at(self.stepper.t, y, self.stepper.p, self.stepper.tab, self._o)
         fuel = max(y[MASS] - p.dry_kg, 0.0)
         hover_flow = y[MASS] * p.gravity_mps2 * p.burn_rate
-        hover_s = fuel / hover_flow if hover_flow > 0 else math.inf
+        hover_s = fuel / hover_flow if hover_flow > 0 else None  # None: the engine burns no fuel
         t = self.touchdown[0] if self.touchdown else self.stepper.t
         return {
             "t_s": t, "altitude_m": float(y[ALT]), "range_m": float(y[RNG]), "vspeed_mps": float(y[VS]),
@@ -839,7 +841,8 @@ class LanderSession:
             "fuel_pct": 100.0 * fuel / p.fuel_kg if p.fuel_kg > 0 else 0.0, "hover_s": hover_s,
             "throttle_v": float(self._o[2]), "throttle_h": float(self._o[3]),
             "input_v": self._cur[0], "input_h": self._cur[1], "mode": self._cur[2], "vs_cmd_mps": self._cur[3],
-            "low_fuel": bool(fuel <= 0.1 * p.fuel_kg or hover_s < 15.0), "done": self.done, "steps": self.n_steps,
+            "low_fuel": bool(fuel <= 0.1 * p.fuel_kg or (hover_s is not None and hover_s < 15.0)), "done": self.done,
+            "steps": self.n_steps,
         }
 
     def result(self) -> dict:
