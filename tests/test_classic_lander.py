@@ -95,15 +95,15 @@ def _write(tmp_path, name, rows):
 
 def test_inputs_replay_identical_and_match_the_listing(run_cli, tmp_path):
     """Must show: --inputs replays the same flight twice to identical output; and it is listing 1's output."""
-    rows = [(0, 0, 0), (4.0, 100, 20), (12.0, 60, -30), (20.5, 100, 0), (40.0, 30, 0)]
+    rows = [(0, 0, 0), (10.0, 100, 20), (16.0, 60, -30), (22.0, 100, 0), (30.0, 30, 0)]
     f = _write(tmp_path, "in.csv", rows)
-    rc1, out1, err1 = run_cli("classic", "lander", "--seed", "12", "--inputs", str(f), "--fast")
-    rc2, out2, err2 = run_cli("classic", "lander", "--seed", "12", "--inputs", str(f), "--fast")
+    rc1, out1, err1 = run_cli("classic", "lander", "--seed", "14", "--inputs", str(f), "--fast")
+    rc2, out2, err2 = run_cli("classic", "lander", "--seed", "14", "--inputs", str(f), "--fast")
     assert rc1 == rc2 == 0
     assert out1 == out2
-    ref = listing1(12, rows)
+    ref = listing1(14, rows)
     got = out1.splitlines()
-    assert len(got) == len(ref)
+    assert len(got) == len(ref) > 40
     for g, r in zip(got, ref):
         if g == r:
             continue
