@@ -323,3 +323,26 @@ def test_assist_holds_the_descent_rate_and_hud_warns_low_fuel():
     apply_key(s, "w")
     apply_key(s, "w")
     assert s.inputs[2] == "manual" and s.inputs[0] == pytest.approx(0.2)
+
+
+def test_odd_starts_never_break_the_session():
+    """No engine, no fuel, no burn rate, start below the ground, heavy gravity: the session and its JSON stay sound."""
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        m = float(rng.uniform(100, 20000))
+        prm = L.LanderParams(mass_kg=m, fuel_kg=float(rng.uniform(0, 0.9)) * m,
+                             max_thrust_n=float(rng.choice([0, rng.uniform(0, 10 * m * 1.62)])),
+                             burn_rate_kg_per_ns=float(rng.choice([0, rng.uniform(0, 2e-3)])),
+                             altitude_m=float(rng.uniform(-10, 3000)), vspeed_mps=float(rng.uniform(-100, 50)),
+                             range_m=float(rng.uniform(-500, 500)), hspeed_mps=float(rng.uniform(-20, 20)),
+                             gravity_mps2=float(rng.uniform(0.2, 25)), max_hthrust_n=float(rng.choice([0, 1000])),
+                             t_end_s=300)
+        for mode in ("autopilot", "assist", "manual"):
+            s = L.LanderSession(prm, mode=mode)
+            s.set_input(float(rng.uniform(0, 1)), float(rng.uniform(-1, 1)))
+            s.run()
+            assert s.done
+            r = s.result()
+            json.dumps(r, allow_nan=False)
+            json.dumps(s.state(), allow_nan=False)
+            assert r["outcome"] in L.OUTCOMES

@@ -151,6 +151,8 @@ def guidance(alt, rng, vs, hs, m, dry, g, F, Fh, qn, land_alt, vf, k_lo, r_tol):
     brings the range to zero in the time left, with a dead band (thrust burns
     fuel).
     """
+    if F <= 0.0:
+        return 0.0, 0.0
     fuel = m - dry
     hh = alt - land_alt
     mdot = F * qn
@@ -231,7 +233,7 @@ def throttles(y, p):
                           p[LAND_ALT], p[AP_VF], p[AP_KLO], p[AP_RTOL])
     elif p[ASSIST] > 0.0:
         # descent-rate hold: the vertical input is the commanded vertical speed VS_CMD
-        uv = y[MASS] * (p[G] + 1.5 * (p[VS_CMD] - y[VS])) / p[FMAX]
+        uv = y[MASS] * (p[G] + 1.5 * (p[VS_CMD] - y[VS])) / p[FMAX] if p[FMAX] > 0.0 else 0.0
         if uv < 0.0:
             uv = 0.0
         if uv > 1.0:
