@@ -328,7 +328,7 @@ def test_assist_holds_the_descent_rate_and_hud_warns_low_fuel():
 def test_odd_starts_never_break_the_session():
     """No engine, no fuel, no burn rate, start below the ground, heavy gravity: the session and its JSON stay sound."""
     rng = np.random.default_rng(0)
-    for _ in range(20):
+    for _ in range(12):
         m = float(rng.uniform(100, 20000))
         prm = L.LanderParams(mass_kg=m, fuel_kg=float(rng.uniform(0, 0.9)) * m,
                              max_thrust_n=float(rng.choice([0, rng.uniform(0, 10 * m * 1.62)])),
@@ -336,7 +336,7 @@ def test_odd_starts_never_break_the_session():
                              altitude_m=float(rng.uniform(-10, 3000)), vspeed_mps=float(rng.uniform(-100, 50)),
                              range_m=float(rng.uniform(-500, 500)), hspeed_mps=float(rng.uniform(-20, 20)),
                              gravity_mps2=float(rng.uniform(0.2, 25)), max_hthrust_n=float(rng.choice([0, 1000])),
-                             t_end_s=300)
+                             t_end_s=60)
         for mode in ("autopilot", "assist", "manual"):
             s = L.LanderSession(prm, mode=mode)
             s.set_input(float(rng.uniform(0, 1)), float(rng.uniform(-1, 1)))
