@@ -1,0 +1,58 @@
+"""``motionsim logbook``: the lander's flights and best scores (a local SQLite file)."""
+
+from __future__ import annotations
+
+import json
+
+
+def register(sub, help_text):
+    p = sub.add_parser("logbook", help=help_text, description=__doc__.split("\n\n")[0] +
+                       " Path: $MOTIONSIM_HOME/logbook.sqlite or ~/.local/share/motionsim/logbook.sqlite.")
+    p.add_argument("--best", action="store_true", help="best scores first (default: latest flights first)")
+    p.add_argument("--limit", type=int, default=20, help="rows to show (default 20)")
+    p.add_argument("--json", action="store_true", help="print the rows as JSON")
+    p.add_argument("--export", type=int, metavar="ID", help="write flight ID's record (for motionsim lander --replay)")
+    p.add_argument("--out", metavar="FILE", help="with --export: the record file (default: stdout)")
+    p.set_defaults(func=cmd)
+
+
+def cmd(args) -> int:
+    from .. import logbook
+    from ..core.errors import InputError
+
+    if args.limit < 1:
+        raise InputError("--limit", args.limit, "a whole number >= 1")
+    if args.export is not None:
+        rec = logbook.record_of(args.export)
+        if rec is None:
+            raise InputError("--export", args.export, "the id of a flight in the logbook")
+        text = json.dumps(rec, indent=1)
+        if args.out:
+            from ..io import atomic_write
+
+            atomic_write(args.out, text)
+        else:
+            print(text)
+        return 0
+    rows = logbook.flights(args.limit, best=args.best)
+    if args.json:
+        print(json.dumps(rows, indent=2))
+        return 0
+    if not rows:
+        print(f"no flights yet in {logbook.db_path()}: fly one with `motionsim lander`")
+        return 0
+    title = ("best scores" if args.best else "latest flights") + f" ({logbook.db_path()})"
+    print(title)
+    fmt = "{:>5} {:16} {:8} {:>10} {:9} {:9} {:>9} {:>8} {:>8} {:>8} {:>5} {:>8}"
+    print(fmt.format("id", "flown at (UTC)", "scenario", "seed", "mode", "outcome", "speed m/s", "range m", "fuel kg",
+                     "time s", "score", "landable"))
+
+    def num(x, nd):
+        return "" if x is None else f"{x:.{nd}f}"
+
+    for r in rows:
+        print(fmt.format(r["id"], (r["flown_at"] or "")[:16].replace("T", " "), r["scenario"] or "",
+                         "" if r["seed"] is None else r["seed"], r["mode"] or "", r["outcome"] or "",
+                         num(r["touchdown_speed_mps"], 2), num(r["range_m"], 1), num(r["fuel_left_kg"], 1),
+                         num(r["flight_time_s"], 1), r["score"], "yes" if r["landable"] else "no"))
+    return 0
