@@ -106,7 +106,7 @@
       const p = pad.current();
       $("pad-status").textContent = p ? `${p.id} (${p.mapping || "non-standard"}${pad.calib ? ", calibrated" : p.mapping === "standard" ? "" : ": calibrate it"})` : "";
     } else { $("pad-prompt").classList.remove("hidden"); $("pad-status").textContent = ""; }
-    if (g.connectedNow) return null;
+    if (g.connectedNow) { padButtonWas = true; return null; }   // the connecting press starts nothing
     if (g.anyButton && !padButtonWas) { if (!flying && !paused) start(); else if (paused) togglePause(); }
     padButtonWas = g.anyButton;
     if (g.throttle !== null) input.v = g.throttle;
