@@ -20,12 +20,25 @@ def main():
     import uvicorn
     from playwright.sync_api import sync_playwright
 
+    import os
+    import tempfile
+
     from motionsim.web import create_app
+
+    # a fresh logbook with two autopilot flights of the model, so the page shows its table
+    os.environ["MOTIONSIM_HOME"] = tempfile.mkdtemp(prefix="motionsim-shots-")
+    from motionsim import logbook
+    from motionsim.models.lander import LanderSession
+
+    for seed in (3, 7):
+        s = LanderSession("fair", seed, mode="autopilot")
+        s.run()
+        logbook.add_flight(s.result(), s.record, mode="autopilot", pilot="web")
 
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         port = s.getsockname()[1]
-    srv = uvicorn.Server(uvicorn.Config(create_app(logbook=None), host="127.0.0.1", port=port, log_level="warning"))
+    srv = uvicorn.Server(uvicorn.Config(create_app(), host="127.0.0.1", port=port, log_level="warning"))
     threading.Thread(target=srv.run, daemon=True).start()
     while not srv.started:
         time.sleep(0.05)
@@ -40,7 +53,7 @@ def main():
         pg.fill("#seed", "11")
         pg.check("#autopilot")
         pg.click("#start")
-        pg.wait_for_function("window.landerDebug.latest && window.landerDebug.latest.altitude_m < 60", timeout=180_000)
+        pg.wait_for_function("window.landerDebug.latest && window.landerDebug.latest.altitude_m < 24", timeout=180_000)
         pg.locator("main").screenshot(path=str(OUT / "lander.png"))
         print("wrote", OUT / "lander.png")
         pg = b.new_page(viewport={"width": 1360, "height": 1400})

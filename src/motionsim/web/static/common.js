@@ -23,6 +23,7 @@ ms.fmt = function (v, digits) {
   if (v === null || v === undefined) return "–";
   if (typeof v === "number") {
     if (!isFinite(v)) return "–";
+    if (Number.isInteger(v) && digits === undefined && Math.abs(v) < 1e15) return String(v);
     const a = Math.abs(v);
     if (a !== 0 && (a < 1e-3 || a >= 1e6)) return v.toExponential(3);
     return v.toFixed(digits === undefined ? (a >= 100 ? 1 : a >= 10 ? 2 : 3) : digits);

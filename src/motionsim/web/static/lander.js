@@ -171,16 +171,16 @@
     const lemX = -rng; let camX = lemX / 2;
     if (Math.abs(lemX) * k > w * 0.8) camX = lemX - Math.sign(lemX) * 0.4 * w / k;
     scene(ctx, w, h, s ? Object.assign({}, s, inp ? { throttle_v: s.throttle_v ?? inp.v, throttle_h: s.throttle_h ?? inp.h } : {}) : null, k, camX, 0, false);
-    // zoom near the surface: the last 40 m at a fixed, large scale, shown while it magnifies the main view
-    const z = ms.fitCanvas(zoom), kz = z.h / 40;
+    // zoom near the surface: the last 30 m at a fixed, large scale, shown while it magnifies the main view
+    const z = ms.fitCanvas(zoom), kz = z.h / 30;
     if (s && alt < 600 && kz > 1.25 * k) {
-      zoom.classList.remove("hidden");
+      zoom.style.visibility = "visible";
       const zc = zoom.getContext("2d"), dpr = window.devicePixelRatio || 1;
       scene(zc, z.w, z.h, s, kz, -rng, 0, true);
       zc.fillStyle = "#e6edf3"; zc.font = `${12 * dpr}px monospace`;
       zc.fillText(`zoom ×${(kz / k).toFixed(1)}`, 6, 16 * dpr);
-      if (alt - 4 > 40 * 0.85) zc.fillText(`▲ LEM ${ms.fmt(alt, 0)} m up`, z.w / 2 - 50 * dpr, 16 * dpr);
-    } else zoom.classList.add("hidden");
+      if (alt - 4 > 30 * 0.85) zc.fillText(`▲ LEM ${ms.fmt(alt, 0)} m up`, z.w / 2 - 50 * dpr, 16 * dpr);
+    } else zoom.style.visibility = "hidden";
     hudDraw(s, inp);
   }
   const arrowV = v => v > 0.05 ? "▲" : v < -0.05 ? "▼" : "•";
@@ -269,7 +269,9 @@
       if (!lb.available) { el.textContent = "The logbook is not available yet."; return; }
       const table = (title, rows) => {
         if (!rows.length) return ms.el("p", { text: `${title}: none yet` });
-        const cols = Object.keys(rows[0]).filter(k => typeof rows[0][k] !== "object").slice(0, 8);
+        const pref = ["flown_at", "scenario", "seed", "mode", "outcome", "score", "touchdown_speed_mps", "range_m", "fuel_left_kg"];
+        const cols = pref.filter(k => k in rows[0]).length >= 4 ? pref.filter(k => k in rows[0])
+          : Object.keys(rows[0]).filter(k => typeof rows[0][k] !== "object").slice(0, 8);
         const t = ms.el("table", { class: "data" }, ms.el("tr", {}, ...cols.map(c => ms.el("th", { text: ms.label(c) }))));
         for (const r of rows) t.append(ms.el("tr", {}, ...cols.map(c => ms.el("td", { text: ms.fmt(r[c]) }))));
         return ms.el("div", {}, ms.el("h3", { text: title }), t);
