@@ -79,6 +79,22 @@ def normalise_state(raw: dict) -> dict:
     return out
 
 
+def state_map(raw: dict) -> list:
+    """(browser name, model name) pairs for a model's state dict: the HUD's figures, then any other scalar."""
+    pairs, used = [], set()
+    for key, names in STATE_KEYS.items():
+        for n in names:
+            if n in raw:
+                pairs.append((key, n))
+                used.add(n)
+                break
+    taken = {k for k, _ in pairs}
+    for k, v in raw.items():
+        if k not in used and k not in taken and (v is None or isinstance(v, (int, float, str, bool))):
+            pairs.append((k, k))
+    return pairs
+
+
 def _call_with(fn, **kw):
     """Call ``fn`` with those keyword arguments it accepts."""
     try:
@@ -106,6 +122,8 @@ class LanderAdapter:
             self.session = StepperLander(module, scenario=scenario, body=body, difficulty=difficulty, seed=seed)
         self._autopilot = None
         self.inputs = (0.0, 0.0)
+        self._map = None
+        self._map_n = 0
 
     @staticmethod
     def options(module) -> dict:
@@ -148,7 +166,20 @@ class LanderAdapter:
     def state(self) -> dict:
         if isinstance(self.session, StepperLander):  # already in the browser's names
             return self.session.state()
-        s = normalise_state(dict(self.session.state()))
+        raw = self.session.state()
+        if self._map is None or len(raw) != self._map_n:
+            self._map = state_map(raw)
+            self._map_n = len(raw)
+        s = {}
+        for out_key, raw_key in self._map:
+            v = raw.get(raw_key)
+            if isinstance(v, float) and not math.isfinite(v):
+                v = None
+            elif isinstance(v, float):
+                v = float(v)
+            s[out_key] = v
+        if "fuel_frac" not in s and isinstance(raw.get("fuel_pct"), (int, float)):
+            s["fuel_frac"] = float(raw["fuel_pct"]) / 100.0
         s.setdefault("throttle_v", self.inputs[0])
         s.setdefault("throttle_h", self.inputs[1])
         return s
