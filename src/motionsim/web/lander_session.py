@@ -378,6 +378,8 @@ class Flight:
 
     def advance_due(self):
         n = self.pacer.due()
+        if n and self.pacer.lag() - n * PHYSICS_DT > PHYSICS_DT / 2:
+            n += 1   # to the nearest step of the wall clock, not the last one before it: |sim - wall| <= dt/2
         a = self.adapter
         for _ in range(n):
             if a.done:
