@@ -122,12 +122,13 @@ def test_rocket_run_shows_a_plot_and_the_apogee(server, page):
 @pytest.mark.skipif(not has("motionsim.models.jump"), reason="the EVEL model has not landed in this branch yet")
 def test_evel_jump_shows_the_models_verdict(server, page):
     page.goto(server + "/evel", wait_until="networkidle")
+    page.wait_for_function("window.evelJumps >= 1", timeout=60_000)   # the jump the page makes on load
     page.select_option("select[name=obstacle]", "cars")
     page.fill("input[name=count]", "10")
     page.fill("input[name=speed_mps]", "30")
     page.fill("input[name=angle_deg]", "25")
     page.click("#jump")
-    page.wait_for_function("document.getElementById('verdict').textContent.length > 5", timeout=60_000)
+    page.wait_for_function("window.evelJumps >= 2", timeout=60_000)
     from motionsim.models.jump import JumpParams, run
 
     want = run(JumpParams(obstacle="cars", count=10, speed_mps=30, angle_deg=25)).summary["verdict"]
@@ -139,6 +140,7 @@ def test_evel_jump_shows_the_models_verdict(server, page):
 @pytest.mark.skipif(not has("motionsim.models.rocket"), reason="the rocket model has not landed in this branch yet")
 def test_rocket_best_angle_study_shows_progress_and_the_best(server, page):
     page.goto(server + "/study/rocket", wait_until="networkidle")
+    page.wait_for_selector("body[data-ready='1']")      # the page has set its starting study
     page.fill("#v1", "80,90,100")
     page.fill("#v2", "0,8")
     page.click("#go")

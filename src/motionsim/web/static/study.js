@@ -97,5 +97,6 @@
   $("metric").addEventListener("change", () => show(lastRows));
   $("goal").addEventListener("change", () => show(lastRows));
   $("go").addEventListener("click", go);
+  document.body.dataset.ready = "1";
   $("cancel").addEventListener("click", async () => { if (job) { await fetch(`/api/jobs/${job}`, { method: "DELETE" }); } });
 })();
