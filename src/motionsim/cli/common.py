@@ -75,7 +75,7 @@ def emit(result, args, text=None, summary=None, plot_columns=None):
 
 
 def print_table(rows, headers, title=None):
-    """A rich table to the terminal (plain when not a terminal)."""
+    """A rich table to the terminal; 200 columns wide when the output is not a terminal (pipes see it whole)."""
     from rich.console import Console
     from rich.table import Table
 
@@ -84,7 +84,10 @@ def print_table(rows, headers, title=None):
         t.add_column(h, justify="right")
     for r in rows:
         t.add_row(*[fmt(v) for v in r])
-    Console(soft_wrap=True).print(t)
+    con = Console(soft_wrap=True)
+    if not con.is_terminal:
+        con = Console(soft_wrap=True, width=200)
+    con.print(t)
 
 
 def fmt(v):

@@ -21,7 +21,7 @@ import argparse
 import json
 import sys
 
-from .common import check_output_names, finite_float, fmt, positive_float, warn
+from .common import check_output_names, finite_float, fmt, positive_float, print_table, warn
 
 MODELS = ("single", "quarter", "half")
 # (kept here, not imported from models.roads, so that `motionsim --help` does not load numba)
@@ -43,22 +43,6 @@ FIELDS = {
     "radius_of_gyration": ("radius_of_gyration", ("half",)), "wheels": ("wheels", ("half",)),
     "load_position": ("load_position", ("half",)), "seat_position": ("seat_position", ("half",)),
 }
-
-
-def print_table(rows, headers, title=None):
-    """A rich table, 200 columns wide when the output is not a terminal (so pipes see it whole)."""
-    from rich.console import Console
-    from rich.table import Table
-
-    t = Table(title=title)
-    for h in headers:
-        t.add_column(h, justify="right")
-    for r in rows:
-        t.add_row(*[fmt(v) for v in r])
-    con = Console(soft_wrap=True)
-    if not con.is_terminal:
-        con = Console(soft_wrap=True, width=200)
-    con.print(t)
 
 
 def nonneg_float(name, unit=""):
