@@ -1,0 +1,239 @@
+"""One chunk of a sweep: build the runs' parameters, pack them, run the compiled batch.
+
+Nothing here is special to a model: a program ``P`` is the module
+``motionsim.models.P`` with its ``MODEL`` (``Params``, ``pack``, ``state_vars``,
+``events``, ``outputs``).  For each run the Params are ``base.replace(**values)``,
+packed, and the ``p`` and ``y0`` rows are stacked; runs whose table, start or end
+time differ are run as separate groups (``run_batch`` takes one of each).
+
+The batch output becomes columns, in this order: the varied parameters,
+``status``, ``t_end``, ``steps``, the final state (``<var>_end``), the first time
+of each event (``<event>_t_s``) and the state at it for non-terminal events
+(``<event>_<var>``; for a terminal event the final state is that state), then
+``max_``/``min_``/``rms_<output>``.  A model module may define
+``batch_summary(out, params_rows) -> dict[str, array]`` to add or rename
+columns so they match its CLI's ``--json`` keys (a value of None drops a column).
+
+:func:`compute_chunk` is a plain top-level function of plain data, so Dask can
+ship it to workers.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib
+import math
+import os
+
+import numpy as np
+
+from ..core.errors import InputError, MotionsimError
+
+STATUS = {0: "done", 1: "event", 2: "nonfinite", 3: "full", 4: "underflow", -1: "invalid"}
+
+
+def load_program(program: str):
+    """The model module of a program; unknown names list the accepted ones."""
+    import pkgutil
+
+    from .. import models
+
+    names = sorted(m.name for m in pkgutil.iter_modules(models.__path__) if not m.name.startswith("_"))
+    if program not in names:
+        raise InputError("program", program, "one of " + ", ".join(names))
+    mod = importlib.import_module(f"motionsim.models.{program}")
+    if not hasattr(mod, "MODEL"):
+        raise InputError("program", program, "a model module with MODEL (one of " + ", ".join(names) + ")")
+    return mod
+
+
+def base_params(mod, fixed: dict):
+    model = mod.MODEL
+    return model.Params().replace(**fixed) if fixed else model.Params()
+
+
+def coerce(params_cls, name: str, value):
+    """A value for field ``name`` of the type of its default (int fields get ints)."""
+    import dataclasses
+
+    f = {f.name: f for f in dataclasses.fields(params_cls)}[name]
+    d = f.default
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(d, bool) or isinstance(value, str) or value is None:
+        return value
+    if isinstance(d, int) and isinstance(value, float) and value.is_integer():
+        return int(value)
+    return value
+
+
+def _tab_key(tab) -> str:
+    a = np.ascontiguousarray(tab, float)
+    return hashlib.sha1(repr(a.shape).encode() + a.tobytes()).hexdigest()
+
+
+def set_threads_for_worker():
+    """Inside a Dask worker, numba uses as many threads as the worker has (default 1).
+
+    Several worker processes on one machine each running numba on all cores would
+    oversubscribe it; ``MOTIONSIM_THREADS`` overrides.
+    """
+    import numba
+
+    want = os.environ.get("MOTIONSIM_THREADS")
+    n = None
+    if want:
+        n = int(want)
+    else:
+        try:
+            from distributed import get_worker
+
+            n = get_worker().state.nthreads
+        except Exception:
+            n = None
+    if n:
+        numba.set_num_threads(max(1, min(int(n), numba.config.NUMBA_NUM_THREADS)))
+
+
+def compute_chunk(task: dict) -> dict:
+    """Run one chunk.  ``task``: program, fixed, rows (name -> list), method, dt, rtol, atol, index.
+
+    Returns ``{"index": i, "columns": {name: array}, "invalid": first error text or ""}``.
+    """
+    from ..core.batch import run_batch
+
+    if task.get("in_worker"):
+        set_threads_for_worker()
+    mod = load_program(task["program"])
+    model = mod.MODEL
+    base = base_params(mod, task.get("fixed") or {})
+    rows = {k: np.asarray(v) for k, v in task["rows"].items()}
+    names = list(rows)
+    n = len(next(iter(rows.values()))) if rows else int(task.get("n", 1))
+    nstate = model.n_pos + model.n_vel
+    params_rows = [None] * n
+    packs = [None] * n
+    first_error = ""
+    groups: dict[tuple, list[int]] = {}
+    for i in range(n):
+        vals = {k: coerce(model.Params, k, rows[k][i]) for k in names}
+        try:
+            prm = base.replace(**vals) if vals else base
+            pk = model.pack(prm)
+        except MotionsimError as exc:
+            first_error = first_error or str(exc)
+            continue
+        params_rows[i] = prm
+        packs[i] = pk
+        key = (_tab_key(pk.tab), float(pk.t0), float(pk.t1), np.asarray(pk.p).size)
+        groups.setdefault(key, []).append(i)
+
+    ev_names = [e.name for e in model.events]
+    out_names = [o.name for o in model.outputs]
+    state = [v.name for v in model.state_vars]
+    cols: dict[str, np.ndarray] = {}
+    for k in names:
+        cols[k] = rows[k]
+    status = np.full(n, -1, np.int64)
+    t_end = np.full(n, np.nan)
+    steps = np.zeros(n, np.int64)
+    y_end = np.full((n, nstate), np.nan)
+    ev_t = np.full((n, max(len(ev_names), 1)), np.nan)
+    ev_y = np.full((n, max(len(ev_names), 1), nstate), np.nan)
+    omax = np.full((n, max(len(out_names), 1)), np.nan)
+    omin = np.full_like(omax, np.nan)
+    orms = np.full_like(omax, np.nan)
+    extra: dict[str, np.ndarray] = {}
+    extra_order: list[str] = []
+    hook = getattr(mod, "batch_summary", None)
+    method = task["method"]
+    dt = float(task["dt"])
+    for key, idx in groups.items():
+        idx_a = np.asarray(idx, np.int64)
+        pk0 = packs[idx[0]]
+        P = np.stack([np.asarray(packs[i].p, float) for i in idx])
+        Y0 = np.stack([np.asarray(packs[i].y0, float) for i in idx])
+        out = run_batch(model, P, Y0, pk0.tab, pk0.t1, method=method, dt=dt, t0=pk0.t0,
+                        rtol=float(task.get("rtol", 1e-9)), atol=float(task.get("atol", 1e-12)))
+        status[idx_a] = out["status"]
+        t_end[idx_a] = out["t_end"]
+        steps[idx_a] = out["steps"]
+        y_end[idx_a] = out["y_end"]
+        ev_t[idx_a] = out["ev_t"]
+        ev_y[idx_a] = out["ev_y"]
+        omax[idx_a] = out["out_max"]
+        omin[idx_a] = out["out_min"]
+        orms[idx_a] = out["out_rms"]
+        if hook is not None:
+            more = hook(out, [params_rows[i] for i in idx]) or {}
+            for name, arr in more.items():
+                if name not in extra:
+                    extra_order.append(name)
+                    extra[name] = None if arr is None else _blank_like(arr, n)
+                if arr is None or extra[name] is None:
+                    extra[name] = None
+                    continue
+                extra[name][idx_a] = np.asarray(arr)
+    cols["status"] = np.array([STATUS.get(int(s), str(s)) for s in status], object)
+    cols["t_end"] = t_end
+    cols["steps"] = steps
+    for j, v in enumerate(state):
+        cols[f"{v}_end"] = y_end[:, j]
+    for k, (e, spec) in enumerate(zip(ev_names, model.events)):
+        cols[f"{e}_t_s"] = ev_t[:, k]
+        if not spec.terminal:
+            for j, v in enumerate(state):
+                cols[f"{e}_{v}"] = ev_y[:, k, j]
+    for j, o in enumerate(out_names):
+        cols[f"max_{o}"] = omax[:, j]
+        cols[f"min_{o}"] = omin[:, j]
+        cols[f"rms_{o}"] = orms[:, j]
+    for name in extra_order:
+        if extra[name] is None:
+            cols.pop(name, None)
+        else:
+            cols[name] = extra[name]
+    return {"index": task.get("index", 0), "columns": cols, "invalid": first_error,
+            "n_invalid": int((status == -1).sum())}
+
+
+def _blank_like(arr, n):
+    arr = np.asarray(arr)
+    if arr.dtype.kind in "fc":
+        return np.full(n, np.nan, arr.dtype)
+    if arr.dtype.kind in "iub":
+        return np.full(n, np.nan)  # invalid rows become NaN
+    return np.full(n, None, object)
+
+
+def default_numerics(program: str, mod, base) -> dict:
+    """The program's kind of run: its CLI's --method/--dt defaults, else what ``run`` picks."""
+    from .spec import cli_defaults
+
+    d = cli_defaults(program)
+    if "method" in d and "dt" in d:
+        return {"method": d["method"], "dt": float(d["dt"])}
+    run = getattr(mod, "run", None)
+    if run is not None:
+        try:
+            res = run(base)
+            meta = res.meta
+            return {"method": d.get("method", meta.get("method", "rk4")), "dt": float(d.get("dt", meta.get("dt", 0.01)))}
+        except MotionsimError:
+            pass
+    return {"method": d.get("method", "rk4"), "dt": float(d.get("dt", 0.01))}
+
+
+def model_digest(mod) -> str:
+    """Source of the model module and of the driver: a resumed sweep must use the same physics."""
+    import inspect
+
+    from ..core import kernels
+
+    text = inspect.getsource(mod) + kernels.TEMPLATE.read_text()
+    return hashlib.sha1(text.encode()).hexdigest()[:12]
+
+
+def check_finite_step(dt):
+    if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
+        raise InputError("--dt", dt, "a step > 0 s")
