@@ -1,0 +1,291 @@
+"""Sweeps: grid and sample specs, columns against closed forms, chunked writing, interrupt and resume."""
+
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from motionsim.core.errors import InputError
+from motionsim.sweep import SweepInterrupted, plan, read_results, run_sweep
+from motionsim.sweep import engine
+from motionsim.sweep.spec import grid_values, parse_sample
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+# ---------------------------------------------------------------- grids
+
+
+def test_grid_includes_stop_on_the_grid():
+    assert grid_values("0:1:0.25") == [0.0, 0.25, 0.5, 0.75, 1.0]
+    assert grid_values("10:0:-5") == [10.0, 5.0, 0.0]
+    assert grid_values("2:2:1") == [2.0]
+
+
+def test_grid_excludes_stop_off_the_grid():
+    assert grid_values("0:1:0.3") == [0.0, 0.3, 0.6, 0.9]
+    assert grid_values("1:2:0.4") == [1.0, 1.4, 1.8]
+
+
+def test_grid_is_decimal_exact():
+    v = grid_values("0:1:0.1")
+    assert len(v) == 11 and v[3] == 0.3 and v[-1] == 1.0  # not 0.30000000000000004
+
+
+def test_grid_lists_and_errors():
+    assert grid_values("1,2.5,4") == [1.0, 2.5, 4.0]
+    for bad in ("0:1:0", "0:1:-0.1", "0:1", "a:1:0.1", "0:inf:1"):
+        with pytest.raises(InputError):
+            grid_values(bad)
+
+
+def test_grids_are_crossed_first_slowest():
+    pl = plan("reference", params=["k=1:3:1", "c=0,0.5"], chunk_size=100)
+    rows = pl.spec.rows(0, pl.spec.n_runs)
+    assert list(rows["k"]) == [1, 1, 2, 2, 3, 3]
+    assert list(rows["c"]) == [0, 0.5, 0, 0.5, 0, 0.5]
+
+
+def test_names_are_cli_style_and_unknown_names_list_the_accepted():
+    pl = plan("reference", params=["t-end=1:2:1"], chunk_size=10)
+    assert list(pl.spec.grids) == ["t_end"]
+    with pytest.raises(InputError) as exc:
+        plan("reference", params=["mass=1:2:1"])
+    assert "t-end" in str(exc.value) and "x0" in str(exc.value)
+
+
+def test_out_of_range_grid_refused_before_running():
+    with pytest.raises(InputError, match="k = -1"):
+        plan("reference", params=["k=-1:1:1"])
+
+
+# ---------------------------------------------------------------- samples
+
+
+def test_sample_reproducible_with_seed():
+    a = plan("reference", samples=["k=normal(4,0.5)", "c=uniform(0,1)"], n_samples=1000, seed=7)
+    b = plan("reference", samples=["c=uniform(0,1)", "k=normal(4,0.5)"], n_samples=1000, seed=7)
+    c = plan("reference", samples=["k=normal(4,0.5)"], n_samples=1000, seed=8)
+    ra, rb, rc = (p.spec.rows(0, 1000) for p in (a, b, c))
+    np.testing.assert_array_equal(ra["k"], rb["k"])  # order of options does not matter
+    np.testing.assert_array_equal(ra["c"], rb["c"])
+    assert not np.array_equal(ra["k"], rc["k"])
+    # a slice is the same draws as the whole
+    np.testing.assert_array_equal(a.spec.rows(100, 200)["k"], ra["k"][100:200])
+    # the distributions are what they say (5 sigma bounds on the mean with n = 1000)
+    assert abs(ra["k"].mean() - 4) < 5 * 0.5 / math.sqrt(1000)
+    assert 0 <= ra["c"].min() and ra["c"].max() <= 1
+
+
+def test_sample_distributions_parse():
+    _, s = parse_sample("x0=triangular(1,2,4)")
+    d = s.draw(5000, 1)
+    assert d.min() >= 1 and d.max() <= 4 and abs(d.mean() - 7 / 3) < 0.05
+    _, s = parse_sample("x0=choice(1,2,5)")
+    assert set(s.draw(200, 1)) == {1.0, 2.0, 5.0}
+    _, s = parse_sample("x0=lognormal(0,0.25)")
+    assert abs(np.median(s.draw(20001, 3)) - 1.0) < 0.02
+    for bad in ("x0=normal(1)", "x0=gauss(0,1)", "x0=uniform(2,1)", "x0=normal(0,-1)", "x0=triangular(3,1,2)", "x0"):
+        with pytest.raises(InputError):
+            parse_sample(bad)
+
+
+def test_grid_times_samples_common_draws():
+    pl = plan("reference", params=["k=1,2"], samples=["c=uniform(0,1)"], n_samples=4, seed=1)
+    r = pl.spec.rows(0, 8)
+    assert list(r["k"]) == [1, 1, 1, 1, 2, 2, 2, 2]
+    np.testing.assert_array_equal(r["c"][:4], r["c"][4:])
+
+
+# ---------------------------------------------------------------- columns vs closed forms
+
+
+def test_reference_sweep_matches_closed_forms(tmp_path):
+    # undamped oscillator: x = x0 cos(w t), energy constant = k x0^2 / 2
+    T = 3.0
+    pl = plan("reference", params=["k=0.5:4:0.5"], fixed=["x0=1", f"t-end={T}"], chunk_size=3)
+    st = run_sweep(pl, tmp_path / "osc.parquet", progress=False)
+    df = read_results(tmp_path / "osc.parquet")
+    assert st["rows"] == len(df) == 8 and st["n_chunks"] == 3
+    assert list(df.columns[:4]) == ["k", "status", "t_end", "steps"]
+    w = np.sqrt(df["k"])
+    np.testing.assert_allclose(df["x_end"], np.cos(w * T), atol=1e-7)
+    np.testing.assert_allclose(df["v_end"], -w * np.sin(w * T), atol=1e-7)
+    np.testing.assert_allclose(df["max_energy"], 0.5 * df["k"], rtol=1e-9)
+    np.testing.assert_allclose(df["rms_energy"], 0.5 * df["k"], rtol=1e-6)
+    assert (df["status"] == "done").all() and (df["t_end"] == T).all() and (df["steps"] == 300).all()
+    assert df["ground_t_s"].isna().all()
+
+
+def test_reference_free_fall_event_columns(tmp_path):
+    # fall from h with f = -g to the ground at 0: t = sqrt(2h/g), v = -sqrt(2 g h)
+    g = 9.81
+    pl = plan("reference", params=["x0=10:100:30"], fixed=[f"f={-g}", "ground=0", "t_end=20"])
+    run_sweep(pl, tmp_path / "fall.csv", progress=False)
+    df = read_results(tmp_path / "fall.csv")
+    h = df["x0"].to_numpy()
+    np.testing.assert_allclose(df["ground_t_s"], np.sqrt(2 * h / g), rtol=1e-9)
+    np.testing.assert_allclose(df["t_end"], np.sqrt(2 * h / g), rtol=1e-9)
+    np.testing.assert_allclose(df["v_end"], -np.sqrt(2 * g * h), rtol=1e-9)
+    np.testing.assert_allclose(df["x_end"], 0.0, atol=1e-9)
+    assert (df["status"] == "event").all()
+
+
+def test_reference_damping_and_method_option(tmp_path):
+    pl = plan("reference", params=["c=0:2:0.5"], fixed=["v0=1", "t_end=2"], method="dopri5", dt=0.1, rtol=1e-10)
+    run_sweep(pl, tmp_path / "damp.parquet", progress=False)
+    df = read_results(tmp_path / "damp.parquet")
+    np.testing.assert_allclose(df["v_end"], np.exp(-2 * df["c"]), rtol=1e-8)
+    assert pl.spec.method == "dopri5"
+
+
+def test_invalid_draws_are_marked_not_fatal(tmp_path):
+    pl = plan("reference", samples=["k=normal(0.5,1)"], n_samples=50, seed=2, fixed=["x0=1", "t_end=1"])
+    st = run_sweep(pl, tmp_path / "mc.csv", progress=False)
+    df = read_results(tmp_path / "mc.csv")
+    bad = df["k"] < 0
+    assert bad.any() and st["n_invalid"] == bad.sum()
+    assert (df.loc[bad, "status"] == "invalid").all() and df.loc[bad, "x_end"].isna().all()
+    np.testing.assert_allclose(df.loc[~bad, "x_end"], np.cos(np.sqrt(df.loc[~bad, "k"])), atol=1e-7)
+
+
+def test_batch_summary_hook_adds_and_renames(tmp_path, monkeypatch):
+    mod = engine.load_program("reference")
+
+    def batch_summary(out, params_rows):
+        return {"apex_m": np.array([p.x0 for p in params_rows]) * 2, "min_energy": None}
+
+    monkeypatch.setattr(mod, "batch_summary", batch_summary, raising=False)
+    pl = plan("reference", params=["x0=1:3:1"], fixed=["t_end=1"])
+    run_sweep(pl, tmp_path / "h.csv", progress=False)
+    df = read_results(tmp_path / "h.csv")
+    assert list(df["apex_m"]) == [2, 4, 6] and "min_energy" not in df
+
+
+def test_runs_with_different_end_times_are_grouped(tmp_path):
+    pl = plan("reference", params=["t_end=1:3:1"], fixed=["v0=2"])
+    run_sweep(pl, tmp_path / "g.csv", progress=False)
+    df = read_results(tmp_path / "g.csv")
+    np.testing.assert_allclose(df["x_end"], 2 * df["t_end"], rtol=1e-12)
+
+
+# ---------------------------------------------------------------- chunks, interrupt, resume
+
+
+def _count_chunks(monkeypatch):
+    calls = []
+    real = engine.compute_chunk
+
+    def counting(task):
+        calls.append(task["index"])
+        return real(task)
+
+    monkeypatch.setattr(engine, "compute_chunk", counting)
+    return calls
+
+
+def test_interrupt_then_resume_computes_only_missing_chunks(tmp_path, monkeypatch):
+    args = dict(params=["k=1:10:1", "c=0:0.4:0.1"], fixed=["x0=1", "t_end=2"], chunk_size=4)  # 50 runs, 13 chunks
+    out = tmp_path / "r.parquet"
+    calls = _count_chunks(monkeypatch)
+
+    def stop_after_5(i, n_done):
+        if n_done == 5:
+            raise KeyboardInterrupt
+
+    with pytest.raises(SweepInterrupted) as exc:
+        run_sweep(plan(**args, program="reference"), out, progress=False, on_chunk=stop_after_5)
+    assert exc.value.done == 5 and exc.value.total == 13
+    parts = out.with_name(out.name + ".parts")
+    files = sorted(p.name for p in parts.iterdir())
+    assert files == ["chunk-%06d.parquet" % i for i in range(5)] + ["manifest.json"]  # whole chunks only
+    assert not out.exists()
+    assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
+    assert len(calls) == 5
+
+    # without --resume the unfinished sweep is not overwritten
+    with pytest.raises(InputError, match="--resume"):
+        run_sweep(plan(**args, program="reference"), out, progress=False)
+    # another sweep cannot resume these parts
+    with pytest.raises(InputError, match="hash"):
+        run_sweep(plan("reference", params=["k=1:2:1"]), out, progress=False, resume=True)
+
+    calls.clear()
+    st = run_sweep(plan(**args, program="reference"), out, progress=False, resume=True)
+    assert sorted(calls) == list(range(5, 13)) and st["skipped"] == 5 and len(st["computed"]) == 8
+    assert not parts.exists()
+
+    whole = tmp_path / "whole.parquet"
+    run_sweep(plan(**args, program="reference"), whole, progress=False)
+    pd.testing.assert_frame_equal(read_results(out), read_results(whole))
+
+
+def test_resumed_monte_carlo_keeps_its_seed(tmp_path):
+    args = dict(program="reference", samples=["k=uniform(1,2)"], n_samples=20, chunk_size=5, fixed=["x0=1", "t_end=1"])
+    out = tmp_path / "mc.parquet"
+
+    def stop(i, n_done):
+        if n_done == 2:
+            raise KeyboardInterrupt
+
+    with pytest.raises(SweepInterrupted):
+        run_sweep(plan(**args), out, progress=False, on_chunk=stop)  # no --seed: one is chosen and stored
+    st = run_sweep(plan(**args), out, progress=False, resume=True)
+    df = read_results(out)
+    again = plan(**args, seed=st["seed"]).spec.rows(0, 20)
+    np.testing.assert_array_equal(df["k"], again["k"])
+
+
+def test_sigint_subprocess_then_resume(tmp_path):
+    """A real Ctrl-C (SIGINT) to `motionsim sweep`: exit 130, whole chunks only, --resume finishes."""
+    out = tmp_path / "s.csv"
+    parts = tmp_path / "s.csv.parts"
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
+    cmd = [sys.executable, "-m", "motionsim", "sweep", "reference", "--param", "k=1:40:1", "--set", "x0=1",
+           "--set", "t_end=200", "--dt", "0.0002", "--chunk-size", "1", "--out", str(out), "--no-progress"]
+    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and proc.poll() is None:
+        if parts.is_dir() and len([p for p in parts.iterdir() if p.name.startswith("chunk-")]) >= 2:
+            break
+        time.sleep(0.02)
+    assert proc.poll() is None, proc.communicate()
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert "--resume" in err and not out.exists()
+    done = [p for p in parts.iterdir() if p.name.startswith("chunk-")]
+    assert 2 <= len(done) < 40 and not [p for p in parts.iterdir() if p.name.endswith(".tmp")]
+    res = subprocess.run(cmd + ["--resume", "--json"], env=env, capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr
+    import json
+
+    info = json.loads(res.stdout)
+    assert info["skipped"] == len(done) and info["computed"] == 40 - len(done) and info["rows"] == 40
+    df = read_results(out)
+    np.testing.assert_allclose(df["x_end"], np.cos(np.sqrt(df["k"]) * 200), atol=1e-6)
+
+
+# ---------------------------------------------------------------- CLI
+
+
+def test_cli_sweep_and_errors(run_cli, tmp_path):
+    out = tmp_path / "c.csv"
+    rc, text, err = run_cli("sweep", "reference", "--param", "k=1:2:0.5", "--set", "x0=1", "--out", str(out))
+    assert rc == 0, err
+    assert "3 runs" in text and out.exists()
+    rc, _, err = run_cli("sweep", "reference", "--param", "spring=1:2:1", "--out", str(tmp_path / "d.csv"))
+    assert rc == 2 and "spring" in err and "Traceback" not in err
+    rc, _, err = run_cli("sweep", "nosuch", "--param", "k=1:2:1", "--out", str(tmp_path / "d.csv"))
+    assert rc == 2 and "reference" in err
+    rc, _, err = run_cli("sweep", "reference", "--param", "k=1:2:1", "--out", str(tmp_path / "d.txt"))
+    assert rc == 2 and ".parquet" in err
+    rc, _, err = run_cli("sweep", "reference", "--sample", "k=uniform(1,2)", "--out", str(tmp_path / "d.csv"))
+    assert rc == 2 and "--samples" in err
