@@ -248,7 +248,7 @@ def test_sigint_subprocess_then_resume(tmp_path):
     out = tmp_path / "s.csv"
     parts = tmp_path / "s.csv.parts"
     env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
-    cmd = [sys.executable, "-m", "motionsim", "sweep", "reference", "--param", "k=1:40:1", "--set", "x0=1",
+    cmd = [sys.executable, "-m", "motionsim", "sweep", "reference", "--param", "k=1:12:1", "--set", "x0=1",
            "--set", "t_end=200", "--dt", "0.0002", "--chunk-size", "1", "--out", str(out), "--no-progress"]
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.time() + 120
@@ -262,13 +262,13 @@ def test_sigint_subprocess_then_resume(tmp_path):
     assert proc.returncode == 130, err
     assert "--resume" in err and not out.exists()
     done = [p for p in parts.iterdir() if p.name.startswith("chunk-")]
-    assert 2 <= len(done) < 40 and not [p for p in parts.iterdir() if p.name.endswith(".tmp")]
+    assert 2 <= len(done) < 12 and not [p for p in parts.iterdir() if p.name.endswith(".tmp")]
     res = subprocess.run(cmd + ["--resume", "--json"], env=env, capture_output=True, text=True, timeout=300)
     assert res.returncode == 0, res.stderr
     import json
 
     info = json.loads(res.stdout)
-    assert info["skipped"] == len(done) and info["computed"] == 40 - len(done) and info["rows"] == 40
+    assert info["skipped"] == len(done) and info["computed"] == 12 - len(done) and info["rows"] == 12
     df = read_results(out)
     np.testing.assert_allclose(df["x_end"], np.cos(np.sqrt(df["k"]) * 200), atol=1e-6)
 

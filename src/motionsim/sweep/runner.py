@@ -263,6 +263,7 @@ def _run_dask(pl: Plan, todo, save, workers: int, scheduler: str | None, cluster
     futures = []
     try:
         if scheduler:
+            _check_reachable(scheduler)
             try:
                 client = distributed.Client(scheduler, timeout="10s")
             except (OSError, TimeoutError) as exc:
@@ -290,6 +291,20 @@ def _run_dask(pl: Plan, todo, save, workers: int, scheduler: str | None, cluster
                 cluster.close(timeout=10)
         finally:
             cfg.__exit__(None, None, None)
+
+
+def _check_reachable(address: str):
+    """Refuse an address nobody listens on at once (the Dask client would retry for its timeout)."""
+    import socket
+    from urllib.parse import urlsplit
+
+    u = urlsplit(address if "://" in address else "tcp://" + address)
+    if u.scheme not in ("tcp", "tls") or not u.hostname:
+        raise InputError("--scheduler", address, "an address like tcp://HOST:8786")
+    try:
+        socket.create_connection((u.hostname, u.port or 8786), timeout=5).close()
+    except OSError as exc:
+        raise InputError("--scheduler", address, f"the address of a running dask scheduler ({exc})") from None
 
 
 def read_results(path) -> "pd.DataFrame":  # noqa: F821
