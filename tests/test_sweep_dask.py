@@ -20,7 +20,7 @@ ARGS = dict(program="reference", params=["k=1:8:0.5"], samples=["c=uniform(0,0.3
 def cluster():
     with _dask_config():
         cl = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                      dashboard_address=None)
+                                      dashboard_address=":0")
     client = distributed.Client(cl)
     yield cl, client
     client.close()

@@ -20,6 +20,7 @@ ship it to workers.
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import importlib
 import math
@@ -67,9 +68,27 @@ def coerce(params_cls, name: str, value):
     return value
 
 
-def _tab_key(tab) -> str:
+def _tab_key(tab, known: list) -> str:
+    """A key equal for equal tables (most runs share one table: checked first, no hashing)."""
+    for other, key in known:
+        if tab is other or (tab.shape == other.shape and np.array_equal(tab, other)):
+            return key
     a = np.ascontiguousarray(tab, float)
-    return hashlib.sha1(repr(a.shape).encode() + a.tobytes()).hexdigest()
+    key = hashlib.sha1(repr(a.shape).encode() + a.tobytes()).hexdigest()
+    known.insert(0, (tab, key))
+    del known[8:]
+    return key
+
+
+def _coercer(params_cls, name: str):
+    """A converter to the type of the field's default (int fields get ints, numpy scalars become Python)."""
+    f = {f.name: f for f in dataclasses.fields(params_cls)}[name]
+    d = f.default
+    if isinstance(d, bool):
+        return lambda v: v.item() if isinstance(v, np.generic) else v
+    if isinstance(d, int):
+        return lambda v: int(v) if isinstance(v, float) and v.is_integer() else v
+    return lambda v: v.item() if isinstance(v, np.generic) else v
 
 
 def set_threads_for_worker():
@@ -115,17 +134,21 @@ def compute_chunk(task: dict) -> dict:
     packs = [None] * n
     first_error = ""
     groups: dict[tuple, list[int]] = {}
+    conv = [_coercer(model.Params, k) for k in names]
+    cols_py = [rows[k].tolist() for k in names]
+    known_tabs: list[tuple[np.ndarray, str]] = []
     for i in range(n):
-        vals = {k: coerce(model.Params, k, rows[k][i]) for k in names}
+        vals = {k: c(col[i]) for k, c, col in zip(names, conv, cols_py)}
         try:
-            prm = base.replace(**vals) if vals else base
+            # names were resolved by the plan: dataclasses.replace (validation runs in __post_init__)
+            prm = dataclasses.replace(base, **vals) if vals else base
             pk = model.pack(prm)
         except MotionsimError as exc:
             first_error = first_error or str(exc)
             continue
         params_rows[i] = prm
         packs[i] = pk
-        key = (_tab_key(pk.tab), float(pk.t0), float(pk.t1), np.asarray(pk.p).size)
+        key = (_tab_key(pk.tab, known_tabs), float(pk.t0), float(pk.t1), np.asarray(pk.p).size)
         groups.setdefault(key, []).append(i)
 
     ev_names = [e.name for e in model.events]

@@ -270,7 +270,7 @@ def _run_dask(pl: Plan, todo, save, workers: int, scheduler: str | None, cluster
                 raise InputError("--scheduler", scheduler, f"the address of a running dask scheduler ({exc})") from None
         else:
             kw = dict(n_workers=int(workers), threads_per_worker=1, processes=True, host="127.0.0.1",
-                      dashboard_address=None)
+                      dashboard_address=":0")
             kw.update(cluster_kwargs)
             cluster = distributed.LocalCluster(**kw)
             client = distributed.Client(cluster)
