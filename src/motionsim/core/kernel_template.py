@@ -367,6 +367,16 @@ def outputs_at(t, y, p, tab, o):
 
 
 @njit(cache=True)
+def outputs_all(ts, ys, p, tab, out):
+    """OUTPUTS at every stored step (out[i, :] for ts[i], ys[i]): one compiled loop, not one call per step."""
+    o = np.empty(max(N_OUT, 1))  # noqa: F821
+    for i in range(ts.size):
+        OUTPUTS(ts[i], ys[i], p, tab, o)  # noqa: F821
+        for j in range(N_OUT):  # noqa: F821
+            out[i, j] = o[j]
+
+
+@njit(cache=True)
 def deriv_at(t, y, p, tab, dy):
     _f(t, y, p, tab, dy)
 

@@ -95,11 +95,8 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     columns = {nm: ys[:, j].copy() for j, nm in enumerate(names)}
     units = {v.name: v.unit for v in model.state_vars}
     if outputs and model.outputs:
-        o = np.empty(len(model.outputs))
         out = np.empty((n_st, len(model.outputs)))
-        for i in range(n_st):
-            kern.outputs_at(ts[i], ys[i], pk.p, pk.tab, o)
-            out[i] = o
+        kern.outputs_all(ts, np.ascontiguousarray(ys), pk.p, pk.tab, out)
         for j, v in enumerate(model.outputs):
             columns[v.name] = out[:, j]
             units[v.name] = v.unit
