@@ -1,0 +1,100 @@
+"""Benchmark 1: batch throughput of motionsim's compiled batch vs hand-written C loops.
+
+For each model: N runs (default 1e5) of the model's own method and step, timed side by side in
+one process tree:
+  * motionsim: ``core.batch.run_batch`` (numba, prange over runs, all threads);
+  * C -O3 (BENCHMARK-ONLY, benchmarks/c/scalar.c + c/models/<model>.h): one run per OpenMP
+    iteration, the same integrator, event location and output statistics, same thread count;
+  * SIMD C (BENCHMARK-ONLY, benchmarks/c/simd.c): gcc -O3 -march=native -ffast-math, runs blocked
+    8 at a time so the arithmetic and sin/cos vectorise: the next target.
+Final states are compared (the C loop must be the same model and integrator).
+
+    PYTHONPATH=src python3 benchmarks/bench_batch.py [--runs 100000] [models...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from _harness import (C_DIR, METHOD_CODES, agreement, best_of, build_c, contention_note, fmt, have_gcc, load,
+                      numerics, perturbed_batch, run_c, table)
+
+DEFAULT_MODELS = ["suspension", "rocket", "boat"]
+
+
+def bench_model(name, runs, reps):
+    import numba
+
+    from motionsim.core.batch import run_batch
+
+    mod = load(name)
+    num = numerics(name, mod)
+    method, dt = num["method"], num["dt"]
+    note = ""
+    if method not in METHOD_CODES:
+        note = f"(program default {method} is adaptive: rk4 at dt {dt:g} used for all)"
+        method = "rk4"
+    P, Y0, pk = perturbed_batch(mod, runs)
+    threads = numba.get_num_threads()
+    run_batch(mod.MODEL, P[:64], Y0[:64], pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0)  # compile / load
+    t_nb, out = best_of(lambda: run_batch(mod.MODEL, P, Y0, pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0), reps)
+    steps = int(out["steps"].sum())
+    row = {"model": name, "method": method, "dt": dt, "runs": runs, "steps/run": steps / runs,
+           "nb_runs_s": runs / t_nb, "nb_steps_s": steps / t_nb, "threads": threads, "note": note}
+    if have_gcc() and (C_DIR / "models" / f"{name}.h").exists():
+        exe = build_c(name, "scalar", method, P.shape[1])
+        t_c, st_c, oc = run_c(exe, P, Y0, pk.tab, pk.t0, pk.t1, dt, method, threads, reps)
+        row.update(c_runs_s=runs / t_c, c_steps_s=st_c / t_c, ratio_c=t_c / t_nb,
+                   agree_c=agreement(oc["y_end"], out["y_end"]), same_steps=bool(np.array_equal(oc["steps"], out["steps"])))
+        exe = build_c(name, "simd", method, P.shape[1])
+        t_s, st_s, os_ = run_c(exe, P, Y0, pk.tab, pk.t0, pk.t1, dt, method, threads, reps)
+        row.update(simd_runs_s=runs / t_s, ratio_simd=t_nb / t_s, agree_simd=agreement(os_["y_end"], out["y_end"]))
+    else:
+        row["note"] += " (no gcc or no C header: C columns skipped)"
+    return row
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("models", nargs="*")
+    ap.add_argument("--runs", type=int, default=100_000)
+    ap.add_argument("--reps", type=int, default=1, help="repetitions (best taken)")
+    a = ap.parse_args(argv)
+    from motionsim.sweep.engine import load_program  # noqa: F401
+
+    names = a.models or DEFAULT_MODELS
+    avail = []
+    for n in names:
+        try:
+            load(n)
+            avail.append(n)
+        except Exception as exc:  # a model not merged yet
+            print(f"{n}: skipped ({exc})")
+    if not avail:
+        avail = ["reference"]
+        print("none of the models is in this tree yet: benchmarking the reference model")
+    print(f"# batch throughput, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; {contention_note()}")
+    rows = [bench_model(n, a.runs, a.reps) for n in avail]
+    table([[r["model"], r["method"], fmt(r["dt"]), fmt(r["runs"]), fmt(r["steps/run"], 4), fmt(r["nb_runs_s"]),
+            fmt(r["nb_steps_s"]), fmt(r.get("c_runs_s")), fmt(r.get("c_steps_s")), fmt(r.get("ratio_c")),
+            fmt(r.get("simd_runs_s")), fmt(r.get("ratio_simd")), fmt(r.get("agree_c"), 2), fmt(r.get("agree_simd"), 2)]
+           for r in rows],
+          ["model", "method", "dt", "runs", "steps/run", "numba runs/s", "numba steps/s", "C-O3 runs/s", "C steps/s",
+           "numba/C-O3", "SIMD-C runs/s", "SIMD/numba", "|dy| C", "|dy| SIMD"])
+    th = rows[0]["threads"]
+    print(f"threads: {th} (numba) = {th} (OpenMP).  numba/C-O3 = C time / numba time (>= 1.0: numba at least as fast);"
+          " SIMD/numba = the gap to the blocked SIMD C loop (the next target).  |dy| = largest final-state difference"
+          " relative to 1+|y| (same model and integrator: rounding only, or -ffast-math for SIMD).")
+    for r in rows:
+        if r["note"].strip():
+            print(f"{r['model']}: {r['note'].strip()}")
+        if "same_steps" in r and not r["same_steps"]:
+            print(f"{r['model']}: step counts differ between C and numba (event located in a different step)")
+    return rows
+
+
+if __name__ == "__main__":
+    main()
