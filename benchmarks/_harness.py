@@ -28,6 +28,16 @@ BUILD = Path(os.environ.get("MOTIONSIM_BENCH_BUILD", "/tmp/motionsim-bench-build
 METHOD_CODES = {"euler": 0, "semi-implicit-euler": 1, "heun": 2, "seed-pc2": 3, "rk4": 4, "seed-abm4": 5,
                 "seed-abm4-rk4start": 6}
 SKIP_FIELDS = {"t_end", "t1", "dt", "t0", "duration"}
+#: parameters set for the benchmarks where a model's defaults make a trivial run
+FIXED = {"reference": {"k": 4.0, "x0": 1.0, "c": 0.1}}
+
+
+def base_of(name, mod):
+    return mod.MODEL.Params().replace(**FIXED.get(name, {}))
+
+
+def fixed_options(name):
+    return [f"{k.replace('_', '-')}={v!r}" for k, v in FIXED.get(name, {}).items()]
 
 
 def load(name):
@@ -38,24 +48,24 @@ def load(name):
 
 def numerics(name, mod):
     """The program's own method and step (its CLI defaults, else what run() picks)."""
-    from motionsim.sweep.engine import base_params, default_numerics
+    from motionsim.sweep.engine import default_numerics
 
-    return default_numerics(name, mod, base_params(mod, {}))
+    return default_numerics(name, mod, base_of(name, mod))
 
 
-def perturbed_batch(mod, n, seed=1, distinct=2000, spread=0.05):
+def perturbed_batch(mod, n, seed=1, distinct=2000, spread=0.05, base=None):
     """P, Y0 rows for n runs: base parameters with numeric fields moved by up to +-spread.
 
     Only runs sharing the base run's table and end time are kept (run_batch takes one of each);
     ``distinct`` different parameter sets are tiled up to n.
     """
     model = mod.MODEL
-    base = model.Params()
+    base = base if base is not None else base_of(mod.__name__.rsplit(".", 1)[-1], mod)
     pk0 = model.pack(base)
     rng = np.random.default_rng(seed)
     fields = []
     for f in dataclasses.fields(base):
-        d = f.default
+        d = getattr(base, f.name)
         if f.name in SKIP_FIELDS or f.name.startswith("t_") or not f.metadata or f.metadata.get("choices"):
             continue
         if isinstance(d, float) and not isinstance(d, bool) and d != 0.0 and np.isfinite(d):
@@ -193,3 +203,38 @@ def fmt(x, d=3):
     if abs(x) >= 1e4:
         return f"{x:,.0f}"
     return f"{x:.{d}g}"
+
+
+def sample_options(mod, k=3, spread=0.05, prefer=()):
+    """``--sample`` strings for a Monte Carlo: preferred fields, else the first k perturbable numeric fields."""
+    base = base_of(mod.__name__.rsplit(".", 1)[-1], mod)
+    out = []
+    names = list(prefer)
+    for f in dataclasses.fields(base):
+        d = getattr(base, f.name)
+        if len(names) >= k:
+            break
+        if f.name in names or f.name in SKIP_FIELDS or f.name.startswith("t_") or not f.metadata or f.metadata.get("choices"):
+            continue
+        if isinstance(d, float) and d != 0.0 and np.isfinite(d):
+            names.append(f.name)
+    for name in names[:k]:
+        f = {f.name: f for f in dataclasses.fields(base)}[name]
+        d = getattr(base, name)
+        lo_, hi_ = sorted((d * (1 - spread), d * (1 + spread))) if d else (-spread, spread)
+        if f.metadata.get("lo") is not None:
+            lo_ = max(lo_, f.metadata["lo"])
+        if f.metadata.get("hi") is not None:
+            hi_ = min(hi_, f.metadata["hi"])
+        out.append(f"{name.replace('_', '-')}=uniform({lo_!r},{hi_!r})")
+    return out
+
+
+def first_model(names):
+    for n in names:
+        try:
+            load(n)
+            return n
+        except Exception:
+            continue
+    return "reference"

@@ -16,7 +16,7 @@ import time
 
 import numpy as np
 
-from _harness import best_of, contention_note, fmt, load, numerics, table
+from _harness import base_of, best_of, contention_note, fmt, load, numerics, table
 
 DEFAULT_MODELS = ["suspension", "rocket", "boat", "lander", "jump"]
 
@@ -60,7 +60,7 @@ def bench_model(name):
 
     mod = load(name)
     model = mod.MODEL
-    params = model.Params()
+    params = base_of(name, mod)
     num = numerics(name, mod)
     method, dt = num["method"], num["dt"]
     f, evs, pk = ivp_problem(mod, params)
