@@ -20,7 +20,7 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-sys.path.insert(0, str(ROOT / "src"))
+sys.path.insert(0, os.environ.get("MOTIONSIM_SRC", str(ROOT / "src")))
 os.environ.setdefault("MOTIONSIM_CACHE", "/tmp/mscache-bench")
 
 C_DIR = HERE / "c"

@@ -36,7 +36,8 @@ def main(argv=None):
     samples = sample_options(mod, prefer=PREFER.get(prog, ()))
     out = Path(a.out or tempfile.mkdtemp(prefix="msmc-")) / "mc.parquet" if not a.out else Path(a.out)
     cmd = [sys.executable, "-m", "motionsim", "sweep", prog, *sum((["--sample", s] for s in samples), []),
-           *sum((["--set", s] for s in fixed_options(prog)), []), "--samples", str(a.runs), "--seed", "1", "--out", str(out), "--no-progress", "--json"]
+           *sum((["--set", s] for s in fixed_options(prog)), []), "--samples", str(a.runs), "--seed", "1",
+           "--out", str(out), "--no-progress", "--json"]
     if a.workers:
         cmd += ["--workers", str(a.workers)]
     env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))

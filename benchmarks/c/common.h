@@ -14,6 +14,20 @@ typedef struct { const double *d; int nr, nc; } Tab;
 
 #define TAB(T, r, c) ((T)->d[(r) * (T)->nc + (c)])
 
+/* index of the last row with x0 <= x (numpy searchsorted(side="right") - 1), for x0[0] < x < x0[n-1].
+ * The SIMD build counts instead of bisecting: a fixed trip count, no data-dependent loop across lanes. */
+static inline int seg(const Tab *T, double x) {
+#ifdef MS_SIMD
+    int c = 0;
+    for (int r = 1; r < T->nr; r++) c += TAB(T, r, 0) <= x;
+    return c;
+#else
+    int lo = 0, hi = T->nr;
+    while (lo < hi) { int mid = (lo + hi) >> 1; if (TAB(T, mid, 0) <= x) lo = mid + 1; else hi = mid; }
+    return lo - 1;
+#endif
+}
+
 /* core/tables.py lookup: linear interpolation of column col at x; hold or extrapolate past the ends */
 static inline double lookup(const Tab *T, int col, double x, int extrapolate) {
     int n = T->nr, i;
@@ -23,10 +37,8 @@ static inline double lookup(const Tab *T, int col, double x, int extrapolate) {
     } else if (x >= TAB(T, n - 1, 0)) {
         if (!extrapolate) return TAB(T, n - 1, col);
         i = n - 2;
-    } else {  /* searchsorted(side="right") - 1 */
-        int lo = 0, hi = n;
-        while (lo < hi) { int mid = (lo + hi) >> 1; if (TAB(T, mid, 0) <= x) lo = mid + 1; else hi = mid; }
-        i = lo - 1;
+    } else {
+        i = seg(T, x);
     }
     double x0 = TAB(T, i, 0), x1 = TAB(T, i + 1, 0);
     return TAB(T, i, col) + (TAB(T, i + 1, col) - TAB(T, i, col)) * (x - x0) / (x1 - x0);
@@ -35,9 +47,7 @@ static inline double lookup(const Tab *T, int col, double x, int extrapolate) {
 static inline double slope(const Tab *T, int col, double x) {
     int n = T->nr;
     if (x < TAB(T, 0, 0) || x >= TAB(T, n - 1, 0)) return 0.0;
-    int lo = 0, hi = n;
-    while (lo < hi) { int mid = (lo + hi) >> 1; if (TAB(T, mid, 0) <= x) lo = mid + 1; else hi = mid; }
-    int i = lo - 1;
+    int i = seg(T, x);
     return (TAB(T, i + 1, col) - TAB(T, i, col)) / (TAB(T, i + 1, 0) - TAB(T, i, 0));
 }
 #endif

@@ -5,6 +5,7 @@
  * Same physics header and step functions as scalar.c. */
 #include <omp.h>
 #include <string.h>
+#define MS_SIMD 1
 #include "common.h"
 #include "steppers.h"
 #include "io.h"

@@ -12,7 +12,9 @@
 enum { M_EULER = 0, M_SIE = 1, M_HEUN = 2, M_PC2 = 3, M_RK4 = 4, M_ABM4 = 5, M_ABM4RK = 6 };
 
 static inline void fullf(double t, const double *y, const double *p, const Tab *T, double *dy) {
-    deriv(t, y, p, T, dy + N_POS);
+    double a[N_VEL];  /* not deriv(..., dy + N_POS): gcc's omp simd lowering mishandles that offset */
+    deriv(t, y, p, T, a);
+    for (int i = 0; i < N_VEL; i++) dy[N_POS + i] = a[i];
     for (int i = 0; i < N_POS; i++) dy[i] = y[N_POS + i];
 }
 
