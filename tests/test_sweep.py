@@ -61,6 +61,28 @@ def test_names_are_cli_style_and_unknown_names_list_the_accepted():
     assert "t-end" in str(exc.value) and "x0" in str(exc.value)
 
 
+def test_names_without_unit_suffix_and_cli_flags():
+    from motionsim.sweep.spec import resolve_name
+
+    import dataclasses
+
+    from motionsim.core.params import Params, param
+
+    @dataclasses.dataclass(frozen=True)
+    class DemoParams(Params):
+        angle_deg: float = param(90.0, "deg")
+        dry_mass_kg: float = param(1.0, "kg")
+        wind_mps: float = param(0.0, "m/s")
+        wind_gust_mps: float = param(0.0, "m/s")
+
+    assert resolve_name("angle", DemoParams) == "angle_deg"
+    assert resolve_name("dry-mass", DemoParams) == "dry_mass_kg"
+    assert resolve_name("wind-mps", DemoParams) == "wind_mps"
+    assert resolve_name("launch", DemoParams, {"launch": "angle_deg"}) == "angle_deg"
+    with pytest.raises(InputError):
+        resolve_name("wind", DemoParams)  # ambiguous: wind_mps, wind_gust_mps
+
+
 def test_out_of_range_grid_refused_before_running():
     with pytest.raises(InputError, match="k = -1"):
         plan("reference", params=["k=-1:1:1"])

@@ -83,6 +83,10 @@ def cmd_sweep(args) -> int:
     else:
         seed = f", seed {st['seed']}" if st["seed"] is not None else ""
         print(f"{st['rows']} runs ({len(st['computed'])} chunks computed, {st['skipped']} resumed) in "
-              f"{st['wall_s']:.2f} s, {st['runs_per_s']:,.0f} runs/s ({st['method']}, dt {st['dt_s']:g} s{seed}) "
+              f"{st['wall_s']:.2f} s, {_rate(st['runs_per_s'])} runs/s ({st['method']}, dt {st['dt_s']:g} s{seed}) "
               f"-> {st['out']}")
     return 0
+
+
+def _rate(r: float) -> str:
+    return f"{r:,.0f}" if r >= 100 else f"{r:.3g}"

@@ -185,12 +185,20 @@ def cli_aliases(program: str) -> dict[str, str]:
         mod.register(sub, "")
     except Exception:  # a CLI module that cannot register here: no aliases
         return {}
+    # a CLI module may map its flags' destinations to fields: FIELDS = {dest: field or (field, ...)}
+    mapping = {}
+    for dest, v in (getattr(mod, "FIELDS", None) or {}).items():
+        field_ = v[0] if isinstance(v, (tuple, list)) else v
+        if isinstance(field_, str):
+            mapping[dest] = field_
     out = {}
     for sp in sub.choices.values():
         for act in sp._actions:
             for opt in act.option_strings:
                 if opt.startswith("--"):
-                    out[opt[2:]] = act.dest
+                    out[opt[2:]] = mapping.get(act.dest, act.dest)
+    for dest, field_ in mapping.items():
+        out.setdefault(dest.replace("_", "-"), field_)
     return out
 
 
@@ -227,6 +235,10 @@ def resolve_name(name: str, params_cls, aliases: dict[str, str] | None = None) -
         dest = aliases.get(name.strip())
         if dest in fields:
             return dest
+    # a name without its unit suffix: angle -> angle_deg, dry-mass -> dry_mass_kg (when unique)
+    pref = [f for f in fields if f.startswith(cand + "_")]
+    if len(pref) == 1:
+        return pref[0]
     accepted = sorted({f.replace("_", "-") for f in fields}
                       | {a for a, d in (aliases or {}).items() if d in fields})
     raise InputError("parameter", name, "one of " + ", ".join(accepted))
