@@ -106,7 +106,7 @@ def have_gcc() -> bool:
     return shutil.which("gcc") is not None
 
 
-def build_c(model_name: str, kind: str, method: str, n_p: int) -> Path:
+def build_c(model_name: str, kind: str, method: str, n_p: int, tab_rows: int | None = None) -> Path:
     """Compile benchmarks/c/<kind>.c for models/<model_name>.h (cached by source hash)."""
     header = C_DIR / "models" / f"{model_name}.h"
     srcs = [C_DIR / f"{kind}.c", C_DIR / "steppers.h", C_DIR / "common.h", C_DIR / "io.h", header]
@@ -114,6 +114,8 @@ def build_c(model_name: str, kind: str, method: str, n_p: int) -> Path:
         flags = ["-O3", "-fopenmp"]
     else:
         flags = ["-O3", "-march=native", "-ffast-math", "-fopenmp", f"-DMETHOD={METHOD_CODES[method]}", f"-DNP={max(n_p, 1)}"]
+        if tab_rows:
+            flags.append(f"-DTAB_ROWS={tab_rows}")
     digest = hashlib.sha1(b"".join(p.read_bytes() for p in srcs) + " ".join(flags).encode()).hexdigest()[:12]
     exe = BUILD / f"{model_name}_{kind}_{digest}"
     if not exe.exists():

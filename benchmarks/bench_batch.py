@@ -49,7 +49,7 @@ def bench_model(name, runs, reps):
         t_c, st_c, oc = run_c(exe, P, Y0, pk.tab, pk.t0, pk.t1, dt, method, threads, reps)
         row.update(c_runs_s=runs / t_c, c_steps_s=st_c / t_c, ratio_c=t_c / t_nb,
                    agree_c=agreement(oc["y_end"], out["y_end"]), same_steps=bool(np.array_equal(oc["steps"], out["steps"])))
-        exe = build_c(name, "simd", method, P.shape[1])
+        exe = build_c(name, "simd", method, P.shape[1], pk.tab.shape[0] if pk.tab.shape[0] <= 64 else None)
         t_s, st_s, os_ = run_c(exe, P, Y0, pk.tab, pk.t0, pk.t1, dt, method, threads, reps)
         row.update(simd_runs_s=runs / t_s, ratio_simd=t_nb / t_s, agree_simd=agreement(os_["y_end"], out["y_end"]))
     else:
@@ -87,10 +87,13 @@ def main(argv=None):
     th = rows[0]["threads"]
     print(f"threads: {th} (numba) = {th} (OpenMP).  numba/C-O3 = C time / numba time (>= 1.0: numba at least as fast);"
           " SIMD/numba = the gap to the blocked SIMD C loop (the next target).  |dy| = largest final-state difference"
-          " relative to 1+|y| (same model and integrator: rounding only, or -ffast-math for SIMD).")
+          " relative to 1+|y| (same model and integrator: rounding only, or -ffast-math for SIMD).  gcc vectorises the"
+          " blocked loop only partly (inner loops with run-time trip counts: table search, bottles, wave components).")
     for r in rows:
         if r["note"].strip():
             print(f"{r['model']}: {r['note'].strip()}")
+        if r.get("agree_simd") is not None and not r["agree_simd"] < 1e-6:
+            print(f"{r['model']}: the SIMD loop's results differ from motionsim's ({r['agree_simd']:.3g}): its speed does not count")
         if "same_steps" in r and not r["same_steps"]:
             print(f"{r['model']}: step counts differ between C and numba (event located in a different step)")
     return rows

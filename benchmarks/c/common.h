@@ -17,7 +17,11 @@ typedef struct { const double *d; int nr, nc; } Tab;
 /* index of the last row with x0 <= x (numpy searchsorted(side="right") - 1), for x0[0] < x < x0[n-1].
  * The SIMD build counts instead of bisecting: a fixed trip count, no data-dependent loop across lanes. */
 static inline int seg(const Tab *T, double x) {
-#ifdef MS_SIMD
+#if defined(MS_SIMD) && defined(TAB_ROWS)
+    int c = 0;  /* TAB_ROWS: the table's row count, fixed at compile time so the loop unrolls */
+    for (int r = 1; r < TAB_ROWS; r++) c += TAB(T, r, 0) <= x;
+    return c;
+#elif defined(MS_SIMD)
     int c = 0;
     for (int r = 1; r < T->nr; r++) c += TAB(T, r, 0) <= x;
     return c;

@@ -47,7 +47,7 @@ static void run_block(const Input *in, const Tab *T, int64_t r0, int nb, int64_t
     const int np = (int)in->n_p;
     for (int l = 0; l < B; l++) {
         int64_t r = r0 + (l < nb ? l : nb - 1);
-        for (int k = 0; k < np; k++) P[k][l] = in->P[r * np + k];
+        for (int k = 0; k < NP; k++) P[k][l] = k < np ? in->P[r * np + k] : 0.0;
         for (int j = 0; j < N; j++) Y[j][l] = in->Y0[r * N + j];
         done[l] = 0; st[l] = 0; ns[l] = 0;
     }
@@ -55,7 +55,7 @@ static void run_block(const Input *in, const Tab *T, int64_t r0, int nb, int64_t
     #pragma omp simd
     for (int l = 0; l < B; l++) {
         double y[N], f[N], p[NP], g[N_EV_ALLOC], o[N_OUT_ALLOC];
-        for (int k = 0; k < np; k++) p[k] = P[k][l];
+        _Pragma("GCC unroll 64") for (int k = 0; k < NP; k++) p[k] = P[k][l];
         for (int j = 0; j < N; j++) y[j] = Y[j][l];
         fullf(t, y, p, T, f); events(t, y, p, T, g); outputs(t, y, p, T, o);
         for (int j = 0; j < N; j++) { F0[j][l] = f[j]; for (int r = 0; r < 4; r++) H[r][j][l] = f[j]; }
@@ -71,7 +71,7 @@ static void run_block(const Input *in, const Tab *T, int64_t r0, int nb, int64_t
         #pragma omp simd
         for (int l = 0; l < B; l++) {
             double y[N], f0[N], y1[N], f1[N], p[NP], hist[4 * N], g[N_EV_ALLOC], o[N_OUT_ALLOC];
-            for (int k = 0; k < np; k++) p[k] = P[k][l];
+            _Pragma("GCC unroll 64") for (int k = 0; k < NP; k++) p[k] = P[k][l];
             for (int j = 0; j < N; j++) { y[j] = Y[j][l]; f0[j] = F0[j][l]; }
 #if METHOD == M_ABM4 || METHOD == M_ABM4RK
             for (int r = 0; r < 4; r++) for (int j = 0; j < N; j++) hist[r * N + j] = H[r][j][l];
@@ -95,7 +95,7 @@ static void run_block(const Input *in, const Tab *T, int64_t r0, int nb, int64_t
             for (int k = 0; k < N_EV; k++) {
                 if (crossed(G0[k][l], G1[k][l], EV_DIR[k])) {
                     double y[N], f0[N], y1[N], f1[N], p[NP];
-                    for (int kk = 0; kk < np; kk++) p[kk] = P[kk][l];
+                    for (int kk = 0; kk < NP; kk++) p[kk] = P[kk][l];
                     for (int j = 0; j < N; j++) { y[j] = Y[j][l]; f0[j] = F0[j][l]; y1[j] = Y1[j][l]; f1[j] = F1[j][l]; }
                     double te = locate(k, t, y, f0, G0[k][l], tn, y1, f1, G1[k][l], p, T);
                     if (EV_TERM[k] && te <= te_l) { te_l = te; stop = 1; }
@@ -103,7 +103,7 @@ static void run_block(const Input *in, const Tab *T, int64_t r0, int nb, int64_t
             }
             if (stop) {
                 double y[N], f0[N], y1[N], f1[N], yt[N], p[NP], o[N_OUT_ALLOC];
-                for (int kk = 0; kk < np; kk++) p[kk] = P[kk][l];
+                for (int kk = 0; kk < NP; kk++) p[kk] = P[kk][l];
                 for (int j = 0; j < N; j++) { y[j] = Y[j][l]; f0[j] = F0[j][l]; y1[j] = Y1[j][l]; f1[j] = F1[j][l]; }
                 hermite(t, y, f0, tn, y1, f1, te_l, yt);
                 fullf(te_l, yt, p, T, f1);

@@ -9,7 +9,14 @@
 #define N_OUT_ALLOC (N_OUT > 0 ? N_OUT : 1)
 #endif
 
-enum { M_EULER = 0, M_SIE = 1, M_HEUN = 2, M_PC2 = 3, M_RK4 = 4, M_ABM4 = 5, M_ABM4RK = 6 };
+/* macros, not an enum: simd.c selects the method with #if (the preprocessor does not see enums) */
+#define M_EULER 0
+#define M_SIE 1
+#define M_HEUN 2
+#define M_PC2 3
+#define M_RK4 4
+#define M_ABM4 5
+#define M_ABM4RK 6
 
 static inline void fullf(double t, const double *y, const double *p, const Tab *T, double *dy) {
     double a[N_VEL];  /* not deriv(..., dy + N_POS): gcc's omp simd lowering mishandles that offset */
