@@ -21,7 +21,9 @@ from pathlib import Path
 
 from _harness import ROOT, contention_note, first_model, fixed_options, load, sample_options
 
-PREFER = {"rocket": ()}
+#: the Monte Carlo drawn for each program (others: +-5 % on a few numeric parameters)
+SAMPLES = {"rocket": ["wind=uniform(0,10)", "angle=triangular(85,90,95)", "thrust-scale=normal(1,0.05)",
+                      "dry-mass=uniform(0.030,0.037)"]}
 
 
 def main(argv=None):
@@ -33,7 +35,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     prog = a.program or first_model(["rocket"])
     mod = load(prog)
-    samples = sample_options(mod, prefer=PREFER.get(prog, ()))
+    samples = SAMPLES.get(prog) or sample_options(mod)
     out = Path(a.out or tempfile.mkdtemp(prefix="msmc-")) / "mc.parquet" if not a.out else Path(a.out)
     cmd = [sys.executable, "-m", "motionsim", "sweep", prog, *sum((["--sample", s] for s in samples), []),
            *sum((["--set", s] for s in fixed_options(prog)), []), "--samples", str(a.runs), "--seed", "1",
