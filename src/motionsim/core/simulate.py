@@ -30,11 +30,18 @@ def method_arrays(method):
     return A, b, c, berr
 
 
+#: most fixed steps one run may take (each is stored: 20 million steps of 8 states is 1.3 GB)
+MAX_STEPS = 20_000_000
+
+
 def check_step(dt, t0, t1):
     if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
         raise InputError("dt", dt, "a step > 0 s")
     if t1 is not None and dt > (t1 - t0):
         raise InputError("dt", dt, f"a step no longer than the run ({t1 - t0:g} s)")
+    if t1 is not None and (t1 - t0) / dt > MAX_STEPS:
+        raise InputError("dt", dt, f"a step of at least {(t1 - t0) / MAX_STEPS:.3g} s "
+                         f"(at most {MAX_STEPS:,} steps in a {t1 - t0:g} s run)")
 
 
 def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol=1e-12,
