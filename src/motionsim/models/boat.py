@@ -404,7 +404,7 @@ class BoatParams(Params):
     height_m: float = param(0.2, "m", lo=0, help="wave height, crest to trough (0: calm water)")
     length_m: float | None = param(None, "m", lo=0, lo_open=True,
                                    help="wave length (default: from period and depth by the dispersion relation)")
-    period_s: float = param(2.0, "s", lo=0, lo_open=True, help="wave period")
+    period_s: float = param(2.0, "s", lo=0, lo_open=True, hi=1000, help="wave period")
     depth_m: float | None = param(None, "m", lo=0, lo_open=True, help="water depth (default: deep water)")
     heading_deg: float = param(0.0, "deg", lo=-180, hi=180,
                                help="wave direction: 0 along x (beam seas for roll), 90 along the hull (head seas for pitch)")
@@ -414,7 +414,7 @@ class BoatParams(Params):
     spectrum: str = param("none", "", choices=("none", "pm", "jonswap"),
                           help="irregular sea: none (regular wave), pm (Pierson-Moskowitz) or jonswap")
     hs_m: float | None = param(None, "m", lo=0, lo_open=True, help="significant wave height (default: the wave height)")
-    tp_s: float | None = param(None, "s", lo=0, lo_open=True, help="peak period (default: the wave period)")
+    tp_s: float | None = param(None, "s", lo=0, lo_open=True, hi=1000, help="peak period (default: the wave period)")
     gamma: float = param(3.3, "", lo=1, hi=10, help="JONSWAP peak enhancement")
     components: int = param(64, "", lo=4, hi=2000, help="sine components of the irregular sea")
     seed: int = param(1, "", lo=0, help="random seed of the irregular sea")
