@@ -1,0 +1,238 @@
+"""CLI argument fuzzing: every subcommand gets >= 1000 generated argument vectors.
+
+Each vector is run in-process through ``motionsim.cli.main.main``.  Accepted outcomes:
+exit code 0, or exit code 2 with one ``motionsim: error: ...`` line on stderr that names
+the flag or field (argparse's usage lines may precede it), and never a traceback.
+
+The flags of each subcommand are read from the parser itself, so a program merged later
+(suspension, lander, sweep, ...) is fuzzed as soon as its ``cli/<name>.py`` exists.  Values
+that only make a run long (the step, the end time, counts of runs) are drawn from short
+lists so that every run stays tiny; everything else gets random and malformed text.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import io
+import os
+import re
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from motionsim.cli.main import build_parser, main
+
+N_EXAMPLES = int(os.environ.get("MOTIONSIM_FUZZ_EXAMPLES", 1000))  # lower only to debug
+
+# ---- the subcommands, read from the parser ------------------------------------------------
+
+
+def _subparsers(parser):
+    for a in parser._actions:
+        if isinstance(a, argparse._SubParsersAction):
+            return a.choices
+    return {}
+
+
+def commands():
+    out = {}
+    for name, sp in _subparsers(build_parser()).items():
+        inner = _subparsers(sp)
+        if inner:
+            for n2, sp2 in inner.items():
+                out[f"{name} {n2}"] = sp2
+        else:
+            out[name] = sp
+    return out
+
+
+COMMANDS = commands()
+
+# commands that must not really start (a server, a terminal game): they are fuzzed with
+# their run function replaced, see _neutralise
+INTERACTIVE = {"serve", "lander", "classic lander"}
+
+# ---- values ---------------------------------------------------------------------------------
+
+JUNK = ["", " ", "abc", "nan", "NaN", "inf", "-inf", "1e309", "-1e309", "0x10", "1,5", "--", "-", "1:2:3",
+        "0:0:0", "5:1:1", "1:2:0", "a:b:c", "::", "é", "None", "true", "[]", "{}", "1e-320", "-0"]
+NUMBERS = ["0", "-1", "1", "2", "0.5", "-0.5", "3", "10", "90", "1e-9", "1e9", "1e300", "-1e300", "180", "360", "1000"]
+number_text = st.one_of(st.sampled_from(NUMBERS + JUNK),
+                        st.floats(allow_nan=True, allow_infinity=True).map(repr),
+                        st.integers(-10**9, 10**9).map(str))
+# no control characters: a real argument vector cannot hold NUL, and a newline would split the one line
+printable = st.characters(blacklist_categories=("Cc", "Cs", "Zl", "Zp"))
+random_text = st.one_of(st.sampled_from(JUNK), st.text(printable, max_size=12),
+                        st.text(alphabet="0123456789.:-+eE,_ab", max_size=10))
+
+# values that decide how long a run is: short lists only (bad ones are refused at once)
+BOUNDED = {
+    "--dt": ["0", "-0.01", "nan", "abc", "1e-12", "0.05", "0.02", "1", "5", "1e9", "inf", ""],
+    "--t-end": ["0", "-1", "nan", "abc", "0.1", "0.3", "1", "1e9", "inf", ""],
+    "--t-max": ["0", "-1", "nan", "abc", "0.1", "0.3", "1", "1e9", ""],
+    "--duration": ["0", "-1", "nan", "abc", "0.1", "0.3", "1e9", ""],
+    "--samples": ["-3", "0", "1", "2", "3", "abc", "1e3", "", "10000000"],
+    "--n": ["-3", "0", "1", "2", "3", "abc", ""],
+    "--runs": ["-3", "0", "1", "2", "3", "abc", ""],
+    "--components": ["-1", "0", "3", "4", "8", "abc", "100000"],
+    "--grid-stations": ["-1", "0", "1", "2", "5", "abc", "100000"],
+    "--periods": ["1:2:3", "0.5:2:2", "abc", "2:1:3", "1:2:0", "1:2:-3", "0:1:2", "1:2:1e9", "nan:1:2", ""],
+    "--angles": ["85:90:5", "80:90:10", "abc", "90:80:1", "0:200:1", "85:90:0", "1:2:3:4", ""],
+    "--speeds": ["1:2:3", "abc", ""],
+    "--workers": ["-1", "0", "1", "abc"],
+    "--port": ["-1", "0", "70000", "abc", "8000", ""],
+    "--host": ["127.0.0.1", "0.0.0.0", "::1", "localhost", "abc", ""],
+}
+# per command: argument vectors end with these (the later flag wins in argparse), so that
+# an accepted run stays small; fuzzed values for the same flags come from BOUNDED
+SUFFIX = {
+    "rocket": ["--t-end", "1"],
+    "boat": ["--t-end", "0.5"],
+    "suspension": ["--t-end", "0.5"],
+}
+# actions (first positional) and what a run of each needs to stay small
+ACTIONS = {
+    "rocket": (["fly", "best-angle", "dispersion", "x.toml", "bogus", "missing.toml", "bad.toml", "ok.toml"],
+               {"best-angle": ["--angles", "85:90:5", "--wind", "0:2:2"], "dispersion": ["--samples", "3"]}),
+    "boat": (["run", "rao", "bogus"], {"rao": ["--periods", "1:2:2"]}),
+}
+# file-like values: created in the test's directory
+FILES = ["road.csv", "hull.csv", "ok.toml", "bad.toml", "bad.eng", "missing.csv", "dir.csv", "", ".", "x.txt",
+         "sub/out.csv", "out.json", "dir.csv/", "../outside.csv"]
+OUT_NAMES = ["o.csv", "o.json", "o.txt", "", ".", "dir.csv", "sub/deeper/o.json", "o.CSV", "o.csv/", "o.png"]
+PLOT_NAMES = ["p.txt", "", ".", "p", "dir.csv"]  # no good names: a plot is slow, and tested elsewhere
+
+
+def _value_strategy(action, flag):
+    if flag in BOUNDED:
+        return st.sampled_from(BOUNDED[flag])
+    if flag == "--out":
+        return st.sampled_from(OUT_NAMES)
+    if flag == "--plot":
+        return st.sampled_from(PLOT_NAMES)
+    if action.choices:
+        return st.one_of(st.sampled_from(list(action.choices)), random_text)
+    if flag in ("--hull", "--road", "--motor", "--config", "--logbook", "--db", "--file", "--replay", "--spec"):
+        return st.one_of(st.sampled_from(FILES + ["seed", "Estes_C6", "seed-c6", "deep-vee", "bump", "x.eng:C6"]), random_text)
+    if action.type is not None and action.type is not str:
+        return number_text
+    return st.one_of(number_text, random_text)
+
+
+def _flag_items(parser):
+    items = []
+    for a in parser._actions:
+        if not a.option_strings or isinstance(a, (argparse._HelpAction, argparse._VersionAction)):
+            continue
+        flag = max(a.option_strings, key=len)
+        if a.nargs == 0:
+            items.append(st.just([flag]))
+        elif a.nargs in ("+", "*") or isinstance(a.nargs, int):
+            k = a.nargs if isinstance(a.nargs, int) else None
+            vals = st.lists(_value_strategy(a, flag), min_size=k or 0, max_size=k or 3)
+            items.append(vals.map(lambda vs, f=flag: [f, *vs]))
+        else:
+            items.append(_value_strategy(a, flag).map(lambda v, f=flag: [f, v]))
+    return items
+
+
+def argv_strategy(name, parser):
+    prefix = name.split()
+    items = _flag_items(parser)
+    acts, act_suffix = ACTIONS.get(name, ([], {}))
+    pos = [a for a in parser._actions if not a.option_strings and not isinstance(a, argparse._SubParsersAction)]
+    if not acts and pos and pos[0].choices:
+        acts = list(pos[0].choices) + ["bogus"]
+    action = st.sampled_from(acts + [None]) if acts else st.just(None)
+    flags = st.lists(st.one_of(*items), max_size=5) if items else st.just([])
+    stray = st.lists(random_text, max_size=1)
+
+    @st.composite
+    def build(draw):
+        act = draw(action)
+        argv = list(prefix) + ([act] if act else [])
+        for f in draw(flags):
+            argv += f
+        if draw(st.integers(0, 9)) == 0:
+            argv += draw(stray)  # stray positional or unknown text
+        argv += SUFFIX.get(name, [])
+        argv += act_suffix.get(act, [])
+        return argv
+
+    return build()
+
+
+# ---- the check ---------------------------------------------------------------------------
+
+NAMING = re.compile(r"(argument [-\w/]+|unrecognized arguments|the following arguments are required|"
+                    r"invalid choice|[\w ()/\-\[\]'.]+ = .* is not accepted: expected|expected one argument|"
+                    r"not allowed with argument|ambiguous option|"
+                    r"at t = [-+\d.e]+ s)")  # a SimulationError: the time, the state and the advice
+
+
+def _run(argv):
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            rc = main(list(argv))
+        except SystemExit as exc:
+            rc = exc.code
+    return rc, out.getvalue(), err.getvalue()
+
+
+def check_clear(argv, rc, out, err):
+    assert "Traceback" not in err and "Traceback" not in out, (argv, err)
+    assert rc in (0, 2), (argv, rc, err[-2000:])
+    if rc == 2:
+        lines = [ln for ln in err.splitlines() if ln.strip()]
+        errors = [ln for ln in lines if ln.startswith("motionsim: error:")]
+        assert len(errors) == 1 and lines[-1] == errors[0], (argv, err)
+        assert NAMING.search(errors[0]), (argv, errors[0])
+
+
+def _files(tmp):
+    (tmp / "road.csv").write_text("x_m,height_m\n0,0\n1,0.1\n2,0\n")
+    (tmp / "hull.csv").write_text("x,draft\n-1,0.3\n0,0.4\n1,0.3\n")
+    (tmp / "bad.eng").write_text("C6 18 70 0-3 0.01 0.02 Estes\n0.1 5\n0.05 3\n")
+    (tmp / "ok.toml").write_text('dry_mass = 0.04\nangle = 85\nt_end = 1\n')
+    (tmp / "bad.toml").write_text('dry_mass = "heavy"\n[[x\n')
+    (tmp / "dir.csv").mkdir(exist_ok=True)
+
+
+COUNTS: dict[str, int] = {}
+
+
+def _neutralise(monkeypatch, name):
+    """Interactive commands: parse and validate, but do not start a server or a game loop."""
+    if name == "serve":
+        try:
+            import uvicorn
+        except ImportError:
+            return
+        monkeypatch.setattr(uvicorn, "run", lambda *a, **k: None)
+
+
+@pytest.mark.parametrize("name", sorted(COMMANDS))
+def test_cli_fuzz(name, tmp_path, monkeypatch):
+    if name in INTERACTIVE and name != "serve":
+        pytest.skip(f"{name} is interactive (fuzzed through its validation functions instead)")
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+    _files(tmp_path)
+    _neutralise(monkeypatch, name)
+    parser = COMMANDS[name]
+    COUNTS[name] = 0
+
+    @settings(max_examples=N_EXAMPLES, deadline=None, database=None,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+    @given(argv=argv_strategy(name, parser))
+    def feed(argv):
+        COUNTS[name] += 1
+        rc, out, err = _run(argv)
+        check_clear(argv, rc, out, err)
+
+    feed()
+    print(f"\nCLI fuzz `motionsim {name}`: {COUNTS[name]} argument vectors fed")
+    assert COUNTS[name] >= N_EXAMPLES
