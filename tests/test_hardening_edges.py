@@ -45,3 +45,51 @@ def test_boat_absurd_wave_period_is_refused(run_cli):
     """Was a ZeroDivisionError traceback (deep-water wavenumber underflowed to 0 at 1e162 s)."""
     _refused(run_cli, "boat", "--period", "1e162", "--t-end", "0.5", names=["period_s"])
     _refused(run_cli, "boat", "--spectrum", "pm", "--tp", "1e162", "--t-end", "0.5", names=["tp_s"])
+
+
+# ---- tables that are not increasing -----------------------------------------------------
+
+RSE = """<engine-database><engine-list>
+<engine code="T1" dia="18." len="70." initWt="20" propWt="10" delays="0,3" mfg="Test"><data>
+{rows}
+</data></engine></engine-list></engine-database>"""
+
+
+@pytest.mark.parametrize("rows, field", [
+    ('<eng-data t="0.1" f="5"/><eng-data t="0.05" f="3"/><eng-data t="0.2" f="0"/>', "eng-data t"),  # time back
+    ('<eng-data t="0.1" f="5"/><eng-data t="0.1" f="3"/><eng-data t="0.2" f="0"/>', "eng-data t"),   # time repeated
+    ('<eng-data t="0.1" f="-5"/><eng-data t="0.2" f="0"/>', "eng-data f"),                          # negative thrust
+    ('<eng-data t="0.1" f="nan"/><eng-data t="0.2" f="0"/>', "eng-data f"),
+    ('', "eng-data"),                                                                                # no rows (was IndexError)
+])
+def test_rse_motor_bad_curve_is_refused(tmp_path, rows, field):
+    from motionsim.motors import read_rse
+
+    f = tmp_path / "m.rse"
+    f.write_text(RSE.format(rows=rows))
+    with pytest.raises(InputError) as e:
+        read_rse(f)
+    assert e.value.field.startswith(field) and "m.rse" in str(e.value)
+
+
+@pytest.mark.parametrize("attr, field", [('dia="0."', "dia"), ('initWt="-20"', "initWt"), ('propWt="30"', "propWt")])
+def test_rse_motor_bad_sizes_are_refused(tmp_path, attr, field):
+    from motionsim.motors import read_rse
+
+    text = RSE.format(rows='<eng-data t="0.1" f="5"/><eng-data t="0.2" f="0"/>')
+    key = attr.split("=")[0]
+    import re
+
+    text = re.sub(key + r'="[^"]*"', attr, text)
+    f = tmp_path / "m.rse"
+    f.write_text(text)
+    with pytest.raises(InputError) as e:
+        read_rse(f)
+    assert e.value.field.startswith(field)
+
+
+def test_eng_motor_time_not_increasing_is_refused(tmp_path, run_cli):
+    f = tmp_path / "back.eng"
+    f.write_text("X1 18 70 0-3 0.01 0.02 Test\n0.1 5\n0.05 3\n0.2 0\n")
+    last = _refused(run_cli, "rocket", "--motor", str(f), names=["time (s)"])
+    assert "back.eng line 3" in last

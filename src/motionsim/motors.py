@@ -305,20 +305,37 @@ def read_rse(path) -> list[Motor]:
     out = []
     for eng in root.iter("engine"):
         a = eng.attrib
+        code = a.get("code", "?")
+        w = f"{path} engine {code}"
         try:
             pts = [(float(d.attrib["t"]), float(d.attrib["f"])) for d in eng.iter("eng-data")]
-            delays, plugged = _parse_delays(a.get("delays", "P").replace(",", "-"), str(path))
-            t = np.array([p[0] for p in pts])
-            f = np.array([p[1] for p in pts])
-            if t[0] > 0:
-                t, f = np.r_[0.0, t], np.r_[0.0, f]
-            out.append(Motor(designation=a.get("code", "?"), diameter_m=float(a.get("dia", "0")) / 1000,
-                             length_m=float(a.get("len", "0")) / 1000, delays=delays,
-                             propellant_kg=float(a.get("propWt", "0")) / 1000,
-                             total_kg=float(a.get("initWt", "0")) / 1000, maker=a.get("mfg", ""),
-                             time=t, thrust=f, source=str(path), plugged=plugged))
         except (KeyError, ValueError) as exc:
-            raise InputError("engine", a.get("code", "?"), f"complete eng-data rows ({exc})", str(path)) from None
+            raise InputError("engine", code, f"complete eng-data rows ({exc})", str(path)) from None
+        # the same rules as a RASP file: numbers finite, sizes > 0, time increasing, thrust >= 0
+        diameter = _num(a.get("dia", "0"), "dia (mm)", w, positive=True)
+        length = _num(a.get("len", "0"), "len (mm)", w, positive=True)
+        prop = _num(a.get("propWt", "0"), "propWt (g)", w, lo=0.0)
+        total = _num(a.get("initWt", "0"), "initWt (g)", w, positive=True)
+        if prop > total:
+            raise InputError("propWt (g)", a.get("propWt"), f"no more than initWt {a.get('initWt')} g", w)
+        delays, plugged = _parse_delays(a.get("delays", "P").replace(",", "-"), w)
+        if not pts:
+            raise InputError("eng-data", 0, "time/thrust rows (<eng-data t=... f=...>)", w)
+        for i, (ti, fi) in enumerate(pts):
+            _num(repr(ti), "eng-data t (s)", f"{w} row {i + 1}", lo=0.0)
+            _num(repr(fi), "eng-data f (N)", f"{w} row {i + 1}", lo=0.0)
+            if i and not ti > pts[i - 1][0]:
+                raise InputError("eng-data t (s)", ti, f"a time after the previous row's {pts[i - 1][0]:g} s",
+                                 f"{w} row {i + 1}")
+        if pts[-1][1] != 0.0:
+            raise InputError("eng-data f (N)", pts[-1][1], "a last row with zero thrust (the burnout)", w)
+        t = np.array([p[0] for p in pts])
+        f = np.array([p[1] for p in pts])
+        if t[0] > 0:
+            t, f = np.r_[0.0, t], np.r_[0.0, f]
+        out.append(Motor(designation=code, diameter_m=diameter / 1000, length_m=length / 1000, delays=delays,
+                         propellant_kg=prop / 1000, total_kg=total / 1000, maker=a.get("mfg", ""),
+                         time=t, thrust=f, source=str(path), plugged=plugged))
     if not out:
         raise InputError("file", str(path), "an .rse file with at least one <engine>")
     return out
