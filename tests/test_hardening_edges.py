@@ -93,3 +93,21 @@ def test_eng_motor_time_not_increasing_is_refused(tmp_path, run_cli):
     f.write_text("X1 18 70 0-3 0.01 0.02 Test\n0.1 5\n0.05 3\n0.2 0\n")
     last = _refused(run_cli, "rocket", "--motor", str(f), names=["time (s)"])
     assert "back.eng line 3" in last
+
+
+# ---- files that are not text --------------------------------------------------------------
+
+def test_rocket_toml_not_utf8_is_refused(tmp_path, run_cli):
+    """Was a UnicodeDecodeError traceback from tomllib."""
+    f = tmp_path / "r.toml"
+    f.write_bytes(b"dry_mass = 0.04\n\x80\xff\n")
+    last = _refused(run_cli, "rocket", str(f), names=["config"])
+    assert "UTF-8" in last
+
+
+def test_boat_hull_csv_not_utf8_is_refused(tmp_path, run_cli):
+    """Was a UnicodeDecodeError traceback from Path.read_text."""
+    f = tmp_path / "h.csv"
+    f.write_bytes(b"x,draft\n0,0.3\n\x80,1\n")
+    last = _refused(run_cli, "boat", "--hull", str(f), "--t-end", "0.5", names=["hull"])
+    assert "UTF-8" in last

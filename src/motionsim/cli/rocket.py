@@ -95,6 +95,8 @@ def load_toml(path) -> dict:
         raise InputError("config", str(path), f"a readable TOML file ({exc.strerror})") from None
     except tomllib.TOMLDecodeError as exc:
         raise InputError("config", str(path), f"valid TOML ({exc})") from None
+    except UnicodeDecodeError as exc:
+        raise InputError("config", str(path), f"a UTF-8 TOML text file (byte {exc.start}: {exc.reason})") from None
     if "rocket" in data and isinstance(data["rocket"], dict):
         data = data["rocket"]
     out = {}
