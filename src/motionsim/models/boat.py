@@ -229,6 +229,8 @@ def load_hull(spec: str) -> Hull:
         text = path.read_text()
     except OSError as exc:
         raise InputError("hull", spec, f"a readable CSV file ({exc.strerror})") from None
+    except UnicodeDecodeError as exc:
+        raise InputError("hull", spec, f"a UTF-8 text CSV file (byte {exc.start}: {exc.reason})") from None
     rows = [r for r in csv.reader(text.splitlines()) if r and r[0].strip() and not r[0].lstrip().startswith("#")]
     header = [h.strip().lower() for h in rows[0]] if rows else []
     names = {"x": "x", "x_m": "x", "draft": "draft", "draft_m": "draft", "y": "draft", "area": "area", "area_m2": "area"}
