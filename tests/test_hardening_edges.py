@@ -111,3 +111,8 @@ def test_boat_hull_csv_not_utf8_is_refused(tmp_path, run_cli):
     f.write_bytes(b"x,draft\n0,0.3\n\x80,1\n")
     last = _refused(run_cli, "boat", "--hull", str(f), "--t-end", "0.5", names=["hull"])
     assert "UTF-8" in last
+
+
+def test_suspension_huge_random_road_is_refused(run_cli):
+    """Was a numpy MemoryError traceback (37 GiB asked for a 1e9 m ISO road)."""
+    _refused(run_cli, "suspension", "--road", "iso-c", "--road-length", "1e9", "--t-end", "0.5", names=["road_length"])

@@ -103,7 +103,7 @@ class SuspensionParams(Params):
     load: float = param(0.0, "kg", lo=0, help="extra load carried on this spring (a box in the back seat)")
     gravity: float = param(9.80665, "m/s^2", lo=0, help="gravitational acceleration (listing: 9.8)")
     road: str = param("seed", "", help="road: seed, a CSV file, bump, pothole, step, washboard, iso-A..iso-H")
-    road_length: float | None = param(None, "m", lo=0, lo_open=True, help="length of a generated road")
+    road_length: float | None = param(None, "m", lo=0, lo_open=True, hi=100_000, help="length of a generated road")
     road_seed: int = param(0, "", lo=0, help="seed of a random (ISO 8608) road")
     start: float = param(0.0, "m", help="position along the road at t = 0")
     initial_offset: float = param(0.0, "m", help="body displaced from static equilibrium at t = 0 (free decay)")
