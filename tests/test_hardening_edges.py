@@ -116,3 +116,11 @@ def test_boat_hull_csv_not_utf8_is_refused(tmp_path, run_cli):
 def test_suspension_huge_random_road_is_refused(run_cli):
     """Was a numpy MemoryError traceback (37 GiB asked for a 1e9 m ISO road)."""
     _refused(run_cli, "suspension", "--road", "iso-c", "--road-length", "1e9", "--t-end", "0.5", names=["road_length"])
+
+
+def test_classic_suspension_step_too_short_is_refused(run_cli):
+    """Was a hang: a Python loop counted 1e13 steps before running."""
+    last = _refused(run_cli, "classic", "suspension", "--dt", "1e-12", names=["--dt"])
+    assert "at least" in last
+    rc, out, err = run_cli("classic", "suspension", "--format", "csv")  # the listing itself still runs
+    assert rc == 0 and out.startswith("t_s,")

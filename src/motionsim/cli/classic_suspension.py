@@ -43,6 +43,9 @@ def register(sub, help_text):
     p.set_defaults(func=cmd)
 
 
+MAX_ROWS = 1_000_000
+
+
 def listing_rows(spring=100000.0, damper=2000.0, mass=500.0, speed=10.0, dt=0.05, road=None, method="seed-abm4"):
     """Run listing 2's configuration; returns (rows of (T, S1, P1), end message).
 
@@ -61,6 +64,11 @@ def listing_rows(spring=100000.0, damper=2000.0, mass=500.0, speed=10.0, dt=0.05
         data = np.vstack([[0.0, 0.0], tab.data])
         tab = Table(tab.x_name, tab.columns, data, policy="hold", source=tab.source)
     x_end = float(tab.x[-1])
+    if x_end / (speed * dt) > MAX_ROWS:  # the loop below would count (and the listing print) forever
+        from ..core.errors import InputError
+
+        raise InputError("--dt", dt, f"a step of at least {x_end / (speed * MAX_ROWS):.3g} s at {speed:g} m/s "
+                         f"(at most {MAX_ROWS:,} printed rows over the {x_end:g} m road)")
     # steps the listing completes: X = X + U * D, and the step that reaches x_end fails (Out of DATA)
     x, n = 0.0, 0
     while True:
