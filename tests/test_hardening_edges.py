@@ -124,3 +124,9 @@ def test_classic_suspension_step_too_short_is_refused(run_cli):
     assert "at least" in last
     rc, out, err = run_cli("classic", "suspension", "--format", "csv")  # the listing itself still runs
     assert rc == 0 and out.startswith("t_s,")
+
+
+def test_suspension_washboard_with_a_billion_cycles_is_refused(run_cli):
+    """Was a numpy MemoryError traceback (477 GiB for the table)."""
+    _refused(run_cli, "suspension", "--road", "washboard:cycles=1e9", "--t-end", "0.5", names=["road"])
+    _refused(run_cli, "classic", "suspension", "--road", "washboard:cycles=1e9", names=["road"])

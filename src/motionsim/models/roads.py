@@ -142,6 +142,8 @@ def _shape(name: str, q: dict, length: float | None) -> Road:
         wl, cycles = q["wavelength"], q["cycles"]
         if wl <= 0 or cycles <= 0:
             raise InputError("road", f"washboard wavelength={wl} cycles={cycles}", "wavelength > 0 m and cycles > 0")
+        if cycles > 10_000:  # 64 table rows per cycle
+            raise InputError("road", f"washboard cycles={cycles:g}", "at most 10000 cycles")
         m = max(int(round(64 * cycles)), 2)
         end = at + cycles * wl
         xs = at + (end - at) * np.arange(m + 1) / m
