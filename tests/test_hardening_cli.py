@@ -84,6 +84,15 @@ BOUNDED = {
     "--workers": ["-1", "0", "1", "abc"],
     "--port": ["-1", "0", "70000", "abc", "8000", ""],
     "--host": ["127.0.0.1", "0.0.0.0", "::1", "localhost", "abc", ""],
+    "--road-length": ["-1", "0", "0.1", "1", "60", "1e9", "abc", "nan"],
+    "--speed": ["-1", "0", "1", "10", "45", "1e-9", "1e9", "abc", "nan"],
+    "--springs": ["1e5:2e5:2", "abc", "2e5:1e5:2", "1:2:0", "0:1e5:2", "1e5:2e5:1e9", ""],
+    "--dampers": ["1e3:2e3:2", "abc", "2e3:1e3:2", "1:2:0", "0:1e3:2", "1e3:2e3:1e9", ""],
+}
+# per command: shorter lists where a program has no end time (the run lasts road / speed)
+BOUNDED_FOR = {
+    "classic suspension": {"--speed": ["10", "20", "-1", "0", "abc", "1e9", "nan", ""],
+                           "--dt": ["0.05", "0.1", "0", "-1", "abc", "1e9", "nan", "1e-12"]},
 }
 # per command: argument vectors end with these (the later flag wins in argparse), so that
 # an accepted run stays small; fuzzed values for the same flags come from BOUNDED
@@ -97,6 +106,8 @@ ACTIONS = {
     "rocket": (["fly", "best-angle", "dispersion", "x.toml", "bogus", "missing.toml", "bad.toml", "ok.toml"],
                {"best-angle": ["--angles", "85:90:5", "--wind", "0:2:2"], "dispersion": ["--samples", "3"]}),
     "boat": (["run", "rao", "bogus"], {"rao": ["--periods", "1:2:2"]}),
+    "suspension": (["run", "compare", "tune", "bogus"],
+                   {"compare": ["--no-plot"], "tune": ["--springs", "1e5:2e5:2", "--dampers", "1e3:2e3:2"]}),
 }
 # file-like values: created in the test's directory
 FILES = ["road.csv", "hull.csv", "ok.toml", "bad.toml", "bad.eng", "missing.csv", "dir.csv", "", ".", "x.txt",
@@ -105,7 +116,9 @@ OUT_NAMES = ["o.csv", "o.json", "o.txt", "", ".", "dir.csv", "sub/deeper/o.json"
 PLOT_NAMES = ["p.txt", "", ".", "p", "dir.csv"]  # no good names: a plot is slow, and tested elsewhere
 
 
-def _value_strategy(action, flag):
+def _value_strategy(action, flag, name=""):
+    if flag in BOUNDED_FOR.get(name, {}):
+        return st.sampled_from(BOUNDED_FOR[name][flag])
     if flag in BOUNDED:
         return st.sampled_from(BOUNDED[flag])
     if flag == "--out":
@@ -114,14 +127,19 @@ def _value_strategy(action, flag):
         return st.sampled_from(PLOT_NAMES)
     if action.choices:
         return st.one_of(st.sampled_from(list(action.choices)), random_text)
-    if flag in ("--hull", "--road", "--motor", "--config", "--logbook", "--db", "--file", "--replay", "--spec"):
+    if flag == "--road":
+        return st.one_of(st.sampled_from(FILES + ["seed", "bump", "pothole", "step", "washboard", "iso-c", "iso-z",
+                                                  "bump:height=0.05,length=1,at=10", "bump:height=-1", "bump:x=1",
+                                                  "washboard:cycles=1e9", "step:height=nan", "bump:height=1e300"]),
+                         random_text)
+    if flag in ("--hull", "--motor", "--config", "--logbook", "--db", "--file", "--replay", "--spec"):
         return st.one_of(st.sampled_from(FILES + ["seed", "Estes_C6", "seed-c6", "deep-vee", "bump", "x.eng:C6"]), random_text)
     if action.type is not None and action.type is not str:
         return number_text
     return st.one_of(number_text, random_text)
 
 
-def _flag_items(parser):
+def _flag_items(parser, name):
     items = []
     for a in parser._actions:
         if not a.option_strings or isinstance(a, (argparse._HelpAction, argparse._VersionAction)):
@@ -131,16 +149,16 @@ def _flag_items(parser):
             items.append(st.just([flag]))
         elif a.nargs in ("+", "*") or isinstance(a.nargs, int):
             k = a.nargs if isinstance(a.nargs, int) else None
-            vals = st.lists(_value_strategy(a, flag), min_size=k or 0, max_size=k or 3)
+            vals = st.lists(_value_strategy(a, flag, name), min_size=k or 0, max_size=k or 3)
             items.append(vals.map(lambda vs, f=flag: [f, *vs]))
         else:
-            items.append(_value_strategy(a, flag).map(lambda v, f=flag: [f, v]))
+            items.append(_value_strategy(a, flag, name).map(lambda v, f=flag: [f, v]))
     return items
 
 
 def argv_strategy(name, parser):
     prefix = name.split()
-    items = _flag_items(parser)
+    items = _flag_items(parser, name)
     acts, act_suffix = ACTIONS.get(name, ([], {}))
     pos = [a for a in parser._actions if not a.option_strings and not isinstance(a, argparse._SubParsersAction)]
     if not acts and pos and pos[0].choices:
