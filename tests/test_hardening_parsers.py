@@ -271,6 +271,82 @@ def test_fuzz_hull_csv_files(tmp_path):
     _report("hull")
 
 
+# ---- road CSV files (suspension) and road specs -------------------------------------------
+
+ROAD_VALID = ["x_m,height_m\n0,0\n1,0.05\n2,0\n10,0\n", "x_m,height_m\n0,0\n5,0.1\n6,0.1\n7,0\n"]
+road_cell = st.one_of(st.floats(allow_nan=True, allow_infinity=True).map(repr), st.integers(-5, 50).map(str),
+                      st.sampled_from(NASTY), st.floats(-0.2, 0.2).map(repr))
+
+
+@st.composite
+def road_csvs(draw):
+    header = draw(st.sampled_from(["x_m,height_m", "x,height", "height_m,x_m", "x_m", "", "x_m,height_m,extra"]))
+    rows = draw(st.lists(st.lists(road_cell, min_size=1, max_size=3).map(",".join), max_size=8))
+    return "\n".join([header] + rows) + "\n"
+
+
+def test_fuzz_road_csv_files(tmp_path):
+    roads = pytest.importorskip("motionsim.models.roads")
+    from motionsim.models import suspension as S
+
+    COUNTS["road"] = 0
+
+    @SETTINGS
+    @given(text=st.one_of(road_csvs(), any_text(ROAD_VALID)), run=st.integers(0, 4))
+    def feed(text, run):
+        COUNTS["road"] += 1
+        f = _write(tmp_path, "road.csv", text)
+        try:
+            rd = roads.make_road(str(f))
+        except InputError as exc:
+            _clear(exc, f.name)
+            return
+        x = rd.table.x
+        assert x.size >= 2 and np.all(np.diff(x) > 0) and np.all(np.isfinite(rd.table.data))
+        if run == 0:  # one accepted road in 5 is driven for 0.1 s
+            try:
+                S.run(S.SuspensionParams(road=str(f), t_end=0.1))
+            except (InputError, SimulationError) as exc:
+                assert "expected" in str(exc) or "t = " in str(exc), str(exc)
+
+    feed()
+    _report("road")
+
+
+ROAD_SPECS = ["bump", "pothole", "step", "washboard", "iso-a", "iso-h", "seed"]
+ROAD_KEYS = ["height", "length", "at", "depth", "ramp", "amplitude", "wavelength", "cycles", "x", ""]
+
+
+@st.composite
+def road_specs(draw):
+    name = draw(st.one_of(st.sampled_from(ROAD_SPECS), st.text(max_size=6)))
+    pairs = draw(st.lists(st.tuples(st.sampled_from(ROAD_KEYS), st.one_of(st.sampled_from(NASTY),
+                                                                        st.floats().map(repr))), max_size=3))
+    if not pairs:
+        return name
+    return name + ":" + ",".join(f"{k}={v}" for k, v in pairs)
+
+
+def test_fuzz_road_specs():
+    roads = pytest.importorskip("motionsim.models.roads")
+
+    COUNTS["road spec"] = 0
+
+    @SETTINGS
+    @given(spec=road_specs(), length=st.one_of(st.none(), st.sampled_from([0.5, 10.0, 60.0, 1000.0])))
+    def feed(spec, length):
+        COUNTS["road spec"] += 1
+        try:
+            rd = roads.make_road(spec, length)
+        except InputError as exc:
+            _clear(exc)
+            return
+        assert np.all(np.diff(rd.table.x) > 0) and np.all(np.isfinite(rd.table.data))
+
+    feed()
+    _report("road spec")
+
+
 def test_fuzz_rocket_range_options():
     """The a:b:c ranges of best-angle (--wind, --angles) are parsed before any run."""
     from motionsim.cli.rocket import _angles
