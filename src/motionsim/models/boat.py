@@ -900,8 +900,39 @@ def run(params: BoatParams | None = None, method=None, dt=None, **options):
     packed, info = pack_info(prm)
     res = simulate(MODEL, prm, method=method, dt=dt, packed=packed, **options)
     attach(res, info)
+    _check_diverged(res, prm, info, method, dt)
     res.summary = summarize(res, prm, info, getattr(method, "name", method), dt)
     return res
+
+
+def _check_diverged(res, prm: BoatParams, info: BoatInfo, method, dt):
+    """Stop a fixed-step run that the step ruined: the step is past the method's stability limit for the
+    fastest natural period and the heave grew past any physical size (10 x (wave height + deepest draft) + 1 m)."""
+    from ..core.errors import SimulationError
+    from ..core.methods import get_method
+    from ..core.stability import LIMITS
+
+    m = get_method(method)
+    periods = [p for p in (info.heave_period, info.roll_period, info.pitch_period) if p and math.isfinite(p) and p > 0]
+    limit = LIMITS.get(m.name)
+    if m.adaptive or limit is None or not periods:
+        return
+    omega = 2.0 * math.pi / min(periods)
+    if omega * dt <= limit:
+        return
+    height = prm.hs_m or prm.height_m if prm.spectrum != "none" else prm.height_m
+    bound = 10.0 * (float(height or 0.0) + float(np.max(info.hull.draft))) + 1.0
+    z = res["z"] - info.z_eq
+    bad = np.nonzero(np.abs(z) > bound)[0]
+    if bad.size == 0:
+        return
+    i = int(bad[0])
+    safe = 0.5 * limit / omega
+    raise SimulationError(
+        f"boat: the heave grew to {z[i]:.3g} m, past any physical size ({bound:.3g} m) ({m.name}, dt = {dt:g} s)",
+        t=float(res.t[i]), state={k: float(res[k][i]) for k in ("z", "roll", "w", "q")},
+        advice=(f"the step is too long for the fastest natural period {min(periods):.3g} s "
+                f"(omega*dt = {omega * dt:.3g} > {limit} for {m.name}): use --dt {safe:.3g} or shorter"))
 
 
 # ---- response amplitude operator ------------------------------------------------
