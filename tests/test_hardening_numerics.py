@@ -1,0 +1,104 @@
+"""Numerics: a step too long for a real model stops the run with the time and the advice.
+
+The run must end with exit code 2 and one message giving the time (``t = ... s``) and a
+step to use, never a summary of NaN or of a huge number.  And every ``--json`` summary
+states the method and the step it used.
+"""
+
+import json
+import math
+import re
+
+import pytest
+
+STEP_ADVICE = re.compile(r"(use (a step below|--dt|dt <=) [\d.e-]+|step[^;]*too long)")
+
+
+def _diverged(run_cli, *argv):
+    rc, out, err = run_cli(*argv)
+    assert rc == 2, (argv, rc, out[-500:], err[-500:])
+    assert out.strip() == "", out  # no summary printed
+    assert "Traceback" not in err
+    msg = err.strip().splitlines()[-1]
+    assert msg.startswith("motionsim: error:")
+    m = re.search(r"at t = ([-+\d.e]+) s", msg)
+    assert m, msg
+    assert STEP_ADVICE.search(msg), msg
+    assert "nan" not in msg.split("(state:")[0].lower()
+    return float(m.group(1)), msg
+
+
+def test_rocket_huge_step_stops_with_time_and_advice(run_cli):
+    t, msg = _diverged(run_cli, "rocket", "--dt", "100", "--json")
+    assert t == pytest.approx(100.0)  # the first step already overflows
+    assert "use a step below 0.01 s" in msg
+
+
+def test_boat_long_step_stops_with_time_and_advice(run_cli):
+    """seed-pc2 at 5 s against a 1.1 s natural roll period: was exit 0 with max heave 87 km."""
+    t, msg = _diverged(run_cli, "boat", "--dt", "5", "--t-end", "100", "--json")
+    assert 0 < t <= 100
+    step = float(re.search(r"use --dt ([\d.e-]+)", msg).group(1))
+    rc, out, err = run_cli("boat", "--dt", str(step), "--t-end", "20", "--json")  # the advice works
+    assert rc == 0
+    s = json.loads(out)
+    assert s["max_heave_m"] < 1.0 and s["dt_s"] == step
+
+
+def test_quarter_car_at_0_2_s_stops_with_time_and_advice(run_cli):
+    pytest.importorskip("motionsim.models.quarter_car")
+    t, msg = _diverged(run_cli, "suspension", "--model", "quarter", "--dt", "0.2", "--json")
+    assert 0 < t < 20
+    assert "use --dt 0.01" in msg
+
+
+def test_boat_step_limit_is_not_triggered_by_a_good_step(run_cli):
+    rc, out, err = run_cli("boat", "--dt", "0.01", "--t-end", "5", "--json")
+    assert rc == 0 and json.loads(out)["max_heave_m"] < 0.5
+
+
+JSON_RUNS = [
+    ("rocket", "--json", "--t-end", "2"),
+    ("rocket", "best-angle", "--angles", "85:90:5", "--wind", "0:2:2", "--t-end", "5", "--json"),
+    ("rocket", "dispersion", "--samples", "3", "--json"),
+    ("boat", "--json", "--t-end", "1"),
+    ("boat", "rao", "--periods", "1:2:2", "--json"),
+    ("jump", "--json"),
+    ("suspension", "--json", "--t-end", "0.5"),
+    ("suspension", "--model", "quarter", "--json", "--t-end", "0.5"),
+    ("suspension", "--model", "half", "--json", "--t-end", "0.5"),
+    ("suspension", "compare", "--no-plot", "--json", "--t-end", "0.5"),
+    ("suspension", "tune", "--springs", "1e5:2e5:2", "--dampers", "1e3:2e3:2", "--json", "--t-end", "0.5"),
+    ("lander", "--json"),
+    ("sweep", "--json"),
+]
+
+
+def _find(d, key):
+    """Values of ``key`` anywhere in a nested summary (studies keep them at the top or per row)."""
+    if isinstance(d, dict):
+        if key in d:
+            yield d[key]
+        for v in d.values():
+            yield from _find(v, key)
+    elif isinstance(d, list):
+        for v in d:
+            yield from _find(v, key)
+
+
+@pytest.mark.parametrize("argv", JSON_RUNS, ids=lambda a: " ".join(a[:2]))
+def test_every_json_summary_states_method_and_step(run_cli, argv):
+    from motionsim.cli.main import build_parser
+
+    choices = next(a for a in build_parser()._actions if hasattr(a, "choices") and a.choices).choices
+    if argv[0] not in choices:
+        pytest.skip(f"motionsim {argv[0]} is not in this tree yet")
+    rc, out, err = run_cli(*argv)
+    if rc == 2 and argv[0] in ("lander", "sweep"):
+        pytest.skip(f"motionsim {argv[0]} --json needs more arguments: {err.strip().splitlines()[-1]}")
+    assert rc == 0, err
+    s = json.loads(out)
+    methods = list(_find(s, "method"))
+    steps = list(_find(s, "dt_s"))
+    assert methods and all(isinstance(m, str) and m for m in methods), s
+    assert steps and all(isinstance(d, (int, float)) and math.isfinite(d) and d > 0 for d in steps), s
