@@ -30,23 +30,63 @@ def _env():
     return env
 
 
+# A zygote imports the writer's libraries once, then forks one writer per kill (a fresh
+# process each time, without paying for numpy/pandas/sqlite imports 50 times).  The writer is
+# killed with SIGKILL at a random moment after its first complete write.
+ZYGOTE = textwrap.dedent("""
+    import os, sys
+    exec(sys.argv[1].split("# ---- loop", 1)[0])   # the writer's imports and setup
+    loop = sys.argv[1].split("# ---- loop", 1)[1]
+    for cmd in sys.stdin:
+        if cmd.strip() != "go":
+            break
+        pid = os.fork()
+        if pid == 0:
+            sys.stdin.close()
+            try:
+                exec(loop)
+            finally:
+                os._exit(0)
+        print("pid", pid, flush=True)
+        os.waitpid(pid, 0)
+        print("reaped", flush=True)
+""")
+
+
 def _kill_loop(script, args, check, seed):
     rng = random.Random(seed)
-    for k in range(KILLS):
-        proc = subprocess.Popen([sys.executable, "-c", script, *args], stdout=subprocess.PIPE, env=_env())
-        line = proc.stdout.readline()  # at least one complete write has happened
-        assert line, "the writer died before its first write"
-        time.sleep(rng.uniform(0.0, 0.08))
-        proc.send_signal(signal.SIGKILL)
-        proc.wait()
-        check(k)
+    zyg = subprocess.Popen([sys.executable, "-c", ZYGOTE, script, *args], stdin=subprocess.PIPE,
+                           stdout=subprocess.PIPE, env=_env(), text=True, bufsize=1)
+    try:
+        for k in range(KILLS):
+            zyg.stdin.write("go\n")
+            zyg.stdin.flush()
+            head = zyg.stdout.readline().split()
+            assert head and head[0] == "pid", head
+            pid = int(head[1])
+            line = zyg.stdout.readline()  # at least one complete write has happened
+            assert line.startswith("wrote"), line
+            time.sleep(rng.uniform(0.0, 0.08))
+            os.kill(pid, signal.SIGKILL)
+            while not zyg.stdout.readline().startswith("reaped"):
+                pass
+            check(k)
+    finally:
+        zyg.kill()
+        zyg.wait()
     return KILLS
 
 
 RESULT_WRITER = textwrap.dedent("""
     import sys, numpy as np
     from motionsim.core.results import Result
-    path = sys.argv[1]
+    import pandas, io
+    try:
+        import pyarrow
+    except ImportError:
+        pass
+    path = sys.argv[2]
+    # ---- loop
     i = 0
     while True:
         n = 20000 if i % 2 else 30000
@@ -87,7 +127,8 @@ def test_result_file_survives_kill_at_random_moments(tmp_path, ext):
 LOGBOOK_WRITER = textwrap.dedent("""
     import sys
     from motionsim import logbook
-    path = sys.argv[1]
+    path = sys.argv[2]
+    # ---- loop
     i = 0
     while True:
         i += 1
@@ -97,7 +138,7 @@ LOGBOOK_WRITER = textwrap.dedent("""
         # a long record (a few hundred kB) so that kills land inside writes
         record = {"summary": summary, "inputs": [[j * 0.1, (i * j) % 100, 0] for j in range(3000 + 500 * (i % 4))]}
         logbook.add_flight(summary, record, mode="autopilot", pilot="kill-test", path=path)
-        print("added", i, flush=True)
+        print("wrote flight", i, flush=True)
 """)
 
 
