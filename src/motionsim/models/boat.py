@@ -229,6 +229,8 @@ def load_hull(spec: str) -> Hull:
         text = path.read_text()
     except OSError as exc:
         raise InputError("hull", spec, f"a readable CSV file ({exc.strerror})") from None
+    except UnicodeDecodeError as exc:
+        raise InputError("hull", spec, f"a UTF-8 text CSV file (byte {exc.start}: {exc.reason})") from None
     rows = [r for r in csv.reader(text.splitlines()) if r and r[0].strip() and not r[0].lstrip().startswith("#")]
     header = [h.strip().lower() for h in rows[0]] if rows else []
     names = {"x": "x", "x_m": "x", "draft": "draft", "draft_m": "draft", "y": "draft", "area": "area", "area_m2": "area"}
@@ -404,7 +406,7 @@ class BoatParams(Params):
     height_m: float = param(0.2, "m", lo=0, help="wave height, crest to trough (0: calm water)")
     length_m: float | None = param(None, "m", lo=0, lo_open=True,
                                    help="wave length (default: from period and depth by the dispersion relation)")
-    period_s: float = param(2.0, "s", lo=0, lo_open=True, help="wave period")
+    period_s: float = param(2.0, "s", lo=0, lo_open=True, hi=1000, help="wave period")
     depth_m: float | None = param(None, "m", lo=0, lo_open=True, help="water depth (default: deep water)")
     heading_deg: float = param(0.0, "deg", lo=-180, hi=180,
                                help="wave direction: 0 along x (beam seas for roll), 90 along the hull (head seas for pitch)")
@@ -414,7 +416,7 @@ class BoatParams(Params):
     spectrum: str = param("none", "", choices=("none", "pm", "jonswap"),
                           help="irregular sea: none (regular wave), pm (Pierson-Moskowitz) or jonswap")
     hs_m: float | None = param(None, "m", lo=0, lo_open=True, help="significant wave height (default: the wave height)")
-    tp_s: float | None = param(None, "s", lo=0, lo_open=True, help="peak period (default: the wave period)")
+    tp_s: float | None = param(None, "s", lo=0, lo_open=True, hi=1000, help="peak period (default: the wave period)")
     gamma: float = param(3.3, "", lo=1, hi=10, help="JONSWAP peak enhancement")
     components: int = param(64, "", lo=4, hi=2000, help="sine components of the irregular sea")
     seed: int = param(1, "", lo=0, help="random seed of the irregular sea")
@@ -898,8 +900,39 @@ def run(params: BoatParams | None = None, method=None, dt=None, **options):
     packed, info = pack_info(prm)
     res = simulate(MODEL, prm, method=method, dt=dt, packed=packed, **options)
     attach(res, info)
+    _check_diverged(res, prm, info, method, dt)
     res.summary = summarize(res, prm, info, getattr(method, "name", method), dt)
     return res
+
+
+def _check_diverged(res, prm: BoatParams, info: BoatInfo, method, dt):
+    """Stop a fixed-step run that the step ruined: the step is past the method's stability limit for the
+    fastest natural period and the heave grew past any physical size (10 x (wave height + deepest draft) + 1 m)."""
+    from ..core.errors import SimulationError
+    from ..core.methods import get_method
+    from ..core.stability import LIMITS
+
+    m = get_method(method)
+    periods = [p for p in (info.heave_period, info.roll_period, info.pitch_period) if p and math.isfinite(p) and p > 0]
+    limit = LIMITS.get(m.name)
+    if m.adaptive or limit is None or not periods:
+        return
+    omega = 2.0 * math.pi / min(periods)
+    if omega * dt <= limit:
+        return
+    height = prm.hs_m or prm.height_m if prm.spectrum != "none" else prm.height_m
+    bound = 10.0 * (float(height or 0.0) + float(np.max(info.hull.draft))) + 1.0
+    z = res["z"] - info.z_eq
+    bad = np.nonzero(np.abs(z) > bound)[0]
+    if bad.size == 0:
+        return
+    i = int(bad[0])
+    safe = 0.5 * limit / omega
+    raise SimulationError(
+        f"boat: the heave grew to {z[i]:.3g} m, past any physical size ({bound:.3g} m) ({m.name}, dt = {dt:g} s)",
+        t=float(res.t[i]), state={k: float(res[k][i]) for k in ("z", "roll", "w", "q")},
+        advice=(f"the step is too long for the fastest natural period {min(periods):.3g} s "
+                f"(omega*dt = {omega * dt:.3g} > {limit} for {m.name}): use --dt {safe:.3g} or shorter"))
 
 
 # ---- response amplitude operator ------------------------------------------------
