@@ -184,3 +184,22 @@ def test_step_too_long_for_fastest_mode_warns_with_safe_step():
     # the safe step the warning names is indeed stable
     assert step_warning("rk4", 50.0, 0.02) is None
     assert step_warning("rk4", 50.0, 0.1) is not None
+
+
+def test_json_output_survives_objects_in_metadata(tmp_path):
+    """Found by the CLI fuzz: a model that keeps a dataclass or array in its notes still writes JSON."""
+    import dataclasses
+    import json
+
+    @dataclasses.dataclass
+    class Course:
+        length: float
+
+    r = simulate(MODEL, ReferenceParams(k=1.0, x0=1.0, t_end=0.1), method="rk4", dt=0.05)
+    r.meta["course"] = Course(3.0)
+    r.meta["array"] = np.arange(3.0)
+    r.meta["other"] = object()
+    r.save(tmp_path / "r.json")
+    d = json.loads((tmp_path / "r.json").read_text())
+    assert d["meta"]["course"] == {"length": 3.0} and d["meta"]["array"] == [0.0, 1.0, 2.0]
+    assert isinstance(d["meta"]["other"], str)

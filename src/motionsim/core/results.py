@@ -5,6 +5,7 @@ Plots and prints live here and in the front ends, never in the physics.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from dataclasses import dataclass, field
@@ -147,4 +148,10 @@ def _clean(obj):
         return int(obj)
     if isinstance(obj, np.bool_):
         return bool(obj)
-    return obj
+    if isinstance(obj, np.ndarray):
+        return _clean(obj.tolist())
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        return _clean({f.name: getattr(obj, f.name) for f in dataclasses.fields(obj)})
+    if obj is None or isinstance(obj, (str, int, bool)):
+        return obj
+    return str(obj)
