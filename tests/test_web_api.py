@@ -507,3 +507,18 @@ def test_serve_warns_for_a_remote_host_with_the_flag(run_cli, monkeypatch):
     assert "warning" in err and "anyone" in err
     rc, out, err = run_cli("serve", "--port", "70000")
     assert rc == 2 and "--port" in err
+
+
+def test_no_page_needs_the_internet():
+    """FastAPI's /docs and /redoc load scripts from a CDN: they are off; the schema is served."""
+    from fastapi.testclient import TestClient
+
+    from motionsim.web.app import create_app
+
+    with TestClient(create_app()) as client:
+        assert client.get("/docs").status_code == 404
+        assert client.get("/redoc").status_code == 404
+        assert client.get("/openapi.json").json()["info"]["title"] == "motionsim"
+        for page in ("/", "/lander"):
+            html = client.get(page).text
+            assert "http://" not in html and "https://" not in html, page

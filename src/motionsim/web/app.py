@@ -148,7 +148,9 @@ def create_app(lander_module=None, logbook="default", include_reference=True, la
         yield
         app.state.jobs.shutdown()
 
-    app = FastAPI(title="motionsim", lifespan=lifespan, version=__version__,
+    # docs_url/redoc_url off: FastAPI's Swagger and ReDoc pages load their scripts from a CDN, and
+    # the app must work offline; the schema itself is at /openapi.json.
+    app = FastAPI(title="motionsim", lifespan=lifespan, version=__version__, docs_url=None, redoc_url=None,
                   description="Simulation of motion after the BYTE series (1977-78): the same parameters and "
                               "summaries as the CLI's --json. Every request is validated: unknown fields are refused.")
     app.add_middleware(BodySizeLimit, limit=MAX_BODY_BYTES)

@@ -45,7 +45,7 @@ ms.el = function (tag, attrs, ...kids) {
 };
 ms.nav = function () {
   const links = [["/", "Home"], ["/lander", "Lander"], ["/evel", "EVEL"], ["/suspension", "Suspension"], ["/rocket", "Rocket"], ["/boat", "Boat"],
-    ["/study/suspension", "Compare"], ["/study/rocket", "Best angle"], ["/study/boat", "RAO"], ["/docs", "API"]];
+    ["/study/suspension", "Compare"], ["/study/rocket", "Best angle"], ["/study/boat", "RAO"], ["/openapi.json", "API"]];
   const nav = document.querySelector("header.top nav");
   if (!nav) return;
   for (const [href, text] of links) nav.append(ms.el("a", { href, text, class: location.pathname === href ? "here" : "" }));
