@@ -130,3 +130,13 @@ def test_suspension_washboard_with_a_billion_cycles_is_refused(run_cli):
     """Was a numpy MemoryError traceback (477 GiB for the table)."""
     _refused(run_cli, "suspension", "--road", "washboard:cycles=1e9", "--t-end", "0.5", names=["road"])
     _refused(run_cli, "classic", "suspension", "--road", "washboard:cycles=1e9", names=["road"])
+
+
+def test_lander_replay_of_a_directory_or_binary_is_refused(tmp_path, run_cli, monkeypatch):
+    """Was an IsADirectoryError traceback."""
+    pytest.importorskip("motionsim.models.lander")
+    monkeypatch.setenv("MOTIONSIM_HOME", str(tmp_path / "home"))
+    (tmp_path / "d.json").mkdir()
+    _refused(run_cli, "lander", "--replay", str(tmp_path / "d.json"), "--fast", "--no-logbook", names=["--replay"])
+    (tmp_path / "b.json").write_bytes(b"\x80\xff")
+    _refused(run_cli, "lander", "--replay", str(tmp_path / "b.json"), "--fast", "--no-logbook", names=["--replay"])

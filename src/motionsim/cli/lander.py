@@ -168,7 +168,9 @@ def _load_record(text):
             return json.load(fh)
     except FileNotFoundError:
         raise InputError("--replay", text, "an existing record file") from None
-    except json.JSONDecodeError as exc:
+    except OSError as exc:  # a directory, no permission, ...
+        raise InputError("--replay", text, f"a readable record file ({exc.strerror})") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise InputError("--replay", text, f"a JSON record ({exc})") from None
 
 
