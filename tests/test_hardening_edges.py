@@ -140,3 +140,10 @@ def test_lander_replay_of_a_directory_or_binary_is_refused(tmp_path, run_cli, mo
     _refused(run_cli, "lander", "--replay", str(tmp_path / "d.json"), "--fast", "--no-logbook", names=["--replay"])
     (tmp_path / "b.json").write_bytes(b"\x80\xff")
     _refused(run_cli, "lander", "--replay", str(tmp_path / "b.json"), "--fast", "--no-logbook", names=["--replay"])
+
+
+@pytest.mark.parametrize("prefix", [("lander",), ("classic", "lander")])
+def test_lander_negative_seed_is_refused(run_cli, prefix):
+    """Was a numpy ValueError traceback (expected non-negative integer)."""
+    pytest.importorskip("motionsim.models.lander")
+    _refused(run_cli, *prefix, "--seed", "-1", "--fast", "--autopilot", names=["--seed"])
