@@ -52,7 +52,8 @@ COMMANDS = commands()
 
 # commands that must not really start (a server, a terminal game): they are fuzzed with
 # their run function replaced, see _neutralise
-INTERACTIVE = {"serve", "lander", "classic lander"}
+# (the lander games are fuzzed with --fast appended: no pacing, no keyboard)
+INTERACTIVE = {"serve"}
 
 # ---- values ---------------------------------------------------------------------------------
 
@@ -84,6 +85,10 @@ BOUNDED = {
     "--workers": ["-1", "0", "1", "abc"],
     "--port": ["-1", "0", "70000", "abc", "8000", ""],
     "--host": ["127.0.0.1", "0.0.0.0", "::1", "localhost", "abc", ""],
+    "--steps": ["-1", "0", "1", "10", "100", "abc", "1e9", "", "1000000000"],
+    "--rounds": ["-1", "0", "1", "2", "abc", "1.5"],
+    "--limit": ["-1", "0", "1", "5", "abc", "1000000000"],
+    "--time-scale": ["-1", "0", "1", "10", "abc", "nan", "1e-300"],
     "--road-length": ["-1", "0", "0.1", "1", "60", "1e9", "abc", "nan"],
     "--speed": ["-1", "0", "1", "10", "45", "1e-9", "1e9", "abc", "nan"],
     "--springs": ["1e5:2e5:2", "abc", "2e5:1e5:2", "1:2:0", "0:1e5:2", "1e5:2e5:1e9", ""],
@@ -100,6 +105,8 @@ SUFFIX = {
     "rocket": ["--t-end", "1"],
     "boat": ["--t-end", "0.5"],
     "suspension": ["--t-end", "0.5"],
+    "lander": ["--fast", "--no-logbook", "--steps", "20"],
+    "classic lander": ["--fast", "--autopilot"],
 }
 # actions (first positional) and what a run of each needs to stay small
 ACTIONS = {
@@ -132,7 +139,8 @@ def _value_strategy(action, flag, name=""):
                                                   "bump:height=0.05,length=1,at=10", "bump:height=-1", "bump:x=1",
                                                   "washboard:cycles=1e9", "step:height=nan", "bump:height=1e300"]),
                          random_text)
-    if flag in ("--hull", "--motor", "--config", "--logbook", "--db", "--file", "--replay", "--spec"):
+    if flag in ("--hull", "--motor", "--config", "--logbook", "--db", "--file", "--replay", "--spec", "--inputs",
+                "--scenario-file", "--record", "--export"):
         return st.one_of(st.sampled_from(FILES + ["seed", "Estes_C6", "seed-c6", "deep-vee", "bump", "x.eng:C6"]), random_text)
     if action.type is not None and action.type is not str:
         return number_text
@@ -227,17 +235,30 @@ def _neutralise(monkeypatch, name):
     if name == "serve":
         try:
             import uvicorn
+            import webbrowser
+
+            import motionsim.web as web
         except ImportError:
             return
+
+        def no_serve(self, *a, **k):
+            self.should_exit = True
+
         monkeypatch.setattr(uvicorn, "run", lambda *a, **k: None)
+        monkeypatch.setattr(uvicorn.Server, "run", no_serve)
+        monkeypatch.setattr(web, "create_app", lambda *a, **k: None)
+        monkeypatch.setattr(webbrowser, "open", lambda *a, **k: None)
+    if name == "classic lander":  # a whole round takes seconds: fuzz the options and files, not the flight
+        import motionsim.cli.classic_lander as CL
+
+        monkeypatch.setattr(CL, "play_round", lambda seed, args, inputs, keys, out: (0.0, 0.0, "", None))
 
 
 @pytest.mark.parametrize("name", sorted(COMMANDS))
 def test_cli_fuzz(name, tmp_path, monkeypatch):
-    if name in INTERACTIVE and name != "serve":
-        pytest.skip(f"{name} is interactive (fuzzed through its validation functions instead)")
     monkeypatch.chdir(tmp_path)
     monkeypatch.setenv("MPLBACKEND", "Agg")
+    monkeypatch.setenv("MOTIONSIM_HOME", str(tmp_path / "home"))  # the logbook of this test only
     _files(tmp_path)
     _neutralise(monkeypatch, name)
     parser = COMMANDS[name]
