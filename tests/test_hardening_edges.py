@@ -147,3 +147,15 @@ def test_lander_negative_seed_is_refused(run_cli, prefix):
     """Was a numpy ValueError traceback (expected non-negative integer)."""
     pytest.importorskip("motionsim.models.lander")
     _refused(run_cli, *prefix, "--seed", "-1", "--fast", "--autopilot", names=["--seed"])
+
+
+def test_lander_scenario_file_directory_or_binary_is_refused(tmp_path, run_cli, monkeypatch):
+    """Was an IsADirectoryError traceback."""
+    pytest.importorskip("motionsim.models.lander")
+    monkeypatch.setenv("MOTIONSIM_HOME", str(tmp_path / "home"))
+    (tmp_path / "d.toml").mkdir()
+    _refused(run_cli, "lander", "--scenario-file", str(tmp_path / "d.toml"), "--fast", "--no-logbook",
+             names=["--scenario-file"])
+    (tmp_path / "b.toml").write_bytes(b"\x80\xff")
+    _refused(run_cli, "lander", "--scenario-file", str(tmp_path / "b.toml"), "--fast", "--no-logbook",
+             names=["--scenario-file"])

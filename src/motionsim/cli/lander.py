@@ -105,8 +105,10 @@ def load_toml(path) -> dict:
             data = tomllib.load(fh)
     except FileNotFoundError:
         raise InputError("--scenario-file", str(path), "an existing TOML file") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError("--scenario-file", str(path), f"valid TOML ({exc})") from None
+    except OSError as exc:  # a directory, no permission, ...
+        raise InputError("--scenario-file", str(path), f"a readable TOML file ({exc.strerror})") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise InputError("--scenario-file", str(path), f"valid UTF-8 TOML ({exc})") from None
     fields = set(LanderParams.__dataclass_fields__)
     out = {}
     for k, v in data.items():
