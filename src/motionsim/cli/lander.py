@@ -38,7 +38,7 @@ def register(sub, help_text):
     s.add_argument("--start", choices=["fair", "classic", "apollo", "custom"], default=None,
                    help="fair: listing 1's random start made landable (default); classic: listing 1 lines 110-230 "
                         "(not always landable); apollo: the LM from the low gate; custom: the flags below only")
-    s.add_argument("--seed", type=int, default=None, help="seed of the random start (default: drawn, and recorded)")
+    s.add_argument("--seed", type=_seed, default=None, help="seed of the random start (default: drawn, and recorded)")
     s.add_argument("--safety", type=positive_float("--safety"), default=1.3, help="fuel safety factor S (listing: 1.3)")
     s.add_argument("--body", default=None, help="gravity of a body from the seed's table 2 (moon, mars, ...)")
     s.add_argument("--modern-gravity", action="store_true", help="with --body: today's value instead of the 1977 one")
@@ -105,8 +105,10 @@ def load_toml(path) -> dict:
             data = tomllib.load(fh)
     except FileNotFoundError:
         raise InputError("--scenario-file", str(path), "an existing TOML file") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError("--scenario-file", str(path), f"valid TOML ({exc})") from None
+    except OSError as exc:  # a directory, no permission, ...
+        raise InputError("--scenario-file", str(path), f"a readable TOML file ({exc.strerror})") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise InputError("--scenario-file", str(path), f"valid UTF-8 TOML ({exc})") from None
     fields = set(LanderParams.__dataclass_fields__)
     out = {}
     for k, v in data.items():
@@ -150,6 +152,18 @@ def build_params(args):
     return prm, (dt if dt is not None and args.dt == 0.01 else args.dt)
 
 
+def _seed(text):
+    import argparse
+
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--seed = {text!r}: expected a whole number >= 0") from None
+    if not 0 <= v < 2**63:
+        raise argparse.ArgumentTypeError(f"--seed = {text!r}: expected a whole number in [0, 2^63)")
+    return v
+
+
 def _load_record(text):
     from ..core.errors import InputError
     from .. import logbook
@@ -168,7 +182,9 @@ def _load_record(text):
             return json.load(fh)
     except FileNotFoundError:
         raise InputError("--replay", text, "an existing record file") from None
-    except json.JSONDecodeError as exc:
+    except OSError as exc:  # a directory, no permission, ...
+        raise InputError("--replay", text, f"a readable record file ({exc.strerror})") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise InputError("--replay", text, f"a JSON record ({exc})") from None
 
 
