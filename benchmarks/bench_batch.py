@@ -23,6 +23,9 @@ from _harness import (C_DIR, METHOD_CODES, agreement, best_of, build_c, contenti
                       numerics, perturbed_batch, run_c, table)
 
 DEFAULT_MODELS = ["suspension", "rocket", "boat"]
+#: runs per model when --runs is not given: 1e5 where the machine allows it in a few minutes (the
+#: boat's 21 bottles x wave components cost ~3 us per step even in C: 1e5 boat runs take half an hour)
+RUNS = {"suspension": 100_000, "rocket": 20_000, "boat": 2_000}
 
 
 def bench_model(name, runs, reps):
@@ -60,7 +63,7 @@ def bench_model(name, runs, reps):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("models", nargs="*")
-    ap.add_argument("--runs", type=int, default=100_000)
+    ap.add_argument("--runs", type=int, default=None, help="runs per model (default: RUNS in this file)")
     ap.add_argument("--reps", type=int, default=1, help="repetitions (best taken)")
     a = ap.parse_args(argv)
     from motionsim.sweep.engine import load_program  # noqa: F401
@@ -77,7 +80,7 @@ def main(argv=None):
         avail = ["reference"]
         print("none of the models is in this tree yet: benchmarking the reference model")
     print(f"# batch throughput, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; {contention_note()}")
-    rows = [bench_model(n, a.runs, a.reps) for n in avail]
+    rows = [bench_model(n, a.runs or RUNS.get(n, 100_000), a.reps) for n in avail]
     table([[r["model"], r["method"], fmt(r["dt"]), fmt(r["runs"]), fmt(r["steps/run"], 4), fmt(r["nb_runs_s"]),
             fmt(r["nb_steps_s"]), fmt(r.get("c_runs_s")), fmt(r.get("c_steps_s")), fmt(r.get("ratio_c")),
             fmt(r.get("simd_runs_s")), fmt(r.get("ratio_simd")), fmt(r.get("agree_c"), 2), fmt(r.get("agree_simd"), 2)]

@@ -13,6 +13,7 @@ import argparse
 import json
 import os
 import resource
+import signal
 import subprocess
 import sys
 import tempfile
@@ -23,7 +24,7 @@ from _harness import ROOT, contention_note, first_model, fixed_options, load, sa
 
 #: the Monte Carlo drawn for each program (others: +-5 % on a few numeric parameters)
 SAMPLES = {"rocket": ["wind=uniform(0,10)", "angle=triangular(85,90,95)", "thrust-scale=normal(1,0.05)",
-                      "dry-mass=uniform(0.030,0.037)"]}
+                      "drag-coeff=uniform(0.9e-4,1.1e-4)"]}  # parameters that leave the motor table alone
 
 
 def main(argv=None):
@@ -36,7 +37,7 @@ def main(argv=None):
     prog = a.program or first_model(["rocket"])
     mod = load(prog)
     samples = SAMPLES.get(prog) or sample_options(mod)
-    out = Path(a.out or tempfile.mkdtemp(prefix="msmc-")) / "mc.parquet" if not a.out else Path(a.out)
+    out = Path(a.out) if a.out else Path(tempfile.mkdtemp(prefix="msmc-")) / "mc.parquet"
     cmd = [sys.executable, "-m", "motionsim", "sweep", prog, *sum((["--sample", s] for s in samples), []),
            *sum((["--set", s] for s in fixed_options(prog)), []), "--samples", str(a.runs), "--seed", "1",
            "--out", str(out), "--no-progress", "--json"]
@@ -46,11 +47,20 @@ def main(argv=None):
     print(f"# Monte Carlo, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; {contention_note()}")
     print("$ motionsim " + " ".join(cmd[3:]))
     t0 = time.perf_counter()
-    res = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    # the child gets the default SIGINT handling even when this runs in the background (where it is
+    # ignored), so that Ctrl-C / kill -INT interrupts it the way a user's Ctrl-C would
+    res = subprocess.run(cmd, env=env, capture_output=True, text=True,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     wall = time.perf_counter() - t0
     peak_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     if res.returncode != 0:
-        print(f"failed ({res.returncode}): {res.stderr[-800:]}")
+        parts = out.with_name(out.name + ".parts")
+        done = len(list(parts.glob("chunk-*"))) if parts.is_dir() else 0
+        print(f"stopped ({res.returncode}): {res.stderr.strip()[-400:]}")
+        if done:
+            runs = done * min(10_000, max(16, -(-a.runs // 50)))
+            print(f"{done} chunks (~{runs:,} runs) saved in {wall:.0f} s: {runs / wall:,.0f} runs/s; peak RSS "
+                  f"{peak_kb / 1024:,.0f} MB; resume with: motionsim {' '.join(cmd[3:])} --resume")
         return None
     info = json.loads(res.stdout)
     size = out.stat().st_size / 1e6

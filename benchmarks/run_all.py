@@ -23,7 +23,7 @@ def main():
     quick = "--quick" in sys.argv
     print("=" * 100)
     print("1. batch throughput vs hand-written C (benchmark-only C loops in benchmarks/c/)")
-    bench_batch.main(["--runs", "2000" if quick else "100000"])
+    bench_batch.main(["--runs", "2000"] if quick else [])
     print("=" * 100)
     print("2. one run vs scipy.integrate.solve_ivp at matched accuracy")
     bench_solve_ivp.main([])
@@ -32,14 +32,14 @@ def main():
     bench_rocketpy.main([])
     print("=" * 100)
     print("4. scaling with batch size and Dask workers")
-    bench_scaling.main(["--sizes", "1,1000,10000" if quick else "1,1000,100000,1000000",
-                        "--dask-runs", "2000" if quick else "20000"])
+    bench_scaling.main(["--sizes", "1,1000,10000" if quick else "1,1000,100000",
+                        "--dask-runs", "2000" if quick else "10000"])
     print("=" * 100)
     print("5. start-up of `motionsim rocket --json` (warm cache)")
     bench_startup.main([])
     print("=" * 100)
-    print("6. 1,000,000-run rocket Monte Carlo: runs/s and peak memory")
-    bench_montecarlo.main(["--runs", "20000" if quick else "1000000"])
+    print("6. rocket Monte Carlo through `motionsim sweep`: runs/s and peak memory (1,000,000 runs: bench_montecarlo.py)")
+    bench_montecarlo.main(["--runs", "20000" if quick else "100000"])
 
 
 if __name__ == "__main__":
