@@ -66,10 +66,14 @@ def main(argv=None):
     ap.add_argument("--model", default=None)
     ap.add_argument("--sizes", default="1,1000,100000,1000000")
     ap.add_argument("--dask-runs", type=int, default=20000)
+    ap.add_argument("--ref-sizes", default="1,1000,100000,1000000",
+                    help="batch sizes for the reference model too (cheap runs: shows the 1e6 batch itself)")
     a = ap.parse_args(argv)
     name = a.model or first_model(["rocket"])
     print(f"# scaling, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; {contention_note()}")
     batch_sizes(name, [int(s) for s in a.sizes.split(",")])
+    if a.ref_sizes and name != "reference":
+        batch_sizes("reference", [int(s) for s in a.ref_sizes.split(",")])
     dask_workers(name, a.dask_runs)
 
 

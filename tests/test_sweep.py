@@ -311,3 +311,12 @@ def test_cli_sweep_and_errors(run_cli, tmp_path):
     assert rc == 2 and ".parquet" in err
     rc, _, err = run_cli("sweep", "reference", "--sample", "k=uniform(1,2)", "--out", str(tmp_path / "d.csv"))
     assert rc == 2 and "--samples" in err
+
+
+def test_real_program_names_resolve_like_its_cli():
+    pl = plan("rocket", params=["angle=85:90:5"], samples=["wind=uniform(0,5)", "dry-mass=uniform(0.03,0.04)"],
+              n_samples=3, seed=1)
+    assert list(pl.spec.grids) == ["angle_deg"] and list(pl.spec.samples) == ["wind_mps", "dry_mass_kg"]
+    assert pl.spec.method == "seed-pc2" and pl.spec.dt == 0.01  # the rocket CLI's own defaults
+    with pytest.raises(InputError, match="angle"):
+        plan("rocket", params=["angle=0:200:100"])  # out of the field's range, before running
