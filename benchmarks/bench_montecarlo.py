@@ -33,6 +33,7 @@ def main(argv=None):
     ap.add_argument("--runs", type=int, default=1_000_000)
     ap.add_argument("--workers", type=int, default=0)
     ap.add_argument("--out", default=None)
+    ap.add_argument("--resume", action="store_true", help="continue an interrupted run (with the same --out)")
     a = ap.parse_args(argv)
     prog = a.program or first_model(["rocket"])
     mod = load(prog)
@@ -43,6 +44,8 @@ def main(argv=None):
            "--out", str(out), "--no-progress", "--json"]
     if a.workers:
         cmd += ["--workers", str(a.workers)]
+    if a.resume:
+        cmd += ["--resume"]
     env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
     print(f"# Monte Carlo, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; {contention_note()}")
     print("$ motionsim " + " ".join(cmd[3:]))
