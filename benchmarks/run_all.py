@@ -32,7 +32,7 @@ def main():
     bench_rocketpy.main([])
     print("=" * 100)
     print("4. scaling with batch size and Dask workers")
-    bench_scaling.main(["--sizes", "1,1000,10000" if quick else "1,1000,100000",
+    bench_scaling.main(["--sizes", "1,1000,10000", "--ref-sizes", "1,1000,100000" if quick else "1,1000,100000,1000000",
                         "--dask-runs", "2000" if quick else "10000"])
     print("=" * 100)
     print("5. start-up of `motionsim rocket --json` (warm cache)")
