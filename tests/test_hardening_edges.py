@@ -1,0 +1,132 @@
+"""Physical sanity at the edges: nonsense is refused with a reason (InputError, CLI exit code 2).
+
+One test per case per program: negative mass, zero diameter, a step longer than the end
+time (or so short the run cannot be stored), a table that is not increasing.
+"""
+
+import pytest
+
+from motionsim.core.errors import InputError
+
+
+def _refused(run_cli, *argv, names):
+    rc, out, err = run_cli(*argv)
+    assert rc == 2, (argv, rc, out, err)
+    assert "Traceback" not in err
+    last = err.strip().splitlines()[-1]
+    assert last.startswith("motionsim: error:"), err
+    assert any(n in last for n in names), (names, last)
+    return last
+
+
+# ---- a step that cannot be taken -----------------------------------------------------------
+
+@pytest.mark.parametrize("argv", [
+    ("rocket", "--dt", "1e-12"),
+    ("boat", "--dt", "1e-12", "--t-end", "1"),
+    ("classic", "boat", "--dt", "1e-12"),
+])
+def test_step_so_short_the_run_cannot_be_stored_is_refused(run_cli, argv):
+    """Was a numpy MemoryError traceback (petabytes asked for); now: the shortest accepted step."""
+    last = _refused(run_cli, *argv, names=["dt"])
+    assert "at least" in last and "steps" in last
+
+
+def test_core_refuses_too_many_steps():
+    from motionsim.core.simulate import MAX_STEPS, check_step
+
+    check_step(1.0 / MAX_STEPS, 0.0, 1.0)  # the limit itself is accepted
+    with pytest.raises(InputError) as e:
+        check_step(0.5 / MAX_STEPS, 0.0, 1.0)
+    assert e.value.field == "dt"
+
+
+def test_boat_absurd_wave_period_is_refused(run_cli):
+    """Was a ZeroDivisionError traceback (deep-water wavenumber underflowed to 0 at 1e162 s)."""
+    _refused(run_cli, "boat", "--period", "1e162", "--t-end", "0.5", names=["period_s"])
+    _refused(run_cli, "boat", "--spectrum", "pm", "--tp", "1e162", "--t-end", "0.5", names=["tp_s"])
+
+
+# ---- tables that are not increasing -----------------------------------------------------
+
+RSE = """<engine-database><engine-list>
+<engine code="T1" dia="18." len="70." initWt="20" propWt="10" delays="0,3" mfg="Test"><data>
+{rows}
+</data></engine></engine-list></engine-database>"""
+
+
+@pytest.mark.parametrize("rows, field", [
+    ('<eng-data t="0.1" f="5"/><eng-data t="0.05" f="3"/><eng-data t="0.2" f="0"/>', "eng-data t"),  # time back
+    ('<eng-data t="0.1" f="5"/><eng-data t="0.1" f="3"/><eng-data t="0.2" f="0"/>', "eng-data t"),   # time repeated
+    ('<eng-data t="0.1" f="-5"/><eng-data t="0.2" f="0"/>', "eng-data f"),                          # negative thrust
+    ('<eng-data t="0.1" f="nan"/><eng-data t="0.2" f="0"/>', "eng-data f"),
+    ('', "eng-data"),                                                                                # no rows (was IndexError)
+])
+def test_rse_motor_bad_curve_is_refused(tmp_path, rows, field):
+    from motionsim.motors import read_rse
+
+    f = tmp_path / "m.rse"
+    f.write_text(RSE.format(rows=rows))
+    with pytest.raises(InputError) as e:
+        read_rse(f)
+    assert e.value.field.startswith(field) and "m.rse" in str(e.value)
+
+
+@pytest.mark.parametrize("attr, field", [('dia="0."', "dia"), ('initWt="-20"', "initWt"), ('propWt="30"', "propWt")])
+def test_rse_motor_bad_sizes_are_refused(tmp_path, attr, field):
+    from motionsim.motors import read_rse
+
+    text = RSE.format(rows='<eng-data t="0.1" f="5"/><eng-data t="0.2" f="0"/>')
+    key = attr.split("=")[0]
+    import re
+
+    text = re.sub(key + r'="[^"]*"', attr, text)
+    f = tmp_path / "m.rse"
+    f.write_text(text)
+    with pytest.raises(InputError) as e:
+        read_rse(f)
+    assert e.value.field.startswith(field)
+
+
+def test_eng_motor_time_not_increasing_is_refused(tmp_path, run_cli):
+    f = tmp_path / "back.eng"
+    f.write_text("X1 18 70 0-3 0.01 0.02 Test\n0.1 5\n0.05 3\n0.2 0\n")
+    last = _refused(run_cli, "rocket", "--motor", str(f), names=["time (s)"])
+    assert "back.eng line 3" in last
+
+
+# ---- files that are not text --------------------------------------------------------------
+
+def test_rocket_toml_not_utf8_is_refused(tmp_path, run_cli):
+    """Was a UnicodeDecodeError traceback from tomllib."""
+    f = tmp_path / "r.toml"
+    f.write_bytes(b"dry_mass = 0.04\n\x80\xff\n")
+    last = _refused(run_cli, "rocket", str(f), names=["config"])
+    assert "UTF-8" in last
+
+
+def test_boat_hull_csv_not_utf8_is_refused(tmp_path, run_cli):
+    """Was a UnicodeDecodeError traceback from Path.read_text."""
+    f = tmp_path / "h.csv"
+    f.write_bytes(b"x,draft\n0,0.3\n\x80,1\n")
+    last = _refused(run_cli, "boat", "--hull", str(f), "--t-end", "0.5", names=["hull"])
+    assert "UTF-8" in last
+
+
+def test_suspension_huge_random_road_is_refused(run_cli):
+    """Was a numpy MemoryError traceback (37 GiB asked for a 1e9 m ISO road)."""
+    _refused(run_cli, "suspension", "--road", "iso-c", "--road-length", "1e9", "--t-end", "0.5", names=["road_length"])
+
+
+def test_classic_suspension_step_too_short_is_refused(run_cli):
+    """Was a hang: a Python loop counted 1e13 steps before running."""
+    last = _refused(run_cli, "classic", "suspension", "--dt", "1e-12", names=["--dt"])
+    assert "at least" in last
+    rc, out, err = run_cli("classic", "suspension", "--format", "csv")  # the listing itself still runs
+    assert rc == 0 and out.startswith("t_s,")
+
+
+def test_suspension_washboard_with_a_billion_cycles_is_refused(run_cli):
+    """Was a numpy MemoryError traceback (477 GiB for the table)."""
+    _refused(run_cli, "suspension", "--road", "washboard:cycles=1e9", "--t-end", "0.5", names=["road"])
+    _refused(run_cli, "classic", "suspension", "--road", "washboard:cycles=1e9", names=["road"])
