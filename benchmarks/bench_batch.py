@@ -15,6 +15,7 @@ Final states are compared (the C loop must be the same model and integrator).
 from __future__ import annotations
 
 import argparse
+import resource
 import time
 
 import numpy as np
@@ -52,6 +53,19 @@ def bench_model(name, runs, reps):
         t_c, st_c, oc = run_c(exe, P, Y0, pk.tab, pk.t0, pk.t1, dt, method, threads, reps)
         row.update(c_runs_s=runs / t_c, c_steps_s=st_c / t_c, ratio_c=t_c / t_nb,
                    agree_c=agreement(oc["y_end"], out["y_end"]), same_steps=bool(np.array_equal(oc["steps"], out["steps"])))
+        # one thread each, CPU time (getrusage): a ratio that other work on the machine does not skew
+        m1 = max(64, min(runs, 2000 if name != "boat" else 200))
+        numba.set_num_threads(1)
+        try:
+            c0 = resource.getrusage(resource.RUSAGE_SELF).ru_utime
+            run_batch(mod.MODEL, P[:m1], Y0[:m1], pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0)
+            cpu_nb = resource.getrusage(resource.RUSAGE_SELF).ru_utime - c0
+        finally:
+            numba.set_num_threads(threads)
+        c0 = resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime
+        run_c(exe, P[:m1], Y0[:m1], pk.tab, pk.t0, pk.t1, dt, method, 1, 1)
+        cpu_c = resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime - c0
+        row.update(cpu_ratio=cpu_c / cpu_nb, cpu_nb_step=cpu_nb / (m1 * steps / runs), cpu_c_step=cpu_c / (m1 * steps / runs))
         exe = build_c(name, "simd", method, P.shape[1], pk.tab.shape[0] if pk.tab.shape[0] <= 64 else None)
         t_s, st_s, os_ = run_c(exe, P, Y0, pk.tab, pk.t0, pk.t1, dt, method, threads, reps)
         row.update(simd_runs_s=runs / t_s, ratio_simd=t_nb / t_s, agree_simd=agreement(os_["y_end"], out["y_end"]))
@@ -83,15 +97,18 @@ def main(argv=None):
     rows = [bench_model(n, a.runs or RUNS.get(n, 100_000), a.reps) for n in avail]
     table([[r["model"], r["method"], fmt(r["dt"]), fmt(r["runs"]), fmt(r["steps/run"], 4), fmt(r["nb_runs_s"]),
             fmt(r["nb_steps_s"]), fmt(r.get("c_runs_s")), fmt(r.get("c_steps_s")), fmt(r.get("ratio_c")),
-            fmt(r.get("simd_runs_s")), fmt(r.get("ratio_simd")), fmt(r.get("agree_c"), 2), fmt(r.get("agree_simd"), 2)]
+            fmt(r.get("simd_runs_s")), fmt(r.get("ratio_simd")), fmt(r.get("agree_c"), 2), fmt(r.get("agree_simd"), 2),
+            fmt(r.get("cpu_nb_step", 0) * 1e9), fmt(r.get("cpu_c_step", 0) * 1e9), fmt(r.get("cpu_ratio"))]
            for r in rows],
           ["model", "method", "dt", "runs", "steps/run", "numba runs/s", "numba steps/s", "C-O3 runs/s", "C steps/s",
-           "numba/C-O3", "SIMD-C runs/s", "SIMD/numba", "|dy| C", "|dy| SIMD"])
+           "numba/C-O3", "SIMD-C runs/s", "SIMD/numba", "|dy| C", "|dy| SIMD", "1-thr CPU ns/step numba", "C",
+           "numba/C (CPU)"])
     th = rows[0]["threads"]
     print(f"threads: {th} (numba) = {th} (OpenMP).  numba/C-O3 = C time / numba time (>= 1.0: numba at least as fast);"
           " SIMD/numba = the gap to the blocked SIMD C loop (the next target).  |dy| = largest final-state difference"
           " relative to 1+|y| (same model and integrator: rounding only, or -ffast-math for SIMD).  gcc vectorises the"
-          " blocked loop only partly (inner loops with run-time trip counts: table search, bottles, wave components).")
+          " blocked loop only partly (inner loops with run-time trip counts: table search, bottles, wave components)."
+          "  The last three columns: one thread each, CPU time per step (robust to other load on the machine).")
     for r in rows:
         if r["note"].strip():
             print(f"{r['model']}: {r['note'].strip()}")
