@@ -80,16 +80,20 @@ def plan(program: str, params=(), samples=(), n_samples: int = 0, seed: int | No
         raise InputError("--samples", n_samples, "a number of draws >= 1 with --sample")
     if n_samples and not sampled:
         raise InputError("--samples", n_samples, "--sample NAME=DIST(...) to draw from")
-    # check the ranges before running anything: a grid's ends, a draw's centre
+    # check before running anything: the first run, each grid's ends, each draw's centre (with the
+    # others at their first values: some parameters are only valid together, e.g. the boat's sea and wind)
+    firsts = {name: engine.coerce(P, name, vals[0]) for name, vals in grids.items()}
+    firsts.update({name: engine.coerce(P, name, s.args[0] if s.dist == "choice" else s.center())
+                   for name, s in sampled.items()})
+    first = base.replace(**firsts) if firsts else base
+    pk = mod.MODEL.pack(first)
     for name, vals in grids.items():
         for v in (min(vals), max(vals)):
-            base.replace(**{name: engine.coerce(P, name, v)})
+            mod.MODEL.pack(first.replace(**{name: engine.coerce(P, name, v)}))
     for name, s in sampled.items():
-        checks = s.args if s.dist == "choice" else (s.center(),)
-        for v in checks:
-            base.replace(**{name: engine.coerce(P, name, v)})
-    pk = mod.MODEL.pack(base)
-    num = engine.default_numerics(program, mod, base)
+        for v in (s.args if s.dist == "choice" else (s.center(),)):
+            first.replace(**{name: engine.coerce(P, name, v)})
+    num = engine.default_numerics(program, mod, first)
     method = method or num["method"]
     dt = float(dt if dt is not None else num["dt"])
     get_method(method)
