@@ -159,3 +159,20 @@ def test_lander_scenario_file_directory_or_binary_is_refused(tmp_path, run_cli, 
     (tmp_path / "b.toml").write_bytes(b"\x80\xff")
     _refused(run_cli, "lander", "--scenario-file", str(tmp_path / "b.toml"), "--fast", "--no-logbook",
              names=["--scenario-file"])
+
+
+@pytest.mark.parametrize("argv", [("boat", "--t-end", "0.5"), ("suspension", "--t-end", "0.5"),
+                                  ("rocket", "--t-end", "1")])
+def test_out_naming_a_directory_is_refused(tmp_path, run_cli, monkeypatch, argv):
+    """Was an IsADirectoryError traceback from os.replace (and EBUSY for --record .)."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "dir.csv").mkdir()
+    _refused(run_cli, *argv, "--out", "dir.csv", names=["output file"])
+
+
+def test_atomic_write_refuses_a_directory(tmp_path):
+    from motionsim.io import atomic_write
+
+    with pytest.raises(InputError):
+        atomic_write(tmp_path, "x")
+    assert tmp_path.is_dir()

@@ -9,6 +9,10 @@ from pathlib import Path
 
 def atomic_write(path, data, mode="w"):
     path = Path(path)
+    if path.is_dir() or str(path).endswith(("/", os.sep)) or path.name in ("", ".", ".."):
+        from .core.errors import InputError
+
+        raise InputError("output file", str(path), "a file name (this is a directory)")
     folder = path.parent if str(path.parent) else Path(".")
     folder.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{path.name}.", suffix=".tmp")
