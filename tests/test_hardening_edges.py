@@ -176,3 +176,13 @@ def test_atomic_write_refuses_a_directory(tmp_path):
     with pytest.raises(InputError):
         atomic_write(tmp_path, "x")
     assert tmp_path.is_dir()
+
+
+def test_jump_out_json_is_written(tmp_path, run_cli):
+    """Was a TypeError traceback (the Course object on meta is not JSON)."""
+    import json
+
+    f = tmp_path / "j.json"
+    rc, out, err = run_cli("jump", "--out", str(f), "--json")
+    assert rc == 0, err
+    assert json.loads(f.read_text())["trajectory"]["t"]

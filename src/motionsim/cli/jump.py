@@ -85,7 +85,7 @@ def main(args) -> int:
                   f"{solved:.2f} m/s ({solved * 3.6:.0f} km/h, Mach {solved / 340.3:.2f})")
         print(f"EVEL jumps {what}: ramp {args.angle:g} deg, {prm.speed_mps:.2f} m/s, {args.mass:g} kg, C_d {args.cd:g}")
         if not args.no_picture:
-            print(ascii_picture(res, res.meta["course"]))
+            print(ascii_picture(res, res.course))
         for k in ("max_height_m", "flight_time_s", "touchdown_x_m", "touchdown_speed_mps", "landing_ramp_start_m",
                   "landing_ramp_end_m"):
             v = s.get(k)
@@ -94,7 +94,7 @@ def main(args) -> int:
         print(s["verdict"])
 
     if args.plot:
-        plot_jump(res, res.meta["course"], args.plot, s["verdict"])
+        plot_jump(res, res.course, args.plot, s["verdict"])
     plot, args.plot = args.plot, None
     emit(res, args, text=text, summary=s)
     args.plot = plot

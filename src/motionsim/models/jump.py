@@ -277,7 +277,7 @@ def run(params: JumpParams | None = None, method=None, dt=None, **options):
     # keep method and dt last
     for k in ("method", "dt_s"):
         s[k] = s.pop(k)
-    res.meta["course"] = c
+    res.course = c  # an object: kept off meta so that --out .json can write meta
     return res
 
 
