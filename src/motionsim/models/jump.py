@@ -277,7 +277,9 @@ def run(params: JumpParams | None = None, method=None, dt=None, **options):
     # keep method and dt last
     for k in ("method", "dt_s"):
         s[k] = s.pop(k)
-    res.course = c  # an object: kept off meta so that --out .json can write meta
+    res.course = c  # the object, for the CLI's picture and plot
+    # meta keeps plain values only (JSON: --out x.json, the web app's EVEL scene reads meta.course)
+    res.meta["course"] = {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in vars(c).items()}
     return res
 
 
