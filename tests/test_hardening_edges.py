@@ -186,3 +186,8 @@ def test_jump_out_json_is_written(tmp_path, run_cli):
     rc, out, err = run_cli("jump", "--out", str(f), "--json")
     assert rc == 0, err
     assert json.loads(f.read_text())["trajectory"]["t"]
+
+
+def test_suspension_absurd_body_mass_is_refused(run_cli):
+    """Was a LinAlgError (a 500 in the web app) at 1.8e307 kg."""
+    _refused(run_cli, "suspension", "--mass", "1.8e307", "--t-end", "0.5", names=["body_mass"])

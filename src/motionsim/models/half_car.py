@@ -141,7 +141,7 @@ WHEELS = ("tyre", "road")
 
 @dataclass(frozen=True)
 class HalfCarParams(SuspensionParams):
-    body_mass: float = param(1000.0, "kg", lo=0, lo_open=True, help="body mass (two of listing 2's 500 kg corners)")
+    body_mass: float = param(1000.0, "kg", lo=0, lo_open=True, hi=1e6, help="body mass (two of listing 2's 500 kg corners)")
     spring_front: float | None = param(None, "N/m", lo=0, lo_open=True, help="front spring (default: spring)")
     spring_rear: float | None = param(None, "N/m", lo=0, lo_open=True, help="rear spring (default: spring)")
     damper_front: float | None = param(None, "N s/m", lo=0, help="front damper (default: damper)")

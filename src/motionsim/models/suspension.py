@@ -96,11 +96,11 @@ WHEEL_SPEEDS = ("slope", "difference")
 
 @dataclass(frozen=True)
 class SuspensionParams(Params):
-    body_mass: float = param(500.0, "kg", lo=0, lo_open=True, help="mass supported by the spring (listing: M = 500)")
+    body_mass: float = param(500.0, "kg", lo=0, lo_open=True, hi=1e6, help="mass supported by the spring (listing: M = 500)")
     spring: float = param(100000.0, "N/m", lo=0, lo_open=True, help="spring constant (listing: K1 = -100000)")
     damper: float = param(2000.0, "N s/m", lo=0, help="shock absorber damping constant (listing: K2 = -2000)")
     speed: float = param(10.0, "m/s", lo=0, lo_open=True, help="forward speed (listing: U = 10)")
-    load: float = param(0.0, "kg", lo=0, help="extra load carried on this spring (a box in the back seat)")
+    load: float = param(0.0, "kg", lo=0, hi=1e6, help="extra load carried on this spring (a box in the back seat)")
     gravity: float = param(9.80665, "m/s^2", lo=0, help="gravitational acceleration (listing: 9.8)")
     road: str = param("seed", "", help="road: seed, a CSV file, bump, pothole, step, washboard, iso-A..iso-H")
     road_length: float | None = param(None, "m", lo=0, lo_open=True, hi=100_000, help="length of a generated road")
