@@ -129,7 +129,10 @@ def bodies(draw, schema, path):
 
 
 def _check(path, body, r):
-    assert r.status_code in (200, 413, 422), (path, body[:300], r.status_code, r.text[:500])
+    # 202: a study accepted as a background job; 400: a body that is not even parseable (FastAPI's own answer)
+    assert r.status_code in (200, 202, 400, 413, 422), (path, body[:300], r.status_code, r.text[:500])
+    if r.status_code == 400:
+        assert "detail" in r.json()
     if r.status_code == 422:
         detail = r.json()["detail"]
         assert isinstance(detail, list) and detail, r.text
