@@ -210,7 +210,9 @@ def _run(argv):
 
 def check_clear(argv, rc, out, err):
     assert "Traceback" not in err and "Traceback" not in out, (argv, err)
-    assert rc in (0, 2), (argv, rc, err[-2000:])
+    # `suspension tune` exits 1 when no setting of the grid meets the travel limit: a result, said on stdout
+    tune_none = rc == 1 and argv[:2] == ["suspension", "tune"] and "no setting keeps the travel" in out
+    assert rc in (0, 2) or tune_none, (argv, rc, err[-2000:])
     if rc == 2:
         lines = [ln for ln in err.splitlines() if ln.strip()]
         errors = [ln for ln in lines if ln.startswith("motionsim: error:")]
