@@ -69,7 +69,7 @@ JSON_RUNS = [
     ("suspension", "--model", "half", "--json", "--t-end", "0.5"),
     ("suspension", "compare", "--no-plot", "--json", "--t-end", "0.5"),
     ("suspension", "tune", "--springs", "1e5:2e5:2", "--dampers", "1e3:2e3:2", "--json", "--t-end", "0.5"),
-    ("lander", "--json"),
+    ("lander", "--fast", "--no-logbook", "--steps", "200", "--json"),
     ("sweep", "--json"),
 ]
 
