@@ -159,3 +159,35 @@ def test_lander_scenario_file_directory_or_binary_is_refused(tmp_path, run_cli, 
     (tmp_path / "b.toml").write_bytes(b"\x80\xff")
     _refused(run_cli, "lander", "--scenario-file", str(tmp_path / "b.toml"), "--fast", "--no-logbook",
              names=["--scenario-file"])
+
+
+@pytest.mark.parametrize("argv", [("boat", "--t-end", "0.5"), ("suspension", "--t-end", "0.5"),
+                                  ("rocket", "--t-end", "1")])
+def test_out_naming_a_directory_is_refused(tmp_path, run_cli, monkeypatch, argv):
+    """Was an IsADirectoryError traceback from os.replace (and EBUSY for --record .)."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "dir.csv").mkdir()
+    _refused(run_cli, *argv, "--out", "dir.csv", names=["output file"])
+
+
+def test_atomic_write_refuses_a_directory(tmp_path):
+    from motionsim.io import atomic_write
+
+    with pytest.raises(InputError):
+        atomic_write(tmp_path, "x")
+    assert tmp_path.is_dir()
+
+
+def test_jump_out_json_is_written(tmp_path, run_cli):
+    """Was a TypeError traceback (the Course object on meta is not JSON)."""
+    import json
+
+    f = tmp_path / "j.json"
+    rc, out, err = run_cli("jump", "--out", str(f), "--json")
+    assert rc == 0, err
+    assert json.loads(f.read_text())["trajectory"]["t"]
+
+
+def test_suspension_absurd_body_mass_is_refused(run_cli):
+    """Was a LinAlgError (a 500 in the web app) at 1.8e307 kg."""
+    _refused(run_cli, "suspension", "--mass", "1.8e307", "--t-end", "0.5", names=["body_mass"])
