@@ -29,8 +29,8 @@ PROGRAMS = [
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message):
-        self.print_usage(sys.stderr)
-        print(f"motionsim: error: {message}", file=sys.stderr)
+        # one line, naming the flag and what is accepted; the usage is one --help away
+        print(f"motionsim: error: {message} (see '{self.prog} --help')", file=sys.stderr)
         sys.exit(2)
 
 
