@@ -170,7 +170,8 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
           ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats):
     """Integrate from t0 to t1 (or a terminal event).
 
-    store: keep every accepted step in ts/ys (capacity ts.size).
+    store: keep every accepted step in ts/ys (capacity ts.size); when ys has N + N_OUT columns
+    the outputs at each stored state follow the state (no second compiled function to load).
     ev_t/ev_y/ev_k: event log (capacity ev_t.size): time, state, event index.
     ostats[3, N_OUT]: running max, min and sum of squares (time weighted) of OUTPUTS.
     Returns (status, n_stored, n_events, t_end, n_steps).
@@ -210,10 +211,14 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
         for j in range(N):
             hist[r, j] = f0[j]
     n_stored = 0
+    keep_out = store and ys.shape[1] >= N + N_OUT  # noqa: F821  (ys may carry the outputs after the state)
     if store:
         ts[0] = t
         for j in range(N):
             ys[0, j] = y[j]
+        if keep_out:
+            for j in range(N_OUT):  # noqa: F821
+                ys[0, N + j] = o[j]
         n_stored = 1
     n_ev = 0
     n_steps = 0
@@ -324,6 +329,9 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
             ts[n_stored] = t
             for j in range(N):
                 ys[n_stored, j] = y[j]
+            if keep_out:
+                for j in range(N_OUT):  # noqa: F821
+                    ys[n_stored, N + j] = o[j]  # OUTPUTS at this accepted state, computed above
             n_stored += 1
         if adaptive:
             en = max(en, 1e-10)
@@ -364,16 +372,6 @@ def events_at(t, y, p, tab, g):
 @njit(cache=True)
 def outputs_at(t, y, p, tab, o):
     OUTPUTS(t, y, p, tab, o)  # noqa: F821
-
-
-@njit(cache=True)
-def outputs_all(ts, ys, p, tab, out):
-    """OUTPUTS at every stored step (out[i, :] for ts[i], ys[i]): one compiled loop, not one call per step."""
-    o = np.empty(max(N_OUT, 1))  # noqa: F821
-    for i in range(ts.size):
-        OUTPUTS(ts[i], ys[i], p, tab, o)  # noqa: F821
-        for j in range(N_OUT):  # noqa: F821
-            out[i, j] = o[j]
 
 
 @njit(cache=True)

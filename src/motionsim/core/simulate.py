@@ -76,7 +76,8 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     cap = int(math.ceil((t_end - t0) / dt)) + 3 if not method.adaptive else 20000
     while True:
         ts = np.empty(cap)
-        ys = np.empty((cap, n))
+        n_out = len(model.outputs) if outputs else 0
+        ys = np.empty((cap, n + n_out))  # the driver writes the outputs after the state
         ev_t = np.empty(max_events)
         ev_y = np.empty((max_events, n))
         ev_k = np.empty(max_events, np.int64)
@@ -102,10 +103,9 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     columns = {nm: ys[:, j].copy() for j, nm in enumerate(names)}
     units = {v.name: v.unit for v in model.state_vars}
     if outputs and model.outputs:
-        out = np.empty((n_st, len(model.outputs)))
-        kern.outputs_all(ts, np.ascontiguousarray(ys), pk.p, pk.tab, out)
+        out = ys[:, n:]
         for j, v in enumerate(model.outputs):
-            columns[v.name] = out[:, j]
+            columns[v.name] = out[:, j].copy()
             units[v.name] = v.unit
     events = []
     for e in range(n_e):
