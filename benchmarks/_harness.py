@@ -69,7 +69,13 @@ def perturbed_batch(mod, n, seed=1, distinct=2000, spread=0.05, base=None):
         if f.name in SKIP_FIELDS or f.name.startswith("t_") or not f.metadata or f.metadata.get("choices"):
             continue
         if isinstance(d, float) and not isinstance(d, bool) and d != 0.0 and np.isfinite(d):
-            fields.append(f)
+            # keep only fields that leave the table and the end time alone (run_batch takes one of each)
+            try:
+                pk1 = model.pack(dataclasses.replace(base, **{f.name: d * (1 + spread)}))
+            except Exception:
+                continue
+            if pk1.tab.shape == pk0.tab.shape and np.array_equal(pk1.tab, pk0.tab) and pk1.t1 == pk0.t1:
+                fields.append(f)
     P, Y0 = [], []
     tries = 0
     while len(P) < min(distinct, n) and tries < 20 * distinct:
