@@ -20,3 +20,14 @@ def run_cli(capsys):
         return rc, out, err
 
     return run
+
+
+# Fuzz tests run the same generated inputs every time (a CI run is reproducible; a failure
+# found once is found again). Set HYPOTHESIS_PROFILE=explore for fresh random inputs.
+import os as _os  # noqa: E402
+
+from hypothesis import settings as _hsettings  # noqa: E402
+
+_hsettings.register_profile("ci", derandomize=True, deadline=None, print_blob=True)
+_hsettings.register_profile("explore", deadline=None, print_blob=True)
+_hsettings.load_profile(_os.environ.get("HYPOTHESIS_PROFILE", "ci"))

@@ -68,8 +68,13 @@ def _kill_loop(script, args, check, seed):
             assert line.startswith("wrote"), line
             time.sleep(rng.uniform(0.0, 0.08))
             os.kill(pid, signal.SIGKILL)
-            while not zyg.stdout.readline().startswith("reaped"):
-                pass
+            while True:
+                # a writer killed in the middle of a print leaves a partial line, so the
+                # zygote's "reaped" may arrive glued to it: look for it anywhere in the line
+                out = zyg.stdout.readline()
+                assert out, "the zygote stopped answering"
+                if "reaped" in out:
+                    break
             check(k)
     finally:
         zyg.kill()
