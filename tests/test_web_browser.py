@@ -236,6 +236,8 @@ def test_lander_flown_by_a_stubbed_gamepad_until_a_verdict(server, page):
     page.wait_for_function("document.getElementById('pad-prompt').classList.contains('hidden')")
     page.evaluate("window.__pad.buttons[0].pressed = false; window.__pad.buttons[0].value = 0")
     assert "Stub pad" in page.text_content("#pad-status")
+    # let the page's animation-frame polling see the release, or the next press reads as still held
+    page.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 100))))")
     page.evaluate("window.__pad.buttons[0].pressed = true; window.__pad.buttons[0].value = 1")   # a button starts the flight
     page.wait_for_function("window.landerDebug.frames > 5")
     page.evaluate("window.__pad.buttons[0].pressed = false; window.__pad.buttons[0].value = 0")
