@@ -172,19 +172,10 @@ def cli_aliases(program: str) -> dict[str, str]:
     Only flags whose destination is a field of the Params class count (a flag
     converted by the CLI into something else cannot be mapped generically).
     """
-    import argparse
-    import importlib
-
-    try:
-        mod = importlib.import_module(f"motionsim.cli.{program}")
-    except ModuleNotFoundError:
+    found = _program_parser(program)
+    if found is None:
         return {}
-    parser = argparse.ArgumentParser(add_help=False)
-    sub = parser.add_subparsers()
-    try:
-        mod.register(sub, "")
-    except Exception:  # a CLI module that cannot register here: no aliases
-        return {}
+    mod, sub = found
     # a CLI module may map its flags' destinations to fields: FIELDS = {dest: field or (field, ...)}
     mapping = {}
     for dest, v in (getattr(mod, "FIELDS", None) or {}).items():
@@ -202,21 +193,29 @@ def cli_aliases(program: str) -> dict[str, str]:
     return out
 
 
-def cli_defaults(program: str) -> dict:
-    """Defaults of the program's own CLI (--method, --dt, ...), if it has a CLI module."""
+def _program_parser(program: str):
+    """(cli module, its registered subparsers) for a program, or None if it has no usable CLI."""
     import argparse
     import importlib
 
     try:
         mod = importlib.import_module(f"motionsim.cli.{program}")
     except ModuleNotFoundError:
-        return {}
-    parser = argparse.ArgumentParser(add_help=False)
-    sub = parser.add_subparsers()
+        return None
+    sub = argparse.ArgumentParser(add_help=False).add_subparsers()
     try:
         mod.register(sub, "")
-    except Exception:
+    except Exception:  # a CLI module that cannot register here: no aliases, no defaults
+        return None
+    return mod, sub
+
+
+def cli_defaults(program: str) -> dict:
+    """Defaults of the program's own CLI (--method, --dt, ...), if it has a CLI module."""
+    found = _program_parser(program)
+    if found is None:
         return {}
+    _, sub = found
     out = {}
     for sp in sub.choices.values():
         for act in sp._actions:
