@@ -86,6 +86,10 @@ def test_tune_recommends_within_travel_limit(run_cli):
     (["--model", "half", "--front", "--vehicle", "compact"], "--front"),
     (["--model", "half", "--load", "2000", "--load-position", "-5"], "load_position"),
     (["--mass", "-3"], "--mass"),
+    # a spring too soft to hold the car (a denormal one once reached numpy.linalg as inf: CI fuzz case)
+    (["run", "--spring", "1e-320", "--t-end", "0.5"], "spring"),
+    (["--model", "quarter", "--tyre-stiffness", "1e-300"], "tyre_stiffness"),
+    (["--model", "half", "--spring-rear", "1e-5"], "spring_rear"),
 ])
 def test_bad_input_one_line_exit_2(run_cli, argv, field):
     rc, _, err = run_cli("suspension", *argv)
@@ -113,3 +117,11 @@ def test_compare_load_and_heavy_duty_of_the_base_car(run_cli):
     assert v["base car +50 kg load"]["natural_frequency_hz"] < v["base car"]["natural_frequency_hz"]
     assert v["base car heavy-duty"]["spring_npm"] == pytest.approx(120000.0)
     assert v["base car heavy-duty"]["max_travel_m"] < v["base car"]["max_travel_m"]
+
+
+def test_softest_spring_named_in_the_message(run_cli):
+    """The limit is the static sag: 100 m under the body's weight (500 kg x 9.8 -> 49 N/m)."""
+    rc, _, err = run_cli("suspension", "--spring", "40", "--t-end", "0.5")
+    assert rc == 2 and "at least 49" in err and "100 m" in err
+    rc, out, _ = run_cli("suspension", "--spring", "60", "--t-end", "0.5", "--json", "--no-plot")
+    assert rc == 0 and json.loads(out)["natural_frequency_hz"] == pytest.approx((60 / 500) ** 0.5 / (2 * 3.141592653589793), rel=1e-6)

@@ -193,6 +193,8 @@ class HalfCarModel(Model):
     tyre_columns = ("dynamic_tyre_load_front", "dynamic_tyre_load_rear")
 
     def pack(self, prm: HalfCarParams) -> Packed:
+        from .ride import check_sag
+
         if prm.wheel_speed != "slope":
             raise InputError("wheel_speed", prm.wheel_speed, "slope (the backward difference is listing 2's single-mass quirk)")
         road = road_of(prm)
@@ -208,6 +210,13 @@ class HalfCarModel(Model):
         p[CTF] = p[CTR] = prm.tyre_damping
         p[G], p[U], p[X0] = prm.gravity, prm.speed, prm.start
         p[RIGID] = 1.0 if prm.wheels == "road" else 0.0
+        w = m * prm.gravity
+        ff, fr = w * b / (a + b), w * a / (a + b)
+        check_sag("spring_front" if prm.spring_front is not None else "spring", float(p[KF]), ff, "the front axle's load")
+        check_sag("spring_rear" if prm.spring_rear is not None else "spring", float(p[KR]), fr, "the rear axle's load")
+        if prm.wheels != "road":
+            wg = prm.wheel_mass * prm.gravity
+            check_sag("tyre_stiffness", prm.tyre_stiffness, max(ff, fr) + wg, "the heavier axle and its wheel")
         p[SEAT] = seat
         notes = [f"road: {road.note}", f"a = {a:.4g} m, b = {b:.4g} m, I = {inertia:.5g} kg m^2 (with the load)"]
         pk = Packed(p=p, tab=road.table.data, y0=np.zeros(8), t1=end_time(prm, road), notes=notes)

@@ -112,12 +112,16 @@ class QuarterCarModel(Model):
     tyre_columns = ("dynamic_tyre_load",)
 
     def pack(self, prm: QuarterCarParams) -> Packed:
+        from .ride import check_sag
+
         if prm.wheel_speed != "slope":
             from ..core.errors import InputError
 
             raise InputError("wheel_speed", prm.wheel_speed, "slope (the backward difference is listing 2's single-mass quirk)")
         road = road_of(prm)
         mb, mw, g = prm.mass, prm.wheel_mass, prm.gravity
+        check_sag("spring", prm.spring, mb * g, "the body's weight")
+        check_sag("tyre_stiffness", prm.tyre_stiffness, (mb + mw) * g, "the weight of body and wheel")
         p = np.zeros(N_P)
         p[MB], p[MW], p[KS], p[CS], p[KT], p[CT] = mb, mw, prm.spring, prm.damper, prm.tyre_stiffness, prm.tyre_damping
         p[G], p[U], p[X0] = g, prm.speed, prm.start

@@ -31,6 +31,20 @@ _U_INDEX = {"single": 4, "quarter": 7, "half": 15}
 _X0_INDEX = {"single": 5, "quarter": 8, "half": 16}
 
 
+#: the largest static sag (m) a spring or tyre may have under its share of the weight
+MAX_SAG_M = 100.0
+
+
+def check_sag(field: str, stiffness: float, load_n: float, what: str):
+    """Refuse a spring too soft to hold its load: the static sag load/stiffness past MAX_SAG_M.
+
+    (A sag of kilometres, or an infinite one from a denormal stiffness, is no car; the message
+    gives the softest stiffness accepted for this load.)"""
+    if load_n > 0 and not (load_n / stiffness <= MAX_SAG_M):
+        raise InputError(field, stiffness, f"a stiffness of at least {load_n / MAX_SAG_M:.4g} N/m: {what} "
+                         f"({load_n:.4g} N) would sag it more than {MAX_SAG_M:g} m")
+
+
 def _static_p(model, pk, x):
     q = pk.p.copy()
     q[_U_INDEX[model.kind]] = 0.0
@@ -110,6 +124,9 @@ def modes(model, pk, y_eq=None) -> list[Mode]:
     if y_eq is None:
         y_eq = np.asarray(pk.y0, float)
     J = jacobian(model, pk, y_eq)
+    if not np.all(np.isfinite(J)):
+        raise InputError("params", "", "finite forces near the static equilibrium "
+                         "(a spring, damper or mass out of any physical range?)")
     lam, vec = np.linalg.eig(J)
     n_pos = model.n_pos
     scale = np.ones(n_pos)

@@ -153,8 +153,11 @@ class SuspensionModel(Model):
     tyre_columns = ("dynamic_tyre_load",)
 
     def pack(self, prm: SuspensionParams) -> Packed:
+        from .ride import check_sag
+
         road = road_of(prm)
         m = prm.mass
+        check_sag("spring", prm.spring, prm.gravity * m, "the body's weight")
         zstat = -(prm.gravity * m) / prm.spring
         p = np.zeros(N_P)
         p[M], p[K], p[C], p[G], p[U], p[X0] = m, prm.spring, prm.damper, prm.gravity, prm.speed, prm.start
