@@ -12,7 +12,10 @@ unit in the 12th significant digit (1.7 s angle, 1.9 s and 2.0 s vertical).  No 
 rule fixes that: at 1.9 s the double result is -0.020688736307430 (12 digits:
 ...074) and the table prints ...075.  The printer's machine (a Tektronix 4051) did not
 compute in IEEE doubles; a reference that rounds every operation of the listing to a
-47-bit significand reproduces all 40 values (test_reduced_precision_reference_...).
+47-bit significand reproduces all 40 values (test_reduced_precision_reference_...), and so
+does the classic command by default: the same model and driver interpreted in that
+arithmetic (motionsim.core.arithmetic, --arithmetic tek4051); --arithmetic ieee is the
+compiled model in doubles.
 """
 
 import math
@@ -73,16 +76,30 @@ def classic_rows():
     return rows()
 
 
+@pytest.fixture(scope="module")
+def ieee_rows():
+    from motionsim.cli.classic_boat import rows
+
+    return rows(t_end=2.0, arithmetic="ieee")
+
+
 def test_classic_boat_matches_the_published_table_digit_for_digit(classic_rows):
+    """The 4051's arithmetic (the default): all 40 printed values, digit for digit."""
     pub = published_rows()
     assert len(pub) == 20
-    exact = 0
     for (t, z, r), row in zip(classic_rows[:20], pub):
+        assert [basic_number(t), basic_number(z), basic_number(r)] == row
+
+
+def test_ieee_doubles_differ_in_three_last_digits(ieee_rows):
+    """The compiled model in IEEE doubles: 37 of 40 exact, three one unit off in the 12th digit."""
+    pub = published_rows()
+    exact = 0
+    for (t, z, r), row in zip(ieee_rows[:20], pub):
         assert basic_number(t) == row[0]
         for col, value in ((1, z), (2, r)):
             ours = basic_number(value)
             if (row[0], col) in THREE_LAST_DIGIT:
-                # documented: one unit in the 12th digit (the 4051's arithmetic, not the model)
                 assert ours == THREE_LAST_DIGIT[(row[0], col)]
                 assert abs(float(ours) - float(row[col])) <= 1.01 * ulp12(row[col])
             else:
@@ -136,6 +153,13 @@ def test_classic_options_change_the_wave_and_step(run_cli):
     assert ts[0] == pytest.approx(0.1) and ts[1] == pytest.approx(0.15) and len(ts) == 19
     rc, out, err = run_cli("classic", "boat", "--period", "-1")
     assert rc == 2 and "--period" in err
+    # the interpreted 4051 arithmetic is bounded; ieee runs any step
+    rc, out, err = run_cli("classic", "boat", "--dt", "0.001")
+    assert rc == 2 and "--dt" in err and "--arithmetic ieee" in err
+    rc, out, _ = run_cli("classic", "boat", "--format", "csv", "--dt", "0.001", "--t-end", "6", "--arithmetic", "ieee")
+    assert rc == 0 and len(out.strip().splitlines()) == 1 + 6000 - 99
+    rc, out, err = run_cli("classic", "boat", "--arithmetic", "ibm360")
+    assert rc == 2 and "--arithmetic" in err
 
 
 def test_classic_is_the_modern_model_with_flags():

@@ -107,6 +107,7 @@ SUFFIX = {
     "suspension": ["--t-end", "0.5"],
     "lander": ["--fast", "--no-logbook", "--steps", "20"],
     "classic lander": ["--fast", "--autopilot"],
+    "classic boat": ["--t-end", "0.3"],  # the 4051 arithmetic is interpreted: ~10 ms a step
 }
 # actions (first positional) and what a run of each needs to stay small
 ACTIONS = {

@@ -45,12 +45,15 @@ def check_step(dt, t0, t1):
 
 
 def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol=1e-12,
-             dt_max=math.inf, packed=None, outputs=True, max_events=4096) -> Result:
+             dt_max=math.inf, packed=None, outputs=True, max_events=4096, arithmetic=None) -> Result:
     """Run ``model`` with ``params`` and return its :class:`Result`.
 
     method: a method name or object (see ``motionsim.core.methods.METHODS``).
     dt: the fixed step, or the first step of an adaptive method (s).
     t1: end time (s); default from the model's parameters.
+    arithmetic: None (compiled, IEEE doubles) or a :class:`~.arithmetic.Arithmetic`: the same
+    driver and physics interpreted with every operation rounded to its significand (slow; for
+    classic runs that reproduce a 1977 machine's printed digits).
     """
     params = params if params is not None else model.Params()
     method = get_method(method)
@@ -67,7 +70,7 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
         w = step_warning(method.name, float(model.fastest_mode(params)), dt)
         if w:
             warnings.append(w)
-    kern = model.kernels()
+    kern = model.kernels() if arithmetic is None else arithmetic.kernels(model)
     A, b, c, berr = method_arrays(method)
     ev_dir = np.array([e.direction for e in model.events] or [0], np.int64)
     ev_term = np.array([e.terminal for e in model.events] or [False], np.bool_)
@@ -82,10 +85,15 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
         ev_y = np.empty((max_events, n))
         ev_k = np.empty(max_events, np.int64)
         ostats = np.empty((3, max(len(model.outputs), 1)))
-        status, n_st, n_e, t_stop, n_steps = kern.drive(
-            np.asarray(pk.y0, float), float(t0), float(t_end), float(dt), pk.p, pk.tab,
-            method.kind_code, method.start_code, A, b, c, berr, rt, atol, float(dt_max),
-            ev_dir, ev_term, True, ts, ys, ev_t, ev_y, ev_k, ostats)
+        args = [np.asarray(pk.y0, float), float(t0), float(t_end), float(dt), pk.p, pk.tab,
+                method.kind_code, method.start_code, A, b, c, berr, rt, atol, float(dt_max),
+                ev_dir, ev_term, True, ts, ys, ev_t, ev_y, ev_k, ostats]
+        if arithmetic is not None:
+            args = _in_arithmetic(arithmetic, args)
+        status, n_st, n_e, t_stop, n_steps = kern.drive(*args)
+        if arithmetic is not None:
+            ts, ys, ev_t, ev_y, ostats = (np.asarray(a, float) for a in (args[18], args[19], args[20], args[21], args[23]))
+            t_stop = float(t_stop)
         if status == ST_FULL and cap < 50_000_000:
             cap *= 4
             continue
@@ -126,6 +134,8 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     }
     if method.adaptive:
         meta.update(rtol=rtol, atol=atol)
+    if arithmetic is not None:
+        meta["arithmetic"] = arithmetic.label
     res = Result(t=ts.copy(), columns=columns, units=units, events=events, meta=meta)
     res.summary = model.summary(res) if hasattr(model, "summary") else {}
     res.summary.setdefault("method", method.name)
@@ -133,3 +143,16 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     if warnings:
         res.summary.setdefault("warnings", warnings)
     return res
+
+
+def _in_arithmetic(ar, args):
+    """The driver's arguments as the arithmetic's numbers (float arrays become object arrays)."""
+    out = []
+    for a in args:
+        if isinstance(a, np.ndarray) and a.dtype == np.float64:
+            out.append(ar.array(a))
+        elif isinstance(a, float):
+            out.append(ar.number(a))
+        else:
+            out.append(a)
+    return out

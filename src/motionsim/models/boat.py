@@ -561,7 +561,10 @@ def resolve_wave(prm: BoatParams) -> tuple[dict, list]:
     return {"height_m": height, "period_s": period, "length_m": length, "source": source}, notes
 
 
-def pack_info(prm: BoatParams) -> tuple[Packed, BoatInfo]:
+def pack_info(prm: BoatParams, arithmetic=None) -> tuple[Packed, BoatInfo]:
+    """The packed arrays and the hydrostatics.  ``arithmetic`` (core.arithmetic): the listing's
+    sums of mass and inertia computed in that machine's numbers, as the run will be."""
+    num = float if arithmetic is None else arithmetic.number
     hull = load_hull(prm.hull)
     if prm.grid_length_m is not None:
         hull = grid_hull(hull, prm.grid_length_m, prm.grid_stations, prm.grid_taper)
@@ -580,12 +583,14 @@ def pack_info(prm: BoatParams) -> tuple[Packed, BoatInfo]:
     inertia = 0.0
     inertia_p = 0.0
     off = prm.cg_offset_m
+    rho, g = num(prm.rho), num(prm.g)
     for j in range(n):
-        kb = area[j] * prm.rho * prm.g                 # B = "bottle area" * density * 9.8 (line 200)
-        m1 = kb / prm.g * hull.draft[j]                # M1 = B / 9.8 * Y(J)       (line 214)
+        xj, dj = num(hull.x[j]), num(hull.draft[j])
+        kb = num(area[j]) * rho * g                    # B = "bottle area" * density * 9.8 (line 200)
+        m1 = kb / g * dj                               # M1 = B / 9.8 * Y(J)       (line 214)
         mass_disp = mass_disp + m1 * 2                 # M = M + M1 * 2            (line 216)
         if prm.inertia_rule == "listing":
-            inertia = inertia + m1 * hull.x[j] * 2     # I = I + M1 * X(J) * 2     (line 218, as printed)
+            inertia = inertia + m1 * xj * 2            # I = I + M1 * X(J) * 2     (line 218, as printed)
         elif off == 0.0:
             inertia = inertia + m1 * hull.x[j] * hull.x[j] * 2
         else:                                          # about the CG
@@ -897,7 +902,7 @@ def run(params: BoatParams | None = None, method=None, dt=None, **options):
     prm = params if params is not None else BoatParams()
     method = method or DEFAULT_METHOD
     dt = dt or DEFAULT_DT
-    packed, info = pack_info(prm)
+    packed, info = pack_info(prm, options.get("arithmetic"))
     res = simulate(MODEL, prm, method=method, dt=dt, packed=packed, **options)
     attach(res, info)
     _check_diverged(res, prm, info, method, dt)

@@ -1,0 +1,268 @@
+"""Run a model in another machine's arithmetic: every operation rounded to a shorter significand.
+
+The 1977 listings ran on a Tektronix 4051, whose BASIC did not compute in IEEE doubles: listing
+4's published table is reproduced to every printed digit only when each operation is rounded to
+a 47-bit significand (53 bits gives three values off by one in the 12th digit).  This module
+replays *the same code* (the compiled driver of ``kernel_template.py`` and the model's own
+``deriv``/``events``/``outputs``) in the Python interpreter, with numbers of a float type whose
+every arithmetic operation rounds its result.  Nothing of the physics or the integrator is
+copied: their numba functions are rebuilt from their own Python code (``py_func``) with the
+module globals ``math`` and ``np`` replaced by rounding stand-ins.
+
+It is slow (a few microseconds per operation) and meant for classic runs of a few hundred steps:
+``simulate(model, params, ..., arithmetic=Arithmetic(47))``.
+
+Rounding is to nearest, ties to even, of the binary significand (``math.frexp``); the exponent
+range is the double's.  Library functions (``math.sin`` ...) are computed in double precision
+and their result rounded, as a machine with a correctly rounded library would.
+"""
+
+from __future__ import annotations
+
+import math
+import types
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .errors import InputError
+
+_TEMPLATE = Path(__file__).with_name("kernel_template.py")
+#: what the template imports from numba, as plain Python
+_NUMBA_STANDINS = {"njit": lambda *a, **k: _identity_decorator(*a, **k), "prange": range}
+
+
+def _rounder(bits: int):
+    scale = float(2 ** bits)
+
+    def rnd(x: float) -> float:
+        if x == 0.0 or not math.isfinite(x):
+            return x
+        m, e = math.frexp(x)
+        return math.ldexp(round(m * scale) / scale, e)
+    return rnd
+
+
+def _number_type(bits: int):
+    """A float subclass whose arithmetic rounds every result to ``bits`` bits of significand."""
+    rnd = _rounder(bits)
+
+    class Rounded(float):
+        __slots__ = ()
+        BITS = bits
+
+        def __repr__(self):
+            return float.__repr__(self)
+
+    def wrap(name):
+        op = getattr(float, name)
+
+        def f(a, b):
+            r = op(a, b)
+            if r is NotImplemented:
+                return r
+            return Rounded(rnd(r))
+        f.__name__ = name
+        return f
+
+    for name in ("__add__", "__radd__", "__sub__", "__rsub__", "__mul__", "__rmul__",
+                 "__truediv__", "__rtruediv__", "__pow__", "__rpow__", "__mod__", "__rmod__",
+                 "__floordiv__", "__rfloordiv__"):
+        setattr(Rounded, name, wrap(name))
+    Rounded.__neg__ = lambda a: Rounded(-float(a))
+    Rounded.__pos__ = lambda a: a
+    Rounded.__abs__ = lambda a: Rounded(abs(float(a)))
+    Rounded.__name__ = Rounded.__qualname__ = f"Rounded{bits}"
+    return Rounded
+
+
+class _MathShim(types.SimpleNamespace):
+    """``math`` whose float-valued functions round their result (constants rounded too)."""
+
+    def __init__(self, num, rnd):
+        super().__init__()
+        for name in dir(math):
+            if name.startswith("_"):
+                continue
+            obj = getattr(math, name)
+            if isinstance(obj, float):
+                setattr(self, name, num(rnd(obj)))
+            elif callable(obj):
+                setattr(self, name, self._wrap(obj, num, rnd))
+
+    @staticmethod
+    def _wrap(fn, num, rnd):
+        def f(*args):
+            r = fn(*args)
+            return num(rnd(r)) if isinstance(r, float) else r
+        f.__name__ = fn.__name__
+        return f
+
+
+class _NumpyShim:
+    """The few ``numpy`` names the driver and models use, making object arrays of rounded numbers.
+
+    Anything else falls through to numpy itself (``np.isfinite``, ``np.searchsorted`` ... work on
+    object arrays of a float subclass)."""
+
+    def __init__(self, num, rnd, math_shim):
+        self._num, self._rnd, self._math = num, rnd, math_shim
+
+    def _conv(self, a):
+        out = np.empty(np.shape(a), dtype=object)
+        flat = np.asarray(a, dtype=object).ravel()
+        out.ravel()[:] = [self._num(self._rnd(float(v))) for v in flat] if flat.size else []
+        return out
+
+    def empty(self, shape, dtype=float):
+        return self.zeros(shape, dtype)
+
+    def zeros(self, shape, dtype=float):
+        if dtype not in (float, np.float64):
+            return np.zeros(shape, dtype)
+        out = np.empty(shape, dtype=object)
+        out.fill(self._num(0.0))
+        return out
+
+    def ones(self, shape, dtype=float):
+        out = self.zeros(shape, dtype)
+        out.fill(self._num(1.0))
+        return out
+
+    def array(self, values, dtype=float):
+        if dtype not in (float, np.float64):
+            return np.array(values, dtype)
+        return self._conv(values)
+
+    def sqrt(self, x):
+        return self._math.sqrt(x)
+
+    def __getattr__(self, name):
+        return getattr(np, name)
+
+
+@dataclass(frozen=True)
+class Arithmetic:
+    """Binary floating point with a ``bits``-bit significand (IEEE double: 53; Tektronix 4051: 47)."""
+
+    bits: int = 47
+    name: str = ""
+
+    def __post_init__(self):
+        if not (isinstance(self.bits, int) and 8 <= self.bits <= 53):
+            raise InputError("bits", self.bits, "an integer number of significand bits from 8 to 53")
+
+    @property
+    def label(self) -> str:
+        return self.name or f"{self.bits}-bit significand"
+
+    # -- numbers -----------------------------------------------------------------------------
+    def _parts(self):
+        cached = _PARTS.get(self.bits)
+        if cached is None:
+            num = _number_type(self.bits)
+            rnd = _rounder(self.bits)
+            m = _MathShim(num, rnd)
+            cached = _PARTS[self.bits] = (num, rnd, m, _NumpyShim(num, rnd, m))
+        return cached
+
+    def number(self, x: float):
+        num, rnd, _, _ = self._parts()
+        return num(rnd(float(x)))
+
+    def array(self, a):
+        """An object array of this arithmetic's numbers (values rounded on the way in)."""
+        return self._parts()[3]._conv(a)
+
+    def empty(self, shape):
+        return self._parts()[3].zeros(shape)
+
+    # -- code ---------------------------------------------------------------------------------
+    def kernels(self, model):
+        """The compiled driver of ``model`` rebuilt as Python functions over this arithmetic."""
+        key = (self.bits, model.module, model.n_pos, model.n_vel, len(model.events), len(model.outputs))
+        mod = _KERNELS.get(key)
+        if mod is None:
+            mod = _KERNELS[key] = self._build_kernels(model)
+        return mod
+
+    def _build_kernels(self, model):
+        import importlib
+
+        src = _template_source()
+        phys = importlib.import_module(model.module)
+        _, _, m, npshim = self._parts()
+        rebuild = _Rebuilder(m, npshim)
+        ns = {
+            "__name__": f"motionsim_arith{self.bits}_{model.module.replace('.', '_')}",
+            "np": npshim, "math": m, **_NUMBA_STANDINS,
+            "DERIV": rebuild.function(phys.deriv), "EVENTS": rebuild.function(phys.events),
+            "OUTPUTS": rebuild.function(phys.outputs),
+            "N_POS": model.n_pos, "N_VEL": model.n_vel, "N_EV": len(model.events), "N_OUT": len(model.outputs),
+        }
+        exec(compile(src, str(_TEMPLATE), "exec"), ns)
+        return types.SimpleNamespace(**{k: v for k, v in ns.items() if callable(v)})
+
+
+def _template_source() -> str:
+    """kernel_template.py with its numpy and numba imports commented out (the namespace provides them)."""
+    import re
+
+    src = _TEMPLATE.read_text()
+    for m in re.finditer(r"^from numba import (.+)$", src, flags=re.M):
+        names = [n.strip() for n in m.group(1).split(",")]
+        unknown = [n for n in names if n not in _NUMBA_STANDINS]
+        if unknown:
+            raise RuntimeError(f"core/arithmetic.py has no plain-Python stand-in for numba's {', '.join(unknown)} "
+                               "(imported by kernel_template.py): add one to _NUMBA_STANDINS")
+    src, n = re.subn(r"^(import numpy as np|import math|from numba import .+)$", r"pass  # \1", src, flags=re.M)
+    if n < 2:
+        raise RuntimeError("kernel_template.py's imports are not where core/arithmetic.py expects them")
+    return src
+
+
+def _identity_decorator(*args, **kwargs):
+    if len(args) == 1 and callable(args[0]) and not kwargs:
+        return args[0]
+    return lambda fn: fn
+
+
+class _Rebuilder:
+    """Plain-Python copies (same code objects) of numba functions, with rounding ``math``/``np``."""
+
+    def __init__(self, math_shim, np_shim):
+        self.m, self.np = math_shim, np_shim
+        self.globals_of: dict[int, dict] = {}
+        self.done: dict[int, types.FunctionType] = {}
+
+    def _globals(self, g: dict) -> dict:
+        """One shared copy of a module's globals for all the functions rebuilt from that module."""
+        new = self.globals_of.get(id(g))
+        if new is None:
+            new = self.globals_of[id(g)] = dict(g)  # registered first: mutual recursion ends here
+            for k, v in g.items():
+                if v is math:
+                    new[k] = self.m
+                elif v is np:
+                    new[k] = self.np
+                elif hasattr(v, "py_func"):
+                    new[k] = self.function(v)
+        return new
+
+    def function(self, fn):
+        py = getattr(fn, "py_func", fn)
+        if id(py) not in self.done:
+            g = self._globals(py.__globals__)
+            if id(py) not in self.done:  # (building the globals may have rebuilt it already)
+                out = types.FunctionType(py.__code__, g, py.__name__, py.__defaults__, py.__closure__)
+                out.__kwdefaults__ = py.__kwdefaults__
+                self.done[id(py)] = out
+        return self.done[id(py)]
+
+
+_PARTS: dict[int, tuple] = {}
+_KERNELS: dict[tuple, types.SimpleNamespace] = {}
+
+#: the arithmetic of the Tektronix 4051 as listing 4's published table shows it
+TEK4051 = Arithmetic(47, "Tektronix 4051 (47-bit significand)")
