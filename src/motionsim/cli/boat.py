@@ -13,7 +13,7 @@ import json
 import math
 import sys
 
-from .common import add_method_options, add_output_options, check_output_names, finite_float, positive_float
+from .common import add_method_options, add_output_options, check_output_names, finite_float, positive_float, seed_int
 
 EPILOG = """examples:
   motionsim boat --sea inlet --wind 5
@@ -65,7 +65,7 @@ def register(sub, help_text):
     w.add_argument("--tp", type=positive_float("--tp", "s"), help="peak period, s")
     w.add_argument("--gamma", type=positive_float("--gamma"), default=3.3, help="JONSWAP peak enhancement (3.3)")
     w.add_argument("--components", type=int, default=64, help="sine components of an irregular sea (64)")
-    w.add_argument("--seed", type=int, default=1, help="random seed of an irregular sea (1)")
+    w.add_argument("--seed", type=seed_int(), default=1, help="random seed of an irregular sea (1)")
     d = p.add_argument_group("damping")
     d.add_argument("--heave-zeta", type=finite_float("--heave-zeta"), default=0.0, help="heave damping ratio (default 0: none)")
     d.add_argument("--roll-damping", choices=["none", "linear", "quadratic"], default="none",

@@ -26,12 +26,9 @@ import csv
 import sys
 
 from .classic import add_format_option, basic_number
-from .common import positive_float
+from .common import positive_float, seed_int
 
 VERDICTS = ("CONGRATULATIONS, GOOD LANDING", "ITS A LONG WALK TO BASE", "BETTER LUCK NEXT TIME")
-
-
-from .lander import _seed  # noqa: E402  (a whole number >= 0: numpy refuses negative seeds)
 
 
 def register(sub, help_text):
@@ -39,7 +36,7 @@ def register(sub, help_text):
                        description=__doc__.split("\n\n")[0],
                        epilog="\n\n".join(__doc__.split("\n\n")[1:]),
                        formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--seed", type=_seed, default=None, help="seed of RANDOMIZE (line 090): the same start every time")
+    p.add_argument("--seed", type=seed_int(), default=None, help="seed of RANDOMIZE (line 090): the same start every time")
     p.add_argument("--safety", type=positive_float("--safety"), default=1.3, help="fuel safety factor S (line 030: 1.3)")
     src = p.add_mutually_exclusive_group()
     src.add_argument("--inputs", metavar="FILE", help="thrust from a CSV file: time s, vertical %%, horizontal %% "

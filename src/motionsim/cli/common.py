@@ -49,6 +49,19 @@ def finite_float(name, unit=""):
     return conv
 
 
+def seed_int(name="--seed"):
+    """A random seed: a whole number in [0, 2^63) (what numpy's generators accept)."""
+    def conv(text):
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} = {text!r}: expected a whole number in [0, 2^63)") from None
+        if not 0 <= v < 2**63:
+            raise argparse.ArgumentTypeError(f"{name} = {text!r}: expected a whole number in [0, 2^63)")
+        return v
+    return conv
+
+
 def check_output_names(args):
     """Refuse bad --out/--plot names before running anything."""
     out = getattr(args, "out", None)

@@ -15,7 +15,7 @@ import json
 import math
 import sys
 
-from .common import finite_float, positive_float
+from .common import finite_float, positive_float, seed_int
 
 KEYS_HELP = (
     "keys: w/up s/down vertical throttle +-10 %, a/left d/right horizontal +-10 % (a pushes left), "
@@ -38,7 +38,7 @@ def register(sub, help_text):
     s.add_argument("--start", choices=["fair", "classic", "apollo", "custom"], default=None,
                    help="fair: listing 1's random start made landable (default); classic: listing 1 lines 110-230 "
                         "(not always landable); apollo: the LM from the low gate; custom: the flags below only")
-    s.add_argument("--seed", type=_seed, default=None, help="seed of the random start (default: drawn, and recorded)")
+    s.add_argument("--seed", type=seed_int(), default=None, help="seed of the random start (default: drawn, and recorded)")
     s.add_argument("--safety", type=positive_float("--safety"), default=1.3, help="fuel safety factor S (listing: 1.3)")
     s.add_argument("--body", default=None, help="gravity of a body from the seed's table 2 (moon, mars, ...)")
     s.add_argument("--modern-gravity", action="store_true", help="with --body: today's value instead of the 1977 one")
@@ -150,18 +150,6 @@ def build_params(args):
     dt = opts.get("dt", None)
     prm = make_scenario(name, seed, safety=safety, body=body, modern_gravity=modern, **over)
     return prm, (dt if dt is not None and args.dt == 0.01 else args.dt)
-
-
-def _seed(text):
-    import argparse
-
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"--seed = {text!r}: expected a whole number >= 0") from None
-    if not 0 <= v < 2**63:
-        raise argparse.ArgumentTypeError(f"--seed = {text!r}: expected a whole number in [0, 2^63)")
-    return v
 
 
 def _load_record(text):

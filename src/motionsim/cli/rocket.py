@@ -6,7 +6,7 @@ import argparse
 import math
 
 from ..core.errors import InputError
-from .common import add_method_options, add_output_options, check_output_names, emit, finite_float, positive_float, warn
+from .common import add_method_options, add_output_options, check_output_names, emit, finite_float, positive_float, warn, seed_int
 
 ACTIONS = ("fly", "best-angle", "dispersion")
 
@@ -74,7 +74,7 @@ def register(sub, help_text):
     s = p.add_argument_group("studies")
     s.add_argument("--angles", default="60:120:1", help="best-angle: elevations searched, lo:hi:step (deg)")
     s.add_argument("--samples", type=int, default=200, help="dispersion: number of flights (200)")
-    s.add_argument("--seed", type=int, default=1, help="dispersion: random seed (1)")
+    s.add_argument("--seed", type=seed_int(), default=1, help="dispersion: random seed (1)")
     s.add_argument("--wind-sd", type=finite_float("--wind-sd", "m/s"), default=1.0, help="dispersion: wind speed sd (1 m/s)")
     s.add_argument("--wind-dir-sd", type=finite_float("--wind-dir-sd", "deg"), default=15.0,
                    help="dispersion: wind direction sd (15 deg)")

@@ -21,7 +21,7 @@ import argparse
 import json
 import sys
 
-from .common import check_output_names, finite_float, fmt, positive_float, print_table, warn
+from .common import check_output_names, finite_float, fmt, positive_float, print_table, warn, seed_int
 
 MODELS = ("single", "quarter", "half")
 # (kept here, not imported from models.roads, so that `motionsim --help` does not load numba)
@@ -52,16 +52,6 @@ def nonneg_float(name, unit=""):
             raise argparse.ArgumentTypeError(f"{name} = {text!r}: expected a number >= 0{' ' + unit if unit else ''}")
         return v
     return conv
-
-
-def nonneg_int(text):
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"--seed = {text!r}: expected a whole number >= 0")
-    if v < 0:
-        raise argparse.ArgumentTypeError(f"--seed = {text!r}: expected a whole number >= 0")
-    return v
 
 
 def register(sub, help_text):
@@ -112,7 +102,7 @@ def register(sub, help_text):
     r = p.add_argument_group("road")
     r.add_argument("--road", default="seed", metavar="FILE|NAME", help=ROAD_HELP)
     r.add_argument("--road-length", type=pf("--road-length", "m"), help="length of a generated road, m (shapes 60, ISO 200)")
-    r.add_argument("--seed", type=nonneg_int, help="random road seed (default 0)")
+    r.add_argument("--seed", type=seed_int(), help="random road seed (default 0)")
     n = p.add_argument_group("numerics")
     n.add_argument("--method", default="rk4", choices=list(METHODS), help="integration method (default rk4)")
     n.add_argument("--dt", type=pf("--dt", "s"), default=None,

@@ -6,7 +6,7 @@ import argparse
 import json
 import sys
 
-from .common import positive_float
+from .common import positive_float, seed_int
 
 EPILOG = """\
 NAME is a parameter of the program, spelt like its CLI flag without the dashes
@@ -35,7 +35,7 @@ def register(sub, help_text):
     g.add_argument("--sample", action="append", default=[], metavar="NAME=DIST(...)",
                    help="draws: normal(mu,sigma) uniform(a,b) lognormal(mu,sigma) triangular(a,m,b) choice(a,b,..)")
     g.add_argument("--samples", type=int, default=0, metavar="N", help="number of draws (with --sample)")
-    g.add_argument("--seed", type=int, default=None, metavar="S", help="random seed (default: a new one, printed)")
+    g.add_argument("--seed", type=seed_int(), default=None, metavar="S", help="random seed (default: a new one, printed)")
     g.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a fixed parameter value")
     n = p.add_argument_group("numerics (default: the program's own)")
     n.add_argument("--method", default=None, help="integration method")
