@@ -108,6 +108,8 @@ def _params(text: str, defaults: dict, name: str) -> dict:
             raise InputError("road", f"{name}:{text}", f"a number for {k}") from None
         if not math.isfinite(out[k]):
             raise InputError("road", f"{name}:{text}", f"a finite number for {k}")
+        if abs(out[k]) > 1e6:  # (a road of a thousand km is the longest anyone means; 1e308 overflowed)
+            raise InputError("road", f"{name}:{text}", f"{k} within +-1e6 (m)")
     return out
 
 
