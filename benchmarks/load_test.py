@@ -159,6 +159,17 @@ async def run_load(port, clients, duration):
             r = await c.post(f"/api/{prog}/summary", json=body)
             if r.status_code != 200:
                 raise RuntimeError(f"warm-up {prog}: {r.status_code} {r.text[:300]}")
+    # ... and fly the lander until its first state frame (its model's kernels compile on a cold cache)
+    import websockets
+
+    async with websockets.connect(ws_url, max_size=2**20, open_timeout=300) as ws:
+        await ws.send(json.dumps({"type": "start", "scenario": "custom", "seed": 1}))
+        while True:
+            msg = json.loads(await asyncio.wait_for(ws.recv(), timeout=300))
+            if msg.get("type") == "error":
+                raise RuntimeError(f"warm-up lander: {msg}")
+            if msg.get("type") == "state":
+                break
     api = {"n": 0, "latency": [], "errors": []}
     lander = {"n": 0, "latency": [], "errors": [], "flights": 0}
     deadline = time.monotonic() + duration

@@ -230,8 +230,10 @@ def create_app(lander_module=None, logbook="default", include_reference=True, la
             params = runner.make_params(p, req.params.model_dump(exclude_unset=False))
             return runner.run(p, params, method=req.method, dt=req.dt)
 
+        # the payloads are JSON-safe already (runner.jsonable): returned as JSONResponse, FastAPI does not
+        # walk them again (its jsonable_encoder took a fifth of the server's time under load)
         def run_endpoint(req: Req):  # type: ignore[valid-type]
-            return runner.run_payload(p, do_run(req))
+            return JSONResponse(runner.run_payload(p, do_run(req)))
 
         def csv_endpoint(req: Req):  # type: ignore[valid-type]
             res = do_run(req)
@@ -239,7 +241,7 @@ def create_app(lander_module=None, logbook="default", include_reference=True, la
                             headers={"Content-Disposition": f'attachment; filename="{p.name}.csv"'})
 
         def summary_endpoint(req: Req):  # type: ignore[valid-type]
-            return runner.summary_of(do_run(req))
+            return JSONResponse(runner.summary_of(do_run(req)))
 
         def params_endpoint():
             return {"program": p.name, "params": p.describe(), "presets": p.presets,
