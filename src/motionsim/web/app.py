@@ -129,6 +129,15 @@ def variant_points(p, base, req):
     return checked, dt
 
 
+def _warm_lander(hub):
+    try:
+        flight = hub.new_flight({"type": "start"})
+        flight.adapter.step()
+        flight.frame()
+    except Exception:  # noqa: BLE001  (a warm-up only: a real start reports its own errors)
+        pass
+
+
 def create_app(lander_module=None, logbook="default", include_reference=True, lander_time_scale: float = 1.0) -> FastAPI:
     """Build the web app.
 
@@ -145,6 +154,11 @@ def create_app(lander_module=None, logbook="default", include_reference=True, la
         logbook, _ = default_logbook(lander_module)
     @contextlib.asynccontextmanager
     async def lifespan(app):
+        hub = app.state.hub
+        if hub is not None:
+            # compile (or load from numba's cache) the lander's step now, not when the first player starts:
+            # on a fresh install that is a few seconds the player would otherwise wait
+            threading.Thread(target=_warm_lander, args=(hub,), name="motionsim-warm-lander", daemon=True).start()
         yield
         app.state.jobs.shutdown()
 
