@@ -28,10 +28,16 @@ def _diverged(run_cli, *argv):
     return float(m.group(1)), msg
 
 
-def test_rocket_huge_step_stops_with_time_and_advice(run_cli):
-    t, msg = _diverged(run_cli, "rocket", "--dt", "100", "--json")
-    assert t == pytest.approx(100.0)  # the first step already overflows
-    assert "use a step below 0.01 s" in msg
+@pytest.mark.parametrize("dt", ["100", "2", "0.5"])
+def test_rocket_step_longer_than_a_quarter_of_the_burn_is_refused(run_cli, dt):
+    """dt 100 s once overflowed at the first step; dt 2 s left the rocket under the pad (apogee 0, exit 0)
+    and dt 1 s printed an apogee of 352 m for 567: fewer than 4 steps of thrust are refused up front."""
+    rc, out, err = run_cli("rocket", "--dt", dt, "--json")
+    assert rc == 2 and out.strip() == "" and "Traceback" not in err
+    msg = err.strip().splitlines()[-1]
+    assert msg.startswith("motionsim: error: dt =") and "at most 0.425 s" in msg and "burns 1.7 s" in msg
+    rc, out, err = run_cli("rocket", "--dt", "0.4", "--json")  # allowed, with the seed's warning
+    assert rc == 0 and "use dt <= 0.1 s" in err and json.loads(out)["dt_s"] == 0.4
 
 
 def test_boat_long_step_stops_with_time_and_advice(run_cli):
