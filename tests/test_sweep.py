@@ -320,3 +320,22 @@ def test_real_program_names_resolve_like_its_cli():
     assert pl.spec.method == "seed-pc2" and pl.spec.dt == 0.01  # the rocket CLI's own defaults
     with pytest.raises(InputError, match="angle"):
         plan("rocket", params=["angle=0:200:100"])  # out of the field's range, before running
+
+
+def test_rocket_sweep_columns_are_the_cli_json_figures(tmp_path):
+    """`motionsim sweep rocket` names its figures as `motionsim rocket --json` does, right after status,
+    with the same values as single runs of the same parameters (same model, method and step)."""
+    from motionsim.models import rocket as R
+
+    pl = plan("rocket", params=["angle=85:90:5", "wind=0:3:3"])
+    run_sweep(pl, tmp_path / "r.csv", progress=False)
+    df = read_results(tmp_path / "r.csv")
+    keys = ["apogee_m", "apogee_time_s", "max_speed_mps", "max_accel_mps2", "rod_clear_speed_mps",
+            "burnout_time_s", "range_at_apogee_m", "landing_range_m", "flight_time_s"]
+    assert list(df.columns[:3 + len(keys)]) == ["angle_deg", "wind_mps", "status"] + keys
+    assert len(df) == 4
+    for _, row in df.iterrows():
+        s = R.run(R.RocketParams(angle_deg=row["angle_deg"], wind_mps=row["wind_mps"])).summary
+        for k in keys:
+            assert row[k] == pytest.approx(s[k], rel=1e-9, abs=1e-9), k
+    assert (df["landing_range_m"][df["wind_mps"] == 3] > 30).all()  # the wind carries it: a real difference

@@ -434,6 +434,34 @@ class RocketModel(Model):
 MODEL = RocketModel()
 
 
+def batch_summary(out, params_rows) -> dict:
+    """The ``--json`` figures of each run of a compiled batch (``motionsim sweep rocket``'s columns),
+    from the batch's events and output statistics by the same definitions as :meth:`RocketModel.summary`."""
+    ev = {e.name: k for k, e in enumerate(MODEL.events)}
+    var = {v.name: j for j, v in enumerate(MODEL.state_vars)}
+    out_k = {o.name: j for j, o in enumerate(MODEL.outputs)}
+    ev_t, ev_y, y_end = out["ev_t"], out["ev_y"], out["y_end"]
+
+    def at(event, name):  # the state at an event (a terminal one ends the run: its state is the final one)
+        k = ev[event]
+        y = y_end if MODEL.events[k].terminal else ev_y[:, k, :]
+        return np.where(np.isnan(ev_t[:, k]), np.nan, y[:, var[name]])
+
+    ap_t = ev_t[:, ev["apogee"]]
+    return {
+        # no apogee before the end time: still climbing, so the highest point is the last one
+        "apogee_m": np.where(np.isnan(ap_t), y_end[:, var["z"]], at("apogee", "z")),
+        "apogee_time_s": ap_t,
+        "max_speed_mps": out["out_max"][:, out_k["speed"]],
+        "max_accel_mps2": out["out_max"][:, out_k["accel"]],
+        "rod_clear_speed_mps": np.hypot(at("rod_clear", "vx"), at("rod_clear", "vz")),
+        "burnout_time_s": ev_t[:, ev["burnout"]],
+        "range_at_apogee_m": at("apogee", "x"),
+        "landing_range_m": at("landing", "x"),
+        "flight_time_s": ev_t[:, ev["landing"]],
+    }
+
+
 def warnings_for(res, prm: RocketParams) -> list[str]:
     out = list(res.meta.get("notes", []))
     s = res.summary

@@ -11,8 +11,9 @@ The batch output becomes columns, in this order: the varied parameters,
 of each event (``<event>_t_s``) and the state at it for non-terminal events
 (``<event>_<var>``; for a terminal event the final state is that state), then
 ``max_``/``min_``/``rms_<output>``.  A model module may define
-``batch_summary(out, params_rows) -> dict[str, array]`` to add or rename
-columns so they match its CLI's ``--json`` keys (a value of None drops a column).
+``batch_summary(out, params_rows) -> dict[str, array]`` to add columns named as
+its CLI's ``--json`` keys (they come right after ``status``; a value of None
+drops a column of that name).
 
 :func:`compute_chunk` is a plain top-level function of plain data, so Dask can
 ship it to workers.
@@ -211,11 +212,16 @@ def compute_chunk(task: dict) -> dict:
         cols[f"max_{o}"] = omax[:, j]
         cols[f"min_{o}"] = omin[:, j]
         cols[f"rms_{o}"] = orms[:, j]
-    for name in extra_order:
-        if extra[name] is None:
-            cols.pop(name, None)
-        else:
-            cols[name] = extra[name]
+    named = {name: extra[name] for name in extra_order if extra[name] is not None}
+    dropped = {name for name in extra_order if extra[name] is None}
+    ordered = {}
+    for k, v in cols.items():
+        if k in dropped or k in named:
+            continue
+        ordered[k] = v
+        if k == "status":
+            ordered.update(named)  # the --json figures first, the raw batch columns after
+    cols = ordered
     return {"index": task.get("index", 0), "columns": cols, "invalid": first_error,
             "n_invalid": int((status == -1).sum())}
 
