@@ -522,3 +522,33 @@ def test_no_page_needs_the_internet():
         for page in ("/", "/lander"):
             html = client.get(page).text
             assert "http://" not in html and "https://" not in html, page
+
+
+# ---------------------------------------------------------------- the suspension's other models have their pages too
+@pytest.mark.parametrize("prog,argv,params", [
+    ("quarter_car", ["--model", "quarter"], {}),
+    ("quarter_car", ["--model", "quarter", "--vehicle", "compact", "--heavy-duty"], None),
+    ("half_car", ["--model", "half", "--load", "50"], {"load": 50.0}),
+], ids=["quarter", "quarter-compact-hd", "half-load"])
+def test_quarter_and_half_car_summaries_are_the_cli_json(client, run_cli, prog, argv, params):
+    if params is None:  # the page's preset for the same vehicle class
+        presets = client.get(f"/api/{prog}/params").json()["presets"]
+        params = presets[next(k for k in presets if k.startswith("compact heavy-duty"))]
+    rc, out, err = run_cli("suspension", *argv, "--json", "--no-plot")
+    assert rc == 0, err
+    r = client.post(f"/api/{prog}/summary", json={"params": params})
+    assert r.status_code == 200, r.text
+    assert r.json() == json.loads(out)
+    assert r.json()["model"] == {"quarter_car": "quarter", "half_car": "half"}[prog]
+
+
+def test_quarter_and_half_car_pages_and_runs(client):
+    progs = {p["name"]: p for p in client.get("/api/programs").json()["programs"]}
+    assert progs["quarter_car"]["variant_of"] == progs["half_car"]["variant_of"] == "suspension"
+    assert client.get("/quarter_car").status_code == client.get("/half_car").status_code == 200
+    d = client.post("/api/quarter_car/run", json={"params": {"road": "bump"}}).json()
+    assert {"zb", "zw", "road"} <= set(d["trajectory"]["columns"])
+    d = client.post("/api/half_car/run", json={"params": {}}).json()
+    assert {"z", "theta", "zwf", "zwr"} <= set(d["trajectory"]["columns"])
+    r = client.post("/api/half_car/summary", json={"params": {"spring_rear": 1e-5}})
+    assert r.status_code == 422 and "spring_rear" in r.text and "at least" in r.text

@@ -86,7 +86,8 @@ def shot(pg, name):
     pg.screenshot(path=str(ART / f"{name}.png"))
 
 
-PAGES = ["/", "/lander", "/evel", "/suspension", "/rocket", "/boat", "/study/suspension", "/study/rocket", "/study/boat", "/reference"]
+PAGES = ["/", "/lander", "/evel", "/suspension", "/quarter_car", "/half_car", "/rocket", "/boat",
+         "/study/suspension", "/study/rocket", "/study/boat", "/reference"]
 
 
 @pytest.mark.parametrize("path", PAGES)
@@ -313,3 +314,24 @@ def test_lander_autopilot_and_replay(server, page):
 
 if __name__ == "__main__":  # pragma: no cover
     sys.exit(pytest.main([__file__, "-v"]))
+
+
+def test_suspension_pages_link_their_models_and_the_half_car_runs(server, page):
+    """The single mass (listing 2) links to the quarter and half car; the half car's preset runs on the server."""
+    page.goto(server + "/suspension", wait_until="networkidle")
+    nav = page.locator("#variants")
+    assert nav.locator("b").text_content() == "Car suspension"
+    assert [a.text_content() for a in nav.locator("a").all()] == ["Quarter car", "Half car"]
+    nav.locator("a", has_text="Half car").click()
+    page.wait_for_url("**/half_car")
+    page.wait_for_function("window.simRuns >= 1", timeout=60_000)
+    page.select_option("#preset", "a 50 kg power supply in the back seat")
+    page.click("#run")
+    page.wait_for_function("window.simRuns >= 2", timeout=60_000)
+    from motionsim.models.half_car import HalfCarParams, run
+
+    want = run(HalfCarParams(load=50.0, load_position=-0.8)).summary["weighted_rms_accel_mps2"]
+    got = float(page.locator('.figure[data-key="weighted_rms_accel_mps2"] .v').text_content())
+    assert got == pytest.approx(want, rel=1e-3)
+    shot(page, "half_car_run")
+    assert page.errors == []

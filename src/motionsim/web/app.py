@@ -22,6 +22,7 @@ from .programs import SIM_PROGRAMS, StudyRequest, discover, study_preset
 
 STATIC = Path(__file__).with_name("static")
 PAGES = {"/": "index.html", "/lander": "lander.html", "/evel": "evel.html", "/suspension": "sim.html",
+         "/quarter_car": "sim.html", "/half_car": "sim.html",
          "/rocket": "sim.html", "/boat": "sim.html", "/study/suspension": "study.html",
          "/study/rocket": "study.html", "/study/boat": "study.html", "/reference": "sim.html",
          "/study/reference": "study.html"}
@@ -231,7 +232,8 @@ def create_app(lander_module=None, logbook="default", include_reference=True, la
                         "page": "/evel" if p.name == "jump" else f"/{p.name}",
                         "realtime": p.name == "lander",
                         "params": p.describe(), "presets": p.presets,
-                        "study": p.name in SIM_PROGRAMS, "study_preset": study_preset(p)})
+                        "study": p.name in SIM_PROGRAMS, "study_preset": study_preset(p),
+                        "variant_of": p.variant_of})
         return {"version": __version__, "programs": out,
                 "lander_session": app.state.hub is not None,
                 "limits": {"max_steps": runner.MAX_STEPS, "max_points": runner.MAX_POINTS,

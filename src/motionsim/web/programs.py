@@ -42,6 +42,7 @@ class Program:
     request_model: type = None
     params_model: type = None
     presets: dict = field(default_factory=dict)
+    variant_of: str = ""         # another program's page this one is a variant of (quarter car -> suspension)
 
     def choices_of(self, f):
         if self.params_model is not None:
@@ -85,6 +86,12 @@ PROGRAMS: dict[str, Program] = {p.name: p for p in [
             ("motionsim.models.jump", "motionsim.models.evel"), "evel.html"),
     Program("suspension", "Car suspension", "Part 2: a car body on its spring and shock absorber over a road.",
             ("motionsim.models.suspension", "motionsim.models.quarter_car"), "sim.html"),
+    Program("quarter_car", "Quarter car", "Part 2 grown up: body and wheel masses, suspension spring and damper, "
+            "a tyre that never pulls (the wheel can leave the road).",
+            ("motionsim.models.quarter_car",), "sim.html", variant_of="suspension"),
+    Program("half_car", "Half car", "Parts 3-4's suggestion: bounce and pitch, front and rear axles, the rear wheel "
+            "on the road a wheelbase later; a box in the back seat moves mass and centre of gravity.",
+            ("motionsim.models.half_car",), "sim.html", variant_of="suspension"),
     Program("rocket", "Model rocket", "Part 3: a model rocket in the pitch plane, with its launch rod and the wind.",
             ("motionsim.models.rocket",), "sim.html"),
     Program("boat", "Boat in waves", "Part 4: a hull of bottles heaving and rolling in the waves.",
@@ -297,7 +304,12 @@ def seed_presets(prog: Program) -> dict:
     if callable(getattr(mod, "classic_params", None)):
         label = {"rocket": "listing 3 (as published)", "boat": "listing 4 (as published)"}.get(prog.name, "classic listing")
         out[label] = mod.classic_params().as_dict()
-    if prog.name == "suspension" and {"spring", "damper"} <= names:
+    if prog.name == "half_car" and {"load", "load_position"} <= names:
+        # part 2's question: is the heavy power supply in the back seat ruining the ride?
+        out["a 50 kg power supply in the back seat"] = {"load": 50.0, "load_position": -0.8}
+        out["a 150 kg load in the boot"] = {"load": 150.0, "load_position": -2.0}
+        out["rear seat comfort (1 m behind the CG)"] = {"seat_position": -1.0}
+    if prog.name in ("suspension", "quarter_car") and {"spring", "damper"} <= names:
         ride = importlib.import_module(mod.__name__.rsplit(".", 1)[0] + ".ride")
         for v, (k, c, example) in ride.vehicles().items():
             for hd in (False, True):

@@ -136,6 +136,10 @@ ms.scenes.suspension = {
   },
 };
 
+// the quarter and half car: the same picture (body, wheel when there is one, road)
+ms.scenes.quarter_car = ms.scenes.suspension;
+ms.scenes.half_car = ms.scenes.suspension;
+
 // ---------------------------------------------------------------- EVEL: the jump over the model's own course
 ms.scenes.jump = {
   prepare(payload) {

@@ -9,6 +9,17 @@
   document.title = `motionsim: ${prog ? prog.title : name}`;
   $("title").textContent = prog ? prog.title : name;
   $("blurb").textContent = prog ? prog.blurb : "";
+  // the suspension's models: single mass (the listing), quarter car, half car: links between their pages
+  const family = prog ? (prog.variant_of || prog.name) : name;
+  const kin = info.programs.filter(p => p.available && (p.name === family || p.variant_of === family));
+  if (kin.length > 1) {
+    const nav = ms.el("p", { class: "variants", id: "variants" }, "models: ");
+    kin.forEach((p, i) => {
+      if (i) nav.append(" · ");
+      nav.append(p.name === name ? ms.el("b", { text: p.title }) : ms.el("a", { href: p.page, text: p.title }));
+    });
+    $("blurb").after(nav);
+  }
   ms.fillMethods($("method"));
   if (!prog || !prog.available) { errBox.textContent = `The ${name} model is not installed yet.`; $("run").disabled = true; return; }
   if (prog.study) { $("study-link").href = `/study/${name}`; $("study-link").textContent = "studies →"; }
