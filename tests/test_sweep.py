@@ -266,12 +266,15 @@ def test_resumed_monte_carlo_keeps_its_seed(tmp_path):
 
 
 def test_sigint_subprocess_then_resume(tmp_path):
-    """A real Ctrl-C (SIGINT) to `motionsim sweep`: exit 130, whole chunks only, --resume finishes."""
+    """A real Ctrl-C (SIGINT) to `motionsim sweep`: exit 130, whole chunks only, --resume finishes.
+
+    Each chunk is one run of 10 million steps (~0.3 s), so that the sweep is still running when the
+    signal comes (with 1 million a chunk, CI's sweep once finished first)."""
     out = tmp_path / "s.csv"
     parts = tmp_path / "s.csv.parts"
     env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
     cmd = [sys.executable, "-m", "motionsim", "sweep", "reference", "--param", "k=1:12:1", "--set", "x0=1",
-           "--set", "t_end=200", "--dt", "0.0002", "--chunk-size", "1", "--out", str(out), "--no-progress"]
+           "--set", "t_end=2000", "--dt", "0.0002", "--chunk-size", "1", "--out", str(out), "--no-progress"]
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.time() + 120
     while time.time() < deadline and proc.poll() is None:
@@ -292,7 +295,7 @@ def test_sigint_subprocess_then_resume(tmp_path):
     info = json.loads(res.stdout)
     assert info["skipped"] == len(done) and info["computed"] == 12 - len(done) and info["rows"] == 12
     df = read_results(out)
-    np.testing.assert_allclose(df["x_end"], np.cos(np.sqrt(df["k"]) * 200), atol=1e-6)
+    np.testing.assert_allclose(df["x_end"], np.cos(np.sqrt(df["k"]) * 2000), atol=1e-5)  # 10 million steps
 
 
 # ---------------------------------------------------------------- CLI

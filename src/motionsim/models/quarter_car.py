@@ -88,9 +88,9 @@ def outputs(t, y, p, tab, o):
 
 @dataclass(frozen=True)
 class QuarterCarParams(SuspensionParams):
-    wheel_mass: float = param(60.0, "kg", lo=0, lo_open=True, help="unsprung mass: wheel, tyre, brake, half the links")
-    tyre_stiffness: float = param(200000.0, "N/m", lo=0, lo_open=True, help="tyre vertical stiffness")
-    tyre_damping: float = param(0.0, "N s/m", lo=0, help="tyre damping (acts only while the tyre touches the road)")
+    wheel_mass: float = param(60.0, "kg", lo=0, lo_open=True, hi=1e5, help="unsprung mass: wheel, tyre, brake, half the links")
+    tyre_stiffness: float = param(200000.0, "N/m", lo=0, lo_open=True, hi=1e9, help="tyre vertical stiffness")
+    tyre_damping: float = param(0.0, "N s/m", lo=0, hi=1e8, help="tyre damping (acts only while the tyre touches the road)")
 
 
 class QuarterCarModel(Model):

@@ -76,7 +76,11 @@ def equilibrium(model, pk, x, guess, n_free=None, iters=30):
             ym = y.copy()
             ym[j] -= h
             J[:, j] = (resid(yp) - resid(ym)) / (2 * h)
-        step = np.linalg.solve(J, -r)
+        try:
+            step = np.linalg.solve(J, -r)
+        except np.linalg.LinAlgError:
+            raise InputError("params", "", "springs, tyres and masses with a static equilibrium (the stiffness "
+                             "matrix is singular to working precision: a stiffness far out of any car's range?)") from None
         y[:nf] += step
         if np.max(np.abs(step)) < 1e-13:
             break

@@ -86,16 +86,16 @@ PROGRAMS: dict[str, Program] = {p.name: p for p in [
             ("motionsim.models.jump", "motionsim.models.evel"), "evel.html"),
     Program("suspension", "Car suspension", "Part 2: a car body on its spring and shock absorber over a road.",
             ("motionsim.models.suspension", "motionsim.models.quarter_car"), "sim.html"),
+    Program("rocket", "Model rocket", "Part 3: a model rocket in the pitch plane, with its launch rod and the wind.",
+            ("motionsim.models.rocket",), "sim.html"),
+    Program("boat", "Boat in waves", "Part 4: a hull of bottles heaving and rolling in the waves.",
+            ("motionsim.models.boat",), "sim.html"),
     Program("quarter_car", "Quarter car", "Part 2 grown up: body and wheel masses, suspension spring and damper, "
             "a tyre that never pulls (the wheel can leave the road).",
             ("motionsim.models.quarter_car",), "sim.html", variant_of="suspension"),
     Program("half_car", "Half car", "Parts 3-4's suggestion: bounce and pitch, front and rear axles, the rear wheel "
             "on the road a wheelbase later; a box in the back seat moves mass and centre of gravity.",
             ("motionsim.models.half_car",), "sim.html", variant_of="suspension"),
-    Program("rocket", "Model rocket", "Part 3: a model rocket in the pitch plane, with its launch rod and the wind.",
-            ("motionsim.models.rocket",), "sim.html"),
-    Program("boat", "Boat in waves", "Part 4: a hull of bottles heaving and rolling in the waves.",
-            ("motionsim.models.boat",), "sim.html"),
 ]}
 
 # The core's reference problem: always present, a closed-form check of the whole path.
