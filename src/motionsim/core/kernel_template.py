@@ -19,7 +19,9 @@ event, 2 a non-finite value appeared, 3 trajectory storage full,
 """
 
 import numpy as np
-from numba import njit, prange
+from numba import njit, prange, types
+from numba.core import cgutils
+from numba.extending import intrinsic
 
 N = N_POS + N_VEL  # noqa: F821  (bound by the generated header)
 
@@ -30,7 +32,34 @@ ST_FULL = 3
 ST_UNDERFLOW = 4
 
 
-@njit(cache=True)
+@intrinsic
+def _borrow(typingctx, arr):
+    """The same array without its reference count (a NULL meminfo, like numba.carray).
+
+    numba increfs and decrefs (atomically) every array argument of every call that LLVM does not
+    inline; in the step loop that was half the time.  A borrowed array skips those: its memory
+    must be kept alive by the caller (the drive's arguments are owned by whoever called it).
+    """
+    if not isinstance(arr, types.Array):
+        return None
+
+    def codegen(context, builder, sig, args):
+        aryty = sig.args[0]
+        src = context.make_array(aryty)(context, builder, args[0])
+        dst = context.make_array(aryty)(context, builder)
+        dst.meminfo = cgutils.get_null_value(dst.meminfo.type)
+        dst.parent = cgutils.get_null_value(dst.parent.type)
+        dst.nitems = src.nitems
+        dst.itemsize = src.itemsize
+        dst.data = src.data
+        dst.shape = src.shape
+        dst.strides = src.strides
+        return dst._getvalue()
+
+    return arr(arr), codegen
+
+
+@njit(cache=True, forceinline=True)
 def _f(t, y, p, tab, dy):
     """Full first-order derivative: dq/dt = v[:N_POS], dv/dt = DERIV."""
     DERIV(t, y, p, tab, dy[N_POS:])  # noqa: F821
@@ -38,7 +67,7 @@ def _f(t, y, p, tab, dy):
         dy[i] = y[N_POS + i]  # noqa: F821
 
 
-@njit(cache=True)
+@njit(cache=True, forceinline=True)
 def _erk(t, y, f0, h, p, tab, A, b, c, berr, K, ytmp, y1, f1, err):
     s = b.size
     for j in range(N):
@@ -61,7 +90,7 @@ def _erk(t, y, f0, h, p, tab, A, b, c, berr, K, ytmp, y1, f1, err):
     _f(t + h, y1, p, tab, f1)
 
 
-@njit(cache=True)
+@njit(cache=True, forceinline=True)
 def _semi_implicit_euler(t, y, f0, h, p, tab, y1, f1):
     for i in range(N_VEL):  # noqa: F821
         y1[N_POS + i] = y[N_POS + i] + h * f0[N_POS + i]  # noqa: F821
@@ -70,7 +99,7 @@ def _semi_implicit_euler(t, y, f0, h, p, tab, y1, f1):
     _f(t + h, y1, p, tab, f1)
 
 
-@njit(cache=True)
+@njit(cache=True, forceinline=True)
 def _seed_pc2(t, y, f0, h, p, tab, yp, fp, y1, f1):
     # predictor: Euler on everything
     for j in range(N):
@@ -86,7 +115,7 @@ def _seed_pc2(t, y, f0, h, p, tab, yp, fp, y1, f1):
     _f(t + h, y1, p, tab, f1)
 
 
-@njit(cache=True)
+@njit(cache=True, forceinline=True)
 def _seed_abm4(t, y, hist, h, p, tab, yp, fp, y1, f1):
     """hist[0] = f_n, hist[1] = f_{n-1}, hist[2] = f_{n-2}, hist[3] = f_{n-3}."""
     for j in range(N):
@@ -102,7 +131,7 @@ def _seed_abm4(t, y, hist, h, p, tab, yp, fp, y1, f1):
     _f(t + h, y1, p, tab, f1)
 
 
-@njit(cache=True)
+@njit(cache=True, forceinline=True)
 def _hermite(t0, y0, f0, t1, y1, f1, t, out):
     """Cubic Hermite interpolation of the state inside a step (exact for cubics)."""
     h = t1 - t0
@@ -147,7 +176,7 @@ def _locate(k, t0, y0, f0, g0k, t1, y1, f1, g1k, p, tab, yt, gt):
     return tm
 
 
-@njit(cache=True)
+@njit(cache=True, forceinline=True)
 def _crossed(g0, g1, direction):
     if direction > 0:
         return g0 < 0.0 and g1 >= 0.0
@@ -156,7 +185,7 @@ def _crossed(g0, g1, direction):
     return (g0 < 0.0 and g1 >= 0.0) or (g0 > 0.0 and g1 <= 0.0)
 
 
-@njit(cache=True)
+@njit(cache=True, forceinline=True)
 def _all_finite(y):
     """False at NaN, inf or a magnitude past 1e100 (a run that has diverged)."""
     for j in range(y.size):
@@ -175,23 +204,11 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     ev_t/ev_y/ev_k: event log (capacity ev_t.size): time, state, event index.
     ostats[3, N_OUT]: running max, min and sum of squares (time weighted) of OUTPUTS.
     Returns (status, n_stored, n_events, t_end, n_steps).
+
+    This allocates the scratch arrays (they live until _drive returns) and calls _drive, which
+    works on borrowed (reference-count free) views of everything.
     """
-    y = y0.copy()
-    t = t0
-    f0 = np.empty(N)
-    f1 = np.empty(N)
-    y1 = np.empty(N)
-    yp = np.empty(N)
-    fp = np.empty(N)
-    err = np.empty(N)
-    ytmp = np.empty(N)
-    K = np.empty((max(b.size, 4), N))
-    hist = np.empty((4, N))
-    g0 = np.empty(max(N_EV, 1))  # noqa: F821
-    g1 = np.empty(max(N_EV, 1))  # noqa: F821
-    gt = np.empty(max(N_EV, 1))  # noqa: F821
-    yt = np.empty(N)
-    o = np.empty(max(N_OUT, 1))  # noqa: F821
+    ne = max(N_EV, 1)  # noqa: F821
     rk4_a = np.zeros((4, 4))
     rk4_a[1, 0] = 0.5
     rk4_a[2, 1] = 0.5
@@ -199,6 +216,53 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     rk4_b = np.array([1 / 6, 1 / 3, 1 / 3, 1 / 6])
     rk4_c = np.array([0.0, 0.5, 0.5, 1.0])
     rk4_e = np.zeros(4)
+    return _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
+                  ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats,
+                  np.empty((9, N)), np.empty((max(b.size, 4), N)), np.empty((4, N)), np.empty((3, ne)),
+                  np.empty(max(N_OUT, 1)), rk4_a, rk4_b, rk4_c, rk4_e)  # noqa: F821
+
+
+@njit(cache=True)
+def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
+           ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats,
+           W, K, hist, G, o, rk4_a, rk4_b, rk4_c, rk4_e):
+    # borrowed views: no reference counting in the step loop (the caller owns the memory)
+    p = _borrow(p)
+    tab = _borrow(tab)
+    A = _borrow(A)
+    b = _borrow(b)
+    c = _borrow(c)
+    berr = _borrow(berr)
+    ts = _borrow(ts)
+    ys = _borrow(ys)
+    ev_t = _borrow(ev_t)
+    ev_y = _borrow(ev_y)
+    ev_k = _borrow(ev_k)
+    ostats = _borrow(ostats)
+    W = _borrow(W)
+    K = _borrow(K)
+    hist = _borrow(hist)
+    G = _borrow(G)
+    o = _borrow(o)
+    rk4_a = _borrow(rk4_a)
+    rk4_b = _borrow(rk4_b)
+    rk4_c = _borrow(rk4_c)
+    rk4_e = _borrow(rk4_e)
+    y = W[0]
+    f0 = W[1]
+    f1 = W[2]
+    y1 = W[3]
+    yp = W[4]
+    fp = W[5]
+    err = W[6]
+    ytmp = W[7]
+    yt = W[8]
+    g0 = G[0]
+    g1 = G[1]
+    gt = G[2]
+    for j in range(N):
+        y[j] = y0[j]
+    t = t0
 
     _f(t, y, p, tab, f0)
     EVENTS(t, y, p, tab, g0)  # noqa: F821
