@@ -1,12 +1,26 @@
 """Benchmark 2: one run of motionsim vs scipy.integrate.solve_ivp of the same equations at matched accuracy.
 
 solve_ivp calls the model's own compiled physics through a thin wrapper (the generated kernel's
-``deriv_at``/``events_at``: no rewrite of the equations).  The truth is solve_ivp DOP853 at
-rtol = atol = 1e-13.  motionsim runs its program's own method and step (``simulate``, with the
-Result built); solve_ivp (RK45) gets the loosest rtol in 1e-3 ... 1e-13 whose final-state error
-is no larger than motionsim's.  Both are timed (best of several) in the same process.
+``deriv_at``/``events_at``: no rewrite of the equations).
 
-    PYTHONPATH=src python3 benchmarks/bench_solve_ivp.py [models...]
+The rule for "matched accuracy" (printed with the output):
+  * the span is [t0, t_cmp], t_cmp = 90 % of the program's default run (before any terminal
+    event: the state after one depends on where it is located; for the rocket 90 % of the time to
+    ejection: see COMPARE_BEFORE); both sides integrate exactly that span and are compared on the
+    state at t_cmp;
+  * the truth is solve_ivp DOP853 at rtol = atol = 1e-13; the error of a run is the largest
+    state difference from it, relative to 1 + |y|;
+  * the target error is fixed (``--target``, default 1e-6) and each side takes its *cheapest*
+    setting that reaches it: motionsim among its program's own method and rk4 at the program's
+    step times 2^k (the largest step that reaches the target) and dopri5 at rtol 1e-3 ... 1e-12 (the
+    loosest); solve_ivp among RK45, DOP853 and LSODA at rtol 1e-3 ... 1e-13 (atol = rtol / 1000,
+    the loosest); the finalists of each side are timed (best of several) and the fastest counts.
+  * ``--default`` instead runs motionsim at the program's own method and step (whatever its error)
+    and gives solve_ivp (RK45) the loosest rtol that is as accurate (the earlier rule).
+Both are timed in the same process.  "run" is the compiled driver with the trajectory stored (what
+simulate() runs); "simulate()" adds packing the parameters, the Result and the model's summary.
+
+    PYTHONPATH=src python3 benchmarks/bench_solve_ivp.py [--target 1e-6] [--default] [models...]
 """
 
 from __future__ import annotations
@@ -20,6 +34,11 @@ import numpy as np
 from _harness import base_of, best_of, contention_note, fmt, load, numerics, table
 
 DEFAULT_MODELS = ["suspension", "rocket", "boat", "lander", "jump"]
+IVP_METHODS = ("RK45", "DOP853", "LSODA")
+#: compare before this event of the default run (instead of before its end): the rocket's attitude
+#: under the parachute (after ejection) is ill-conditioned (the pitch about the vertical wanders: two
+#: accurate solutions differ by radians), so no setting of either side meets a target there
+COMPARE_BEFORE = {"rocket": "ejection"}
 
 
 def ivp_problem(mod, params):
@@ -34,27 +53,14 @@ def ivp_problem(mod, params):
         kern.deriv_at(t, y, p, tab, dy)
         return dy
 
-    evs = []
-    g = np.empty(max(len(model.events), 1))
-    for k, spec in enumerate(model.events):
-        if not spec.terminal:
-            continue
-
-        def ev(t, y, k=k):
-            kern.events_at(t, y, p, tab, g)
-            return g[k]
-
-        ev.terminal = True
-        ev.direction = spec.direction
-        evs.append(ev)
-    return f, evs, pk
+    return f, pk
 
 
 def err(a_y, b_y):
     return float(np.max(np.abs(a_y - b_y) / (1 + np.abs(b_y))))
 
 
-def compiled_run(model, pk, method, dt):
+def compiled_run(model, pk, method, dt, t_end, rtol=1e-9, atol=1e-12):
     """The compiled driver with the trajectory stored: what ``simulate`` runs, without the Result."""
     from motionsim.core.methods import get_method
     from motionsim.core.simulate import method_arrays
@@ -65,27 +71,42 @@ def compiled_run(model, pk, method, dt):
     ev_dir = np.array([e.direction for e in model.events] or [0], np.int64)
     ev_term = np.array([e.terminal for e in model.events] or [False], np.bool_)
     n = model.n_pos + model.n_vel
-    cap = int(math.ceil((pk.t1 - pk.t0) / dt)) + 3
+    n_out = len(model.outputs)
+    cap = int(math.ceil((t_end - pk.t0) / dt)) + 3 if not meth.adaptive else 20000
     y0 = np.asarray(pk.y0, float)
+    rt = rtol if meth.adaptive else 0.0
 
     def go():
         ts = np.empty(cap)
-        ys = np.empty((cap, n))
+        ys = np.empty((cap, n + n_out))
         ev_t = np.empty(4096)
         ev_y = np.empty((4096, n))
         ev_k = np.empty(4096, np.int64)
-        ost = np.empty((3, max(len(model.outputs), 1)))
-        st, n_st, n_e, t_stop, n_steps = kern.drive(y0, float(pk.t0), float(pk.t1), float(dt), pk.p, pk.tab,
-                                                    meth.kind_code, meth.start_code, A, b, c, berr, 0.0, 1e-12,
+        ost = np.empty((3, max(n_out, 1)))
+        st, n_st, n_e, t_stop, n_steps = kern.drive(y0, float(pk.t0), float(t_end), float(dt), pk.p, pk.tab,
+                                                    meth.kind_code, meth.start_code, A, b, c, berr, rt, atol,
                                                     math.inf, ev_dir, ev_term, True, ts, ys, ev_t, ev_y, ev_k, ost)
-        return ts[:n_st], ys[:n_st], n_steps
+        return ts[:n_st], ys[:n_st, :n], n_steps, st
 
     return go
 
 
-def bench_model(name):
+def ms_candidates(method, dt, span):
+    """(method, dt, rtol) settings motionsim may choose from, coarse first within each method."""
+    out = []
+    for m in dict.fromkeys([method, "rk4"]):
+        if m == "dopri5":
+            continue
+        ladder = [dt * 2.0 ** k for k in range(8, -5, -1) if span / (dt * 2.0 ** k) >= 4]
+        out.append([(m, d, None) for d in ladder])
+    out.append([("dopri5", min(dt, span / 10), 10.0 ** -k) for k in range(3, 13)])
+    return out
+
+
+def bench_model(name, target, default_rule):
     from scipy.integrate import solve_ivp
 
+    from motionsim.core.errors import MotionsimError
     from motionsim.core.simulate import simulate
 
     mod = load(name)
@@ -93,40 +114,83 @@ def bench_model(name):
     params = base_of(name, mod)
     num = numerics(name, mod)
     method, dt = num["method"], num["dt"]
-    f, evs, pk = ivp_problem(mod, params)
-    go = compiled_run(model, pk, method, dt)
-    go()  # warm
-    t_ms, (ts, ys, steps) = best_of(go, reps=7)
-    simulate(model, params, method=method, dt=dt)
-    t_sim, _ = best_of(lambda: simulate(model, params, method=method, dt=dt), reps=3)
-    # compare at a grid time before any terminal event (the state after it depends on where it is located)
-    k = int(0.9 * (len(ts) - 1)) if len(ts) > 10 else len(ts) - 1
-    t_cmp, y_ms = float(ts[k]), ys[k]
+    f, pk = ivp_problem(mod, params)
+    ref = simulate(model, params, method=method, dt=dt)
+    t_last = float(ref.t[-1])
+    for ev in ref.events:
+        if ev.name == COMPARE_BEFORE.get(name):
+            t_last = min(t_last, ev.t)
+    t_cmp = pk.t0 + 0.9 * (t_last - pk.t0)
+    span = t_cmp - pk.t0
     truth = solve_ivp(f, (pk.t0, t_cmp), pk.y0, method="DOP853", rtol=1e-13, atol=1e-13)
     y_true = truth.y[:, -1]
-    e_ms = err(y_ms, y_true)
-    chosen = None
-    for kk in range(3, 14):
-        rtol = 10.0 ** -kk
-        sol = solve_ivp(f, (pk.t0, t_cmp), pk.y0, method="RK45", rtol=rtol, atol=rtol * 1e-3)
-        e = err(sol.y[:, -1], y_true)
-        if e <= e_ms:
-            chosen = (rtol, e, sol.nfev)
-            break
-    row = {"model": name, "method": method, "dt": dt, "t_ms": t_ms, "t_sim": t_sim, "e_ms": e_ms, "steps": steps,
-           "t_cmp": t_cmp, "note": ""}
-    if chosen is None:
-        row["note"] = "solve_ivp never matched"
+
+    def ms_error(m, d, rtol):
+        go = compiled_run(model, pk, m, d, t_cmp, rtol=rtol or 1e-9, atol=(rtol or 1e-9) * 1e-3)
+        ts, ys, steps, st = go()
+        if st not in (0,) or not np.all(np.isfinite(ys[-1])) or abs(ts[-1] - t_cmp) > 1e-9 * (1 + abs(t_cmp)):
+            return None, go, steps
+        return err(ys[-1], y_true), go, steps
+
+    # ---- motionsim's setting
+    if default_rule:
+        e0, go, steps = ms_error(method, dt, None)
+        finalists = [((method, dt, None), e0, go, steps)]
+        target = e0
+    else:
+        finalists = []
+        for ladder in ms_candidates(method, dt, span):
+            for m, d, rtol in ladder:
+                e, go, steps = ms_error(m, d, rtol)
+                if e is not None and e <= target:
+                    finalists.append(((m, d, rtol), e, go, steps))
+                    break
+    if not finalists:
+        return {"model": name, "note": f"motionsim never reached the target {target:.1g}", "target": target}
+    best = None
+    for setting, e, go, steps in finalists:
+        go()
+        t, _ = best_of(go, reps=7)
+        if best is None or t < best[0]:
+            best = (t, setting, e, steps)
+    t_ms, (m, d, rtol), e_ms, steps = best
+    kw = {"rtol": rtol, "atol": rtol * 1e-3} if rtol else {}
+    simulate(model, params, method=m, dt=d, t1=t_cmp, **kw)
+    t_sim, _ = best_of(lambda: simulate(model, params, method=m, dt=d, t1=t_cmp, **kw), reps=5)
+
+    # ---- solve_ivp's setting
+    ivp_fin = []
+    for im in (("RK45",) if default_rule else IVP_METHODS):
+        for kk in range(3, 14):
+            r = 10.0 ** -kk
+            sol = solve_ivp(f, (pk.t0, t_cmp), pk.y0, method=im, rtol=r, atol=r * 1e-3)
+            if not sol.success:
+                continue
+            e = err(sol.y[:, -1], y_true)
+            if e <= target:
+                ivp_fin.append((im, r, e, sol.nfev))
+                break
+    row = {"model": name, "target": target, "ms_method": m, "ms_dt": d, "ms_rtol": rtol, "t_ms": t_ms,
+           "t_sim": t_sim, "e_ms": e_ms, "steps": steps, "t_cmp": t_cmp, "note": ""}
+    if not ivp_fin:
+        row["note"] = "solve_ivp never reached the target"
         return row
-    rtol = chosen[0]
-    t_ivp, _ = best_of(lambda: solve_ivp(f, (pk.t0, t_cmp), pk.y0, method="RK45", rtol=rtol, atol=rtol * 1e-3), reps=3)
-    row.update(rtol=rtol, e_ivp=chosen[1], nfev=chosen[2], t_ivp=t_ivp, ratio=t_ivp / t_ms, ratio_sim=t_ivp / t_sim)
+    ib = None
+    for im, r, e, nfev in ivp_fin:
+        t, _ = best_of(lambda: solve_ivp(f, (pk.t0, t_cmp), pk.y0, method=im, rtol=r, atol=r * 1e-3), reps=3)
+        if ib is None or t < ib[0]:
+            ib = (t, im, r, e, nfev)
+    t_ivp, im, r, e, nfev = ib
+    row.update(ivp_method=im, rtol=r, e_ivp=e, nfev=nfev, t_ivp=t_ivp, ratio=t_ivp / t_ms, ratio_sim=t_ivp / t_sim)
     return row
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("models", nargs="*")
+    ap.add_argument("--target", type=float, default=1e-6, help="error both sides must reach (default 1e-6)")
+    ap.add_argument("--default", action="store_true",
+                    help="motionsim at its program's own method and step; solve_ivp RK45 as accurate (the old rule)")
     a = ap.parse_args(argv)
     names = a.models or DEFAULT_MODELS
     avail = []
@@ -139,16 +203,25 @@ def main(argv=None):
     if not avail:
         avail = ["reference"]
         print("none of the models is in this tree yet: benchmarking the reference model")
-    print(f"# one run vs solve_ivp, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; {contention_note()}")
-    rows = [bench_model(n) for n in avail]
-    table([[r["model"], r["method"], fmt(r["dt"]), fmt(r.get("steps")), fmt(r["t_ms"] * 1e3), fmt(r["t_sim"] * 1e3),
-            fmt(r["e_ms"], 2), fmt(r.get("rtol"), 1), fmt(r.get("e_ivp"), 2), fmt(r.get("nfev")),
+    rule = "program defaults" if a.default else f"target error {a.target:.0e}, cheapest setting each"
+    print(f"# one run vs solve_ivp ({rule}), {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; {contention_note()}")
+    rows = [bench_model(n, a.target, a.default) for n in avail]
+    table([[r["model"], fmt(r.get("target"), 2), r.get("ms_method", "-"),
+            fmt(r.get("ms_rtol"), 1) if r.get("ms_rtol") else fmt(r.get("ms_dt")), fmt(r.get("steps")),
+            fmt(r.get("e_ms"), 2), fmt(r.get("t_ms", 0) * 1e3), fmt(r.get("t_sim", 0) * 1e3),
+            r.get("ivp_method", "-"), fmt(r.get("rtol"), 1), fmt(r.get("e_ivp"), 2), fmt(r.get("nfev")),
             fmt(r.get("t_ivp", 0) * 1e3), fmt(r.get("ratio")), fmt(r.get("ratio_sim"))] for r in rows],
-          ["model", "method", "dt", "steps", "run ms", "simulate() ms", "error", "ivp rtol", "ivp error", "ivp nfev",
-           "solve_ivp ms", "ivp/run", "ivp/simulate()"])
-    print("run: the compiled driver with the trajectory stored (what simulate() runs); simulate(): plus the Result and the"
-          " model's summary figures.  error: largest state difference from DOP853 at 1e-13 at 90 % of the run (before"
-          " any terminal event), relative to 1+|y|; solve_ivp (RK45) takes the loosest rtol that is as accurate.")
+          ["model", "target", "method", "dt|rtol", "steps", "error", "run ms", "simulate() ms", "ivp method",
+           "ivp rtol", "ivp error", "ivp nfev", "solve_ivp ms", "ivp/run", "ivp/simulate()"])
+    print("rule: both sides integrate [t0, t_cmp] (t_cmp = 90 % of the program's default run, before any terminal"
+          " event; rocket: 90 % of the time to ejection, its attitude under the parachute is ill-conditioned); truth: DOP853 at 1e-13; error: largest state difference at t_cmp relative to 1+|y|."
+          + (" motionsim runs its program's method and step; solve_ivp (RK45) the loosest rtol as accurate."
+             if a.default else
+             " Each side takes its fastest setting that reaches the target: motionsim its program's method or rk4 at"
+             " the largest step 2^k x the program's, or dopri5 at the loosest rtol; solve_ivp RK45, DOP853 or"
+             " LSODA at the loosest rtol (atol = rtol/1000)."))
+    print("run: the compiled driver with the trajectory stored (what simulate() runs); simulate(): plus packing,"
+          " the Result and the model's summary figures.")
     for r in rows:
         if r["note"]:
             print(f"{r['model']}: {r['note']}")
