@@ -68,67 +68,78 @@ def _f(t, y, p, tab, dy):
 
 
 @njit(cache=True, forceinline=True)
-def _erk(t, y, f0, h, p, tab, A, b, c, berr, K, ytmp, y1, f1, err):
-    s = b.size
-    for j in range(N):
-        K[0, j] = f0[j]
-    for i in range(1, s):
+def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err):
+    """One step of any method from (t, y) with f0 = f(t, y): y1 and f1 = f(t + h, y1).
+
+    The stages build the state to evaluate, and the model is evaluated at ONE place (the model's
+    code, inlined by LLVM, is then compiled once rather than once per method and stage).
+    kind 0: explicit Runge-Kutta (tableau A, b, c; err = h * sum(berr * K), the local error
+    estimate); 1: semi-implicit Euler; 2: the seed's predictor-corrector (listings 3/4: Euler
+    predictor, speeds by the trapezoid rule, then positions with the corrected speed); 3: the seed's
+    ABM4 (listing 2; hist[0] = f_n ... hist[3] = f_{n-3}; positions corrected with the corrected
+    speed, as listing 2 line 330).
+    """
+    if kind == 0:
+        s = b.size
         for j in range(N):
-            acc = 0.0
-            for m in range(i):
-                acc += A[i, m] * K[m, j]
-            ytmp[j] = y[j] + h * acc
-        _f(t + c[i] * h, ytmp, p, tab, K[i])
-    for j in range(N):
-        acc = 0.0
-        e = 0.0
-        for i in range(s):
-            acc += b[i] * K[i, j]
-            e += berr[i] * K[i, j]
-        y1[j] = y[j] + h * acc
-        err[j] = h * e
-    _f(t + h, y1, p, tab, f1)
-
-
-@njit(cache=True, forceinline=True)
-def _semi_implicit_euler(t, y, f0, h, p, tab, y1, f1):
-    for i in range(N_VEL):  # noqa: F821
-        y1[N_POS + i] = y[N_POS + i] + h * f0[N_POS + i]  # noqa: F821
-    for i in range(N_POS):  # noqa: F821
-        y1[i] = y[i] + h * y1[N_POS + i]  # noqa: F821
-    _f(t + h, y1, p, tab, f1)
-
-
-@njit(cache=True, forceinline=True)
-def _seed_pc2(t, y, f0, h, p, tab, yp, fp, y1, f1):
-    # predictor: Euler on everything
-    for j in range(N):
-        yp[j] = y[j] + h * f0[j]
-    _f(t + h, yp, p, tab, fp)
-    # corrector: speeds by the trapezoid rule ...
-    for i in range(N_VEL):  # noqa: F821
-        k = N_POS + i  # noqa: F821
-        y1[k] = y[k] + 0.5 * h * (f0[k] + fp[k])
-    # ... then positions with the corrected speed (the listings' order)
-    for i in range(N_POS):  # noqa: F821
-        y1[i] = y[i] + 0.5 * h * (y[N_POS + i] + y1[N_POS + i])  # noqa: F821
-    _f(t + h, y1, p, tab, f1)
-
-
-@njit(cache=True, forceinline=True)
-def _seed_abm4(t, y, hist, h, p, tab, yp, fp, y1, f1):
-    """hist[0] = f_n, hist[1] = f_{n-1}, hist[2] = f_{n-2}, hist[3] = f_{n-3}."""
-    for j in range(N):
-        yp[j] = y[j] + h / 24.0 * (55.0 * hist[0, j] - 59.0 * hist[1, j] + 37.0 * hist[2, j] - 9.0 * hist[3, j])
-    _f(t + h, yp, p, tab, fp)
-    for i in range(N_VEL):  # noqa: F821
-        k = N_POS + i  # noqa: F821
-        y1[k] = y[k] + h / 24.0 * (9.0 * fp[k] + 19.0 * hist[0, k] - 5.0 * hist[1, k] + hist[2, k])
-    for i in range(N_POS):  # noqa: F821
-        k = N_POS + i  # noqa: F821
-        # position corrected with the corrected speed, as listing 2 line 330
-        y1[i] = y[i] + h / 24.0 * (9.0 * y1[k] + 19.0 * hist[0, i] - 5.0 * hist[1, i] + hist[2, i])
-    _f(t + h, y1, p, tab, f1)
+            K[0, j] = f0[j]
+        n_eval = s
+    elif kind == 1:
+        n_eval = 1
+    else:
+        n_eval = 2
+    for i in range(1, n_eval + 1):
+        last = i == n_eval
+        tt = t + h
+        if kind == 0:
+            if not last:
+                for j in range(N):
+                    acc = 0.0
+                    for m in range(i):
+                        acc += A[i, m] * K[m, j]
+                    yp[j] = y[j] + h * acc
+                tt = t + c[i] * h
+            else:
+                for j in range(N):
+                    acc = 0.0
+                    e = 0.0
+                    for m in range(s):
+                        acc += b[m] * K[m, j]
+                        e += berr[m] * K[m, j]
+                    y1[j] = y[j] + h * acc
+                    err[j] = h * e
+        elif kind == 1:
+            for m in range(N_VEL):  # noqa: F821
+                y1[N_POS + m] = y[N_POS + m] + h * f0[N_POS + m]  # noqa: F821
+            for m in range(N_POS):  # noqa: F821
+                y1[m] = y[m] + h * y1[N_POS + m]  # noqa: F821
+        elif kind == 2:
+            if not last:
+                # predictor: Euler on everything
+                for j in range(N):
+                    yp[j] = y[j] + h * f0[j]
+            else:
+                # corrector: speeds by the trapezoid rule ...
+                for m in range(N_VEL):  # noqa: F821
+                    k = N_POS + m  # noqa: F821
+                    y1[k] = y[k] + 0.5 * h * (f0[k] + fp[k])
+                # ... then positions with the corrected speed (the listings' order)
+                for m in range(N_POS):  # noqa: F821
+                    y1[m] = y[m] + 0.5 * h * (y[N_POS + m] + y1[N_POS + m])  # noqa: F821
+        else:
+            if not last:
+                for j in range(N):
+                    yp[j] = y[j] + h / 24.0 * (55.0 * hist[0, j] - 59.0 * hist[1, j] + 37.0 * hist[2, j] - 9.0 * hist[3, j])
+            else:
+                for m in range(N_VEL):  # noqa: F821
+                    k = N_POS + m  # noqa: F821
+                    y1[k] = y[k] + h / 24.0 * (9.0 * fp[k] + 19.0 * hist[0, k] - 5.0 * hist[1, k] + hist[2, k])
+                for m in range(N_POS):  # noqa: F821
+                    k = N_POS + m  # noqa: F821
+                    y1[m] = y[m] + h / 24.0 * (9.0 * y1[k] + 19.0 * hist[0, m] - 5.0 * hist[1, m] + hist[2, m])
+        src = y1 if last else yp
+        dst = f1 if last else (K[i] if kind == 0 else fp)
+        _f(tt, src, p, tab, dst)
 
 
 @njit(cache=True, forceinline=True)
@@ -255,7 +266,6 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     yp = W[4]
     fp = W[5]
     err = W[6]
-    ytmp = W[7]
     yt = W[8]
     g0 = G[0]
     g1 = G[1]
@@ -301,31 +311,25 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
             # fixed step: the last step may be shortened to land on t1
             hh = h if remaining > h * (1.0 + 1e-9) else remaining
         # ---- one step ---------------------------------------------------
-        if kind == 0:
-            _erk(t, y, f0, hh, p, tab, A, b, c, berr, K, ytmp, y1, f1, err)
-            if adaptive:
-                en = 0.0
-                for j in range(N):
-                    sc = atol + rtol * max(abs(y[j]), abs(y1[j]))
-                    en += (err[j] / sc) ** 2
-                en = np.sqrt(en / N)
-                if not np.isfinite(en):
-                    en = 1e10
-                if en > 1.0:
-                    hh = hh * max(0.2, 0.9 * en ** (-0.2))
-                    if hh < 1e-14 * max(1.0, abs(span)):
-                        status = ST_UNDERFLOW
-                        break
-                    continue
-        elif kind == 1:
-            _semi_implicit_euler(t, y, f0, hh, p, tab, y1, f1)
-        elif kind == 2:
-            _seed_pc2(t, y, f0, hh, p, tab, yp, fp, y1, f1)
+        erk = kind == 0 or (kind == 3 and start == 1 and n_steps < 3)  # ABM4's RK4 start
+        if erk and kind != 0:
+            _step(t, y, f0, hist, hh, p, tab, 0, rk4_a, rk4_b, rk4_c, rk4_e, K, yp, fp, y1, f1, err)
         else:
-            if start == 1 and n_steps < 3:
-                _erk(t, y, f0, hh, p, tab, rk4_a, rk4_b, rk4_c, rk4_e, K, ytmp, y1, f1, err)
-            else:
-                _seed_abm4(t, y, hist, hh, p, tab, yp, fp, y1, f1)
+            _step(t, y, f0, hist, hh, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err)
+        if adaptive:
+            en = 0.0
+            for j in range(N):
+                sc = atol + rtol * max(abs(y[j]), abs(y1[j]))
+                en += (err[j] / sc) ** 2
+            en = np.sqrt(en / N)
+            if not np.isfinite(en):
+                en = 1e10
+            if en > 1.0:
+                hh = hh * max(0.2, 0.9 * en ** (-0.2))
+                if hh < 1e-14 * max(1.0, abs(span)):
+                    status = ST_UNDERFLOW
+                    break
+                continue
         t_new = t + hh
         n_steps += 1
         if not _all_finite(y1) or not _all_finite(f1):
@@ -411,21 +415,16 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
 
 @njit(cache=True)
 def step_once(t, y, h, p, tab, kind, A, b, c, berr, y1):
-    """One fixed step from (t, y); the real-time shell's building block."""
+    """One fixed step from (t, y); the real-time shell's building block (kinds 0-2; others: 2)."""
     f0 = np.empty(N)
     f1 = np.empty(N)
     yp = np.empty(N)
     fp = np.empty(N)
     err = np.empty(N)
-    ytmp = np.empty(N)
     K = np.empty((max(b.size, 1), N))
+    hist = np.empty((4, N))
     _f(t, y, p, tab, f0)
-    if kind == 0:
-        _erk(t, y, f0, h, p, tab, A, b, c, berr, K, ytmp, y1, f1, err)
-    elif kind == 1:
-        _semi_implicit_euler(t, y, f0, h, p, tab, y1, f1)
-    else:
-        _seed_pc2(t, y, f0, h, p, tab, yp, fp, y1, f1)
+    _step(t, y, f0, hist, h, p, tab, kind if kind < 3 else 2, A, b, c, berr, K, yp, fp, y1, f1, err)
 
 
 @njit(cache=True)
