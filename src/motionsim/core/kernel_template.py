@@ -200,7 +200,7 @@ def _crossed(g0, g1, direction):
 def _all_finite(y):
     """False at NaN, inf or a magnitude past 1e100 (a run that has diverged)."""
     for j in range(y.size):
-        if not np.isfinite(y[j]) or abs(y[j]) > 1e100:
+        if not abs(y[j]) <= 1e100:  # one comparison: false for NaN and inf too
             return False
     return True
 

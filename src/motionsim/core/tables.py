@@ -27,6 +27,20 @@ POLICIES = ("error", "hold", "extrapolate")
 
 
 @njit(cache=True)
+def _segment(tab, x):
+    """Index of the last row whose x is <= x (np.searchsorted(tab[:, 0], x, "right") - 1), by bisection."""
+    lo = 0
+    hi = tab.shape[0]
+    while lo < hi:
+        mid = (lo + hi) >> 1
+        if tab[mid, 0] <= x:
+            lo = mid + 1
+        else:
+            hi = mid
+    return lo - 1
+
+
+@njit(cache=True)
 def lookup(tab, col, x, extrapolate):
     """Linear interpolation of column ``col`` of ``tab`` at ``x`` (column 0 is x).
 
@@ -44,7 +58,7 @@ def lookup(tab, col, x, extrapolate):
             return tab[n - 1, col]
         i = n - 2
     else:
-        i = np.searchsorted(tab[:, 0], x, side="right") - 1
+        i = _segment(tab, x)
     x0 = tab[i, 0]
     x1 = tab[i + 1, 0]
     return tab[i, col] + (tab[i + 1, col] - tab[i, col]) * (x - x0) / (x1 - x0)
@@ -56,7 +70,7 @@ def slope(tab, col, x):
     n = tab.shape[0]
     if x < tab[0, 0] or x >= tab[n - 1, 0]:
         return 0.0
-    i = np.searchsorted(tab[:, 0], x, side="right") - 1
+    i = _segment(tab, x)
     return (tab[i + 1, col] - tab[i, col]) / (tab[i + 1, 0] - tab[i, 0])
 
 
