@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import functools
 from importlib import resources
 from pathlib import Path
 
@@ -19,6 +20,15 @@ def read_csv(name: str) -> list[dict]:
 
 
 def seed_road():
+    """The seed road (part 2, table 2); parsed once per process, each caller gets its own array."""
+    from ..core.tables import Table
+
+    t = _seed_road()
+    return Table(t.x_name, t.columns, t.data.copy(), policy=t.policy, source=t.source)
+
+
+@functools.lru_cache(maxsize=1)
+def _seed_road():
     from ..core.tables import Table
 
     return Table.from_csv(path("tables", "seed_road.csv"), "x_m", ["height_m"])
