@@ -11,7 +11,7 @@ The rule for "matched accuracy" (printed with the output):
   * the truth is solve_ivp DOP853 at rtol = atol = 1e-13; the error of a run is the largest
     state difference from it, relative to 1 + |y|;
   * the target error is fixed (``--target``, default 1e-6) and each side takes its *cheapest*
-    setting that reaches it: motionsim among its program's own method and rk4 at the program's
+    setting that reaches it: motionsim among its program's own method, rk4 and seed-abm4-rk4start at the program's
     step times 2^k (the largest step that reaches the target) and dopri5 at rtol 1e-3 ... 1e-12 (the
     loosest); solve_ivp among RK45, DOP853 and LSODA at rtol 1e-3 ... 1e-13 (atol = rtol / 1000,
     the loosest); the finalists of each side are timed (best of several) and the fastest counts.
@@ -94,7 +94,7 @@ def compiled_run(model, pk, method, dt, t_end, rtol=1e-9, atol=1e-12):
 def ms_candidates(method, dt, span):
     """(method, dt, rtol) settings motionsim may choose from, coarse first within each method."""
     out = []
-    for m in dict.fromkeys([method, "rk4"]):
+    for m in dict.fromkeys([method, "rk4", "seed-abm4-rk4start"]):
         if m == "dopri5":
             continue
         ladder = [dt * 2.0 ** k for k in range(8, -5, -1) if span / (dt * 2.0 ** k) >= 4]
@@ -217,7 +217,7 @@ def main(argv=None):
           " event; rocket: 90 % of the time to ejection, its attitude under the parachute is ill-conditioned); truth: DOP853 at 1e-13; error: largest state difference at t_cmp relative to 1+|y|."
           + (" motionsim runs its program's method and step; solve_ivp (RK45) the loosest rtol as accurate."
              if a.default else
-             " Each side takes its fastest setting that reaches the target: motionsim its program's method or rk4 at"
+             " Each side takes its fastest setting that reaches the target: motionsim its program's method, rk4 or seed-abm4-rk4start at"
              " the largest step 2^k x the program's, or dopri5 at the loosest rtol; solve_ivp RK45, DOP853 or"
              " LSODA at the loosest rtol (atol = rtol/1000)."))
     print("run: the compiled driver with the trajectory stored (what simulate() runs); simulate(): plus packing,"
