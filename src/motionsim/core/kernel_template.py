@@ -274,9 +274,11 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
         y[j] = y0[j]
     t = t0
 
-    _f(t, y, p, tab, f0)
-    EVENTS(t, y, p, tab, g0)  # noqa: F821
-    OUTPUTS(t, y, p, tab, o)  # noqa: F821
+    # one-off evaluations go through the (separately compiled) entry points: the model's code is
+    # inlined only where it runs every step (compile time)
+    deriv_at(t, y, p, tab, f0)
+    events_at(t, y, p, tab, g0)
+    outputs_at(t, y, p, tab, o)
     for j in range(N_OUT):  # noqa: F821
         ostats[0, j] = o[j]
         ostats[1, j] = o[j]
@@ -366,7 +368,7 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
             _hermite(t, y, f0, t_new, y1, f1, t_stop, yt)
             for j in range(N):
                 y1[j] = yt[j]
-            _f(t_stop, y1, p, tab, f1)
+            deriv_at(t_stop, y1, p, tab, f1)
             t_new = t_stop
             status = ST_EVENT
         # ---- output statistics --------------------------------------------
