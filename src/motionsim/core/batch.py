@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import numba
 import numpy as np
 
 from .methods import get_method
@@ -36,9 +37,16 @@ def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, a
     ev_y = np.empty((runs, n_ev, n))
     ostats = np.empty((runs, 3, n_out))
     steps = np.empty(runs, np.int64)
-    kern.batch(Y0, float(t0), float(t1), float(dt), P, np.asarray(tab, float), method.kind_code,
-               method.start_code, A, b, c, berr, rtol if method.adaptive else 0.0, atol, float(dt_max),
-               ev_dir, ev_term, status, t_end, y_end, ev_t, ev_y, ostats, steps)
+    # dynamic scheduling in chunks of runs (numba's default splits the runs into one static block
+    # per thread: one thread slowed by other work, or runs of unequal length, then idle the others)
+    chunk = max(1, min(64, runs // (4 * numba.get_num_threads())))
+    old = numba.set_parallel_chunksize(chunk)
+    try:
+        kern.batch(Y0, float(t0), float(t1), float(dt), P, np.asarray(tab, float), method.kind_code,
+                   method.start_code, A, b, c, berr, rtol if method.adaptive else 0.0, atol, float(dt_max),
+                   ev_dir, ev_term, status, t_end, y_end, ev_t, ev_y, ostats, steps)
+    finally:
+        numba.set_parallel_chunksize(old)
     dur = np.maximum(t_end - t0, 1e-300)
     return {
         "status": status, "t_end": t_end, "y_end": y_end, "ev_t": ev_t, "ev_y": ev_y,

@@ -53,7 +53,7 @@ def inline_clone(fn, _memo=None):
     clone_py.__qualname__ = py.__qualname__
     clone_py.__module__ = py.__module__
     clone_py.__doc__ = py.__doc__
-    clone = njit(forceinline=True)(clone_py)
+    clone = njit(forceinline=True, error_model="numpy")(clone_py)
     memo[fn] = clone
     for name in py.__code__.co_names:
         v = glb.get(name)
@@ -109,7 +109,8 @@ def kernels_for(model_module: str, n_pos: int, n_vel: int, n_ev: int, n_out: int
     for m in _callee_modules(model_module):
         if m != model_module and m in sys.modules:
             model_src += inspect.getsource(sys.modules[m])
-    digest = hashlib.sha1((src + model_src).encode()).hexdigest()[:12]
+    # this file too: how the model's functions are compiled into the driver (inline_clone) is decided here
+    digest = hashlib.sha1((src + model_src + Path(__file__).read_text()).encode()).hexdigest()[:12]
     folder = cache_dir()
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / f"{name}_{digest}.py"
