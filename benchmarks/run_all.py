@@ -12,6 +12,7 @@ from __future__ import annotations
 import sys
 
 import bench_batch
+import bench_compile
 import bench_montecarlo
 import bench_rocketpy
 import bench_scaling
@@ -40,6 +41,9 @@ def main():
     print("=" * 100)
     print("6. rocket Monte Carlo through `motionsim sweep`: runs/s and peak memory (1,000,000 runs: bench_montecarlo.py)")
     bench_montecarlo.main(["--runs", "20000" if quick else "100000"])
+    print("=" * 100)
+    print("7. cold compile per model (empty numba cache) and warm load")
+    bench_compile.main(["suspension"] if quick else [])
 
 
 if __name__ == "__main__":
