@@ -106,7 +106,6 @@ def ms_candidates(method, dt, span):
 def bench_model(name, target, default_rule):
     from scipy.integrate import solve_ivp
 
-    from motionsim.core.errors import MotionsimError
     from motionsim.core.simulate import simulate
 
     mod = load(name)
@@ -214,7 +213,8 @@ def main(argv=None):
           ["model", "target", "method", "dt|rtol", "steps", "error", "run ms", "simulate() ms", "ivp method",
            "ivp rtol", "ivp error", "ivp nfev", "solve_ivp ms", "ivp/run", "ivp/simulate()"])
     print("rule: both sides integrate [t0, t_cmp] (t_cmp = 90 % of the program's default run, before any terminal"
-          " event; rocket: 90 % of the time to ejection, its attitude under the parachute is ill-conditioned); truth: DOP853 at 1e-13; error: largest state difference at t_cmp relative to 1+|y|."
+          " event; rocket: 90 % of the time to ejection, its attitude under the parachute is ill-conditioned);"
+          " truth: DOP853 at 1e-13; error: largest state difference at t_cmp relative to 1+|y|."
           + (" motionsim runs its program's method and step; solve_ivp (RK45) the loosest rtol as accurate."
              if a.default else
              " Each side takes its fastest setting that reaches the target: motionsim its program's method, rk4 or seed-abm4-rk4start at"
