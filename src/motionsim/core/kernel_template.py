@@ -19,7 +19,9 @@ event, 2 a non-finite value appeared, 3 trajectory storage full,
 """
 
 import numpy as np
-from numba import njit, prange
+from numba import njit, prange, types
+from numba.core import cgutils
+from numba.extending import intrinsic
 
 N = N_POS + N_VEL  # noqa: F821  (bound by the generated header)
 
@@ -30,7 +32,34 @@ ST_FULL = 3
 ST_UNDERFLOW = 4
 
 
-@njit(cache=True)
+@intrinsic
+def _borrow(typingctx, arr):
+    """The same array without its reference count (a NULL meminfo, like numba.carray).
+
+    numba increfs and decrefs (atomically) every array argument of every call that LLVM does not
+    inline; in the step loop that was half the time.  A borrowed array skips those: its memory
+    must be kept alive by the caller (the drive's arguments are owned by whoever called it).
+    """
+    if not isinstance(arr, types.Array):
+        return None
+
+    def codegen(context, builder, sig, args):
+        aryty = sig.args[0]
+        src = context.make_array(aryty)(context, builder, args[0])
+        dst = context.make_array(aryty)(context, builder)
+        dst.meminfo = cgutils.get_null_value(dst.meminfo.type)
+        dst.parent = cgutils.get_null_value(dst.parent.type)
+        dst.nitems = src.nitems
+        dst.itemsize = src.itemsize
+        dst.data = src.data
+        dst.shape = src.shape
+        dst.strides = src.strides
+        return dst._getvalue()
+
+    return arr(arr), codegen
+
+
+@njit(cache=True, forceinline=True)
 def _f(t, y, p, tab, dy):
     """Full first-order derivative: dq/dt = v[:N_POS], dv/dt = DERIV."""
     DERIV(t, y, p, tab, dy[N_POS:])  # noqa: F821
@@ -38,71 +67,82 @@ def _f(t, y, p, tab, dy):
         dy[i] = y[N_POS + i]  # noqa: F821
 
 
-@njit(cache=True)
-def _erk(t, y, f0, h, p, tab, A, b, c, berr, K, ytmp, y1, f1, err):
-    s = b.size
-    for j in range(N):
-        K[0, j] = f0[j]
-    for i in range(1, s):
+@njit(cache=True, forceinline=True)
+def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err):
+    """One step of any method from (t, y) with f0 = f(t, y): y1 and f1 = f(t + h, y1).
+
+    The stages build the state to evaluate, and the model is evaluated at ONE place (the model's
+    code, inlined by LLVM, is then compiled once rather than once per method and stage).
+    kind 0: explicit Runge-Kutta (tableau A, b, c; err = h * sum(berr * K), the local error
+    estimate); 1: semi-implicit Euler; 2: the seed's predictor-corrector (listings 3/4: Euler
+    predictor, speeds by the trapezoid rule, then positions with the corrected speed); 3: the seed's
+    ABM4 (listing 2; hist[0] = f_n ... hist[3] = f_{n-3}; positions corrected with the corrected
+    speed, as listing 2 line 330).
+    """
+    if kind == 0:
+        s = b.size
         for j in range(N):
-            acc = 0.0
-            for m in range(i):
-                acc += A[i, m] * K[m, j]
-            ytmp[j] = y[j] + h * acc
-        _f(t + c[i] * h, ytmp, p, tab, K[i])
-    for j in range(N):
-        acc = 0.0
-        e = 0.0
-        for i in range(s):
-            acc += b[i] * K[i, j]
-            e += berr[i] * K[i, j]
-        y1[j] = y[j] + h * acc
-        err[j] = h * e
-    _f(t + h, y1, p, tab, f1)
+            K[0, j] = f0[j]
+        n_eval = s
+    elif kind == 1:
+        n_eval = 1
+    else:
+        n_eval = 2
+    for i in range(1, n_eval + 1):
+        last = i == n_eval
+        tt = t + h
+        if kind == 0:
+            if not last:
+                for j in range(N):
+                    acc = 0.0
+                    for m in range(i):
+                        acc += A[i, m] * K[m, j]
+                    yp[j] = y[j] + h * acc
+                tt = t + c[i] * h
+            else:
+                for j in range(N):
+                    acc = 0.0
+                    e = 0.0
+                    for m in range(s):
+                        acc += b[m] * K[m, j]
+                        e += berr[m] * K[m, j]
+                    y1[j] = y[j] + h * acc
+                    err[j] = h * e
+        elif kind == 1:
+            for m in range(N_VEL):  # noqa: F821
+                y1[N_POS + m] = y[N_POS + m] + h * f0[N_POS + m]  # noqa: F821
+            for m in range(N_POS):  # noqa: F821
+                y1[m] = y[m] + h * y1[N_POS + m]  # noqa: F821
+        elif kind == 2:
+            if not last:
+                # predictor: Euler on everything
+                for j in range(N):
+                    yp[j] = y[j] + h * f0[j]
+            else:
+                # corrector: speeds by the trapezoid rule ...
+                for m in range(N_VEL):  # noqa: F821
+                    k = N_POS + m  # noqa: F821
+                    y1[k] = y[k] + 0.5 * h * (f0[k] + fp[k])
+                # ... then positions with the corrected speed (the listings' order)
+                for m in range(N_POS):  # noqa: F821
+                    y1[m] = y[m] + 0.5 * h * (y[N_POS + m] + y1[N_POS + m])  # noqa: F821
+        else:
+            if not last:
+                for j in range(N):
+                    yp[j] = y[j] + h / 24.0 * (55.0 * hist[0, j] - 59.0 * hist[1, j] + 37.0 * hist[2, j] - 9.0 * hist[3, j])
+            else:
+                for m in range(N_VEL):  # noqa: F821
+                    k = N_POS + m  # noqa: F821
+                    y1[k] = y[k] + h / 24.0 * (9.0 * fp[k] + 19.0 * hist[0, k] - 5.0 * hist[1, k] + hist[2, k])
+                for m in range(N_POS):  # noqa: F821
+                    k = N_POS + m  # noqa: F821
+                    y1[m] = y[m] + h / 24.0 * (9.0 * y1[k] + 19.0 * hist[0, m] - 5.0 * hist[1, m] + hist[2, m])
+        src = y1 if last else yp
+        dst = f1 if last else (K[i] if kind == 0 else fp)
+        _f(tt, src, p, tab, dst)
 
 
-@njit(cache=True)
-def _semi_implicit_euler(t, y, f0, h, p, tab, y1, f1):
-    for i in range(N_VEL):  # noqa: F821
-        y1[N_POS + i] = y[N_POS + i] + h * f0[N_POS + i]  # noqa: F821
-    for i in range(N_POS):  # noqa: F821
-        y1[i] = y[i] + h * y1[N_POS + i]  # noqa: F821
-    _f(t + h, y1, p, tab, f1)
-
-
-@njit(cache=True)
-def _seed_pc2(t, y, f0, h, p, tab, yp, fp, y1, f1):
-    # predictor: Euler on everything
-    for j in range(N):
-        yp[j] = y[j] + h * f0[j]
-    _f(t + h, yp, p, tab, fp)
-    # corrector: speeds by the trapezoid rule ...
-    for i in range(N_VEL):  # noqa: F821
-        k = N_POS + i  # noqa: F821
-        y1[k] = y[k] + 0.5 * h * (f0[k] + fp[k])
-    # ... then positions with the corrected speed (the listings' order)
-    for i in range(N_POS):  # noqa: F821
-        y1[i] = y[i] + 0.5 * h * (y[N_POS + i] + y1[N_POS + i])  # noqa: F821
-    _f(t + h, y1, p, tab, f1)
-
-
-@njit(cache=True)
-def _seed_abm4(t, y, hist, h, p, tab, yp, fp, y1, f1):
-    """hist[0] = f_n, hist[1] = f_{n-1}, hist[2] = f_{n-2}, hist[3] = f_{n-3}."""
-    for j in range(N):
-        yp[j] = y[j] + h / 24.0 * (55.0 * hist[0, j] - 59.0 * hist[1, j] + 37.0 * hist[2, j] - 9.0 * hist[3, j])
-    _f(t + h, yp, p, tab, fp)
-    for i in range(N_VEL):  # noqa: F821
-        k = N_POS + i  # noqa: F821
-        y1[k] = y[k] + h / 24.0 * (9.0 * fp[k] + 19.0 * hist[0, k] - 5.0 * hist[1, k] + hist[2, k])
-    for i in range(N_POS):  # noqa: F821
-        k = N_POS + i  # noqa: F821
-        # position corrected with the corrected speed, as listing 2 line 330
-        y1[i] = y[i] + h / 24.0 * (9.0 * y1[k] + 19.0 * hist[0, i] - 5.0 * hist[1, i] + hist[2, i])
-    _f(t + h, y1, p, tab, f1)
-
-
-@njit(cache=True)
+@njit(cache=True, forceinline=True)
 def _hermite(t0, y0, f0, t1, y1, f1, t, out):
     """Cubic Hermite interpolation of the state inside a step (exact for cubics)."""
     h = t1 - t0
@@ -147,7 +187,7 @@ def _locate(k, t0, y0, f0, g0k, t1, y1, f1, g1k, p, tab, yt, gt):
     return tm
 
 
-@njit(cache=True)
+@njit(cache=True, forceinline=True)
 def _crossed(g0, g1, direction):
     if direction > 0:
         return g0 < 0.0 and g1 >= 0.0
@@ -156,11 +196,11 @@ def _crossed(g0, g1, direction):
     return (g0 < 0.0 and g1 >= 0.0) or (g0 > 0.0 and g1 <= 0.0)
 
 
-@njit(cache=True)
+@njit(cache=True, forceinline=True)
 def _all_finite(y):
     """False at NaN, inf or a magnitude past 1e100 (a run that has diverged)."""
     for j in range(y.size):
-        if not np.isfinite(y[j]) or abs(y[j]) > 1e100:
+        if not abs(y[j]) <= 1e100:  # one comparison: false for NaN and inf too
             return False
     return True
 
@@ -175,23 +215,11 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     ev_t/ev_y/ev_k: event log (capacity ev_t.size): time, state, event index.
     ostats[3, N_OUT]: running max, min and sum of squares (time weighted) of OUTPUTS.
     Returns (status, n_stored, n_events, t_end, n_steps).
+
+    This allocates the scratch arrays (they live until _drive returns) and calls _drive, which
+    works on borrowed (reference-count free) views of everything.
     """
-    y = y0.copy()
-    t = t0
-    f0 = np.empty(N)
-    f1 = np.empty(N)
-    y1 = np.empty(N)
-    yp = np.empty(N)
-    fp = np.empty(N)
-    err = np.empty(N)
-    ytmp = np.empty(N)
-    K = np.empty((max(b.size, 4), N))
-    hist = np.empty((4, N))
-    g0 = np.empty(max(N_EV, 1))  # noqa: F821
-    g1 = np.empty(max(N_EV, 1))  # noqa: F821
-    gt = np.empty(max(N_EV, 1))  # noqa: F821
-    yt = np.empty(N)
-    o = np.empty(max(N_OUT, 1))  # noqa: F821
+    ne = max(N_EV, 1)  # noqa: F821
     rk4_a = np.zeros((4, 4))
     rk4_a[1, 0] = 0.5
     rk4_a[2, 1] = 0.5
@@ -199,10 +227,58 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     rk4_b = np.array([1 / 6, 1 / 3, 1 / 3, 1 / 6])
     rk4_c = np.array([0.0, 0.5, 0.5, 1.0])
     rk4_e = np.zeros(4)
+    return _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
+                  ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats,
+                  np.empty((9, N)), np.empty((max(b.size, 4), N)), np.empty((4, N)), np.empty((3, ne)),
+                  np.empty(max(N_OUT, 1)), rk4_a, rk4_b, rk4_c, rk4_e)  # noqa: F821
 
-    _f(t, y, p, tab, f0)
-    EVENTS(t, y, p, tab, g0)  # noqa: F821
-    OUTPUTS(t, y, p, tab, o)  # noqa: F821
+
+@njit(cache=True)
+def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
+           ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats,
+           W, K, hist, G, o, rk4_a, rk4_b, rk4_c, rk4_e):
+    # borrowed views: no reference counting in the step loop (the caller owns the memory)
+    p = _borrow(p)
+    tab = _borrow(tab)
+    A = _borrow(A)
+    b = _borrow(b)
+    c = _borrow(c)
+    berr = _borrow(berr)
+    ts = _borrow(ts)
+    ys = _borrow(ys)
+    ev_t = _borrow(ev_t)
+    ev_y = _borrow(ev_y)
+    ev_k = _borrow(ev_k)
+    ostats = _borrow(ostats)
+    W = _borrow(W)
+    K = _borrow(K)
+    hist = _borrow(hist)
+    G = _borrow(G)
+    o = _borrow(o)
+    rk4_a = _borrow(rk4_a)
+    rk4_b = _borrow(rk4_b)
+    rk4_c = _borrow(rk4_c)
+    rk4_e = _borrow(rk4_e)
+    y = W[0]
+    f0 = W[1]
+    f1 = W[2]
+    y1 = W[3]
+    yp = W[4]
+    fp = W[5]
+    err = W[6]
+    yt = W[8]
+    g0 = G[0]
+    g1 = G[1]
+    gt = G[2]
+    for j in range(N):
+        y[j] = y0[j]
+    t = t0
+
+    # one-off evaluations go through the (separately compiled) entry points: the model's code is
+    # inlined only where it runs every step (compile time)
+    deriv_at(t, y, p, tab, f0)
+    events_at(t, y, p, tab, g0)
+    outputs_at(t, y, p, tab, o)
     for j in range(N_OUT):  # noqa: F821
         ostats[0, j] = o[j]
         ostats[1, j] = o[j]
@@ -237,31 +313,25 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
             # fixed step: the last step may be shortened to land on t1
             hh = h if remaining > h * (1.0 + 1e-9) else remaining
         # ---- one step ---------------------------------------------------
-        if kind == 0:
-            _erk(t, y, f0, hh, p, tab, A, b, c, berr, K, ytmp, y1, f1, err)
-            if adaptive:
-                en = 0.0
-                for j in range(N):
-                    sc = atol + rtol * max(abs(y[j]), abs(y1[j]))
-                    en += (err[j] / sc) ** 2
-                en = np.sqrt(en / N)
-                if not np.isfinite(en):
-                    en = 1e10
-                if en > 1.0:
-                    hh = hh * max(0.2, 0.9 * en ** (-0.2))
-                    if hh < 1e-14 * max(1.0, abs(span)):
-                        status = ST_UNDERFLOW
-                        break
-                    continue
-        elif kind == 1:
-            _semi_implicit_euler(t, y, f0, hh, p, tab, y1, f1)
-        elif kind == 2:
-            _seed_pc2(t, y, f0, hh, p, tab, yp, fp, y1, f1)
+        erk = kind == 0 or (kind == 3 and start == 1 and n_steps < 3)  # ABM4's RK4 start
+        if erk and kind != 0:
+            _step(t, y, f0, hist, hh, p, tab, 0, rk4_a, rk4_b, rk4_c, rk4_e, K, yp, fp, y1, f1, err)
         else:
-            if start == 1 and n_steps < 3:
-                _erk(t, y, f0, hh, p, tab, rk4_a, rk4_b, rk4_c, rk4_e, K, ytmp, y1, f1, err)
-            else:
-                _seed_abm4(t, y, hist, hh, p, tab, yp, fp, y1, f1)
+            _step(t, y, f0, hist, hh, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err)
+        if adaptive:
+            en = 0.0
+            for j in range(N):
+                sc = atol + rtol * max(abs(y[j]), abs(y1[j]))
+                en += (err[j] / sc) ** 2
+            en = np.sqrt(en / N)
+            if not np.isfinite(en):
+                en = 1e10
+            if en > 1.0:
+                hh = hh * max(0.2, 0.9 * en ** (-0.2))
+                if hh < 1e-14 * max(1.0, abs(span)):
+                    status = ST_UNDERFLOW
+                    break
+                continue
         t_new = t + hh
         n_steps += 1
         if not _all_finite(y1) or not _all_finite(f1):
@@ -298,7 +368,7 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
             _hermite(t, y, f0, t_new, y1, f1, t_stop, yt)
             for j in range(N):
                 y1[j] = yt[j]
-            _f(t_stop, y1, p, tab, f1)
+            deriv_at(t_stop, y1, p, tab, f1)
             t_new = t_stop
             status = ST_EVENT
         # ---- output statistics --------------------------------------------
@@ -347,21 +417,16 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
 
 @njit(cache=True)
 def step_once(t, y, h, p, tab, kind, A, b, c, berr, y1):
-    """One fixed step from (t, y); the real-time shell's building block."""
+    """One fixed step from (t, y); the real-time shell's building block (kinds 0-2; others: 2)."""
     f0 = np.empty(N)
     f1 = np.empty(N)
     yp = np.empty(N)
     fp = np.empty(N)
     err = np.empty(N)
-    ytmp = np.empty(N)
     K = np.empty((max(b.size, 1), N))
+    hist = np.empty((4, N))
     _f(t, y, p, tab, f0)
-    if kind == 0:
-        _erk(t, y, f0, h, p, tab, A, b, c, berr, K, ytmp, y1, f1, err)
-    elif kind == 1:
-        _semi_implicit_euler(t, y, f0, h, p, tab, y1, f1)
-    else:
-        _seed_pc2(t, y, f0, h, p, tab, yp, fp, y1, f1)
+    _step(t, y, f0, hist, h, p, tab, kind if kind < 3 else 2, A, b, c, berr, K, yp, fp, y1, f1, err)
 
 
 @njit(cache=True)
