@@ -29,8 +29,11 @@ import numpy as np
 from .errors import InputError
 
 _TEMPLATE = Path(__file__).with_name("kernel_template.py")
-#: what the template imports from numba, as plain Python
-_NUMBA_STANDINS = {"njit": lambda *a, **k: _identity_decorator(*a, **k), "prange": range}
+#: what the template imports from numba, as plain Python: the jit decorators do nothing, an
+#: ``@intrinsic`` (the driver's reference-count-free array views) is the identity on its argument,
+#: and names used only inside an intrinsic's code generation are never reached
+_NUMBA_STANDINS = {"njit": lambda *a, **k: _identity_decorator(*a, **k), "prange": range,
+                   "intrinsic": lambda fn: (lambda x: x), "types": None, "cgutils": None}
 
 
 def _rounder(bits: int):
@@ -210,13 +213,13 @@ def _template_source() -> str:
     import re
 
     src = _TEMPLATE.read_text()
-    for m in re.finditer(r"^from numba import (.+)$", src, flags=re.M):
+    for m in re.finditer(r"^from numba(?:\.[\w.]+)? import (.+)$", src, flags=re.M):
         names = [n.strip() for n in m.group(1).split(",")]
         unknown = [n for n in names if n not in _NUMBA_STANDINS]
         if unknown:
             raise RuntimeError(f"core/arithmetic.py has no plain-Python stand-in for numba's {', '.join(unknown)} "
                                "(imported by kernel_template.py): add one to _NUMBA_STANDINS")
-    src, n = re.subn(r"^(import numpy as np|import math|from numba import .+)$", r"pass  # \1", src, flags=re.M)
+    src, n = re.subn(r"^(import numpy as np|import math|from numba(?:\.[\w.]+)? import .+)$", r"pass  # \1", src, flags=re.M)
     if n < 2:
         raise RuntimeError("kernel_template.py's imports are not where core/arithmetic.py expects them")
     return src
