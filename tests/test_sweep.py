@@ -275,7 +275,10 @@ def test_sigint_subprocess_then_resume(tmp_path):
     env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
     cmd = [sys.executable, "-m", "motionsim", "sweep", "reference", "--param", "k=1:12:1", "--set", "x0=1",
            "--set", "t_end=2000", "--dt", "0.0002", "--chunk-size", "1", "--out", str(out), "--no-progress"]
-    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    # a terminal's Ctrl-C reaches a process whose SIGINT is at its default; a test run started in the
+    # background (nohup, `&` in a script: SIGINT ignored, and inherited) must not change that
+    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.time() + 120
     while time.time() < deadline and proc.poll() is None:
         if parts.is_dir() and len([p for p in parts.iterdir() if p.name.startswith("chunk-")]) >= 2:
