@@ -9,12 +9,13 @@ one process tree:
     8 at a time so the arithmetic and sin/cos vectorise: the next target.
 Final states are compared (the C loop must be the same model and integrator).
 
-    PYTHONPATH=src python3 benchmarks/bench_batch.py [--runs 100000] [models...]
+    PYTHONPATH=src python3 benchmarks/bench_batch.py [--runs 100000] [--t1 SECONDS] [models...]
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import resource
 import time
 
@@ -29,7 +30,7 @@ DEFAULT_MODELS = ["suspension", "rocket", "boat"]
 RUNS = {"suspension": 100_000, "rocket": 20_000, "boat": 2_000}
 
 
-def bench_model(name, runs, reps):
+def bench_model(name, runs, reps, t1=None):
     import numba
 
     from motionsim.core.batch import run_batch
@@ -42,6 +43,8 @@ def bench_model(name, runs, reps):
         note = f"(program default {method} is adaptive: rk4 at dt {dt:g} used for all)"
         method = "rk4"
     P, Y0, pk = perturbed_batch(mod, runs)
+    if t1 is not None:  # a shorter (or longer) run than the program's default, same model and step
+        pk = dataclasses.replace(pk, t1=pk.t0 + t1)
     threads = numba.get_num_threads()
     run_batch(mod.MODEL, P[:64], Y0[:64], pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0)  # compile / load
     t_nb, out = best_of(lambda: run_batch(mod.MODEL, P, Y0, pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0), reps)
@@ -79,6 +82,8 @@ def main(argv=None):
     ap.add_argument("models", nargs="*")
     ap.add_argument("--runs", type=int, default=None, help="runs per model (default: RUNS in this file)")
     ap.add_argument("--reps", type=int, default=1, help="repetitions (best taken)")
+    ap.add_argument("--t1", type=float, default=None,
+                    help="seconds of simulated time per run (default: the program's own run)")
     a = ap.parse_args(argv)
     from motionsim.sweep.engine import load_program  # noqa: F401
 
@@ -94,7 +99,7 @@ def main(argv=None):
         avail = ["reference"]
         print("none of the models is in this tree yet: benchmarking the reference model")
     print(f"# batch throughput, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; {contention_note()}")
-    rows = [bench_model(n, a.runs or RUNS.get(n, 100_000), a.reps) for n in avail]
+    rows = [bench_model(n, a.runs or RUNS.get(n, 100_000), a.reps, a.t1) for n in avail]
     table([[r["model"], r["method"], fmt(r["dt"]), fmt(r["runs"]), fmt(r["steps/run"], 4), fmt(r["nb_runs_s"]),
             fmt(r["nb_steps_s"]), fmt(r.get("c_runs_s")), fmt(r.get("c_steps_s")), fmt(r.get("ratio_c")),
             fmt(r.get("simd_runs_s")), fmt(r.get("ratio_simd")), fmt(r.get("agree_c"), 2), fmt(r.get("agree_simd"), 2),

@@ -12,13 +12,17 @@ The rule for "matched accuracy" (printed with the output):
     state difference from it, relative to 1 + |y|;
   * the target error is fixed (``--target``, default 1e-6) and each side takes its *cheapest*
     setting that reaches it: motionsim among its program's own method, rk4 and seed-abm4-rk4start at the program's
-    step times 2^k (the largest step that reaches the target) and dopri5 at rtol 1e-3 ... 1e-12 (the
-    loosest); solve_ivp among RK45, DOP853 and LSODA at rtol 1e-3 ... 1e-13 (atol = rtol / 1000,
+    step times 2^k (the largest step that reaches the target) and dopri5 at rtol 1e-3, 3.2e-4, 1e-4 ...
+    1e-12 (half decades; the loosest); solve_ivp among RK45, DOP853 and LSODA at rtol 1e-3 ... 1e-13
+    (the same half decades; atol = rtol / 1000,
     the loosest); the finalists of each side are timed (best of several) and the fastest counts.
   * ``--default`` instead runs motionsim at the program's own method and step (whatever its error)
     and gives solve_ivp (RK45) the loosest rtol that is as accurate (the earlier rule).
-Both are timed in the same process.  "run" is the compiled driver with the trajectory stored (what
-simulate() runs); "simulate()" adds packing the parameters, the Result and the model's summary.
+Both are timed in the same process.  "run" is the compiled driver storing the states and locating the
+events (what ``simulate(..., outputs=False)`` runs: what solve_ivp gives); "simulate()" is the whole
+default call: the model's outputs at every step, packing the parameters, the Result and the summary.
+solve_ivp is timed twice: calling the model's compiled deriv without events (the solver's own cost),
+and on the same equations run by Python with the events located (what a scipy program costs).
 
     PYTHONPATH=src python3 benchmarks/bench_solve_ivp.py [--target 1e-6] [--default] [models...]
 """
@@ -35,6 +39,8 @@ from _harness import base_of, best_of, contention_note, fmt, load, numerics, tab
 
 DEFAULT_MODELS = ["suspension", "rocket", "boat", "lander", "jump"]
 IVP_METHODS = ("RK45", "DOP853", "LSODA")
+#: the tolerances both sides may choose from, loosest first: 1e-3, 3.2e-4, 1e-4 ... 1e-13
+RTOLS = [10.0 ** (-k / 2) for k in range(6, 27)]
 #: compare before this event of the default run (instead of before its end): the rocket's attitude
 #: under the parachute (after ejection) is ill-conditioned (the pitch about the vertical wanders: two
 #: accurate solutions differ by radians), so no setting of either side meets a target there
@@ -56,12 +62,47 @@ def ivp_problem(mod, params):
     return f, pk
 
 
+def python_problem(mod, pk):
+    """The same equations as a scipy program would have them: the model's own deriv and events run
+    by the interpreter (``core.arithmetic.python_function``: its py_func, no copy), and the model's
+    events given to solve_ivp as event functions (motionsim's run locates them too)."""
+    import importlib
+
+    from motionsim.core.arithmetic import python_function
+
+    model = mod.MODEL
+    phys = importlib.import_module(model.module)
+    deriv, events = python_function(phys.deriv), python_function(phys.events)
+    n_pos, n = model.n_pos, model.n_pos + model.n_vel
+    p = np.asarray(pk.p, float).tolist()  # a list reads faster than an array in Python
+    tab = np.asarray(pk.tab, float)
+
+    def f(t, y):
+        dy = np.empty(n)
+        dy[:n_pos] = y[n_pos:2 * n_pos]  # dq/dt = v[:N_POS], as the driver's _f
+        deriv(t, y, p, tab, dy[n_pos:])
+        return dy
+
+    def event(k, spec):
+        g = np.empty(max(len(model.events), 1))
+
+        def fn(t, y):
+            events(t, y, p, tab, g)
+            return g[k]
+        fn.direction = float(spec.direction)
+        fn.terminal = False  # the span ends before any terminal event
+        return fn
+
+    return f, [event(k, e) for k, e in enumerate(model.events)]
+
+
 def err(a_y, b_y):
     return float(np.max(np.abs(a_y - b_y) / (1 + np.abs(b_y))))
 
 
 def compiled_run(model, pk, method, dt, t_end, rtol=1e-9, atol=1e-12):
-    """The compiled driver with the trajectory stored: what ``simulate`` runs, without the Result."""
+    """The compiled driver storing the states and locating the events (what ``simulate(...,
+    outputs=False)`` runs), without the Result."""
     from motionsim.core.methods import get_method
     from motionsim.core.simulate import method_arrays
 
@@ -78,14 +119,14 @@ def compiled_run(model, pk, method, dt, t_end, rtol=1e-9, atol=1e-12):
 
     def go():
         ts = np.empty(cap)
-        ys = np.empty((cap, n + n_out))
+        ys = np.empty((cap, n))  # the states (as solve_ivp returns them): OUTPUTS is not evaluated
         ev_t = np.empty(4096)
         ev_y = np.empty((4096, n))
         ev_k = np.empty(4096, np.int64)
         ost = np.empty((3, max(n_out, 1)))
         st, n_st, n_e, t_stop, n_steps = kern.drive(y0, float(pk.t0), float(t_end), float(dt), pk.p, pk.tab,
                                                     meth.kind_code, meth.start_code, A, b, c, berr, rt, atol,
-                                                    math.inf, ev_dir, ev_term, True, ts, ys, ev_t, ev_y, ev_k, ost)
+                                                    math.inf, ev_dir, ev_term, True, ts, ys, ev_t, ev_y, ev_k, ost, False)
         return ts[:n_st], ys[:n_st, :n], n_steps, st
 
     return go
@@ -99,7 +140,7 @@ def ms_candidates(method, dt, span):
             continue
         ladder = [dt * 2.0 ** k for k in range(8, -5, -1) if span / (dt * 2.0 ** k) >= 4]
         out.append([(m, d, None) for d in ladder])
-    out.append([("dopri5", min(dt, span / 10), 10.0 ** -k) for k in range(3, 13)])
+    out.append([("dopri5", min(dt, span / 10), r) for r in RTOLS if r >= 1e-12])
     return out
 
 
@@ -160,8 +201,7 @@ def bench_model(name, target, default_rule):
     # ---- solve_ivp's setting
     ivp_fin = []
     for im in (("RK45",) if default_rule else IVP_METHODS):
-        for kk in range(3, 14):
-            r = 10.0 ** -kk
+        for r in RTOLS:
             sol = solve_ivp(f, (pk.t0, t_cmp), pk.y0, method=im, rtol=r, atol=r * 1e-3)
             if not sol.success:
                 continue
@@ -181,6 +221,12 @@ def bench_model(name, target, default_rule):
             ib = (t, im, r, e, nfev)
     t_ivp, im, r, e, nfev = ib
     row.update(ivp_method=im, rtol=r, e_ivp=e, nfev=nfev, t_ivp=t_ivp, ratio=t_ivp / t_ms, ratio_sim=t_ivp / t_sim)
+    # the same solver setting with the equations in Python and the events located (a scipy program)
+    f_py, evs = python_problem(mod, pk)
+    sol = solve_ivp(f_py, (pk.t0, t_cmp), pk.y0, method=im, rtol=r, atol=r * 1e-3, events=evs or None)
+    t_py, _ = best_of(lambda: solve_ivp(f_py, (pk.t0, t_cmp), pk.y0, method=im, rtol=r, atol=r * 1e-3,
+                                        events=evs or None), reps=2)
+    row.update(t_py=t_py, e_py=err(sol.y[:, -1], y_true), ratio_py=t_py / t_ms)
     return row
 
 
@@ -209,9 +255,11 @@ def main(argv=None):
             fmt(r.get("ms_rtol"), 1) if r.get("ms_rtol") else fmt(r.get("ms_dt")), fmt(r.get("steps")),
             fmt(r.get("e_ms"), 2), fmt(r.get("t_ms", 0) * 1e3), fmt(r.get("t_sim", 0) * 1e3),
             r.get("ivp_method", "-"), fmt(r.get("rtol"), 1), fmt(r.get("e_ivp"), 2), fmt(r.get("nfev")),
-            fmt(r.get("t_ivp", 0) * 1e3), fmt(r.get("ratio")), fmt(r.get("ratio_sim"))] for r in rows],
+            fmt(r.get("t_ivp", 0) * 1e3), fmt(r.get("ratio")), fmt(r.get("ratio_sim")),
+            fmt(r.get("e_py"), 2), fmt(r.get("t_py", 0) * 1e3), fmt(r.get("ratio_py"))] for r in rows],
           ["model", "target", "method", "dt|rtol", "steps", "error", "run ms", "simulate() ms", "ivp method",
-           "ivp rtol", "ivp error", "ivp nfev", "solve_ivp ms", "ivp/run", "ivp/simulate()"])
+           "ivp rtol", "ivp error", "ivp nfev", "solve_ivp ms", "ivp/run", "ivp/simulate()",
+           "py error", "py solve_ivp ms", "py ivp/run"])
     print("rule: both sides integrate [t0, t_cmp] (t_cmp = 90 % of the program's default run, before any terminal"
           " event; rocket: 90 % of the time to ejection, its attitude under the parachute is ill-conditioned);"
           " truth: DOP853 at 1e-13; error: largest state difference at t_cmp relative to 1+|y|."
@@ -220,8 +268,12 @@ def main(argv=None):
              " Each side takes its fastest setting that reaches the target: motionsim its program's method, rk4 or seed-abm4-rk4start at"
              " the largest step 2^k x the program's, or dopri5 at the loosest rtol; solve_ivp RK45, DOP853 or"
              " LSODA at the loosest rtol (atol = rtol/1000)."))
-    print("run: the compiled driver with the trajectory stored (what simulate() runs); simulate(): plus packing,"
-          " the Result and the model's summary figures.")
+    print("run: the compiled driver storing the states and locating the events (what simulate(outputs=False) runs:"
+          " the products of solve_ivp); simulate(): the whole call with the model's outputs at every step, the"
+          " Result and the model's summary figures.  solve_ivp: calls the model's"
+          " compiled deriv, no events (the solver's own cost).  py solve_ivp: the same solver setting on the same"
+          " equations run by Python (the model's deriv and events, their py_func), with the events located: what a"
+          " scipy program costs.")
     for r in rows:
         if r["note"]:
             print(f"{r['model']}: {r['note']}")

@@ -391,3 +391,37 @@ def test_grid_hull_rao_pitch_follows_the_wave_slope_in_long_head_seas():
     assert c["pitch_deg_per_m"][0] == pytest.approx(math.degrees(math.pi / L), rel=0.03)
     assert c["heave_rao"][0] == pytest.approx(1.0, abs=0.02)
     assert c["roll_deg_per_m"][0] < 1e-6
+
+
+def _recurring_events_case():
+    """A short wave of 0.14 m at 1.2 s: bottles leave the water every wave, and the whole hull
+    first leaves it at about 28 s, after 32 other events."""
+    return BoatParams(height_m=0.14, period_s=1.2, t_end=40.0)
+
+
+def test_batch_keeps_the_first_occurrence_of_an_event_after_many_others():
+    """The sweep's batch path logs first occurrences only: 32 bottle_out events before the first
+    hull_out used to fill its log, and hull_out came back as NaN (never happened)."""
+    from motionsim.core.batch import run_batch
+
+    prm = _recurring_events_case()
+    res = simulate(boat.MODEL, prm, method="seed-pc2", dt=0.01)
+    names = [e.name for e in res.events]
+    assert names.index("hull_out") > 20  # the case really has many events first
+    first = {}
+    for e in res.events:
+        first.setdefault(e.name, e.t)
+    pk = boat.MODEL.pack(prm)
+    out = run_batch(boat.MODEL, np.asarray(pk.p)[None, :], np.asarray(pk.y0)[None, :], pk.tab, pk.t1,
+                    method="seed-pc2", dt=0.01, t0=pk.t0)
+    for k, spec in enumerate(boat.MODEL.events):
+        assert out["ev_t"][0, k] == pytest.approx(first[spec.name], abs=1e-12), spec.name
+
+
+def test_a_full_event_log_grows_and_no_event_is_lost():
+    prm = _recurring_events_case()
+    full = simulate(boat.MODEL, prm, method="seed-pc2", dt=0.01)
+    small = simulate(boat.MODEL, prm, method="seed-pc2", dt=0.01, max_events=4)
+    assert len(full.events) > 30
+    assert [(e.name, e.t) for e in small.events] == [(e.name, e.t) for e in full.events]
+    assert not small.meta["warnings"]

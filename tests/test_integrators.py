@@ -203,3 +203,60 @@ def test_json_output_survives_objects_in_metadata(tmp_path):
     d = json.loads((tmp_path / "r.json").read_text())
     assert d["meta"]["course"] == {"length": 3.0} and d["meta"]["array"] == [0.0, 1.0, 2.0]
     assert isinstance(d["meta"]["other"], str)
+
+
+def test_dopri5_reuses_its_last_stage_and_gives_the_same_answer():
+    """Dormand-Prince's last stage is f(t + h, y1): the driver reuses it as the next step's first
+    (6 evaluations a step, not 7).  The same tableau with a dummy 8th stage of weight 0 (which
+    turns the reuse off) gives the same run to the last bit, so the reuse changes no result."""
+    from dataclasses import replace
+
+    from motionsim.core.arithmetic import Arithmetic
+    from motionsim.core.methods import DOPRI5
+
+    padded = replace(DOPRI5, name="dopri5-padded", a=DOPRI5.a + ((0.0,) * 7,), b=DOPRI5.b + (0.0,),
+                     c=DOPRI5.c + (0.5,), b_err=DOPRI5.b_err + (0.0,))
+    prm, _ = oscillator()
+    r1 = simulate(MODEL, prm, method="dopri5", dt=0.01, t1=5.0, rtol=1e-8, atol=1e-11)
+    r2 = simulate(MODEL, prm, method=padded, dt=0.01, t1=5.0, rtol=1e-8, atol=1e-11)
+    assert r1.meta["steps"] == r2.meta["steps"] > 10
+    for col in r1.columns:
+        assert np.array_equal(r1[col], r2[col]), col
+
+    # count the model's evaluations in the (interpreted, same source) driver
+    ar = Arithmetic(53)
+    kern = ar.kernels(MODEL)
+    g = kern.drive.__globals__
+    calls = []
+    deriv = g["DERIV"]
+
+    def counting(*args):
+        calls.append(1)
+        return deriv(*args)
+
+    g["DERIV"] = counting
+    try:
+        for method, per_step in ((DOPRI5, 6), (padded, 8)):
+            calls.clear()
+            r = simulate(MODEL, prm, method=method, dt=0.01, t1=2.0, rtol=1e-9, atol=1e-12, arithmetic=ar)
+            assert r.meta["steps"] > 10
+            tried, rest = divmod(len(calls) - 1, per_step)  # 1: f(t0, y0); a rejected step costs as much
+            assert rest == 0 and r.meta["steps"] <= tried <= r.meta["steps"] + 3, (method.name, len(calls), r.meta["steps"])
+    finally:
+        g["DERIV"] = deriv
+
+
+def test_a_run_without_outputs_has_the_same_states_and_events():
+    """outputs=False stores the states only, and the driver then skips the model's outputs."""
+    from motionsim.models import boat
+
+    prm = boat.BoatParams(height_m=0.14, period_s=1.2, t_end=10.0)
+    full = simulate(boat.MODEL, prm, method="seed-pc2", dt=0.01)
+    bare = simulate(boat.MODEL, prm, method="seed-pc2", dt=0.01, outputs=False)
+    states = [v.name for v in boat.MODEL.state_vars]
+    assert set(bare.columns) == set(states) and set(full.columns) > set(states)
+    for name in states:
+        assert np.array_equal(full[name], bare[name])
+    assert [(e.name, e.t) for e in bare.events] == [(e.name, e.t) for e in full.events]
+    assert len(full.events) > 2
+    assert full.summary and bare.summary.get("method") == "seed-pc2"

@@ -264,6 +264,13 @@ class _Rebuilder:
         return self.done[id(py)]
 
 
+def python_function(fn):
+    """A numba function of a model as plain Python: its own code (``py_func``), and every numba
+    function it calls likewise, with the real ``math`` and ``numpy``.  Nothing is copied: this is
+    the model's physics run by the interpreter (what a program calling it from scipy would run)."""
+    return _Rebuilder(math, np).function(fn)
+
+
 _PARTS: dict[int, tuple] = {}
 _KERNELS: dict[tuple, types.SimpleNamespace] = {}
 

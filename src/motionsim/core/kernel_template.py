@@ -68,7 +68,20 @@ def _f(t, y, p, tab, dy):
 
 
 @njit(cache=True, forceinline=True)
-def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err):
+def _fsal(A, b, c):
+    """True if the tableau's last stage is evaluated at the step's result (c = 1, its row of A
+    equal to b, and b's last weight 0): that stage is then f(t + h, y1), the next step's first."""
+    s = b.size
+    if s < 2 or b[s - 1] != 0.0 or c[s - 1] != 1.0:
+        return False
+    for m in range(s - 1):
+        if A[s - 1, m] != b[m]:
+            return False
+    return True
+
+
+@njit(cache=True, forceinline=True)
+def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, fsal):
     """One step of any method from (t, y) with f0 = f(t, y): y1 and f1 = f(t + h, y1).
 
     The stages build the state to evaluate, and the model is evaluated at ONE place (the model's
@@ -137,9 +150,14 @@ def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err
                 for m in range(N_POS):  # noqa: F821
                     k = N_POS + m  # noqa: F821
                     y1[m] = y[m] + h / 24.0 * (9.0 * y1[k] + 19.0 * hist[0, m] - 5.0 * hist[1, m] + hist[2, m])
-        src = y1 if last else yp
-        dst = f1 if last else (K[i] if kind == 0 else fp)
-        _f(tt, src, p, tab, dst)
+        if last and fsal:
+            # first same as last (Dormand-Prince): the last stage was evaluated at y1 itself
+            for j in range(N):
+                f1[j] = K[s - 1, j]
+        else:
+            src = y1 if last else yp
+            dst = f1 if last else (K[i] if kind == 0 else fp)
+            _f(tt, src, p, tab, dst)
 
 
 @njit(cache=True, forceinline=True)
@@ -197,6 +215,15 @@ def _crossed(g0, g1, direction):
 
 
 @njit(cache=True, forceinline=True)
+def _logged(ev_k, n_ev, k):
+    """True if event k is among the first n_ev entries of the log."""
+    for e in range(n_ev):
+        if ev_k[e] == k:
+            return True
+    return False
+
+
+@njit(cache=True, forceinline=True)
 def _all_finite(y):
     """False at NaN, inf or a magnitude past 1e100 (a run that has diverged)."""
     for j in range(y.size):
@@ -207,13 +234,18 @@ def _all_finite(y):
 
 @njit(cache=True)
 def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
-          ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats):
+          ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only):
     """Integrate from t0 to t1 (or a terminal event).
 
     store: keep every accepted step in ts/ys (capacity ts.size); when ys has N + N_OUT columns
     the outputs at each stored state follow the state (no second compiled function to load).
-    ev_t/ev_y/ev_k: event log (capacity ev_t.size): time, state, event index.
-    ostats[3, N_OUT]: running max, min and sum of squares (time weighted) of OUTPUTS.
+    ev_t/ev_y/ev_k: event log (capacity ev_t.size): time, state, event index.  When it fills up,
+    later events are not logged and n_events is returned as ev_t.size + 1 (the caller runs again
+    with a longer log: simulate does).
+    first_only: log only the first occurrence of each event (a batch's summary: an event that
+    recurs, e.g. a wheel hopping, cannot then crowd out the first occurrence of another).
+    ostats[3, N_OUT]: running max, min and sum of squares (time weighted) of OUTPUTS (not kept
+    when the run stores its states without the outputs: OUTPUTS is then not evaluated at all).
     Returns (status, n_stored, n_events, t_end, n_steps).
 
     This allocates the scratch arrays (they live until _drive returns) and calls _drive, which
@@ -228,14 +260,14 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     rk4_c = np.array([0.0, 0.5, 0.5, 1.0])
     rk4_e = np.zeros(4)
     return _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
-                  ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats,
+                  ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only,
                   np.empty((9, N)), np.empty((max(b.size, 4), N)), np.empty((4, N)), np.empty((3, ne)),
                   np.empty(max(N_OUT, 1)), rk4_a, rk4_b, rk4_c, rk4_e)  # noqa: F821
 
 
 @njit(cache=True)
 def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
-           ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats,
+           ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only,
            W, K, hist, G, o, rk4_a, rk4_b, rk4_c, rk4_e):
     # borrowed views: no reference counting in the step loop (the caller owns the memory)
     p = _borrow(p)
@@ -288,6 +320,7 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
             hist[r, j] = f0[j]
     n_stored = 0
     keep_out = store and ys.shape[1] >= N + N_OUT  # noqa: F821  (ys may carry the outputs after the state)
+    want_out = keep_out or not store  # a run storing the states only does not evaluate OUTPUTS
     if store:
         ts[0] = t
         for j in range(N):
@@ -297,9 +330,11 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
                 ys[0, N + j] = o[j]
         n_stored = 1
     n_ev = 0
+    lost = False
     n_steps = 0
     status = ST_DONE
     adaptive = kind == 0 and rtol > 0.0
+    fsal = kind == 0 and _fsal(A, b, c)  # the tableau's last stage is the next step's first
     hh = h
     span = t1 - t0
     en = 1.0
@@ -315,9 +350,9 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
         # ---- one step ---------------------------------------------------
         erk = kind == 0 or (kind == 3 and start == 1 and n_steps < 3)  # ABM4's RK4 start
         if erk and kind != 0:
-            _step(t, y, f0, hist, hh, p, tab, 0, rk4_a, rk4_b, rk4_c, rk4_e, K, yp, fp, y1, f1, err)
+            _step(t, y, f0, hist, hh, p, tab, 0, rk4_a, rk4_b, rk4_c, rk4_e, K, yp, fp, y1, f1, err, False)
         else:
-            _step(t, y, f0, hist, hh, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err)
+            _step(t, y, f0, hist, hh, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, fsal)
         if adaptive:
             en = 0.0
             for j in range(N):
@@ -347,13 +382,17 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
                 if ev_term[k] and te <= t_stop:
                     t_stop = te
                     stop = True
-                if n_ev < ev_t.size:
+                if first_only and _logged(ev_k, n_ev, k):
+                    pass
+                elif n_ev < ev_t.size:
                     ev_t[n_ev] = te
                     ev_k[n_ev] = k
                     _hermite(t, y, f0, t_new, y1, f1, te, yt)
                     for j in range(N):
                         ev_y[n_ev, j] = yt[j]
                     n_ev += 1
+                else:
+                    lost = True
         if stop:
             # keep only events up to the terminal one, end on its state
             kept = 0
@@ -372,13 +411,14 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
             t_new = t_stop
             status = ST_EVENT
         # ---- output statistics --------------------------------------------
-        OUTPUTS(t_new, y1, p, tab, o)  # noqa: F821
-        for j in range(N_OUT):  # noqa: F821
-            if o[j] > ostats[0, j]:
-                ostats[0, j] = o[j]
-            if o[j] < ostats[1, j]:
-                ostats[1, j] = o[j]
-            ostats[2, j] += o[j] * o[j] * (t_new - t)
+        if want_out:
+            OUTPUTS(t_new, y1, p, tab, o)  # noqa: F821
+            for j in range(N_OUT):  # noqa: F821
+                if o[j] > ostats[0, j]:
+                    ostats[0, j] = o[j]
+                if o[j] < ostats[1, j]:
+                    ostats[1, j] = o[j]
+                ostats[2, j] += o[j] * o[j] * (t_new - t)
         # ---- accept -------------------------------------------------------
         if kind == 3:
             for r in range(3, 0, -1):
@@ -412,7 +452,7 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
         ts[0] = t
         for j in range(N):
             ys[0, j] = y[j]
-    return status, n_stored, n_ev, t, n_steps
+    return status, n_stored, ev_t.size + 1 if lost else n_ev, t, n_steps
 
 
 @njit(cache=True)
@@ -426,7 +466,8 @@ def step_once(t, y, h, p, tab, kind, A, b, c, berr, y1):
     K = np.empty((max(b.size, 1), N))
     hist = np.empty((4, N))
     _f(t, y, p, tab, f0)
-    _step(t, y, f0, hist, h, p, tab, kind if kind < 3 else 2, A, b, c, berr, K, yp, fp, y1, f1, err)
+    _step(t, y, f0, hist, h, p, tab, kind if kind < 3 else 2, A, b, c, berr, K, yp, fp, y1, f1, err,
+          kind == 0 and _fsal(A, b, c))
 
 
 @njit(cache=True)
@@ -462,7 +503,7 @@ def batch(Y0, t0, t1, h, P, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
         ev_k = np.empty(cap, np.int64)
         st, _, n_ev, te, ns = drive(Y0[r], t0, t1, h, P[r], tab, kind, start, A, b, c, berr,
                                     rtol, atol, hmax, ev_dir, ev_term, False, ts, ys,
-                                    ev_t, ev_y, ev_k, ostats[r])
+                                    ev_t, ev_y, ev_k, ostats[r], True)
         status[r] = st
         t_end[r] = te
         n_steps[r] = ns

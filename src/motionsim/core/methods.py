@@ -16,7 +16,10 @@ Adding a method
 * An explicit Runge-Kutta method: build an :class:`ExplicitRK` with its
   tableau (``a`` strictly lower triangular, ``b`` weights, ``c`` nodes, and for
   an adaptive method the embedded weights ``b_err = b - b_hat``) and its
-  order.  Nothing else needs to change: the compiled driver reads the tableau.
+  order.  Nothing else needs to change: the compiled driver reads the tableau
+  (and reuses the last stage as the next step's first when the tableau is
+  "first same as last", as Dormand-Prince's is: ``c[-1] = 1``, the last row
+  of ``a`` equal to ``b``, ``b[-1] = 0``).
 * A partitioned method needs a branch in ``core/kernel_template.py``
   (``_step``) keyed by a new ``kind`` code in :data:`KIND_CODES`, plus a test
   of its order in ``tests/test_integrators.py``.

@@ -32,6 +32,8 @@ def method_arrays(method):
 
 #: most fixed steps one run may take (each is stored: 20 million steps of 8 states is 1.3 GB)
 MAX_STEPS = 20_000_000
+#: the longest event log simulate() keeps (it starts at max_events and grows 8x when that fills up)
+MAX_EVENT_LOG = 1_000_000
 
 
 def check_step(dt, t0, t1):
@@ -51,6 +53,8 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     method: a method name or object (see ``motionsim.core.methods.METHODS``).
     dt: the fixed step, or the first step of an adaptive method (s).
     t1: end time (s); default from the model's parameters.
+    outputs: False stores the states only (the model's outputs are not evaluated, and the Result
+    has no summary figures): the cheapest run.
     arithmetic: None (compiled, IEEE doubles) or a :class:`~.arithmetic.Arithmetic`: the same
     driver and physics interpreted with every operation rounded to its significand (slow; for
     classic runs that reproduce a 1977 machine's printed digits).
@@ -87,7 +91,7 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
         ostats = np.empty((3, max(len(model.outputs), 1)))
         args = [np.asarray(pk.y0, float), float(t0), float(t_end), float(dt), pk.p, pk.tab,
                 method.kind_code, method.start_code, A, b, c, berr, rt, atol, float(dt_max),
-                ev_dir, ev_term, True, ts, ys, ev_t, ev_y, ev_k, ostats]
+                ev_dir, ev_term, True, ts, ys, ev_t, ev_y, ev_k, ostats, False]
         if arithmetic is not None:
             args = _in_arithmetic(arithmetic, args)
         status, n_st, n_e, t_stop, n_steps = kern.drive(*args)
@@ -97,7 +101,13 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
         if status == ST_FULL and cap < 50_000_000:
             cap *= 4
             continue
+        if n_e > max_events and max_events < MAX_EVENT_LOG:
+            max_events = min(8 * max_events, MAX_EVENT_LOG)  # the log filled up: run again, none lost
+            continue
         break
+    if n_e > max_events:
+        n_e = max_events
+        warnings.append(f"more than {max_events:,} events: those after t = {float(ev_t[-1]):.6g} s are not listed")
     names = [v.name for v in model.state_vars]
     ts, ys = ts[:n_st], ys[:n_st]
     if status in (ST_NONFINITE, ST_UNDERFLOW):
@@ -137,7 +147,8 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     if arithmetic is not None:
         meta["arithmetic"] = arithmetic.label
     res = Result(t=ts.copy(), columns=columns, units=units, events=events, meta=meta)
-    res.summary = model.summary(res) if hasattr(model, "summary") else {}
+    # the model's summary reads its outputs: a run without them (outputs=False) has none
+    res.summary = model.summary(res) if outputs and hasattr(model, "summary") else {}
     res.summary.setdefault("method", method.name)
     res.summary.setdefault("dt_s", dt)
     if warnings:
