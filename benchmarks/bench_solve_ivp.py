@@ -12,9 +12,9 @@ The rule for "matched accuracy" (printed with the output):
     state difference from it, relative to 1 + |y|;
   * the target error is fixed (``--target``, default 1e-6) and each side takes its *cheapest*
     setting that reaches it: motionsim among its program's own method, rk4 and seed-abm4-rk4start at the program's
-    step times 2^k (the largest step that reaches the target) and dopri5 at rtol 1e-3, 3.2e-4, 1e-4 ...
-    1e-12 (half decades; the loosest); solve_ivp among RK45, DOP853 and LSODA at rtol 1e-3 ... 1e-13
-    (the same half decades; atol = rtol / 1000,
+    step times 2^k (the largest step that reaches the target) and dopri5 at rtol 1e-3, 5.6e-4, 3.2e-4
+    ... 1e-12 (quarter decades; the loosest); solve_ivp among RK45, DOP853 and LSODA at rtol 1e-3 ...
+    1e-13 (the same quarter decades; atol = rtol / 1000,
     the loosest); the finalists of each side are timed (best of several) and the fastest counts.
   * ``--default`` instead runs motionsim at the program's own method and step (whatever its error)
     and gives solve_ivp (RK45) the loosest rtol that is as accurate (the earlier rule).
@@ -39,8 +39,8 @@ from _harness import base_of, best_of, contention_note, fmt, load, numerics, tab
 
 DEFAULT_MODELS = ["suspension", "rocket", "boat", "lander", "jump"]
 IVP_METHODS = ("RK45", "DOP853", "LSODA")
-#: the tolerances both sides may choose from, loosest first: 1e-3, 3.2e-4, 1e-4 ... 1e-13
-RTOLS = [10.0 ** (-k / 2) for k in range(6, 27)]
+#: the tolerances both sides may choose from, loosest first: 1e-3, 5.6e-4, 3.2e-4, 1.8e-4 ... 1e-13
+RTOLS = [10.0 ** (-k / 4) for k in range(12, 53)]
 #: compare before this event of the default run (instead of before its end): the rocket's attitude
 #: under the parachute (after ejection) is ill-conditioned (the pitch about the vertical wanders: two
 #: accurate solutions differ by radians), so no setting of either side meets a target there
@@ -267,7 +267,7 @@ def main(argv=None):
              if a.default else
              " Each side takes its fastest setting that reaches the target: motionsim its program's method, rk4 or seed-abm4-rk4start at"
              " the largest step 2^k x the program's, or dopri5 at the loosest rtol; solve_ivp RK45, DOP853 or"
-             " LSODA at the loosest rtol (atol = rtol/1000)."))
+             " LSODA at the loosest rtol (quarter decades 1e-3 ... 1e-13 for both; atol = rtol/1000)."))
     print("run: the compiled driver storing the states and locating the events (what simulate(outputs=False) runs:"
           " the products of solve_ivp); simulate(): the whole call with the model's outputs at every step, the"
           " Result and the model's summary figures.  solve_ivp: calls the model's"
