@@ -103,10 +103,13 @@ def err(a_y, b_y):
 def compiled_run(model, pk, method, dt, t_end, rtol=1e-9, atol=1e-12):
     """The compiled driver storing the states and locating the events (what ``simulate(...,
     outputs=False)`` runs), without the Result."""
+    import inspect
+
     from motionsim.core.methods import get_method
-    from motionsim.core.simulate import method_arrays
+    from motionsim.core.simulate import method_arrays, simulate
 
     kern = model.kernels()
+    EV_LOG = inspect.signature(simulate).parameters["max_events"].default  # simulate's first event log
     meth = get_method(method)
     A, b, c, berr = method_arrays(meth)
     ev_dir = np.array([e.direction for e in model.events] or [0], np.int64)
@@ -120,13 +123,15 @@ def compiled_run(model, pk, method, dt, t_end, rtol=1e-9, atol=1e-12):
     def go():
         ts = np.empty(cap)
         ys = np.empty((cap, n))  # the states (as solve_ivp returns them): OUTPUTS is not evaluated
-        ev_t = np.empty(4096)
-        ev_y = np.empty((4096, n))
-        ev_k = np.empty(4096, np.int64)
+        ev_t = np.empty(EV_LOG)
+        ev_y = np.empty((EV_LOG, n))
+        ev_k = np.empty(EV_LOG, np.int64)
         ost = np.empty((3, max(n_out, 1)))
         st, n_st, n_e, t_stop, n_steps = kern.drive(y0, float(pk.t0), float(t_end), float(dt), pk.p, pk.tab,
                                                     meth.kind_code, meth.start_code, A, b, c, berr, rt, atol,
                                                     math.inf, ev_dir, ev_term, True, ts, ys, ev_t, ev_y, ev_k, ost, False)
+        if n_e > EV_LOG:  # simulate would grow the log and run again: not what is timed here
+            raise RuntimeError(f"{model.name}: more than {EV_LOG} events in the compared span")
         return ts[:n_st], ys[:n_st, :n], n_steps, st
 
     return go

@@ -47,12 +47,13 @@ def check_step(dt, t0, t1):
 
 
 def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol=1e-12,
-             dt_max=math.inf, packed=None, outputs=True, max_events=4096, arithmetic=None) -> Result:
+             dt_max=math.inf, packed=None, outputs=True, max_events=256, arithmetic=None) -> Result:
     """Run ``model`` with ``params`` and return its :class:`Result`.
 
     method: a method name or object (see ``motionsim.core.methods.METHODS``).
     dt: the fixed step, or the first step of an adaptive method (s).
     t1: end time (s); default from the model's parameters.
+    max_events: the event log's first length (it grows, and the run is repeated, when a run has more).
     outputs: False stores the states only (the model's outputs are not evaluated, and the Result
     has no summary figures): the cheapest run.
     arithmetic: None (compiled, IEEE doubles) or a :class:`~.arithmetic.Arithmetic`: the same
