@@ -87,3 +87,16 @@ def test_bad_bits_named():
     with pytest.raises(InputError, match="bits"):
         Arithmetic(60)
     assert TEK4051.bits == 47 and "4051" in TEK4051.label
+
+
+def test_overflow_and_division_by_zero_give_what_ieee_gives():
+    """The interpreted arithmetic follows the compiled driver (numpy's error model): a result past
+    the largest double is inf (the fuzzer found 1.8e308 rounded up to an OverflowError), x/0 is
+    +-inf, 0/0 nan, and math functions out of range give inf or nan instead of raising."""
+    ar = Arithmetic(47)
+    x, z, nz = ar.number(3.0), ar.number(0.0), ar.number(-0.0)
+    assert float(ar.number(1.7976931348623095e308)) == math.inf  # rounds up to 2^1024
+    assert x / z == math.inf and x / nz == -math.inf and math.isnan(z / z) and 1.0 / nz == -math.inf
+    assert x ** ar.number(1e6) == math.inf and ar.number(1e308) * 10.0 == math.inf
+    m = ar._parts()[2]
+    assert m.exp(ar.number(1000.0)) == math.inf and math.isnan(m.sqrt(ar.number(-1.0)))

@@ -244,3 +244,11 @@ def test_reduced_precision_reference_reproduces_all_forty_values():
     at53 = _listing_reference(53)
     diff = {(pub[k][0], c + 1) for k in range(20) for c in range(2) if at53[k][c] != pub[k][c + 1]}
     assert diff == set(THREE_LAST_DIGIT)
+
+
+def test_classic_boat_with_a_wave_too_long_for_the_machine_runs(run_cli):
+    """The CLI fuzzer's case: a wave length of 1.8e308 m rounds to infinity in 47 bits (it raised
+    OverflowError, a traceback); the wave is then flat along its length and the run goes on."""
+    rc, out, err = run_cli("classic", "boat", "--length", "1.7976931348623095e+308", "--t-end", "0.3")
+    assert rc == 0 and "Traceback" not in err
+    assert len([ln for ln in out.splitlines() if ln[:1].isdigit()]) == 3

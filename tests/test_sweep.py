@@ -345,3 +345,43 @@ def test_rocket_sweep_columns_are_the_cli_json_figures(tmp_path):
         for k in keys:
             assert row[k] == pytest.approx(s[k], rel=1e-9, abs=1e-9), k
     assert (df["landing_range_m"][df["wind_mps"] == 3] > 30).all()  # the wind carries it: a real difference
+
+
+def test_trajectories_of_chosen_runs_end_on_the_sweeps_final_states(run_cli, tmp_path):
+    """--trajectories stores some runs whole: their last rows are the sweep's final states, and the
+    steps follow the closed form of the oscillator."""
+    out = tmp_path / "osc.parquet"
+    rc, text, err = run_cli("sweep", "reference", "--param", "k=0.5:4:0.5", "--set", "x0=1", "--set", "t-end=3",
+                            "--chunk-size", "3", "--trajectories", "0,5-6", "--out", str(out))
+    assert rc == 0, err
+    traj_path = tmp_path / "osc.trajectories.parquet"
+    assert "3 runs stored whole" in text and traj_path.exists()
+    df = read_results(out)
+    tr = pd.read_parquet(traj_path)
+    assert list(tr.columns[:2]) == ["run", "t"] and sorted(tr["run"].unique()) == [0, 5, 6]
+    for i in (0, 5, 6):
+        one = tr[tr["run"] == i]
+        assert len(one) == df.loc[i, "steps"] + 1
+        assert one["x"].iloc[-1] == df.loc[i, "x_end"] and one["v"].iloc[-1] == df.loc[i, "v_end"]
+        w = math.sqrt(df.loc[i, "k"])
+        np.testing.assert_allclose(one["x"], np.cos(w * one["t"]), atol=1e-7)
+    rc, _, err = run_cli("sweep", "reference", "--param", "k=1:2:0.5", "--trajectories", "3",
+                         "--out", str(tmp_path / "e.csv"))
+    assert rc == 2 and "--trajectories" in err and "0 to 2" in err and "Traceback" not in err
+    assert not (tmp_path / "e.csv").exists()
+    rc, _, err = run_cli("sweep", "reference", "--param", "k=1:2:0.5", "--trajectories", "a,b",
+                         "--out", str(tmp_path / "e.csv"))
+    assert rc == 2 and "run numbers" in err
+
+
+def test_trajectories_of_a_monte_carlo_use_its_draws(tmp_path):
+    from motionsim.sweep import run_trajectories
+
+    pl = plan("reference", samples=["k=uniform(1,4)"], n_samples=20, seed=3, fixed=["x0=1", "t-end=2"], chunk_size=7)
+    run_sweep(pl, tmp_path / "mc.csv", progress=False)
+    df = read_results(tmp_path / "mc.csv")
+    tr = run_trajectories(pl, [2, 15])
+    for i in (2, 15):
+        one = tr[tr["run"] == i]
+        assert one["x"].iloc[-1] == pytest.approx(df.loc[i, "x_end"], abs=1e-12)
+        assert one["x"].iloc[-1] == pytest.approx(math.cos(math.sqrt(df.loc[i, "k"]) * 2.0), abs=1e-6)

@@ -18,6 +18,7 @@ examples:
   motionsim sweep rocket ... --workers 2                  # a local Dask cluster
   motionsim sweep rocket ... --scheduler tcp://host:8786  # an existing Dask cluster
   motionsim sweep rocket ... --resume                     # after Ctrl-C or a crash
+  motionsim sweep rocket ... --trajectories 0,10-12       # runs 0, 10, 11, 12 whole, too
 
 Columns: the varied parameters, status, t_end, steps, final state (<var>_end),
 first time of each event (<event>_t_s), max_/min_/rms_<output>, and the
@@ -49,6 +50,9 @@ def register(sub, help_text):
     o.add_argument("--scheduler", default=None, metavar="ADDRESS", help="an existing Dask scheduler, tcp://HOST:PORT")
     o.add_argument("--resume", action="store_true", help="finish an interrupted sweep (only the missing chunks)")
     o.add_argument("--keep-parts", action="store_true", help="keep the chunk files after writing --out")
+    o.add_argument("--trajectories", default=None, metavar="RUNS",
+                   help="also store these runs whole (row numbers from 0: 0,5,17 or 10-19; at most 1000): "
+                        "FILE's name + .trajectories, one row per step, the run number first")
     o.add_argument("--no-progress", action="store_true", help="no progress bar")
     o.add_argument("--json", action="store_true", help="print the sweep's figures as JSON")
     p.set_defaults(func=cmd_sweep)
@@ -56,7 +60,8 @@ def register(sub, help_text):
 
 def cmd_sweep(args) -> int:
     from ..core.errors import InputError
-    from ..sweep import SweepInterrupted, plan, run_sweep
+    from ..sweep import SweepInterrupted, plan, run_sweep, write_trajectories
+    from ..sweep.runner import parse_runs
 
     if args.workers < 0:
         raise InputError("--workers", args.workers, "a number of worker processes >= 0")
@@ -67,6 +72,7 @@ def cmd_sweep(args) -> int:
     pl = plan(args.program, params=args.param, samples=args.sample, n_samples=args.samples, seed=args.seed,
               fixed=args.set, method=args.method, dt=args.dt, rtol=args.rtol, atol=args.atol,
               chunk_size=args.chunk_size)
+    runs = parse_runs(args.trajectories, pl.spec.n_runs) if args.trajectories is not None else None
     show = not args.no_progress and sys.stderr.isatty()
     try:
         st = run_sweep(pl, args.out, resume=args.resume, workers=args.workers, scheduler=args.scheduler,
@@ -77,14 +83,20 @@ def cmd_sweep(args) -> int:
     if st["n_invalid"]:
         print(f"warning: {st['n_invalid']} runs had parameters out of range (status 'invalid'); first: "
               f"{st['first_invalid']}", file=sys.stderr)
+    if runs is not None:
+        path, n_rows = write_trajectories(pl, runs, args.out)
+        st["trajectories"], st["trajectory_rows"] = str(path), n_rows
     if args.json:
         keys = ("out", "rows", "n_chunks", "skipped", "wall_s", "runs_per_s", "n_invalid", "seed", "hash", "method", "dt_s")
-        print(json.dumps({k: st[k] for k in keys} | {"computed": len(st["computed"])}, indent=2))
+        more = {k: st[k] for k in ("trajectories", "trajectory_rows") if k in st}
+        print(json.dumps({k: st[k] for k in keys} | {"computed": len(st["computed"])} | more, indent=2))
     else:
         seed = f", seed {st['seed']}" if st["seed"] is not None else ""
         print(f"{st['rows']} runs ({len(st['computed'])} chunks computed, {st['skipped']} resumed) in "
               f"{st['wall_s']:.2f} s, {_rate(st['runs_per_s'])} runs/s ({st['method']}, dt {st['dt_s']:g} s{seed}) "
               f"-> {st['out']}")
+        if runs is not None:
+            print(f"{len(runs)} runs stored whole ({st['trajectory_rows']} rows) -> {st['trajectories']}")
     return 0
 
 

@@ -43,8 +43,19 @@ def _rounder(bits: int):
         if x == 0.0 or not math.isfinite(x):
             return x
         m, e = math.frexp(x)
-        return math.ldexp(round(m * scale) / scale, e)
+        try:
+            return math.ldexp(round(m * scale) / scale, e)
+        except OverflowError:  # rounded up past the largest double: infinity, as IEEE rounding gives
+            return math.copysign(math.inf, x)
     return rnd
+
+
+def _divide_by_zero(num, den, name) -> float:
+    """num / den for den = +-0 as IEEE arithmetic (numpy's error model) gives it."""
+    num, den = float(num), float(den)
+    if "truediv" not in name or num == 0.0 or num != num:
+        return math.nan
+    return math.inf if (math.copysign(1.0, num) > 0) == (math.copysign(1.0, den) > 0) else -math.inf
 
 
 def _number_type(bits: int):
@@ -62,7 +73,12 @@ def _number_type(bits: int):
         op = getattr(float, name)
 
         def f(a, b):
-            r = op(a, b)
+            try:
+                r = op(a, b)
+            except OverflowError:  # Python's float ** raises where the compiled code gives inf
+                r = math.inf
+            except ZeroDivisionError:  # numpy's error model, as the compiled driver: inf or nan
+                r = _divide_by_zero(*((b, a) if name.startswith("__r") else (a, b)), name)
             if r is NotImplemented:
                 return r
             return Rounded(rnd(r))
@@ -97,7 +113,12 @@ class _MathShim(types.SimpleNamespace):
     @staticmethod
     def _wrap(fn, num, rnd):
         def f(*args):
-            r = fn(*args)
+            try:
+                r = fn(*args)
+            except OverflowError:  # math.exp(1000): the compiled code gives inf
+                r = math.inf
+            except ValueError:  # math.sqrt(-1): the compiled code gives nan
+                r = math.nan
             return num(rnd(r)) if isinstance(r, float) else r
         f.__name__ = fn.__name__
         return f

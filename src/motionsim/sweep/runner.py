@@ -311,10 +311,98 @@ def _check_reachable(address: str):
         raise InputError("--scheduler", address, f"the address of a running dask scheduler ({exc})") from None
 
 
+#: most runs one sweep stores whole (each is a full trajectory: a few MB)
+MAX_TRAJECTORIES = 1000
+
+
+def parse_runs(text: str, n_runs: int) -> list[int]:
+    """``--trajectories`` run numbers: ``0,5,17`` or ranges ``10-19`` (row numbers of the results, from 0)."""
+    runs: list[int] = []
+    for part in str(text).split(","):
+        part = part.strip()
+        try:
+            if "-" in part[1:]:  # a range a-b (a leading "-" is a negative number: refused below)
+                lo, hi = int(part[0] + part[1:].split("-", 1)[0]), int(part[1:].split("-", 1)[1])
+            else:
+                lo = hi = int(part)
+        except ValueError:
+            lo, hi = 0, -1
+        if hi < lo:
+            raise InputError("--trajectories", text, "run numbers like 0,5,17 or a range 10-19")
+        if hi - lo >= MAX_TRAJECTORIES:
+            raise InputError("--trajectories", text, f"at most {MAX_TRAJECTORIES} runs stored whole ({part} is {hi - lo + 1})")
+        runs.extend(range(lo, hi + 1))
+    bad = [r for r in runs if not 0 <= r < n_runs]
+    if bad:
+        raise InputError("--trajectories", text, f"run numbers from 0 to {n_runs - 1} (the sweep has {n_runs} runs; "
+                         f"{bad[0]} is not one)")
+    runs = sorted(set(runs))
+    if len(runs) > MAX_TRAJECTORIES:
+        raise InputError("--trajectories", text, f"at most {MAX_TRAJECTORIES} runs stored whole ({len(runs)} asked)")
+    return runs
+
+
+def trajectories_path(out) -> "Path":  # noqa: F821
+    """results.parquet -> results.trajectories.parquet (the same format as the results)."""
+    from pathlib import Path
+
+    out = Path(out)
+    return out.with_name(f"{out.stem}.trajectories{out.suffix}")
+
+
+def run_trajectories(pl: Plan, runs) -> "pd.DataFrame":  # noqa: F821
+    """Full trajectories of some runs of a sweep: one row per step, the run's number first.
+
+    Each run is the sweep's own (the same parameters, method and step) through ``simulate``;
+    its last row is that run's final state in the results.  A run whose parameters are out of
+    range (status 'invalid' in the results) or that diverges is left out.  Call after ``run_sweep`` when the sweep
+    draws samples without a seed (it picks the seed)."""
+    import dataclasses
+
+    import pandas as pd
+
+    from ..core.errors import MotionsimError
+    from ..core.simulate import simulate
+
+    spec = pl.spec
+    model = pl.model
+    conv = {k: engine._coercer(model.Params, k) for k in spec.names}
+    frames = []
+    for i in runs:
+        vals = {k: conv[k](v[0]) for k, v in spec.rows(int(i), int(i) + 1).items()}
+        try:
+            prm = dataclasses.replace(pl.base, **vals) if vals else pl.base
+            res = simulate(model, prm, method=spec.method, dt=spec.dt, rtol=spec.rtol, atol=spec.atol)
+        except MotionsimError:
+            continue
+        df = res.to_dataframe()
+        df.insert(0, "run", int(i))
+        frames.append(df)
+    if not frames:
+        return pd.DataFrame({"run": pd.Series(dtype="int64"), "t": pd.Series(dtype=float)})
+    out = pd.concat(frames, ignore_index=True)
+    out.attrs = {"units": frames[0].attrs.get("units", {}), "program": spec.program}
+    return out
+
+
+def write_trajectories(pl: Plan, runs, out) -> tuple["Path", int]:  # noqa: F821
+    """Write :func:`run_trajectories` next to the results (atomically); returns (path, rows)."""
+    from ..io import atomic_write, atomic_write_parquet
+
+    path = trajectories_path(out)
+    df = run_trajectories(pl, runs)
+    df.attrs = {}
+    if path.suffix == ".parquet":
+        atomic_write_parquet(path, df)
+    else:
+        atomic_write(path, df.to_csv(index=False))
+    return path, len(df)
+
+
 def read_results(path) -> "pd.DataFrame":  # noqa: F821
     import pandas as pd
 
     return pd.read_parquet(path) if str(path).endswith(".parquet") else pd.read_csv(path)
 
 
-__all__ = ["plan", "run_sweep", "read_results", "SweepInterrupted", "Plan"]
+__all__ = ["plan", "run_sweep", "read_results", "run_trajectories", "write_trajectories", "SweepInterrupted", "Plan"]
