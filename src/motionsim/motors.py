@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -61,13 +62,17 @@ class Motor:
     mass_table: np.ndarray | None = field(default=None, repr=False)
     inertia_table: np.ndarray | None = field(default=None, repr=False)
 
-    @property
+    @cached_property
     def cumulative_impulse(self) -> np.ndarray:
-        """Impulse delivered up to each row (trapezoid rule: exact for the piecewise-linear curve)."""
-        dt = np.diff(self.time)
-        return np.concatenate([[0.0], np.cumsum(0.5 * dt * (self.thrust[1:] + self.thrust[:-1]))])
+        """Impulse delivered up to each row (trapezoid rule: exact for the piecewise-linear curve).
 
-    @property
+        Computed once per motor (a sweep packs thousands of runs of the same motor); read-only."""
+        dt = np.diff(self.time)
+        ci = np.concatenate([[0.0], np.cumsum(0.5 * dt * (self.thrust[1:] + self.thrust[:-1]))])
+        ci.setflags(write=False)
+        return ci
+
+    @cached_property
     def total_impulse(self) -> float:
         return float(self.cumulative_impulse[-1])
 
