@@ -198,6 +198,33 @@ def test_runs_with_different_end_times_are_grouped(tmp_path):
     np.testing.assert_allclose(df["x_end"], 2 * df["t_end"], rtol=1e-12)
 
 
+def test_runs_with_their_own_tables_run_in_one_batch_and_match_single_runs(tmp_path, monkeypatch):
+    """A rocket's dry mass is in its table (mass at each motor row): every run of a dry-mass sweep
+    has its own table.  They run in one batch, each reading its own, and give the single runs'
+    answers (they used to run as one batch each, at half the sweep's speed)."""
+    from motionsim.core import batch
+    from motionsim.core.simulate import simulate
+
+    calls = []
+    real = batch.run_batch
+
+    def counting(*a, **k):
+        calls.append(len(a[1]))
+        return real(*a, **k)
+
+    monkeypatch.setattr(batch, "run_batch", counting)
+    pl = plan("rocket", params=["dry-mass-kg=0.028:0.038:0.002"], fixed=["wind=3"])
+    run_sweep(pl, tmp_path / "m.csv", progress=False)
+    df = read_results(tmp_path / "m.csv")
+    assert calls == [6] and len(df) == 6
+    state = [v.name for v in pl.model.state_vars]
+    for _, row in df.iterrows():
+        one = simulate(pl.model, pl.base.replace(dry_mass_kg=row["dry_mass_kg"]), method=pl.spec.method, dt=pl.spec.dt)
+        for v in state:
+            assert row[f"{v}_end"] == pytest.approx(one.final[v], rel=1e-12, abs=1e-12), v
+    assert df["apogee_m"].nunique() == 6  # (not monotonic: a model rocket has a best weight for height)
+
+
 # ---------------------------------------------------------------- chunks, interrupt, resume
 
 

@@ -11,8 +11,12 @@ from .methods import get_method
 from .simulate import check_step, method_arrays
 
 
-def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, atol=1e-12, dt_max=math.inf):
-    """Run rows of ``P`` (parameters) from rows of ``Y0`` (initial states) sharing ``tab``.
+def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, atol=1e-12, dt_max=math.inf,
+              tab_idx=None):
+    """Run rows of ``P`` (parameters) from rows of ``Y0`` (initial states).
+
+    tab: the table all runs share (2-D), or a stack of tables of one shape (3-D) with ``tab_idx``
+    giving each run's (default: run r reads ``tab[r]``).
 
     Returns a dict of arrays: status, t_end, y_end (runs x n), ev_t (runs x events,
     first occurrence, NaN if none), ev_y (runs x events x n), out_max, out_min,
@@ -24,6 +28,16 @@ def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, a
     P = np.ascontiguousarray(P, float)
     Y0 = np.ascontiguousarray(Y0, float)
     runs = P.shape[0]
+    tabs = np.ascontiguousarray(tab, float)
+    if tabs.ndim == 2:
+        tabs = tabs[None]
+        tab_idx = np.zeros(runs, np.int64)
+    elif tabs.ndim == 3:
+        tab_idx = np.arange(runs, dtype=np.int64) if tab_idx is None else np.ascontiguousarray(tab_idx, np.int64)
+        if tab_idx.shape != (runs,) or (runs and not (0 <= tab_idx.min() and tab_idx.max() < tabs.shape[0])):
+            raise ValueError(f"tab_idx: one index a run into the {tabs.shape[0]} tables")
+    else:
+        raise ValueError(f"tab: a table (2-D) or a stack of tables (3-D), not {tabs.ndim}-D")
     n = model.n_pos + model.n_vel
     n_ev = max(len(model.events), 1)
     n_out = max(len(model.outputs), 1)
@@ -42,7 +56,7 @@ def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, a
     chunk = max(1, min(64, runs // (4 * numba.get_num_threads())))
     old = numba.set_parallel_chunksize(chunk)
     try:
-        kern.batch(Y0, float(t0), float(t1), float(dt), P, np.asarray(tab, float), method.kind_code,
+        kern.batch(Y0, float(t0), float(t1), float(dt), P, tabs, tab_idx, method.kind_code,
                    method.start_code, A, b, c, berr, rtol if method.adaptive else 0.0, atol, float(dt_max),
                    ev_dir, ev_term, status, t_end, y_end, ev_t, ev_y, ostats, steps)
     finally:

@@ -486,9 +486,12 @@ def deriv_at(t, y, p, tab, dy):
 
 
 @njit(cache=True, parallel=True)
-def batch(Y0, t0, t1, h, P, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
+def batch(Y0, t0, t1, h, P, tabs, tab_idx, kind, start, A, b, c, berr, rtol, atol, hmax,
           ev_dir, ev_term, status, t_end, y_end, ev_first_t, ev_first_y, ostats, n_steps):
     """Run many parameter sets (rows of P, initial states rows of Y0), in parallel.
+
+    Run r reads the table tabs[tab_idx[r]] (the distinct tables of the batch, stacked: one for
+    runs that share theirs, one a run when a parameter changes the table, e.g. a rocket's dry mass).
 
     Summaries only: final state, first occurrence of each event (time and
     state, NaN if none), output statistics.
@@ -501,7 +504,7 @@ def batch(Y0, t0, t1, h, P, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
         ev_t = np.empty(cap)
         ev_y = np.empty((cap, N))
         ev_k = np.empty(cap, np.int64)
-        st, _, n_ev, te, ns = drive(Y0[r], t0, t1, h, P[r], tab, kind, start, A, b, c, berr,
+        st, _, n_ev, te, ns = drive(Y0[r], t0, t1, h, P[r], tabs[tab_idx[r]], kind, start, A, b, c, berr,
                                     rtol, atol, hmax, ev_dir, ev_term, False, ts, ys,
                                     ev_t, ev_y, ev_k, ostats[r], True)
         status[r] = st

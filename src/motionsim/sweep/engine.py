@@ -3,8 +3,9 @@
 Nothing here is special to a model: a program ``P`` is the module
 ``motionsim.models.P`` with its ``MODEL`` (``Params``, ``pack``, ``state_vars``,
 ``events``, ``outputs``).  For each run the Params are ``base.replace(**values)``,
-packed, and the ``p`` and ``y0`` rows are stacked; runs whose table, start or end
-time differ are run as separate groups (``run_batch`` takes one of each).
+packed, and the ``p`` and ``y0`` rows are stacked; runs whose table shape, start or end
+time differ are run as separate groups (one ``run_batch`` each; the group's distinct tables
+are stacked and each run reads its own).
 
 The batch output becomes columns, in this order: the varied parameters,
 ``status``, ``t_end``, ``steps``, the final state (``<var>_end``), the first time
@@ -134,7 +135,8 @@ def compute_chunk(task: dict) -> dict:
     params_rows = [None] * n
     packs = [None] * n
     first_error = ""
-    groups: dict[tuple, list[int]] = {}
+    groups: dict[tuple, list[int]] = {}  # runs with tables of one shape, one start and end: one batch
+    tab_keys = [None] * n
     conv = [_coercer(model.Params, k) for k in names]
     cols_py = [rows[k].tolist() for k in names]
     known_tabs: list[tuple[np.ndarray, str]] = []
@@ -149,7 +151,8 @@ def compute_chunk(task: dict) -> dict:
             continue
         params_rows[i] = prm
         packs[i] = pk
-        key = (_tab_key(pk.tab, known_tabs), float(pk.t0), float(pk.t1), np.asarray(pk.p).size)
+        tab_keys[i] = _tab_key(pk.tab, known_tabs)
+        key = (np.shape(pk.tab), float(pk.t0), float(pk.t1), np.asarray(pk.p).size)
         groups.setdefault(key, []).append(i)
 
     ev_names = [e.name for e in model.events]
@@ -177,8 +180,19 @@ def compute_chunk(task: dict) -> dict:
         pk0 = packs[idx[0]]
         P = np.stack([np.asarray(packs[i].p, float) for i in idx])
         Y0 = np.stack([np.asarray(packs[i].y0, float) for i in idx])
-        out = run_batch(model, P, Y0, pk0.tab, pk0.t1, method=method, dt=dt, t0=pk0.t0,
-                        rtol=float(task.get("rtol", 1e-9)), atol=float(task.get("atol", 1e-12)))
+        # the group's distinct tables, stacked (a parameter such as a rocket's dry mass gives every
+        # run its own; most sweeps share one), and each run's index into them
+        which: dict[str, int] = {}
+        tables = []
+        tab_idx = np.empty(len(idx), np.int64)
+        for j, i in enumerate(idx):
+            k = which.get(tab_keys[i])
+            if k is None:
+                k = which[tab_keys[i]] = len(tables)
+                tables.append(np.asarray(packs[i].tab, float))
+            tab_idx[j] = k
+        out = run_batch(model, P, Y0, np.stack(tables), pk0.t1, method=method, dt=dt, t0=pk0.t0,
+                        rtol=float(task.get("rtol", 1e-9)), atol=float(task.get("atol", 1e-12)), tab_idx=tab_idx)
         status[idx_a] = out["status"]
         t_end[idx_a] = out["t_end"]
         steps[idx_a] = out["steps"]
