@@ -516,7 +516,7 @@ def batch(Y0, t0, t1, h, P, tabs, tab_idx, kind, start, A, b, c, berr, rtol, ato
             ev_first_t[r, k] = np.nan
             for j in range(N):
                 ev_first_y[r, k, j] = np.nan
-        for e in range(n_ev - 1, -1, -1):
+        for e in range(min(n_ev, cap) - 1, -1, -1):  # (first_only: at most N_EV entries, cap >= N_EV)
             k = ev_k[e]
             ev_first_t[r, k] = ev_t[e]
             for j in range(N):
