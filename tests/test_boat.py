@@ -425,3 +425,33 @@ def test_a_full_event_log_grows_and_no_event_is_lost():
     assert len(full.events) > 30
     assert [(e.name, e.t) for e in small.events] == [(e.name, e.t) for e in full.events]
     assert not small.meta["warnings"]
+
+
+def test_bottles_taken_four_at_a_time_give_the_bottle_by_bottle_sums():
+    """forces() takes the water surface of four bottles in one call (surface4, one vector sine a wave
+    component); for any bottle count, including a last block of 1-3, the sums equal those of the
+    bottle-by-bottle formula run by Python with the scalar math.sin (to a few ulp of the sines)."""
+    from motionsim.core.arithmetic import python_function
+
+    immersion = python_function(boat.immersion)  # bottle by bottle, math.sin, plain Python
+    rng = np.random.default_rng(3)
+    comps = boat.irregular_components(0.5, 3.0, "pm", n=16, seed=1)
+    for nb in (1, 2, 3, 4, 5, 7, 8, 9):
+        p = np.zeros(boat.N_P)
+        p[boat.NB], p[boat.NW], p[boat.TWO_PI] = nb, len(comps), 2 * math.pi
+        p[boat.COS_HEAD], p[boat.SIN_HEAD] = math.cos(0.3), math.sin(0.3)
+        bottles = np.column_stack([rng.uniform(-1.5, 1.5, nb), rng.uniform(-2, 2, nb), rng.uniform(0.05, 0.3, nb),
+                                   rng.uniform(500, 900, nb), np.zeros(nb)])
+        tab = np.vstack([bottles, np.column_stack([comps, np.zeros(len(comps))])[:, :boat.N_TAB_COLS]])
+        for t in (0.0, 1.7, 13.2):
+            y = np.array([0.02, 0.05, -0.03, 0.0, 0.0, 0.0])
+            d = [immersion(t, y[0], y[1], y[2], tab[i, boat.X], tab[i, boat.YL], tab[i, boat.DRAFT], p, tab)
+                 for i in range(nb)]
+            fi = [tab[i, boat.KB] * max(di, 0.0) for i, di in enumerate(d)]
+            f, gr, gp, dmin, dmax, nout = boat.forces(t, y, p, tab)
+            scale = sum(abs(x) for x in fi) + 1.0
+            assert abs(f - sum(fi)) < 1e-13 * scale
+            assert abs(gr - sum(tab[i, boat.X] * fi[i] for i in range(nb))) < 1e-13 * scale
+            assert abs(gp - sum(tab[i, boat.YL] * fi[i] for i in range(nb))) < 1e-13 * scale
+            assert dmin == pytest.approx(min(d), abs=1e-14) and dmax == pytest.approx(max(d), abs=1e-14)
+            assert nout == sum(di <= 0.0 for di in d)

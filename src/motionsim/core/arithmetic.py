@@ -29,11 +29,26 @@ import numpy as np
 from .errors import InputError
 
 _TEMPLATE = Path(__file__).with_name("kernel_template.py")
+#: the template's ``@intrinsic`` functions (reference-count-free array views) as plain Python
+_INTRINSICS = {
+    "_borrow": lambda arr: arr,
+    "_block": lambda buf, at, rows, cols: buf[at:at + rows * cols].reshape(rows, cols),
+}
+
+
+def _intrinsic_standin(fn):
+    try:
+        return _INTRINSICS[fn.__name__]
+    except KeyError:
+        raise RuntimeError(f"core/arithmetic.py has no plain-Python stand-in for the template's intrinsic "
+                           f"{fn.__name__}: add one to _INTRINSICS") from None
+
+
 #: what the template imports from numba, as plain Python: the jit decorators do nothing, an
-#: ``@intrinsic`` (the driver's reference-count-free array views) is the identity on its argument,
-#: and names used only inside an intrinsic's code generation are never reached
+#: ``@intrinsic`` is its entry in _INTRINSICS, and names used only inside an intrinsic's code
+#: generation are never reached
 _NUMBA_STANDINS = {"njit": lambda *a, **k: _identity_decorator(*a, **k), "prange": range,
-                   "intrinsic": lambda fn: (lambda x: x), "types": None, "cgutils": None}
+                   "intrinsic": _intrinsic_standin, "types": None, "cgutils": None}
 
 
 def _rounder(bits: int):
@@ -109,6 +124,7 @@ class _MathShim(types.SimpleNamespace):
                 setattr(self, name, num(rnd(obj)))
             elif callable(obj):
                 setattr(self, name, self._wrap(obj, num, rnd))
+        self.rounded = lambda x: num(rnd(float(x)))  # a result computed elsewhere (core.vmath's)
 
     @staticmethod
     def _wrap(fn, num, rnd):
@@ -270,9 +286,17 @@ class _Rebuilder:
                     new[k] = self.m
                 elif v is np:
                     new[k] = self.np
+                elif getattr(v, "vmath", False):  # core.vmath's sin4 ...: libmvec's numbers, rounded
+                    new[k] = self._rounding(v)
                 elif hasattr(v, "py_func"):
                     new[k] = self.function(v)
         return new
+
+    def _rounding(self, fn):
+        rounded = getattr(self.m, "rounded", None)
+        if rounded is None:  # the real math: nothing to round
+            return fn
+        return lambda *args: tuple(rounded(x) for x in fn(*args))
 
     def function(self, fn):
         py = getattr(fn, "py_func", fn)

@@ -109,8 +109,13 @@ def kernels_for(model_module: str, n_pos: int, n_vel: int, n_ev: int, n_out: int
     for m in _callee_modules(model_module):
         if m != model_module and m in sys.modules:
             model_src += inspect.getsource(sys.modules[m])
-    # this file too: how the model's functions are compiled into the driver (inline_clone) is decided here
-    digest = hashlib.sha1((src + model_src + Path(__file__).read_text()).encode()).hexdigest()[:12]
+    # this file too: how the model's functions are compiled into the driver (inline_clone) is decided
+    # here; and vmath (its sin4 is an overload, not a numba function the walk above follows), with
+    # whether this machine's compiled code calls libmvec
+    from . import vmath
+
+    digest = hashlib.sha1((src + model_src + Path(__file__).read_text() + Path(vmath.__file__).read_text()
+                           + str(vmath.HAVE_LIBMVEC)).encode()).hexdigest()[:12]
     folder = cache_dir()
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / f"{name}_{digest}.py"

@@ -67,6 +67,7 @@ from numba import njit
 from ..core.errors import InputError
 from ..core.model import EventSpec, Model, Packed, Var
 from ..core.params import Params, param
+from ..core.vmath import sin4
 
 # ---- parameter array indices -------------------------------------------------
 NB, NW, MASS, INERTIA_R, INERTIA_P, GRAV, TWO_PI = 0, 1, 2, 3, 4, 5, 6
@@ -85,20 +86,57 @@ TWO_PI_LISTING = 6.28318
 
 
 @njit(cache=True)
+def wave_phase(t, x, yl, p, tab, c):
+    """Phase (rad) of wave component c at (x, yl) and time t."""
+    s = (x * p[COS_HEAD] + yl * p[SIN_HEAD]) / tab[c, LEN]
+    return p[TWO_PI] * (t / tab[c, PER] + s) + tab[c, PHASE]
+
+
+@njit(cache=True)
 def surface(t, x, yl, p, tab):
     """Water surface height (m) at (x, yl) and time t: the sum of the wave components."""
     nb = int(p[NB])
     w = 0.0
     for c in range(nb, nb + int(p[NW])):
-        s = (x * p[COS_HEAD] + yl * p[SIN_HEAD]) / tab[c, LEN]
-        w += tab[c, AMP] * math.sin(p[TWO_PI] * (t / tab[c, PER] + s) + tab[c, PHASE])
+        w += tab[c, AMP] * math.sin(wave_phase(t, x, yl, p, tab, c))
     return w
+
+
+@njit(cache=True)
+def surface4(t, i, p, tab):
+    """:func:`surface` at bottles i, i+1, i+2, i+3 at once (each component's four sines in one
+    vector call, ``core.vmath.sin4``); a lane past the last bottle repeats the last bottle."""
+    nb = int(p[NB])
+    i1 = min(i + 1, nb - 1)
+    i2 = min(i + 2, nb - 1)
+    i3 = min(i + 3, nb - 1)
+    w0 = 0.0
+    w1 = 0.0
+    w2 = 0.0
+    w3 = 0.0
+    for c in range(nb, nb + int(p[NW])):
+        s0, s1, s2, s3 = sin4(wave_phase(t, tab[i, X], tab[i, YL], p, tab, c),
+                              wave_phase(t, tab[i1, X], tab[i1, YL], p, tab, c),
+                              wave_phase(t, tab[i2, X], tab[i2, YL], p, tab, c),
+                              wave_phase(t, tab[i3, X], tab[i3, YL], p, tab, c))
+        a = tab[c, AMP]
+        w0 += a * s0
+        w1 += a * s1
+        w2 += a * s2
+        w3 += a * s3
+    return w0, w1, w2, w3
+
+
+@njit(cache=True)
+def immersion_in(z, r, pa, x, yl, draft, w):
+    """Length of a bottle below a water surface at height w (negative: above it)."""
+    return (((draft - z) - math.sin(r) * x) - math.sin(pa) * yl) + w
 
 
 @njit(cache=True)
 def immersion(t, z, r, pa, x, yl, draft, p, tab):
     """Length of a bottle below the water surface (negative: above it)."""
-    return (((draft - z) - math.sin(r) * x) - math.sin(pa) * yl) + surface(t, x, yl, p, tab)
+    return immersion_in(z, r, pa, x, yl, draft, surface(t, x, yl, p, tab))
 
 
 @njit(cache=True)
@@ -109,7 +147,11 @@ def bottle_height(z, r, x):
 
 @njit(cache=True)
 def forces(t, y, p, tab):
-    """(F, roll moment, pitch moment, lowest immersion, largest immersion, bottles out)."""
+    """(F, roll moment, pitch moment, lowest immersion, largest immersion, bottles out).
+
+    The bottles are taken four at a time (their water surface in one call, :func:`surface4`) and
+    summed one by one, in order.
+    """
     z = y[0]
     r = y[1]
     pa = y[2]
@@ -119,20 +161,24 @@ def forces(t, y, p, tab):
     dmin = 1e300
     dmax = -1e300
     nout = 0.0
-    for i in range(int(p[NB])):
-        d = immersion(t, z, r, pa, tab[i, X], tab[i, YL], tab[i, DRAFT], p, tab)
-        if d < dmin:
-            dmin = d
-        if d > dmax:
-            dmax = d
-        if d > 0.0:
-            fi = tab[i, KB] * d
-        else:
-            fi = 0.0
-            nout += 1.0
-        f = f + fi
-        gr = gr + tab[i, X] * fi
-        gp = gp + tab[i, YL] * fi
+    nb = int(p[NB])
+    for i0 in range(0, nb, 4):
+        w = surface4(t, i0, p, tab)
+        for k in range(min(4, nb - i0)):
+            i = i0 + k
+            d = immersion_in(z, r, pa, tab[i, X], tab[i, YL], tab[i, DRAFT], w[k])
+            if d < dmin:
+                dmin = d
+            if d > dmax:
+                dmax = d
+            if d > 0.0:
+                fi = tab[i, KB] * d
+            else:
+                fi = 0.0
+                nout += 1.0
+            f = f + fi
+            gr = gr + tab[i, X] * fi
+            gp = gp + tab[i, YL] * fi
     return f, gr, gp, dmin, dmax, nout
 
 

@@ -1,0 +1,108 @@
+"""Four sines at once: :func:`sin4`, for physics that takes many sines per evaluation (the boat's
+water surface at each bottle).
+
+A compiled loop calls ``math.sin`` one number at a time (glibc's scalar ``sin``: about 23 ns for
+arguments of a few radians on this project's machine), and numba from pip cannot vectorise it: it
+has no vector maths library.  glibc ships one, ``libmvec``: ``_ZGVdN4v_sin`` takes four doubles
+in one AVX2 register (about 4 ns a number when all four lanes are used; glibc documents at most
+4 ulp of error, against < 1 ulp for the scalar ``sin``).  ``sin4(a, b, c, d)`` calls it when this
+machine has it (glibc's libmvec and an AVX2 CPU), and ``math.sin`` four times otherwise.
+
+Called from Python, and in the interpreters of ``core.arithmetic`` (the classic runs' rounded
+arithmetic rounds each of the four results), these functions give the numbers compiled code gets:
+libmvec's, through a compiled call, when compiled code uses it.  So a run interpreted with 53-bit
+arithmetic still equals the compiled run bit for bit.
+"""
+
+from __future__ import annotations
+
+import ctypes.util
+import math
+
+from numba import njit, types
+from numba.extending import intrinsic, overload
+
+#: glibc's AVX2 variants (x86-64 vector ABI names: 'd' = AVX2, 4 lanes, one vector argument).
+#: (A cosine would be "_ZGVdN4v_cos".  The rocket's sin(th), cos(th) and sin(th - gama) in two such
+#: calls measured no faster than glibc's scalar sincos and sin: four used lanes are what pays.)
+_SYMBOLS = {"sin": "_ZGVdN4v_sin"}
+
+
+def _load_libmvec() -> bool:
+    """True if glibc's libmvec is loaded for compiled code and the CPU can run its AVX2 variants.
+
+    It depends on the machine only (no switch): numba's on-disk cache is per machine, and a cached
+    function calling libmvec must find it loaded.
+    """
+    name = ctypes.util.find_library("mvec")
+    if not name:
+        return False
+    try:
+        import llvmlite.binding as ll
+
+        if "+avx2" not in ll.get_host_cpu_features().flatten().split(","):
+            return False
+        ll.load_library_permanently(name)
+        return all(ll.address_of_symbol(s) for s in _SYMBOLS.values())
+    except (OSError, RuntimeError):
+        return False
+
+
+#: whether compiled code calls libmvec (decided once, at import)
+HAVE_LIBMVEC = _load_libmvec()
+
+
+def _vector_call(symbol):
+    """An intrinsic calling the libmvec function ``symbol`` on four doubles (LLVM <4 x double>)."""
+
+    @intrinsic
+    def call(typingctx, a, b, c, d):
+        if not all(isinstance(x, types.Float) for x in (a, b, c, d)):
+            return None
+        sig = types.UniTuple(types.float64, 4)(types.float64, types.float64, types.float64, types.float64)
+
+        def codegen(context, builder, signature, args):
+            from llvmlite import ir
+
+            vec = ir.VectorType(ir.DoubleType(), 4)
+            fn = builder.module.globals.get(symbol)
+            if fn is None:
+                fn = ir.Function(builder.module, ir.FunctionType(vec, [vec]), symbol)
+                fn.attributes.add("nounwind")
+                fn.attributes.add("readnone")
+            v = ir.Constant(vec, ir.Undefined)
+            for i, x in enumerate(args):
+                v = builder.insert_element(v, x, ir.Constant(ir.IntType(32), i))
+            r = builder.call(fn, [v])
+            lanes = [builder.extract_element(r, ir.Constant(ir.IntType(32), i)) for i in range(4)]
+            return context.make_tuple(builder, signature.return_type, lanes)
+
+        return sig, codegen
+
+    return call
+
+
+def _define(name, scalar):
+    """The Python function ``name``4, its compiled overload, and a compiled copy for Python to call."""
+    vector = _vector_call(_SYMBOLS[name]) if HAVE_LIBMVEC else None
+
+    def py(a, b, c, d):
+        if native is not None:
+            return native(float(a), float(b), float(c), float(d))
+        return scalar(a), scalar(b), scalar(c), scalar(d)
+
+    py.__name__ = py.__qualname__ = f"{name}4"
+    py.__doc__ = f"({name} a, {name} b, {name} c, {name} d): one libmvec call in compiled code, when it has it."
+    py.vmath = True  # core.arithmetic rounds each result of such a function to its arithmetic
+
+    @overload(py, inline="always")
+    def _compiled(a, b, c, d):
+        if vector is not None:
+            return lambda a, b, c, d: vector(float(a), float(b), float(c), float(d))
+        return lambda a, b, c, d: (scalar(a), scalar(b), scalar(c), scalar(d))
+
+    native = njit(lambda a, b, c, d: py(a, b, c, d)) if vector is not None else None
+    return py
+
+
+sin4 = _define("sin", math.sin)
