@@ -52,6 +52,7 @@ def test_math_functions_and_constants_are_rounded():
 @pytest.mark.parametrize("model_name, method, dt", [
     ("reference", "rk4", 0.05), ("reference", "dopri5", 0.05), ("reference", "seed-abm4", 0.05),
     ("rocket", "seed-pc2", 0.05), ("suspension", "seed-abm4", 0.05),
+    ("boat", "seed-pc2", 0.05),  # its water surface through core.vmath (libmvec's sines, where compiled code has them)
 ])
 def test_53_bits_interpreted_equals_the_compiled_run_bit_for_bit(model_name, method, dt):
     import importlib

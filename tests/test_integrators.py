@@ -260,3 +260,47 @@ def test_a_run_without_outputs_has_the_same_states_and_events():
     assert [(e.name, e.t) for e in bare.events] == [(e.name, e.t) for e in full.events]
     assert len(full.events) > 2
     assert full.summary and bare.summary.get("method") == "seed-pc2"
+
+
+def test_an_adaptive_method_chooses_its_first_step_when_dt_is_none():
+    """dt=None: the first step comes from the derivatives (Hairer, Norsett and Wanner's rule), so a
+    smooth problem takes few steps whatever its time scale; the answer is as accurate."""
+    from motionsim.core.errors import InputError
+
+    prm, exact = oscillator()
+    chosen = simulate(MODEL, prm, method="dopri5", dt=None, rtol=1e-9, atol=1e-12)
+    tiny = simulate(MODEL, prm, method="dopri5", dt=1e-7, rtol=1e-9, atol=1e-12)
+    assert abs(chosen.final["x"] - exact(T)) < 1e-8 and chosen.meta["dt"] is None
+    # the rule gives 0.001 here: 100 x the step over which an Euler step changes the tolerance-scaled
+    # state by 1 % (the speed starts at 0, so atol scales it), below (0.01 / |f'|)^(1/5)
+    assert chosen.t[1] - chosen.t[0] == pytest.approx(1e-3, rel=0.01)
+    assert chosen.meta["steps"] < tiny.meta["steps"]
+    # constant acceleration: a quadratic, exact for dopri5 at any step
+    prm, exact = free_fall_thrust()
+    r = simulate(MODEL, prm.replace(t_end=50.0), method="dopri5", dt=None, rtol=1e-6, atol=1e-9)
+    assert abs(r.final["x"] - exact(50.0)) < 1e-9 * exact(50.0)
+    assert r.meta["steps"] <= 8
+    with pytest.raises(InputError) as e:
+        simulate(MODEL, prm, method="rk4", dt=None)
+    assert e.value.field == "dt"
+
+
+def test_a_runner_repeats_runs_and_equals_simulate():
+    """core.simulate.Runner: the driver's buffers and arguments prepared once; each call is a run."""
+    from motionsim.core.simulate import ST_EVENT, Runner
+
+    prm, _ = free_fall_thrust()
+    prm = prm.replace(f=-3.0, t_end=30.0, ground=0.0)  # falls to the ground: a terminal event
+    ref = simulate(MODEL, prm, method="rk4", dt=0.01, outputs=False)
+    run = Runner(MODEL, "rk4", outputs=False, cap=4000)
+    pk = MODEL.pack(prm)
+    for _ in range(2):
+        status, n, n_ev, t_end, steps = run(pk, 30.0, 0.01)
+        assert status == ST_EVENT and t_end == ref.t[-1] and steps == ref.meta["steps"]
+        assert np.array_equal(run.ts[:n], ref.t) and np.array_equal(run.ys[:n, 0], ref["x"])
+        assert [(MODEL.events[run.ev_k[e]].name, run.ev_t[e]) for e in range(n_ev)] == \
+            [(e.name, e.t) for e in ref.events]
+    status, n, *_ = run(MODEL.pack(prm.replace(x0=50.0)), 30.0, 0.01)  # the next run overwrites the views
+    assert run.ys[0, 0] == 50.0 and n < len(ref.t)
+    small = Runner(MODEL, "rk4", outputs=False, cap=10)
+    assert small(pk, 30.0, 0.01)[0] == 3  # ST_FULL: simulate grows the storage and runs again

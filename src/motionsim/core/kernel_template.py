@@ -31,6 +31,12 @@ ST_NONFINITE = 2
 ST_FULL = 3
 ST_UNDERFLOW = 4
 
+#: RK4's tableau (ABM4's first steps): constants of the compiled code (numba freezes global arrays)
+_RK4_A = np.array([[0.0, 0.0, 0.0, 0.0], [0.5, 0.0, 0.0, 0.0], [0.0, 0.5, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]])
+_RK4_B = np.array([1 / 6, 1 / 3, 1 / 3, 1 / 6])
+_RK4_C = np.array([0.0, 0.5, 0.5, 1.0])
+_RK4_E = np.zeros(4)
+
 
 @intrinsic
 def _borrow(typingctx, arr):
@@ -57,6 +63,29 @@ def _borrow(typingctx, arr):
         return dst._getvalue()
 
     return arr(arr), codegen
+
+
+@intrinsic
+def _block(typingctx, buf, at, rows, cols):
+    """buf[at:at + rows * cols] as a borrowed (rows, cols) C-contiguous array (a reshaped slice of
+    buf, without numba's reshape helper call and without reference counting: buf's memory must
+    outlive it)."""
+    if not (isinstance(buf, types.Array) and buf.ndim == 1 and buf.layout == "C"):
+        return None
+    ret = types.Array(buf.dtype, 2, "C")
+
+    def codegen(context, builder, sig, args):
+        src = context.make_array(sig.args[0])(context, builder, args[0])
+        at, rows, cols = (context.cast(builder, v, t, types.intp) for v, t in zip(args[1:], sig.args[1:]))
+        dst = context.make_array(ret)(context, builder)
+        item = context.get_constant(types.intp, context.get_abi_sizeof(context.get_data_type(buf.dtype)))
+        data = builder.gep(src.data, [at])
+        context.populate_array(dst, data=data, shape=cgutils.pack_array(builder, [rows, cols]),
+                               strides=cgutils.pack_array(builder, [builder.mul(cols, item), item]),
+                               itemsize=item, meminfo=None)
+        return dst._getvalue()
+
+    return ret(buf, at, rows, cols), codegen
 
 
 @njit(cache=True, forceinline=True)
@@ -165,12 +194,43 @@ def _hermite(t0, y0, f0, t1, y1, f1, t, out):
     """Cubic Hermite interpolation of the state inside a step (exact for cubics)."""
     h = t1 - t0
     s = (t - t0) / h
-    h00 = 2 * s**3 - 3 * s**2 + 1
-    h10 = s**3 - 2 * s**2 + s
-    h01 = -2 * s**3 + 3 * s**2
-    h11 = s**3 - s**2
+    s2 = s * s  # (not s**2, s**3: Python's float power rounds once, the compiled one per product)
+    s3 = s2 * s
+    h00 = 2 * s3 - 3 * s2 + 1
+    h10 = s3 - 2 * s2 + s
+    h01 = -2 * s3 + 3 * s2
+    h11 = s3 - s2
     for j in range(N):
         out[j] = h00 * y0[j] + h10 * h * f0[j] + h01 * y1[j] + h11 * h * f1[j]
+
+
+@njit(cache=True, forceinline=True)
+def _first_step(t, y, f0, t1, p, tab, rtol, atol, hmax, y1, f1):
+    """A first step for the adaptive step control (Hairer, Norsett and Wanner, Solving Ordinary
+    Differential Equations I, section II.4): the step over which an Euler step from y would change
+    y by 1 % of its tolerance-scaled size, then limited by how fast f changes over it (one
+    evaluation).  The exponent is the step control's (1/5: an error estimate of order 4)."""
+    d0 = 0.0
+    d1 = 0.0
+    for j in range(N):
+        sc = atol + rtol * abs(y[j])
+        d0 += (y[j] / sc) ** 2
+        d1 += (f0[j] / sc) ** 2
+    d0 = np.sqrt(d0 / N)
+    d1 = np.sqrt(d1 / N)
+    h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
+    h0 = min(h0, t1 - t, hmax)
+    for j in range(N):
+        y1[j] = y[j] + h0 * f0[j]
+    deriv_at(t + h0, y1, p, tab, f1)
+    d2 = 0.0
+    for j in range(N):
+        sc = atol + rtol * abs(y[j])
+        d2 += ((f1[j] - f0[j]) / sc) ** 2
+    d2 = np.sqrt(d2 / N) / h0
+    dm = max(d1, d2)
+    h1 = max(1e-6, h0 * 1e-3) if dm <= 1e-15 else (0.01 / dm) ** 0.2
+    return min(100.0 * h0, h1, t1 - t, hmax)
 
 
 @njit(cache=True)
@@ -237,6 +297,7 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
           ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only):
     """Integrate from t0 to t1 (or a terminal event).
 
+    h: the fixed step, or an adaptive method's first step (h <= 0: chosen by _first_step).
     store: keep every accepted step in ts/ys (capacity ts.size); when ys has N + N_OUT columns
     the outputs at each stored state follow the state (no second compiled function to load).
     ev_t/ev_y/ev_k: event log (capacity ev_t.size): time, state, event index.  When it fills up,
@@ -252,23 +313,57 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     works on borrowed (reference-count free) views of everything.
     """
     ne = max(N_EV, 1)  # noqa: F821
-    rk4_a = np.zeros((4, 4))
-    rk4_a[1, 0] = 0.5
-    rk4_a[2, 1] = 0.5
-    rk4_a[3, 2] = 1.0
-    rk4_b = np.array([1 / 6, 1 / 3, 1 / 3, 1 / 6])
-    rk4_c = np.array([0.0, 0.5, 0.5, 1.0])
-    rk4_e = np.zeros(4)
+    # separate blocks: LLVM then knows that they do not overlap (one block cut into views made the
+    # suspension's batch 7 % slower: 152 -> 163 ns a step)
+    W = np.empty((9, N))
+    K = np.empty((max(b.size, 4), N))
+    hist = np.empty((4, N))
+    G = np.empty((3, ne))
+    o = np.empty(max(N_OUT, 1))  # noqa: F821
     return _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
-                  ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only,
-                  np.empty((9, N)), np.empty((max(b.size, 4), N)), np.empty((4, N)), np.empty((3, ne)),
-                  np.empty(max(N_OUT, 1)), rk4_a, rk4_b, rk4_c, rk4_e)  # noqa: F821
+                  ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only, W, K, hist, G, o)
+
+
+@njit(cache=True)
+def run(y0, p, tab, meth, ev, ws, wsi, t0, t1, h, rtol, atol, hmax, kind, start, cap, width, cap_e):
+    """:func:`drive` storing every step, with its arguments packed (numba's dispatch costs about
+    0.1 us an array argument: for a short run that was most of the time).
+
+    meth: the method's tableau stacked, rows A (s of them), b, c, berr (``Method.packed_tableau``).
+    ev: (2, N_EV) int64: each event's direction, and 1 if terminal.
+    ws: floats, in order: ts (cap), ys (cap x width: the state, then the outputs when width is
+    N + N_OUT), the event log's ev_t (cap_e) and ev_y (cap_e x N), ostats (3 x max(N_OUT, 1)).
+    wsi: int64, the event log's ev_k (cap_e).
+    Returns what drive returns.
+    """
+    # borrowed: the caller owns these (views of them are then free of reference counting)
+    meth = _borrow(meth)
+    ev = _borrow(ev)
+    ws = _borrow(ws)
+    wsi = _borrow(wsi)
+    s = meth.shape[1]
+    A = meth[:s]
+    b = meth[s]
+    c = meth[s + 1]
+    berr = meth[s + 2]
+    ts = ws[:cap]
+    at = cap
+    ys = _block(ws, at, cap, width)
+    at += cap * width
+    ev_t = ws[at:at + cap_e]
+    at += cap_e
+    ev_y = _block(ws, at, cap_e, N)
+    at += cap_e * N
+    no = max(N_OUT, 1)  # noqa: F821
+    ostats = _block(ws, at, 3, no)
+    return drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax, ev[0], ev[1], True,
+                 ts, ys, ev_t, ev_y, wsi[:cap_e], ostats, False)
 
 
 @njit(cache=True)
 def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
            ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only,
-           W, K, hist, G, o, rk4_a, rk4_b, rk4_c, rk4_e):
+           W, K, hist, G, o):
     # borrowed views: no reference counting in the step loop (the caller owns the memory)
     p = _borrow(p)
     tab = _borrow(tab)
@@ -287,10 +382,6 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     hist = _borrow(hist)
     G = _borrow(G)
     o = _borrow(o)
-    rk4_a = _borrow(rk4_a)
-    rk4_b = _borrow(rk4_b)
-    rk4_c = _borrow(rk4_c)
-    rk4_e = _borrow(rk4_e)
     y = W[0]
     f0 = W[1]
     f1 = W[2]
@@ -338,6 +429,11 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     hh = h
     span = t1 - t0
     en = 1.0
+    if adaptive and not h > 0.0:  # no first step given: choose one
+        hh = _first_step(t, y, f0, t1, p, tab, rtol, atol, hmax, y1, f1)
+    elif not adaptive and not h > 0.0:
+        status = ST_UNDERFLOW  # a fixed step must be > 0 (simulate checks it; so does this)
+        t1 = t
     while True:
         remaining = t1 - t
         if remaining <= 1e-12 * max(1.0, abs(t1)):
@@ -350,7 +446,7 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
         # ---- one step ---------------------------------------------------
         erk = kind == 0 or (kind == 3 and start == 1 and n_steps < 3)  # ABM4's RK4 start
         if erk and kind != 0:
-            _step(t, y, f0, hist, hh, p, tab, 0, rk4_a, rk4_b, rk4_c, rk4_e, K, yp, fp, y1, f1, err, False)
+            _step(t, y, f0, hist, hh, p, tab, 0, _RK4_A, _RK4_B, _RK4_C, _RK4_E, K, yp, fp, y1, f1, err, False)
         else:
             _step(t, y, f0, hist, hh, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, fsal)
         if adaptive:

@@ -28,6 +28,7 @@ Adding a method
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -57,6 +58,13 @@ class Method:
     @property
     def start_code(self) -> int:
         return 0
+
+    @cached_property
+    def packed_tableau(self) -> np.ndarray:
+        """The tableau as the driver's ``run`` takes it: rows A (s of them), then b, c and the
+        error weights (computed once; do not modify)."""
+        a, b, c, berr = self.tableau_arrays()
+        return np.ascontiguousarray(np.vstack([a, b, c, berr]), float)
 
 
 @dataclass(frozen=True)

@@ -18,6 +18,7 @@ The same functions serve a single run, the real-time stepper and the batch.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -80,6 +81,13 @@ class Model:
 
     def pack(self, params) -> Packed:  # pragma: no cover - each model defines it
         raise NotImplementedError
+
+    @cached_property
+    def event_spec(self) -> np.ndarray:
+        """(2, events) int64 for the compiled driver: each event's direction, and 1 if terminal
+        (one column of zeros for a model without events; computed once)."""
+        return np.array([[e.direction for e in self.events] or [0],
+                         [int(e.terminal) for e in self.events] or [0]], np.int64)
 
     def kernels(self):
         from .kernels import kernels_for

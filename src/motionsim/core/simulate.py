@@ -46,12 +46,65 @@ def check_step(dt, t0, t1):
                          f"(at most {MAX_STEPS:,} steps in a {t1 - t0:g} s run)")
 
 
+class Runner:
+    """Runs of one model with one method, prepared once for many calls: its buffers and the
+    compiled driver's arguments are built here, so that a call costs little more than the compiled
+    run itself (what :func:`simulate` runs, without checking its input, growing its buffers or
+    building a :class:`Result`; for loops of many short runs).
+
+    outputs: store the model's outputs after the state (False: OUTPUTS is not evaluated).
+    cap: rows of trajectory storage (a run that needs more returns status ST_FULL);
+    max_events: the event log's length (a run with more returns n_events = max_events + 1).
+    arithmetic: an :class:`~.arithmetic.Arithmetic` (the interpreted, rounded driver) or None.
+
+    ``runner(packed, t1, dt)`` returns ``(status, n_stored, n_events, t_end, steps)``; the run is
+    then in ``ts[:n_stored]``, ``ys[:n_stored]`` (the state, then the outputs) and the event log
+    ``ev_t``, ``ev_y``, ``ev_k`` (its first n_events entries): views of the runner's buffers,
+    overwritten by its next call.  dt is the fixed step, or an adaptive method's first step
+    (0: chosen from the derivatives, as :func:`simulate` with ``dt=None``).
+    """
+
+    def __init__(self, model, method="rk4", outputs=True, cap=20000, max_events=256, arithmetic=None):
+        self.model, self.method, self.arithmetic = model, get_method(method), arithmetic
+        self.kern = model.kernels() if arithmetic is None else arithmetic.kernels(model)
+        self.n = n = model.n_pos + model.n_vel
+        self.width = width = n + (len(model.outputs) if outputs else 0)  # outputs after the state
+        self.cap, self.max_events = cap, max_events
+        no = max(len(model.outputs), 1)
+        ws = np.empty(cap * (1 + width) + max_events * (1 + n) + 3 * no)
+        wsi = np.empty(max_events, np.int64)
+        if arithmetic is not None:
+            ws, wsi = arithmetic.array(ws), wsi
+        at = cap * (1 + width)
+        self.ts, self.ys = ws[:cap], ws[cap:at].reshape(cap, width)
+        self.ev_t, self.ev_k = ws[at:at + max_events], wsi
+        self.ev_y = ws[at + max_events:at + max_events * (1 + n)].reshape(max_events, n)
+        m = self.method
+        # the driver's arguments: those of a run (None) are filled in by each call
+        self._args = [None, None, None, m.packed_tableau, model.event_spec, ws, wsi, None, None, None, None, None,
+                      None, m.kind_code, m.start_code, cap, width, max_events]
+        self._adaptive = m.adaptive
+        self._run = self.kern.run
+
+    def __call__(self, pk, t1, dt, rtol=1e-9, atol=1e-12, dt_max=math.inf):
+        a = self._args
+        # (numbers as floats, arrays as float arrays: the compiled driver's one signature)
+        a[0:3] = np.asarray(pk.y0, float), pk.p, pk.tab
+        a[7:13] = (float(pk.t0), float(t1), float(dt), float(rtol) if self._adaptive else 0.0, float(atol),
+                   float(dt_max))
+        if self.arithmetic is not None:
+            return self._run(*_in_arithmetic(self.arithmetic, a))
+        return self._run(*a)
+
+
 def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol=1e-12,
              dt_max=math.inf, packed=None, outputs=True, max_events=256, arithmetic=None) -> Result:
     """Run ``model`` with ``params`` and return its :class:`Result`.
 
     method: a method name or object (see ``motionsim.core.methods.METHODS``).
-    dt: the fixed step, or the first step of an adaptive method (s).
+    dt: the fixed step, or the first step of an adaptive method (s); None with an adaptive method:
+    the first step is chosen from the model's derivatives (Hairer, Norsett and Wanner's rule, as
+    solve_ivp does).
     t1: end time (s); default from the model's parameters.
     max_events: the event log's first length (it grows, and the run is repeated, when a run has more).
     outputs: False stores the states only (the model's outputs are not evaluated, and the Result
@@ -67,7 +120,10 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     t_end = pk.t1 if t1 is None else float(t1)
     if not (math.isfinite(t_end) and t_end > t0):
         raise InputError("t_end", t_end, f"an end time after the start ({t0:g} s)")
-    check_step(dt, t0, t_end)
+    if dt is None and method.adaptive:
+        pass  # the driver chooses the first step
+    else:
+        check_step(dt, t0, t_end)
     warnings = []
     if not method.adaptive and hasattr(model, "fastest_mode"):
         from .stability import step_warning
@@ -75,30 +131,12 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
         w = step_warning(method.name, float(model.fastest_mode(params)), dt)
         if w:
             warnings.append(w)
-    kern = model.kernels() if arithmetic is None else arithmetic.kernels(model)
-    A, b, c, berr = method_arrays(method)
-    ev_dir = np.array([e.direction for e in model.events] or [0], np.int64)
-    ev_term = np.array([e.terminal for e in model.events] or [False], np.bool_)
-    n = model.n_pos + model.n_vel
-    rt = rtol if method.adaptive else 0.0
     cap = int(math.ceil((t_end - t0) / dt)) + 3 if not method.adaptive else 20000
+    runner = None
     while True:
-        ts = np.empty(cap)
-        n_out = len(model.outputs) if outputs else 0
-        ys = np.empty((cap, n + n_out))  # the driver writes the outputs after the state
-        ev_t = np.empty(max_events)
-        ev_y = np.empty((max_events, n))
-        ev_k = np.empty(max_events, np.int64)
-        ostats = np.empty((3, max(len(model.outputs), 1)))
-        args = [np.asarray(pk.y0, float), float(t0), float(t_end), float(dt), pk.p, pk.tab,
-                method.kind_code, method.start_code, A, b, c, berr, rt, atol, float(dt_max),
-                ev_dir, ev_term, True, ts, ys, ev_t, ev_y, ev_k, ostats, False]
-        if arithmetic is not None:
-            args = _in_arithmetic(arithmetic, args)
-        status, n_st, n_e, t_stop, n_steps = kern.drive(*args)
-        if arithmetic is not None:
-            ts, ys, ev_t, ev_y, ostats = (np.asarray(a, float) for a in (args[18], args[19], args[20], args[21], args[23]))
-            t_stop = float(t_stop)
+        if runner is None or runner.cap != cap or runner.max_events != max_events:
+            runner = Runner(model, method, outputs, cap, max_events, arithmetic)
+        status, n_st, n_e, t_stop, n_steps = runner(pk, t_end, dt if dt is not None else 0.0, rtol, atol, dt_max)
         if status == ST_FULL and cap < 50_000_000:
             cap *= 4
             continue
@@ -106,16 +144,21 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
             max_events = min(8 * max_events, MAX_EVENT_LOG)  # the log filled up: run again, none lost
             continue
         break
+    ts, ys, ev_t, ev_y, ev_k = runner.ts[:n_st], runner.ys[:n_st], runner.ev_t, runner.ev_y, runner.ev_k
+    if arithmetic is not None:
+        ts, ys, ev_t, ev_y = (np.asarray(a, float) for a in (ts, ys, ev_t, ev_y))
+        t_stop = float(t_stop)
     if n_e > max_events:
         n_e = max_events
         warnings.append(f"more than {max_events:,} events: those after t = {float(ev_t[-1]):.6g} s are not listed")
     names = [v.name for v in model.state_vars]
-    ts, ys = ts[:n_st], ys[:n_st]
+    n = model.n_pos + model.n_vel
     if status in (ST_NONFINITE, ST_UNDERFLOW):
         last = {nm: float(ys[-1, j]) for j, nm in enumerate(names)}
         advice = model.advice(params, method, dt) if hasattr(model, "advice") else ""
         raise SimulationError(
-            f"{model.name}: {STATUS_TEXT[status]} ({method.name}, dt = {dt:g} s)",
+            f"{model.name}: {STATUS_TEXT[status]} ({method.name}, "
+            + (f"dt = {dt:g} s)" if dt is not None else "first step chosen)"),
             t=float(ts[-1]), state=last,
             advice=advice or "the step is probably too long for the model's fastest motion: try a step 4x smaller or method dopri5",
         )
