@@ -184,6 +184,23 @@ def best_of(fn, reps=3, min_time=0.0):
     return best, out
 
 
+def per_call(fn, reps=3, min_time=0.02):
+    """Best time of one call of fn over ``reps`` repetitions, each calling it in a loop long enough
+    (at least min_time s) that the clock's own cost and one call's cold caches do not count: a
+    run of a few microseconds is timed as well as one of seconds.  Returns (seconds, last result)."""
+    t0 = time.perf_counter()
+    out = fn()
+    once = max(time.perf_counter() - t0, 1e-9)
+    n = max(1, int(min_time / once))
+    best = float("inf")
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        for _ in range(n):
+            out = fn()
+        best = min(best, (time.perf_counter() - t0) / n)
+    return best, out
+
+
 def table(rows, headers):
     w = [max(len(str(h)), *(len(str(r[i])) for r in rows)) for i, h in enumerate(headers)]
     line = "  ".join(str(h).rjust(w[i]) for i, h in enumerate(headers))

@@ -13,7 +13,8 @@ The rule for "matched accuracy" (printed with the output):
   * the target error is fixed (``--target``, default 1e-6) and each side takes its *cheapest*
     setting that reaches it: motionsim among its program's own method, rk4 and seed-abm4-rk4start at the program's
     step times 2^k (the largest step that reaches the target) and dopri5 at rtol 1e-3, 5.6e-4, 3.2e-4
-    ... 1e-12 (quarter decades; the loosest); solve_ivp among RK45, DOP853 and LSODA at rtol 1e-3 ...
+    ... 1e-12 (quarter decades; the loosest), its first step the program's or chosen (as solve_ivp
+    chooses its own); solve_ivp among RK45, DOP853 and LSODA at rtol 1e-3 ...
     1e-13 (the same quarter decades; atol = rtol / 1000,
     the loosest); the finalists of each side are timed (best of several) and the fastest counts.
   * ``--default`` instead runs motionsim at the program's own method and step (whatever its error)
@@ -35,7 +36,7 @@ import time
 
 import numpy as np
 
-from _harness import base_of, best_of, contention_note, fmt, load, numerics, table
+from _harness import base_of, contention_note, fmt, load, numerics, per_call, table
 
 DEFAULT_MODELS = ["suspension", "rocket", "boat", "lander", "jump"]
 IVP_METHODS = ("RK45", "DOP853", "LSODA")
@@ -101,40 +102,30 @@ def err(a_y, b_y):
 
 
 def compiled_run(model, pk, method, dt, t_end, rtol=1e-9, atol=1e-12):
-    """The compiled driver storing the states and locating the events (what ``simulate(...,
-    outputs=False)`` runs), without the Result."""
+    """The compiled driver storing the states and locating the events, called through a
+    ``core.simulate.Runner`` (what ``simulate(..., outputs=False)`` runs, without the Result)."""
     import inspect
 
     from motionsim.core.methods import get_method
-    from motionsim.core.simulate import method_arrays, simulate
+    from motionsim.core.simulate import Runner, simulate
 
-    kern = model.kernels()
     EV_LOG = inspect.signature(simulate).parameters["max_events"].default  # simulate's first event log
     meth = get_method(method)
-    A, b, c, berr = method_arrays(meth)
-    ev_dir = np.array([e.direction for e in model.events] or [0], np.int64)
-    ev_term = np.array([e.terminal for e in model.events] or [False], np.bool_)
     n = model.n_pos + model.n_vel
-    n_out = len(model.outputs)
     cap = int(math.ceil((t_end - pk.t0) / dt)) + 3 if not meth.adaptive else 20000
-    y0 = np.asarray(pk.y0, float)
-    rt = rtol if meth.adaptive else 0.0
+    run = Runner(model, meth, outputs=False, cap=cap, max_events=EV_LOG)
+    h = 0.0 if dt is None else dt  # (an adaptive method: None chooses the first step)
 
-    def go():
-        ts = np.empty(cap)
-        ys = np.empty((cap, n))  # the states (as solve_ivp returns them): OUTPUTS is not evaluated
-        ev_t = np.empty(EV_LOG)
-        ev_y = np.empty((EV_LOG, n))
-        ev_k = np.empty(EV_LOG, np.int64)
-        ost = np.empty((3, max(n_out, 1)))
-        st, n_st, n_e, t_stop, n_steps = kern.drive(y0, float(pk.t0), float(t_end), float(dt), pk.p, pk.tab,
-                                                    meth.kind_code, meth.start_code, A, b, c, berr, rt, atol,
-                                                    math.inf, ev_dir, ev_term, True, ts, ys, ev_t, ev_y, ev_k, ost, False)
+    def go():  # what is timed: the run; its states and events are then in the runner's views
+        return run(pk, t_end, h, rtol, atol)
+
+    def result():
+        st, n_st, n_e, t_stop, n_steps = go()
         if n_e > EV_LOG:  # simulate would grow the log and run again: not what is timed here
             raise RuntimeError(f"{model.name}: more than {EV_LOG} events in the compared span")
-        return ts[:n_st], ys[:n_st, :n], n_steps, st
+        return run.ts[:n_st], run.ys[:n_st, :n], n_steps, st
 
-    return go
+    return go, result
 
 
 def ms_candidates(method, dt, span):
@@ -146,6 +137,7 @@ def ms_candidates(method, dt, span):
         ladder = [dt * 2.0 ** k for k in range(8, -5, -1) if span / (dt * 2.0 ** k) >= 4]
         out.append([(m, d, None) for d in ladder])
     out.append([("dopri5", min(dt, span / 10), r) for r in RTOLS if r >= 1e-12])
+    out.append([("dopri5", None, r) for r in RTOLS if r >= 1e-12])  # the first step chosen (dt=None)
     return out
 
 
@@ -171,8 +163,8 @@ def bench_model(name, target, default_rule):
     y_true = truth.y[:, -1]
 
     def ms_error(m, d, rtol):
-        go = compiled_run(model, pk, m, d, t_cmp, rtol=rtol or 1e-9, atol=(rtol or 1e-9) * 1e-3)
-        ts, ys, steps, st = go()
+        go, result = compiled_run(model, pk, m, d, t_cmp, rtol=rtol or 1e-9, atol=(rtol or 1e-9) * 1e-3)
+        ts, ys, steps, st = result()
         if st not in (0,) or not np.all(np.isfinite(ys[-1])) or abs(ts[-1] - t_cmp) > 1e-9 * (1 + abs(t_cmp)):
             return None, go, steps
         return err(ys[-1], y_true), go, steps
@@ -195,13 +187,13 @@ def bench_model(name, target, default_rule):
     best = None
     for setting, e, go, steps in finalists:
         go()
-        t, _ = best_of(go, reps=7)
+        t, _ = per_call(go, reps=7)
         if best is None or t < best[0]:
             best = (t, setting, e, steps)
     t_ms, (m, d, rtol), e_ms, steps = best
     kw = {"rtol": rtol, "atol": rtol * 1e-3} if rtol else {}
     simulate(model, params, method=m, dt=d, t1=t_cmp, **kw)
-    t_sim, _ = best_of(lambda: simulate(model, params, method=m, dt=d, t1=t_cmp, **kw), reps=5)
+    t_sim, _ = per_call(lambda: simulate(model, params, method=m, dt=d, t1=t_cmp, **kw), reps=5)
 
     # ---- solve_ivp's setting
     ivp_fin = []
@@ -221,7 +213,7 @@ def bench_model(name, target, default_rule):
         return row
     ib = None
     for im, r, e, nfev in ivp_fin:
-        t, _ = best_of(lambda: solve_ivp(f, (pk.t0, t_cmp), pk.y0, method=im, rtol=r, atol=r * 1e-3), reps=3)
+        t, _ = per_call(lambda: solve_ivp(f, (pk.t0, t_cmp), pk.y0, method=im, rtol=r, atol=r * 1e-3), reps=3)
         if ib is None or t < ib[0]:
             ib = (t, im, r, e, nfev)
     t_ivp, im, r, e, nfev = ib
@@ -229,7 +221,7 @@ def bench_model(name, target, default_rule):
     # the same solver setting with the equations in Python and the events located (a scipy program)
     f_py, evs = python_problem(mod, pk)
     sol = solve_ivp(f_py, (pk.t0, t_cmp), pk.y0, method=im, rtol=r, atol=r * 1e-3, events=evs or None)
-    t_py, _ = best_of(lambda: solve_ivp(f_py, (pk.t0, t_cmp), pk.y0, method=im, rtol=r, atol=r * 1e-3,
+    t_py, _ = per_call(lambda: solve_ivp(f_py, (pk.t0, t_cmp), pk.y0, method=im, rtol=r, atol=r * 1e-3,
                                         events=evs or None), reps=2)
     row.update(t_py=t_py, e_py=err(sol.y[:, -1], y_true), ratio_py=t_py / t_ms)
     return row
@@ -257,12 +249,14 @@ def main(argv=None):
     print(f"# one run vs solve_ivp ({rule}), {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; {contention_note()}")
     rows = [bench_model(n, a.target, a.default) for n in avail]
     table([[r["model"], fmt(r.get("target"), 2), r.get("ms_method", "-"),
-            fmt(r.get("ms_rtol"), 1) if r.get("ms_rtol") else fmt(r.get("ms_dt")), fmt(r.get("steps")),
+            fmt(r.get("ms_rtol"), 1) if r.get("ms_rtol") else fmt(r.get("ms_dt")),
+            ("chosen" if r.get("ms_dt") is None else fmt(r.get("ms_dt"))) if r.get("ms_rtol") else "-",
+            fmt(r.get("steps")),
             fmt(r.get("e_ms"), 2), fmt(r.get("t_ms", 0) * 1e3), fmt(r.get("t_sim", 0) * 1e3),
             r.get("ivp_method", "-"), fmt(r.get("rtol"), 1), fmt(r.get("e_ivp"), 2), fmt(r.get("nfev")),
             fmt(r.get("t_ivp", 0) * 1e3), fmt(r.get("ratio")), fmt(r.get("ratio_sim")),
             fmt(r.get("e_py"), 2), fmt(r.get("t_py", 0) * 1e3), fmt(r.get("ratio_py"))] for r in rows],
-          ["model", "target", "method", "dt|rtol", "steps", "error", "run ms", "simulate() ms", "ivp method",
+          ["model", "target", "method", "dt|rtol", "first step", "steps", "error", "run ms", "simulate() ms", "ivp method",
            "ivp rtol", "ivp error", "ivp nfev", "solve_ivp ms", "ivp/run", "ivp/simulate()",
            "py error", "py solve_ivp ms", "py ivp/run"])
     print("rule: both sides integrate [t0, t_cmp] (t_cmp = 90 % of the program's default run, before any terminal"
@@ -271,9 +265,11 @@ def main(argv=None):
           + (" motionsim runs its program's method and step; solve_ivp (RK45) the loosest rtol as accurate."
              if a.default else
              " Each side takes its fastest setting that reaches the target: motionsim its program's method, rk4 or seed-abm4-rk4start at"
-             " the largest step 2^k x the program's, or dopri5 at the loosest rtol; solve_ivp RK45, DOP853 or"
+             " the largest step 2^k x the program's, or dopri5 at the loosest rtol (first step the program's, or chosen"
+             " from the derivatives as solve_ivp chooses its own); solve_ivp RK45, DOP853 or"
              " LSODA at the loosest rtol (quarter decades 1e-3 ... 1e-13 for both; atol = rtol/1000)."))
-    print("run: the compiled driver storing the states and locating the events (what simulate(outputs=False) runs:"
+    print("run: the compiled driver storing the states and locating the events, called through a core.simulate.Runner"
+          " (what simulate(outputs=False) runs:"
           " the products of solve_ivp); simulate(): the whole call with the model's outputs at every step, the"
           " Result and the model's summary figures.  solve_ivp: calls the model's"
           " compiled deriv, no events (the solver's own cost).  py solve_ivp: the same solver setting on the same"
