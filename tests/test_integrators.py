@@ -304,3 +304,23 @@ def test_a_runner_repeats_runs_and_equals_simulate():
     assert run.ys[0, 0] == 50.0 and n < len(ref.t)
     small = Runner(MODEL, "rk4", outputs=False, cap=10)
     assert small(pk, 30.0, 0.01)[0] == 3  # ST_FULL: simulate grows the storage and runs again
+    # an adaptive method: its tableau, error weights and events come from the runner's packed arrays
+    ref5 = simulate(MODEL, prm, method="dopri5", dt=None, rtol=1e-6, atol=1e-9, outputs=False)
+    run5 = Runner(MODEL, "dopri5", outputs=False, cap=4000)
+    status, n, n_ev, t_end, steps = run5(pk, 30.0, 0.0, 1e-6, 1e-9)
+    assert status == ST_EVENT and steps == ref5.meta["steps"] < 40
+    # a quadratic (x = 100 - 5 t - 1.5 t^2): dopri5 is exact to rounding, the ground is hit at 20/3 s
+    assert abs(t_end - 20 / 3) < 1e-9
+    assert np.allclose(run5.ys[:n, 0], 100 - 5 * run5.ts[:n] - 1.5 * run5.ts[:n] ** 2, rtol=0, atol=1e-9)
+    assert np.array_equal(run5.ts[:n], ref5.t) and np.array_equal(run5.ys[:n], np.column_stack([ref5["x"], ref5["v"]]))
+
+
+def test_packed_arrays_are_contiguous_floats_whatever_they_were_given_as():
+    """Packed holds what the compiled driver takes (one signature: nothing compiles again for an int
+    or strided array, and a Runner passes them on unchecked)."""
+    from motionsim.core.model import Packed
+
+    pk = Packed(p=[1, 2, 3], tab=np.arange(12).reshape(3, 4)[:, ::2], y0=(0, 5))
+    for a in (pk.p, pk.tab, pk.y0):
+        assert a.dtype == np.float64 and a.flags.c_contiguous
+    assert pk.tab.tolist() == [[0.0, 2.0], [4.0, 6.0], [8.0, 10.0]] and pk.y0.tolist() == [0.0, 5.0]

@@ -324,40 +324,52 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
                   ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only, W, K, hist, G, o)
 
 
-@njit(cache=True)
-def run(y0, p, tab, meth, ev, ws, wsi, t0, t1, h, rtol, atol, hmax, kind, start, cap, width, cap_e):
-    """:func:`drive` storing every step, with its arguments packed (numba's dispatch costs about
-    0.1 us an array argument: for a short run that was most of the time).
+#: run()'s integer header: kind, start, cap, width, cap_e, stages, events (the rest of wsi: run_layout)
+RUN_HEAD = 7
 
-    meth: the method's tableau stacked, rows A (s of them), b, c, berr (``Method.packed_tableau``).
-    ev: (2, N_EV) int64: each event's direction, and 1 if terminal.
-    ws: floats, in order: ts (cap), ys (cap x width: the state, then the outputs when width is
-    N + N_OUT), the event log's ev_t (cap_e) and ev_y (cap_e x N), ostats (3 x max(N_OUT, 1)).
-    wsi: int64, the event log's ev_k (cap_e).
+
+@njit(cache=True, forceinline=True)
+def run_layout(wsi):
+    """Where run()'s parts lie in its two arrays, from wsi's header (kind, start, cap, width,
+    cap_e, s = the method's stages, ne = max(N_EV, 1)):
+    ws (floats): the tableau's A (s x s), b, c, berr (s each); ts (cap); ys (cap x width: the
+    state, then the outputs when width is N + N_OUT); the event log's ev_t (cap_e) and ev_y
+    (cap_e x N); ostats (3 x max(N_OUT, 1));
+    wsi (int64): the header, each event's direction (ne) and 1 if terminal (ne), the event log's
+    ev_k (cap_e).
+    Returns the offsets (ts, ys, ev_t, ev_y, ostats, end) in ws and (dir, term, ev_k, end) in wsi."""
+    cap, width, cap_e, s, ne = wsi[2], wsi[3], wsi[4], wsi[5], wsi[6]
+    f_ts = (s + 3) * s
+    f_ys = f_ts + cap
+    f_et = f_ys + cap * width
+    f_ey = f_et + cap_e
+    f_os = f_ey + cap_e * N
+    f_end = f_os + 3 * max(N_OUT, 1)  # noqa: F821
+    i_dir = RUN_HEAD
+    i_term = i_dir + ne
+    i_ek = i_term + ne
+    return f_ts, f_ys, f_et, f_ey, f_os, f_end, i_dir, i_term, i_ek, i_ek + cap_e
+
+
+@njit(cache=True)
+def run(y0, p, tab, ws, wsi, t0, t1, h, rtol, atol, hmax):
+    """:func:`drive` storing every step, with everything but the run's own numbers packed in two
+    arrays made once (``core.simulate.Runner``; their layout: :func:`run_layout`).  numba's
+    dispatch costs about 0.05 us an argument: for a short run, 25 arguments were most of its time.
     Returns what drive returns.
     """
-    # borrowed: the caller owns these (views of them are then free of reference counting)
-    meth = _borrow(meth)
-    ev = _borrow(ev)
-    ws = _borrow(ws)
+    ws = _borrow(ws)  # borrowed: the caller owns them (views of them are then free of reference counting)
     wsi = _borrow(wsi)
-    s = meth.shape[1]
-    A = meth[:s]
-    b = meth[s]
-    c = meth[s + 1]
-    berr = meth[s + 2]
-    ts = ws[:cap]
-    at = cap
-    ys = _block(ws, at, cap, width)
-    at += cap * width
-    ev_t = ws[at:at + cap_e]
-    at += cap_e
-    ev_y = _block(ws, at, cap_e, N)
-    at += cap_e * N
-    no = max(N_OUT, 1)  # noqa: F821
-    ostats = _block(ws, at, 3, no)
-    return drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax, ev[0], ev[1], True,
-                 ts, ys, ev_t, ev_y, wsi[:cap_e], ostats, False)
+    kind, start, cap, width, cap_e, s = wsi[0], wsi[1], wsi[2], wsi[3], wsi[4], wsi[5]
+    f_ts, f_ys, f_et, f_ey, f_os, f_end, i_dir, i_term, i_ek, i_end = run_layout(wsi)
+    A = _block(ws, 0, s, s)
+    b = ws[s * s:s * s + s]
+    c = ws[s * s + s:s * s + 2 * s]
+    berr = ws[s * s + 2 * s:f_ts]
+    return drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
+                 wsi[i_dir:i_term], wsi[i_term:i_ek], True, ws[f_ts:f_ys], _block(ws, f_ys, cap, width),
+                 ws[f_et:f_ey], _block(ws, f_ey, cap_e, N), wsi[i_ek:i_end], _block(ws, f_os, 3, max(N_OUT, 1)),  # noqa: F821
+                 False)
 
 
 @njit(cache=True)
@@ -401,17 +413,18 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     # inlined only where it runs every step (compile time)
     deriv_at(t, y, p, tab, f0)
     events_at(t, y, p, tab, g0)
-    outputs_at(t, y, p, tab, o)
+    keep_out = store and ys.shape[1] >= N + N_OUT  # noqa: F821  (ys may carry the outputs after the state)
+    want_out = keep_out or not store  # a run storing the states only does not evaluate OUTPUTS
+    if want_out:
+        outputs_at(t, y, p, tab, o)
     for j in range(N_OUT):  # noqa: F821
-        ostats[0, j] = o[j]
-        ostats[1, j] = o[j]
-        ostats[2, j] = 0.0
+        ostats[0, j] = o[j] if want_out else np.nan
+        ostats[1, j] = o[j] if want_out else np.nan
+        ostats[2, j] = 0.0 if want_out else np.nan
     for r in range(4):
         for j in range(N):
             hist[r, j] = f0[j]
     n_stored = 0
-    keep_out = store and ys.shape[1] >= N + N_OUT  # noqa: F821  (ys may carry the outputs after the state)
-    want_out = keep_out or not store  # a run storing the states only does not evaluate OUTPUTS
     if store:
         ts[0] = t
         for j in range(N):

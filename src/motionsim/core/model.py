@@ -55,6 +55,12 @@ class Packed:
     t1: float = 60.0
     notes: list = field(default_factory=list)
 
+    def __post_init__(self):
+        # C-contiguous float arrays: the compiled driver's one signature (anything else would compile another)
+        self.p = np.ascontiguousarray(self.p, float)
+        self.tab = np.ascontiguousarray(self.tab, float)
+        self.y0 = np.ascontiguousarray(self.y0, float)
+
 
 class Model:
     """Base class of the five models (and of test problems)."""

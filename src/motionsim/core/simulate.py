@@ -66,35 +66,37 @@ class Runner:
 
     def __init__(self, model, method="rk4", outputs=True, cap=20000, max_events=256, arithmetic=None):
         self.model, self.method, self.arithmetic = model, get_method(method), arithmetic
-        self.kern = model.kernels() if arithmetic is None else arithmetic.kernels(model)
+        self.kern = kern = model.kernels() if arithmetic is None else arithmetic.kernels(model)
         self.n = n = model.n_pos + model.n_vel
         self.width = width = n + (len(model.outputs) if outputs else 0)  # outputs after the state
         self.cap, self.max_events = cap, max_events
-        no = max(len(model.outputs), 1)
-        ws = np.empty(cap * (1 + width) + max_events * (1 + n) + 3 * no)
-        wsi = np.empty(max_events, np.int64)
-        if arithmetic is not None:
-            ws, wsi = arithmetic.array(ws), wsi
-        at = cap * (1 + width)
-        self.ts, self.ys = ws[:cap], ws[cap:at].reshape(cap, width)
-        self.ev_t, self.ev_k = ws[at:at + max_events], wsi
-        self.ev_y = ws[at + max_events:at + max_events * (1 + n)].reshape(max_events, n)
         m = self.method
-        # the driver's arguments: those of a run (None) are filled in by each call
-        self._args = [None, None, None, m.packed_tableau, model.event_spec, ws, wsi, None, None, None, None, None,
-                      None, m.kind_code, m.start_code, cap, width, max_events]
+        tableau = m.packed_tableau
+        spec = model.event_spec
+        s, ne = tableau.shape[1], spec.shape[1]
+        # everything but the run's own numbers, in the compiled run()'s two arrays (kernel_template.run_layout)
+        head = np.array([m.kind_code, m.start_code, cap, width, max_events, s, ne], np.int64)
+        f_ts, f_ys, f_et, f_ey, f_os, f_end, i_dir, i_term, i_ek, i_end = (int(v) for v in kern.run_layout(head))
+        ws = np.zeros(f_end)
+        ws[:f_ts] = tableau.ravel()
+        wsi = np.zeros(i_end, np.int64)
+        wsi[:head.size] = head
+        wsi[i_dir:i_ek] = spec.ravel()
+        if arithmetic is not None:
+            ws = arithmetic.array(ws)
+        self._ws, self._wsi = ws, wsi
+        self.ts, self.ys = ws[f_ts:f_ys], ws[f_ys:f_et].reshape(cap, width)
+        self.ev_t, self.ev_y, self.ev_k = ws[f_et:f_ey], ws[f_ey:f_os].reshape(max_events, n), wsi[i_ek:i_end]
         self._adaptive = m.adaptive
-        self._run = self.kern.run
+        self._run = kern.run
 
     def __call__(self, pk, t1, dt, rtol=1e-9, atol=1e-12, dt_max=math.inf):
-        a = self._args
-        # (numbers as floats, arrays as float arrays: the compiled driver's one signature)
-        a[0:3] = np.asarray(pk.y0, float), pk.p, pk.tab
-        a[7:13] = (float(pk.t0), float(t1), float(dt), float(rtol) if self._adaptive else 0.0, float(atol),
-                   float(dt_max))
+        # numbers as floats, arrays as float arrays (Packed makes them so): the compiled run()'s one signature
+        args = (pk.y0, pk.p, pk.tab, self._ws, self._wsi, float(pk.t0), float(t1), float(dt),
+                float(rtol) if self._adaptive else 0.0, float(atol), float(dt_max))
         if self.arithmetic is not None:
-            return self._run(*_in_arithmetic(self.arithmetic, a))
-        return self._run(*a)
+            return self._run(*_in_arithmetic(self.arithmetic, args))
+        return self._run(*args)
 
 
 def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol=1e-12,
