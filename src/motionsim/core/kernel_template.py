@@ -45,14 +45,17 @@ def _borrow(typingctx, arr):
     numba increfs and decrefs (atomically) every array argument of every call that LLVM does not
     inline; in the step loop that was half the time.  A borrowed array skips those: its memory
     must be kept alive by the caller (the drive's arguments are owned by whoever called it).
+    A read-only array (a global, which numba freezes into the code) comes back typed writable, so
+    that a function called with it and with ordinary arrays is compiled once, not twice (it must
+    then only be read).
     """
     if not isinstance(arr, types.Array):
         return None
+    ret = arr.copy(readonly=False)
 
     def codegen(context, builder, sig, args):
-        aryty = sig.args[0]
-        src = context.make_array(aryty)(context, builder, args[0])
-        dst = context.make_array(aryty)(context, builder)
+        src = context.make_array(sig.args[0])(context, builder, args[0])
+        dst = context.make_array(sig.return_type)(context, builder)
         dst.meminfo = cgutils.get_null_value(dst.meminfo.type)
         dst.parent = cgutils.get_null_value(dst.parent.type)
         dst.nitems = src.nitems
@@ -62,7 +65,7 @@ def _borrow(typingctx, arr):
         dst.strides = src.strides
         return dst._getvalue()
 
-    return arr(arr), codegen
+    return ret(arr), codegen
 
 
 @intrinsic
@@ -459,7 +462,9 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
         # ---- one step ---------------------------------------------------
         erk = kind == 0 or (kind == 3 and start == 1 and n_steps < 3)  # ABM4's RK4 start
         if erk and kind != 0:
-            _step(t, y, f0, hist, hh, p, tab, 0, _RK4_A, _RK4_B, _RK4_C, _RK4_E, K, yp, fp, y1, f1, err, False)
+            # (the constants borrowed: typed as A, b, c, berr are, _step is compiled once)
+            _step(t, y, f0, hist, hh, p, tab, 0, _borrow(_RK4_A), _borrow(_RK4_B), _borrow(_RK4_C), _borrow(_RK4_E),
+                  K, yp, fp, y1, f1, err, False)
         else:
             _step(t, y, f0, hist, hh, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, fsal)
         if adaptive:
