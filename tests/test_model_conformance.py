@@ -33,3 +33,16 @@ def test_checker_catches_a_missing_section():
 
     with pytest.raises(AssertionError, match="no function deriv"):
         check_model(Bad())
+
+
+@pytest.mark.parametrize("model", all_models())
+def test_every_model_runs_and_sums_up_with_a_chosen_first_step(model):
+    """simulate(..., dt=None): dopri5 chooses its first step; the model's summary, which may sample
+    the run at its dt (the ride figures do), gets the first step taken."""
+    from motionsim.core.simulate import simulate
+
+    prm = model.Params()
+    t0 = model.pack(prm).t0
+    res = simulate(model, prm, method="dopri5", dt=None, t1=t0 + 2.0, rtol=1e-6, atol=1e-9)
+    assert res.t[-1] > t0 and res.meta["dt"] == pytest.approx(res.t[1] - res.t[0], rel=1e-12)
+    assert res.summary["method"] == "dopri5" and res.summary["dt_s"] > 0

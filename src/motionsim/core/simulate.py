@@ -106,7 +106,7 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     method: a method name or object (see ``motionsim.core.methods.METHODS``).
     dt: the fixed step, or the first step of an adaptive method (s); None with an adaptive method:
     the first step is chosen from the model's derivatives (Hairer, Norsett and Wanner's rule, as
-    solve_ivp does).
+    solve_ivp does), and the result's meta["dt"] is the first step taken.
     t1: end time (s); default from the model's parameters.
     max_events: the event log's first length (it grows, and the run is repeated, when a run has more).
     outputs: False stores the states only (the model's outputs are not evaluated, and the Result
@@ -175,6 +175,8 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     for e in range(n_e):
         spec = model.events[int(ev_k[e])]
         events.append(EventRecord(spec.name, float(ev_t[e]), {nm: float(ev_y[e, j]) for j, nm in enumerate(names)}))
+    if dt is None:  # the first step was chosen: the one taken is the run's dt (summaries sample at it)
+        dt = float(ts[1] - ts[0]) if len(ts) > 1 else float(t_stop) - t0
     meta = {
         "model": model.name,
         "method": method.name,
