@@ -209,3 +209,15 @@ def test_batch_runs_the_same_physics():
     for i, prm in enumerate(prms):
         r = simulate(mod.MODEL, prm, method="rk4", dt=0.002)
         assert np.allclose(out["y_end"][i], [r.final[v.name] for v in mod.MODEL.state_vars], rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("mod", [suspension, quarter_car, half_car], ids=["single", "quarter", "half"])
+def test_ride_figures_of_an_adaptive_run_with_a_chosen_first_step_match_a_fixed_step_run(mod):
+    """dopri5 with dt=None chooses its first step (a microsecond for the single car, a quarter second
+    for the others, which start at rest on a flat road): the ride figures resample its uneven record
+    at its typical step (at most 1 ms), not at that first step, and agree with rk4's."""
+    prm = mod.MODEL.Params()
+    fixed = simulate(mod.MODEL, prm, method="rk4", dt=0.001).summary
+    chosen = simulate(mod.MODEL, prm, method="dopri5", dt=None, rtol=1e-7, atol=1e-10)
+    for key in ("weighted_rms_accel_mps2", "max_body_accel_mps2", "max_travel_m"):
+        assert chosen.summary[key] == pytest.approx(fixed[key], rel=0.02), key

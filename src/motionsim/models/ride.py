@@ -415,8 +415,12 @@ def figures(result, model, pk, prm, mode_list):
     acc = result["body_accel"]
     steps = np.diff(t)
     if steps.size and np.max(np.abs(steps[:-1] - dt)) > 1e-9 * dt if steps.size > 1 else False:
-        # uneven samples (adaptive method): the weighting needs an even record
-        tu = np.arange(t[0], t[-1] + 0.5 * dt, dt)
+        # uneven samples (adaptive method): the weighting needs an even record, at the run's typical
+        # step but at most 1 ms (1 kHz: the weighting's band ends at 80 Hz); not at dt, which is an
+        # adaptive run's first step (one chosen by the method may be a microsecond or a quarter second)
+        ds = min(float(np.median(steps)), 1e-3)
+        fs = 1.0 / ds
+        tu = np.arange(t[0], t[-1] + 0.5 * ds, ds)
         acc_w = np.interp(tu, t, acc)
     else:
         acc_w = acc
