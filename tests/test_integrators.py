@@ -270,10 +270,11 @@ def test_an_adaptive_method_chooses_its_first_step_when_dt_is_none():
     prm, exact = oscillator()
     chosen = simulate(MODEL, prm, method="dopri5", dt=None, rtol=1e-9, atol=1e-12)
     tiny = simulate(MODEL, prm, method="dopri5", dt=1e-7, rtol=1e-9, atol=1e-12)
-    assert abs(chosen.final["x"] - exact(T)) < 1e-8 and chosen.meta["dt"] is None
+    assert abs(chosen.final["x"] - exact(T)) < 1e-8
     # the rule gives 0.001 here: 100 x the step over which an Euler step changes the tolerance-scaled
     # state by 1 % (the speed starts at 0, so atol scales it), below (0.01 / |f'|)^(1/5)
     assert chosen.t[1] - chosen.t[0] == pytest.approx(1e-3, rel=0.01)
+    assert chosen.meta["dt"] == chosen.t[1] - chosen.t[0]  # the run's dt: the first step taken
     assert chosen.meta["steps"] < tiny.meta["steps"]
     # constant acceleration: a quadratic, exact for dopri5 at any step
     prm, exact = free_fall_thrust()
