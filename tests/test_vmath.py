@@ -45,12 +45,17 @@ def test_sin4_of_special_values():
 
 @pytest.mark.skipif(not vmath.HAVE_LIBMVEC, reason="no glibc libmvec (or no AVX2) on this machine")
 def test_the_compiled_boat_calls_the_vector_sine():
-    """On a machine with libmvec (this project's CI has it) the boat's compiled driver calls it."""
+    """On a machine with libmvec (this project's CI has it) the boat's compiled physics calls it.
+
+    The physics is inspected as the driver compiles it (``inline_clone``, never cached): numba's
+    cached code cannot be inspected, and a warm cache gave an empty listing (CI, 2026-12-16).
+    """
+    from motionsim.core.kernels import inline_clone
     from motionsim.models import boat
 
-    kern = boat.MODEL.kernels()
+    deriv = inline_clone(boat.deriv)
     pk = boat.MODEL.pack(boat.BoatParams())
     dy = np.empty(6)
-    kern.deriv_at(0.3, np.asarray(pk.y0, float), pk.p, pk.tab, dy)
-    asm = "".join(kern.deriv_at.inspect_asm().values())
+    deriv(0.3, np.asarray(pk.y0, float), pk.p, pk.tab, dy)
+    asm = "".join(deriv.inspect_asm().values())
     assert "_ZGVdN4v_sin" in asm
