@@ -325,3 +325,33 @@ def test_packed_arrays_are_contiguous_floats_whatever_they_were_given_as():
     for a in (pk.p, pk.tab, pk.y0):
         assert a.dtype == np.float64 and a.flags.c_contiguous
     assert pk.tab.tolist() == [[0.0, 2.0], [4.0, 6.0], [8.0, 10.0]] and pk.y0.tolist() == [0.0, 5.0]
+
+
+def test_a_stage_that_uses_only_the_stage_before_it_gives_the_full_sum_to_the_last_bit():
+    """Euler, Heun and the classic RK4 have bidiagonal tableaux (each stage uses only the stage
+    before it): the driver then forms a stage's state from that stage alone.  The full sum over the
+    tableau's row, zeros included (the interpreted driver, with the shortcut turned off), gives the
+    same run to the last bit: on the car over the seed's bump, whose road input depends on the
+    time of each stage."""
+    from motionsim.core.arithmetic import Arithmetic
+    from motionsim.core.methods import get_method
+    from motionsim.core.simulate import method_arrays
+    from motionsim.models import suspension
+
+    ar = Arithmetic(53)
+    g = ar.kernels(suspension.MODEL).drive.__globals__
+    bidiagonal = g["_bidiagonal"]
+    assert [bidiagonal(method_arrays(get_method(m))[0]) for m in ("euler", "heun", "rk4", "dopri5")] == [
+        True, True, True, False]
+    prm = suspension.SuspensionParams()
+    for method in ("heun", "rk4"):
+        fast = simulate(suspension.MODEL, prm, method=method, dt=0.005, t1=1.5)  # compiled: the shortcut
+        g["_bidiagonal"] = lambda A: False
+        try:
+            full = simulate(suspension.MODEL, prm, method=method, dt=0.005, t1=1.5, arithmetic=ar)
+        finally:
+            g["_bidiagonal"] = bidiagonal
+        assert fast.meta["steps"] == full.meta["steps"] == 300
+        assert np.ptp(fast["z"]) > 0.1  # the bump is felt
+        for col in fast.columns:
+            assert np.array_equal(fast[col], full[col]), (method, col)

@@ -113,7 +113,19 @@ def _fsal(A, b, c):
 
 
 @njit(cache=True, forceinline=True)
-def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, fsal):
+def _bidiagonal(A):
+    """True if each stage of the tableau uses only the stage before it (A[i, m] = 0 for m < i - 1:
+    Euler, Heun, the classic RK4): a stage's state is then y + h * (A[i, i-1] * K[i-1]), the same
+    number as the full sum (its other terms are zeros), at a fraction of the work."""
+    for i in range(A.shape[0]):
+        for m in range(i - 1):
+            if A[i, m] != 0.0:
+                return False
+    return True
+
+
+@njit(cache=True, forceinline=True)
+def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, fsal, bidiag):
     """One step of any method from (t, y) with f0 = f(t, y): y1 and f1 = f(t + h, y1).
 
     The stages build the state to evaluate, and the model is evaluated at ONE place (the model's
@@ -137,7 +149,12 @@ def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err
         last = i == n_eval
         tt = t + h
         if kind == 0:
-            if not last:
+            if not last and bidiag:
+                a = A[i, i - 1]
+                for j in range(N):
+                    yp[j] = y[j] + h * (a * K[i - 1, j])
+                tt = t + c[i] * h
+            elif not last:
                 for j in range(N):
                     acc = 0.0
                     for m in range(i):
@@ -442,6 +459,7 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     status = ST_DONE
     adaptive = kind == 0 and rtol > 0.0
     fsal = kind == 0 and _fsal(A, b, c)  # the tableau's last stage is the next step's first
+    bidiag = kind == 0 and _bidiagonal(A)
     hh = h
     span = t1 - t0
     en = 1.0
@@ -464,9 +482,9 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
         if erk and kind != 0:
             # (the constants borrowed: typed as A, b, c, berr are, _step is compiled once)
             _step(t, y, f0, hist, hh, p, tab, 0, _borrow(_RK4_A), _borrow(_RK4_B), _borrow(_RK4_C), _borrow(_RK4_E),
-                  K, yp, fp, y1, f1, err, False)
+                  K, yp, fp, y1, f1, err, False, True)
         else:
-            _step(t, y, f0, hist, hh, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, fsal)
+            _step(t, y, f0, hist, hh, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, fsal, bidiag)
         if adaptive:
             en = 0.0
             for j in range(N):
@@ -581,7 +599,7 @@ def step_once(t, y, h, p, tab, kind, A, b, c, berr, y1):
     hist = np.empty((4, N))
     _f(t, y, p, tab, f0)
     _step(t, y, f0, hist, h, p, tab, kind if kind < 3 else 2, A, b, c, berr, K, yp, fp, y1, f1, err,
-          kind == 0 and _fsal(A, b, c))
+          kind == 0 and _fsal(A, b, c), kind == 0 and _bidiagonal(A))
 
 
 @njit(cache=True)
