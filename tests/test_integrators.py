@@ -329,10 +329,11 @@ def test_packed_arrays_are_contiguous_floats_whatever_they_were_given_as():
 
 def test_a_stage_that_uses_only_the_stage_before_it_gives_the_full_sum_to_the_last_bit():
     """Euler, Heun and the classic RK4 have bidiagonal tableaux (each stage uses only the stage
-    before it): the driver then forms a stage's state from that stage alone.  The full sum over the
-    tableau's row, zeros included (the interpreted driver, with the shortcut turned off), gives the
-    same run to the last bit: on the car over the seed's bump, whose road input depends on the
-    time of each stage."""
+    before it): the driver then forms a stage's state from that stage alone, and RK4 on a model
+    that asks for it (Model.fast_rk4: the suspension) gets a four-stage loop of its own.  The full
+    sum over the tableau's row, zeros included (the interpreted driver, with the shortcuts turned
+    off), gives the same run to the last bit: on the car over the seed's bump, whose road input
+    depends on the time of each stage."""
     from motionsim.core.arithmetic import Arithmetic
     from motionsim.core.methods import get_method
     from motionsim.core.simulate import method_arrays
@@ -341,6 +342,7 @@ def test_a_stage_that_uses_only_the_stage_before_it_gives_the_full_sum_to_the_la
     ar = Arithmetic(53)
     g = ar.kernels(suspension.MODEL).drive.__globals__
     bidiagonal = g["_bidiagonal"]
+    assert suspension.MODEL.fast_rk4 and g["FAST_RK4"]
     assert [bidiagonal(method_arrays(get_method(m))[0]) for m in ("euler", "heun", "rk4", "dopri5")] == [
         True, True, True, False]
     prm = suspension.SuspensionParams()

@@ -221,7 +221,8 @@ class Arithmetic:
     # -- code ---------------------------------------------------------------------------------
     def kernels(self, model):
         """The compiled driver of ``model`` rebuilt as Python functions over this arithmetic."""
-        key = (self.bits, model.module, model.n_pos, model.n_vel, len(model.events), len(model.outputs))
+        key = (self.bits, model.module, model.n_pos, model.n_vel, len(model.events), len(model.outputs),
+               model.fast_rk4)
         mod = _KERNELS.get(key)
         if mod is None:
             mod = _KERNELS[key] = self._build_kernels(model)
@@ -240,6 +241,7 @@ class Arithmetic:
             "DERIV": rebuild.function(phys.deriv), "EVENTS": rebuild.function(phys.events),
             "OUTPUTS": rebuild.function(phys.outputs),
             "N_POS": model.n_pos, "N_VEL": model.n_vel, "N_EV": len(model.events), "N_OUT": len(model.outputs),
+            "FAST_RK4": model.fast_rk4,
         }
         exec(compile(src, str(_TEMPLATE), "exec"), ns)
         return types.SimpleNamespace(**{k: v for k, v in ns.items() if callable(v)})

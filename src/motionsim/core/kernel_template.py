@@ -12,6 +12,7 @@ Names the binding provides:
     EVENTS(t, y, p, tab, g)   fill g[:N_EV] with event functions (zero = event)
     OUTPUTS(t, y, p, tab, o)  fill o[:N_OUT] with derived outputs (speed, ...)
     N_POS, N_VEL, N_EV, N_OUT integers
+    FAST_RK4                  True: RK4 steps get a loop of their own (Model.fast_rk4)
 
 Status codes returned by the driver: 0 reached t1, 1 stopped by a terminal
 event, 2 a non-finite value appeared, 3 trajectory storage full,
@@ -136,6 +137,28 @@ def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err
     ABM4 (listing 2; hist[0] = f_n ... hist[3] = f_{n-3}; positions corrected with the corrected
     speed, as listing 2 line 330).
     """
+    if FAST_RK4 and kind == 0 and bidiag and b.size == 4 and not fsal:  # noqa: F821
+        # four stages, each from the one before (the classic RK4), in a loop of a fixed length that
+        # LLVM can unroll: the same numbers as the general loop below (suspension batch, one thread:
+        # 189 -> 170 ns a step).  The model's code is compiled twice more for it: a model asks for
+        # it (Model.fast_rk4) when its physics is cheap and RK4 its method.
+        for j in range(N):
+            K[0, j] = f0[j]
+        for i in range(1, 4):
+            a = A[i, i - 1]
+            for j in range(N):
+                yp[j] = y[j] + h * (a * K[i - 1, j])
+            _f(t + c[i] * h, yp, p, tab, K[i])
+        for j in range(N):
+            acc = 0.0
+            e = 0.0
+            for m in range(4):
+                acc += b[m] * K[m, j]
+                e += berr[m] * K[m, j]
+            y1[j] = y[j] + h * acc
+            err[j] = h * e
+        _f(t + h, y1, p, tab, f1)
+        return
     if kind == 0:
         s = b.size
         for j in range(N):

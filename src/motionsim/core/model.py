@@ -72,6 +72,9 @@ class Model:
     events: tuple[EventSpec, ...] = ()
     outputs: tuple[Var, ...] = ()
     Params: type = None
+    #: True: the driver compiles RK4 steps as a loop of their own (faster for cheap physics stepped
+    #: by RK4, e.g. the suspension: the model's code is then compiled twice more, a longer compile)
+    fast_rk4: bool = False
 
     @property
     def n_pos(self) -> int:
@@ -98,7 +101,7 @@ class Model:
     def kernels(self):
         from .kernels import kernels_for
 
-        return kernels_for(self.module, self.n_pos, self.n_vel, len(self.events), len(self.outputs))
+        return kernels_for(self.module, self.n_pos, self.n_vel, len(self.events), len(self.outputs), self.fast_rk4)
 
     # Optional: ``fastest_mode(params) -> float`` (rad/s) lets simulate() warn, with the
     # step to use, when the step is too long for the method (core/stability.py).
