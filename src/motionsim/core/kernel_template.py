@@ -377,7 +377,8 @@ def run_layout(wsi):
     cap_e, s = the method's stages, ne = max(N_EV, 1)):
     ws (floats): the tableau's A (s x s), b, c, berr (s each); ts (cap); ys (cap x width: the
     state, then the outputs when width is N + N_OUT); the event log's ev_t (cap_e) and ev_y
-    (cap_e x N); ostats (3 x max(N_OUT, 1));
+    (cap_e x N); ostats (3 x max(N_OUT, 1)); then the driver's scratch (what drive allocates for
+    a batch's run: W (9 x N), K (max(s, 4) x N), hist (4 x N), G (3 x ne), o (max(N_OUT, 1)));
     wsi (int64): the header, each event's direction (ne) and 1 if terminal (ne), the event log's
     ev_k (cap_e).
     Returns the offsets (ts, ys, ev_t, ev_y, ostats, end) in ws and (dir, term, ev_k, end) in wsi."""
@@ -387,7 +388,7 @@ def run_layout(wsi):
     f_et = f_ys + cap * width
     f_ey = f_et + cap_e
     f_os = f_ey + cap_e * N
-    f_end = f_os + 3 * max(N_OUT, 1)  # noqa: F821
+    f_end = f_os + 3 * max(N_OUT, 1) + (13 + max(s, 4)) * N + 3 * ne + max(N_OUT, 1)  # noqa: F821
     i_dir = RUN_HEAD
     i_term = i_dir + ne
     i_ek = i_term + ne
@@ -399,20 +400,34 @@ def run(y0, p, tab, ws, wsi, t0, t1, h, rtol, atol, hmax):
     """:func:`drive` storing every step, with everything but the run's own numbers packed in two
     arrays made once (``core.simulate.Runner``; their layout: :func:`run_layout`).  numba's
     dispatch costs about 0.05 us an argument: for a short run, 25 arguments were most of its time.
+    The driver's scratch is carved from ws too (run() calls _drive itself, not drive): no
+    allocation and nothing reference counted (the lander's 5-step dopri5 run, one thread, A/B:
+    4.56 -> 4.14 us a call).
     Returns what drive returns.
     """
     ws = _borrow(ws)  # borrowed: the caller owns them (views of them are then free of reference counting)
     wsi = _borrow(wsi)
+    y0 = _borrow(y0)
+    p = _borrow(p)
+    tab = _borrow(tab)
     kind, start, cap, width, cap_e, s = wsi[0], wsi[1], wsi[2], wsi[3], wsi[4], wsi[5]
     f_ts, f_ys, f_et, f_ey, f_os, f_end, i_dir, i_term, i_ek, i_end = run_layout(wsi)
     A = _block(ws, 0, s, s)
     b = ws[s * s:s * s + s]
     c = ws[s * s + s:s * s + 2 * s]
     berr = ws[s * s + 2 * s:f_ts]
-    return drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
-                 wsi[i_dir:i_term], wsi[i_term:i_ek], True, ws[f_ts:f_ys], _block(ws, f_ys, cap, width),
-                 ws[f_et:f_ey], _block(ws, f_ey, cap_e, N), wsi[i_ek:i_end], _block(ws, f_os, 3, max(N_OUT, 1)),  # noqa: F821
-                 False)
+    n_o = max(N_OUT, 1)  # noqa: F821
+    ne = wsi[6]
+    f_w = f_os + 3 * n_o
+    f_k = f_w + 9 * N
+    f_h = f_k + max(s, 4) * N
+    f_g = f_h + 4 * N
+    f_o = f_g + 3 * ne
+    return _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
+                  wsi[i_dir:i_term], wsi[i_term:i_ek], True, ws[f_ts:f_ys], _block(ws, f_ys, cap, width),
+                  ws[f_et:f_ey], _block(ws, f_ey, cap_e, N), wsi[i_ek:i_end], _block(ws, f_os, 3, n_o), False,
+                  _block(ws, f_w, 9, N), _block(ws, f_k, max(s, 4), N), _block(ws, f_h, 4, N), _block(ws, f_g, 3, ne),
+                  ws[f_o:f_o + n_o])
 
 
 @njit(cache=True)
