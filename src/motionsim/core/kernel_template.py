@@ -178,21 +178,32 @@ def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err
                     yp[j] = y[j] + h * (a * K[i - 1, j])
                 tt = t + c[i] * h
             elif not last:
+                # the sums run over the stages outside and the state inside (N is a constant: that
+                # loop is unrolled), each state's terms in the same order as a sum per state: the
+                # same numbers, without a short loop of varying length per state (one dopri5 run,
+                # A/B: the boat's 19.6 -> 18.6 ms, the suspension's 198 -> 191 us)
                 for j in range(N):
-                    acc = 0.0
-                    for m in range(i):
-                        acc += A[i, m] * K[m, j]
-                    yp[j] = y[j] + h * acc
+                    yp[j] = 0.0
+                for m in range(i):
+                    a = A[i, m]
+                    for j in range(N):
+                        yp[j] += a * K[m, j]
+                for j in range(N):
+                    yp[j] = y[j] + h * yp[j]
                 tt = t + c[i] * h
             else:
                 for j in range(N):
-                    acc = 0.0
-                    e = 0.0
-                    for m in range(s):
-                        acc += b[m] * K[m, j]
-                        e += berr[m] * K[m, j]
-                    y1[j] = y[j] + h * acc
-                    err[j] = h * e
+                    y1[j] = 0.0
+                    err[j] = 0.0
+                for m in range(s):
+                    bm = b[m]
+                    em = berr[m]
+                    for j in range(N):
+                        y1[j] += bm * K[m, j]
+                        err[j] += em * K[m, j]
+                for j in range(N):
+                    y1[j] = y[j] + h * y1[j]
+                    err[j] = h * err[j]
         elif kind == 1:
             for m in range(N_VEL):  # noqa: F821
                 y1[N_POS + m] = y[N_POS + m] + h * f0[N_POS + m]  # noqa: F821
