@@ -357,3 +357,49 @@ def test_a_stage_that_uses_only_the_stage_before_it_gives_the_full_sum_to_the_la
         assert np.ptp(fast["z"]) > 0.1  # the bump is felt
         for col in fast.columns:
             assert np.array_equal(fast[col], full[col]), (method, col)
+
+
+def test_a_dopri5_step_equals_the_textbook_sums_to_the_last_bit():
+    """The driver sums an explicit Runge-Kutta stage over the stages outside and the state inside.
+    Each state's terms must still be added in the tableau's order, starting from zero, as the
+    textbook sum per state is: one compiled dopri5 step of the car over the seed's bump (its road
+    input depends on each stage's time) against that sum written out here in Python, with the
+    model's own derivative (its Python function)."""
+    from motionsim.core.methods import get_method
+    from motionsim.core.simulate import method_arrays
+    from motionsim.models import suspension
+
+    model = suspension.MODEL
+    A, b, c, berr = method_arrays(get_method("dopri5"))
+    pk = model.pack(suspension.SuspensionParams())
+    n_pos, n = model.n_pos, model.n_pos + model.n_vel
+
+    def f(t, y):
+        a = np.zeros(model.n_vel)
+        suspension.deriv.py_func(t, y, pk.p, pk.tab, a)
+        return [float(v) for v in y[n_pos:]] + [float(v) for v in a]
+
+    kern = model.kernels()
+    y = np.array(pk.y0)
+    h = 0.0137
+    for t in np.arange(110) * h:  # 1.5 s: over the bump
+        K = [f(t, y)]
+        for i in range(1, b.size):
+            yp = np.empty(n)
+            for j in range(n):
+                acc = 0.0
+                for m in range(i):
+                    acc += float(A[i, m]) * K[m][j]
+                yp[j] = y[j] + h * acc
+            K.append(f(t + float(c[i]) * h, yp))
+        want = np.empty(n)
+        for j in range(n):
+            acc = 0.0
+            for m in range(b.size):
+                acc += float(b[m]) * K[m][j]
+            want[j] = y[j] + h * acc
+        got = np.empty(n)
+        kern.step_once(t, y, h, pk.p, pk.tab, 0, A, b, c, berr, got)
+        assert np.array_equal(got, want), (t, got - want)
+        y = want
+    assert abs(y[0] - pk.y0[0]) > 0.01 and abs(y[1]) > 0.01  # the car moved
