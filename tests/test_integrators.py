@@ -1,6 +1,7 @@
 """Order of convergence of every integrator on problems with closed-form solutions."""
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -403,3 +404,16 @@ def test_a_dopri5_step_equals_the_textbook_sums_to_the_last_bit():
         assert np.array_equal(got, want), (t, got - want)
         y = want
     assert abs(y[0] - pk.y0[0]) > 0.01 and abs(y[1]) > 0.01  # the car moved
+
+
+def test_the_step_growth_cap_holds_wherever_the_driver_skips_the_power():
+    """The adaptive driver grows an accepted step by min(5, 0.9 * en ** -0.2) and, for en < 1e-4
+    (en >= 1e-10 after its clamp), takes 5 without computing the power: that is the same number
+    only if the power's factor is above the cap there.  Checked at the interval's ends and at
+    points spread over it; and the cap does bind just above 1e-4 (the threshold is not loose
+    by a decade)."""
+    src = (Path(__file__).parents[1] / "src/motionsim/core/kernel_template.py").read_text()
+    assert "hh * (5.0 if en < 1e-4 else min(5.0, 0.9 * en ** (-0.2)))" in src
+    for en in np.concatenate([np.geomspace(1e-10, 1e-4, 2001)[:-1], [np.nextafter(1e-4, 0.0)]]):
+        assert 0.9 * float(en) ** (-0.2) > 5.0, en
+    assert 0.9 * 1e-3 ** (-0.2) < 5.0  # at 1e-3 the power decides

@@ -626,7 +626,9 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
             n_stored += 1
         if adaptive:
             en = max(en, 1e-10)
-            hh = hh * min(5.0, 0.9 * en ** (-0.2))
+            # the growth is capped at 5x, which 0.9 * en ** -0.2 exceeds (> 5.6) for any en < 1e-4:
+            # then no power to compute (a smooth run: the lander's 5-step run, A/B: 4.26 -> 4.10 us)
+            hh = hh * (5.0 if en < 1e-4 else min(5.0, 0.9 * en ** (-0.2)))
         if status == ST_EVENT:
             break
     if not store:
