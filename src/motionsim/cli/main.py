@@ -34,13 +34,18 @@ class _Parser(argparse.ArgumentParser):
         sys.exit(2)
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """The parser of every program, or of ``only`` (a program's name): a command names its
+    program first, and building the other eight programs' parsers (importing their modules) was
+    a tenth of a warm ``motionsim rocket --json``."""
     parser = _Parser(prog="motionsim", description=(
         "Simulation of motion, after Stephen P. Smith's BYTE series (1977-78): "
         "degrees of freedom, forces one by one, speed and position stepped into the future."))
     parser.add_argument("--version", action="version", version=f"motionsim {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="PROGRAM", parser_class=_Parser)
     for name, help_text in PROGRAMS:
+        if only is not None and name != only:
+            continue
         try:
             mod = importlib.import_module(f"motionsim.cli.{name}")
         except ModuleNotFoundError as exc:
@@ -52,7 +57,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    first = argv[0] if argv else None
+    parser = build_parser(only=first if first in dict(PROGRAMS) else None)
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()
