@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 
 
@@ -13,14 +14,25 @@ def atomic_write(path, data, mode="w"):
         from .core.errors import InputError
 
         raise InputError("output file", str(path), "a file name (this is a directory)")
-    folder = path.parent if str(path.parent) else Path(".")
-    folder.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, mode) as fh:
+    with replacing(path) as tmp:
+        with open(tmp, mode) as fh:
             fh.write(data)
             fh.flush()
             os.fsync(fh.fileno())
+
+
+@contextmanager
+def replacing(path):
+    """A new, empty temporary file beside ``path`` (its name is yielded) that replaces ``path``
+    when the block ends, or is removed when the block raises (Ctrl-C included): for writers that
+    stream into a file (a sweep's output) as for :func:`atomic_write`."""
+    path = Path(path)
+    folder = path.parent if str(path.parent) else Path(".")
+    folder.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        yield tmp
         os.replace(tmp, path)
     except BaseException:
         try:

@@ -16,13 +16,12 @@ from __future__ import annotations
 import json
 import os
 import shutil
-import tempfile
 from pathlib import Path
 
 import pandas as pd
 
 from ..core.errors import InputError
-from ..io import atomic_write
+from ..io import atomic_write, replacing
 
 try:  # pragma: no cover - depends on the installation
     import pyarrow  # noqa: F401
@@ -112,12 +111,8 @@ class PartStore:
         missing = [i for i in range(n_chunks) if not self.chunk_path(i).exists()]
         if missing:
             raise RuntimeError(f"chunks missing: {missing[:10]}")
-        folder = self.out.parent if str(self.out.parent) else Path(".")
-        folder.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{self.out.name}.", suffix=".tmp")
-        os.close(fd)
         rows = 0
-        try:
+        with replacing(self.out) as tmp:
             if self.out.suffix == ".parquet":
                 rows = self._assemble_parquet(n_chunks, tmp)
             else:
@@ -128,13 +123,6 @@ class PartStore:
                         rows += len(df)
                     fh.flush()
                     os.fsync(fh.fileno())
-            os.replace(tmp, self.out)
-        except BaseException:
-            try:
-                os.unlink(tmp)
-            except OSError:
-                pass
-            raise
         if not keep_parts:
             shutil.rmtree(self.parts, ignore_errors=True)
         return rows
