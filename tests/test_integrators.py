@@ -363,11 +363,11 @@ def test_a_stage_that_uses_only_the_stage_before_it_gives_the_full_sum_to_the_la
 def test_a_dopri5_step_equals_the_textbook_sums_to_the_last_bit():
     """The driver sums an explicit Runge-Kutta stage over the stages outside and the state inside.
     Each state's terms must still be added in the tableau's order, starting from zero, as the
-    textbook sum per state is: one compiled dopri5 step of the car over the seed's bump (its road
-    input depends on each stage's time) against that sum written out here in Python, with the
-    model's own derivative (its Python function)."""
+    textbook sum per state is: the compiled dopri5 run of the car over the seed's bump (its road
+    input depends on each stage's time), at a fixed step (rtol 0), against that sum written out
+    here in Python, step by step, with the model's own derivative (its Python function)."""
     from motionsim.core.methods import get_method
-    from motionsim.core.simulate import method_arrays
+    from motionsim.core.simulate import Runner, method_arrays
     from motionsim.models import suspension
 
     model = suspension.MODEL
@@ -380,10 +380,15 @@ def test_a_dopri5_step_equals_the_textbook_sums_to_the_last_bit():
         suspension.deriv.py_func(t, y, pk.p, pk.tab, a)
         return [float(v) for v in y[n_pos:]] + [float(v) for v in a]
 
-    kern = model.kernels()
-    y = np.array(pk.y0)
     h = 0.0137
-    for t in np.arange(110) * h:  # 1.5 s: over the bump
+    run = Runner(model, "dopri5", outputs=False, cap=200)
+    t1 = pk.t0 + 110 * h  # 1.5 s: over the bump
+    status, n_stored, _, _, steps = run(pk, t1, h, rtol=0.0)
+    assert status == 0 and steps == 110 and n_stored == 111
+    ts, ys = run.ts[:n_stored], run.ys[:n_stored]
+    for k in range(steps):
+        t, y = float(ts[k]), ys[k]
+        h = h if t1 - t > h * (1.0 + 1e-9) else t1 - t  # the driver's last step lands on t1
         K = [f(t, y)]
         for i in range(1, b.size):
             yp = np.empty(n)
@@ -399,11 +404,8 @@ def test_a_dopri5_step_equals_the_textbook_sums_to_the_last_bit():
             for m in range(b.size):
                 acc += float(b[m]) * K[m][j]
             want[j] = y[j] + h * acc
-        got = np.empty(n)
-        kern.step_once(t, y, h, pk.p, pk.tab, 0, A, b, c, berr, got)
-        assert np.array_equal(got, want), (t, got - want)
-        y = want
-    assert abs(y[0] - pk.y0[0]) > 0.01 and abs(y[1]) > 0.01  # the car moved
+        assert np.array_equal(ys[k + 1], want), (t, ys[k + 1] - want)
+    assert abs(ys[-1, 0] - ys[0, 0]) > 0.01 and np.ptp(ys[:, 1]) > 0.1  # the car moved
 
 
 def test_the_step_growth_cap_holds_wherever_the_driver_skips_the_power():
