@@ -47,27 +47,37 @@ def bench_model(name, runs, reps, t1=None):
         pk = dataclasses.replace(pk, t1=pk.t0 + t1)
     threads = numba.get_num_threads()
     run_batch(mod.MODEL, P[:64], Y0[:64], pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0)  # compile / load
-    t_nb, out = best_of(lambda: run_batch(mod.MODEL, P, Y0, pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0), reps)
+    have_c = have_gcc() and (C_DIR / "models" / f"{name}.h").exists()
+    exe = build_c(name, "scalar", method, P.shape[1]) if have_c else None
+    # the repetitions alternate numba and C (this machine's speed drifts over minutes: timing all of
+    # one side and then all of the other measured the drift as much as the code); best of each
+    t_nb = t_c = float("inf")
+    for _ in range(reps):
+        t, out = best_of(lambda: run_batch(mod.MODEL, P, Y0, pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0), 1)
+        t_nb = min(t_nb, t)
+        if have_c:
+            t, st_c, oc = run_c(exe, P, Y0, pk.tab, pk.t0, pk.t1, dt, method, threads, 1)
+            t_c = min(t_c, t)
     steps = int(out["steps"].sum())
     row = {"model": name, "method": method, "dt": dt, "runs": runs, "steps/run": steps / runs,
            "nb_runs_s": runs / t_nb, "nb_steps_s": steps / t_nb, "threads": threads, "note": note}
-    if have_gcc() and (C_DIR / "models" / f"{name}.h").exists():
-        exe = build_c(name, "scalar", method, P.shape[1])
-        t_c, st_c, oc = run_c(exe, P, Y0, pk.tab, pk.t0, pk.t1, dt, method, threads, reps)
+    if have_c:
         row.update(c_runs_s=runs / t_c, c_steps_s=st_c / t_c, ratio_c=t_c / t_nb,
                    agree_c=agreement(oc["y_end"], out["y_end"]), same_steps=bool(np.array_equal(oc["steps"], out["steps"])))
         # one thread each, CPU time (getrusage): a ratio that other work on the machine does not skew
         m1 = max(64, min(runs, 2000 if name != "boat" else 200))
-        numba.set_num_threads(1)
-        try:
-            c0 = resource.getrusage(resource.RUSAGE_SELF).ru_utime
-            run_batch(mod.MODEL, P[:m1], Y0[:m1], pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0)
-            cpu_nb = resource.getrusage(resource.RUSAGE_SELF).ru_utime - c0
-        finally:
-            numba.set_num_threads(threads)
-        c0 = resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime
-        run_c(exe, P[:m1], Y0[:m1], pk.tab, pk.t0, pk.t1, dt, method, 1, 1)
-        cpu_c = resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime - c0
+        cpu_nb = cpu_c = float("inf")
+        for _ in range(max(reps, 3)):  # alternating too, least of each
+            numba.set_num_threads(1)
+            try:
+                c0 = resource.getrusage(resource.RUSAGE_SELF).ru_utime
+                run_batch(mod.MODEL, P[:m1], Y0[:m1], pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0)
+                cpu_nb = min(cpu_nb, resource.getrusage(resource.RUSAGE_SELF).ru_utime - c0)
+            finally:
+                numba.set_num_threads(threads)
+            c0 = resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime
+            run_c(exe, P[:m1], Y0[:m1], pk.tab, pk.t0, pk.t1, dt, method, 1, 1)
+            cpu_c = min(cpu_c, resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime - c0)
         row.update(cpu_ratio=cpu_c / cpu_nb, cpu_nb_step=cpu_nb / (m1 * steps / runs), cpu_c_step=cpu_c / (m1 * steps / runs))
         exe = build_c(name, "simd", method, P.shape[1], pk.tab.shape[0] if pk.tab.shape[0] <= 64 else None)
         t_s, st_s, os_ = run_c(exe, P, Y0, pk.tab, pk.t0, pk.t1, dt, method, threads, reps)
@@ -81,7 +91,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("models", nargs="*")
     ap.add_argument("--runs", type=int, default=None, help="runs per model (default: RUNS in this file)")
-    ap.add_argument("--reps", type=int, default=1, help="repetitions (best taken)")
+    ap.add_argument("--reps", type=int, default=1, help="repetitions, numba and C alternating (best of each)")
     ap.add_argument("--t1", type=float, default=None,
                     help="seconds of simulated time per run (default: the program's own run)")
     a = ap.parse_args(argv)
