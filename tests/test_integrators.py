@@ -412,7 +412,7 @@ def test_the_step_growth_cap_holds_wherever_the_driver_skips_the_power():
     """The adaptive driver grows an accepted step by min(5, 0.9 * en ** -0.2) and, for en < 1e-4
     (en >= 1e-10 after its clamp), takes 5 without computing the power: that is the same number
     only if the power's factor is above the cap there.  Checked at the interval's ends and at
-    points spread over it; and the cap does bind just above 1e-4 (the threshold is not loose
+    points spread over it; and at 1e-3 the factor is below the cap (the threshold is not loose
     by a decade)."""
     src = (Path(__file__).parents[1] / "src/motionsim/core/kernel_template.py").read_text()
     assert "hh * (5.0 if en < 1e-4 else min(5.0, 0.9 * en ** (-0.2)))" in src
