@@ -399,11 +399,23 @@ def run_layout(wsi):
     f_et = f_ys + cap * width
     f_ey = f_et + cap_e
     f_os = f_ey + cap_e * N
-    f_end = f_os + 3 * max(N_OUT, 1) + (13 + max(s, 4)) * N + 3 * ne + max(N_OUT, 1)  # noqa: F821
+    f_end = _scratch_at(f_os + 3 * max(N_OUT, 1), s, ne)[4]  # noqa: F821
     i_dir = RUN_HEAD
     i_term = i_dir + ne
     i_ek = i_term + ne
     return f_ts, f_ys, f_et, f_ey, f_os, f_end, i_dir, i_term, i_ek, i_ek + cap_e
+
+
+@njit(cache=True, forceinline=True)
+def _scratch_at(f_w, s, ne):
+    """Where the driver's scratch lies in run()'s ws when it starts at f_w: W (9 x N) at f_w, then
+    K (max(s, 4) x N), hist (4 x N), G (3 x ne), o (max(N_OUT, 1)).  Returns the offsets of K,
+    hist, G, o and the end (one layout for run_layout and run)."""
+    f_k = f_w + 9 * N
+    f_h = f_k + max(s, 4) * N
+    f_g = f_h + 4 * N
+    f_o = f_g + 3 * ne
+    return f_k, f_h, f_g, f_o, f_o + max(N_OUT, 1)  # noqa: F821
 
 
 @njit(cache=True)
@@ -430,10 +442,7 @@ def run(y0, p, tab, ws, wsi, t0, t1, h, rtol, atol, hmax):
     n_o = max(N_OUT, 1)  # noqa: F821
     ne = wsi[6]
     f_w = f_os + 3 * n_o
-    f_k = f_w + 9 * N
-    f_h = f_k + max(s, 4) * N
-    f_g = f_h + 4 * N
-    f_o = f_g + 3 * ne
+    f_k, f_h, f_g, f_o, _ = _scratch_at(f_w, s, ne)
     return _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
                   wsi[i_dir:i_term], wsi[i_term:i_ek], True, ws[f_ts:f_ys], _block(ws, f_ys, cap, width),
                   ws[f_et:f_ey], _block(ws, f_ey, cap_e, N), wsi[i_ek:i_end], _block(ws, f_os, 3, n_o), False,
