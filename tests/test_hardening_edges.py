@@ -178,6 +178,31 @@ def test_atomic_write_refuses_a_directory(tmp_path):
     assert tmp_path.is_dir()
 
 
+def test_a_written_file_gets_the_umask_s_permissions_and_a_replaced_one_keeps_its_own(tmp_path):
+    """Were 0600 whatever the umask (tempfile.mkstemp's temporary file, renamed into place): every
+    CSV, JSON, plot and sweep output was unreadable to anyone else, and replacing a file reset its
+    permissions."""
+    import os
+    import stat
+
+    from motionsim.io import atomic_write
+
+    old = os.umask(0o022)
+    try:
+        atomic_write(tmp_path / "new.csv", "a,b\n")
+        assert stat.S_IMODE(os.stat(tmp_path / "new.csv").st_mode) == 0o644
+        os.umask(0o077)
+        atomic_write(tmp_path / "private.csv", "a,b\n")
+        assert stat.S_IMODE(os.stat(tmp_path / "private.csv").st_mode) == 0o600
+        os.chmod(tmp_path / "new.csv", 0o640)
+        atomic_write(tmp_path / "new.csv", "c,d\n")  # replaced under umask 077: keeps its 0640
+        assert stat.S_IMODE(os.stat(tmp_path / "new.csv").st_mode) == 0o640
+        assert (tmp_path / "new.csv").read_text() == "c,d\n"
+    finally:
+        os.umask(old)
+    assert sorted(f.name for f in tmp_path.iterdir()) == ["new.csv", "private.csv"]  # no temporary left
+
+
 def test_jump_out_json_is_written(tmp_path, run_cli):
     """Was a TypeError traceback (the Course object on meta is not JSON)."""
     import json

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import os
-import tempfile
+import secrets
+import stat
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -29,9 +30,12 @@ def replacing(path):
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
     folder.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
+    tmp = _new_file_beside(folder, path.name)
     try:
+        try:  # a file replaced keeps its permissions (as an editor or cp leaves them)
+            os.chmod(tmp, stat.S_IMODE(os.stat(path).st_mode))
+        except FileNotFoundError:
+            pass
         yield tmp
         os.replace(tmp, path)
     except BaseException:
@@ -40,6 +44,20 @@ def replacing(path):
         except OSError:
             pass
         raise
+
+
+def _new_file_beside(folder: Path, name: str) -> str:
+    """Create a new, empty, uniquely named file in ``folder`` with the permissions the user's umask
+    gives a new file (tempfile.mkstemp's are 0600: every result motionsim wrote was then unreadable
+    to anyone else, a results folder shared or served included)."""
+    for _ in range(100):
+        tmp = os.path.join(folder, f".{name}.{secrets.token_hex(4)}.tmp")
+        try:
+            os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666))  # (the kernel applies the umask)
+        except FileExistsError:
+            continue
+        return tmp
+    raise FileExistsError(f"no free temporary name beside {os.path.join(folder, name)}")
 
 
 def atomic_write_parquet(path, df):
