@@ -92,12 +92,17 @@ def cmd_sweep(args) -> int:
         print(json.dumps({k: st[k] for k in keys} | {"computed": len(st["computed"])} | more, indent=2))
     else:
         seed = f", seed {st['seed']}" if st["seed"] is not None else ""
-        print(f"{st['rows']} runs ({len(st['computed'])} chunks computed, {st['skipped']} resumed) in "
+        n_c = len(st["computed"])
+        print(f"{_count(st['rows'], 'run')} ({_count(n_c, 'chunk')} computed, {st['skipped']} resumed) in "
               f"{st['wall_s']:.2f} s, {_rate(st['runs_per_s'])} runs/s ({st['method']}, dt {st['dt_s']:g} s{seed}) "
               f"-> {st['out']}")
         if runs is not None:
-            print(f"{len(runs)} runs stored whole ({st['trajectory_rows']} rows) -> {st['trajectories']}")
+            print(f"{_count(len(runs), 'run')} stored whole ({st['trajectory_rows']} rows) -> {st['trajectories']}")
     return 0
+
+
+def _count(n: int, noun: str) -> str:
+    return f"{n:,} {noun}" + ("" if n == 1 else "s")
 
 
 def _rate(r: float) -> str:
