@@ -317,6 +317,20 @@ def test_a_runner_repeats_runs_and_equals_simulate():
     assert np.array_equal(run5.ts[:n], ref5.t) and np.array_equal(run5.ys[:n], np.column_stack([ref5["x"], ref5["v"]]))
 
 
+def test_a_runner_s_run_of_no_length_returns_the_start_whatever_the_method():
+    """Was a ZeroDivisionError from the first-step rule (the step over a span of 0 s) when an
+    adaptive run was asked to end where it starts with its first step to be chosen."""
+    from motionsim.core.simulate import ST_DONE, Runner
+
+    prm, _ = free_fall_thrust()
+    pk = MODEL.pack(prm)
+    for method, dt in (("dopri5", 0.0), ("dopri5", 0.01), ("rk4", 0.01)):
+        run = Runner(MODEL, method, outputs=False, cap=10)
+        status, n, n_ev, t_end, steps = run(pk, pk.t0, dt, 1e-6, 1e-9)
+        assert (status, n, n_ev, t_end, steps) == (ST_DONE, 1, 0, pk.t0, 0), method
+        assert np.array_equal(run.ys[0], pk.y0)
+
+
 def test_packed_arrays_are_contiguous_floats_whatever_they_were_given_as():
     """Packed holds what the compiled driver takes (one signature: nothing compiles again for an int
     or strided array, and a Runner passes them on unchecked)."""

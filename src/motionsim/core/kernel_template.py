@@ -521,7 +521,7 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     hh = h
     span = t1 - t0
     en = 1.0
-    if adaptive and not h > 0.0:  # no first step given: choose one
+    if adaptive and not h > 0.0 and t1 > t:  # no first step given: choose one (none for a run of no length)
         hh = _first_step(t, y, f0, t1, p, tab, rtol, atol, hmax, y1, f1)
     elif not adaptive and not h > 0.0:
         status = ST_UNDERFLOW  # a fixed step must be > 0 (simulate checks it; so does this)
