@@ -88,15 +88,13 @@ class Runner:
         self.ts, self.ys = ws[f_ts:f_ys], ws[f_ys:f_et].reshape(cap, width)
         self.ev_t, self.ev_y, self.ev_k = ws[f_et:f_ey], ws[f_ey:f_os].reshape(max_events, n), wsi[i_ek:i_end]
         self._adaptive = m.adaptive
-        self._run = kern.run
+        self._run = kern.run if arithmetic is None else _in_arithmetic(arithmetic, kern.run)
 
     def __call__(self, pk, t1, dt, rtol=1e-9, atol=1e-12, dt_max=math.inf):
-        # numbers as floats, arrays as float arrays (Packed makes them so): the compiled run()'s one signature
-        args = (pk.y0, pk.p, pk.tab, self._ws, self._wsi, float(pk.t0), float(t1), float(dt),
-                float(rtol) if self._adaptive else 0.0, float(atol), float(dt_max))
-        if self.arithmetic is not None:
-            return self._run(*_in_arithmetic(self.arithmetic, args))
-        return self._run(*args)
+        # numbers as floats, arrays as float arrays (Packed makes them so): the compiled run()'s one
+        # signature; the arguments passed as they are built (no tuple: a short run's call is mostly this)
+        return self._run(pk.y0, pk.p, pk.tab, self._ws, self._wsi, float(pk.t0), float(t1), float(dt),
+                         float(rtol) if self._adaptive else 0.0, float(atol), float(dt_max))
 
 
 def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol=1e-12,
@@ -204,14 +202,18 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     return res
 
 
-def _in_arithmetic(ar, args):
-    """The driver's arguments as the arithmetic's numbers (float arrays become object arrays)."""
-    out = []
-    for a in args:
-        if isinstance(a, np.ndarray) and a.dtype == np.float64:
-            out.append(ar.array(a))
-        elif isinstance(a, float):
-            out.append(ar.number(a))
-        else:
-            out.append(a)
-    return out
+def _in_arithmetic(ar, run):
+    """``run`` called with its arguments as the arithmetic's numbers (float arrays become object arrays)."""
+
+    def converted(*args):
+        out = []
+        for a in args:
+            if isinstance(a, np.ndarray) and a.dtype == np.float64:
+                out.append(ar.array(a))
+            elif isinstance(a, float):
+                out.append(ar.number(a))
+            else:
+                out.append(a)
+        return run(*out)
+
+    return converted
