@@ -169,6 +169,43 @@ def test_batch_matches_single_runs():
     assert (out["status"] == 0).all()
 
 
+def test_a_batch_computes_every_run_once_into_its_own_row_whatever_the_threads():
+    """The batch's workers (one a thread) take runs from a shared counter, a few at a time: each
+    run must be computed once, into its row, whatever the number of runs (not a multiple of the
+    runs a claim takes), one thread or all, and a parallel chunk size the caller set (it would put
+    every worker on one thread: run_batch sets numba's back to its default for the call)."""
+    import numba
+
+    from motionsim.core.batch import run_batch
+
+    prms = [ReferenceParams(k=k, x0=1.0, v0=0.1 * i, t_end=3.0) for i, k in enumerate(np.linspace(0.5, 4.0, 67))]
+    packs = [MODEL.pack(p) for p in prms]
+    P, Y0 = np.array([pk.p for pk in packs]), np.array([pk.y0 for pk in packs])
+
+    def batch(rows):
+        return run_batch(MODEL, P[rows], Y0[rows], packs[0].tab, t1=3.0, method="rk4", dt=0.01)
+
+    one_by_one = [batch(slice(i, i + 1)) for i in range(len(prms))]
+    expect = {k: np.concatenate([o[k] for o in one_by_one]) for k in ("status", "t_end", "y_end", "steps")}
+    assert np.array_equal(expect["steps"], np.full(len(prms), 300)) and (expect["status"] == 0).all()
+    single = simulate(MODEL, prms[40], method="rk4", dt=0.01)
+    assert expect["y_end"][40, 0] == pytest.approx(single.final["x"], abs=1e-12)
+    threads, chunk = numba.get_num_threads(), numba.get_parallel_chunksize()
+    try:
+        for n_threads in sorted({1, numba.config.NUMBA_NUM_THREADS}):
+            for users_chunk in (0, 16):
+                numba.set_num_threads(n_threads)
+                numba.set_parallel_chunksize(users_chunk)
+                for n in (1, 7, 67):
+                    out = batch(slice(0, n))
+                    assert numba.get_parallel_chunksize() == users_chunk  # the caller's, restored
+                    for k, v in expect.items():
+                        assert np.array_equal(out[k], v[:n]), (n_threads, users_chunk, n, k)
+    finally:
+        numba.set_num_threads(threads)
+        numba.set_parallel_chunksize(chunk)
+
+
 def test_step_too_long_for_fastest_mode_warns_with_safe_step():
     from motionsim.core.stability import step_warning
 

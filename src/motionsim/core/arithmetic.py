@@ -33,7 +33,14 @@ _TEMPLATE = Path(__file__).with_name("kernel_template.py")
 _INTRINSICS = {
     "_borrow": lambda arr: arr,
     "_block": lambda buf, at, rows, cols: buf[at:at + rows * cols].reshape(rows, cols),
+    "_claim": lambda counter, n: _claimed(counter, n),
 }
+
+
+def _claimed(counter, n):
+    old = int(counter[0])
+    counter[0] = old + n
+    return old
 
 
 def _intrinsic_standin(fn):

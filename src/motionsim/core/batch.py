@@ -50,14 +50,18 @@ def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, a
     ev_y = np.empty((runs, n_ev, n))
     ostats = np.empty((runs, 3, n_out))
     steps = np.empty(runs, np.int64)
-    # dynamic scheduling in chunks of runs (numba's default splits the runs into one static block
-    # per thread: one thread slowed by other work, or runs of unequal length, then idle the others)
-    chunk = max(1, min(64, runs // (4 * numba.get_num_threads())))
-    old = numba.set_parallel_chunksize(chunk)
+    # one worker a thread, each taking the next few runs not yet taken (the kernel's own dynamic
+    # schedule: numba's prange splits its iterations into one fixed block a thread): a thread slowed
+    # by other work, or given longer runs, no longer leaves the others idle at the end.  A few runs
+    # a claim: the claim (an atomic add) costs next to nothing even for the shortest runs, and the
+    # last claims end close together.
+    workers = numba.get_num_threads()
+    chunk = max(1, min(8, runs // (8 * workers)))
+    old = numba.set_parallel_chunksize(0)  # (a chunk size set by the caller would put all workers on one thread)
     try:
         kern.batch(Y0, float(t0), float(t1), float(dt), P, tabs, tab_idx, method.kind_code,
                    method.start_code, A, b, c, berr, rtol if method.adaptive else 0.0, atol, float(dt_max),
-                   ev_dir, ev_term, status, t_end, y_end, ev_t, ev_y, ostats, steps)
+                   ev_dir, ev_term, status, t_end, y_end, ev_t, ev_y, ostats, steps, workers, chunk)
     finally:
         numba.set_parallel_chunksize(old)
     dur = np.maximum(t_end - t0, 1e-300)

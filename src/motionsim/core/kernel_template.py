@@ -677,9 +677,24 @@ def deriv_at(t, y, p, tab, dy):
     _f(t, y, p, tab, dy)
 
 
+@intrinsic
+def _claim(typingctx, counter, n):
+    """Atomically add n to counter[0] and return its value before: the first of the n runs a
+    worker of :func:`batch` takes (each value is returned to one worker only)."""
+    if not (isinstance(counter, types.Array) and counter.dtype == types.int64 and isinstance(n, types.Integer)):
+        return None
+
+    def codegen(context, builder, sig, args):
+        arr = context.make_array(sig.args[0])(context, builder, args[0])
+        add = context.cast(builder, args[1], sig.args[1], types.int64)
+        return builder.atomic_rmw("add", arr.data, add, "monotonic")
+
+    return types.int64(counter, n), codegen
+
+
 @njit(cache=True, parallel=True)
 def batch(Y0, t0, t1, h, P, tabs, tab_idx, kind, start, A, b, c, berr, rtol, atol, hmax,
-          ev_dir, ev_term, status, t_end, y_end, ev_first_t, ev_first_y, ostats, n_steps):
+          ev_dir, ev_term, status, t_end, y_end, ev_first_t, ev_first_y, ostats, n_steps, workers, chunk):
     """Run many parameter sets (rows of P, initial states rows of Y0), in parallel.
 
     Run r reads the table tabs[tab_idx[r]] (the distinct tables of the batch, stacked: one for
@@ -687,29 +702,41 @@ def batch(Y0, t0, t1, h, P, tabs, tab_idx, kind, start, A, b, c, berr, rtol, ato
 
     Summaries only: final state, first occurrence of each event (time and
     state, NaN if none), output statistics.
+
+    Scheduling: ``workers`` loop iterations (one a thread), each taking the next ``chunk`` runs
+    not yet taken until none is left (a shared counter, added to atomically).  numba's prange
+    hands each thread one fixed block of the iterations whatever its chunk size (omp and workqueue
+    layers alike, measured): a prange over the runs themselves left a thread idle for as long as
+    the other was slowed, by other work or by longer runs, as a dynamic schedule does not.
     """
     n_runs = P.shape[0]
     cap = 4 * max(N_EV, 1) + 4  # noqa: F821
-    for r in prange(n_runs):
+    taken = np.zeros(1, np.int64)
+    for w in prange(workers):
         ts = np.empty(1)
         ys = np.empty((1, N))
         ev_t = np.empty(cap)
         ev_y = np.empty((cap, N))
         ev_k = np.empty(cap, np.int64)
-        st, _, n_ev, te, ns = drive(Y0[r], t0, t1, h, P[r], tabs[tab_idx[r]], kind, start, A, b, c, berr,
-                                    rtol, atol, hmax, ev_dir, ev_term, False, ts, ys,
-                                    ev_t, ev_y, ev_k, ostats[r], True)
-        status[r] = st
-        t_end[r] = te
-        n_steps[r] = ns
-        for j in range(N):
-            y_end[r, j] = ys[0, j]
-        for k in range(N_EV):  # noqa: F821
-            ev_first_t[r, k] = np.nan
-            for j in range(N):
-                ev_first_y[r, k, j] = np.nan
-        for e in range(min(n_ev, cap) - 1, -1, -1):  # (first_only: at most N_EV entries, cap >= N_EV)
-            k = ev_k[e]
-            ev_first_t[r, k] = ev_t[e]
-            for j in range(N):
-                ev_first_y[r, k, j] = ev_y[e, j]
+        while True:
+            r0 = _claim(taken, chunk)
+            if r0 >= n_runs:
+                break
+            for r in range(r0, min(r0 + chunk, n_runs)):
+                st, _, n_ev, te, ns = drive(Y0[r], t0, t1, h, P[r], tabs[tab_idx[r]], kind, start, A, b, c, berr,
+                                            rtol, atol, hmax, ev_dir, ev_term, False, ts, ys,
+                                            ev_t, ev_y, ev_k, ostats[r], True)
+                status[r] = st
+                t_end[r] = te
+                n_steps[r] = ns
+                for j in range(N):
+                    y_end[r, j] = ys[0, j]
+                for k in range(N_EV):  # noqa: F821
+                    ev_first_t[r, k] = np.nan
+                    for j in range(N):
+                        ev_first_y[r, k, j] = np.nan
+                for e in range(min(n_ev, cap) - 1, -1, -1):  # (first_only: at most N_EV entries, cap >= N_EV)
+                    k = ev_k[e]
+                    ev_first_t[r, k] = ev_t[e]
+                    for j in range(N):
+                        ev_first_y[r, k, j] = ev_y[e, j]
