@@ -210,6 +210,30 @@ def table(rows, headers):
         print("  ".join(str(v).rjust(w[i]) for i, v in enumerate(r)))
 
 
+class IdleMeter:
+    """The machine's idle CPU share over a block (/proc/stat; None where there is none): a
+    parallel loop whose threads finish unevenly leaves CPUs idle while its wall clock runs."""
+
+    def __enter__(self):
+        self._t0 = self._ticks()
+        self.share = None
+        return self
+
+    def __exit__(self, *exc):
+        t1 = self._ticks()
+        if self._t0 and t1 and t1[1] > self._t0[1]:
+            self.share = (t1[0] - self._t0[0]) / (t1[1] - self._t0[1])
+
+    @staticmethod
+    def _ticks():
+        try:
+            with open("/proc/stat") as fh:
+                f = [int(x) for x in fh.readline().split()[1:]]
+        except (OSError, ValueError):
+            return None
+        return f[3] + f[4], sum(f[:8])  # (idle + iowait, all)
+
+
 def contention_note():
     try:
         load1 = os.getloadavg()[0]

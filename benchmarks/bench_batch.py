@@ -21,7 +21,7 @@ import time
 
 import numpy as np
 
-from _harness import (C_DIR, METHOD_CODES, agreement, best_of, build_c, contention_note, fmt, have_gcc, load,
+from _harness import (C_DIR, METHOD_CODES, IdleMeter, agreement, best_of, build_c, contention_note, fmt, have_gcc, load,
                       numerics, perturbed_batch, run_c, table)
 
 DEFAULT_MODELS = ["suspension", "rocket", "boat"]
@@ -51,16 +51,23 @@ def bench_model(name, runs, reps, t1=None):
     exe = build_c(name, "scalar", method, P.shape[1]) if have_c else None
     # the repetitions alternate numba and C (this machine's speed drifts over minutes: timing all of
     # one side and then all of the other measured the drift as much as the code); best of each
+    # (and the machine's idle CPU share during each side's best repetition: threads that finish unevenly)
     t_nb = t_c = float("inf")
+    idle_nb = idle_c = None
     for _ in range(reps):
-        t, out = best_of(lambda: run_batch(mod.MODEL, P, Y0, pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0), 1)
-        t_nb = min(t_nb, t)
+        with IdleMeter() as m:
+            t, out = best_of(lambda: run_batch(mod.MODEL, P, Y0, pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0), 1)
+        if t < t_nb:
+            t_nb, idle_nb = t, m.share
         if have_c:
-            t, st_c, oc = run_c(exe, P, Y0, pk.tab, pk.t0, pk.t1, dt, method, threads, 1)
-            t_c = min(t_c, t)
+            with IdleMeter() as m:
+                t, st_c, oc = run_c(exe, P, Y0, pk.tab, pk.t0, pk.t1, dt, method, threads, 1)
+            if t < t_c:
+                t_c, idle_c = t, m.share
     steps = int(out["steps"].sum())
     row = {"model": name, "method": method, "dt": dt, "runs": runs, "steps/run": steps / runs,
-           "nb_runs_s": runs / t_nb, "nb_steps_s": steps / t_nb, "threads": threads, "note": note}
+           "nb_runs_s": runs / t_nb, "nb_steps_s": steps / t_nb, "threads": threads, "note": note,
+           "idle_nb": idle_nb, "idle_c": idle_c}
     if have_c:
         row.update(c_runs_s=runs / t_c, c_steps_s=st_c / t_c, ratio_c=t_c / t_nb,
                    agree_c=agreement(oc["y_end"], out["y_end"]), same_steps=bool(np.array_equal(oc["steps"], out["steps"])))
@@ -85,6 +92,10 @@ def bench_model(name, runs, reps, t1=None):
     else:
         row["note"] += " (no gcc or no C header: C columns skipped)"
     return row
+
+
+def _pct(x):
+    return "-" if x is None else f"{100 * x:.1f}%"
 
 
 def main(argv=None):
@@ -113,17 +124,21 @@ def main(argv=None):
     table([[r["model"], r["method"], fmt(r["dt"]), fmt(r["runs"]), fmt(r["steps/run"], 4), fmt(r["nb_runs_s"]),
             fmt(r["nb_steps_s"]), fmt(r.get("c_runs_s")), fmt(r.get("c_steps_s")), fmt(r.get("ratio_c")),
             fmt(r.get("simd_runs_s")), fmt(r.get("ratio_simd")), fmt(r.get("agree_c"), 2), fmt(r.get("agree_simd"), 2),
-            fmt(r.get("cpu_nb_step", 0) * 1e9), fmt(r.get("cpu_c_step", 0) * 1e9), fmt(r.get("cpu_ratio"))]
+            fmt(r.get("cpu_nb_step", 0) * 1e9), fmt(r.get("cpu_c_step", 0) * 1e9), fmt(r.get("cpu_ratio")),
+            _pct(r.get("idle_nb")), _pct(r.get("idle_c"))]
            for r in rows],
           ["model", "method", "dt", "runs", "steps/run", "numba runs/s", "numba steps/s", "C-O3 runs/s", "C steps/s",
            "numba/C-O3", "SIMD-C runs/s", "SIMD/numba", "|dy| C", "|dy| SIMD", "1-thr CPU ns/step numba", "C",
-           "numba/C (CPU)"])
+           "numba/C (CPU)", "idle nb", "idle C"])
     th = rows[0]["threads"]
     print(f"threads: {th} (numba) = {th} (OpenMP).  numba/C-O3 = C time / numba time (>= 1.0: numba at least as fast);"
           " SIMD/numba = the gap to the blocked SIMD C loop (the next target).  |dy| = largest final-state difference"
           " relative to 1+|y| (same model and integrator: rounding only, or -ffast-math for SIMD).  gcc vectorises the"
           " blocked loop only partly (inner loops with run-time trip counts: table search, bottles, wave components)."
-          "  The last three columns: one thread each, CPU time per step (robust to other load on the machine).")
+          "  1-thr CPU ... numba/C (CPU): one thread each, CPU time per step (robust to other load on the machine)."
+          "  idle nb, idle C: the machine's idle CPU share during each side's best repetition (/proc/stat): the"
+          " threads' uneven ends (the C loop is scheduled dynamically, 64 runs a claim; numba's batch since eb6ad82"
+          " too, 8 at most), or other work's pauses.")
     for r in rows:
         if r["note"].strip():
             print(f"{r['model']}: {r['note'].strip()}")
