@@ -52,24 +52,29 @@ def bench_model(name, runs, reps, t1=None):
     # the repetitions alternate numba and C (this machine's speed drifts over minutes: timing all of
     # one side and then all of the other measured the drift as much as the code); best of each
     # (and the machine's idle CPU share during each side's best repetition: threads that finish unevenly)
+    # and the ratio of each pair of neighbouring repetitions (measured a minute apart at most: the
+    # machine's drift cancels better there than between the two sides' best times), their median
     t_nb = t_c = float("inf")
     idle_nb = idle_c = None
+    pairs = []
     for _ in range(reps):
         with IdleMeter() as m:
             t, out = best_of(lambda: run_batch(mod.MODEL, P, Y0, pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0), 1)
         if t < t_nb:
             t_nb, idle_nb = t, m.share
         if have_c:
+            t_n = t
             with IdleMeter() as m:
                 t, st_c, oc = run_c(exe, P, Y0, pk.tab, pk.t0, pk.t1, dt, method, threads, 1)
             if t < t_c:
                 t_c, idle_c = t, m.share
+            pairs.append(t / t_n)
     steps = int(out["steps"].sum())
     row = {"model": name, "method": method, "dt": dt, "runs": runs, "steps/run": steps / runs,
            "nb_runs_s": runs / t_nb, "nb_steps_s": steps / t_nb, "threads": threads, "note": note,
-           "idle_nb": idle_nb, "idle_c": idle_c}
+           "idle_nb": idle_nb, "idle_c": idle_c, "pairs": pairs}
     if have_c:
-        row.update(c_runs_s=runs / t_c, c_steps_s=st_c / t_c, ratio_c=t_c / t_nb,
+        row.update(c_runs_s=runs / t_c, c_steps_s=st_c / t_c, ratio_c=t_c / t_nb, ratio_pairs=float(np.median(pairs)),
                    agree_c=agreement(oc["y_end"], out["y_end"]), same_steps=bool(np.array_equal(oc["steps"], out["steps"])))
         # one thread each, CPU time (getrusage): a ratio that other work on the machine does not skew
         m1 = max(64, min(runs, 2000 if name != "boat" else 200))
@@ -123,15 +128,18 @@ def main(argv=None):
     rows = [bench_model(n, a.runs or RUNS.get(n, 100_000), a.reps, a.t1) for n in avail]
     table([[r["model"], r["method"], fmt(r["dt"]), fmt(r["runs"]), fmt(r["steps/run"], 4), fmt(r["nb_runs_s"]),
             fmt(r["nb_steps_s"]), fmt(r.get("c_runs_s")), fmt(r.get("c_steps_s")), fmt(r.get("ratio_c")),
+            fmt(r.get("ratio_pairs")),
             fmt(r.get("simd_runs_s")), fmt(r.get("ratio_simd")), fmt(r.get("agree_c"), 2), fmt(r.get("agree_simd"), 2),
             fmt(r.get("cpu_nb_step", 0) * 1e9), fmt(r.get("cpu_c_step", 0) * 1e9), fmt(r.get("cpu_ratio")),
             _pct(r.get("idle_nb")), _pct(r.get("idle_c"))]
            for r in rows],
           ["model", "method", "dt", "runs", "steps/run", "numba runs/s", "numba steps/s", "C-O3 runs/s", "C steps/s",
-           "numba/C-O3", "SIMD-C runs/s", "SIMD/numba", "|dy| C", "|dy| SIMD", "1-thr CPU ns/step numba", "C",
+           "numba/C-O3", "pairs", "SIMD-C runs/s", "SIMD/numba", "|dy| C", "|dy| SIMD", "1-thr CPU ns/step numba", "C",
            "numba/C (CPU)", "idle nb", "idle C"])
     th = rows[0]["threads"]
-    print(f"threads: {th} (numba) = {th} (OpenMP).  numba/C-O3 = C time / numba time (>= 1.0: numba at least as fast);"
+    print(f"threads: {th} (numba) = {th} (OpenMP).  numba/C-O3 = C time / numba time (>= 1.0: numba at least as fast),"
+          " best of each side; pairs = the median of the same ratio over each repetition's numba and C runs, run one after"
+          " the other;"
           " SIMD/numba = the gap to the blocked SIMD C loop (the next target).  |dy| = largest final-state difference"
           " relative to 1+|y| (same model and integrator: rounding only, or -ffast-math for SIMD).  gcc vectorises the"
           " blocked loop only partly (inner loops with run-time trip counts: table search, bottles, wave components)."
@@ -140,6 +148,8 @@ def main(argv=None):
           " threads' uneven ends (the C loop is scheduled dynamically, 64 runs a claim; numba's batch since eb6ad82"
           " too, 8 at most), or other work's pauses.")
     for r in rows:
+        if len(r.get("pairs", ())) > 1:
+            print(f"{r['model']}: numba/C-O3 of each repetition: " + ", ".join(f"{x:.3f}" for x in r["pairs"]))
         if r["note"].strip():
             print(f"{r['model']}: {r['note'].strip()}")
         if r.get("agree_simd") is not None and not r["agree_simd"] < 1e-6:
