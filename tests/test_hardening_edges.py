@@ -198,6 +198,10 @@ def test_a_written_file_gets_the_umask_s_permissions_and_a_replaced_one_keeps_it
         atomic_write(tmp_path / "new.csv", "c,d\n")  # replaced under umask 077: keeps its 0640
         assert stat.S_IMODE(os.stat(tmp_path / "new.csv").st_mode) == 0o640
         assert (tmp_path / "new.csv").read_text() == "c,d\n"
+        os.chmod(tmp_path / "new.csv", 0o444)  # read-only: replaced all the same (its folder is writable), still 0444
+        atomic_write(tmp_path / "new.csv", "e,f\n")
+        assert stat.S_IMODE(os.stat(tmp_path / "new.csv").st_mode) == 0o444
+        assert (tmp_path / "new.csv").read_text() == "e,f\n"
     finally:
         os.umask(old)
     assert sorted(f.name for f in tmp_path.iterdir()) == ["new.csv", "private.csv"]  # no temporary left

@@ -32,11 +32,13 @@ def replacing(path):
     folder.mkdir(parents=True, exist_ok=True)
     tmp = _new_file_beside(folder, path.name)
     try:
-        try:  # a file replaced keeps its permissions (as an editor or cp leaves them)
+        yield tmp
+        # a file replaced keeps its permissions (as an editor or cp leaves them), given once the new
+        # one is written (a read-only file's, given before, would stop the writing)
+        try:
             os.chmod(tmp, stat.S_IMODE(os.stat(path).st_mode))
         except FileNotFoundError:
             pass
-        yield tmp
         os.replace(tmp, path)
     except BaseException:
         try:
