@@ -204,6 +204,20 @@ def test_a_batch_computes_every_run_once_into_its_own_row_whatever_the_threads()
     finally:
         numba.set_num_threads(threads)
         numba.set_parallel_chunksize(chunk)
+    # the kernel itself takes no workers as one, and no runs a claim as one (0 would claim nothing,
+    # for ever: without that guard this test does not end)
+    import types
+
+    real = MODEL.kernels()
+    for workers, per_claim in ((0, 1), (1, 0)):
+
+        class Given(type(MODEL)):
+            def kernels(self, w=workers, c=per_claim):
+                return types.SimpleNamespace(batch=lambda *a: real.batch(*a[:-2], w, c))
+
+        out = run_batch(Given(), P[:7], Y0[:7], packs[0].tab, t1=3.0, method="rk4", dt=0.01)
+        for k, v in expect.items():
+            assert np.array_equal(out[k], v[:7]), (workers, per_claim, k)
 
 
 def test_a_batch_of_a_model_without_events_reports_no_event_times_rather_than_leftover_memory(monkeypatch):

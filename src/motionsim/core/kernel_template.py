@@ -712,7 +712,8 @@ def batch(Y0, t0, t1, h, P, tabs, tab_idx, kind, start, A, b, c, berr, rtol, ato
     n_runs = P.shape[0]
     cap = 4 * max(N_EV, 1) + 4  # noqa: F821
     taken = np.zeros(1, np.int64)
-    for w in prange(workers):
+    chunk = max(chunk, 1)  # (0 would claim nothing, for ever; no worker would run nothing)
+    for w in prange(max(workers, 1)):
         ts = np.empty(1)
         ys = np.empty((1, N))
         ev_t = np.empty(cap)
