@@ -220,7 +220,7 @@ def test_a_batch_computes_every_run_once_into_its_own_row_whatever_the_threads()
             assert np.array_equal(out[k], v[:7]), (workers, per_claim, k)
 
 
-def test_a_batch_of_a_model_without_events_reports_no_event_times_rather_than_leftover_memory(monkeypatch):
+def test_a_batch_of_a_model_without_events_reports_no_event_times_rather_than_leftover_memory():
     """The kernel writes each of the model's events into its column; a model without any (the single
     car) gets one column all the same, which the kernel never writes: it held whatever the memory
     held (4.7e-310 ...), returned as the runs' event times.  The model's kernel is stood in for by
