@@ -18,16 +18,16 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from numba import njit
 
 from .errors import InputError
+from .jit import njit
 
 #: policies past the ends of a table
 POLICIES = ("error", "hold", "extrapolate")
 
 
 @njit(cache=True)
-def _segment(tab, x):
+def segment(tab, x):
     """Index of the last row whose x is <= x (np.searchsorted(tab[:, 0], x, "right") - 1), by bisection."""
     lo = 0
     hi = tab.shape[0]
@@ -58,7 +58,7 @@ def lookup(tab, col, x, extrapolate):
             return tab[n - 1, col]
         i = n - 2
     else:
-        i = _segment(tab, x)
+        i = segment(tab, x)
     x0 = tab[i, 0]
     x1 = tab[i + 1, 0]
     return tab[i, col] + (tab[i + 1, col] - tab[i, col]) * (x - x0) / (x1 - x0)
@@ -70,7 +70,7 @@ def slope(tab, col, x):
     n = tab.shape[0]
     if x < tab[0, 0] or x >= tab[n - 1, 0]:
         return 0.0
-    i = _segment(tab, x)
+    i = segment(tab, x)
     return (tab[i + 1, col] - tab[i, col]) / (tab[i + 1, 0] - tab[i, 0])
 
 

@@ -55,12 +55,12 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from ..core.errors import InputError
+from ..core.jit import njit
 from ..core.model import EventSpec, Model, Packed, Var
 from ..core.params import Params, param
-from ..core.tables import lookup
+from ..core.tables import lookup, segment
 
 # ---- parameter indices ------------------------------------------------------
 (MODE, GRAV, WIND, ATM, RHO_C, SITE_ALT, CDA, CM_RHO, CHUTE_CDA, T_DEPLOY, T_EJECT, T_BURN,
@@ -104,7 +104,7 @@ def impulse_delivered(tab, t):
         return 0.0
     if t >= tab[n - 1, 0]:
         return tab[n - 1, C_IMPULSE]
-    i = np.searchsorted(tab[:, 0], t, side="right") - 1
+    i = segment(tab, t)
     tau = t - tab[i, 0]
     f0 = tab[i, C_THRUST]
     s = (tab[i + 1, C_THRUST] - f0) / (tab[i + 1, 0] - tab[i, 0])
