@@ -8,6 +8,9 @@ the template's source.  It is rewritten only when the template or the model
 changes, and numba's cache sits beside it.
 
 The cache folder is ``$MOTIONSIM_CACHE`` or ``~/.cache/motionsim``.
+
+The driver's compiled code is loaded from that cache without numba's registry refresh (see
+core/jit.py).
 """
 
 from __future__ import annotations
@@ -21,6 +24,8 @@ import tempfile
 import types
 from pathlib import Path
 from types import ModuleType
+
+from .jit import load_module_quickly
 
 TEMPLATE = Path(__file__).with_name("kernel_template.py")
 
@@ -130,5 +135,6 @@ def kernels_for(model_module: str, n_pos: int, n_vel: int, n_ev: int, n_out: int
     mod = importlib.util.module_from_spec(spec)
     sys.modules[modname] = mod  # numba's cache re-imports the module by name
     spec.loader.exec_module(mod)
+    load_module_quickly(mod)
     _LOADED[name] = mod
     return mod

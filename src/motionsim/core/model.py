@@ -2,7 +2,7 @@
 
 A model module (``motionsim/models/<name>.py``) holds:
 
-* plain scalar physics functions, compiled with ``numba.njit`` and read like
+* plain scalar physics functions, compiled with ``motionsim.core.jit.njit`` (numba's, loading quickly from its cache) and read like
   the article: ``deriv(t, y, p, tab, a)`` fills the accelerations (forces summed,
   divided by mass), ``events(t, y, p, tab, g)`` fills the event functions,
   ``outputs(t, y, p, tab, o)`` fills derived outputs;

@@ -19,8 +19,10 @@ from __future__ import annotations
 import ctypes.util
 import math
 
-from numba import njit, types
+from numba import types
 from numba.extending import intrinsic, overload
+
+from .jit import njit
 
 #: glibc's AVX2 variants (x86-64 vector ABI names: 'd' = AVX2, 4 lanes, one vector argument).
 #: (A cosine would be "_ZGVdN4v_cos".  The rocket's sin(th), cos(th) and sin(th - gama) in two such

@@ -62,9 +62,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from numba import njit
 
 from ..core.errors import InputError
+from ..core.jit import njit
 from ..core.model import EventSpec, Model, Packed, Var
 from ..core.params import Params, param
 from ..core.vmath import sin4

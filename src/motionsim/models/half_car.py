@@ -34,9 +34,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from ..core.errors import InputError
+from ..core.jit import njit
 from ..core.model import EventSpec, Model, Packed, Var
 from ..core.params import param
 from ..core.tables import lookup, slope

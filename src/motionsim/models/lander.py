@@ -49,9 +49,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from ..core.errors import InputError
+from ..core.jit import njit
 from ..core.model import EventSpec, Model, Packed, Var
 from ..core.params import Params, param
 

@@ -34,8 +34,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
+from ..core.jit import njit
 from ..core.model import EventSpec, Model, Packed, Var
 from ..core.params import param
 from ..core.tables import lookup, slope

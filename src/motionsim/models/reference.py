@@ -19,12 +19,13 @@ Source article
 
 from __future__ import annotations
 
-import numpy as np
-from numba import njit
+from dataclasses import dataclass
 
+import numpy as np
+
+from ..core.jit import njit
 from ..core.model import EventSpec, Model, Packed, Var
 from ..core.params import Params, param
-from dataclasses import dataclass
 
 F, K, C, GROUND, USE_GROUND = 0, 1, 2, 3, 4
 

@@ -36,8 +36,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
+from ..core.jit import njit
 from ..core.model import Model, Packed, Var
 from ..core.params import Params, param
 from ..core.tables import lookup, slope
