@@ -1,7 +1,10 @@
 """Benchmark 5: wall time of `motionsim rocket --json` with a warm cache, start-up included.
 
 The command runs once to warm numba's on-disk cache, then N more times; min and median wall times
-are printed (a fresh interpreter each time, as a user would run it).
+are printed (a fresh interpreter each time, as a user would run it).  Python's own bytecode cache is
+warm too, as in an installed package (pip writes the .pyc files): PYTHONDONTWRITEBYTECODE, if set
+in the calling shell, is not passed on (with it, every motionsim module is compiled from source
+each time, about 0.1 s).
 
     PYTHONPATH=src python3 benchmarks/bench_startup.py [--program rocket] [--n 5]
 """
@@ -30,6 +33,7 @@ def main(argv=None):
     else:
         cmd = [sys.executable, "-m", "motionsim", prog, "--json"]
     env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
     first = subprocess.run(cmd, env=env, capture_output=True, text=True)
     if first.returncode != 0:
         print(f"start-up: `{' '.join(cmd[2:])}` failed: {first.stderr.strip()[-300:]}")
