@@ -29,18 +29,22 @@ import numpy as np
 from .errors import InputError
 
 _TEMPLATE = Path(__file__).with_name("kernel_template.py")
-#: the template's ``@intrinsic`` functions (reference-count-free array views) as plain Python
-_INTRINSICS = {
-    "_borrow": lambda arr: arr,
-    "_block": lambda buf, at, rows, cols: buf[at:at + rows * cols].reshape(rows, cols),
-    "_claim": lambda counter, n: _claimed(counter, n),
-}
 
 
 def _claimed(counter, n):
+    """The batch's claim of n runs (an atomic add in the template): the counter's old value."""
     old = int(counter[0])
     counter[0] = old + n
     return old
+
+
+#: the template's ``@intrinsic`` functions (reference-count-free array views, the batch's claim)
+#: as plain Python
+_INTRINSICS = {
+    "_borrow": lambda arr: arr,
+    "_block": lambda buf, at, rows, cols: buf[at:at + rows * cols].reshape(rows, cols),
+    "_claim": _claimed,
+}
 
 
 def _intrinsic_standin(fn):
