@@ -2,9 +2,10 @@
 
 A model module (``motionsim/models/<name>.py``) holds:
 
-* plain scalar physics functions, compiled with ``motionsim.core.jit.njit`` (numba's, loading quickly from its cache) and read like
-  the article: ``deriv(t, y, p, tab, a)`` fills the accelerations (forces summed,
-  divided by mass), ``events(t, y, p, tab, g)`` fills the event functions,
+* plain scalar physics functions, compiled with ``motionsim.core.jit.njit``
+  (numba's, loading quickly from its cache) and read like the article:
+  ``deriv(t, y, p, tab, a)`` fills the accelerations (forces summed, divided by
+  mass), ``events(t, y, p, tab, g)`` fills the event functions,
   ``outputs(t, y, p, tab, o)`` fills derived outputs;
 * a frozen :class:`~motionsim.core.params.Params` dataclass;
 * a :class:`Model` instance that names the state, events and outputs and packs
