@@ -220,30 +220,30 @@ def test_a_batch_computes_every_run_once_into_its_own_row_whatever_the_threads()
             assert np.array_equal(out[k], v[:7]), (workers, per_claim, k)
 
 
-def test_a_batch_of_a_model_without_events_reports_no_event_times_rather_than_leftover_memory():
+def test_a_batch_of_a_model_without_events_reports_no_event_times_rather_than_leftover_memory(monkeypatch):
     """The kernel writes each of the model's events into its column; a model without any (the single
-    car) gets one column all the same, which the kernel never writes: it held whatever the memory
-    held (4.7e-310 ...), returned as the runs' event times.  The model's kernel is stood in for by
-    one that writes what a model without events writes, so no compile is needed."""
-    import types
-
-    from motionsim.core.batch import run_batch
-
-    def batch(Y0, t0, t1, h, P, tabs, tab_idx, *rest):
-        status, t_end, y_end, ev_t, ev_y, ostats, n_steps = rest[-9:-2]
-        status[:], t_end[:], y_end[:], ostats[:], n_steps[:] = 0, t1, Y0, 0.0, 1
+    car) gets one column all the same, which the kernel did not write: it held whatever the memory
+    held (4.7e-310 ...), returned as the runs' event times.  The reference model without its event
+    (a small driver to compile), its outputs poisoned first so that unwritten memory cannot pass as NaN."""
+    import motionsim.core.batch as batch_mod
 
     class NoEvents(type(MODEL)):
         events = ()
 
-        def kernels(self):
-            return types.SimpleNamespace(batch=batch)
+    class Poisoned:  # numpy, with np.empty giving memory that holds 7.0
+        def __getattr__(self, name):
+            return getattr(np, name)
+
+        @staticmethod
+        def empty(shape, dtype=float):
+            return np.full(shape, 7, dtype)
 
     model = NoEvents()
     ev_dir, ev_term = model.event_spec
     assert ev_dir.size == 1  # (the one placeholder column)
     pk = model.pack(ReferenceParams())
-    out = run_batch(model, np.array([pk.p] * 5), np.array([pk.y0] * 5), pk.tab, t1=1.0, method="rk4", dt=0.1)
+    monkeypatch.setattr(batch_mod, "np", Poisoned())
+    out = batch_mod.run_batch(model, np.array([pk.p] * 5), np.array([pk.y0] * 5), pk.tab, t1=1.0, method="rk4", dt=0.1)
     assert out["ev_t"].shape == (5, 1) and np.isnan(out["ev_t"]).all() and np.isnan(out["ev_y"]).all()
 
 

@@ -46,9 +46,8 @@ def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, a
     status = np.empty(runs, np.int64)
     t_end = np.empty(runs)
     y_end = np.empty((runs, n))
-    # (NaN: the kernel writes the model's events only; a model without any has the one column, unwritten)
-    ev_t = np.full((runs, n_ev), np.nan)
-    ev_y = np.full((runs, n_ev, n), np.nan)
+    ev_t = np.empty((runs, n_ev))  # (every column written by the kernel: NaN for an event a run never met)
+    ev_y = np.empty((runs, n_ev, n))
     ostats = np.empty((runs, 3, n_out))
     steps = np.empty(runs, np.int64)
     # one worker a thread, each taking the next few runs not yet taken (the kernel's own dynamic

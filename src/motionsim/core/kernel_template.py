@@ -732,7 +732,7 @@ def batch(Y0, t0, t1, h, P, tabs, tab_idx, kind, start, A, b, c, berr, rtol, ato
                 n_steps[r] = ns
                 for j in range(N):
                     y_end[r, j] = ys[0, j]
-                for k in range(N_EV):  # noqa: F821
+                for k in range(ev_first_t.shape[1]):  # (all: a model without events has one column all the same)
                     ev_first_t[r, k] = np.nan
                     for j in range(N):
                         ev_first_y[r, k, j] = np.nan
