@@ -172,6 +172,19 @@ def hud_throttle(page):
     return int(page.text_content("#hud-throttle").strip().rstrip("%").strip())
 
 
+def wait_for_hud(page, field, text):
+    """Wait until the HUD's `field` reads `text`. The HUD is redrawn by the page's animation-frame loop, after
+    a state message has set `landerDebug.latest`: a read made as soon as `latest` changes (DevTools can run it
+    while that frame is still drawing) can see the HUD of the frame before."""
+    try:
+        page.wait_for_function("([id, text]) => { const e = document.getElementById(id); return e && e.textContent.trim() === text; }",
+                               arg=[f"hud-{field}", text], timeout=10_000)
+    except Exception as exc:   # say what the page showed instead, and any script error that stopped its drawing
+        seen = page.evaluate("""id => ({hud: (document.getElementById(id) || {}).textContent, frames: window.landerDebug.frames,
+                                         latest: window.landerDebug.latest})""", f"hud-{field}")
+        raise AssertionError(f"the HUD's {field} never read {text!r}: {seen}; page errors {page.errors}") from exc
+
+
 @needs_lander
 def test_lander_flown_by_keyboard_until_a_verdict(server, page):
     page.goto(server + "/lander", wait_until="networkidle")
@@ -203,7 +216,7 @@ def test_lander_flown_by_keyboard_until_a_verdict(server, page):
                      document.dispatchEvent(new Event('visibilitychange'))""")
     page.wait_for_function(f"window.landerDebug.frames > {frames}")
     page.keyboard.press("KeyX")      # cut the engine: the LEM falls to a verdict
-    page.wait_for_timeout(200)
+    wait_for_hud(page, "throttle", "0 %")
     assert hud_throttle(page) == 0
     shot(page, "lander_flight_keyboard")
     page.wait_for_selector("#verdict-title", timeout=120_000)
@@ -244,6 +257,7 @@ def test_lander_flown_by_a_stubbed_gamepad_until_a_verdict(server, page):
     page.evaluate("window.__pad.buttons[0].pressed = false; window.__pad.buttons[0].value = 0")
     page.evaluate("window.__pad.buttons[7].value = 0.6; window.__pad.axes[0] = 0.08")   # trigger 60 %, stick inside the dead zone
     page.wait_for_function("window.landerDebug.latest && Math.abs(window.landerDebug.latest.throttle_v - 0.6) < 1e-9")
+    wait_for_hud(page, "throttle", "60 %")
     assert hud_throttle(page) == 60
     assert page.text_content("#hud-side").strip() == "0 %"
     page.evaluate("window.__pad.axes[0] = 1.0")     # stick fully right: thrust toward the right (negative)
