@@ -420,6 +420,45 @@ def test_packed_arrays_are_contiguous_floats_whatever_they_were_given_as():
     assert pk.tab.tolist() == [[0.0, 2.0], [4.0, 6.0], [8.0, 10.0]] and pk.y0.tolist() == [0.0, 5.0]
 
 
+def test_packed_converts_what_is_assigned_later_and_refuses_another_rank():
+    """A Runner calls the compiled run() without numba's type checks, so Packed keeps its arrays of
+    the one signature after construction too: models assign y0 (and the classic suspension tab)
+    after packing."""
+    from motionsim.core.model import Packed
+
+    pk = Packed(p=[1.0], tab=np.zeros((2, 2)), y0=[0.0, 0.0])
+    pk.y0 = (3, 4)  # ints in a tuple
+    pk.tab = np.arange(12).reshape(3, 4)[:, ::2]  # ints, strided
+    assert pk.y0.dtype == np.float64 and pk.y0.flags.c_contiguous and pk.y0.tolist() == [3.0, 4.0]
+    assert pk.tab.dtype == np.float64 and pk.tab.flags.c_contiguous and pk.tab[2, 1] == 10.0
+    given = np.array([5.0, 6.0])
+    pk.y0 = given
+    assert pk.y0 is given  # already so: not copied (a model may fill it in place afterwards)
+    for name, bad in (("y0", np.zeros((2, 1))), ("p", np.zeros((1, 1))), ("tab", np.zeros(4))):
+        with pytest.raises(ValueError, match=f"Packed.{name} must be an array of rank"):
+            setattr(pk, name, bad)
+    with pytest.raises(ValueError, match="Packed.tab must be an array of rank 2"):
+        Packed(p=[1.0], tab=[1.0, 2.0], y0=[0.0])
+
+
+def test_a_runner_takes_ints_and_numpy_numbers_and_gives_the_float_run():
+    """The Runner calls run()'s compiled code for its one signature directly (no dispatch): numbers
+    of other types are converted by the call, and compile nothing more."""
+    from motionsim.core.simulate import Runner
+
+    prm, _ = free_fall_thrust()
+    prm = prm.replace(f=-3.0, t_end=30.0, ground=0.0)
+    pk = MODEL.pack(prm)
+    run = Runner(MODEL, "dopri5", outputs=False, cap=4000)
+    ref = run(pk, 30.0, 0.0, 1e-6, 1e-9)
+    ys = run.ys[: ref[1]].copy()
+    pk.t0 = 0  # an int start
+    for args in ((30, 0, 1e-6, 1e-9), (np.float64(30.0), np.int64(0), np.float64(1e-6), 1e-9)):
+        assert run(pk, *args)[:4] == ref[:4] and np.array_equal(run.ys[: ref[1]], ys)
+    assert len(run.kern.run.signatures) == 1
+    assert MODEL.kernels().run(pk.y0, pk.p, pk.tab, run._ws, run._wsi, 0.0, 30.0, 0.0, 1e-6, 1e-9, math.inf) == ref
+
+
 def test_a_stage_that_uses_only_the_stage_before_it_gives_the_full_sum_to_the_last_bit():
     """Euler, Heun and the classic RK4 have bidiagonal tableaux (each stage uses only the stage
     before it): the driver then forms a stage's state from that stage alone, and RK4 on a model

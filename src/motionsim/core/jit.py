@@ -53,3 +53,17 @@ def njit(fn=None, **options):
     if fn is None:
         return lambda f: njit(f, **options)
     return load_quickly(numba.njit(**options)(fn))
+
+
+def compiled_for(fn, argtypes):
+    """The machine code of numba function ``fn`` for exactly ``argtypes`` (numba types), compiled or
+    loaded from the cache now, as a plain callable that skips numba's dispatch.
+
+    Dispatch works out each argument's numba type to choose (or compile) the code: about 0.1 us an
+    array.  The callable returned does not: it unboxes its arguments as ``argtypes`` say, and an
+    array of another dtype, rank or layout is read as if it were of those types (memory garbage, or
+    worse).  So it is only for a caller whose arguments are built to these types, always (the one
+    user: ``core.simulate.Runner``, whose arrays are its own and a ``Packed``'s, which keeps its
+    arrays C-contiguous floats of fixed rank).  Numbers are converted as ``float()`` would
+    (``PyNumber_Float``): an int passed for a float64 is fine."""
+    return fn.compile(tuple(argtypes))

@@ -45,9 +45,18 @@ class EventSpec:
     help: str = ""
 
 
+#: the rank of each of Packed's arrays
+PACKED_RANKS = {"p": 1, "tab": 2, "y0": 1}
+
+
 @dataclass
 class Packed:
-    """Arrays the compiled physics reads."""
+    """Arrays the compiled physics reads.
+
+    ``p``, ``tab`` and ``y0`` are always C-contiguous float64 arrays, of rank 1, 2 and 1: whatever is
+    given or assigned later is converted (a copy only when it is not already so), and another rank
+    is refused.  That is the compiled driver's one signature (anything else would compile another),
+    and :class:`~.simulate.Runner` passes them to the compiled code without numba's type checks."""
 
     p: np.ndarray
     tab: np.ndarray
@@ -56,11 +65,13 @@ class Packed:
     t1: float = 60.0
     notes: list = field(default_factory=list)
 
-    def __post_init__(self):
-        # C-contiguous float arrays: the compiled driver's one signature (anything else would compile another)
-        self.p = np.ascontiguousarray(self.p, float)
-        self.tab = np.ascontiguousarray(self.tab, float)
-        self.y0 = np.ascontiguousarray(self.y0, float)
+    def __setattr__(self, name, value):
+        rank = PACKED_RANKS.get(name)
+        if rank is not None:
+            value = np.ascontiguousarray(value, float)
+            if value.ndim != rank:
+                raise ValueError(f"Packed.{name} must be an array of rank {rank}, not of shape {value.shape}")
+        object.__setattr__(self, name, value)
 
 
 class Model:

@@ -88,13 +88,29 @@ class Runner:
         self.ts, self.ys = ws[f_ts:f_ys], ws[f_ys:f_et].reshape(cap, width)
         self.ev_t, self.ev_y, self.ev_k = ws[f_et:f_ey], ws[f_ey:f_os].reshape(max_events, n), wsi[i_ek:i_end]
         self._adaptive = m.adaptive
-        self._run = kern.run if arithmetic is None else _in_arithmetic(arithmetic, kern.run)
+        if arithmetic is not None:
+            self._run = _in_arithmetic(arithmetic, kern.run)
+        elif hasattr(kern.run, "compile"):  # numba's: its code for run()'s one signature, called without dispatch
+            from .jit import compiled_for  # (numba is imported only when something runs)
+
+            self._run = compiled_for(kern.run, _run_types())
+        else:
+            self._run = kern.run
 
     def __call__(self, pk, t1, dt, rtol=1e-9, atol=1e-12, dt_max=math.inf):
-        # numbers as floats, arrays as float arrays (Packed makes them so): the compiled run()'s one
-        # signature; the arguments passed as they are built (no tuple: a short run's call is mostly this)
-        return self._run(pk.y0, pk.p, pk.tab, self._ws, self._wsi, float(pk.t0), float(t1), float(dt),
-                         float(rtol) if self._adaptive else 0.0, float(atol), float(dt_max))
+        # run()'s one signature (_run_types): the arrays are Packed's (C-contiguous floats of their
+        # fixed ranks, whatever was assigned) and the runner's own; the numbers are converted to
+        # floats by the compiled code's unboxing.  Passed as they are built: a short run's call is mostly this.
+        return self._run(pk.y0, pk.p, pk.tab, self._ws, self._wsi, pk.t0, t1, dt,
+                         rtol if self._adaptive else 0.0, atol, dt_max)
+
+
+def _run_types():
+    """The numba types of the compiled run()'s arguments: y0, p, tab, ws, wsi, then six floats."""
+    from numba import types
+
+    f8, vec = types.float64, types.float64[::1]
+    return (vec, vec, types.float64[:, ::1], vec, types.int64[::1]) + (f8,) * 6
 
 
 def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol=1e-12,
