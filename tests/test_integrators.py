@@ -442,8 +442,8 @@ def test_packed_converts_what_is_assigned_later_and_refuses_another_rank():
 
 
 def test_a_runner_takes_ints_and_numpy_numbers_and_gives_the_float_run():
-    """The Runner calls run()'s compiled code for its one signature directly (no dispatch): numbers
-    of other types are converted by the call, and compile nothing more."""
+    """The Runner calls run_at()'s compiled code for its one signature directly (no dispatch):
+    numbers of other types are converted by the call, and compile nothing more."""
     from motionsim.core.simulate import Runner
 
     prm, _ = free_fall_thrust()
@@ -455,8 +455,43 @@ def test_a_runner_takes_ints_and_numpy_numbers_and_gives_the_float_run():
     pk.t0 = 0  # an int start
     for args in ((30, 0, 1e-6, 1e-9), (np.float64(30.0), np.int64(0), np.float64(1e-6), 1e-9)):
         assert run(pk, *args)[:4] == ref[:4] and np.array_equal(run.ys[: ref[1]], ys)
-    assert len(run.kern.run.signatures) == 1
+    assert len(run.kern.run_at.signatures) == 1
+    # run() given the arrays themselves (what run_at reads through the headers) runs the same
     assert MODEL.kernels().run(pk.y0, pk.p, pk.tab, run._ws, run._wsi, 0.0, 30.0, 0.0, 1e-6, 1e-9, math.inf) == ref
+
+
+def test_a_runner_reads_a_packed_s_arrays_as_they_are_now_and_in_its_copies():
+    """run_at() reads the arrays through the Packed's header of addresses: the header follows an
+    assigned array and the contents changed in place; a pickled or copied Packed has a header of
+    its own arrays (an address pickled would point into another process's memory)."""
+    import copy
+    import pickle
+
+    from motionsim.core.simulate import Runner
+
+    prm, _ = free_fall_thrust()
+    prm = prm.replace(f=-3.0, t_end=30.0, ground=-1e9)  # no ground: the end state is x(30)
+    run = Runner(MODEL, "rk4", outputs=False, cap=4000)
+
+    def end(pk):
+        status, n, *_ = run(pk, 5.0, 0.01)
+        return run.ys[n - 1, :2].copy()
+
+    pk = MODEL.pack(prm)
+    x5 = end(pk)
+    assert np.allclose(x5, [prm.x0 + prm.v0 * 5 - 1.5 * 25, prm.v0 - 3.0 * 5], atol=1e-9)  # x = x0 + v0 t - 1.5 t^2
+    pk.y0 = pk.y0 + [10.0, 0.0]  # a new array: the header is rebuilt
+    assert np.allclose(end(pk), x5 + [10.0, 0.0], atol=1e-9)
+    pk.y0[1] += 2.0  # in place: the same memory
+    assert np.allclose(end(pk), x5 + [20.0, 2.0], atol=1e-9)
+    for twin in (pickle.loads(pickle.dumps(pk)), copy.copy(pk), copy.deepcopy(pk)):
+        assert twin.at != pk.at and np.array_equal(end(twin), end(pk))
+    deep = copy.deepcopy(pk)
+    deep.y0[0] = 0.0  # its own arrays: the original is untouched
+    assert not np.array_equal(end(deep), end(pk))
+    gone = pickle.loads(pickle.dumps(pk))
+    del pk  # the twin's header points at the twin's arrays, not the original's
+    assert np.allclose(end(gone), x5 + [20.0, 2.0], atol=1e-9)
 
 
 def test_a_stage_that_uses_only_the_stage_before_it_gives_the_full_sum_to_the_last_bit():

@@ -24,8 +24,8 @@ print(json.dumps({
     "rocket": digest(one),
     "batch": hashlib.sha1(b"".join(np.ascontiguousarray(v).tobytes() for v in many.values())).hexdigest(),
     "car": digest(car),
-    "compiled": sum(kern.run._cache_misses.values()) + sum(kern.batch._cache_misses.values()),
-    "loaded": sum(kern.run._cache_hits.values()) + sum(kern.batch._cache_hits.values()),
+    "compiled": sum(kern.run_at._cache_misses.values()) + sum(kern.batch._cache_misses.values()),
+    "loaded": sum(kern.run_at._cache_hits.values()) + sum(kern.batch._cache_hits.values()),
     "registries": "numba.np.arraymath" in sys.modules,
 }))
 """
@@ -40,7 +40,7 @@ def _fresh(mode):
 def test_a_fresh_process_loads_the_cached_code_without_numba_s_registries_and_gets_the_same_numbers():
     normal = _fresh("refresh")  # also fills the cache if this test runs first
     quick = _fresh("quick")
-    assert quick["compiled"] == 0 and quick["loaded"] == 2  # run() and batch() from the cache, none compiled
+    assert quick["compiled"] == 0 and quick["loaded"] == 2  # run_at() (what a Runner calls) and batch() from the cache, none compiled
     assert quick["registries"] is False  # numba's numpy overloads (and scipy.linalg with them) not imported
     assert normal["registries"] is True
     for k in ("rocket", "batch", "car"):

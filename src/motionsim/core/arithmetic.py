@@ -19,6 +19,7 @@ and their result rounded, as a machine with a correctly rounded library would.
 
 from __future__ import annotations
 
+import ctypes
 import math
 import types
 from dataclasses import dataclass
@@ -44,6 +45,8 @@ _INTRINSICS = {
     "_borrow": lambda arr: arr,
     "_block": lambda buf, at, rows, cols: buf[at:at + rows * cols].reshape(rows, cols),
     "_claim": _claimed,
+    "_floats_at": lambda address, n: np.ctypeslib.as_array((ctypes.c_double * int(n)).from_address(int(address))),
+    "_ints_at": lambda address, n: np.ctypeslib.as_array((ctypes.c_int64 * int(n)).from_address(int(address))),
 }
 
 

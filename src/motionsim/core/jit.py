@@ -63,7 +63,7 @@ def compiled_for(fn, argtypes):
     array.  The callable returned does not: it unboxes its arguments as ``argtypes`` say, and an
     array of another dtype, rank or layout is read as if it were of those types (memory garbage, or
     worse).  So it is only for a caller whose arguments are built to these types, always (the one
-    user: ``core.simulate.Runner``, whose arrays are its own and a ``Packed``'s, which keeps its
-    arrays C-contiguous floats of fixed rank).  Numbers are converted as ``float()`` would
-    (``PyNumber_Float``): an int passed for a float64 is fine."""
+    user: ``core.simulate.Runner``, calling the driver's ``run_at`` with two ints and six floats).
+    Numbers are converted as ``float()`` would (``PyNumber_Float``): an int passed for a float64 is
+    fine."""
     return fn.compile(tuple(argtypes))

@@ -92,6 +92,38 @@ def _block(typingctx, buf, at, rows, cols):
     return ret(buf, at, rows, cols), codegen
 
 
+@intrinsic
+def _floats_at(typingctx, address, n):
+    """The n float64s at ``address`` (an int) as a borrowed 1-D C-contiguous array: no reference
+    count, and nothing checked; the memory's owner keeps it alive (see :func:`run_at`)."""
+    if not (isinstance(address, types.Integer) and isinstance(n, types.Integer)):
+        return None
+    return _at_codegen(types.float64, address, n)
+
+
+@intrinsic
+def _ints_at(typingctx, address, n):
+    """:func:`_floats_at` for int64s."""
+    if not (isinstance(address, types.Integer) and isinstance(n, types.Integer)):
+        return None
+    return _at_codegen(types.int64, address, n)
+
+
+def _at_codegen(dtype, address, n):
+    ret = types.Array(dtype, 1, "C")
+
+    def codegen(context, builder, sig, args):
+        addr, count = (context.cast(builder, v, t, types.intp) for v, t in zip(args, sig.args))
+        dst = context.make_array(ret)(context, builder)
+        item = context.get_constant(types.intp, context.get_abi_sizeof(context.get_data_type(dtype)))
+        data = builder.inttoptr(addr, context.get_data_type(dtype).as_pointer())
+        context.populate_array(dst, data=data, shape=cgutils.pack_array(builder, [count]),
+                               strides=cgutils.pack_array(builder, [item]), itemsize=item, meminfo=None)
+        return dst._getvalue()
+
+    return ret(address, n), codegen
+
+
 @njit(cache=True, forceinline=True)
 def _f(t, y, p, tab, dy):
     """Full first-order derivative: dq/dt = v[:N_POS], dv/dt = DERIV."""
@@ -448,6 +480,24 @@ def run(y0, p, tab, ws, wsi, t0, t1, h, rtol, atol, hmax):
                   ws[f_et:f_ey], _block(ws, f_ey, cap_e, N), wsi[i_ek:i_end], _block(ws, f_os, 3, n_o), False,
                   _block(ws, f_w, 9, N), _block(ws, f_k, max(s, 4), N), _block(ws, f_h, 4, N), _block(ws, f_g, 3, ne),
                   ws[f_o:f_o + n_o])
+
+
+@njit(cache=True)
+def run_at(packed_at, runner_at, t0, t1, h, rtol, atol, hmax):
+    """:func:`run`, its five arrays given by address: ``packed_at`` is that of a ``Packed``'s
+    header (int64: y0's address and length, p's address and length, tab's address, rows and
+    columns), ``runner_at`` that of a ``Runner``'s (ws's address and length, wsi's).  An int
+    unboxes for a fraction of an array's cost (numba makes each array argument a MemInfo, counts
+    its references and frees it on return).  The lander's 5-step dopri5 run through a Runner, A/B
+    in one process (least of 15 x 5 x 10,000 calls): 4.3 us with the five arrays through numba's
+    dispatch, 3.5 us without the dispatch, 3.1 us by address.
+    Nothing is checked: the owners of the headers keep them and their arrays alive and right
+    (``core.model.Packed`` rebuilds its header whenever an array is assigned)."""
+    hp = _ints_at(packed_at, 7)
+    hr = _ints_at(runner_at, 4)
+    rows, cols = hp[5], hp[6]
+    return run(_floats_at(hp[0], hp[1]), _floats_at(hp[2], hp[3]), _block(_floats_at(hp[4], rows * cols), 0, rows, cols),
+               _floats_at(hr[0], hr[1]), _ints_at(hr[2], hr[3]), t0, t1, h, rtol, atol, hmax)
 
 
 @njit(cache=True)

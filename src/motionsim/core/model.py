@@ -55,8 +55,13 @@ class Packed:
 
     ``p``, ``tab`` and ``y0`` are always C-contiguous float64 arrays, of rank 1, 2 and 1: whatever is
     given or assigned later is converted (a copy only when it is not already so), and another rank
-    is refused.  That is the compiled driver's one signature (anything else would compile another),
-    and :class:`~.simulate.Runner` passes them to the compiled code without numba's type checks."""
+    is refused.  That is the compiled driver's one signature (anything else would compile another).
+
+    ``at`` is the address of an int64 header of the three (y0's address and length, p's address and
+    length, tab's address, rows and columns), rebuilt whenever one of them is assigned: the compiled
+    ``run_at`` that :class:`~.simulate.Runner` calls reads the arrays through it, unchecked.  So
+    change the arrays' contents in place as you like, but their shapes only by assigning new arrays.
+    The header is not pickled or copied: it is rebuilt for the copy's own arrays."""
 
     p: np.ndarray
     tab: np.ndarray
@@ -72,6 +77,22 @@ class Packed:
             if value.ndim != rank:
                 raise ValueError(f"Packed.{name} must be an array of rank {rank}, not of shape {value.shape}")
         object.__setattr__(self, name, value)
+        if rank is not None and all(k in self.__dict__ for k in PACKED_RANKS):
+            y0, p, tab = self.y0, self.p, self.tab
+            header = np.array([_address(y0), y0.size, _address(p), p.size, _address(tab), *tab.shape], np.int64)
+            object.__setattr__(self, "_header", header)  # kept alive with the arrays it points at
+            object.__setattr__(self, "at", _address(header))
+
+    def __getstate__(self):  # (pickle, copy) the arrays, not their addresses
+        return {k: v for k, v in self.__dict__.items() if k not in ("_header", "at")}
+
+    def __setstate__(self, state):
+        for k, v in state.items():
+            setattr(self, k, v)
+
+
+def _address(a: np.ndarray) -> int:
+    return a.__array_interface__["data"][0]
 
 
 class Model:

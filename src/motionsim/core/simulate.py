@@ -88,29 +88,28 @@ class Runner:
         self.ts, self.ys = ws[f_ts:f_ys], ws[f_ys:f_et].reshape(cap, width)
         self.ev_t, self.ev_y, self.ev_k = ws[f_et:f_ey], ws[f_ey:f_os].reshape(max_events, n), wsi[i_ek:i_end]
         self._adaptive = m.adaptive
-        if arithmetic is not None:
-            self._run = _in_arithmetic(arithmetic, kern.run)
-        elif hasattr(kern.run, "compile"):  # numba's: its code for run()'s one signature, called without dispatch
+        self._interpreted = None
+        if arithmetic is not None:  # the interpreted driver (ws holds its own numbers): run() itself
+            self._interpreted = _in_arithmetic(arithmetic, kern.run)
+        else:
+            # the compiled run_at(): the arrays by address, through the Packed's header and this
+            # one (the runner keeps it, ws and wsi alive), its code for its one signature called
+            # without numba's dispatch
+            from numba import types
+
             from .jit import compiled_for  # (numba is imported only when something runs)
 
-            self._run = compiled_for(kern.run, _run_types())
-        else:
-            self._run = kern.run
+            self._header = np.array([ws.ctypes.data, ws.size, wsi.ctypes.data, wsi.size], np.int64)
+            self._at = self._header.ctypes.data
+            self._run = compiled_for(kern.run_at, (types.int64, types.int64) + (types.float64,) * 6)
 
     def __call__(self, pk, t1, dt, rtol=1e-9, atol=1e-12, dt_max=math.inf):
-        # run()'s one signature (_run_types): the arrays are Packed's (C-contiguous floats of their
-        # fixed ranks, whatever was assigned) and the runner's own; the numbers are converted to
-        # floats by the compiled code's unboxing.  Passed as they are built: a short run's call is mostly this.
-        return self._run(pk.y0, pk.p, pk.tab, self._ws, self._wsi, pk.t0, t1, dt,
-                         rtol if self._adaptive else 0.0, atol, dt_max)
-
-
-def _run_types():
-    """The numba types of the compiled run()'s arguments: y0, p, tab, ws, wsi, then six floats."""
-    from numba import types
-
-    f8, vec = types.float64, types.float64[::1]
-    return (vec, vec, types.float64[:, ::1], vec, types.int64[::1]) + (f8,) * 6
+        if self._interpreted is None:
+            # the Packed's arrays and the runner's own by address; the numbers are converted to
+            # floats by the compiled code's unboxing.  A short run's call is mostly this line.
+            return self._run(pk.at, self._at, pk.t0, t1, dt, rtol if self._adaptive else 0.0, atol, dt_max)
+        return self._interpreted(pk.y0, pk.p, pk.tab, self._ws, self._wsi, float(pk.t0), float(t1), float(dt),
+                                 float(rtol) if self._adaptive else 0.0, float(atol), float(dt_max))
 
 
 def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol=1e-12,
