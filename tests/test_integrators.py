@@ -421,9 +421,9 @@ def test_packed_arrays_are_contiguous_floats_whatever_they_were_given_as():
 
 
 def test_packed_converts_what_is_assigned_later_and_refuses_another_rank():
-    """A Runner calls the compiled run() without numba's type checks, so Packed keeps its arrays of
-    the one signature after construction too: models assign y0 (and the classic suspension tab)
-    after packing."""
+    """A Runner's compiled driver reads a Packed's arrays unchecked (by address, through the Packed's
+    header), so Packed keeps them of the one signature after construction too: models assign y0
+    (and the classic suspension tab) after packing."""
     from motionsim.core.model import Packed
 
     pk = Packed(p=[1.0], tab=np.zeros((2, 2)), y0=[0.0, 0.0])
