@@ -79,9 +79,9 @@ class Packed:
         object.__setattr__(self, name, value)
         if rank is not None and all(k in self.__dict__ for k in PACKED_RANKS):
             y0, p, tab = self.y0, self.p, self.tab
-            header = np.array([_address(y0), y0.size, _address(p), p.size, _address(tab), *tab.shape], np.int64)
+            header = np.array([address_of(y0), y0.size, address_of(p), p.size, address_of(tab), *tab.shape], np.int64)
             object.__setattr__(self, "_header", header)  # kept alive with the arrays it points at
-            object.__setattr__(self, "at", _address(header))
+            object.__setattr__(self, "at", address_of(header))
 
     def __getstate__(self):  # (pickle, copy) the arrays, not their addresses
         return {k: v for k, v in self.__dict__.items() if k not in ("_header", "at")}
@@ -91,7 +91,9 @@ class Packed:
             setattr(self, k, v)
 
 
-def _address(a: np.ndarray) -> int:
+def address_of(a: np.ndarray) -> int:
+    """The address of an array's first element (what the compiled ``run_at`` reads through the
+    headers of a Packed and of a Runner)."""
     return a.__array_interface__["data"][0]
 
 

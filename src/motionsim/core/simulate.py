@@ -13,6 +13,7 @@ import numpy as np
 
 from .errors import InputError, SimulationError
 from .methods import get_method
+from .model import address_of
 from .results import EventRecord, Result
 
 ST_DONE, ST_EVENT, ST_NONFINITE, ST_FULL, ST_UNDERFLOW = range(5)
@@ -99,8 +100,8 @@ class Runner:
 
             from .jit import compiled_for  # (numba is imported only when something runs)
 
-            self._header = np.array([ws.ctypes.data, ws.size, wsi.ctypes.data, wsi.size], np.int64)
-            self._at = self._header.ctypes.data
+            self._header = np.array([address_of(ws), ws.size, address_of(wsi), wsi.size], np.int64)
+            self._at = address_of(self._header)
             self._run = compiled_for(kern.run_at, (types.int64, types.int64) + (types.float64,) * 6)
 
     def __call__(self, pk, t1, dt, rtol=1e-9, atol=1e-12, dt_max=math.inf):
