@@ -8,8 +8,11 @@ one process tree:
   * SIMD C (BENCHMARK-ONLY, benchmarks/c/simd.c): gcc -O3 -march=native -ffast-math, runs blocked
     8 at a time so the arithmetic and sin/cos vectorise: the next target.
 Final states are compared (the C loop must be the same model and integrator).
+numba and C are timed in turns: whole-batch repetitions (best of each side, and each repetition's
+pair), then the same runs again in slices, numba and C alternating slice by slice (--chunks), which
+cancels most of this machine's drift.
 
-    PYTHONPATH=src python3 benchmarks/bench_batch.py [--runs 100000] [--t1 SECONDS] [models...]
+    PYTHONPATH=src python3 benchmarks/bench_batch.py [--runs 100000] [--reps 3] [--chunks 50] [--t1 SECONDS] [models...]
 """
 
 from __future__ import annotations
@@ -30,7 +33,7 @@ DEFAULT_MODELS = ["suspension", "rocket", "boat"]
 RUNS = {"suspension": 100_000, "rocket": 20_000, "boat": 2_000}
 
 
-def bench_model(name, runs, reps, t1=None):
+def bench_model(name, runs, reps, t1=None, chunks=0):
     import numba
 
     from motionsim.core.batch import run_batch
@@ -76,6 +79,27 @@ def bench_model(name, runs, reps, t1=None):
     if have_c:
         row.update(c_runs_s=runs / t_c, c_steps_s=st_c / t_c, ratio_c=t_c / t_nb, ratio_pairs=float(np.median(pairs)),
                    agree_c=agreement(oc["y_end"], out["y_end"]), same_steps=bool(np.array_equal(oc["steps"], out["steps"])))
+        # slices of 1024 runs a thread at least: the C loop claims 64 runs at a time, and a slice's last claim
+        # leaves a thread idle for up to 64 runs' time (2 threads, 2000-run slices: about 1.5 % of a slice's wall
+        # time on average, against numba's claims of 8 runs or fewer)
+        chunks = min(chunks, runs // (1024 * threads))
+        if chunks > 1:
+            # the same runs again in `chunks` slices, numba and C alternating slice by slice (which goes
+            # first alternates too): this machine's speed drifts by 10-20 % over tens of seconds, so two
+            # sides timed a minute apart (the repetitions above) can differ by that much with nothing
+            # changed; a slice takes a second or two, and the drift mostly cancels in the totals
+            tn, tc = [], []
+            for k, sl in enumerate(np.array_split(np.arange(runs), chunks)):
+                for side in (("nb", "c") if k % 2 == 0 else ("c", "nb")):
+                    if side == "nb":
+                        t0 = time.perf_counter()
+                        run_batch(mod.MODEL, P[sl], Y0[sl], pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0)
+                        tn.append(time.perf_counter() - t0)
+                    else:
+                        tc.append(run_c(exe, P[sl], Y0[sl], pk.tab, pk.t0, pk.t1, dt, method, threads, 1)[0])
+            q = np.array(tc) / np.array(tn)
+            row.update(inter=sum(tc) / sum(tn), inter_q=np.quantile(q, [0.25, 0.5, 0.75]), inter_n=chunks,
+                       inter_nb_runs_s=runs / sum(tn), inter_c_runs_s=runs / sum(tc))
         # one thread each, CPU time (getrusage): a ratio that other work on the machine does not skew
         m1 = max(64, min(runs, 2000 if name != "boat" else 200))
         cpu_nb = cpu_c = float("inf")
@@ -108,6 +132,9 @@ def main(argv=None):
     ap.add_argument("models", nargs="*")
     ap.add_argument("--runs", type=int, default=None, help="runs per model (default: RUNS in this file)")
     ap.add_argument("--reps", type=int, default=1, help="repetitions, numba and C alternating (best of each)")
+    ap.add_argument("--chunks", type=int, default=50,
+                    help="slices of the runs for the interleaved measurement (numba and C alternating slice by slice; "
+                         "slices of 1024 runs a thread at least; 0 or 1: none)")
     ap.add_argument("--t1", type=float, default=None,
                     help="seconds of simulated time per run (default: the program's own run)")
     a = ap.parse_args(argv)
@@ -125,7 +152,7 @@ def main(argv=None):
         avail = ["reference"]
         print("none of the models is in this tree yet: benchmarking the reference model")
     print(f"# batch throughput, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; {contention_note()}")
-    rows = [bench_model(n, a.runs or RUNS.get(n, 100_000), a.reps, a.t1) for n in avail]
+    rows = [bench_model(n, a.runs or RUNS.get(n, 100_000), a.reps, a.t1, a.chunks) for n in avail]
     table([[r["model"], r["method"], fmt(r["dt"]), fmt(r["runs"]), fmt(r["steps/run"], 4), fmt(r["nb_runs_s"]),
             fmt(r["nb_steps_s"]), fmt(r.get("c_runs_s")), fmt(r.get("c_steps_s")), fmt(r.get("ratio_c")),
             fmt(r.get("ratio_pairs")),
@@ -148,6 +175,12 @@ def main(argv=None):
           " threads' uneven ends (the C loop is scheduled dynamically, 64 runs a claim; numba's batch since eb6ad82"
           " too, 8 at most), or other work's pauses.")
     for r in rows:
+        if "inter" in r:
+            q25, q50, q75 = r["inter_q"]
+            print(f"{r['model']}: interleaved, the same {fmt(r['runs'])} runs in {r['inter_n']} slices, numba and C"
+                  f" alternating: numba {fmt(r['inter_nb_runs_s'])} runs/s, C {fmt(r['inter_c_runs_s'])} runs/s,"
+                  f" numba/C-O3 {r['inter']:.3f} (C time / numba time over all slices); per slice median {q50:.3f},"
+                  f" quartiles {q25:.3f}-{q75:.3f}")
         if len(r.get("pairs", ())) > 1:
             print(f"{r['model']}: numba/C-O3 of each repetition: " + ", ".join(f"{x:.3f}" for x in r["pairs"]))
         if r["note"].strip():
