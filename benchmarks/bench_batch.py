@@ -80,14 +80,16 @@ def bench_model(name, runs, reps, t1=None, chunks=0):
         row.update(c_runs_s=runs / t_c, c_steps_s=st_c / t_c, ratio_c=t_c / t_nb, ratio_pairs=float(np.median(pairs)),
                    agree_c=agreement(oc["y_end"], out["y_end"]), same_steps=bool(np.array_equal(oc["steps"], out["steps"])))
         # slices of 1024 runs a thread at least: the C loop claims 64 runs at a time, and a slice's last claim
-        # leaves a thread idle for up to 64 runs' time (2 threads, 2000-run slices: about 1.5 % of a slice's wall
-        # time on average, against numba's claims of 8 runs or fewer)
+        # can leave a thread idle for up to 64 runs' time (2 threads, 2000-run slices: up to about 3 % of a
+        # slice's wall time, an estimate; numba claims 8 runs or fewer)
         chunks = min(chunks, runs // (1024 * threads))
         if chunks > 1:
             # the same runs again in `chunks` slices, numba and C alternating slice by slice (which goes
             # first alternates too): this machine's speed drifts by 10-20 % over tens of seconds, so two
             # sides timed a minute apart (the repetitions above) can differ by that much with nothing
-            # changed; a slice takes a second or two, and the drift mostly cancels in the totals
+            # changed; a slice takes a second or two, and the drift mostly cancels in the totals.  C's time is
+            # its loop's own (omp_get_wtime, as above: not the process start or the file I/O); numba's, the
+            # run_batch call's (its output arrays' allocation included)
             tn, tc = [], []
             for k, sl in enumerate(np.array_split(np.arange(runs), chunks)):
                 for side in (("nb", "c") if k % 2 == 0 else ("c", "nb")):
