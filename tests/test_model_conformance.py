@@ -22,7 +22,7 @@ def all_models():
 @pytest.mark.parametrize("model", all_models())
 def test_model_conforms(model):
     done = check_model(model)
-    assert len(done) == 5
+    assert len(done) == 6
 
 
 def test_checker_catches_a_missing_section():
@@ -32,6 +32,29 @@ def test_checker_catches_a_missing_section():
         module = "motionsim.core.methods"  # a module without physics functions
 
     with pytest.raises(AssertionError, match="no function deriv"):
+        check_model(Bad())
+
+
+def test_checker_catches_a_deriv_outputs_unlike_deriv_and_outputs(tmp_path, monkeypatch):
+    """deriv_outputs (both at once, the model's forces computed once: the driver takes each step's
+    outputs with it) must give deriv's and outputs' numbers; here it is one ulp off in dv/dt."""
+    from motionsim.models.reference import MODEL
+
+    (tmp_path / "reference_bad_both.py").write_text(
+        "import math\n"
+        "from motionsim.core.jit import njit\n"
+        "from motionsim.models.reference import __doc__, deriv, events, outputs\n"
+        "@njit\n"
+        "def deriv_outputs(t, y, p, tab, a, o):\n"
+        "    deriv(t, y, p, tab, a)\n"
+        "    outputs(t, y, p, tab, o)\n"
+        "    a[0] = math.nextafter(a[0], math.inf)\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+
+    class Bad(type(MODEL)):
+        module = "reference_bad_both"
+
+    with pytest.raises(AssertionError, match="deriv_outputs at t = 0.* differs from deriv and outputs"):
         check_model(Bad())
 
 

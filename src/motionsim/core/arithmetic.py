@@ -254,6 +254,7 @@ class Arithmetic:
             "np": npshim, "math": m, **_NUMBA_STANDINS,
             "DERIV": rebuild.function(phys.deriv), "EVENTS": rebuild.function(phys.events),
             "OUTPUTS": rebuild.function(phys.outputs),
+            "DERIV_OUTPUTS": rebuild.function(phys.deriv_outputs) if hasattr(phys, "deriv_outputs") else None,
             "N_POS": model.n_pos, "N_VEL": model.n_vel, "N_EV": len(model.events), "N_OUT": len(model.outputs),
             "FAST_RK4": model.fast_rk4,
         }

@@ -11,6 +11,8 @@ Names the binding provides:
     DERIV(t, y, p, tab, a)    fill a[:N_VEL] with dv/dt (forces / mass)
     EVENTS(t, y, p, tab, g)   fill g[:N_EV] with event functions (zero = event)
     OUTPUTS(t, y, p, tab, o)  fill o[:N_OUT] with derived outputs (speed, ...)
+    DERIV_OUTPUTS(t, y, p, tab, a, o)   DERIV and OUTPUTS at one state, the model's forces
+                              computed once (its ``deriv_outputs``), or None when it has none
     N_POS, N_VEL, N_EV, N_OUT integers
     FAST_RK4                  True: RK4 steps get a loop of their own (Model.fast_rk4)
 
@@ -132,6 +134,29 @@ def _f(t, y, p, tab, dy):
         dy[i] = y[N_POS + i]  # noqa: F821
 
 
+if DERIV_OUTPUTS is None:  # noqa: F821  (the model has no deriv_outputs)
+
+    @njit(cache=True, forceinline=True)
+    def _f_out(t, y, p, tab, dy, o, with_out):
+        """_f, and when ``with_out`` the outputs at (t, y) in o."""
+        _f(t, y, p, tab, dy)
+        if with_out:
+            OUTPUTS(t, y, p, tab, o)  # noqa: F821
+
+else:
+
+    @njit(cache=True, forceinline=True)
+    def _f_out(t, y, p, tab, dy, o, with_out):
+        """_f, and when ``with_out`` the outputs at (t, y) in o, the model's forces computed once
+        for both (its DERIV_OUTPUTS)."""
+        if with_out:
+            DERIV_OUTPUTS(t, y, p, tab, dy[N_POS:], o)  # noqa: F821
+            for i in range(N_POS):  # noqa: F821
+                dy[i] = y[N_POS + i]  # noqa: F821
+        else:
+            _f(t, y, p, tab, dy)
+
+
 @njit(cache=True, forceinline=True)
 def _fsal(A, b, c):
     """True if the tableau's last stage is evaluated at the step's result (c = 1, its row of A
@@ -158,11 +183,14 @@ def _bidiagonal(A):
 
 
 @njit(cache=True, forceinline=True)
-def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, fsal, bidiag):
-    """One step of any method from (t, y) with f0 = f(t, y): y1 and f1 = f(t + h, y1).
+def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, fsal, bidiag, o, with_out):
+    """One step of any method from (t, y) with f0 = f(t, y): y1 and f1 = f(t + h, y1), and when
+    ``with_out`` the outputs at (t + h, y1) in o, from the same evaluation of the model as f1 (its
+    forces computed once for both when the model gives DERIV_OUTPUTS).
 
     The stages build the state to evaluate, and the model is evaluated at ONE place (the model's
-    code, inlined by LLVM, is then compiled once rather than once per method and stage).
+    code, inlined by LLVM, is then compiled once rather than once per method and stage; twice when
+    the model has DERIV_OUTPUTS: a stage without the outputs, and the one with them).
     kind 0: explicit Runge-Kutta (tableau A, b, c; err = h * sum(berr * K), the local error
     estimate); 1: semi-implicit Euler; 2: the seed's predictor-corrector (listings 3/4: Euler
     predictor, speeds by the trapezoid rule, then positions with the corrected speed); 3: the seed's
@@ -189,7 +217,7 @@ def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err
                 e += berr[m] * K[m, j]
             y1[j] = y[j] + h * acc
             err[j] = h * e
-        _f(t + h, y1, p, tab, f1)
+        _f_out(t + h, y1, p, tab, f1, o, with_out)
         return
     if kind == 0:
         s = b.size
@@ -272,7 +300,11 @@ def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err
         else:
             src = y1 if last else yp
             dst = f1 if last else (K[i] if kind == 0 else fp)
-            _f(tt, src, p, tab, dst)
+            # the outputs with the stage at y1: the last, or for "first same as last" the one before
+            # it (c = 1 and its row of A equal to b: its state is summed as y1 is, whose sum only
+            # adds b's last weight, 0, times that stage).  (A step the error control rejects has
+            # computed outputs that are not kept.)
+            _f_out(tt, src, p, tab, dst, o, with_out and (last or (fsal and i == n_eval - 1)))
 
 
 @njit(cache=True, forceinline=True)
@@ -590,9 +622,10 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
         if erk and kind != 0:
             # (the constants borrowed: typed as A, b, c, berr are, _step is compiled once)
             _step(t, y, f0, hist, hh, p, tab, 0, _borrow(_RK4_A), _borrow(_RK4_B), _borrow(_RK4_C), _borrow(_RK4_E),
-                  K, yp, fp, y1, f1, err, False, True)
+                  K, yp, fp, y1, f1, err, False, True, o, want_out)
         else:
-            _step(t, y, f0, hist, hh, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, fsal, bidiag)
+            _step(t, y, f0, hist, hh, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, fsal, bidiag,
+                  o, want_out)
         if adaptive:
             en = 0.0
             for j in range(N):
@@ -652,7 +685,10 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
             status = ST_EVENT
         # ---- output statistics --------------------------------------------
         if want_out:
-            OUTPUTS(t_new, y1, p, tab, o)  # noqa: F821
+            # the step computed the outputs at y1 with f1 (one evaluation of the model's forces for
+            # both, when it has DERIV_OUTPUTS); a terminal event has moved y1 since
+            if stop:
+                outputs_at(t_new, y1, p, tab, o)
             for j in range(N_OUT):  # noqa: F821
                 if o[j] > ostats[0, j]:
                     ostats[0, j] = o[j]
@@ -709,7 +745,7 @@ def step_once(t, y, h, p, tab, kind, A, b, c, berr, y1):
     hist = np.empty((4, N))
     _f(t, y, p, tab, f0)
     _step(t, y, f0, hist, h, p, tab, kind if kind < 3 else 2, A, b, c, berr, K, yp, fp, y1, f1, err,
-          kind == 0 and _fsal(A, b, c), kind == 0 and _bidiagonal(A))
+          kind == 0 and _fsal(A, b, c), kind == 0 and _bidiagonal(A), err, False)  # (no outputs: err unused as o)
 
 
 @njit(cache=True)

@@ -6,7 +6,12 @@ A model module (``motionsim/models/<name>.py``) holds:
   (numba's, loading quickly from its cache) and read like the article:
   ``deriv(t, y, p, tab, a)`` fills the accelerations (forces summed, divided by
   mass), ``events(t, y, p, tab, g)`` fills the event functions,
-  ``outputs(t, y, p, tab, o)`` fills derived outputs;
+  ``outputs(t, y, p, tab, o)`` fills derived outputs; and, optionally,
+  ``deriv_outputs(t, y, p, tab, a, o)``, both of the first and the last at one
+  state with the model's forces computed once (the compiled driver takes each
+  step's outputs with the step's last derivative: a model whose ``deriv`` and
+  ``outputs`` share a ``forces()`` gives it to save an evaluation a step; it
+  must give their numbers to the last bit, which ``core.check`` checks);
 * a frozen :class:`~motionsim.core.params.Params` dataclass;
 * a :class:`Model` instance that names the state, events and outputs and packs
   parameters into the arrays the compiled functions read.
