@@ -585,3 +585,66 @@ def test_the_step_growth_cap_holds_wherever_the_driver_skips_the_power():
     for en in np.concatenate([np.geomspace(1e-10, 1e-4, 2001)[:-1], [np.nextafter(1e-4, 0.0)]]):
         assert 0.9 * float(en) ** (-0.2) > 5.0, en
     assert 0.9 * 1e-3 ** (-0.2) < 5.0  # at 1e-3 the power decides
+
+
+@pytest.mark.parametrize("method", ["seed-pc2", "rk4", "dopri5", "seed-abm4-rk4start", "euler"])
+def test_the_outputs_stored_with_each_state_are_the_model_s_outputs_there(method):
+    """The driver takes each step's outputs with the step's last evaluation of the model, f1 (the
+    rocket's deriv_outputs computes its forces once for both; the reference model has none, and
+    gets outputs() after deriv()); dopri5's with its 6th stage, whose state is y1.  What it stores
+    with each state is the model's outputs() at that state, the rocket's landing too, where the
+    terminal event has moved the state after the step (they are computed again there)."""
+    from motionsim.models import rocket
+
+    for model, kw in ((rocket.MODEL, {}), (MODEL, {"t1": 3.0})):
+        if method == "dopri5":
+            kw = {**kw, "dt": None, "rtol": 1e-7, "atol": 1e-9}
+        else:
+            kw = {**kw, "dt": 0.01}
+        r = simulate(model, method=method, **kw)
+        pk = model.pack(model.Params())
+        kern = model.kernels()
+        names = [v.name for v in model.state_vars]
+        outs = [v.name for v in model.outputs]
+        o = np.empty(len(outs))
+        rows = range(len(r.t))
+        if model is rocket.MODEL:
+            assert r.events_named("landing") and r.t[-1] == r.events_named("landing")[0].t
+        for i in rows:
+            y = np.array([r[n][i] for n in names])
+            kern.outputs_at(r.t[i], y, pk.p, pk.tab, o)
+            assert np.array_equal(o, [r[n][i] for n in outs], equal_nan=True), (model.name, method, i, r.t[i])
+
+
+def test_a_model_with_deriv_outputs_has_its_forces_computed_once_for_f1_and_the_outputs():
+    """The rocket's pc2 step evaluates the model twice (the predictor's f and f1), and the outputs
+    come with f1 (its deriv_outputs): no third evaluation for outputs(), except after the terminal
+    event.  Counted in the interpreted driver (the compiled one's source)."""
+    from motionsim.core.arithmetic import Arithmetic
+    from motionsim.models import rocket
+
+    ar = Arithmetic(53)
+    kern = ar.kernels(rocket.MODEL)
+    g = kern.drive.__globals__
+    calls = {"DERIV": 0, "DERIV_OUTPUTS": 0, "OUTPUTS": 0}
+    real = {k: g[k] for k in calls}
+
+    def counting(name):
+        def f(*args):
+            calls[name] += 1
+            return real[name](*args)
+        return f
+
+    g.update({k: counting(k) for k in calls})
+    try:
+        r = simulate(rocket.MODEL, method="seed-pc2", dt=0.05, arithmetic=ar)
+    finally:
+        g.update(real)
+    n = r.meta["steps"]
+    assert r.events_named("landing") and n > 50
+    # per step one DERIV (the predictor) and one DERIV_OUTPUTS (f1 and the outputs); DERIV once more at
+    # the start and after the landing, and in event location none (it interpolates); OUTPUTS at the
+    # start and after the landing
+    assert calls["DERIV_OUTPUTS"] == n
+    assert calls["DERIV"] == n + 2
+    assert calls["OUTPUTS"] == 2

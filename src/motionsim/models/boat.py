@@ -184,7 +184,12 @@ def forces(t, y, p, tab):
 
 @njit(cache=True)
 def deriv(t, y, p, tab, a):
-    f, gr, gp, _, _, _ = forces(t, y, p, tab)
+    _accel(y, p, forces(t, y, p, tab), a)
+
+
+@njit(cache=True)
+def _accel(y, p, fs, a):
+    f, gr, gp, _, _, _ = fs
     w = y[3]
     q = y[4]
     qp = y[5]
@@ -205,7 +210,21 @@ def events(t, y, p, tab, g):
 
 @njit(cache=True)
 def outputs(t, y, p, tab, o):
-    f, gr, gp, dmin, dmax, nout = forces(t, y, p, tab)
+    _outputs_of(t, y, p, tab, forces(t, y, p, tab), o)
+
+
+@njit(cache=True)
+def deriv_outputs(t, y, p, tab, a, o):
+    """deriv and outputs at one state from one evaluation of forces() (the compiled driver takes
+    the outputs at each step's end with the step's last derivative)."""
+    fs = forces(t, y, p, tab)
+    _accel(y, p, fs, a)
+    _outputs_of(t, y, p, tab, fs, o)
+
+
+@njit(cache=True)
+def _outputs_of(t, y, p, tab, fs, o):
+    f, gr, gp, dmin, dmax, nout = fs
     o[0] = y[1] * 180.0 / math.pi
     o[1] = y[2] * 180.0 / math.pi
     o[2] = surface(t, 0.0, 0.0, p, tab)

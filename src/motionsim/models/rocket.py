@@ -193,7 +193,12 @@ def forces(t, y, p, tab):
 
 @njit(cache=True)
 def deriv(t, y, p, tab, a):
-    ax, az, qdot, roddot, gama, v, thrust, m, drag, rho = forces(t, y, p, tab)
+    _deriv_of(forces(t, y, p, tab), a)
+
+
+@njit(cache=True)
+def _deriv_of(f, a):
+    ax, az, qdot, roddot, gama, v, thrust, m, drag, rho = f
     a[0] = ax
     a[1] = az
     a[2] = qdot
@@ -213,7 +218,21 @@ def events(t, y, p, tab, g):
 
 @njit(cache=True)
 def outputs(t, y, p, tab, o):
-    ax, az, qdot, roddot, gama, v, thrust, m, drag, rho = forces(t, y, p, tab)
+    _outputs_of(y, forces(t, y, p, tab), o)
+
+
+@njit(cache=True)
+def deriv_outputs(t, y, p, tab, a, o):
+    """deriv and outputs at one state from one evaluation of forces() (the compiled driver takes
+    the outputs at each step's end with the step's last derivative)."""
+    f = forces(t, y, p, tab)
+    _deriv_of(f, a)
+    _outputs_of(y, f, o)
+
+
+@njit(cache=True)
+def _outputs_of(y, f, o):
+    ax, az, qdot, roddot, gama, v, thrust, m, drag, rho = f
     alpha = y[ITH] - gama
     alpha = (alpha + math.pi) % (2.0 * math.pi) - math.pi
     o[0] = math.sqrt(y[IVX] ** 2 + y[IVZ] ** 2)

@@ -68,6 +68,11 @@ def road_input(t, p, tab):
 @njit(cache=True)
 def deriv(t, y, p, tab, a):
     zr, vr = road_input(t, p, tab)
+    _accel(y, p, zr, vr, a)
+
+
+@njit(cache=True)
+def _accel(y, p, zr, vr, a):
     f1 = (y[0] - zr) * (-p[K]) / p[M]  # spring (listing: F1 = (P - I1) * K1 / M)
     f2 = (y[1] - vr) * (-p[C]) / p[M]  # shock absorber (F2 = (S - I2) * K2 / M)
     a[0] = f1 + f2 - p[G]
@@ -81,6 +86,20 @@ def events(t, y, p, tab, g):
 @njit(cache=True)
 def outputs(t, y, p, tab, o):
     zr, vr = road_input(t, p, tab)
+    _outputs_of(t, y, p, zr, vr, o)
+
+
+@njit(cache=True)
+def deriv_outputs(t, y, p, tab, a, o):
+    """deriv and outputs at one state from one look at the road (the compiled driver takes the
+    outputs at each step's end with the step's last derivative)."""
+    zr, vr = road_input(t, p, tab)
+    _accel(y, p, zr, vr, a)
+    _outputs_of(t, y, p, zr, vr, o)
+
+
+@njit(cache=True)
+def _outputs_of(t, y, p, zr, vr, o):
     force = p[K] * (zr - y[0]) + p[C] * (vr - y[1])  # spring + damper on the body (= road on wheel)
     o[0] = force / p[M] - p[G]  # body acceleration
     o[1] = zr
