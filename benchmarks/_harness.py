@@ -112,8 +112,10 @@ def have_gcc() -> bool:
     return shutil.which("gcc") is not None
 
 
-def build_c(model_name: str, kind: str, method: str, n_p: int, tab_rows: int | None = None) -> Path:
-    """Compile benchmarks/c/<kind>.c for models/<model_name>.h (cached by source hash)."""
+def build_c(model_name: str, kind: str, method: str, n_p: int, tab_rows: int | None = None,
+            defines: tuple[str, ...] = ()) -> Path:
+    """Compile benchmarks/c/<kind>.c for models/<model_name>.h (cached by source hash); ``defines``:
+    macros to set (-D), e.g. MS_UNSHARED."""
     header = C_DIR / "models" / f"{model_name}.h"
     srcs = [C_DIR / f"{kind}.c", C_DIR / "steppers.h", C_DIR / "common.h", C_DIR / "io.h", header]
     if kind == "scalar":
@@ -122,8 +124,9 @@ def build_c(model_name: str, kind: str, method: str, n_p: int, tab_rows: int | N
         flags = ["-O3", "-march=native", "-ffast-math", "-fopenmp", f"-DMETHOD={METHOD_CODES[method]}", f"-DNP={max(n_p, 1)}"]
         if tab_rows:
             flags.append(f"-DTAB_ROWS={tab_rows}")
+    flags += [f"-D{d}" for d in defines]
     digest = hashlib.sha1(b"".join(p.read_bytes() for p in srcs) + " ".join(flags).encode()).hexdigest()[:12]
-    exe = BUILD / f"{model_name}_{kind}_{digest}"
+    exe = BUILD / f"{model_name}_{kind}{''.join('_' + d.lower() for d in defines)}_{digest}"
     if not exe.exists():
         BUILD.mkdir(parents=True, exist_ok=True)
         cmd = ["gcc", *flags, f'-DMODEL_H="models/{model_name}.h"', "-I", str(C_DIR), "-o", str(exe) + ".tmp",

@@ -7,6 +7,9 @@ one process tree:
     iteration, the same integrator, event location and output statistics, same thread count;
   * SIMD C (BENCHMARK-ONLY, benchmarks/c/simd.c): gcc -O3 -march=native -ffast-math, runs blocked
     8 at a time so the arithmetic and sin/cos vectorise: the next target.
+Both take each step's outputs with its last evaluation of the model (the model's deriv_outputs: its
+forces computed once for both); the interleaved slices also time the C loop without that
+(-DMS_UNSHARED: outputs() after the step, as before).
 Final states are compared (the C loop must be the same model and integrator).
 numba and C are timed in turns: whole-batch repetitions (best of each side, and each repetition's
 pair), then the same runs again in slices, numba and C alternating slice by slice (--chunks), which
@@ -90,18 +93,28 @@ def bench_model(name, runs, reps, t1=None, chunks=0):
             # changed; a slice takes a second or two, and the drift mostly cancels in the totals.  C's time is
             # its loop's own (omp_get_wtime, as above: not the process start or the file I/O); numba's, the
             # run_batch call's (its output arrays' allocation included)
-            tn, tc = [], []
+            # A third side, "c0": the C loop as it was before the driver took each step's outputs with
+            # its last evaluation of the model (-DMS_UNSHARED: outputs() after the step, the model's
+            # forces computed once more a step), for the figures measured against it before.
+            exe0 = build_c(name, "scalar", method, P.shape[1], defines=("MS_UNSHARED",))
+            tn, tc, tc0 = [], [], []
+            sides = ("nb", "c", "c0")
             for k, sl in enumerate(np.array_split(np.arange(runs), chunks)):
-                for side in (("nb", "c") if k % 2 == 0 else ("c", "nb")):
+                for side in sides[k % 3:] + sides[:k % 3]:  # each side first in turn
                     if side == "nb":
                         t0 = time.perf_counter()
                         run_batch(mod.MODEL, P[sl], Y0[sl], pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0)
                         tn.append(time.perf_counter() - t0)
                     else:
-                        tc.append(run_c(exe, P[sl], Y0[sl], pk.tab, pk.t0, pk.t1, dt, method, threads, 1)[0])
+                        (tc if side == "c" else tc0).append(
+                            run_c(exe if side == "c" else exe0, P[sl], Y0[sl], pk.tab, pk.t0, pk.t1, dt, method,
+                                  threads, 1)[0])
             q = np.array(tc) / np.array(tn)
+            q0 = np.array(tc0) / np.array(tn)
             row.update(inter=sum(tc) / sum(tn), inter_q=np.quantile(q, [0.25, 0.5, 0.75]), inter_n=chunks,
-                       inter_nb_runs_s=runs / sum(tn), inter_c_runs_s=runs / sum(tc))
+                       inter_nb_runs_s=runs / sum(tn), inter_c_runs_s=runs / sum(tc),
+                       inter0=sum(tc0) / sum(tn), inter0_q=np.quantile(q0, [0.25, 0.5, 0.75]),
+                       inter_c0_runs_s=runs / sum(tc0))
         # one thread each, CPU time (getrusage): a ratio that other work on the machine does not skew
         m1 = max(64, min(runs, 2000 if name != "boat" else 200))
         cpu_nb = cpu_c = float("inf")
@@ -183,6 +196,10 @@ def main(argv=None):
                   f" alternating: numba {fmt(r['inter_nb_runs_s'])} runs/s, C {fmt(r['inter_c_runs_s'])} runs/s,"
                   f" numba/C-O3 {r['inter']:.3f} (C time / numba time over all slices); per slice median {q50:.3f},"
                   f" quartiles {q25:.3f}-{q75:.3f}")
+            q25, q50, q75 = r["inter0_q"]
+            print(f"{r['model']}: interleaved with them, the C loop with outputs() after the step (-DMS_UNSHARED,"
+                  f" the loop before the outputs came with each step's last evaluation): C {fmt(r['inter_c0_runs_s'])}"
+                  f" runs/s, numba/C-O3 {r['inter0']:.3f}; per slice median {q50:.3f}, quartiles {q25:.3f}-{q75:.3f}")
         if len(r.get("pairs", ())) > 1:
             print(f"{r['model']}: numba/C-O3 of each repetition: " + ", ".join(f"{x:.3f}" for x in r["pairs"]))
         if r["note"].strip():

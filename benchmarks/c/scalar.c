@@ -1,7 +1,9 @@
 /* BENCHMARK-ONLY scalar C loop: one run per iteration, OpenMP over runs (gcc -O3 -fopenmp).
  * The same work per step as motionsim's compiled batch (core/kernel_template.py `drive`/`batch`):
  * the integrator step, finite check, event functions with crossing test and location,
- * output statistics (max, min, time-weighted sum of squares). */
+ * output statistics (max, min, time-weighted sum of squares), the outputs taken with the step's last
+ * evaluation (the model's deriv_outputs, when its header has one; -DMS_UNSHARED: outputs() after the
+ * step, as this loop did before the driver did so). */
 #include <omp.h>
 #include <string.h>
 #include "common.h"
@@ -20,18 +22,23 @@ static void run_one(const double *y0, double t0, double t1, double h, const doub
     for (int j = 0; j < N_OUT; j++) { ostats[j] = o[j]; ostats[N_OUT + j] = o[j]; ostats[2 * N_OUT + j] = 0.0; }
     for (int r = 0; r < 4; r++) for (int j = 0; j < N; j++) hist[r * N + j] = f0[j];
     int64_t n = 0; int st = 0;
+#ifdef MS_UNSHARED
+    double *os = NULL;  /* the loop before the driver took the outputs with f1: outputs() after the step */
+#else
+    double *os = o;     /* the outputs with the step's last evaluation, f1 (fullf_last) */
+#endif
     for (;;) {
         double rem = t1 - t;
         if (rem <= 1e-12 * fmax(1.0, fabs(t1))) break;
         double hh = rem > h * (1.0 + 1e-9) ? h : rem;
         switch (method) {
-        case M_EULER: st_euler(t, y, f0, hh, p, T, y1, f1); break;
-        case M_SIE: st_sie(t, y, f0, hh, p, T, y1, f1); break;
-        case M_HEUN: st_heun(t, y, f0, hh, p, T, y1, f1); break;
-        case M_PC2: st_pc2(t, y, f0, hh, p, T, y1, f1); break;
-        case M_RK4: st_rk4(t, y, f0, hh, p, T, y1, f1); break;
-        case M_ABM4RK: if (n < 3) { st_rk4(t, y, f0, hh, p, T, y1, f1); break; } /* fall through */
-        default: st_abm4(t, y, hist, hh, p, T, y1, f1); break;
+        case M_EULER: st_euler(t, y, f0, hh, p, T, y1, f1, os); break;
+        case M_SIE: st_sie(t, y, f0, hh, p, T, y1, f1, os); break;
+        case M_HEUN: st_heun(t, y, f0, hh, p, T, y1, f1, os); break;
+        case M_PC2: st_pc2(t, y, f0, hh, p, T, y1, f1, os); break;
+        case M_RK4: st_rk4(t, y, f0, hh, p, T, y1, f1, os); break;
+        case M_ABM4RK: if (n < 3) { st_rk4(t, y, f0, hh, p, T, y1, f1, os); break; } /* fall through */
+        default: st_abm4(t, y, hist, hh, p, T, y1, f1, os); break;
         }
         double tn = t + hh;
         n++;
@@ -50,7 +57,7 @@ static void run_one(const double *y0, double t0, double t1, double h, const doub
             fullf(ts, y1, p, T, f1);
             tn = ts; st = 1;
         }
-        outputs(tn, y1, p, T, o);
+        if (stop || !os) outputs(tn, y1, p, T, o);  /* (a terminal event moved y1 from where the step took them) */
         for (int j = 0; j < N_OUT; j++) {
             if (o[j] > ostats[j]) ostats[j] = o[j];
             if (o[j] < ostats[N_OUT + j]) ostats[N_OUT + j] = o[j];

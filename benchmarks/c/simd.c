@@ -2,7 +2,8 @@
  * model's arithmetic (and sin/cos/exp through glibc's libmvec) vectorises across runs:
  * gcc -O3 -march=native -ffast-math -fopenmp.  The method is fixed at compile time (-DMETHOD).
  * Lanes step together; a lane that ends (event, non-finite) is frozen while the others go on.
- * Same physics header and step functions as scalar.c. */
+ * Same physics header and step functions as scalar.c (their o NULL: the outputs are evaluated after
+ * the step, in the same lane loop). */
 #include <omp.h>
 #include <string.h>
 #define MS_SIMD 1
@@ -22,19 +23,19 @@
 static inline void step(double t, const double *y, const double *f0, const double *hist, double h, const double *p,
                         const Tab *T, double *y1, double *f1, int n) {
 #if METHOD == M_EULER
-    st_euler(t, y, f0, h, p, T, y1, f1);
+    st_euler(t, y, f0, h, p, T, y1, f1, NULL);
 #elif METHOD == M_SIE
-    st_sie(t, y, f0, h, p, T, y1, f1);
+    st_sie(t, y, f0, h, p, T, y1, f1, NULL);
 #elif METHOD == M_HEUN
-    st_heun(t, y, f0, h, p, T, y1, f1);
+    st_heun(t, y, f0, h, p, T, y1, f1, NULL);
 #elif METHOD == M_PC2
-    st_pc2(t, y, f0, h, p, T, y1, f1);
+    st_pc2(t, y, f0, h, p, T, y1, f1, NULL);
 #elif METHOD == M_RK4
-    st_rk4(t, y, f0, h, p, T, y1, f1);
+    st_rk4(t, y, f0, h, p, T, y1, f1, NULL);
 #elif METHOD == M_ABM4RK
-    if (n < 3) st_rk4(t, y, f0, h, p, T, y1, f1); else st_abm4(t, y, hist, h, p, T, y1, f1);
+    if (n < 3) st_rk4(t, y, f0, h, p, T, y1, f1, NULL); else st_abm4(t, y, hist, h, p, T, y1, f1, NULL);
 #else
-    st_abm4(t, y, hist, h, p, T, y1, f1);
+    st_abm4(t, y, hist, h, p, T, y1, f1, NULL);
 #endif
 }
 

@@ -25,40 +25,59 @@ static inline void fullf(double t, const double *y, const double *p, const Tab *
     for (int i = 0; i < N_POS; i++) dy[i] = y[N_POS + i];
 }
 
+/* fullf and the outputs at the same state: the model's deriv_outputs (its forces computed once for
+ * both) when it defines HAS_DERIV_OUTPUTS, as core/kernel_template.py's _f_out does */
+static inline void fullf_out(double t, const double *y, const double *p, const Tab *T, double *dy, double *o) {
+#ifdef HAS_DERIV_OUTPUTS
+    double a[N_VEL];
+    deriv_outputs(t, y, p, T, a, o);
+    for (int i = 0; i < N_VEL; i++) dy[N_POS + i] = a[i];
+    for (int i = 0; i < N_POS; i++) dy[i] = y[N_POS + i];
+#else
+    fullf(t, y, p, T, dy);
+    outputs(t, y, p, T, o);
+#endif
+}
+
+/* a step's last evaluation, f1 = f(t + h, y1), with the outputs there when o is not NULL */
+static inline void fullf_last(double t, const double *y, const double *p, const Tab *T, double *dy, double *o) {
+    if (o) fullf_out(t, y, p, T, dy, o); else fullf(t, y, p, T, dy);
+}
+
 static inline void st_euler(double t, const double *y, const double *f0, double h, const double *p, const Tab *T,
-                            double *y1, double *f1) {
+                            double *y1, double *f1, double *o) {
     for (int j = 0; j < N; j++) y1[j] = y[j] + h * (0.0 + 1.0 * f0[j]);
-    fullf(t + h, y1, p, T, f1);
+    fullf_last(t + h, y1, p, T, f1, o);
 }
 
 static inline void st_sie(double t, const double *y, const double *f0, double h, const double *p, const Tab *T,
-                          double *y1, double *f1) {
+                          double *y1, double *f1, double *o) {
     for (int i = 0; i < N_VEL; i++) y1[N_POS + i] = y[N_POS + i] + h * f0[N_POS + i];
     for (int i = 0; i < N_POS; i++) y1[i] = y[i] + h * y1[N_POS + i];
-    fullf(t + h, y1, p, T, f1);
+    fullf_last(t + h, y1, p, T, f1, o);
 }
 
 static inline void st_heun(double t, const double *y, const double *f0, double h, const double *p, const Tab *T,
-                           double *y1, double *f1) {
+                           double *y1, double *f1, double *o) {
     double yp[N], k1[N];
     for (int j = 0; j < N; j++) yp[j] = y[j] + h * (0.0 + 1.0 * f0[j]);
     fullf(t + h, yp, p, T, k1);
     for (int j = 0; j < N; j++) y1[j] = y[j] + h * ((0.0 + 0.5 * f0[j]) + 0.5 * k1[j]);
-    fullf(t + h, y1, p, T, f1);
+    fullf_last(t + h, y1, p, T, f1, o);
 }
 
 static inline void st_pc2(double t, const double *y, const double *f0, double h, const double *p, const Tab *T,
-                          double *y1, double *f1) {
+                          double *y1, double *f1, double *o) {
     double yp[N], fp[N];
     for (int j = 0; j < N; j++) yp[j] = y[j] + h * f0[j];
     fullf(t + h, yp, p, T, fp);
     for (int i = 0; i < N_VEL; i++) { int k = N_POS + i; y1[k] = y[k] + 0.5 * h * (f0[k] + fp[k]); }
     for (int i = 0; i < N_POS; i++) y1[i] = y[i] + 0.5 * h * (y[N_POS + i] + y1[N_POS + i]);
-    fullf(t + h, y1, p, T, f1);
+    fullf_last(t + h, y1, p, T, f1, o);
 }
 
 static inline void st_rk4(double t, const double *y, const double *f0, double h, const double *p, const Tab *T,
-                          double *y1, double *f1) {
+                          double *y1, double *f1, double *o) {
     double k2[N], k3[N], k4[N], yt[N];
     for (int j = 0; j < N; j++) yt[j] = y[j] + h * (0.0 + 0.5 * f0[j]);
     fullf(t + 0.5 * h, yt, p, T, k2);
@@ -68,12 +87,12 @@ static inline void st_rk4(double t, const double *y, const double *f0, double h,
     fullf(t + h, yt, p, T, k4);
     for (int j = 0; j < N; j++)
         y1[j] = y[j] + h * ((((0.0 + (1.0 / 6.0) * f0[j]) + (1.0 / 3.0) * k2[j]) + (1.0 / 3.0) * k3[j]) + (1.0 / 6.0) * k4[j]);
-    fullf(t + h, y1, p, T, f1);
+    fullf_last(t + h, y1, p, T, f1, o);
 }
 
 /* hist[r*N + j]: r = 0 newest */
 static inline void st_abm4(double t, const double *y, const double *hist, double h, const double *p, const Tab *T,
-                           double *y1, double *f1) {
+                           double *y1, double *f1, double *o) {
     double yp[N], fp[N];
     for (int j = 0; j < N; j++)
         yp[j] = y[j] + h / 24.0 * (55.0 * hist[j] - 59.0 * hist[N + j] + 37.0 * hist[2 * N + j] - 9.0 * hist[3 * N + j]);
@@ -86,7 +105,7 @@ static inline void st_abm4(double t, const double *y, const double *hist, double
         int k = N_POS + i;
         y1[i] = y[i] + h / 24.0 * (9.0 * y1[k] + 19.0 * hist[i] - 5.0 * hist[N + i] + hist[2 * N + i]);
     }
-    fullf(t + h, y1, p, T, f1);
+    fullf_last(t + h, y1, p, T, f1, o);
 }
 
 static inline void hermite(double t0, const double *y0, const double *f0, double t1, const double *y1,

@@ -42,12 +42,15 @@ static inline BoatF forces(double t, const double *y, const double *p, const Tab
     return F;
 }
 
-static inline void deriv(double t, const double *y, const double *p, const Tab *T, double *a) {
-    BoatF F = forces(t, y, p, T);
+static inline void accel(const double *y, const double *p, BoatF F, double *a) {
     double w = y[3], q = y[4], qp = y[5];
     a[0] = (F.f - p[C_HEAVE] * w) / p[MASS] - p[GRAV];
     a[1] = ((F.gr - p[C_ROLL1] * q) - p[C_ROLL2] * q * fabs(q)) / p[INERTIA_R];
     a[2] = p[PITCH_ON] > 0.0 ? (F.gp - p[C_PITCH] * qp) / p[INERTIA_P] : 0.0;
+}
+
+static inline void deriv(double t, const double *y, const double *p, const Tab *T, double *a) {
+    accel(y, p, forces(t, y, p, T), a);
 }
 
 static inline void events(double t, const double *y, const double *p, const Tab *T, double *g) {
@@ -56,11 +59,22 @@ static inline void events(double t, const double *y, const double *p, const Tab 
     g[1] = F.dmax;
 }
 
-static inline void outputs(double t, const double *y, const double *p, const Tab *T, double *o) {
-    BoatF F = forces(t, y, p, T);
+static inline void outputs_of(double t, const double *y, const double *p, const Tab *T, BoatF F, double *o) {
     o[0] = y[1] * 180.0 / M_PI;
     o[1] = y[2] * 180.0 / M_PI;
     o[2] = surface(t, 0.0, 0.0, p, T);
     o[3] = (F.f - p[C_HEAVE] * y[3]) / p[MASS] - p[GRAV];
     o[4] = F.nout;
+}
+
+static inline void outputs(double t, const double *y, const double *p, const Tab *T, double *o) {
+    outputs_of(t, y, p, T, forces(t, y, p, T), o);
+}
+
+/* deriv and outputs at one state, forces() computed once (the model's deriv_outputs) */
+#define HAS_DERIV_OUTPUTS 1
+static inline void deriv_outputs(double t, const double *y, const double *p, const Tab *T, double *a, double *o) {
+    BoatF F = forces(t, y, p, T);
+    accel(y, p, F, a);
+    outputs_of(t, y, p, T, F, o);
 }

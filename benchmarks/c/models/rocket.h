@@ -85,9 +85,13 @@ static inline Forces forces(double t, const double *y, const double *p, const Ta
     return F;
 }
 
+static inline void deriv_of(const Forces *F, double *a) {
+    a[0] = F->ax; a[1] = F->az; a[2] = F->qdot; a[3] = F->roddot;
+}
+
 static inline void deriv(double t, const double *y, const double *p, const Tab *T, double *a) {
     Forces F = forces(t, y, p, T);
-    a[0] = F.ax; a[1] = F.az; a[2] = F.qdot; a[3] = F.roddot;
+    deriv_of(&F, a);
 }
 
 static inline void events(double t, const double *y, const double *p, const Tab *T, double *g) {
@@ -99,8 +103,8 @@ static inline void events(double t, const double *y, const double *p, const Tab 
     g[5] = y[IZ] - p[Z_GROUND];
 }
 
-static inline void outputs(double t, const double *y, const double *p, const Tab *T, double *o) {
-    Forces F = forces(t, y, p, T);
+static inline void outputs_of(const double *y, const Forces *Fp, double *o) {
+    Forces F = *Fp;
     double alpha = y[ITH] - F.gama;
     /* Python's % (floor modulo) */
     double m2 = 2.0 * M_PI, a = fmod(alpha + M_PI, m2);
@@ -112,4 +116,17 @@ static inline void outputs(double t, const double *y, const double *p, const Tab
     o[3] = alpha * 57.29577951308232;
     o[4] = F.gama * 57.29577951308232;
     o[5] = F.thrust; o[6] = F.m; o[7] = F.drag; o[8] = F.rho;
+}
+
+static inline void outputs(double t, const double *y, const double *p, const Tab *T, double *o) {
+    Forces F = forces(t, y, p, T);
+    outputs_of(y, &F, o);
+}
+
+/* deriv and outputs at one state, forces() computed once (the model's deriv_outputs) */
+#define HAS_DERIV_OUTPUTS 1
+static inline void deriv_outputs(double t, const double *y, const double *p, const Tab *T, double *a, double *o) {
+    Forces F = forces(t, y, p, T);
+    deriv_of(&F, a);
+    outputs_of(y, &F, o);
 }

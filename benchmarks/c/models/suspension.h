@@ -20,9 +20,7 @@ static inline void road_input(double t, const double *p, const Tab *T, double *z
     }
 }
 
-static inline void deriv(double t, const double *y, const double *p, const Tab *T, double *a) {
-    double zr, vr;
-    road_input(t, p, T, &zr, &vr);
+static inline void accel(const double *y, const double *p, double zr, double vr, double *a) {
     double f1 = (y[0] - zr) * (-p[K]) / p[M];
     double f2 = (y[1] - vr) * (-p[C]) / p[M];
     a[0] = f1 + f2 - p[G];
@@ -30,9 +28,13 @@ static inline void deriv(double t, const double *y, const double *p, const Tab *
 
 static inline void events(double t, const double *y, const double *p, const Tab *T, double *g) { g[0] = 1.0; }
 
-static inline void outputs(double t, const double *y, const double *p, const Tab *T, double *o) {
+static inline void deriv(double t, const double *y, const double *p, const Tab *T, double *a) {
     double zr, vr;
     road_input(t, p, T, &zr, &vr);
+    accel(y, p, zr, vr, a);
+}
+
+static inline void outputs_of(double t, const double *y, const double *p, double zr, double vr, double *o) {
     double force = p[K] * (zr - y[0]) + p[C] * (vr - y[1]);
     o[0] = force / p[M] - p[G];
     o[1] = zr;
@@ -41,4 +43,19 @@ static inline void outputs(double t, const double *y, const double *p, const Tab
     o[4] = force;
     o[5] = force - p[M] * p[G];
     o[6] = p[X0] + p[U] * t;
+}
+
+static inline void outputs(double t, const double *y, const double *p, const Tab *T, double *o) {
+    double zr, vr;
+    road_input(t, p, T, &zr, &vr);
+    outputs_of(t, y, p, zr, vr, o);
+}
+
+/* deriv and outputs at one state, the road looked at once (the model's deriv_outputs) */
+#define HAS_DERIV_OUTPUTS 1
+static inline void deriv_outputs(double t, const double *y, const double *p, const Tab *T, double *a, double *o) {
+    double zr, vr;
+    road_input(t, p, T, &zr, &vr);
+    accel(y, p, zr, vr, a);
+    outputs_of(t, y, p, zr, vr, o);
 }
