@@ -4,8 +4,8 @@ numba caches compiled code on disk only for functions whose callees are module
 globals; a function passed as an argument makes the caller uncacheable.  So for
 each model we write a tiny module to the cache folder: an import of the model's
 ``deriv``, ``events`` and ``outputs``, and ``deriv_outputs`` when it has one (the
-physics stays in the model's file), and the template's source.  It is rewritten only when the template or the model
-changes, and numba's cache sits beside it.
+physics stays in the model's file), and the template's source.  It is rewritten
+only when the template or the model changes, and numba's cache sits beside it.
 
 The cache folder is ``$MOTIONSIM_CACHE`` or ``~/.cache/motionsim``.
 
@@ -68,7 +68,8 @@ def inline_clone(fn, _memo=None):
 
 
 def _callee_modules(model_module: str) -> list[str]:
-    """Modules holding the model's functions (deriv, events, outputs, deriv_outputs) and every numba function they call (by global name).
+    """Modules holding the model's functions (deriv, events, outputs, deriv_outputs) and every numba
+    function they call (by global name).
 
     Their code is compiled into the driver, so their source is part of the driver's cache key: a
     change to core/tables.py, say, must not leave a stale compiled driver in the cache.
