@@ -2,8 +2,8 @@
  * model's arithmetic (and sin/cos/exp through glibc's libmvec) vectorises across runs:
  * gcc -O3 -march=native -ffast-math -fopenmp.  The method is fixed at compile time (-DMETHOD).
  * Lanes step together; a lane that ends (event, non-finite) is frozen while the others go on.
- * Same physics header and step functions as scalar.c (their o NULL: the outputs are evaluated after
- * the step, in the same lane loop). */
+ * Same physics header and step functions as scalar.c (the outputs taken with each step's last
+ * evaluation, as there). */
 #include <omp.h>
 #include <string.h>
 #define MS_SIMD 1
@@ -21,21 +21,21 @@
 #endif
 
 static inline void step(double t, const double *y, const double *f0, const double *hist, double h, const double *p,
-                        const Tab *T, double *y1, double *f1, int n) {
+                        const Tab *T, double *y1, double *f1, int n, double *o) {
 #if METHOD == M_EULER
-    st_euler(t, y, f0, h, p, T, y1, f1, NULL);
+    st_euler(t, y, f0, h, p, T, y1, f1, o);
 #elif METHOD == M_SIE
-    st_sie(t, y, f0, h, p, T, y1, f1, NULL);
+    st_sie(t, y, f0, h, p, T, y1, f1, o);
 #elif METHOD == M_HEUN
-    st_heun(t, y, f0, h, p, T, y1, f1, NULL);
+    st_heun(t, y, f0, h, p, T, y1, f1, o);
 #elif METHOD == M_PC2
-    st_pc2(t, y, f0, h, p, T, y1, f1, NULL);
+    st_pc2(t, y, f0, h, p, T, y1, f1, o);
 #elif METHOD == M_RK4
-    st_rk4(t, y, f0, h, p, T, y1, f1, NULL);
+    st_rk4(t, y, f0, h, p, T, y1, f1, o);
 #elif METHOD == M_ABM4RK
-    if (n < 3) st_rk4(t, y, f0, h, p, T, y1, f1, NULL); else st_abm4(t, y, hist, h, p, T, y1, f1, NULL);
+    if (n < 3) st_rk4(t, y, f0, h, p, T, y1, f1, o); else st_abm4(t, y, hist, h, p, T, y1, f1, o);
 #else
-    st_abm4(t, y, hist, h, p, T, y1, f1, NULL);
+    st_abm4(t, y, hist, h, p, T, y1, f1, o);
 #endif
 }
 
@@ -77,9 +77,8 @@ static void run_block(const Input *in, const Tab *T, int64_t r0, int nb, int64_t
 #if METHOD == M_ABM4 || METHOD == M_ABM4RK
             for (int r = 0; r < 4; r++) for (int j = 0; j < N; j++) hist[r * N + j] = H[r][j][l];
 #endif
-            step(t, y, f0, hist, hh, p, T, y1, f1, n);
+            step(t, y, f0, hist, hh, p, T, y1, f1, n, o);  /* (the outputs at y1 with f1) */
             events(tn, y1, p, T, g);
-            outputs(tn, y1, p, T, o);
             int ok = 1;
             for (int j = 0; j < N; j++) { Y1[j][l] = y1[j]; F1[j][l] = f1[j]; ok &= isfinite(y1[j]) && isfinite(f1[j]); }
             for (int k = 0; k < N_EV; k++) G1[k][l] = g[k];
