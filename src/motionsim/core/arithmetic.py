@@ -44,13 +44,16 @@ def _claimed(counter, n):
 _INTRINSICS = {
     "_borrow": lambda arr: arr,
     "_block": lambda buf, at, rows, cols: buf[at:at + rows * cols].reshape(rows, cols),
+    "_stack": lambda rows, cols: np.empty((rows, cols)),  # (rebound to the arithmetic's numbers: _build_kernels)
     "_claim": _claimed,
     "_floats_at": lambda address, n: np.ctypeslib.as_array((ctypes.c_double * int(n)).from_address(int(address))),
     "_ints_at": lambda address, n: np.ctypeslib.as_array((ctypes.c_int64 * int(n)).from_address(int(address))),
 }
 
 
-def _intrinsic_standin(fn):
+def _intrinsic_standin(fn=None, **options):
+    if fn is None:  # @intrinsic(prefer_literal=True)
+        return _intrinsic_standin
     try:
         return _INTRINSICS[fn.__name__]
     except KeyError:
@@ -259,6 +262,7 @@ class Arithmetic:
             "FAST_RK4": model.fast_rk4,
         }
         exec(compile(src, str(_TEMPLATE), "exec"), ns)
+        ns["_stack"] = lambda rows, cols: npshim.empty((rows, cols))  # (scratch of this arithmetic's numbers)
         return types.SimpleNamespace(**{k: v for k, v in ns.items() if callable(v)})
 
 

@@ -27,6 +27,8 @@ from numba.core import cgutils
 from numba.extending import intrinsic
 
 N = N_POS + N_VEL  # noqa: F821  (bound by the generated header)
+_NE = max(N_EV, 1)  # noqa: F821  (the event values' length: 1 for a model without events)
+_NO = max(N_OUT, 1)  # noqa: F821  (the outputs' length)
 
 ST_DONE = 0
 ST_EVENT = 1
@@ -69,6 +71,36 @@ def _borrow(typingctx, arr):
         return dst._getvalue()
 
     return ret(arr), codegen
+
+
+@intrinsic(prefer_literal=True)
+def _stack(typingctx, rows, cols):
+    """An uninitialised (rows, cols) float64 C-contiguous array on the stack of the compiled
+    function that calls this (rows and cols: constants, e.g. N), borrowed (no reference count): it
+    lives until that function returns.
+
+    An allocation of the function's own, which LLVM knows nothing else points into: a value read
+    from the parameters or the table then stays in a register across the writes to it, where a
+    write to a heap array could have changed it (see _drive).
+    """
+    if not (isinstance(rows, types.IntegerLiteral) and isinstance(cols, types.IntegerLiteral)):
+        return None
+    r, k = rows.literal_value, cols.literal_value
+    ret = types.Array(types.float64, 2, "C")
+
+    def codegen(context, builder, sig, args):
+        dt = context.get_data_type(types.float64)
+        size = context.get_constant(types.intp, max(r * k, 1))
+        data = cgutils.alloca_once(builder, dt, size=size)  # (in the function's entry block: once a call)
+        dst = context.make_array(ret)(context, builder)
+        item = context.get_constant(types.intp, context.get_abi_sizeof(dt))
+        shape = [context.get_constant(types.intp, r), context.get_constant(types.intp, k)]
+        strides = [context.get_constant(types.intp, k * context.get_abi_sizeof(dt)), item]
+        context.populate_array(dst, data=data, shape=cgutils.pack_array(builder, shape),
+                               strides=cgutils.pack_array(builder, strides), itemsize=item, meminfo=None)
+        return dst._getvalue()
+
+    return ret(rows, cols), codegen
 
 
 @intrinsic
@@ -427,19 +459,16 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     when the run stores its states without the outputs: OUTPUTS is then not evaluated at all).
     Returns (status, n_stored, n_events, t_end, n_steps).
 
-    This allocates the scratch arrays (they live until _drive returns) and calls _drive, which
-    works on borrowed (reference-count free) views of everything.
+    This allocates the stages' scratch arrays (they live until _drive returns; _drive keeps the
+    rest of its scratch on its own stack) and calls _drive, which works on borrowed
+    (reference-count free) views of everything.
     """
-    ne = max(N_EV, 1)  # noqa: F821
     # separate blocks: LLVM then knows that they do not overlap (one block cut into views made the
     # suspension's batch 7 % slower: 152 -> 163 ns a step)
-    W = np.empty((9, N))
     K = np.empty((max(b.size, 4), N))
     hist = np.empty((4, N))
-    G = np.empty((3, ne))
-    o = np.empty(max(N_OUT, 1))  # noqa: F821
     return _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
-                  ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only, W, K, hist, G, o)
+                  ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only, K, hist)
 
 
 #: run()'s integer header: kind, start, cap, width, cap_e, stages, events (the rest of wsi: run_layout)
@@ -452,8 +481,8 @@ def run_layout(wsi):
     cap_e, s = the method's stages, ne = max(N_EV, 1)):
     ws (floats): the tableau's A (s x s), b, c, berr (s each); ts (cap); ys (cap x width: the
     state, then the outputs when width is N + N_OUT); the event log's ev_t (cap_e) and ev_y
-    (cap_e x N); ostats (3 x max(N_OUT, 1)); then the driver's scratch (what drive allocates for
-    a batch's run: W (9 x N), K (max(s, 4) x N), hist (4 x N), G (3 x ne), o (max(N_OUT, 1)));
+    (cap_e x N); ostats (3 x max(N_OUT, 1)); then the stages' scratch (what drive allocates for
+    a batch's run: K (max(s, 4) x N), hist (4 x N); the rest is on _drive's stack);
     wsi (int64): the header, each event's direction (ne) and 1 if terminal (ne), the event log's
     ev_k (cap_e).
     Returns the offsets (ts, ys, ev_t, ev_y, ostats, end) in ws and (dir, term, ev_k, end) in wsi."""
@@ -463,7 +492,7 @@ def run_layout(wsi):
     f_et = f_ys + cap * width
     f_ey = f_et + cap_e
     f_os = f_ey + cap_e * N
-    f_end = _scratch_at(f_os + 3 * max(N_OUT, 1), s, ne)[4]  # noqa: F821
+    f_end = _scratch_at(f_os + 3 * max(N_OUT, 1), s)[1]  # noqa: F821
     i_dir = RUN_HEAD
     i_term = i_dir + ne
     i_ek = i_term + ne
@@ -471,15 +500,12 @@ def run_layout(wsi):
 
 
 @njit(cache=True, forceinline=True)
-def _scratch_at(f_w, s, ne):
-    """Where the driver's scratch lies in run()'s ws when it starts at f_w: W (9 x N) at f_w, then
-    K (max(s, 4) x N), hist (4 x N), G (3 x ne), o (max(N_OUT, 1)).  Returns the offsets of K,
-    hist, G, o and the end (one layout for run_layout and run)."""
-    f_k = f_w + 9 * N
+def _scratch_at(f_k, s):
+    """Where the stages' scratch lies in run()'s ws when it starts at f_k: K (max(s, 4) x N) at
+    f_k, then hist (4 x N).  Returns the offset of hist and the end (one layout for run_layout
+    and run)."""
     f_h = f_k + max(s, 4) * N
-    f_g = f_h + 4 * N
-    f_o = f_g + 3 * ne
-    return f_k, f_h, f_g, f_o, f_o + max(N_OUT, 1)  # noqa: F821
+    return f_h, f_h + 4 * N
 
 
 @njit(cache=True)
@@ -487,8 +513,8 @@ def run(y0, p, tab, ws, wsi, t0, t1, h, rtol, atol, hmax):
     """:func:`drive` storing every step, with everything but the run's own numbers packed in two
     arrays made once (``core.simulate.Runner``; their layout: :func:`run_layout`).  numba's
     dispatch costs about 0.05 us an argument: for a short run, 25 arguments were most of its time.
-    The driver's scratch is carved from ws too (run() calls _drive itself, not drive): no
-    allocation and nothing reference counted (the lander's 5-step dopri5 run, one thread, A/B:
+    The stages' scratch is carved from ws too (run() calls _drive itself, not drive; the rest is
+    on _drive's stack): no allocation and nothing reference counted (the lander's 5-step dopri5 run, one thread, A/B:
     4.56 -> 4.14 us a call).
     Returns what drive returns.
     """
@@ -504,14 +530,12 @@ def run(y0, p, tab, ws, wsi, t0, t1, h, rtol, atol, hmax):
     c = ws[s * s + s:s * s + 2 * s]
     berr = ws[s * s + 2 * s:f_ts]
     n_o = max(N_OUT, 1)  # noqa: F821
-    ne = wsi[6]
-    f_w = f_os + 3 * n_o
-    f_k, f_h, f_g, f_o, _ = _scratch_at(f_w, s, ne)
+    f_k = f_os + 3 * n_o
+    f_h = _scratch_at(f_k, s)[0]
     return _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
                   wsi[i_dir:i_term], wsi[i_term:i_ek], True, ws[f_ts:f_ys], _block(ws, f_ys, cap, width),
                   ws[f_et:f_ey], _block(ws, f_ey, cap_e, N), wsi[i_ek:i_end], _block(ws, f_os, 3, n_o), False,
-                  _block(ws, f_w, 9, N), _block(ws, f_k, max(s, 4), N), _block(ws, f_h, 4, N), _block(ws, f_g, 3, ne),
-                  ws[f_o:f_o + n_o])
+                  _block(ws, f_k, max(s, 4), N), _block(ws, f_h, 4, N))
 
 
 @njit(cache=True)
@@ -534,8 +558,7 @@ def run_at(packed_at, runner_at, t0, t1, h, rtol, atol, hmax):
 
 @njit(cache=True)
 def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
-           ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only,
-           W, K, hist, G, o):
+           ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only, K, hist):
     # borrowed views: no reference counting in the step loop (the caller owns the memory)
     p = _borrow(p)
     tab = _borrow(tab)
@@ -548,12 +571,24 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     ev_t = _borrow(ev_t)
     ev_y = _borrow(ev_y)
     ev_k = _borrow(ev_k)
-    ostats = _borrow(ostats)
-    W = _borrow(W)
+    ostats_out = _borrow(ostats)
     K = _borrow(K)
     hist = _borrow(hist)
-    G = _borrow(G)
-    o = _borrow(o)
+    # the state rows, the event values and the outputs on this function's stack: LLVM then keeps
+    # what it read from p and tab in registers across the writes to them (the state rows alone: the
+    # suspension's batch, one thread, 149-151 -> 133-136 ns a step).  The stages K and hist stay
+    # the caller's: on the stack too, the rocket's batch was 20 % slower (353-384 -> 417-450).
+    W = _stack(9, N)
+    G = _stack(3, _NE)
+    o = _stack(1, _NO)[0]
+    # the outputs' running statistics too, written every step, given to the caller at the end: in
+    # a batch the rows of neighbouring runs share cache lines, and two threads writing them at once
+    # (a run at the end of one claim, its neighbour at the start of the next) passed those lines
+    # between the cores every step (the rocket's batch, 4000 runs, 8 rounds: numba's speed-up from
+    # 1 to 2 threads 1.84 -> 1.95; the C loop's 1.98 and 2.06).  All of it, one thread, least CPU
+    # time of 3 batches, old and new in turn, 3 rounds: the rocket 391-393 -> 350-372 ns a step,
+    # the suspension 150-192 -> 141-167.
+    ostats = _stack(3, _NO)
     y = W[0]
     f0 = W[1]
     f1 = W[2]
@@ -730,6 +765,9 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
         ts[0] = t
         for j in range(N):
             ys[0, j] = y[j]
+    for r in range(3):
+        for j in range(N_OUT):  # noqa: F821
+            ostats_out[r, j] = ostats[r, j]
     return status, n_stored, ev_t.size + 1 if lost else n_ev, t, n_steps
 
 
