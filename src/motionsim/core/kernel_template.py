@@ -77,7 +77,8 @@ def _borrow(typingctx, arr):
 def _stack(typingctx, rows, cols):
     """An uninitialised (rows, cols) float64 C-contiguous array on the stack of the compiled
     function that calls this (rows and cols: constants, e.g. N), borrowed (no reference count): it
-    lives until that function returns.
+    lives until that function returns.  (The driver's: 9 x N + 3 x (events + outputs) + outputs
+    numbers, under 2 kB for this package's models: a thread's stack is megabytes.)
 
     An allocation of the function's own, which LLVM knows nothing else points into: a value read
     from the parameters or the table then stays in a register across the writes to it, where a
@@ -514,8 +515,8 @@ def run(y0, p, tab, ws, wsi, t0, t1, h, rtol, atol, hmax):
     arrays made once (``core.simulate.Runner``; their layout: :func:`run_layout`).  numba's
     dispatch costs about 0.05 us an argument: for a short run, 25 arguments were most of its time.
     The stages' scratch is carved from ws too (run() calls _drive itself, not drive; the rest is
-    on _drive's stack): no allocation and nothing reference counted (the lander's 5-step dopri5 run, one thread, A/B:
-    4.56 -> 4.14 us a call).
+    on _drive's stack): no allocation and nothing reference counted (the lander's 5-step dopri5
+    run, one thread, A/B: 4.56 -> 4.14 us a call).
     Returns what drive returns.
     """
     ws = _borrow(ws)  # borrowed: the caller owns them (views of them are then free of reference counting)
