@@ -2,9 +2,11 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from motionsim.core.errors import InputError
-from motionsim.core.tables import Table, slope
+from motionsim.core.tables import Table, lookup, slope
 from motionsim.data import seed_road
 
 
@@ -65,3 +67,40 @@ def test_step_too_long_for_spacing_gives_numbers():
     assert msg is not None
     assert "2" in msg and "shortest interval is 1" in msg and "below 0.1 s" in msg
     assert road.spacing_warning(rate=10.0, dt=0.05) is None
+
+
+def _reference(xs, ys, x, extrapolate):
+    """The 2-point rule with the segment from numpy's searchsorted (the compiled lookup bisects)."""
+    n = xs.size
+    if x <= xs[0] and not extrapolate:
+        return ys[0]
+    if x >= xs[-1] and not extrapolate:
+        return ys[-1]
+    i = min(max(int(np.searchsorted(xs, x, "right")) - 1, 0), n - 2)
+    return ys[i] + (ys[i + 1] - ys[i]) * (x - xs[i]) / (xs[i + 1] - xs[i])
+
+
+@settings(max_examples=60, deadline=None)
+@given(gaps=st.lists(st.floats(0.01, 10.0), min_size=1, max_size=40),
+       values=st.lists(st.floats(-100.0, 100.0), min_size=41, max_size=41),
+       fractions=st.lists(st.floats(-0.2, 1.2), min_size=1, max_size=20))
+def test_compiled_lookup_and_slope_match_the_rule_at_every_row(gaps, values, fractions):
+    """lookup and slope (compiled, and as Python for core.arithmetic) against the 2-point rule with
+    numpy's segment: at every row (where the bisection turns), between rows and past both ends,
+    the same numbers bit for bit; a NaN position gives NaN."""
+    xs = np.concatenate([[0.0], np.cumsum(gaps)])
+    ys = np.array(values[:xs.size])
+    tab = np.column_stack([xs, ys, -ys])
+    span = xs[-1] - xs[0]
+    points = list(xs) + [xs[0] + f * span for f in fractions]
+    for x in points:
+        for extrapolate in (False, True):
+            want = _reference(xs, ys, x, extrapolate)
+            assert lookup(tab, 1, x, extrapolate) == want
+            assert lookup.py_func(tab, 1, x, extrapolate) == want
+            assert lookup(tab, 2, x, extrapolate) == _reference(xs, -ys, x, extrapolate)
+        i = int(np.searchsorted(xs, x, "right")) - 1
+        want = 0.0 if not 0 <= i < xs.size - 1 else (ys[i + 1] - ys[i]) / (xs[i + 1] - xs[i])
+        assert slope(tab, 1, x) == want
+        assert slope.py_func(tab, 1, x) == want
+    assert math.isnan(lookup(tab, 1, math.nan, False)) and math.isnan(lookup(tab, 1, math.nan, True))
