@@ -685,23 +685,30 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
         EVENTS(t_new, y1, p, tab, g1)  # noqa: F821
         t_stop = t_new
         stop = False
+        # which events crossed, first, in a loop short enough for LLVM to unroll (the one below, with
+        # the location and the log inline, stayed a loop that read its arrays again every event, at
+        # every step); most steps cross nothing and skip the loop below
+        crossed = False
         for k in range(N_EV):  # noqa: F821
-            if _crossed(g0[k], g1[k], ev_dir[k]):
-                te = _locate(k, t, y, f0, g0[k], t_new, y1, f1, g1[k], p, tab, yt, gt)
-                if ev_term[k] and te <= t_stop:
-                    t_stop = te
-                    stop = True
-                if first_only and _logged(ev_k, n_ev, k):
-                    pass
-                elif n_ev < ev_t.size:
-                    ev_t[n_ev] = te
-                    ev_k[n_ev] = k
-                    _hermite(t, y, f0, t_new, y1, f1, te, yt)
-                    for j in range(N):
-                        ev_y[n_ev, j] = yt[j]
-                    n_ev += 1
-                else:
-                    lost = True
+            crossed = crossed | _crossed(g0[k], g1[k], ev_dir[k])
+        if crossed:
+            for k in range(N_EV):  # noqa: F821
+                if _crossed(g0[k], g1[k], ev_dir[k]):
+                    te = _locate(k, t, y, f0, g0[k], t_new, y1, f1, g1[k], p, tab, yt, gt)
+                    if ev_term[k] and te <= t_stop:
+                        t_stop = te
+                        stop = True
+                    if first_only and _logged(ev_k, n_ev, k):
+                        pass
+                    elif n_ev < ev_t.size:
+                        ev_t[n_ev] = te
+                        ev_k[n_ev] = k
+                        _hermite(t, y, f0, t_new, y1, f1, te, yt)
+                        for j in range(N):
+                            ev_y[n_ev, j] = yt[j]
+                        n_ev += 1
+                    else:
+                        lost = True
         if stop:
             # keep only events up to the terminal one, end on its state
             kept = 0
