@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from motionsim.core.errors import InputError
-from motionsim.core.tables import Table, lookup, slope
+from motionsim.core.tables import Table, integral, lookup, slope
 from motionsim.data import seed_road
 
 
@@ -104,3 +104,24 @@ def test_compiled_lookup_and_slope_match_the_rule_at_every_row(gaps, values, fra
         assert slope(tab, 1, x) == want
         assert slope.py_func(tab, 1, x) == want
     assert math.isnan(lookup(tab, 1, math.nan, False)) and math.isnan(lookup(tab, 1, math.nan, True))
+
+
+@settings(max_examples=40, deadline=None)
+@given(gaps=st.lists(st.floats(0.01, 10.0), min_size=1, max_size=30),
+       values=st.lists(st.floats(0.0, 100.0), min_size=31, max_size=31),
+       fractions=st.lists(st.floats(-0.2, 1.2), min_size=1, max_size=20))
+def test_integral_is_the_area_under_the_piecewise_linear_curve(gaps, values, fractions):
+    """integral (compiled, and as Python) against the trapezoids of the curve cut at x: 0 before
+    the first row, the given total past the last, the given running total at every row."""
+    xs = np.concatenate([[0.0], np.cumsum(gaps)])
+    ys = np.array(values[:xs.size])
+    cum = np.concatenate([[0.0], np.cumsum(0.5 * (ys[1:] + ys[:-1]) * np.diff(xs))])
+    tab = np.column_stack([xs, ys, cum])
+    span = xs[-1] - xs[0]
+    for x in list(xs) + [xs[0] + f * span for f in fractions]:
+        inside = xs[(xs > xs[0]) & (xs < x)]
+        cut = np.concatenate([[xs[0]], inside, [min(max(x, xs[0]), xs[-1])]])
+        want = float(np.trapezoid(np.interp(cut, xs, ys), cut))
+        for fn in (integral, integral.py_func):
+            assert fn(tab, 1, 2, x) == pytest.approx(want, rel=1e-12, abs=1e-9)
+    assert integral(tab, 1, 2, xs[0] - 1.0) == 0.0 and integral(tab, 1, 2, xs[-1] + 1.0) == cum[-1]

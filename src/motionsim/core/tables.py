@@ -84,6 +84,24 @@ def slope(tab, col, x):
     return (tab[i1, col] - tab[i0, col]) / (tab[i1, 0] - tab[i0, 0])
 
 
+@njit(cache=True)
+def integral(tab, col, cum_col, x):
+    """The integral of the piecewise-linear column ``col`` from the first row to x, exact, given
+    column ``cum_col`` holding it at each row (0 before the first row, the total past the last)."""
+    if x <= tab[0, 0]:
+        return 0.0
+    last = _row(tab.shape[0] - 1)
+    if x >= tab[last, 0]:
+        return tab[last, cum_col]
+    i = max(segment(tab, x), 0)  # (-1 only for x NaN, whose value is NaN all the same)
+    i0 = _row(i)
+    i1 = _row(i + 1)
+    tau = x - tab[i0, 0]
+    f0 = tab[i0, col]
+    s = (tab[i1, col] - f0) / (tab[i1, 0] - tab[i0, 0])
+    return tab[i0, cum_col] + f0 * tau + 0.5 * s * tau * tau
+
+
 @dataclass(frozen=True)
 class Table:
     """An interpolation table: ``x`` strictly increasing, named value columns."""

@@ -60,7 +60,7 @@ from ..core.errors import InputError
 from ..core.jit import njit
 from ..core.model import EventSpec, Model, Packed, Var
 from ..core.params import Params, param
-from ..core.tables import lookup, segment
+from ..core.tables import integral, lookup
 
 # ---- parameter indices ------------------------------------------------------
 (MODE, GRAV, WIND, ATM, RHO_C, SITE_ALT, CDA, CM_RHO, CHUTE_CDA, T_DEPLOY, T_EJECT, T_BURN,
@@ -99,16 +99,7 @@ def density(p, z):
 @njit(cache=True)
 def impulse_delivered(tab, t):
     """Impulse of the piecewise-linear thrust curve from the first row to t (exact)."""
-    n = tab.shape[0]
-    if t <= tab[0, 0]:
-        return 0.0
-    if t >= tab[n - 1, 0]:
-        return tab[n - 1, C_IMPULSE]
-    i = segment(tab, t)
-    tau = t - tab[i, 0]
-    f0 = tab[i, C_THRUST]
-    s = (tab[i + 1, C_THRUST] - f0) / (tab[i + 1, 0] - tab[i, 0])
-    return tab[i, C_IMPULSE] + f0 * tau + 0.5 * s * tau * tau
+    return integral(tab, C_THRUST, C_IMPULSE, t)
 
 
 @njit(cache=True)
