@@ -1,13 +1,16 @@
-"""core.vmath: four sines in one vector call (glibc's libmvec) where the machine has it."""
+"""core.vmath: four sines in one vector call (glibc's libmvec) where the machine has it; Python's
+float % (floor_mod) with the C library's fmod in compiled code."""
 
 import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from numba import njit
 
 from motionsim.core import vmath
-from motionsim.core.vmath import sin4
+from motionsim.core.vmath import floor_mod, fmod, sin4
 
 
 @njit(cache=False)
@@ -59,3 +62,49 @@ def test_the_compiled_boat_calls_the_vector_sine():
     deriv(0.3, np.asarray(pk.y0, float), pk.p, pk.tab, dy)
     asm = "".join(deriv.inspect_asm().values())
     assert "_ZGVdN4v_sin" in asm
+
+
+# ---- floor_mod: Python's float %, with the C library's fmod in compiled code ----------------------
+
+def _same(a, b):
+    """Equal as floats, a zero's sign included, NaN equal to NaN."""
+    return (math.isnan(a) and math.isnan(b)) or (a == b and math.copysign(1.0, a) == math.copysign(1.0, b))
+
+
+_FLOATS = st.floats(allow_nan=True, allow_infinity=True) | st.sampled_from(
+    [0.0, -0.0, math.pi, -math.pi, 2 * math.pi, -2 * math.pi, 1e-310, -1e-310, 1e300])
+
+
+@settings(max_examples=400, deadline=None)
+@given(_FLOATS, _FLOATS)
+def test_floor_mod_is_pythons_float_remainder_compiled_and_interpreted(x, y):
+    ref = math.nan if y == 0.0 else x % y  # (Python raises for y = 0; compiled code gives NaN)
+    assert _same(floor_mod(x, y), ref), (x, y)
+    assert _same(floor_mod.py_func(x, y), ref), (x, y)
+
+
+@settings(max_examples=200, deadline=None)
+@given(_FLOATS, _FLOATS)
+def test_fmod_is_cs_fmod_with_nan_where_python_raises(x, y):
+    try:
+        ref = math.fmod(x, y)
+    except ValueError:
+        ref = math.nan
+    assert _same(fmod(x, y), ref)
+    assert _same(_compiled_fmod(x, y), ref), (x, y)
+
+
+@njit(cache=False)
+def _compiled_fmod(x, y):
+    return fmod(x, y)
+
+
+@pytest.mark.skipif(not vmath.HAVE_LIBC_FMOD, reason="the C library's fmod was not found on this machine")
+def test_compiled_floor_mod_calls_the_c_librarys_fmod_not_numbas_helper():
+    asm = "".join(_compiled_floor_mod.inspect_asm().values()) if _compiled_floor_mod(7.0, 2.0) == 1.0 else ""
+    assert vmath._FMOD_SYMBOL in asm and "numba_fmod" not in asm
+
+
+@njit(cache=False)
+def _compiled_floor_mod(x, y):
+    return floor_mod(x, y)

@@ -307,7 +307,7 @@ class _Rebuilder:
                     new[k] = self.m
                 elif v is np:
                     new[k] = self.np
-                elif getattr(v, "vmath", False):  # core.vmath's sin4 ...: libmvec's numbers, rounded
+                elif getattr(v, "vmath", False):  # core.vmath's sin4, fmod: the compiled code's numbers, rounded
                     new[k] = self._rounding(v)
                 elif hasattr(v, "py_func"):
                     new[k] = self.function(v)
@@ -317,7 +317,12 @@ class _Rebuilder:
         rounded = getattr(self.m, "rounded", None)
         if rounded is None:  # the real math: nothing to round
             return fn
-        return lambda *args: tuple(rounded(x) for x in fn(*args))
+
+        def f(*args):
+            r = fn(*args)
+            return tuple(rounded(x) for x in r) if isinstance(r, tuple) else rounded(r)
+
+        return f
 
     def function(self, fn):
         py = getattr(fn, "py_func", fn)

@@ -122,12 +122,12 @@ def kernels_for(model_module: str, n_pos: int, n_vel: int, n_ev: int, n_out: int
         if m != model_module and m in sys.modules:
             model_src += inspect.getsource(sys.modules[m])
     # this file too: how the model's functions are compiled into the driver (inline_clone) is decided
-    # here; and vmath (its sin4 is an overload, not a numba function the walk above follows), with
-    # whether this machine's compiled code calls libmvec
+    # here; and vmath (its sin4 and fmod are overloads, not numba functions the walk above follows),
+    # with whether this machine's compiled code calls libmvec and the C library's fmod
     from . import vmath
 
     digest = hashlib.sha1((src + model_src + Path(__file__).read_text() + Path(vmath.__file__).read_text()
-                           + str(vmath.HAVE_LIBMVEC)).encode()).hexdigest()[:12]
+                           + str(vmath.HAVE_LIBMVEC) + str(vmath.HAVE_LIBC_FMOD)).encode()).hexdigest()[:12]
     folder = cache_dir()
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / f"{name}_{digest}.py"

@@ -12,13 +12,21 @@ Called from Python, and in the interpreters of ``core.arithmetic`` (the classic 
 arithmetic rounds each of the four results), these functions give the numbers compiled code gets:
 libmvec's, through a compiled call, when compiled code uses it.  So a run interpreted with 53-bit
 arithmetic still equals the compiled run bit for bit.
+
+Also :func:`fmod` and :func:`floor_mod` (Python's float ``%``), which compiled code computes with
+the C library's ``fmod``.  numba computes ``%`` and ``np.fmod`` with its own helper
+(``numba_fmod``, in numba's ``_helperlib``): an x87 ``fprem`` loop, which took 8 ns a call here
+(AMD EPYC, perf) against 2 ns for glibc's ``fmod``.  fmod is exact (its result is representable),
+so every correct implementation gives the same number: only the time differs.
 """
 
 from __future__ import annotations
 
+import ctypes
 import ctypes.util
 import math
 
+import numpy as np
 from numba import types
 from numba.extending import intrinsic, overload
 
@@ -108,3 +116,85 @@ def _define(name, scalar):
 
 
 sin4 = _define("sin", math.sin)
+
+
+# ---- fmod: the C library's, called from compiled code ------------------------------------------
+
+#: the name compiled code calls the C library's fmod by (numba binds the name "fmod" itself to its
+#: own helper)
+_FMOD_SYMBOL = "motionsim_libc_fmod"
+
+
+def _register_fmod() -> bool:
+    """True if the C library's fmod is found (ctypes) and given to LLVM as ``_FMOD_SYMBOL``.
+
+    Like HAVE_LIBMVEC it depends on the machine only; compiled code loaded from the cache finds
+    the symbol because this module is imported before it (it is the models' import)."""
+    try:
+        import llvmlite.binding as ll
+
+        lib = ctypes.CDLL(ctypes.util.find_library("m") or ctypes.util.find_library("c"))
+        address = ctypes.cast(lib.fmod, ctypes.c_void_p).value
+        if not address:
+            return False
+        ll.add_symbol(_FMOD_SYMBOL, address)
+        return True
+    except (OSError, AttributeError, TypeError, RuntimeError):
+        return False
+
+
+#: whether compiled code calls the C library's fmod (else numba's own, through np.fmod)
+HAVE_LIBC_FMOD = _register_fmod()
+
+
+@intrinsic
+def _libc_fmod(typingctx, x, y):
+    """The C library's fmod(x, y) on two float64s (one call; LLVM treats it as frem)."""
+    if not (isinstance(x, types.Float) and isinstance(y, types.Float)):
+        return None
+    sig = types.float64(types.float64, types.float64)
+
+    def codegen(context, builder, signature, args):
+        from llvmlite import ir
+
+        fn = builder.module.globals.get(_FMOD_SYMBOL)
+        if fn is None:
+            fn = ir.Function(builder.module, ir.FunctionType(ir.DoubleType(), [ir.DoubleType()] * 2), _FMOD_SYMBOL)
+            fn.attributes.add("nounwind")
+            fn.attributes.add("readnone")
+        return builder.call(fn, [context.cast(builder, a, t, types.float64) for a, t in zip(args, signature.args)])
+
+    return sig, codegen
+
+
+def fmod(x, y):
+    """x - n y for the integer n of x / y rounded toward zero (C's fmod; exact); NaN where C's is
+    (y = 0, x infinite), as compiled code gives (Python's ``math.fmod`` raises there)."""
+    try:
+        return math.fmod(x, y)
+    except ValueError:
+        return math.nan
+
+
+fmod.vmath = True  # core.arithmetic rounds its result (exact: it is its own rounding)
+
+
+@overload(fmod, inline="always")
+def _fmod_compiled(x, y):
+    if HAVE_LIBC_FMOD:
+        return lambda x, y: _libc_fmod(float(x), float(y))
+    return lambda x, y: np.fmod(float(x), float(y))  # numba's own helper
+
+
+@njit(cache=True)
+def floor_mod(x, y):
+    """``x % y`` for floats, as Python computes it (CPython's float_rem: the result has the sign of
+    y, a zero result is +0.0 or -0.0 as y), with the C library's fmod in compiled code (see the
+    module's doc).  y = 0 gives NaN (Python raises), as numba's ``%`` does."""
+    m = fmod(x, y)
+    if m != 0.0:
+        if (y < 0.0) != (m < 0.0):
+            m += y
+    else:
+        m = math.copysign(0.0, y)
+    return m

@@ -61,6 +61,7 @@ from ..core.jit import njit
 from ..core.model import EventSpec, Model, Packed, Var
 from ..core.params import Params, param
 from ..core.tables import integral, lookup
+from ..core.vmath import floor_mod
 
 # ---- parameter indices ------------------------------------------------------
 (MODE, GRAV, WIND, ATM, RHO_C, SITE_ALT, CDA, CM_RHO, CHUTE_CDA, T_DEPLOY, T_EJECT, T_BURN,
@@ -225,7 +226,7 @@ def deriv_outputs(t, y, p, tab, a, o):
 def _outputs_of(y, f, o):
     ax, az, qdot, roddot, gama, v, thrust, m, drag, rho = f
     alpha = y[ITH] - gama
-    alpha = (alpha + math.pi) % (2.0 * math.pi) - math.pi
+    alpha = floor_mod(alpha + math.pi, 2.0 * math.pi) - math.pi  # (alpha + pi) % 2 pi - pi
     o[0] = math.sqrt(y[IVX] ** 2 + y[IVZ] ** 2)
     o[1] = v
     o[2] = math.sqrt(ax * ax + az * az)
