@@ -169,6 +169,28 @@ def test_batch_matches_single_runs():
     assert (out["status"] == 0).all()
 
 
+@pytest.mark.parametrize("method", list(METHODS))
+def test_a_batch_compiled_for_its_method_gives_the_single_runs_numbers_bit_for_bit(method):
+    """run_batch compiles the driver with the method's kind a constant (core.batch.batch_for), the
+    single run with it a run-time value: the same steps, so the same numbers to the last bit, for
+    every method (each kind's code compiled separately; an event ends the runs)."""
+    from motionsim.core import batch
+
+    prms = [ReferenceParams(k=k, c=0.3, x0=1.0, v0=0.5, ground=-0.2, t_end=4.0) for k in (0.7, 2.0, 5.0)]
+    packs = [MODEL.pack(p) for p in prms]
+    dt = 0.05 if METHODS[method].adaptive else 0.01
+    P, Y0 = np.array([pk.p for pk in packs]), np.array([pk.y0 for pk in packs])
+    out = batch.run_batch(MODEL, P, Y0, packs[0].tab, t1=4.0, method=method, dt=dt)
+    kept = len(batch._COMPILED)
+    again = batch.run_batch(MODEL, P[:2], Y0[:2], packs[0].tab, t1=4.0, method=method, dt=dt)
+    assert len(batch._COMPILED) == kept and np.array_equal(again["y_end"], out["y_end"][:2])  # (its code kept)
+    assert (out["status"] == 1).all()  # (the ground event ended each run)
+    for i, prm in enumerate(prms):
+        single = simulate(MODEL, prm, method=method, dt=dt)
+        assert out["t_end"][i] == single.t[-1] and out["steps"][i] == single.t.size - 1
+        assert [out["y_end"][i, j] for j in range(2)] == [single.final["x"], single.final["v"]]
+
+
 def test_a_batch_computes_every_run_once_into_its_own_row_whatever_the_threads():
     """The batch's workers (one a thread) take runs from a shared counter, a few at a time: each
     run must be computed once, into its row, whatever the number of runs (not a multiple of the
