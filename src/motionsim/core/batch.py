@@ -62,7 +62,9 @@ def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, a
         args = (Y0, float(t0), float(t1), float(dt), P, tabs, tab_idx, int(method.kind_code),
                 int(method.start_code), A, b, c, berr, float(rtol) if method.adaptive else 0.0, float(atol),
                 float(dt_max), ev_dir, ev_term, status, t_end, y_end, ev_t, ev_y, ostats, steps, workers, chunk)
-        batch_for(kern, args)(*args)
+        # (not for RK4 in a model's own four-stage loop, the template's FAST_RK4: it is one method's
+        # code already, and a constant kind made the single-spring car's batch 3 % slower, measured)
+        batch_for(kern, args, literal_kind=not (model.fast_rk4 and method.name == "rk4"))(*args)
     finally:
         numba.set_parallel_chunksize(old)
     dur = np.maximum(t_end - t0, 1e-300)
@@ -78,19 +80,21 @@ _KIND_ARG = 7
 _COMPILED: dict = {}
 
 
-def batch_for(kern, args):
+def batch_for(kern, args, literal_kind=True):
     """The driver's ``batch`` compiled (or loaded from the cache) for these arguments with the
     method's kind a compile-time constant (numba's literal type), as a callable skipping numba's
     dispatch.
 
     With the kind a constant, LLVM drops the other methods' branches of the step (the template's
     ``_step`` and ``_drive`` test it at each stage of each step) and lays out the step as one
-    method's: the rocket's batch, one thread, 952 -> 792 instructions a step in its compiled code
-    (callgrind, 10 runs, 22,889 steps), numba/C-O3 0.95 -> 1.06 (one thread each, at the same time
-    on the two cores).  A method kind is compiled the first time a batch uses it (a few seconds;
-    then from numba's cache), not for every batch: numba's ``literally`` would re-dispatch every
-    call (37 ms a call measured).  The types are the arguments' own (``numba.typeof``): a call
-    with other types gets code for them.
+    method's, as the C loop's hand-written steppers are: the rocket's batch, one thread, 952 -> 792
+    instructions a step in its compiled code (callgrind, 10 runs, 22,889 steps), numba/C-O3 0.95 ->
+    1.10 (one thread each, at the same time on the two cores).  A kind is compiled the first time a
+    batch uses it (then loaded from numba's cache), not for every batch.  numba's ``literally``
+    does the same but re-dispatches every call (37 ms a call, measured).  The types are the
+    arguments' own (``numba.typeof``): a call with other types gets code for them.  The single run
+    (core.simulate) keeps one driver for every method, the kind a run-time value; so does a batch
+    with ``literal_kind`` false.
     """
     from numba import typeof, types
 
@@ -99,7 +103,7 @@ def batch_for(kern, args):
     dispatcher = kern.batch
     if not hasattr(dispatcher, "compile"):  # not a numba function (a stand-in): called as it is
         return dispatcher
-    sig = tuple(types.literal(a) if i == _KIND_ARG else typeof(a) for i, a in enumerate(args))
+    sig = tuple(types.literal(a) if i == _KIND_ARG and literal_kind else typeof(a) for i, a in enumerate(args))
     fn = _COMPILED.get((dispatcher, sig))
     if fn is None:
         fn = _COMPILED[(dispatcher, sig)] = compiled_for(dispatcher, sig)
