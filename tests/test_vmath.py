@@ -101,7 +101,8 @@ def _compiled_fmod(x, y):
 
 @pytest.mark.skipif(not vmath.HAVE_LIBC_FMOD, reason="the C library's fmod was not found on this machine")
 def test_compiled_floor_mod_calls_the_c_librarys_fmod_not_numbas_helper():
-    asm = "".join(_compiled_floor_mod.inspect_asm().values()) if _compiled_floor_mod(7.0, 2.0) == 1.0 else ""
+    assert _compiled_floor_mod(-7.0, 2.0) == 1.0  # (compiled now: its listing follows)
+    asm = "".join(_compiled_floor_mod.inspect_asm().values())
     assert vmath._FMOD_SYMBOL in asm and "numba_fmod" not in asm
 
 
