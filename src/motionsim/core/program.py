@@ -1,0 +1,97 @@
+"""The program contract: what every front end (CLI, web, sweep, Gymnasium) may ask of a program.
+
+A *program* is one thing a user runs: the lander, the jump, the suspension (and its quarter and
+half cars), the rocket, the boat, the core's reference problem.  Each model package builds one
+:class:`Program` and the registry (:mod:`motionsim.programs`) lists them by name.  Front ends call
+these fields and nothing else: no module names guessed, no attribute probed, no signature read.
+
+* ``params``: the frozen Params dataclass.  CLI flags, web forms and sweep columns are made from its
+  fields' metadata (unit, range, help, choices); ``flags`` only renames a field's CLI flag.
+* ``run(params, method=None, dt=None) -> Result``: one run, ``result.summary`` its key figures.
+* ``figures(result) -> dict``: the key figures of a run, the one definition the single run, the web
+  and the sweep use (a batch row is reduced by ``batch_figures`` with the same names).
+* ``presets()``: named starting points, ``{label: {field: value}}``.
+* ``choices``: the accepted names of each text field that a request may set (hulls, roads, motors):
+  ``{field: callable returning a tuple}``; the web refuses any other text.
+* ``session``: for the real-time programs, a class ``session(params, dt) -> LiveSession``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+from .model import Model
+from .params import Params
+
+
+class LiveSession(Protocol):
+    """A real-time run, stepped by a front end at its own pace (the lander's game)."""
+
+    def step(self, controls: Mapping[str, float], n: int = 1) -> None: ...
+    def state(self) -> dict[str, float]: ...
+    @property
+    def done(self) -> bool: ...
+    def result(self) -> dict: ...
+
+
+def _no_presets() -> dict:
+    return {}
+
+
+@dataclass(frozen=True)
+class Program:
+    """One program as the front ends see it (see the module docstring for each field)."""
+
+    name: str
+    title: str
+    blurb: str
+    model: Model
+    params: type[Params]
+    run: Callable[..., Any]
+    default_method: str
+    default_dt: float
+    figures: Callable[[Any], dict] | None = None
+    batch_figures: Callable[..., dict] | None = None
+    presets: Callable[[], dict] = _no_presets
+    choices: Mapping[str, Callable[[], tuple]] = field(default_factory=dict)
+    flags: Mapping[str, str] = field(default_factory=dict)
+    terms: Mapping[str, str] = field(default_factory=dict)
+    session: type | None = None
+    variant_of: str = ""
+
+    def param_fields(self) -> list[dataclasses.Field]:
+        """The Params fields a user may set (those made with ``param``)."""
+        return [f for f in dataclasses.fields(self.params) if f.metadata]
+
+    def flag_of(self, field_name: str) -> str:
+        """The CLI flag of a field: ``flags`` if it names one, else the field's name without its unit
+        suffix, dashed (``dry_mass_kg`` -> ``--dry-mass``)."""
+        if field_name in self.flags:
+            return self.flags[field_name]
+        return "--" + strip_unit(field_name).replace("_", "-")
+
+    def field_of_flag(self, flag: str) -> str | None:
+        """The field a CLI flag (with or without its dashes) or a field name sets, or None."""
+        names = {f.name for f in self.param_fields()}
+        key = flag if flag in names else None
+        if key is None:
+            dashed = "--" + flag.lstrip("-")
+            for f in self.param_fields():
+                if self.flag_of(f.name) == dashed:
+                    return f.name
+        return key
+
+
+#: unit suffixes of parameter names, longest first (``_kgm2`` before ``_m``)
+UNIT_SUFFIXES = ("_kgm3", "_kgm2", "_kgpm", "_m2", "_m3", "_mps2", "_radps", "_nms", "_npm", "_nspm", "_mps", "_kg", "_deg",
+                 "_rad", "_hz", "_m", "_s", "_n", "_pa", "_k", "_w")
+
+
+def strip_unit(name: str) -> str:
+    for suffix in UNIT_SUFFIXES:
+        if name.endswith(suffix) and len(name) > len(suffix):
+            return name[: -len(suffix)]
+    return name

@@ -1,0 +1,19 @@
+"""The Half car program: the variant of the suspension program."""
+
+from __future__ import annotations
+
+from ..core.program import Program
+from ..models import half_car as M
+
+PROGRAM = Program(
+    name="half_car",
+    title="Half car",
+    blurb=("Parts 3-4's suggestion: bounce and pitch, front and rear axles, the rear wheel on the road a "
+           "wheelbase later; a box in the back seat moves mass and centre of gravity."),
+    model=M.MODEL,
+    params=M.HalfCarParams,
+    run=M.run,
+    default_method="rk4",
+    default_dt=0.005,
+    variant_of="suspension",
+)

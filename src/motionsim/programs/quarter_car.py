@@ -1,0 +1,19 @@
+"""The Quarter car program: the variant of the suspension program."""
+
+from __future__ import annotations
+
+from ..core.program import Program
+from ..models import quarter_car as M
+
+PROGRAM = Program(
+    name="quarter_car",
+    title="Quarter car",
+    blurb=("Part 2 grown up: body and wheel masses, suspension spring and damper, a tyre that never pulls (the "
+           "wheel can leave the road)."),
+    model=M.MODEL,
+    params=M.QuarterCarParams,
+    run=M.run,
+    default_method="rk4",
+    default_dt=0.005,
+    variant_of="suspension",
+)
