@@ -116,6 +116,21 @@ class _Keys:
         termios.tcsetattr(self.fd, termios.TCSADRAIN, self.old)
 
 
+def _print_header(prm, csvmode, out):
+    """The round's first lines: the LEM's mass and thrust, then the column names (listing 1's first lines)."""
+    if csvmode:
+        out.write(f"# LEM MASS = {prm.mass_kg!r}\n# MAX THRUST = {prm.max_thrust_n!r}\n")
+        out.write("t,altitude,speed,fuel,range,event\n")
+    else:
+        out.write(f"LEM MASS =\t{basic_number(prm.mass_kg)}\nMAX THRUST =\t{basic_number(prm.max_thrust_n)}\n")
+        out.write("ALTITUDE, SPEED, FUEL, RANGE\n")
+
+
+def _verdict(speed, range_read):
+    """Listing 1's verdict: speed under 3 and range under 128 is a landing on the pad."""
+    return VERDICTS[0] if (speed < 3.0 and range_read < 128.0) else (VERDICTS[1] if speed < 3.0 else VERDICTS[2])
+
+
 def play_round(seed, args, inputs, keys, out):
     """One round of listing 1; returns the landing (V, X, verdict)."""
     import numpy as np
@@ -140,12 +155,7 @@ def play_round(seed, args, inputs, keys, out):
             out.write("\t".join(basic_number(float(v)) for v in (Y, V, FU, X)) + "\n")
         out.flush()
 
-    if csvmode:
-        out.write(f"# LEM MASS = {prm.mass_kg!r}\n# MAX THRUST = {prm.max_thrust_n!r}\n")
-        out.write("t,altitude,speed,fuel,range,event\n")
-    else:
-        out.write(f"LEM MASS =\t{basic_number(prm.mass_kg)}\nMAX THRUST =\t{basic_number(prm.max_thrust_n)}\n")
-        out.write("ALTITUDE, SPEED, FUEL, RANGE\n")
+    _print_header(prm, csvmode, out)
     row(0.0)                                   # 260
     pacer = None if args.fast else Pacer(D)
     T = 0.0                                    # 270
@@ -194,8 +204,7 @@ def play_round(seed, args, inputs, keys, out):
         if n * D > prm.t_end_s:
             break
     V, X = float(-y[L.VS]), float(y[L.RNG])
-    xr = X if args.as_printed_range else abs(X)
-    verdict = VERDICTS[0] if (V < 3.0 and xr < 128.0) else (VERDICTS[1] if V < 3.0 else VERDICTS[2])
+    verdict = _verdict(V, X if args.as_printed_range else abs(X))
     if csvmode:
         row(n * D, "MODULE HAS LANDED: " + verdict)
     else:
