@@ -258,10 +258,10 @@ def test_dispersion_relation_and_implied_depth():
 def test_sea_table_errors_name_the_field():
     with pytest.raises(InputError) as e:
         boat.pack_info(BoatParams(sea="inlet", wind_mps=7))
-    assert e.value.field == "wind" and "2, 5, 10, 20" in e.value.accepted
+    assert e.value.field == "wind_mps" and "2, 5, 10, 20" in e.value.accepted
     with pytest.raises(InputError) as e:
         boat.pack_info(BoatParams(sea="inlet"))
-    assert e.value.field == "wind"
+    assert e.value.field == "wind_mps"
 
 
 def test_resonance_warning():
@@ -455,3 +455,13 @@ def test_bottles_taken_four_at_a_time_give_the_bottle_by_bottle_sums():
             assert abs(gp - sum(tab[i, boat.YL] * fi[i] for i in range(nb))) < 1e-13 * scale
             assert dmin == pytest.approx(min(d), abs=1e-14) and dmax == pytest.approx(max(d), abs=1e-14)
             assert nout == sum(di <= 0.0 for di in d)
+
+
+def test_package_binds_its_physics_module():
+    """The compiled driver binds the module named by MODEL.module: the package's physics, one module."""
+    import importlib
+
+    phys = importlib.import_module(boat.MODEL.module)
+    assert phys is boat.physics
+    for name in ("deriv", "events", "outputs", "deriv_outputs", "forces", "surface4"):
+        assert getattr(phys, name) is getattr(boat, name) and hasattr(getattr(phys, name), "py_func")

@@ -1,0 +1,71 @@
+"""The boat's parameters (:class:`BoatParams`) and listing 4's configuration (:func:`classic_params`)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ...core.params import Params, param
+from .physics import TWO_PI_LISTING, TWO_PI_TRUE
+
+
+@dataclass(frozen=True)
+class BoatParams(Params):
+    hull: str = param("seed", "", help="hull preset (seed, flat-bottom, deep-vee, catamaran, trihull) or CSV x,draft[,area]")
+    bottle_area_m2: float | None = param(None, "m^2", lo=0, lo_open=True,
+                                         help="area of each bottle (default: bottle spacing x section length)")
+    section_length_m: float = param(1.0, "m", lo=0, lo_open=True, help="length of hull the section stands for")
+    grid_length_m: float | None = param(None, "m", lo=0, lo_open=True,
+                                        help="3-D grid hull: extrude the section over this length (heave, roll and pitch)")
+    grid_stations: int = param(10, "", lo=2, hi=200, help="stations along a grid hull")
+    grid_taper: float = param(0.5, "", lo=0, hi=1, help="draft at the ends of a grid hull, as a fraction of midships")
+    axis: str = param("roll", "", choices=("roll", "pitch"),
+                      help="roll (lateral sections) or pitch (longitudinal sections: the angle is pitch)")
+    rho: float = param(1025.0, "kg/m^3", lo=0, lo_open=True, help="water density (sea water 1025)")
+    g: float = param(9.8, "m/s^2", lo=0, lo_open=True, help="gravity (the seed's 9.8)")
+    mass_kg: float | None = param(None, "kg", lo=0, lo_open=True,
+                                  help="mass (default: the displaced water at the equilibrium drafts)")
+    cg_offset_m: float = param(0.0, "m", lo=-10, hi=10,
+                               help="CG across the hull from the centre line (+ right): the boat floats heeled")
+    radius_of_gyration_m: float | None = param(None, "m", lo=0, lo_open=True,
+                                               help="roll radius of gyration (default: sum m x^2, mass spread like the displaced water)")
+    inertia_rule: str = param("physical", "", choices=("physical", "listing"),
+                              help="physical: I = sum m x^2; listing: I = sum 2 m x as listing 4 line 218 prints it")
+    two_pi: float = param(TWO_PI_TRUE, "rad", lo=6.28, hi=6.29, help="2 pi (the listing uses 6.28318)")
+    # regular wave
+    height_m: float = param(0.2, "m", lo=0, help="wave height, crest to trough (0: calm water)")
+    length_m: float | None = param(None, "m", lo=0, lo_open=True,
+                                   help="wave length (default: from period and depth by the dispersion relation)")
+    period_s: float = param(2.0, "s", lo=0, lo_open=True, hi=1000, help="wave period")
+    depth_m: float | None = param(None, "m", lo=0, lo_open=True, help="water depth (default: deep water)")
+    heading_deg: float = param(0.0, "deg", lo=-180, hi=180,
+                               help="wave direction: 0 along x (beam seas for roll), 90 along the hull (head seas for pitch)")
+    # sea state table and irregular seas
+    sea: str | None = param(None, "", help="body of water from part 4 table 1 (river, lake, inlet, bay, open-sea)")
+    wind_mps: float | None = param(None, "m/s", help="wind speed of table 1 (2, 5, 10, 20)")
+    spectrum: str = param("none", "", choices=("none", "pm", "jonswap"),
+                          help="irregular sea: none (regular wave), pm (Pierson-Moskowitz) or jonswap")
+    hs_m: float | None = param(None, "m", lo=0, lo_open=True, help="significant wave height (default: the wave height)")
+    tp_s: float | None = param(None, "s", lo=0, lo_open=True, hi=1000, help="peak period (default: the wave period)")
+    gamma: float = param(3.3, "", lo=1, hi=10, help="JONSWAP peak enhancement")
+    components: int = param(64, "", lo=4, hi=2000, help="sine components of the irregular sea")
+    seed: int = param(1, "", lo=0, help="random seed of the irregular sea")
+    # damping
+    heave_zeta: float = param(0.0, "", lo=0, hi=5, help="heave damping ratio (0: none, as the seed)")
+    roll_damping: str = param("none", "", choices=("none", "linear", "quadratic"),
+                              help="roll damping: none (the seed), linear, quadratic (= linear + quadratic)")
+    roll_zeta: float = param(0.05, "", lo=0, hi=5, help="linear roll damping ratio (with roll_damping linear/quadratic)")
+    roll_quad: float = param(0.0, "1/rad", lo=0, help="quadratic roll damping: moment = -roll_quad I q|q|")
+    pitch_zeta: float = param(0.0, "", lo=0, hi=5, help="pitch damping ratio (grid hulls)")
+    # start and end
+    z0_m: float = param(0.0, "m", help="initial heave from equilibrium")
+    roll0_deg: float = param(0.0, "deg", lo=-89, hi=89, help="initial roll angle")
+    pitch0_deg: float = param(0.0, "deg", lo=-89, hi=89, help="initial pitch angle")
+    t_end: float = param(60.0, "s", lo=0, lo_open=True, help="end time")
+
+
+def classic_params(**overrides) -> BoatParams:
+    """Listing 4 as published: the same model with the listing's numbers and quirks."""
+    base = dict(hull="seed", bottle_area_m2=0.01, rho=1.03, g=9.8, inertia_rule="listing", two_pi=TWO_PI_LISTING,
+                height_m=0.2, length_m=5.0, period_s=2.0, roll_damping="none", heave_zeta=0.0, t_end=10.0)
+    base.update(overrides)
+    return BoatParams(**base)

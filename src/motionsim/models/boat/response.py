@@ -1,0 +1,62 @@
+"""The response amplitude operator of a hull, from simulations over the wave period."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ...core.errors import InputError
+from .analysis import fit_amplitude
+from .model import DEFAULT_DT, DEFAULT_METHOD, run
+from .params import BoatParams
+from .seas import wave_length
+
+
+def rao(params: BoatParams, periods, method=None, dt=None, cycles=30, height_m=None):
+    """Sweep the wave period; heave and roll amplitude per unit wave height, from simulations.
+
+    Each run lasts ``cycles`` wave periods (at least 40 s); the steady response at the wave
+    frequency is fitted by least squares beside the free oscillation at the natural frequency
+    (which never dies out without damping).  Wave length from period and depth (deep water
+    by default), height ``height_m`` (default: the params' height; keep it small for a linear RAO).
+    Returns a dict of arrays: period_s, length_m, heave_rao (heave amplitude / wave amplitude:
+    = heave height / wave height), roll_deg_per_m (roll amplitude per metre of wave height),
+    roll_rao_slope (roll amplitude / wave slope amplitude k a), pitch_deg_per_m (grid hulls), and the
+    natural periods.
+    """
+    method = method or DEFAULT_METHOD
+    dt = dt or DEFAULT_DT
+    h = params.height_m if height_m is None else height_m
+    if not h > 0:
+        raise InputError("height_m", h, "a wave height > 0 m for a response curve")
+    out = {"period_s": [], "length_m": [], "heave_rao": [], "roll_deg_per_m": [], "roll_rao_slope": []}
+    info0 = None
+    for T in periods:
+        L = wave_length(T, params.depth_m, params.g)
+        t_end = max(40.0, cycles * T)
+        prm = params.replace(period_s=float(T), length_m=L, height_m=h, sea=None, wind_mps=None, spectrum="none",
+                             t_end=t_end)
+        res = run(prm, method=method, dt=dt)
+        info = res.boat_info
+        info0 = info0 or info
+        sel = res.t >= t_end * 0.25
+        t = res.t[sel]
+        om = 2 * math.pi / T
+        za = fit_amplitude(t, res["z"][sel] - info.z_eq, om, 2 * math.pi / info.heave_period)
+        ra = fit_amplitude(t, res["roll"][sel], om, 2 * math.pi / info.roll_period)
+        out["period_s"].append(float(T))
+        out["length_m"].append(L)
+        out["heave_rao"].append(za / (h / 2))
+        out["roll_deg_per_m"].append(math.degrees(ra) / h)
+        out["roll_rao_slope"].append(ra / (2 * math.pi / L * h / 2))
+        if info.pitch_period is not None:
+            pa = fit_amplitude(t, res["pitch"][sel], om, 2 * math.pi / info.pitch_period)
+            out.setdefault("pitch_deg_per_m", []).append(math.degrees(pa) / h)
+    res_d = {k: np.array(v) for k, v in out.items()}
+    res_d["natural_heave_period_s"] = info0.heave_period
+    res_d["natural_roll_period_s"] = info0.roll_period
+    if info0.pitch_period is not None:
+        res_d["natural_pitch_period_s"] = info0.pitch_period
+    res_d["hull"] = info0.hull.name
+    return res_d
