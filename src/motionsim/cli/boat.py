@@ -104,6 +104,21 @@ def params_from(args, hull=None):
         pitch0_deg=args.pitch0, t_end=args.t_end)
 
 
+def cli_error(exc, flags=None):
+    """A model's error with its Params field spelt as this command's flag (``wind_mps`` -> ``--wind``);
+    a field left out (value None) is said as argparse says a missing argument."""
+    from ..programs import get
+    from .params_cli import as_cli_error
+
+    if flags and exc.field in flags:
+        err = type(exc)(flags[exc.field], exc.value, exc.accepted, exc.where)
+    else:
+        err = as_cli_error(exc, get("boat"))
+    if err.value is None and err.field.startswith("--"):
+        err.args = (f"the following arguments are required: {err.field} (expected {err.accepted})",)
+    return err
+
+
 def cmd(args) -> int:
     check_output_names(args)
     if args.action == "rao":
@@ -115,7 +130,10 @@ def cmd(args) -> int:
     from ..models import boat
 
     prm = params_from(args)
-    res = boat.run(prm, method=args.method, dt=args.dt)
+    try:
+        res = boat.run(prm, method=args.method, dt=args.dt)
+    except InputError as exc:
+        raise cli_error(exc) from None
     s = res.summary
     info = res.boat_info
     ang = prm.axis
@@ -185,6 +203,7 @@ def parse_periods(text):
 
 
 def cmd_rao(args) -> int:
+    from ..core.errors import InputError
     from ..models import boat
 
     periods = parse_periods(args.periods)
@@ -192,7 +211,10 @@ def cmd_rao(args) -> int:
     curves = []
     for h in hulls:
         prm = params_from(args, hull=h).replace(sea=None, wind_mps=None, spectrum="none")
-        curves.append(boat.rao(prm, periods, method=args.method, dt=args.dt, height_m=args.rao_height))
+        try:
+            curves.append(boat.rao(prm, periods, method=args.method, dt=args.dt, height_m=args.rao_height))
+        except InputError as exc:
+            raise cli_error(exc, {"height_m": "--rao-height"}) from None
     if args.plot:
         plot_rao(curves, args.plot, args.rao_height)
     if args.out:
