@@ -51,6 +51,7 @@ DEFAULT_DT = 0.01
 
 
 def summarize(res, prm: BoatParams, info: BoatInfo, method: str, dt: float) -> dict:
+    """A run's key figures (the ``--json`` dict): extremes, rms, observed and natural periods, wave, notes."""
     t = res.t
     z = res["z"] - info.z_eq
     ang = res["roll_deg"]

@@ -48,6 +48,7 @@ def wavenumber(period_s: float, depth_m: float | None, g: float = 9.8) -> float:
 
 
 def wave_length(period_s: float, depth_m: float | None = None, g: float = 9.8) -> float:
+    """Wave length (m) of a wave of this period (deep water if depth is None)."""
     return 2.0 * math.pi / wavenumber(period_s, depth_m, g)
 
 
@@ -62,6 +63,7 @@ def implied_depth(period_s: float, length_m: float, g: float = 9.8) -> float | N
 
 
 def depth_note(period_s: float, length_m: float, g: float = 9.8) -> str:
+    """The note on a table wave whose length is not deep-water consistent: the depth it implies."""
     deep = g * period_s ** 2 / (2 * math.pi)
     h = implied_depth(period_s, length_m, g)
     if h is None:
