@@ -286,8 +286,8 @@ def road_csvs(draw):
 
 
 def test_fuzz_road_csv_files(tmp_path):
-    roads = pytest.importorskip("motionsim.models.roads")
     from motionsim.models import suspension as S
+    from motionsim.models.suspension import roads
 
     COUNTS["road"] = 0
 
@@ -328,7 +328,7 @@ def road_specs(draw):
 
 
 def test_fuzz_road_specs():
-    roads = pytest.importorskip("motionsim.models.roads")
+    from motionsim.models.suspension import roads
 
     COUNTS["road spec"] = 0
 

@@ -7,8 +7,8 @@ import pytest
 from scipy.signal import welch
 
 from motionsim.core.errors import InputError
-from motionsim.models.ride import comfort, weighted_rms, wk_filter, wk_response
-from motionsim.models.roads import ISO_BAND, ISO_DX, iso_psd, make_road
+from motionsim.models.suspension.ride import comfort, weighted_rms, wk_filter, wk_response
+from motionsim.models.suspension.roads import ISO_BAND, ISO_DX, iso_psd, make_road
 
 # ISO 2631-1:1997 Table 3, Wk (principal weighting, z axis, seated), factors x 1000 at the
 # one-third-octave centres 1, 4, 8 and 16 Hz: 482, 967, 1036, 768 (the values as transcribed

@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 from motionsim import simulate
-from motionsim.models import half_car, quarter_car, suspension
-from motionsim.models.ride import modes, run_ride
+from motionsim.models import suspension
+from motionsim.models.suspension import half as half_car, quarter as quarter_car
+from motionsim.models.suspension.ride import modes, run_ride
 
 
 @pytest.fixture
@@ -169,7 +170,7 @@ def test_half_car_load_in_back_moves_cg():
 def test_quarter_car_recommended_step_is_stable_and_accurate():
     """At the step the check names (0.01 s) the seed's ABM4 agrees with a fine RK4 run; at 0.05 s it diverges."""
     from motionsim.core.errors import SimulationError
-    from motionsim.models.ride import check_step
+    from motionsim.models.suspension.ride import check_step
 
     prm = quarter_car.QuarterCarParams()
     warns = check_step(prm, "seed-abm4", 0.05)

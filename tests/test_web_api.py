@@ -453,10 +453,8 @@ def test_evel_run_has_a_verdict_and_the_course(client):
     assert r.status_code == 422 and detail_fields(r) == ["obstacle"]
 
 
-@pytest.mark.skipif(not has("motionsim.models.ride"), reason="the suspension model has not landed in this branch yet")
 def test_suspension_compare_ranks_the_models_own_variants(client):
-    from motionsim.models import ride
-    from motionsim.models.suspension import SuspensionParams
+    from motionsim.models.suspension import SuspensionParams, studies
 
     r = client.post("/api/suspension/study", json={"params": {}, "grid": {"vehicle": ["base", "compact"], "heavy_duty": [False, True]},
                                                    "mode": "variants", "metrics": ["weighted_rms_accel_mps2"]})
@@ -464,7 +462,7 @@ def test_suspension_compare_ranks_the_models_own_variants(client):
     job = wait(client, r.json()["job"])
     assert job["state"] == "done" and job["done"] == 4
     got = {row["point"]["label"]: row["summary"]["weighted_rms_accel_mps2"] for row in job["rows"]}
-    ranked = ride.compare(ride.variants(SuspensionParams(), ["base", "compact"], heavy_duty=True))
+    ranked = studies.compare(studies.variants(SuspensionParams(), ["base", "compact"], heavy_duty=True))
     assert got == {v.label: pytest.approx(v.summary["weighted_rms_accel_mps2"], rel=1e-9) for v in ranked}
     r = client.post("/api/suspension/study", json={"grid": {"vehicle": ["limousine"]}, "mode": "variants"})
     assert r.status_code == 422 and "vehicle" in detail_fields(r)

@@ -342,7 +342,7 @@ def test_suspension_pages_link_their_models_and_the_half_car_runs(server, page):
     page.select_option("#preset", "a 50 kg power supply in the back seat")
     page.click("#run")
     page.wait_for_function("window.simRuns >= 2", timeout=60_000)
-    from motionsim.models.half_car import HalfCarParams, run
+    from motionsim.models.suspension.half import HalfCarParams, run
 
     want = run(HalfCarParams(load=50.0, load_position=-0.8)).summary["weighted_rms_accel_mps2"]
     got = float(page.locator('.figure[data-key="weighted_rms_accel_mps2"] .v').text_content())

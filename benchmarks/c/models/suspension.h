@@ -1,4 +1,4 @@
-/* BENCHMARK-ONLY: src/motionsim/models/suspension.py (part 2's single-spring car) restated in C to
+/* BENCHMARK-ONLY: src/motionsim/models/suspension/single.py (part 2's single-spring car) restated in C to
  * measure motionsim's compiled batch against hand-written C.  Not used by motionsim. */
 #include "../common.h"
 #define N_POS 1

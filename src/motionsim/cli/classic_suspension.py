@@ -55,7 +55,7 @@ def listing_rows(spring=100000.0, damper=2000.0, mass=500.0, speed=10.0, dt=0.05
 
     from ..core.tables import Table
     from ..models import suspension as S
-    from ..models.roads import make_road
+    from ..models.suspension.roads import make_road
 
     road_spec = "seed" if road is None else road
     rd = make_road(road_spec)

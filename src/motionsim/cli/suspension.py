@@ -24,7 +24,7 @@ import sys
 from .common import check_output_names, finite_float, fmt, positive_float, print_table, warn, seed_int
 
 MODELS = ("single", "quarter", "half")
-# (kept here, not imported from models.roads, so that `motionsim --help` does not load numba)
+# (kept here, not imported from models.suspension.roads, so that `motionsim --help` does not load numba)
 ROAD_HELP = ("seed (part 2's table, default), a CSV file (x_m,height_m), bump, pothole, step, washboard "
              "(e.g. bump:height=0.05,length=1,at=10), or iso-A ... iso-H (ISO 8608 random road, --seed, --road-length)")
 
@@ -123,10 +123,10 @@ def register(sub, help_text):
 
 def build_params(args):
     from ..core.errors import InputError
-    from ..models.half_car import HalfCarParams
-    from ..models.quarter_car import QuarterCarParams
-    from ..models.ride import apply_vehicle
-    from ..models.suspension import SuspensionParams
+    from ..models.suspension.half import HalfCarParams
+    from ..models.suspension.quarter import QuarterCarParams
+    from ..models.suspension.single import SuspensionParams
+    from ..models.suspension.studies import apply_vehicle
 
     cls = {"single": SuspensionParams, "quarter": QuarterCarParams, "half": HalfCarParams}[args.model]
     kw = {"road": args.road}
@@ -152,7 +152,23 @@ def build_params(args):
     return prm
 
 
+#: options of the model's functions that are flags of this command: a model error names the option
+#: (``front``), the user sees the flag (``--front``); Params fields keep their names, as the web shows them
+OPTION_FLAGS = {"front": "--front"}
+
+
 def cmd(args):
+    from ..core.errors import InputError
+
+    try:
+        return _cmd(args)
+    except InputError as exc:
+        if exc.field in OPTION_FLAGS:
+            raise InputError(OPTION_FLAGS[exc.field], exc.value, exc.accepted, exc.where) from None
+        raise
+
+
+def _cmd(args):
     check_output_names(args)
     if args.list_vehicles:
         return list_vehicles(args)
@@ -165,7 +181,8 @@ def cmd(args):
 
 
 def list_vehicles(args):
-    from ..models.ride import apply_vehicle, model_for, modes, vehicles
+    from ..models.suspension.ride import model_for, modes
+    from ..models.suspension.studies import apply_vehicle, vehicles
 
     base = build_params(argparse.Namespace(**{**vars(args), "vehicle": None, "heavy_duty": False, "front": False}))
     rows = []
@@ -190,7 +207,7 @@ def list_vehicles(args):
 def _preset_line(args, s):
     if not args.vehicle:
         return None
-    from ..models.ride import vehicles
+    from ..models.suspension.studies import vehicles
 
     ex = vehicles().get(args.vehicle, (0, 0, ""))[2]
     return (f"vehicle {args.vehicle}{' heavy-duty' if args.heavy_duty else ''}{' front' if args.front else ''} "
@@ -199,12 +216,11 @@ def _preset_line(args, s):
 
 
 def cmd_run(args, prm):
-    from ..models.ride import check_step
-    from ..models.suspension import run
+    from ..models.suspension.ride import check_step, run_ride
 
     for w in check_step(prm, args.method, args.dt):
         warn(w)  # before the run: a step that long may make it diverge
-    res = run(prm, method=args.method, dt=args.dt)
+    res = run_ride(prm, method=args.method, dt=args.dt)
     s = res.summary
     if args.out:
         res.save(args.out)
@@ -255,14 +271,14 @@ def _check_table_out(args):
 
 
 def cmd_compare(args, base):
-    from ..models.ride import compare, variants
+    from ..models.suspension.studies import compare, variants
 
     _check_table_out(args)
     names = None
     if args.vehicle and args.vehicle != "all":
         names = [v.strip() for v in args.vehicle.split(",") if v.strip()]
     vs = variants(base, names, args.heavy_duty, args.load if args.load else None, args.front)
-    from ..models.ride import check_step
+    from ..models.suspension.ride import check_step
 
     for w in sorted({w for v in vs for w in check_step(v.params, args.method, args.dt)}):
         warn(w)
@@ -357,7 +373,7 @@ def _save_rows(rows, path):
 
 
 def cmd_tune(args, base):
-    from ..models.ride import grid_values, tune
+    from ..models.suspension.studies import grid_values, tune
 
     _check_table_out(args)
     springs = grid_values(args.springs, base.spring, 0.25, 2.0, 7, "--springs")

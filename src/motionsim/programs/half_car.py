@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..core.program import Program
-from ..models import half_car as M
+from ..models.suspension import half as M
 
 PROGRAM = Program(
     name="half_car",

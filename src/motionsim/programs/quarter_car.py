@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..core.program import Program
-from ..models import quarter_car as M
+from ..models.suspension import quarter as M
 
 PROGRAM = Program(
     name="quarter_car",

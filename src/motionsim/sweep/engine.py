@@ -36,18 +36,10 @@ STATUS = {0: "done", 1: "event", 2: "nonfinite", 3: "full", 4: "underflow", -1: 
 
 
 def load_program(program: str):
-    """The model module of a program; unknown names list the accepted ones."""
-    import pkgutil
+    """The model module of a program (the registry's; unknown names list the accepted ones)."""
+    from .. import programs
 
-    from .. import models
-
-    names = sorted(m.name for m in pkgutil.iter_modules(models.__path__) if not m.name.startswith("_"))
-    if program not in names:
-        raise InputError("program", program, "one of " + ", ".join(names))
-    mod = importlib.import_module(f"motionsim.models.{program}")
-    if not hasattr(mod, "MODEL"):
-        raise InputError("program", program, "a model module with MODEL (one of " + ", ".join(names) + ")")
-    return mod
+    return importlib.import_module(type(programs.get(program).model).__module__)
 
 
 def base_params(mod, fixed: dict):

@@ -97,7 +97,7 @@ def variant_points(p, base, req):
     """The suspension's compare: vehicle classes of the seed's table x heavy duty x load, over one road,
     built by the model's own ``ride.variants`` and run at one common step (sample by sample)."""
     try:
-        ride = importlib.import_module(p.module.__name__.rsplit(".", 1)[0] + ".ride")
+        ride = importlib.import_module(p.module.__name__.rsplit(".", 1)[0] + ".studies")
     except ModuleNotFoundError:
         raise InputError("mode", req.mode, "grid (variants needs the suspension's ride module)") from None
     allowed = {"vehicle", "heavy_duty", "load"}

@@ -85,17 +85,17 @@ PROGRAMS: dict[str, Program] = {p.name: p for p in [
     Program("jump", "EVEL", "Part 3: leap a motorcycle over cars, buses or the Snake River Canyon.",
             ("motionsim.models.jump", "motionsim.models.evel"), "evel.html"),
     Program("suspension", "Car suspension", "Part 2: a car body on its spring and shock absorber over a road.",
-            ("motionsim.models.suspension", "motionsim.models.quarter_car"), "sim.html"),
+            ("motionsim.models.suspension.single",), "sim.html"),
     Program("rocket", "Model rocket", "Part 3: a model rocket in the pitch plane, with its launch rod and the wind.",
             ("motionsim.models.rocket",), "sim.html"),
     Program("boat", "Boat in waves", "Part 4: a hull of bottles heaving and rolling in the waves.",
             ("motionsim.models.boat",), "sim.html"),
     Program("quarter_car", "Quarter car", "Part 2 grown up: body and wheel masses, suspension spring and damper, "
             "a tyre that never pulls (the wheel can leave the road).",
-            ("motionsim.models.quarter_car",), "sim.html", variant_of="suspension"),
+            ("motionsim.models.suspension.quarter",), "sim.html", variant_of="suspension"),
     Program("half_car", "Half car", "Parts 3-4's suggestion: bounce and pitch, front and rear axles, the rear wheel "
             "on the road a wheelbase later; a box in the back seat moves mass and centre of gravity.",
-            ("motionsim.models.half_car",), "sim.html", variant_of="suspension"),
+            ("motionsim.models.suspension.half",), "sim.html", variant_of="suspension"),
 ]}
 
 # The core's reference problem: always present, a closed-form check of the whole path.
@@ -310,7 +310,7 @@ def seed_presets(prog: Program) -> dict:
         out["a 150 kg load in the boot"] = {"load": 150.0, "load_position": -2.0}
         out["rear seat comfort (1 m behind the CG)"] = {"seat_position": -1.0}
     if prog.name in ("suspension", "quarter_car") and {"spring", "damper"} <= names:
-        ride = importlib.import_module(mod.__name__.rsplit(".", 1)[0] + ".ride")
+        ride = importlib.import_module(mod.__name__.rsplit(".", 1)[0] + ".studies")
         for v, (k, c, example) in ride.vehicles().items():
             for hd in (False, True):
                 k2, c2 = ride.vehicle_values(v, heavy_duty=hd)
@@ -337,7 +337,7 @@ def study_preset(prog: Program) -> dict | None:
     names = {f.name for f in dataclasses.fields(prog.params_cls)}
     if prog.name == "suspension":
         try:
-            ride = importlib.import_module(prog.module.__name__.rsplit(".", 1)[0] + ".ride")
+            ride = importlib.import_module(prog.module.__name__.rsplit(".", 1)[0] + ".studies")
             vehicles = ["base", *ride.vehicles()]
         except ModuleNotFoundError:
             return None

@@ -12,7 +12,7 @@ Description
     with ``seed-abm4`` (history copied), the difference, g = 9.8 and the
     listing's constants. This module is also the front end of the program
     ``suspension``: :func:`run` accepts the parameters of this model, of the
-    quarter car (:mod:`.quarter_car`) and of the half car (:mod:`.half_car`).
+    quarter car (:mod:`.quarter`) and of the half car (:mod:`.half`).
 State
     z (m, body height; up positive; the spring is at its free length when
     z equals the road height), v (m/s).
@@ -37,10 +37,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.jit import njit
-from ..core.model import Model, Packed, Var
-from ..core.params import Params, param
-from ..core.tables import lookup, slope
+from ...core.jit import njit
+from ...core.model import Packed, Var
+from ...core.params import Params, param
+from ...core.tables import lookup, slope
+from . import ride
+from .common import CarModel, check_sag, end_time, road_of
 
 # indices into p
 M, K, C, G, U, X0, DT, DIFF, ZSTAT = range(9)
@@ -136,27 +138,12 @@ class SuspensionParams(Params):
         return self.body_mass + self.load
 
 
-def road_of(prm):
-    from .roads import make_road
-
-    return make_road(prm.road, prm.road_length, prm.road_seed)
-
-
-def end_time(prm, road, rear_offset=0.0):
-    if prm.t_end is not None:
-        return prm.t_end
-    dist = road.table.x[-1] - prm.start
-    if dist <= 0:
-        from ..core.errors import InputError
-
-        raise InputError("start", prm.start, f"a position before the road's end ({road.table.x[-1]:g} m)")
-    return dist / prm.speed
-
-
-class SuspensionModel(Model):
+class SuspensionModel(CarModel):
     name = "suspension"
     module = __name__
     kind = "single"
+    speed_index = U
+    start_index = X0
     positions = (Var("z", "m", "body height"),)
     speeds = (Var("v", "m/s", "body vertical speed"),)
     events = ()
@@ -173,8 +160,6 @@ class SuspensionModel(Model):
     tyre_columns = ("dynamic_tyre_load",)
 
     def pack(self, prm: SuspensionParams) -> Packed:
-        from .ride import check_sag
-
         road = road_of(prm)
         m = prm.mass
         check_sag("spring", prm.spring, prm.gravity * m, "the body's weight")
@@ -199,22 +184,10 @@ class SuspensionModel(Model):
         zr = float(lookup(pk.tab, 1, x, False))
         return np.array([zr + pk.p[ZSTAT], 0.0])
 
-    def summary(self, result):
-        from .ride import summary_of
 
-        return summary_of(self, result)
-
-    def advice(self, params, method, dt):
-        from .ride import advice_text
-
-        return advice_text(self, params, method, dt)
-
-
-MODEL = SuspensionModel()
+MODEL = ride.register(SuspensionModel())
 
 
 def run(params=None, method=None, dt=None, **options):
     """Run any of the three suspension models (by the type of ``params``); see :func:`.ride.run_ride`."""
-    from .ride import run_ride
-
-    return run_ride(params if params is not None else SuspensionParams(), method=method, dt=dt, **options)
+    return ride.run_ride(params if params is not None else SuspensionParams(), method=method, dt=dt, **options)

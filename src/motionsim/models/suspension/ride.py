@@ -1,9 +1,12 @@
-"""Ride evaluation for the suspension models: statics, modes, ISO 2631-1 weighting, figures, variants.
+"""Ride evaluation for the suspension models: statics, modes, step checks, ISO 2631-1 weighting, figures.
 
 Nothing here repeats the physics: the static equilibrium and the modes
 (natural frequencies and damping ratios) come from the models' compiled
 ``deriv`` (Newton iteration and a finite-difference Jacobian), and the ride
-figures from the simulated trajectory.
+figures from the simulated trajectory.  This module imports no model: it asks
+each model (a :class:`~.common.CarModel`) for what it needs (the indices of the
+speed and start position in ``p``, its modes' names, its wheels), and each model
+module registers its ``MODEL`` here for :func:`model_for`.
 
 ISO 2631-1:1997 Annex A gives the Wk weighting (vertical, seated) as a cascade
 of analog filters: band limits (high pass f1 = 0.4 Hz, low pass f2 = 100 Hz,
@@ -21,34 +24,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.errors import InputError
+from ...core.errors import InputError
 
 # ---------------------------------------------------------------------------
 # statics and modes from the compiled deriv
 # ---------------------------------------------------------------------------
 
-_U_INDEX = {"single": 4, "quarter": 7, "half": 15}
-_X0_INDEX = {"single": 5, "quarter": 8, "half": 16}
-
-
-#: the largest static sag (m) a spring or tyre may have under its share of the weight
-MAX_SAG_M = 100.0
-
-
-def check_sag(field: str, stiffness: float, load_n: float, what: str):
-    """Refuse a spring too soft to hold its load: the static sag load/stiffness past MAX_SAG_M.
-
-    (A sag of kilometres, or an infinite one from a denormal stiffness, is no car; the message
-    gives the softest stiffness accepted for this load.)"""
-    if load_n > 0 and not (load_n / stiffness <= MAX_SAG_M):
-        raise InputError(field, stiffness, f"a stiffness of at least {load_n / MAX_SAG_M:.4g} N/m: {what} "
-                         f"({load_n:.4g} N) would sag it more than {MAX_SAG_M:g} m")
-
-
 def _static_p(model, pk, x):
+    """The parameters of the car standing still at road position x (each model names its indices)."""
     q = pk.p.copy()
-    q[_U_INDEX[model.kind]] = 0.0
-    q[_X0_INDEX[model.kind]] = x
+    q[model.speed_index] = 0.0
+    q[model.start_index] = x
     return q
 
 
@@ -101,7 +87,7 @@ class Mode:
 
 def jacobian(model, pk, y_eq):
     kern = model.kernels()
-    q = _static_p(model, pk, pk.p[_X0_INDEX[model.kind]])
+    q = _static_p(model, pk, pk.p[model.start_index])
     n = y_eq.size
     J = np.empty((n, n))
     f1, f2 = np.empty(n), np.empty(n)
@@ -133,9 +119,7 @@ def modes(model, pk, y_eq=None) -> list[Mode]:
                          "(a spring, damper or mass out of any physical range?)")
     lam, vec = np.linalg.eig(J)
     n_pos = model.n_pos
-    scale = np.ones(n_pos)
-    if model.kind == "half":
-        scale[1] = math.sqrt(pk.p[1] / pk.p[0])  # radius of gyration
+    scale = model.mode_scale(pk)
     keep = np.abs(lam) > 1e-6
     lam, vec = lam[keep], vec[:, keep]
     out = []
@@ -156,7 +140,7 @@ def modes(model, pk, y_eq=None) -> list[Mode]:
             i, j = idx.pop(0), idx.pop(0)
             w = math.sqrt(lam[i].real * lam[j].real)
             entries.append((w, -(lam[i].real + lam[j].real) / (2 * w), 0.0, vec[:n_pos, i]))
-    names = list(getattr(model, "mode_names", ()))
+    names = list(model.mode_names)
     for w, z, wd, v in sorted(entries, key=lambda e: e[0]):
         dom = int(np.argmax(np.abs(v) * scale))
         name = names[dom] if dom < len(names) else f"mode {len(out) + 1}"
@@ -233,7 +217,7 @@ def step_warnings(model, pk, method_name, dt, speed, rate=None) -> list[str]:
 
 def check_step(prm, method="rk4", dt=None) -> list[str]:
     """The step warnings for a run of ``prm`` (empty when dt is None: the automatic step is safe)."""
-    from ..core.methods import get_method
+    from ...core.methods import get_method
 
     meth = get_method(method or "rk4")
     if dt is None or meth.adaptive:
@@ -320,51 +304,25 @@ def comfort(aw: float) -> str:
 
 
 # ---------------------------------------------------------------------------
-# vehicles (part 2, table 1)
-# ---------------------------------------------------------------------------
-
-
-def vehicles() -> dict:
-    from ..data import read_csv
-
-    return {r["vehicle"]: (float(r["spring_npm"]), float(r["damping_nspm"]), r["example"]) for r in read_csv("vehicles.csv")}
-
-
-def vehicle_values(name: str, heavy_duty=False, front=False):
-    """(spring N/m, damping N s/m) of a vehicle class of table 1, +20 % heavy duty, -20 % front wheel."""
-    table = vehicles()
-    if name not in table:
-        raise InputError("vehicle", name, "one of " + ", ".join(table))
-    k, c, _ = table[name]
-    f = (1.2 if heavy_duty else 1.0) * (0.8 if front else 1.0)
-    return k * f, c * f
-
-
-def apply_vehicle(prm, name, heavy_duty=False, front=False):
-    """Parameters with a vehicle class's spring and damper (the half car: the front axle -20 %)."""
-    k, c = vehicle_values(name, heavy_duty, front)
-    if getattr(prm, "cg_to_front", None) is not None:
-        if front:
-            raise InputError("--front", True, "single or quarter models (the half car has both axles; its front is -20 % already)")
-        kf, cf = vehicle_values(name, heavy_duty, True)
-        return prm.replace(spring=k, damper=c, spring_front=kf, damper_front=cf, spring_rear=k, damper_rear=c)
-    return prm.replace(spring=k, damper=c)
-
-
-# ---------------------------------------------------------------------------
 # one run with its figures
 # ---------------------------------------------------------------------------
 
 
-def model_for(prm):
-    from . import half_car, quarter_car, suspension
+#: Params class -> its model; each model module registers its MODEL (so this module imports none of them)
+_MODELS: dict[type, object] = {}
 
-    if isinstance(prm, half_car.HalfCarParams):
-        return half_car.MODEL
-    if isinstance(prm, quarter_car.QuarterCarParams):
-        return quarter_car.MODEL
-    if isinstance(prm, suspension.SuspensionParams):
-        return suspension.MODEL
+
+def register(model):
+    """Make ``model`` the one that runs its Params (and their subclasses that have no model of their own)."""
+    _MODELS[model.Params] = model
+    return model
+
+
+def model_for(prm):
+    """The suspension model that runs ``prm``: the one registered for the nearest class of its type."""
+    for cls in type(prm).__mro__:
+        if cls in _MODELS:
+            return _MODELS[cls]
     raise InputError("params", type(prm).__name__, "SuspensionParams, QuarterCarParams or HalfCarParams")
 
 
@@ -372,7 +330,7 @@ def time_off_road(result, model):
     """Total time each wheel spent off the road (s), from the lift/land events."""
     out = {}
     t_end = float(result.t[-1])
-    for name, lift, land in getattr(model, "wheel_contacts", ()):
+    for name, lift, land in model.wheel_contacts:
         evs = sorted([(e.t, 0) for e in result.events_named(lift)] + [(e.t, 1) for e in result.events_named(land)])
         total, up_since = 0.0, None
         for t, kind in evs:
@@ -434,7 +392,7 @@ def figures(result, model, pk, prm, mode_list):
     road = pk.road
     settle = None
     if road.features_end_m is not None:
-        lag = (pk.p[2] + pk.p[3]) if model.kind == "half" else 0.0
+        lag = model.rear_lag_m(pk)
         t_from = (road.features_end_m + lag - prm.start) / prm.speed
         if t_from < t[-1]:
             y_end = model.static_state(pk, road.table.x[-1] + lag)
@@ -457,7 +415,7 @@ def figures(result, model, pk, prm, mode_list):
         "rms_travel_m": travel_rms,
         "max_dynamic_tyre_load_n": float(np.max(tyre)),
         "rms_dynamic_tyre_load_n": tyre_rms,
-        "time_off_road_s": (sum(off.values()) if off and not (model.kind == "half" and pk.p[17] > 0) else None),
+        "time_off_road_s": (sum(off.values()) if off and not model.wheels_follow_road(pk) else None),
         "settling_time_s": settle,
         "duration_s": float(t[-1] - t[0]),
         "distance_m": float(prm.speed * (t[-1] - t[0])),
@@ -482,8 +440,8 @@ def run_ride(prm, method=None, dt=None, check=True, **options):
     ``result.summary`` holds the figures, ``result.meta["warnings"]`` the step
     warnings (also in the summary as ``warnings``).
     """
-    from ..core.methods import get_method
-    from ..core.simulate import simulate
+    from ...core.methods import get_method
+    from ...core.simulate import simulate
 
     model = model_for(prm)
     meth = get_method(method or "rk4")
@@ -518,126 +476,3 @@ def _offset(model, prm):
     y = np.zeros(model.n_pos + model.n_vel)
     y[0] = prm.initial_offset
     return y
-
-
-# ---------------------------------------------------------------------------
-# questions answered directly: variants and a spring/damper grid
-# ---------------------------------------------------------------------------
-
-
-@dataclass
-class Variant:
-    label: str
-    params: object
-    result: object = None
-
-    @property
-    def summary(self):
-        return self.result.summary if self.result is not None else {}
-
-
-def variants(base, names=None, heavy_duty=False, load=None, front=False):
-    """Variants over the same road: each vehicle class, heavy duty or not, with a load or not.
-
-    names: vehicle classes of table 1, or "base" for the car given by ``base`` itself (listing
-    2's by default; heavy duty is then its spring and damper +20 %). None: the base car and
-    every class.
-    """
-    table = vehicles()
-    names = list(names) if names else ["base", *table]
-    out = []
-    for nm in names:
-        if nm != "base" and nm not in table:
-            raise InputError("vehicle", nm, "base or one of " + ", ".join(table))
-        for hd in ([False, True] if heavy_duty else [False]):
-            if nm == "base":
-                f = 1.2 if hd else 1.0
-                prm = _scale_base(base, f * (0.8 if front else 1.0))
-                label = "base car" + (" heavy-duty" if hd else "") + (" front" if front else "")
-            else:
-                prm = apply_vehicle(base, nm, hd, front)
-                label = nm + (" heavy-duty" if hd else "") + (" front" if front else "")
-            out.append(Variant(label, prm))
-            if load:
-                out.append(Variant(f"{label} +{load:g} kg load", prm.replace(load=load)))
-    return out
-
-
-def _scale_base(prm, f):
-    if f == 1.0:
-        return prm
-    kw = {"spring": prm.spring * f, "damper": prm.damper * f}
-    for k in ("spring_front", "spring_rear", "damper_front", "damper_rear"):
-        v = getattr(prm, k, None)
-        if v is not None:
-            kw[k] = v * f
-    return prm.replace(**kw)
-
-
-def common_step(prms, method_name):
-    """One step for a set of runs (the shortest of their automatic steps), so they compare sample by sample."""
-    steps = []
-    for prm in prms:
-        model = model_for(prm)
-        pk = model.pack(prm)
-        steps.append(auto_step(model, pk, method_name, prm.speed))
-    return min(steps)
-
-
-def compare(vs, method="rk4", dt=None):
-    """Run every variant; returns them ranked by weighted r.m.s. acceleration (best first)."""
-    dt = common_step([v.params for v in vs], method) if dt is None else dt
-    for v in vs:
-        v.result = run_ride(v.params, method=method, dt=dt)
-    return sorted(vs, key=lambda v: v.summary["weighted_rms_accel_mps2"])
-
-
-def grid_values(spec, base, default_lo, default_hi, n_default, name):
-    """lo:hi:n (geometric) or a comma list; default base x [default_lo, default_hi]."""
-    if spec is None:
-        return list(np.geomspace(base * default_lo, base * default_hi, n_default))
-    try:
-        if ":" in spec:
-            lo, hi, n = spec.split(":")
-            lo, hi, n = float(lo), float(hi), int(n)
-            if not (0 < lo <= hi and n >= 1 and math.isfinite(hi)):
-                raise ValueError
-            return list(np.geomspace(lo, hi, n)) if n > 1 else [lo]
-        vals = [float(v) for v in spec.split(",")]
-        if any(not (math.isfinite(v) and v >= 0) for v in vals):
-            raise ValueError
-        return vals
-    except ValueError:
-        raise InputError(name, spec, "lo:hi:n (geometric grid, 0 < lo <= hi) or a comma list of values >= 0") from None
-
-
-def tune(base, springs, dampers, travel_limit, method="rk4", dt=None):
-    """Grid search: the (spring, damper) minimising weighted r.m.s. acceleration with max travel <= travel_limit.
-
-    The half car gets the same spring and damper on both axles. Returns
-    (best row or None, all rows); a row: spring, damper, natural frequency,
-    damping ratio, weighted rms, max travel, feasible.
-    """
-    half = getattr(base, "cg_to_front", None) is not None
-
-    def with_kc(k, c):
-        if half:
-            return base.replace(spring=k, damper=c, spring_front=None, spring_rear=None, damper_front=None, damper_rear=None)
-        return base.replace(spring=k, damper=c)
-
-    prms = [with_kc(k, c) for k in springs for c in dampers]
-    dt = common_step(prms, method) if dt is None else dt
-    rows = []
-    for prm in prms:
-        r = run_ride(prm, method=method, dt=dt)
-        s = r.summary
-        rows.append({
-            "spring_npm": prm.spring, "damper_nspm": prm.damper,
-            "natural_frequency_hz": s["natural_frequency_hz"], "damping_ratio": s["damping_ratio"],
-            "weighted_rms_accel_mps2": s["weighted_rms_accel_mps2"], "max_travel_m": s["max_travel_m"],
-            "time_off_road_s": s["time_off_road_s"],
-            "feasible": s["max_travel_m"] <= travel_limit,
-        })
-    ok = [r for r in rows if r["feasible"]]
-    best = min(ok, key=lambda r: r["weighted_rms_accel_mps2"]) if ok else None
-    return best, rows, dt

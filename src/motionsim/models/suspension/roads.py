@@ -24,8 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.errors import InputError
-from ..core.tables import Table
+from ...core.errors import InputError
+from ...core.tables import Table
 
 #: ISO 8608 classes: geometric mean Gd(n0) in m^3 (n0 = 0.1 cycle/m); waviness w = 2
 ISO_CLASSES = {
@@ -163,7 +163,7 @@ def make_road(spec: str = "seed", length: float | None = None, seed: int = 0) ->
     spec = (spec or "seed").strip()
     low = spec.lower()
     if low == "seed":
-        from ..data import seed_road
+        from ...data import seed_road
 
         tab = seed_road()
         tab = Table(tab.x_name, tab.columns, tab.data, policy="hold", source="seed road (part 2, table 2)")

@@ -35,11 +35,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.jit import njit
-from ..core.model import EventSpec, Model, Packed, Var
-from ..core.params import param
-from ..core.tables import lookup, slope
-from .suspension import SuspensionParams, end_time, road_of
+from ...core.errors import InputError
+from ...core.jit import njit
+from ...core.model import EventSpec, Packed, Var
+from ...core.params import param
+from ...core.tables import lookup, slope
+from . import ride
+from .common import CarModel, check_sag, end_time, road_of
+from .single import SuspensionParams
 
 MB, MW, KS, CS, KT, CT, G, U, X0, TSTAT, SSTAT = range(11)
 N_P = 11
@@ -93,10 +96,12 @@ class QuarterCarParams(SuspensionParams):
     tyre_damping: float = param(0.0, "N s/m", lo=0, hi=1e8, help="tyre damping (acts only while the tyre touches the road)")
 
 
-class QuarterCarModel(Model):
+class QuarterCarModel(CarModel):
     name = "quarter_car"
     module = __name__
     kind = "quarter"
+    speed_index = U
+    start_index = X0
     positions = (Var("zb", "m", "body height"), Var("zw", "m", "wheel height"))
     speeds = (Var("vb", "m/s"), Var("vw", "m/s"))
     events = (EventSpec("lift_off", direction=-1, help="the wheel leaves the road"),
@@ -112,11 +117,7 @@ class QuarterCarModel(Model):
     tyre_columns = ("dynamic_tyre_load",)
 
     def pack(self, prm: QuarterCarParams) -> Packed:
-        from .ride import check_sag
-
         if prm.wheel_speed != "slope":
-            from ..core.errors import InputError
-
             raise InputError("wheel_speed", prm.wheel_speed, "slope (the backward difference is listing 2's single-mass quirk)")
         road = road_of(prm)
         mb, mw, g = prm.mass, prm.wheel_mass, prm.gravity
@@ -136,28 +137,15 @@ class QuarterCarModel(Model):
         return pk
 
     def static_state(self, pk, x):
-        from .ride import equilibrium
-
         zr = float(lookup(pk.tab, 1, x, False))
         p = pk.p
         guess = np.array([zr - p[TSTAT] / p[KT] + p[SSTAT], zr - p[TSTAT] / p[KT], 0.0, 0.0])
-        return equilibrium(self, pk, x, guess)
-
-    def summary(self, result):
-        from .ride import summary_of
-
-        return summary_of(self, result)
-
-    def advice(self, params, method, dt):
-        from .ride import advice_text
-
-        return advice_text(self, params, method, dt)
+        return ride.equilibrium(self, pk, x, guess)
 
 
-MODEL = QuarterCarModel()
+MODEL = ride.register(QuarterCarModel())
 
 
 def run(params=None, method=None, dt=None, **options):
-    from .ride import run_ride
-
-    return run_ride(params if params is not None else QuarterCarParams(), method=method, dt=dt, **options)
+    """Run the quarter car (or the model of whatever suspension Params are given); see :func:`.ride.run_ride`."""
+    return ride.run_ride(params if params is not None else QuarterCarParams(), method=method, dt=dt, **options)

@@ -21,7 +21,7 @@ Forces
     front strut Ff = kf (uf - (z + a theta)) + cf (u'f - (z' + a theta')),
     rear Fr = kr (ur - (z - b theta)) + cr (u'r - (z' - b theta')), with u the
     wheel (or road) height; bounce m z'' = Ff + Fr - m g; pitch
-    I theta'' = a Ff - b Fr; wheels as in :mod:`.quarter_car`.
+    I theta'' = a Ff - b Fr; wheels as in :mod:`.quarter`.
 Events
     lift_front, land_front, lift_rear, land_rear (wheels="tyre").
 Source article
@@ -31,16 +31,19 @@ Source article
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.errors import InputError
-from ..core.jit import njit
-from ..core.model import EventSpec, Model, Packed, Var
-from ..core.params import param
-from ..core.tables import lookup, slope
-from .suspension import SuspensionParams, end_time, road_of
+from ...core.errors import InputError
+from ...core.jit import njit
+from ...core.model import EventSpec, Packed, Var
+from ...core.params import param
+from ...core.tables import lookup, slope
+from . import ride
+from .common import CarModel, check_sag, end_time, road_of
+from .single import SuspensionParams
 
 (M, I, A, B, KF, KR, CF, CR, MWF, MWR, KTF, KTR, CTF, CTR, G, U, X0, RIGID, SEAT,
  SSF, SSR, TSF, TSR) = range(23)
@@ -170,10 +173,12 @@ class HalfCarParams(SuspensionParams):
         return m, inertia, a, b, self.seat_position - d
 
 
-class HalfCarModel(Model):
+class HalfCarModel(CarModel):
     name = "half_car"
     module = __name__
     kind = "half"
+    speed_index = U
+    start_index = X0
     positions = (Var("z", "m", "CG height"), Var("theta", "rad", "pitch, nose up"),
                  Var("zwf", "m"), Var("zwr", "m"))
     speeds = (Var("vz", "m/s"), Var("omega", "rad/s"), Var("vwf", "m/s"), Var("vwr", "m/s"))
@@ -193,8 +198,6 @@ class HalfCarModel(Model):
     tyre_columns = ("dynamic_tyre_load_front", "dynamic_tyre_load_rear")
 
     def pack(self, prm: HalfCarParams) -> Packed:
-        from .ride import check_sag
-
         if prm.wheel_speed != "slope":
             raise InputError("wheel_speed", prm.wheel_speed, "slope (the backward difference is listing 2's single-mass quirk)")
         road = road_of(prm)
@@ -233,8 +236,6 @@ class HalfCarModel(Model):
         return pk
 
     def static_state(self, pk, x):
-        from .ride import equilibrium
-
         p = pk.p
         zf = float(lookup(pk.tab, 1, x, False))
         zr = float(lookup(pk.tab, 1, x - p[A] - p[B], False))
@@ -245,23 +246,25 @@ class HalfCarModel(Model):
         bf, br = wf - ff / p[KF], wr - fr / p[KR]
         th = (bf - br) / (p[A] + p[B])
         guess = np.array([br + p[B] * th, th, wf, wr, 0, 0, 0, 0], float)
-        return equilibrium(self, pk, x, guess, n_free=2 if p[RIGID] > 0 else 4)
+        return ride.equilibrium(self, pk, x, guess, n_free=2 if p[RIGID] > 0 else 4)
 
-    def summary(self, result):
-        from .ride import summary_of
+    def mode_scale(self, pk):
+        """Pitch weighted by the radius of gyration, so that a mode is named by its largest motion."""
+        scale = np.ones(self.n_pos)
+        scale[1] = math.sqrt(pk.p[I] / pk.p[M])  # radius of gyration
+        return scale
 
-        return summary_of(self, result)
+    def rear_lag_m(self, pk):
+        """The wheelbase: the rear wheel meets the road a + b behind the front one."""
+        return pk.p[A] + pk.p[B]
 
-    def advice(self, params, method, dt):
-        from .ride import advice_text
-
-        return advice_text(self, params, method, dt)
+    def wheels_follow_road(self, pk):
+        return pk.p[RIGID] > 0
 
 
-MODEL = HalfCarModel()
+MODEL = ride.register(HalfCarModel())
 
 
 def run(params=None, method=None, dt=None, **options):
-    from .ride import run_ride
-
-    return run_ride(params if params is not None else HalfCarParams(), method=method, dt=dt, **options)
+    """Run the half car (or the model of whatever suspension Params are given); see :func:`.ride.run_ride`."""
+    return ride.run_ride(params if params is not None else HalfCarParams(), method=method, dt=dt, **options)
