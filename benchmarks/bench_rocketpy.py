@@ -44,7 +44,7 @@ def main(argv=None):
     except Exception as exc:
         print(f"RocketPy comparison: skipped (no rocket model in this tree: {exc})")
         return None
-    from motionsim.motors import load_motor
+    from motionsim.models.rocket.motors import load_motor
 
     motor = load_motor(MOTOR)
     eng = ROOT / "src" / "motionsim" / "data" / "motors" / f"{MOTOR}.eng"

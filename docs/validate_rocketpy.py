@@ -66,7 +66,7 @@ def motionsim_figures(method="seed-pc2", dt=0.01) -> dict:
     sys.path.insert(0, str(ROOT / "src"))
     from motionsim import __version__
     from motionsim.models import rocket as R
-    from motionsim.motors import read_eng
+    from motionsim.models.rocket.motors import read_eng
 
     prm = R.RocketParams(motor=str(ENG), dry_mass_kg=DRY_MASS, diameter_m=DIAMETER, cd=CD, rod_length_m=ROD,
                          angle_deg=90.0, wind_mps=0.0, atmosphere="isa", gravity_mps2=G)

@@ -63,7 +63,7 @@ RSE = """<engine-database><engine-list>
     ('', "eng-data"),                                                                                # no rows (was IndexError)
 ])
 def test_rse_motor_bad_curve_is_refused(tmp_path, rows, field):
-    from motionsim.motors import read_rse
+    from motionsim.models.rocket.motors import read_rse
 
     f = tmp_path / "m.rse"
     f.write_text(RSE.format(rows=rows))
@@ -74,7 +74,7 @@ def test_rse_motor_bad_curve_is_refused(tmp_path, rows, field):
 
 @pytest.mark.parametrize("attr, field", [('dia="0."', "dia"), ('initWt="-20"', "initWt"), ('propWt="30"', "propWt")])
 def test_rse_motor_bad_sizes_are_refused(tmp_path, attr, field):
-    from motionsim.motors import read_rse
+    from motionsim.models.rocket.motors import read_rse
 
     text = RSE.format(rows='<eng-data t="0.1" f="5"/><eng-data t="0.2" f="0"/>')
     key = attr.split("=")[0]

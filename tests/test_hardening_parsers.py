@@ -1,6 +1,6 @@
 """Parser fuzzing: >= 1000 generated malformed inputs for each file format.
 
-Formats: RASP ``.eng`` motor files (``motionsim.motors``), RockSim ``.rse`` motor files,
+Formats: RASP ``.eng`` motor files (``motionsim.models.rocket.motors``), RockSim ``.rse`` motor files,
 TOML rocket files (``motionsim rocket FILE.toml``), hull CSV files (``motionsim boat --hull``).
 Inputs are random text, random bytes and mutations of valid files (lines dropped, doubled,
 swapped; characters replaced; numbers made negative, huge, NaN).  The only accepted outcomes:
@@ -123,7 +123,7 @@ def _fly(motor_spec, **kw):
 
 
 def test_fuzz_eng_files(tmp_path):
-    from motionsim.motors import read_eng
+    from motionsim.models.rocket.motors import read_eng
 
     COUNTS["eng"] = 0
 
@@ -151,7 +151,7 @@ RSE_VALID = [p.read_text(encoding="latin-1") for p in sorted(data_path("motors")
 
 
 def test_fuzz_rse_files(tmp_path):
-    from motionsim.motors import read_rse
+    from motionsim.models.rocket.motors import read_rse
 
     COUNTS["rse"] = 0
 
@@ -350,7 +350,7 @@ def test_fuzz_road_specs():
 def test_fuzz_rocket_range_options():
     """The a:b:c ranges of best-angle (--wind, --angles) are parsed before any run."""
     from motionsim.cli.rocket import _angles
-    from motionsim.rocket_studies import parse_range
+    from motionsim.models.rocket.studies import parse_range
 
     COUNTS["ranges"] = 0
 

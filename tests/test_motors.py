@@ -5,7 +5,7 @@ import pytest
 
 from motionsim.core.errors import InputError
 from motionsim.data import path
-from motionsim.motors import load_motor, parse_eng, read_eng, shipped_names
+from motionsim.models.rocket.motors import load_motor, parse_eng, read_eng, shipped_names
 
 # (file, designation, delays, propellant kg, total kg, maker, total impulse N s, peak N, burnout s)
 # figures of data/motors/README.md (trapezoid rule with the implied (0, 0) point)

@@ -181,7 +181,7 @@ def test_dispersion_reproducible_with_ellipse(run_cli, tmp_path):
     assert s["mean_landing_x_m"] > 0
     import csv
     pts = np.array([[float(r["x_m"]), float(r["y_m"])] for r in csv.DictReader(open(tmp_path / "d.csv"))])
-    from motionsim.rocket_studies import dispersion
+    from motionsim.models.rocket.studies import dispersion
     d = dispersion(R.RocketParams(wind_mps=4.0), samples=120, seed=4)
     inv = np.linalg.inv(d.cov)
     dev = pts - d.mean

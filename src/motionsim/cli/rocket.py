@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import re
 
 from ..core.errors import InputError
 from .common import add_method_options, add_output_options, check_output_names, emit, finite_float, positive_float, warn, seed_int
@@ -20,6 +21,12 @@ FIELDS = {
     "gravity": "gravity_mps2", "gust": "gust_mps", "gust_period": "gust_period_s",
 }
 STRINGS = {"motor", "atmosphere"}
+# the studies' argument names (in the model's errors) -> their flags
+STUDY_FLAGS = {"winds": "--wind", "angles": "--angles", "samples": "--samples"}
+# a negative number, also in exponent form ("-3e-5"), or a range or list starting with one ("-1e0:2:1"):
+# argparse's own pattern takes "-3e-5" for a flag
+_NUMBER = r"(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
+NEGATIVE_NUMBER = re.compile(rf"^-{_NUMBER}(?:[:,]-?{_NUMBER})*$")
 
 EPILOG = """\
 conventions: x is the range, z the altitude; the wind of speed N blows toward -x, so the
@@ -42,6 +49,7 @@ def register(sub, help_text):
         "Model rocket flight in the pitch plane (BYTE part 3, listing 3): thrust from a RASP .eng "
         "curve or the listing's table, drag, weathercocking moment, launch rod, wind, parachute."),
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p._negative_number_matcher = NEGATIVE_NUMBER  # (argparse has no public setting for it)
     p.add_argument("action", nargs="?", default="fly", help="fly (default), best-angle or dispersion; "
                    "or the name of a TOML file with the rocket's keys")
     p.add_argument("config", nargs="?", help="a TOML file with the rocket's keys (after an action)")
@@ -138,6 +146,31 @@ def params_from(args, config: dict | None = None):
 
 
 def main(args) -> int:
+    try:
+        return _main(args)
+    except InputError as exc:
+        raise cli_error(exc) from None
+
+
+def cli_error(exc: InputError) -> InputError:
+    """A model's error spelt as the CLI's: the Params fields (and study arguments) it names become flags.
+
+    In the message's text only the names that cannot be ordinary words are renamed (those with an
+    underscore, and the two-letter coefficients cd and cm): ``motor`` there is the word."""
+    from ..programs import get
+    from .params_cli import as_cli_error
+
+    prog = get("rocket")
+    err = as_cli_error(exc, prog)
+    names = {f.name for f in prog.param_fields() if "_" in f.name or len(f.name) <= 2}
+    accepted = re.sub(r"\b[a-z][a-z0-9_]*\b", lambda m: prog.flag_of(m[0]) if m[0] in names else m[0], str(err.accepted))
+    field = STUDY_FLAGS.get(err.field, err.field)
+    if err is exc and field == exc.field and accepted == exc.accepted:
+        return exc
+    return InputError(field, err.value, accepted, err.where)
+
+
+def _main(args) -> int:
     check_output_names(args)
     if args.list_motors:
         return list_motors()
@@ -159,7 +192,7 @@ def main(args) -> int:
 
 
 def list_motors() -> int:
-    from ..motors import load_motor, shipped_names
+    from ..models.rocket.motors import load_motor, shipped_names
 
     print(f"{'name':28s} {'designation':11s} class {'impulse N s':>11s} {'peak N':>7s} {'burn s':>7s} "
           f"{'mass g':>7s}  delays s  maker")
@@ -248,7 +281,7 @@ def plot_flight(res, path):
 
 
 def best_angle_cmd(args, cfg) -> int:
-    from ..rocket_studies import best_angle, parse_range
+    from ..models.rocket.studies import best_angle, parse_range
 
     winds = parse_range(args.wind if args.wind is not None else "0:10:2")
     lo, hi, step = _angles(args.angles)
@@ -362,7 +395,7 @@ def plot_best_angle(base, rows, path, method, dt):
 
 
 def dispersion_cmd(args, cfg) -> int:
-    from ..rocket_studies import dispersion
+    from ..models.rocket.studies import dispersion
 
     base = params_from(args, cfg)
     d = dispersion(base, samples=args.samples, seed=args.seed, wind_sd=args.wind_sd, wind_dir_sd_deg=args.wind_dir_sd,

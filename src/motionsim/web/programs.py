@@ -147,7 +147,7 @@ def _kind(f) -> str:
 # Text fields a model may read as a file path: in the web app they accept only the shipped names.
 # (No file path from a request reaches the filesystem.)
 def _rocket_motors(mod):
-    from ..motors import shipped_names
+    from ..models.rocket.motors import shipped_names
 
     return tuple(shipped_names())
 

@@ -38,7 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .core.errors import InputError
+from ...core.errors import InputError
 
 SEED_NAME = "seed-c6"
 
@@ -135,9 +135,9 @@ class Motor:
 
     def check_delay(self, delay_s: float) -> float:
         if self.plugged:
-            raise InputError("--delay", delay_s, f"no delay: {self.designation} is plugged (P), it has no ejection charge")
+            raise InputError("delay_s", delay_s, f"no delay: {self.designation} is plugged (P), it has no ejection charge")
         if not any(abs(delay_s - d) < 1e-9 for d in self.delays):
-            raise InputError("--delay", delay_s, f"one of the delays of {self.designation}: "
+            raise InputError("delay_s", delay_s, f"one of the delays of {self.designation}: "
                              + ", ".join(f"{d:g}" for d in self.delays) + " s")
         return float(delay_s)
 
@@ -287,7 +287,7 @@ def read_eng(path) -> list[Motor]:
     try:
         data = path.read_bytes()
     except OSError as exc:
-        raise InputError("--motor", str(path), f"a readable .eng file ({exc.strerror})") from None
+        raise InputError("motor", str(path), f"a readable .eng file ({exc.strerror})") from None
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError:
@@ -306,7 +306,7 @@ def read_rse(path) -> list[Motor]:
     try:
         root = ET.parse(path).getroot()
     except (OSError, ET.ParseError) as exc:
-        raise InputError("--motor", str(path), f"a RockSim .rse XML file ({exc})") from None
+        raise InputError("motor", str(path), f"a RockSim .rse XML file ({exc})") from None
     out = []
     for eng in root.iter("engine"):
         a = eng.attrib
@@ -352,8 +352,8 @@ def read_rse(path) -> list[Motor]:
 
 def seed_c6() -> Motor:
     """Listing 3's DATA as a motor (see SEED-NOTES: 0 N at 1.7 s)."""
-    from .core.tables import Table
-    from .data import path
+    from ...core.tables import Table
+    from ...data import path
 
     tab = Table.from_csv(path("tables", "seed_c6.csv"), "t_s", ["thrust_n", "mass_kg", "inertia_kgm2"])
     t = tab.x
@@ -369,7 +369,7 @@ def seed_c6() -> Motor:
 
 
 def motor_dir() -> Path:
-    from .data import path
+    from ...data import path
 
     return path("motors")
 
@@ -382,7 +382,7 @@ def shipped_names() -> list[str]:
 def load_motor(spec: str, designation: str | None = None) -> Motor:
     """A motor from a shipped name (``seed-c6``, ``Estes_C6``), a file path, or ``file.eng:DESIGNATION``."""
     if not isinstance(spec, str) or not spec.strip():
-        raise InputError("--motor", spec, "a shipped motor name (" + ", ".join(shipped_names()) + ") or an .eng file")
+        raise InputError("motor", spec, "a shipped motor name (" + ", ".join(shipped_names()) + ") or an .eng file")
     spec = spec.strip()
     if spec.lower() == SEED_NAME:
         return seed_c6()
@@ -400,7 +400,7 @@ def load_motor(spec: str, designation: str | None = None) -> Motor:
             if spec.lower() in lower:
                 p = lower[spec.lower()]
             else:
-                raise InputError("--motor", spec, "a shipped motor name (" + ", ".join(shipped_names())
+                raise InputError("motor", spec, "a shipped motor name (" + ", ".join(shipped_names())
                                  + ") or the path of a RASP .eng file")
     motors = read_rse(p) if p.suffix.lower() == ".rse" else read_eng(p)
     if designation is None:

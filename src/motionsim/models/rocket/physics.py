@@ -56,12 +56,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.errors import InputError
-from ..core.jit import njit
-from ..core.model import EventSpec, Model, Packed, Var
-from ..core.params import Params, param
-from ..core.tables import integral, lookup
-from ..core.vmath import floor_mod
+from ...core.errors import InputError
+from ...core.jit import njit
+from ...core.model import EventSpec, Model, Packed, Var
+from ...core.params import Params, param
+from ...core.tables import integral, lookup
+from ...core.vmath import floor_mod
+from . import figures
+from .motors import load_motor
 
 # ---- parameter indices ------------------------------------------------------
 (MODE, GRAV, WIND, ATM, RHO_C, SITE_ALT, CDA, CM_RHO, CHUTE_CDA, T_DEPLOY, T_EJECT, T_BURN,
@@ -249,11 +251,11 @@ class RocketParams(Params):
                                help="rocket without its motor (the motor's loaded mass is added); "
                                     "default: listing 3's burnt-out rocket (seed-c6 is propellant only)")
     diameter_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=1.0,
-                                     help="body diameter (with --cd: physical drag 0.5 rho Cd A V^2)")
+                                     help="body diameter (with cd: physical drag 0.5 rho Cd A V^2)")
     cd: float | None = param(None, "", lo=0.0, lo_open=True, hi=5.0, help="drag coefficient on the body's frontal area")
     drag_coeff_kgpm: float = param(1.0e-4, "kg/m", lo=0.0,
                                    help="the seed's folded drag coefficient, DRAG = C_d V^2 at 1.192 kg/m^3 "
-                                        "(used when --cd/--diameter are not given)")
+                                        "(used when cd and diameter_m are not given)")
     cm: float = param(-3.0e-5, "N m s^2/m^2/rad", lo=-1.0, hi=0.0, hi_open=True,
                       help="folded moment coefficient: moment = C_m V^2 ALPHA at 1.192 kg/m^3 (negative: restoring)")
     inertia_kgm2: float | None = param(None, "kg m^2", lo=0.0, lo_open=True,
@@ -287,8 +289,8 @@ class RocketParams(Params):
     def __post_init__(self):
         super().__post_init__()
         if (self.cd is None) != (self.diameter_m is None):
-            raise InputError("--cd" if self.cd is None else "--diameter",
-                             None, "both --cd and --diameter for physical drag (or neither: the folded coefficient)")
+            raise InputError("cd" if self.cd is None else "diameter_m",
+                             None, "both cd and diameter_m for physical drag (or neither: the folded coefficient)")
 
 
 def classic_params(angle_deg: float = 90.0, wind_mps: float = 5.0) -> RocketParams:
@@ -300,8 +302,6 @@ def classic_params(angle_deg: float = 90.0, wind_mps: float = 5.0) -> RocketPara
 
 @functools.lru_cache(maxsize=32)
 def _motor(spec):
-    from ..motors import load_motor
-
     return load_motor(spec)
 
 
@@ -383,7 +383,7 @@ class RocketModel(Model):
         p[T_EJECT] = tb + delay if delay is not None else NEVER
         if prm.parachute_diameter_m is not None:
             if delay is None:
-                raise InputError("--parachute-diameter", prm.parachute_diameter_m,
+                raise InputError("parachute_diameter_m", prm.parachute_diameter_m,
                                  f"no parachute: {motor.designation} is plugged (no ejection charge)")
             p[CHUTE_CDA] = prm.parachute_cd * math.pi * prm.parachute_diameter_m ** 2 / 4.0
             p[T_DEPLOY] = p[T_EJECT] + prm.deploy_lag_s
@@ -419,27 +419,7 @@ class RocketModel(Model):
                 "use a step below 0.01 s, or method dopri5")
 
     def summary(self, res) -> dict:
-        def ev(name, key=None):
-            e = res.event(name)
-            if e is None:
-                return None
-            return e.t if key is None else e.state[key]
-
-        ap = res.event("apogee")
-        rod = res.event("rod_clear")
-        land = res.event("landing")
-        rod_speed = math.hypot(rod.state["vx"], rod.state["vz"]) if rod else None
-        return {
-            "apogee_m": ap.state["z"] if ap else float(np.max(res["z"])),
-            "apogee_time_s": ap.t if ap else None,
-            "max_speed_mps": float(np.max(res["speed"])),
-            "max_accel_mps2": float(np.max(res["accel"])),
-            "rod_clear_speed_mps": rod_speed,
-            "burnout_time_s": ev("burnout"),
-            "range_at_apogee_m": ap.state["x"] if ap else None,
-            "landing_range_m": land.state["x"] if land else None,
-            "flight_time_s": land.t if land else None,
-        }
+        return figures.summary(res, self)
 
 
 MODEL = RocketModel()
@@ -447,30 +427,8 @@ MODEL = RocketModel()
 
 def batch_summary(out, params_rows) -> dict:
     """The ``--json`` figures of each run of a compiled batch (``motionsim sweep rocket``'s columns),
-    from the batch's events and output statistics by the same definitions as :meth:`RocketModel.summary`."""
-    ev = {e.name: k for k, e in enumerate(MODEL.events)}
-    var = {v.name: j for j, v in enumerate(MODEL.state_vars)}
-    out_k = {o.name: j for j, o in enumerate(MODEL.outputs)}
-    ev_t, ev_y, y_end = out["ev_t"], out["ev_y"], out["y_end"]
-
-    def at(event, name):  # the state at an event (a terminal one ends the run: its state is the final one)
-        k = ev[event]
-        y = y_end if MODEL.events[k].terminal else ev_y[:, k, :]
-        return np.where(np.isnan(ev_t[:, k]), np.nan, y[:, var[name]])
-
-    ap_t = ev_t[:, ev["apogee"]]
-    return {
-        # no apogee before the end time: still climbing, so the highest point is the last one
-        "apogee_m": np.where(np.isnan(ap_t), y_end[:, var["z"]], at("apogee", "z")),
-        "apogee_time_s": ap_t,
-        "max_speed_mps": out["out_max"][:, out_k["speed"]],
-        "max_accel_mps2": out["out_max"][:, out_k["accel"]],
-        "rod_clear_speed_mps": np.hypot(at("rod_clear", "vx"), at("rod_clear", "vz")),
-        "burnout_time_s": ev_t[:, ev["burnout"]],
-        "range_at_apogee_m": at("apogee", "x"),
-        "landing_range_m": at("landing", "x"),
-        "flight_time_s": ev_t[:, ev["landing"]],
-    }
+    by the definitions of :mod:`.figures`, as :meth:`RocketModel.summary`."""
+    return figures.batch_figures(out, MODEL)
 
 
 def warnings_for(res, prm: RocketParams) -> list[str]:
@@ -520,8 +478,8 @@ def step_warnings(res, prm: RocketParams, dt: float, adaptive: bool) -> list[str
 
 def run(params: RocketParams | None = None, method=None, dt=None, **options):
     """One flight; ``result.summary`` is the CLI's --json; warnings in ``result.meta['warnings']``."""
-    from ..core.methods import get_method
-    from ..core.simulate import simulate
+    from ...core.methods import get_method
+    from ...core.simulate import simulate
 
     params = params or RocketParams()
     method = get_method(method or "seed-pc2")
@@ -531,8 +489,6 @@ def run(params: RocketParams | None = None, method=None, dt=None, **options):
         if dt > burn / 4:
             # fewer than 4 steps of thrust: the flight is ruined, not merely coarse (dt 1 s: apogee 352 m
             # for 567; dt 2 s: the rocket never leaves the pad), so refused rather than warned
-            from ..core.errors import InputError
-
             raise InputError("dt", dt, f"a step of at most {burn / 4:.3g} s (the motor burns {burn:.3g} s: at least "
                              "4 steps of thrust; the seed's rule wants one step shorter than the thrust table's interval)")
     res = simulate(MODEL, params, method=method, dt=dt, **options)
@@ -552,18 +508,9 @@ def pack_many(param_list):
 
 def run_many(param_list, method="seed-pc2", dt=0.01, t1=None):
     """Many flights in one compiled parallel loop: apogee, landing range, ... per run (arrays)."""
-    from ..core.batch import run_batch
+    from ...core.batch import run_batch
 
     P, Y0, tab = pack_many(param_list)
     t1 = t1 or max(q.t_end_s for q in param_list)
     out = run_batch(MODEL, P, Y0, tab, t1, method=method, dt=dt)
-    return {
-        "apogee_m": out["ev_y"][:, EV_APOGEE, IZ],
-        "apogee_time_s": out["ev_t"][:, EV_APOGEE],
-        "range_at_apogee_m": out["ev_y"][:, EV_APOGEE, IX],
-        "landing_range_m": np.where(np.isfinite(out["ev_t"][:, EV_LAND]), out["ev_y"][:, EV_LAND, IX], np.nan),
-        "flight_time_s": out["ev_t"][:, EV_LAND],
-        "rod_clear_speed_mps": np.hypot(out["ev_y"][:, EV_ROD, IVX], out["ev_y"][:, EV_ROD, IVZ]),
-        "max_speed_mps": out["out_max"][:, 0],
-        "status": out["status"],
-    }
+    return {**figures.batch_figures(out, MODEL), "status": out["status"]}

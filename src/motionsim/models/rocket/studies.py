@@ -5,7 +5,7 @@
 * :func:`dispersion`: Monte Carlo over wind (speed and direction), thrust and
   drag coefficient; landing points and their 95 % ellipse.
 
-Both run their flights with :func:`motionsim.models.rocket.run_many`, i.e.
+Both run their flights with :func:`.physics.run_many`, i.e.
 ``core.batch.run_batch``: the same compiled physics as a single flight.
 """
 
@@ -16,11 +16,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .core.errors import InputError
-from .models import rocket as R
+from ...core.errors import InputError
+from . import physics as R
 
 
-def parse_range(text: str, name: str = "--wind") -> list[float]:
+def parse_range(text: str, name: str = "winds") -> list[float]:
     """``5``, ``0,2,5`` or ``start:stop:step`` (stop included)."""
     text = str(text).strip()
     try:
@@ -70,6 +70,11 @@ def _horizon(base: R.RocketParams, method, dt) -> float:
     return (ap.t if ap else base.t_end_s) * 1.3 + 2.0
 
 
+def _apogees(out, missing=-np.inf):
+    """Each flight's apogee, ``missing`` for a flight still climbing at the end (it cannot be the best)."""
+    return np.where(np.isfinite(out["apogee_time_s"]), out["apogee_m"], missing)
+
+
 def best_angle(base: R.RocketParams, winds, lo=60.0, hi=120.0, step=1.0, method="seed-pc2", dt=0.01,
                refine=0.1):
     """For each wind: the elevation (deg from the +x axis; > 90 leans downwind) maximising apogee.
@@ -77,7 +82,7 @@ def best_angle(base: R.RocketParams, winds, lo=60.0, hi=120.0, step=1.0, method=
     A grid at ``step`` degrees, then a finer grid (``refine``) around the best point.
     """
     if not (1.0 <= lo < hi <= 179.0):
-        raise InputError("--angles", f"{lo}:{hi}", "1 <= low < high <= 179 degrees")
+        raise InputError("angles", f"{lo}:{hi}", "1 <= low < high <= 179 degrees")
     base = base.replace(parachute_diameter_m=None)  # apogee is never cut short by a recovery device
     t1 = min(_horizon(base, method, dt), base.t_end_s)
     coarse = np.arange(lo, hi + 1e-9, step)
@@ -85,15 +90,14 @@ def best_angle(base: R.RocketParams, winds, lo=60.0, hi=120.0, step=1.0, method=
     grids = {}
     for w in winds:
         plist = [base.replace(angle_deg=float(a), wind_mps=float(w)) for a in coarse]
-        ap = R.run_many(plist, method=method, dt=dt, t1=t1)["apogee_m"]
-        ap = np.where(np.isfinite(ap), ap, -np.inf)
+        ap = _apogees(R.run_many(plist, method=method, dt=dt, t1=t1))
         i = int(np.argmax(ap))
         fine = np.arange(max(lo, coarse[i] - step), min(hi, coarse[i] + step) + 1e-9, refine)
         plist = [base.replace(angle_deg=float(a), wind_mps=float(w)) for a in fine]
-        apf = R.run_many(plist, method=method, dt=dt, t1=t1)["apogee_m"]
-        apf = np.where(np.isfinite(apf), apf, -np.inf)
+        apf = _apogees(R.run_many(plist, method=method, dt=dt, t1=t1))
         j = int(np.argmax(apf))
-        vert = R.run_many([base.replace(angle_deg=90.0, wind_mps=float(w))], method=method, dt=dt, t1=t1)["apogee_m"][0]
+        vert = _apogees(R.run_many([base.replace(angle_deg=90.0, wind_mps=float(w))], method=method, dt=dt, t1=t1),
+                        np.nan)[0]
         rows.append(BestAngleRow(float(w), float(round(fine[j], 6)), float(apf[j]), float(vert)))
         grids[float(w)] = (coarse.copy(), ap.copy())
     return rows, grids
@@ -152,7 +156,7 @@ def dispersion(base: R.RocketParams, samples=200, seed=1, wind_sd=1.0, wind_dir_
     taken to lie in each sample's wind plane).
     """
     if not (isinstance(samples, int) and 2 <= samples <= 100000):
-        raise InputError("--samples", samples, "an integer in [2, 100000]")
+        raise InputError("samples", samples, "an integer in [2, 100000]")
     rng = np.random.default_rng(seed)
     w = base.wind_mps + wind_sd * rng.standard_normal(samples)
     wd = wind_dir_sd_deg * rng.standard_normal(samples)

@@ -1,0 +1,35 @@
+"""Model rocket flight in the pitch plane (BYTE part 3, listing 3).
+
+* :mod:`.physics`: the compiled forces, deriv/events/outputs, :class:`RocketParams`, ``MODEL``, ``run``;
+* :mod:`.figures`: the key figures of a flight (apogee, ranges, speeds), one definition each for a
+  single run, a compiled batch and ``run_many``;
+* :mod:`.motors`: RASP ``.eng`` and RockSim ``.rse`` motor files, the shipped motors, the seed's table;
+* :mod:`.studies`: the best launcher elevation for each wind (figure 3) and Monte Carlo dispersion.
+
+The names other code imports are re-exported here: ``from motionsim.models.rocket import RocketParams, run``.
+"""
+
+from .figures import FIGURES, UNITS, Figure, Flights
+from .motors import SEED_NAME, Motor, load_motor, parse_eng, read_eng, read_rse, seed_c6, shipped_names
+from .physics import (
+    ATM, C_IMPULSE, C_INERTIA, C_MASS, C_THRUST, CDA, CHUTE_CDA, CM_RHO, DEG_CLASSIC, EV_APOGEE, EV_BURN,
+    EV_DEPLOY, EV_EJECT, EV_LAND, EV_ROD, GRAV, GUST, GUST_T, I_TOT, IQ, IROD, ITH, IVX, IVZ, IX, IZ,
+    M_LOADED, M_PROP, MASS_FROM_IMPULSE, MODE, MODEL, NEVER, NP, PI_CLASSIC, RHO_C, RHO_SEED, ROD_EX, ROD_EZ,
+    ROD_LEN, SITE_ALT, T_BURN, T_DEPLOY, T_EJECT, THRUST_SCALE, WIND, Z0, Z_GROUND, ZETA, RocketModel,
+    RocketParams, batch_summary, classic_params, density, deriv, deriv_outputs, ejection_delay, events, forces,
+    impulse_delivered, motor_of, outputs, pack_many, run, run_many, step_warnings, warnings_for,
+)
+from .studies import BestAngleRow, Dispersion, best_angle, dispersion, parse_range
+
+__all__ = [
+    "ATM", "C_IMPULSE", "C_INERTIA", "C_MASS", "C_THRUST", "CDA", "CHUTE_CDA", "CM_RHO", "DEG_CLASSIC", "EV_APOGEE",
+    "EV_BURN", "EV_DEPLOY", "EV_EJECT", "EV_LAND", "EV_ROD", "GRAV", "GUST", "GUST_T", "I_TOT", "IQ", "IROD", "ITH",
+    "IVX", "IVZ", "IX", "IZ", "M_LOADED", "M_PROP", "MASS_FROM_IMPULSE", "MODE", "MODEL", "NEVER", "NP", "PI_CLASSIC",
+    "RHO_C", "RHO_SEED", "ROD_EX", "ROD_EZ", "ROD_LEN", "SITE_ALT", "T_BURN", "T_DEPLOY", "T_EJECT", "THRUST_SCALE",
+    "WIND", "Z0", "Z_GROUND", "ZETA", "RocketModel", "RocketParams", "batch_summary", "classic_params", "density",
+    "deriv", "deriv_outputs", "ejection_delay", "events", "forces", "impulse_delivered", "motor_of", "outputs",
+    "pack_many", "run", "run_many", "step_warnings", "warnings_for",
+    "FIGURES", "UNITS", "Figure", "Flights",
+    "SEED_NAME", "Motor", "load_motor", "parse_eng", "read_eng", "read_rse", "seed_c6", "shipped_names",
+    "BestAngleRow", "Dispersion", "best_angle", "dispersion", "parse_range",
+]
