@@ -8,6 +8,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from motionsim.core.convergence import step_study
+from motionsim.core.errors import InputError
 from motionsim.models import rocket as R
 
 VALIDATION = dict(motor="Estes_C6", dry_mass_kg=0.048, diameter_m=0.025, cd=0.62, rod_length_m=1.0, angle_deg=90.0)
@@ -209,3 +210,49 @@ def test_gust_is_the_wind_at_that_moment():
     b = forces(1.0, y, gusty.p, gusty.tab)
     assert np.allclose(a, b, rtol=1e-12)
     assert R.run(R.RocketParams(wind_mps=3.0, gust_mps=2.0)).summary["apogee_m"] > 0
+
+
+def test_one_definition_of_the_figures_for_a_run_a_batch_and_run_many():
+    """summary (one run), batch_summary (the sweep's columns) and run_many give the same figures, bit
+    for bit, from figures.FIGURES: a flight that lands, one still climbing at its end time."""
+    from motionsim.core.batch import run_batch
+    from motionsim.models.rocket import figures
+
+    names = [f.name for f in figures.FIGURES]
+    for prm in (R.RocketParams(angle_deg=85.0, wind_mps=3.0), R.RocketParams(t_end_s=2.0)):
+        P, Y0, tab = R.pack_many([prm, prm])
+        batch = R.batch_summary(run_batch(R.MODEL, P, Y0, tab, prm.t_end_s, method="seed-pc2", dt=0.01), [prm, prm])
+        many = R.run_many([prm])
+        assert list(batch) == names and list(many) == names + ["status"]
+        s = R.run(prm).summary
+        assert list(s)[:len(names)] == names
+        for k in names:
+            want = np.nan if s[k] is None else s[k]
+            np.testing.assert_array_equal([*batch[k], *many[k]], [want] * 3, err_msg=k)
+    assert s["landing_range_m"] is None and s["apogee_time_s"] is None and s["apogee_m"] > 0
+
+
+def test_model_errors_name_fields_and_the_cli_names_flags(run_cli):
+    with pytest.raises(InputError) as e:
+        R.RocketParams(cd=0.5)
+    assert e.value.field == "diameter_m" and "both cd and diameter_m" in e.value.accepted
+    with pytest.raises(InputError) as e:
+        R.MODEL.pack(R.RocketParams(parachute_diameter_m=0.3, motor="Estes_C6-0_thrustcurve2015"))
+    assert e.value.field == "parachute_diameter_m"
+    for argv, text in ((["--cd", "0.5"], "--diameter = None is not accepted: expected both --cd and --diameter "
+                                         "for physical drag"),
+                       (["--delay", "4"], "--delay = 4.0 is not accepted: expected one of the delays of seed-c6"),
+                       (["--angle", "200"], "--angle = 200.0 is not accepted"),
+                       (["--parachute-diameter", "0.3", "--motor", "Estes_C6-0_thrustcurve2015"],
+                        "--parachute-diameter = 0.3 is not accepted: expected no parachute: C6-0 is plugged"),
+                       (["--motor", "nope"], "--motor = 'nope' is not accepted: expected a shipped motor name ("),
+                       (["best-angle", "--wind", "0:x"], "--wind = '0:x' is not accepted")):
+        rc, out, err = run_cli("rocket", *argv)
+        assert rc == 2 and err.startswith("motionsim: error: " + text), (argv, err)
+
+
+def test_negative_numbers_in_exponent_form_are_values(run_cli):
+    rc, out, err = run_cli("rocket", "--cm", "-3e-5", "--wind", "-2E0", "--site-altitude", "-1.5e2", "--json")
+    rc2, out2, err2 = run_cli("rocket", "--cm", "-0.00003", "--wind", "-2", "--site-altitude", "-150", "--json")
+    assert rc == rc2 == 0, err + err2
+    assert json.loads(out) == json.loads(out2)
