@@ -62,7 +62,7 @@ from ...core.model import EventSpec, Model, Packed, Var
 from ...core.params import Params, param
 from ...core.tables import integral, lookup
 from ...core.vmath import floor_mod
-from . import figures
+from .figures import batch_figures, summary as run_summary
 from .motors import load_motor
 
 # ---- parameter indices ------------------------------------------------------
@@ -419,7 +419,7 @@ class RocketModel(Model):
                 "use a step below 0.01 s, or method dopri5")
 
     def summary(self, res) -> dict:
-        return figures.summary(res, self)
+        return run_summary(res, self)
 
 
 MODEL = RocketModel()
@@ -428,7 +428,7 @@ MODEL = RocketModel()
 def batch_summary(out, params_rows) -> dict:
     """The ``--json`` figures of each run of a compiled batch (``motionsim sweep rocket``'s columns),
     by the definitions of :mod:`.figures`, as :meth:`RocketModel.summary`."""
-    return figures.batch_figures(out, MODEL)
+    return batch_figures(out, MODEL)
 
 
 def warnings_for(res, prm: RocketParams) -> list[str]:
@@ -513,4 +513,4 @@ def run_many(param_list, method="seed-pc2", dt=0.01, t1=None):
     P, Y0, tab = pack_many(param_list)
     t1 = t1 or max(q.t_end_s for q in param_list)
     out = run_batch(MODEL, P, Y0, tab, t1, method=method, dt=dt)
-    return {**figures.batch_figures(out, MODEL), "status": out["status"]}
+    return {**batch_figures(out, MODEL), "status": out["status"]}

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...core.errors import InputError
-from . import physics as R
+from .physics import RocketParams, run, run_many
 
 
 def parse_range(text: str, name: str = "winds") -> list[float]:
@@ -63,9 +63,9 @@ class BestAngleRow:
                 "gain_m": self.apogee_m - self.vertical_apogee_m}
 
 
-def _horizon(base: R.RocketParams, method, dt) -> float:
+def _horizon(base: RocketParams, method, dt) -> float:
     """A flight time long enough to pass apogee at any elevation studied (from the vertical flight)."""
-    res = R.run(base.replace(angle_deg=90.0, wind_mps=0.0, parachute_diameter_m=None), method=method, dt=dt)
+    res = run(base.replace(angle_deg=90.0, wind_mps=0.0, parachute_diameter_m=None), method=method, dt=dt)
     ap = res.event("apogee")
     return (ap.t if ap else base.t_end_s) * 1.3 + 2.0
 
@@ -75,7 +75,7 @@ def _apogees(out, missing=-np.inf):
     return np.where(np.isfinite(out["apogee_time_s"]), out["apogee_m"], missing)
 
 
-def best_angle(base: R.RocketParams, winds, lo=60.0, hi=120.0, step=1.0, method="seed-pc2", dt=0.01,
+def best_angle(base: RocketParams, winds, lo=60.0, hi=120.0, step=1.0, method="seed-pc2", dt=0.01,
                refine=0.1):
     """For each wind: the elevation (deg from the +x axis; > 90 leans downwind) maximising apogee.
 
@@ -90,13 +90,13 @@ def best_angle(base: R.RocketParams, winds, lo=60.0, hi=120.0, step=1.0, method=
     grids = {}
     for w in winds:
         plist = [base.replace(angle_deg=float(a), wind_mps=float(w)) for a in coarse]
-        ap = _apogees(R.run_many(plist, method=method, dt=dt, t1=t1))
+        ap = _apogees(run_many(plist, method=method, dt=dt, t1=t1))
         i = int(np.argmax(ap))
         fine = np.arange(max(lo, coarse[i] - step), min(hi, coarse[i] + step) + 1e-9, refine)
         plist = [base.replace(angle_deg=float(a), wind_mps=float(w)) for a in fine]
-        apf = _apogees(R.run_many(plist, method=method, dt=dt, t1=t1))
+        apf = _apogees(run_many(plist, method=method, dt=dt, t1=t1))
         j = int(np.argmax(apf))
-        vert = _apogees(R.run_many([base.replace(angle_deg=90.0, wind_mps=float(w))], method=method, dt=dt, t1=t1),
+        vert = _apogees(run_many([base.replace(angle_deg=90.0, wind_mps=float(w))], method=method, dt=dt, t1=t1),
                         np.nan)[0]
         rows.append(BestAngleRow(float(w), float(round(fine[j], 6)), float(apf[j]), float(vert)))
         grids[float(w)] = (coarse.copy(), ap.copy())
@@ -144,7 +144,7 @@ class Dispersion:
         }
 
 
-def dispersion(base: R.RocketParams, samples=200, seed=1, wind_sd=1.0, wind_dir_sd_deg=15.0, thrust_sd=0.05,
+def dispersion(base: RocketParams, samples=200, seed=1, wind_sd=1.0, wind_dir_sd_deg=15.0, thrust_sd=0.05,
                cd_sd=0.10, method="seed-pc2", dt=0.01, level=0.95) -> Dispersion:
     """Monte Carlo landing points.
 
@@ -170,7 +170,7 @@ def dispersion(base: R.RocketParams, samples=200, seed=1, wind_sd=1.0, wind_dir_
         else:
             kw["drag_coeff_kgpm"] = base.drag_coeff_kgpm * float(cs[i])
         plist.append(base.replace(**kw))
-    out = R.run_many(plist, method=method, dt=dt)
+    out = run_many(plist, method=method, dt=dt)
     x = out["landing_range_m"]
     ok = np.isfinite(x)
     if ok.sum() < 2:
