@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import math
 import re
+from contextlib import contextmanager
 
 from ..core.errors import InputError
 from .common import add_method_options, add_output_options, check_output_names, emit, finite_float, positive_float, warn, seed_int
@@ -139,15 +140,18 @@ def params_from(args, config: dict | None = None):
         if isinstance(v, bool) or not isinstance(v, (int, float)):
             raise InputError(dest, v, "a number")
         kw[FIELDS[dest]] = float(v)
-    if getattr(args, "classic", False):
-        base = classic_params(kw.pop("angle_deg", 90.0), kw.pop("wind_mps", 0.0))
-        return base.replace(**kw)
-    return RocketParams(**kw)
+    with model_errors():
+        if getattr(args, "classic", False):
+            base = classic_params(kw.pop("angle_deg", 90.0), kw.pop("wind_mps", 0.0))
+            return base.replace(**kw)
+        return RocketParams(**kw)
 
 
-def main(args) -> int:
+@contextmanager
+def model_errors():
+    """Calls into the model: its errors (which name Params fields) re-raised with the CLI's flags."""
     try:
-        return _main(args)
+        yield
     except InputError as exc:
         raise cli_error(exc) from None
 
@@ -170,7 +174,7 @@ def cli_error(exc: InputError) -> InputError:
     return InputError(field, err.value, accepted, err.where)
 
 
-def _main(args) -> int:
+def main(args) -> int:
     check_output_names(args)
     if args.list_motors:
         return list_motors()
@@ -208,7 +212,8 @@ def fly(args, cfg) -> int:
     from ..models import rocket as R
 
     prm = params_from(args, cfg)
-    res = R.run(prm, method=args.method, dt=args.dt)
+    with model_errors():
+        res = R.run(prm, method=args.method, dt=args.dt)
     for w in res.meta["warnings"]:
         warn(w)
     s = res.summary
@@ -283,12 +288,14 @@ def plot_flight(res, path):
 def best_angle_cmd(args, cfg) -> int:
     from ..models.rocket.studies import best_angle, parse_range
 
-    winds = parse_range(args.wind if args.wind is not None else "0:10:2")
+    with model_errors():
+        winds = parse_range(args.wind if args.wind is not None else "0:10:2")
     lo, hi, step = _angles(args.angles)
     wind_saved, args.wind = args.wind, None
     base = params_from(args, cfg)
     args.wind = wind_saved
-    rows, grids = best_angle(base, winds, lo=lo, hi=hi, step=step, method=args.method, dt=args.dt)
+    with model_errors():
+        rows, grids = best_angle(base, winds, lo=lo, hi=hi, step=step, method=args.method, dt=args.dt)
     for r in rows:
         if min(r.best_angle_deg - lo, hi - r.best_angle_deg) < step:
             warn(f"wind {r.wind_mps:g} m/s: the best elevation {r.best_angle_deg:g} deg is at the edge of "
@@ -398,8 +405,9 @@ def dispersion_cmd(args, cfg) -> int:
     from ..models.rocket.studies import dispersion
 
     base = params_from(args, cfg)
-    d = dispersion(base, samples=args.samples, seed=args.seed, wind_sd=args.wind_sd, wind_dir_sd_deg=args.wind_dir_sd,
-                   thrust_sd=args.thrust_sd, cd_sd=args.cd_sd, method=args.method, dt=args.dt)
+    with model_errors():
+        d = dispersion(base, samples=args.samples, seed=args.seed, wind_sd=args.wind_sd, wind_dir_sd_deg=args.wind_dir_sd,
+                       thrust_sd=args.thrust_sd, cd_sd=args.cd_sd, method=args.method, dt=args.dt)
     summary = {**d.summary(), "method": args.method, "dt_s": args.dt}
     if args.plot:
         plot_dispersion(d, args.plot)
