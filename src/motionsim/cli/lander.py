@@ -176,19 +176,9 @@ def _load_record(text):
         raise InputError("--replay", text, f"a JSON record ({exc})") from None
 
 
-def body_line(prm):
-    from ..models.lander import gravity_of
-
-    if prm.body and prm.body != "custom":
-        try:
-            g77, gnow = gravity_of(prm.body)
-        except Exception:
-            return None
-        return f"{prm.body}: gravity {prm.gravity_mps2:g} m/s^2 (1977 table {g77:g}, modern {gnow:g})"
-    return None
-
-
 def print_summary(s, prm, out=None):
+    from ..models.lander.hud import body_line
+
     out = out or sys.stdout
     line = body_line(prm)
     print(f"scenario {s['scenario']}" + (f", seed {s['seed']}" if s.get("seed") is not None else "")
@@ -204,26 +194,10 @@ def print_summary(s, prm, out=None):
     print(f"score {s['score']}; landable by the best-burn bound: {'yes' if s['landable'] else 'no'}", file=out)
 
 
-def _finish(sess, args, log=True):
-    from .. import logbook
-
-    summary = sess.result()
-    summary["method"] = sess.method
-    summary["dt_s"] = sess.dt
-    if args.record:
-        from ..io import atomic_write
-
-        atomic_write(args.record, json.dumps(sess.record, indent=1))
-    fid = None
-    if log and not args.no_logbook and sess.done:
-        fid = logbook.add_flight(summary, sess.record, mode=sess.inputs[2])
-        summary["logbook_id"] = fid
-    return summary
-
-
 def cmd(args) -> int:
     from ..core.errors import InputError
     from ..models.lander import LanderSession
+    from .lander_tui import finish, play, play_replay
 
     if args.steps is not None and args.steps < 1:
         raise InputError("--steps", args.steps, "a whole number >= 1")
@@ -234,17 +208,13 @@ def cmd(args) -> int:
     if args.replay:
         rec = _load_record(args.replay)
         if interactive:
-            from .lander_tui import play_replay
-
             return play_replay(rec, args)
         sess = LanderSession.replay(rec)
-        summary = _finish(sess, args, log=False)
+        summary = finish(sess, args, log=False)
         prm = sess.params
     else:
         prm, dt = build_params(args)
         if interactive:
-            from .lander_tui import play
-
             return play(prm, dt, args)
         if args.out:
             from ..models.lander import run
@@ -256,7 +226,7 @@ def cmd(args) -> int:
             sess.run(args.steps)
         else:
             _paced_teletype(sess, args)
-        summary = _finish(sess, args, log=args.steps is None)
+        summary = finish(sess, args, log=args.steps is None)
     if args.json:
         from ..core.results import _clean
 

@@ -7,56 +7,16 @@ at 20 Hz.  Keys step the throttle (sticky): terminals send no key-up events.
 
 from __future__ import annotations
 
+import json
 import os
 import select
 import sys
 import time
 
+from ..models.lander.hud import hud_lines
+
 HUD_HZ = 20.0
 ESC = "\x1b"
-
-
-def bar(frac: float, width: int = 20, signed: bool = False) -> str:
-    if not signed:
-        n = int(round(max(0.0, min(1.0, frac)) * width))
-        return "[" + "#" * n + "." * (width - n) + "]"
-    half = width // 2
-    n = int(round(min(1.0, abs(frac)) * half))
-    if frac >= 0:  # positive pushes left: draw to the left of the centre
-        return "[" + "." * (half - n) + "#" * n + "|" + "." * half + "]"
-    return "[" + "." * half + "|" + "#" * n + "." * (half - n) + "]"
-
-
-def hud_lines(sess, paused=False, title="MOTIONSIM LANDER") -> list[str]:
-    from .lander import body_line
-
-    st = sess.state()
-    prm = sess.params
-    varrow = "^" if st["vspeed_mps"] > 0.05 else ("v" if st["vspeed_mps"] < -0.05 else "-")
-    harrow = "<" if st["hspeed_mps"] > 0.05 else (">" if st["hspeed_mps"] < -0.05 else "-")
-    base = "base is to the right >" if st["range_m"] > 0.5 else ("< base is to the left" if st["range_m"] < -0.5 else "over the base")
-    hover = "  n/a" if st["hover_s"] is None else f"{st['hover_s']:5.1f}"
-    mode = st["mode"].upper()
-    if st["mode"] == "assist":
-        mode += f" hold {st['vs_cmd_mps']:+.1f} m/s"
-    lines = [
-        f"{title}   {prm.scenario}" + (f" seed {prm.seed}" if prm.seed is not None else "")
-        + f"   g {prm.gravity_mps2:g} m/s^2   T {st['t_s']:7.2f} s   {mode}" + ("   PAUSED" if paused else ""),
-        "",
-        f"ALTITUDE   {st['altitude_m']:10.1f} m",
-        f"V SPEED  {varrow} {st['vspeed_mps']:10.2f} m/s",
-        f"H SPEED  {harrow} {st['hspeed_mps']:10.2f} m/s",
-        f"RANGE      {st['range_m']:10.1f} m   {base}",
-        f"FUEL       {st['fuel_kg']:10.1f} kg  {st['fuel_pct']:5.1f} %   hover left {hover} s  {bar(st['fuel_pct'] / 100, 10)}",
-        f"THROTTLE V {bar(st['throttle_v'])} {100 * st['throttle_v']:4.0f} %   (set {100 * st['input_v']:3.0f} %)",
-        f"THROTTLE H {bar(st['throttle_h'], signed=True)} {100 * st['throttle_h']:+4.0f} %   (set {100 * st['input_h']:+4.0f} %)",
-        ("*** LOW FUEL ***" if st["low_fuel"] else ""),
-    ]
-    bl = body_line(prm)
-    if bl:
-        lines.append(bl)
-    lines.append("w/s vertical  a/d horizontal  f full  space off  x h-off  m assist  t autopilot  p pause  q quit")
-    return lines
 
 
 def draw(out, lines):
@@ -190,9 +150,26 @@ def fly(sess, args, keys=True, title="MOTIONSIM LANDER", replay=None):
     return True
 
 
+def finish(sess, args, log=True):
+    """The summary of a finished flight; writes --record and the logbook entry (the CLI and the game)."""
+    from .. import logbook
+
+    summary = sess.result()
+    summary["method"] = sess.method
+    summary["dt_s"] = sess.dt
+    if args.record:
+        from ..io import atomic_write
+
+        atomic_write(args.record, json.dumps(sess.record, indent=1))
+    fid = None
+    if log and not args.no_logbook and sess.done:
+        fid = logbook.add_flight(summary, sess.record, mode=sess.inputs[2])
+        summary["logbook_id"] = fid
+    return summary
+
+
 def play(prm, dt, args) -> int:
     from ..models.lander import LanderSession, make_scenario
-    from .lander import _finish
 
     fd = sys.stdin.fileno()
     mode = "autopilot" if prm.autopilot else ("assist" if prm.assist else "manual")
@@ -200,7 +177,7 @@ def play(prm, dt, args) -> int:
         while True:
             sess = LanderSession(prm, dt=dt, mode=mode)
             flown = fly(sess, args)
-            summary = _finish(sess, args, log=True)
+            summary = finish(sess, args, log=True)
             lines = hud_lines(sess, title="MOTIONSIM LANDER")
             lines += ["", "VERDICT: " + summary["outcome"].upper() + "   " + summary["message"]]
             if summary.get("touchdown_speed_mps") is not None:

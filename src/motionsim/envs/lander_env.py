@@ -18,6 +18,7 @@ import numpy as np
 from gymnasium import spaces
 
 from ..models.lander import LanderSession, make_scenario
+from ..models.lander.hud import hud_lines
 
 OBS_LOW = np.array([-10.0, -2000.0, -5000.0, -500.0, 0.0], np.float32)
 OBS_HIGH = np.array([300000.0, 2000.0, 5000.0, 500.0, 5000.0], np.float32)
@@ -65,7 +66,5 @@ class Lander1977Env(gym.Env):
 
     def render(self):
         if self.render_mode == "ansi" and self.session is not None:
-            from ..cli.lander_tui import hud_lines
-
             return "\n".join(hud_lines(self.session))
         return None
