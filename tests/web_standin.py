@@ -1,16 +1,27 @@
 """A stand-in for ``motionsim.models.lander`` used only by the web tests of the socket protocol.
 
-It is a test double of the session interface (set_input, step, state, done, result), not a
-lander model: a point falling at constant gravity with thrust, just enough to exercise pacing,
-inputs, pause and verdicts without the real model.
+It is a test double of the interface the web calls (SCENARIOS, DIFFICULTIES, bodies(), and a
+LanderSession with set_input, set_mode, step, done, state, result, record, params), not a lander
+model: a point falling at constant gravity with thrust, just enough to exercise pacing, inputs,
+pause and verdicts without the real model.
 """
 
+from types import SimpleNamespace
+
 SCENARIOS = ("short", "long")
-DIFFICULTIES = ("easy", "hard")
+DIFFICULTIES = {"easy": 2.0, "normal": 1.3, "hard": 1.0}
+
+
+def bodies():
+    return ["moon"]
 
 
 class LanderSession:
-    def __init__(self, scenario=None, seed=None, body=None, difficulty=None):
+    record = None
+
+    def __init__(self, scenario=None, seed=None, body=None, safety=1.3):
+        self.params = SimpleNamespace(scenario=scenario, seed=seed, body=body or "moon", gravity_mps2=1.62, mass_kg=1.0,
+                                      fuel_kg=100.0, max_thrust_n=4.0, altitude_m=30.0 if scenario != "long" else 300.0)
         self.alt = 30.0 if scenario != "long" else 300.0
         self.v = -2.0
         self.x = 10.0
@@ -23,6 +34,9 @@ class LanderSession:
 
     def set_input(self, vertical, horizontal):
         self.inp = (vertical, horizontal)
+
+    def set_mode(self, mode):
+        pass
 
     def step(self):
         dt = 0.01
@@ -38,7 +52,7 @@ class LanderSession:
             self.done = True
 
     def state(self):
-        return {"t": self.t, "altitude_m": self.alt, "vspeed_mps": self.v, "range_m": self.x, "hspeed_mps": self.u,
+        return {"t_s": self.t, "altitude_m": self.alt, "vspeed_mps": self.v, "range_m": self.x, "hspeed_mps": self.u,
                 "fuel_kg": self.fuel, "throttle_v": self.inp[0], "throttle_h": self.inp[1]}
 
     def result(self):

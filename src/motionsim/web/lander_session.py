@@ -18,7 +18,6 @@ Protocol (JSON text messages)
 from __future__ import annotations
 
 import asyncio
-import inspect
 import json
 import math
 import time
@@ -36,123 +35,33 @@ MAX_SESSIONS = 64
 MAX_FLIGHT_S = 1800.0
 HISTORY_EVERY = 5         # one history sample every 5 physics steps (20 Hz)
 
-# names the lander model may use for the figures the HUD shows -> the names the browser reads
-STATE_KEYS = {
-    "altitude_m": ("altitude_m", "altitude", "y", "alt"),
-    "vspeed_mps": ("vspeed_mps", "vspeed", "v", "vertical_speed"),
-    "range_m": ("range_m", "range", "x"),
-    "hspeed_mps": ("hspeed_mps", "hspeed", "u", "horizontal_speed"),
-    "fuel_kg": ("fuel_kg", "fuel", "fuel_left_kg"),
-    "fuel_frac": ("fuel_frac", "fuel_fraction"),
-    "hover_s": ("hover_s", "hover_left_s", "hover_time_s"),
-    "mass_kg": ("mass_kg", "mass", "m"),
-    "t": ("t_s", "t", "time", "flight_time_s"),
-    "throttle_v": ("throttle_v", "vertical", "throttle"),
-    "throttle_h": ("throttle_h", "horizontal"),
-    "thrust_n": ("thrust_n", "vertical_thrust_n"),
-    "max_thrust_n": ("max_thrust_n",),
-    "gravity_mps2": ("gravity_mps2", "g"),
-    "low_fuel": ("low_fuel",),
-}
-
-
-def _pick(d: dict, names):
-    for n in names:
-        if n in d and d[n] is not None:
-            return d[n]
-    return None
-
-
-def normalise_state(raw: dict) -> dict:
-    out = {}
-    for key, names in STATE_KEYS.items():
-        v = _pick(raw, names)
-        if isinstance(v, bool):
-            out[key] = v
-        elif isinstance(v, (int, float)):
-            out[key] = float(v) if math.isfinite(float(v)) else None
-    if "fuel_frac" not in out and isinstance(raw.get("fuel_pct"), (int, float)):
-        out["fuel_frac"] = float(raw["fuel_pct"]) / 100.0
-    for k, v in raw.items():  # anything else the model reports, for the HUD's extras
-        if k not in out and isinstance(v, (int, float, str, bool)) and not (isinstance(v, float) and not math.isfinite(v)):
-            out.setdefault(k, v)
-    return out
-
-
-def state_map(raw: dict) -> list:
-    """(browser name, model name) pairs for a model's state dict: the HUD's figures, then any other scalar."""
-    pairs, used = [], set()
-    for key, names in STATE_KEYS.items():
-        for n in names:
-            if n in raw:
-                pairs.append((key, n))
-                used.add(n)
-                break
-    taken = {k for k, _ in pairs}
-    for k, v in raw.items():
-        if k not in used and k not in taken and (v is None or isinstance(v, (int, float, str, bool))):
-            pairs.append((k, k))
-    return pairs
-
-
-def _call_with(fn, **kw):
-    """Call ``fn`` with those keyword arguments it accepts."""
-    try:
-        sig = inspect.signature(fn)
-    except (TypeError, ValueError):
-        return fn(**kw)
-    if any(p.kind == p.VAR_KEYWORD for p in sig.parameters.values()):
-        return fn(**kw)
-    return fn(**{k: v for k, v in kw.items() if k in sig.parameters and v is not None})
+DEFAULT_DIFFICULTY = "normal"
+#: the session's figures the graphs after a flight show (with its clock ``t_s`` as the history's ``t``)
+HISTORY_KEYS = ("altitude_m", "range_m", "vspeed_mps", "hspeed_mps", "fuel_kg", "throttle_v", "throttle_h")
+INFO_KEYS = ("scenario", "seed", "body", "gravity_mps2", "mass_kg", "fuel_kg", "max_thrust_n", "altitude_m")
 
 
 class LanderAdapter:
-    """A thin wrapper over ``motionsim.models.lander.LanderSession`` (names adapted here only)."""
+    """One web flight of the lander module's ``LanderSession``, started from a socket's choices.
+
+    The module gives ``LanderSession``, ``SCENARIOS``, ``DIFFICULTIES`` (difficulty -> the start's fuel
+    safety factor) and ``bodies()``; the frames sent to the browser are the session's own ``state()``.
+    """
 
     def __init__(self, module, scenario=None, body=None, difficulty=None, seed=None):
-        self.module = module
-        if hasattr(module, "LanderSession"):
-            opts = {}
-            if body is not None:
-                opts["body"] = body
-            if difficulty is not None:
-                opts["safety"] = DIFFICULTY_SAFETY[difficulty]
-            self.session = module.LanderSession(scenario or "fair", seed, **opts)
-        else:
-            self.session = StepperLander(module, scenario=scenario, body=body, difficulty=difficulty, seed=seed)
-        self._autopilot = None
-        self.inputs = (0.0, 0.0)
-        self._map = None
-        self._map_n = 0
+        opts = {}
+        if body is not None:
+            opts["body"] = body
+        if difficulty is not None:
+            opts["safety"] = module.DIFFICULTIES[difficulty]
+        self.session = module.LanderSession(scenario or "fair", seed, **opts)
 
     @staticmethod
     def options(module) -> dict:
-        opts = {}
-        fn = getattr(module, "web_options", None)
-        if callable(fn):
-            opts.update(fn())
-        scen = getattr(module, "SCENARIOS", None)
-        if scen and "scenarios" not in opts:
-            opts["scenarios"] = list(scen)
-        diff = getattr(module, "DIFFICULTIES", None)
-        if diff and "difficulties" not in opts:
-            opts["difficulties"] = list(diff)
-        if "difficulties" not in opts:
-            opts["difficulties"] = list(DIFFICULTY_SAFETY)
-            opts.setdefault("default_difficulty", "normal")
-        if "bodies" not in opts and callable(getattr(module, "bodies", None)):
-            opts["bodies"] = list(module.bodies())
-        if "bodies" not in opts:
-            try:
-                from ..data import read_csv
-
-                opts["bodies"] = [r["body"] for r in read_csv("gravity.csv")]
-            except Exception:
-                opts["bodies"] = ["moon"]
-        return opts
+        return {"scenarios": list(module.SCENARIOS), "bodies": list(module.bodies()),
+                "difficulties": list(module.DIFFICULTIES), "default_difficulty": DEFAULT_DIFFICULTY}
 
     def set_input(self, vertical: float, horizontal: float):
-        self.inputs = (vertical, horizontal)
         self.session.set_input(vertical, horizontal)
 
     def step(self):
@@ -160,172 +69,25 @@ class LanderAdapter:
 
     @property
     def done(self) -> bool:
-        d = getattr(self.session, "done")
-        return bool(d() if callable(d) else d)
+        return bool(self.session.done)
 
     def state(self) -> dict:
-        if isinstance(self.session, StepperLander):  # already in the browser's names
-            return self.session.state()
-        raw = self.session.state()
-        if self._map is None or len(raw) != self._map_n:
-            self._map = state_map(raw)
-            self._map_n = len(raw)
-        s = {}
-        for out_key, raw_key in self._map:
-            v = raw.get(raw_key)
-            if isinstance(v, float) and not math.isfinite(v):
-                v = None
-            elif isinstance(v, float):
-                v = float(v)
-            s[out_key] = v
-        if "fuel_frac" not in s and isinstance(raw.get("fuel_pct"), (int, float)):
-            s["fuel_frac"] = float(raw["fuel_pct"]) / 100.0
-        s.setdefault("throttle_v", self.inputs[0])
-        s.setdefault("throttle_h", self.inputs[1])
-        return s
+        return self.session.state()
 
     def verdict(self) -> dict:
-        for name in ("result", "verdict"):
-            fn = getattr(self.session, name, None)
-            if fn is not None:
-                v = fn() if callable(fn) else fn
-                if v is not None:
-                    return dict(v) if not hasattr(v, "as_dict") else v.as_dict()
-        return {}
+        return dict(self.session.result())
 
     def info(self) -> dict:
-        fn = getattr(self.session, "info", None)
-        if callable(fn):
-            return dict(fn())
-        prm = getattr(self.session, "params", None)
-        if prm is not None and hasattr(prm, "as_dict"):
-            d = prm.as_dict()
-            return {k: d.get(k) for k in ("scenario", "seed", "body", "gravity_mps2", "mass_kg", "fuel_kg", "max_thrust_n",
-                                          "altitude_m") if k in d}
-        return {}
+        prm = self.session.params
+        return {k: getattr(prm, k) for k in INFO_KEYS}
 
     def record(self):
-        """The session's own flight record (replays exactly), if it keeps one."""
-        r = getattr(self.session, "record", None)
-        return r() if callable(r) else r
-
-    def set_autopilot(self, on: bool) -> bool:
-        """Hand the controls to the model's own autopilot if it has one inside its physics; True if so."""
-        fn = getattr(self.session, "set_autopilot", None)
-        if callable(fn):
-            fn(bool(on))
-            return True
-        fn = getattr(self.session, "set_mode", None)
-        if callable(fn):
-            fn("autopilot" if on else "manual")
-            return True
-        return False
-
-    def autopilot_input(self):
-        """The model's guidance law for the current state, as (vertical, horizontal)."""
-        s = self.session
-        for name in ("autopilot_input", "autopilot"):
-            fn = getattr(s, name, None)
-            if callable(fn):
-                return tuple(fn())
-        if self._autopilot is None:
-            ap = getattr(self.module, "Autopilot", None)
-            if ap is not None:
-                self._autopilot = _call_with(ap, session=s)
-            else:
-                fn = getattr(self.module, "autopilot", None)
-                if fn is None:
-                    raise InputError("autopilot", True, "a lander model with an autopilot")
-                self._autopilot = fn
-        ap = self._autopilot
-        if hasattr(ap, "command"):
-            return tuple(ap.command(s.state()))
-        if hasattr(ap, "__call__"):
-            try:
-                return tuple(ap(s))
-            except TypeError:
-                return tuple(ap(s.state()))
-        raise InputError("autopilot", True, "a lander model with an autopilot")
-
-
-DIFFICULTY_SAFETY = {"easy": 2.0, "normal": 1.3, "hard": 1.0}   # fuel margin of the random start (--safety)
-
-
-class StepperLander:
-    """A session over the lander model's own compiled step (core.realtime.Stepper), for a lander
-    module that gives ``make_scenario``, ``MODEL`` and ``flight_summary`` but no ``LanderSession``."""
-
-    def __init__(self, module, scenario=None, body=None, difficulty=None, seed=None):
-        from ..core.realtime import Stepper
-
-        self.m = module
-        safety = DIFFICULTY_SAFETY.get(difficulty or "normal", 1.3)
-        if seed is None:
-            import random
-
-            seed = random.randrange(2**31)
-        self.prm = module.make_scenario(scenario or "fair", seed=seed, safety=safety, body=body)
-        self.stepper = Stepper(module.MODEL, module.MODEL.pack(self.prm, PHYSICS_DT), method="semi-implicit-euler", dt=PHYSICS_DT)
-        self.prev = self.stepper.y.copy()
-        self._names = [v.name for v in module.MODEL.state_vars]
-        self._dry, self._q, self._g, self._fuel0 = self.prm.dry_kg, self.prm.burn_rate, self.prm.gravity_mps2, self.prm.fuel_kg
-        self.touch = None
-        self.done = False
-        self.inputs = (0.0, 0.0)
-
-    def set_input(self, vertical, horizontal):
-        p = self.stepper.p
-        p[self.m.THR_V] = vertical
-        p[self.m.THR_H] = horizontal
-        self.inputs = (vertical, horizontal)
+        """The session's own flight record (replays exactly)."""
+        return self.session.record
 
     def set_autopilot(self, on: bool):
-        self.stepper.p[self.m.AUTO] = 1.0 if on else 0.0
-
-    def step(self):
-        if self.done:
-            return
-        st = self.stepper
-        self.prev[:] = st.y
-        t0 = st.t
-        crossed = st.step()
-        if "touchdown" in crossed:
-            land = self.prm.land_alt_m
-            a0, a1 = self.prev[0], st.y[0]
-            f = (a0 - land) / (a0 - a1) if a0 != a1 else 1.0
-            y = self.prev + f * (st.y - self.prev)          # the state where the altitude crossed the line
-            self.touch = (t0 + f * st.dt, y)
-            self.done = True
-        elif st.t >= self.prm.t_end_s:
-            self.done = True
-
-    def _dict(self, y):
-        return {n: float(y[i]) for i, n in enumerate(self._names)}
-
-    def state(self) -> dict:
-        st = self.stepper
-        y = self.touch[1] if self.touch else st.y
-        alt, rng, vs, hs, mass = (float(v) for v in y[:5])
-        fuel = max(0.0, mass - self._dry)
-        if st.p[self.m.AUTO] > 0:
-            uv, uh = self.m.throttles(y, st.p)
-        else:
-            uv, uh = self.inputs
-        hover = fuel / (self._q * mass * self._g) if self._q > 0 else None
-        return {"t": self.touch[0] if self.touch else st.t, "altitude_m": alt, "range_m": rng,
-                "vspeed_mps": vs, "hspeed_mps": hs, "mass_kg": mass, "fuel_kg": fuel,
-                "fuel_frac": fuel / self._fuel0 if self._fuel0 > 0 else 0.0, "hover_s": hover,
-                "throttle_v": float(uv), "throttle_h": float(uh), "low_fuel": bool(hover is not None and hover < 10.0)}
-
-    def result(self) -> dict:
-        if self.touch:
-            return self.m.flight_summary(self.prm, self._dict(self.touch[1]), self.touch[0], touched=True)
-        return self.m.flight_summary(self.prm, self._dict(self.stepper.y), self.stepper.t, touched=False)
-
-    def info(self) -> dict:
-        return {"scenario": self.prm.scenario, "seed": self.prm.seed, "body": self.prm.body,
-                "gravity_mps2": self.prm.gravity_mps2, "mass_kg": self.prm.mass_kg, "fuel_kg": self.prm.fuel_kg,
-                "max_thrust_n": self.prm.max_thrust_n, "altitude_m": self.prm.altitude_m}
+        """Hand the controls to the model's autopilot (its guidance law, inside its physics), or take them back."""
+        self.session.set_mode("autopilot" if on else "manual")
 
 
 def clamp(x, lo, hi):
@@ -344,10 +106,8 @@ class Flight:
         self.vertical = 0.0
         self.horizontal = 0.0
         self.steps = 0
-        self._native_ap = False
         self.autopilot = bool(autopilot)
-        self.history = {k: [] for k in ("t", "altitude_m", "range_m", "vspeed_mps", "hspeed_mps", "fuel_kg",
-                                          "throttle_v", "throttle_h")}
+        self.history = {k: [] for k in ("t", *HISTORY_KEYS)}
         self.frames = []          # replay: (t, altitude, range, throttle_v, throttle_h) at 20 Hz
         self.start = start or {}
         self.parked_at = None
@@ -360,17 +120,11 @@ class Flight:
     @autopilot.setter
     def autopilot(self, on):
         self._autopilot = bool(on)
-        self._native_ap = self.adapter.set_autopilot(self._autopilot) and self._autopilot
+        self.adapter.set_autopilot(self._autopilot)
 
     def _inputs(self):
-        a = self.adapter
-        if self._native_ap:
-            return
-        if self._autopilot:
-            v, h = a.autopilot_input()
-            a.set_input(clamp(float(v), 0.0, 1.0), clamp(float(h), -1.0, 1.0))
-        else:
-            a.set_input(self.vertical, self.horizontal)
+        if not self._autopilot:
+            self.adapter.set_input(self.vertical, self.horizontal)
 
     def set_input(self, vertical, horizontal):
         self.vertical = clamp(float(vertical), 0.0, 1.0)
@@ -414,14 +168,12 @@ class Flight:
 
     def record(self):
         s = self.adapter.state()
-        s.setdefault("t", self.pacer.sim_time)
-        for k, col in self.history.items():
-            v = s.get(k)
-            col.append(v if isinstance(v, (int, float)) else None)
+        self.history["t"].append(s["t_s"])
+        for k in HISTORY_KEYS:
+            self.history[k].append(s[k])
 
     def frame(self) -> dict:
         s = self.adapter.state()
-        s.setdefault("t", self.pacer.sim_time)
         s["type"] = "state"
         s["sim_t"] = self.pacer.sim_time
         s["lag_s"] = self.pacer.lag() if self.pacer.paused_at is None else 0.0
@@ -519,133 +271,155 @@ def _num(msg, key, lo, hi):
     return float(v)
 
 
+class _Connection:
+    """One WebSocket connection: its flight, the messages it receives and the frames it sends."""
+
+    def __init__(self, ws, hub: LanderHub):
+        self.ws = ws
+        self.hub = hub
+        self.limiter = RateLimiter()
+        self.flight: Flight | None = None
+        self.wake = asyncio.Event()
+        self.closed = False
+        self.hidden = False
+
+    async def send(self, obj):
+        await self.ws.send_text(json.dumps(obj, allow_nan=False, default=float))
+
+    async def error(self, exc: InputError):
+        await self.send({"type": "error", "field": exc.field, "msg": str(exc)})
+
+    async def handle(self, msg: dict):
+        """Act on one parsed client message."""
+        kind = msg["type"]
+        flight = self.flight
+        if kind == "input":
+            if flight is not None:
+                flight.set_input(_num(msg, "vertical", 0, 1), _num(msg, "horizontal", -1, 1))
+        elif kind == "start":
+            await self.start(msg)
+        elif kind == "reattach":
+            await self.reattach(msg)
+        elif kind == "pause":
+            self.hidden = True
+            if flight is not None:
+                flight.pacer.pause()
+                await self.send({"type": "paused"})
+        elif kind == "resume":
+            self.hidden = False
+            if flight is not None:
+                flight.pacer.resume()
+                await self.send({"type": "resumed"})
+        elif kind == "autopilot":
+            if flight is not None:
+                flight.autopilot = bool(msg.get("on"))
+        elif kind == "abort":
+            self.flight = None
+        elif kind == "ping":
+            await self.send({"type": "pong", "t": msg.get("t") if isinstance(msg.get("t"), (int, float)) else None})
+        else:
+            raise InputError("type", kind, "one of start, input, pause, resume, autopilot, reattach, abort, ping")
+
+    async def start(self, msg: dict):
+        self.hub.expire()
+        if self.flight is not None and not self.flight.finished:
+            self.flight.finished = True
+        flight = self.flight = await asyncio.to_thread(self.hub.new_flight, msg)
+        if not self.hidden:
+            flight.pacer.resume()
+        await self.send({"type": "started", "token": flight.token, "info": flight.adapter.info(),
+                         "start": flight.start, "state": flight.frame()})
+
+    async def reattach(self, msg: dict):
+        self.hub.expire()
+        f = self.hub.parked.pop(str(msg.get("token")), None)
+        if f is None:
+            raise InputError("token", msg.get("token"), "the token of a flight parked in the last "
+                                                          f"{PARK_SECONDS:g} s")
+        self.flight = flight = f
+        flight.parked_at = None
+        await self.send({"type": "started", "token": flight.token, "info": flight.adapter.info(),
+                         "start": flight.start, "state": flight.frame(), "reattached": True})
+        await self.send({"type": "paused"})
+
+    async def receiver(self):
+        from starlette.websockets import WebSocketDisconnect
+
+        try:
+            while True:
+                text = await self.ws.receive_text()
+                if not self.limiter.allow():
+                    await self.send({"type": "error", "field": "rate", "msg": "too many messages: slow down"})
+                    await self.ws.close(code=1008)
+                    break
+                try:
+                    await self.handle(parse(text))
+                except InputError as exc:
+                    await self.error(exc)
+                self.wake.set()
+        except (WebSocketDisconnect, RuntimeError):
+            pass
+        finally:
+            self.closed = True
+            self.wake.set()
+
+    async def tick(self):
+        """One frame of this connection, run by the hub's shared 50 Hz ticker."""
+        f = self.flight
+        if self.closed or f is None or f.pacer.paused_at is not None or f.finished:
+            return
+        try:
+            f.advance_due()
+        except (MotionsimError, ValueError) as exc:
+            f.finished = True
+            await self.send({"type": "error", "field": getattr(exc, "field", "flight"), "msg": str(exc)})
+            return
+        await self.send(f.frame())
+        if f.adapter.done:
+            f.finished = True
+            verdict = f.adapter.verdict()
+            entry = self.hub.log(f, verdict)
+            await self.send({"type": "verdict", "verdict": _safe(verdict), "logbook": _safe(entry),
+                             "history": _safe(f.history_for_graphs()), "start": f.start})
+
+    async def stepper(self):
+        self.hub.register(self.tick)
+        try:
+            while not self.closed:
+                self.wake.clear()
+                try:
+                    await asyncio.wait_for(self.wake.wait(), 1.0)
+                except asyncio.TimeoutError:
+                    pass
+        finally:
+            self.hub.unregister(self.tick)
+
+    def park(self):
+        """The socket dropped mid-flight: park the flight, paused, for a reattach."""
+        flight = self.flight
+        if flight is not None and not flight.finished:
+            flight.pacer.pause()
+            flight.parked_at = time.monotonic()
+            self.hub.parked[flight.token] = flight
+            self.hub.expire()
+
+
 async def serve_socket(ws, hub: LanderHub):
     """Run one WebSocket connection (FastAPI WebSocket)."""
-    from starlette.websockets import WebSocketDisconnect
-
     await ws.accept()
     if hub.live >= MAX_SESSIONS:
         await ws.send_json({"type": "error", "field": "session", "msg": f"at most {MAX_SESSIONS} flights at once"})
         await ws.close(code=1013)
         return
     hub.live += 1
-    limiter = RateLimiter()
-    flight: Flight | None = None
-    wake = asyncio.Event()
-    closed = False
-    hidden = False
-
-    async def send(obj):
-        await ws.send_text(json.dumps(obj, allow_nan=False, default=float))
-
-    async def error(exc: InputError):
-        await send({"type": "error", "field": exc.field, "msg": str(exc)})
-
-    async def receiver():
-        nonlocal flight, closed, hidden
-        try:
-            while True:
-                text = await ws.receive_text()
-                if not limiter.allow():
-                    await send({"type": "error", "field": "rate", "msg": "too many messages: slow down"})
-                    await ws.close(code=1008)
-                    break
-                try:
-                    msg = parse(text)
-                    kind = msg["type"]
-                    if kind == "input":
-                        if flight is not None:
-                            flight.set_input(_num(msg, "vertical", 0, 1), _num(msg, "horizontal", -1, 1))
-                    elif kind == "start":
-                        hub.expire()
-                        if flight is not None and not flight.finished:
-                            flight.finished = True
-                        flight = await asyncio.to_thread(hub.new_flight, msg)
-                        if not hidden:
-                            flight.pacer.resume()
-                        await send({"type": "started", "token": flight.token, "info": flight.adapter.info(),
-                                    "start": flight.start, "state": flight.frame()})
-                    elif kind == "reattach":
-                        hub.expire()
-                        f = hub.parked.pop(str(msg.get("token")), None)
-                        if f is None:
-                            raise InputError("token", msg.get("token"), "the token of a flight parked in the last "
-                                                                          f"{PARK_SECONDS:g} s")
-                        flight = f
-                        flight.parked_at = None
-                        await send({"type": "started", "token": flight.token, "info": flight.adapter.info(),
-                                    "start": flight.start, "state": flight.frame(), "reattached": True})
-                        await send({"type": "paused"})
-                    elif kind == "pause":
-                        hidden = True
-                        if flight is not None:
-                            flight.pacer.pause()
-                            await send({"type": "paused"})
-                    elif kind == "resume":
-                        hidden = False
-                        if flight is not None:
-                            flight.pacer.resume()
-                            await send({"type": "resumed"})
-                    elif kind == "autopilot":
-                        if flight is not None:
-                            flight.autopilot = bool(msg.get("on"))
-                    elif kind == "abort":
-                        flight = None
-                    elif kind == "ping":
-                        await send({"type": "pong", "t": msg.get("t") if isinstance(msg.get("t"), (int, float)) else None})
-                    else:
-                        raise InputError("type", kind, "one of start, input, pause, resume, autopilot, reattach, abort, ping")
-                except InputError as exc:
-                    await error(exc)
-                wake.set()
-        except (WebSocketDisconnect, RuntimeError):
-            pass
-        finally:
-            closed = True
-            wake.set()
-
-    async def tick():
-        """One frame of this connection, run by the hub's shared 50 Hz ticker."""
-        f = flight
-        if closed or f is None or f.pacer.paused_at is not None or f.finished:
-            return
-        try:
-            f.advance_due()
-        except (MotionsimError, ValueError) as exc:
-            f.finished = True
-            await send({"type": "error", "field": getattr(exc, "field", "flight"), "msg": str(exc)})
-            return
-        await send(f.frame())
-        if f.adapter.done:
-            f.finished = True
-            verdict = f.adapter.verdict()
-            entry = hub.log(f, verdict)
-            await send({"type": "verdict", "verdict": _safe(verdict), "logbook": _safe(entry),
-                        "history": _safe(f.history_for_graphs()), "start": f.start})
-
-    async def stepper():
-        hub.register(tick)
-        try:
-            while not closed:
-                wake.clear()
-                try:
-                    await asyncio.wait_for(wake.wait(), 1.0)
-                except asyncio.TimeoutError:
-                    pass
-        finally:
-            hub.unregister(tick)
-
+    conn = _Connection(ws, hub)
     try:
-        await asyncio.gather(receiver(), stepper())
+        await asyncio.gather(conn.receiver(), conn.stepper())
     except asyncio.CancelledError:  # the server or the test client tore the connection down
         pass
     finally:
         hub.live -= 1
-        if flight is not None and not flight.finished:  # the socket dropped mid-flight: park it, paused
-            flight.pacer.pause()
-            flight.parked_at = time.monotonic()
-            hub.parked[flight.token] = flight
-            hub.expire()
+        conn.park()
 
 
 def _safe(obj):

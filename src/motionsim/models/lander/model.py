@@ -61,7 +61,7 @@ class LanderModel(Model):
         return flight_summary(prm, fin, float(result.t[-1]), touched=False)
 
     def advice(self, params, method, dt):
-        return "the lander is stiff only through its controller: try --dt 0.01"
+        return "the lander is stiff only through its controller: try a step dt = 0.01 s"
 
 
 MODEL = LanderModel()

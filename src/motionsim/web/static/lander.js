@@ -193,11 +193,11 @@
   function hudDraw(s, inp) {
     if (!s) { hud.innerHTML = "<div class='muted'>no flight</div>"; return; }
     const thrV = s.throttle_v ?? (inp ? inp.v : 0), thrH = s.throttle_h ?? (inp ? inp.h : 0);
-    const fuelPct = s.fuel_frac !== undefined && s.fuel_frac !== null ? 100 * s.fuel_frac : null;
+    const fuelPct = s.fuel_pct !== undefined && s.fuel_pct !== null ? s.fuel_pct : null;
     const low = s.low_fuel || (fuelPct !== null && fuelPct < 10) || (s.hover_s !== undefined && s.hover_s !== null && s.hover_s < 10);
     const row = (k, v, id) => `<div class="r"><span>${k}</span><span class="v" id="hud-${id}">${v}</span></div>`;
     hud.innerHTML = [
-      row("time", `${ms.fmt(s.t ?? s.sim_t, 1)} s`, "time"),
+      row("time", `${ms.fmt(s.t_s ?? s.sim_t, 1)} s`, "time"),
       row("altitude", `${ms.fmt(s.altitude_m, 1)} m`, "altitude"),
       row("vertical speed", `${arrowV(s.vspeed_mps)} ${ms.fmt(Math.abs(s.vspeed_mps ?? 0), 2)} m/s`, "vspeed"),
       row("range to base", `${ms.fmt(s.range_m, 1)} m ${s.range_m > 0 ? "(base ▶)" : s.range_m < 0 ? "(◀ base)" : ""}`, "range"),
@@ -257,7 +257,7 @@
       if (t0 === null) t0 = now;
       const time = t[0] + (now - t0) / 1000;
       const s = {}; for (const k of Object.keys(hs)) s[k] = ms.lerpAt(t, hs[k], time);
-      s.t = time; render(s, null);
+      s.t_s = time; render(s, null);
       if (time < t[t.length - 1]) requestAnimationFrame(stepR); else { replayStop = null; showVerdict(lastVerdict); }
     };
     requestAnimationFrame(stepR);
