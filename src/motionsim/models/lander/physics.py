@@ -43,7 +43,6 @@ Source article
     always landable.
 """
 
-
 from __future__ import annotations
 
 import math
@@ -403,7 +402,6 @@ def bound(alt, rng, vs, hs, m, fuel, F, qn, g, land):
         return 1e30, T, fh
     sp2, T2 = best_burn(alt, vs, m, fuel - fh, F, qn, g, land)
     return sp2, T2, fh
-
 
 
 # ---- parameters -------------------------------------------------------------

@@ -247,7 +247,6 @@ class LanderSession:
         return s
 
 
-
 def run(params: LanderParams | None = None, method=None, dt=None, steps=None, **options):
     """One non-interactive flight (fixed throttles or the autopilot), stepped by
     :class:`LanderSession` (the game's own loop), returned as a :class:`Result`.

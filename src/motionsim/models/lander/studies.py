@@ -10,6 +10,7 @@ from .physics import ALT, DRY, FHMAX, FMAX, G, HS, LAND_ALT, MASS, OUT_THR, PASS
     LanderParams, bound
 from .scenarios import classic_arrays, fair_arrays
 
+
 @njit(cache=True)
 def _bound_many(alt, rng, vs, hs, m, fuel, F, qn, g, land, out):
     for i in range(alt.size):
