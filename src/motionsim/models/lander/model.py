@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 
 from ...core.model import EventSpec, Model, Packed, Var
-from . import physics
 from .physics import (
     AP_KLO, AP_RTOL, AP_VF, ASSIST, AUTO, DRY, DT, FHMAX, FMAX, G, LAND_ALT, MASS_FIRST, NP, OUT_THR, QN, THR_GAP,
     THR_H, THR_MIN, THR_V, VS_CMD, ABS_H, LanderParams,
@@ -15,7 +14,7 @@ from .scoring import flight_summary
 
 class LanderModel(Model):
     name = "lander"
-    module = physics.__name__  # deriv, events and outputs: the compiled driver is bound to that module
+    module = "motionsim.models.lander.physics"  # deriv, events and outputs: the compiled driver binds to them
     positions = (Var("altitude", "m", "up positive"), Var("range", "m", "to base, positive to the left"))
     speeds = (Var("vspeed", "m/s", "up positive"), Var("hspeed", "m/s", "positive to the left"), Var("mass", "kg"))
     events = (EventSpec("touchdown", direction=-1, terminal=True, help="altitude below the landing height"),
