@@ -75,7 +75,7 @@ def test_boat_irregular_sea(run_cli):
     (("boat", "--sea", "inlet", "--wind", "7"), "wind"),
     (("boat", "--hull", "seed", "--hull", "deep-vee"), "--hull"),
     (("boat", "rao", "--periods", "3:1:5"), "--periods"),
-    (("boat", "--roll-zeta", "-1", "--roll-damping", "linear"), "roll_zeta"),
+    (("boat", "--roll-zeta", "-1", "--roll-damping", "linear"), "--roll-zeta = -1.0"),
     (("boat", "--out", "x.txt"), "--out"),
 ])
 def test_boat_bad_input_is_one_line_and_exit_2(run_cli, argv, field):
@@ -88,3 +88,69 @@ def test_boat_bad_input_is_one_line_and_exit_2(run_cli, argv, field):
 def test_boat_help_mentions_actions(run_cli):
     rc, out, _ = run_cli("boat", "--help")
     assert rc == 0 and "rao" in out and "--sea" in out and "--roll-damping" in out
+
+
+# ---- the flags, made from BoatParams -------------------------------------------------------
+
+#: the flags `motionsim boat` has always had, each the field it sets
+TODAYS_FLAGS = {
+    "--bottle-area": "bottle_area_m2", "--section-length": "section_length_m", "--grid-length": "grid_length_m",
+    "--grid-stations": "grid_stations", "--cg-offset": "cg_offset_m", "--axis": "axis", "--mass": "mass_kg",
+    "--radius-of-gyration": "radius_of_gyration_m", "--rho": "rho", "--sea": "sea", "--wind": "wind_mps",
+    "--height": "height_m", "--length": "length_m", "--period": "period_s", "--depth": "depth_m",
+    "--heading": "heading_deg", "--spectrum": "spectrum", "--hs": "hs_m", "--tp": "tp_s", "--gamma": "gamma",
+    "--components": "components", "--seed": "seed", "--heave-zeta": "heave_zeta", "--roll-damping": "roll_damping",
+    "--roll-zeta": "roll_zeta", "--roll-quad": "roll_quad", "--pitch-zeta": "pitch_zeta", "--z0": "z0_m",
+    "--roll0": "roll0_deg", "--pitch0": "pitch0_deg", "--t-end": "t_end",
+}
+
+
+def _boat_parser():
+    import argparse
+
+    from motionsim.cli.main import build_parser
+
+    top = build_parser(only="boat")
+    sub = next(a for a in top._actions if isinstance(a, argparse._SubParsersAction))
+    return sub.choices["boat"]
+
+
+def _generated():
+    return {a.option_strings[0]: a for a in _boat_parser()._actions if hasattr(a, "param_field")}
+
+
+def test_boat_flags_are_generated_with_todays_names_and_the_params_defaults():
+    from motionsim import programs
+    from motionsim.cli.params_cli import help_of
+
+    prog = programs.get("boat")
+    fields = {f.name: f for f in prog.param_fields()}
+    gen = _generated()
+    for flag, name in TODAYS_FLAGS.items():
+        assert flag in gen and gen[flag].param_field == name, flag
+    for flag, a in gen.items():
+        f = fields[a.param_field]
+        assert a.dest == f.name and a.default == f.default and flag == prog.flag_of(f.name)
+        assert a.help.replace("%%", "%") == help_of(f)  # the default in the help is the metadata's
+    # every field is a generated flag, but the hull (--hull, which rao repeats, is the command's own)
+    assert {a.param_field for a in gen.values()} == set(fields) - {"hull"}
+    hull = next(a for a in _boat_parser()._actions if "--hull" in a.option_strings)
+    assert hull.default is None and hull.dest == "hulls" and "default seed" in hull.help
+
+
+def test_boat_no_flags_is_the_params_defaults():
+    from motionsim.cli.boat import boat_params
+    from motionsim.models.boat import BoatParams
+
+    parser = _boat_parser()
+    assert boat_params(parser.parse_args([])) == BoatParams()
+    args = parser.parse_args(["--hull", "seed", "--hull", "trihull", "--gravity", "9.81", "--wind", "5"])
+    assert boat_params(args) == BoatParams(hull="trihull", g=9.81, wind_mps=5.0)
+    assert boat_params(args, hull="catamaran").hull == "catamaran"
+
+
+def test_boat_params_errors_name_the_flag(run_cli):
+    rc, _, err = run_cli("boat", "--period", "1e162")
+    assert rc == 2 and "--period = 1e+162 is not accepted: expected a number in (0, 1000] s" in err
+    rc, _, err = run_cli("boat", "rao", "--rao-height", "-1")
+    assert rc == 2 and "--rao-height" in err

@@ -43,8 +43,8 @@ def test_core_refuses_too_many_steps():
 
 def test_boat_absurd_wave_period_is_refused(run_cli):
     """Was a ZeroDivisionError traceback (deep-water wavenumber underflowed to 0 at 1e162 s)."""
-    _refused(run_cli, "boat", "--period", "1e162", "--t-end", "0.5", names=["period_s"])
-    _refused(run_cli, "boat", "--spectrum", "pm", "--tp", "1e162", "--t-end", "0.5", names=["tp_s"])
+    _refused(run_cli, "boat", "--period", "1e162", "--t-end", "0.5", names=["--period"])
+    _refused(run_cli, "boat", "--spectrum", "pm", "--tp", "1e162", "--t-end", "0.5", names=["--tp"])
 
 
 # ---- tables that are not increasing -----------------------------------------------------

@@ -5,6 +5,10 @@ Actions:
                  (--sea inlet --wind 5) or an irregular sea (--spectrum pm|jonswap)
   rao            sweep the wave period and plot heave and roll amplitude per unit
                  wave height (response amplitude operator) for one or several --hull
+
+The flags are BoatParams' fields (:func:`~motionsim.cli.params_cli.add_params`: name, help and
+default from the field's metadata), but the hull: ``--hull`` is the command's own, as rao repeats it;
+the action, ``--periods``, ``--rao-height`` and the method and output options are the command's own too.
 """
 
 from __future__ import annotations
@@ -13,7 +17,7 @@ import json
 import math
 import sys
 
-from .common import add_method_options, add_output_options, check_output_names, finite_float, positive_float, seed_int
+from .common import add_method_options, add_output_options, check_output_names, positive_float
 
 EPILOG = """examples:
   motionsim boat --sea inlet --wind 5
@@ -28,80 +32,57 @@ unless asked for; natural periods come from the hydrostatics (heave 2 pi sqrt(m 
 roll 2 pi sqrt(I / (rho g sum A x^2))), with a warning when the wave period is within 15 %."""
 
 
+#: the sections of ``--help``: BoatParams' fields by what they set (a field in none lands in "other")
+GROUPS = (
+    ("hull", ("bottle_area_m2", "section_length_m", "grid_length_m", "grid_stations", "grid_taper", "cg_offset_m", "axis",
+              "mass_kg", "radius_of_gyration_m", "inertia_rule", "rho", "g", "two_pi")),
+    ("waves", ("sea", "wind_mps", "height_m", "length_m", "period_s", "depth_m", "heading_deg", "spectrum", "hs_m", "tp_s",
+               "gamma", "components", "seed")),
+    ("damping", ("heave_zeta", "roll_damping", "roll_zeta", "roll_quad", "pitch_zeta")),
+    ("start and end", ("z0_m", "roll0_deg", "pitch0_deg", "t_end")),
+)
+#: BoatParams' fields that are the command's own options (``--hull`` repeats for ``rao``)
+OWN_FIELDS = ("hull",)
+
+
 def register(sub, help_text):
+    import argparse
+
+    from .. import programs
+    from .params_cli import add_params, help_of
+
+    prog = programs.get("boat")
+    fields = {f.name: f for f in prog.param_fields()}
     p = sub.add_parser("boat", help=help_text, description=__doc__.split("\n\n")[0], epilog=EPILOG,
-                       formatter_class=__import__("argparse").RawDescriptionHelpFormatter)
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("action", nargs="?", choices=["run", "rao"], default="run",
                    help="run (default): one run; rao: response curves over wave period")
-    h = p.add_argument_group("hull")
-    h.add_argument("--hull", action="append", metavar="NAME|CSV",
-                   help="seed, flat-bottom, deep-vee, catamaran, trihull or x,draft[,area] CSV (rao: repeat to compare)")
-    h.add_argument("--bottle-area", type=positive_float("--bottle-area", "m^2"), help="area of each bottle in m^2")
-    h.add_argument("--section-length", type=positive_float("--section-length", "m"), default=1.0,
-                   help="length of hull the section stands for, m (default 1)")
-    h.add_argument("--grid-length", type=positive_float("--grid-length", "m"),
-                   help="3-D grid hull: extrude the section over this length (heave, roll and pitch)")
-    h.add_argument("--grid-stations", type=int, default=10, help="stations along a grid hull (10)")
-    h.add_argument("--cg-offset", type=finite_float("--cg-offset", "m"), default=0.0,
-                   help="CG across the hull from the centre line in m, + right (the boat floats heeled)")
-    h.add_argument("--axis", choices=["roll", "pitch"], default="roll",
-                   help="roll (lateral section) or pitch (longitudinal section: the angle is pitch)")
-    h.add_argument("--mass", type=positive_float("--mass", "kg"), help="mass in kg (default: the displaced water)")
-    h.add_argument("--radius-of-gyration", type=positive_float("--radius-of-gyration", "m"),
-                   help="roll radius of gyration in m (default: sum m x^2)")
-    h.add_argument("--rho", type=positive_float("--rho", "kg/m^3"), default=1025.0, help="water density (default 1025)")
-    w = p.add_argument_group("waves")
-    w.add_argument("--sea", choices=["river", "lake", "inlet", "bay", "open-sea"], help="body of water (part 4 table 1)")
-    w.add_argument("--wind", type=positive_float("--wind", "m/s"), help="wind speed of table 1: 2, 5, 10 or 20 m/s")
-    w.add_argument("--height", type=finite_float("--height", "m"), default=0.2, help="wave height in m (default 0.2; 0: calm)")
-    w.add_argument("--length", type=positive_float("--length", "m"), help="wave length in m (default: from period and depth)")
-    w.add_argument("--period", type=positive_float("--period", "s"), default=2.0, help="wave period in s (default 2)")
-    w.add_argument("--depth", type=positive_float("--depth", "m"), help="water depth in m (default: deep water)")
-    w.add_argument("--heading", type=finite_float("--heading", "deg"), default=0.0,
-                   help="wave direction in degrees: 0 across the hull (beam seas), 90 along it (grid hulls)")
-    w.add_argument("--spectrum", choices=["none", "pm", "jonswap"], default="none",
-                   help="irregular sea: Pierson-Moskowitz or JONSWAP (Hs, Tp default to the wave height and period)")
-    w.add_argument("--hs", type=positive_float("--hs", "m"), help="significant wave height, m")
-    w.add_argument("--tp", type=positive_float("--tp", "s"), help="peak period, s")
-    w.add_argument("--gamma", type=positive_float("--gamma"), default=3.3, help="JONSWAP peak enhancement (3.3)")
-    w.add_argument("--components", type=int, default=64, help="sine components of an irregular sea (64)")
-    w.add_argument("--seed", type=seed_int(), default=1, help="random seed of an irregular sea (1)")
-    d = p.add_argument_group("damping")
-    d.add_argument("--heave-zeta", type=finite_float("--heave-zeta"), default=0.0, help="heave damping ratio (default 0: none)")
-    d.add_argument("--roll-damping", choices=["none", "linear", "quadratic"], default="none",
-                   help="roll damping: none (the seed, default), linear, quadratic (linear + quadratic)")
-    d.add_argument("--roll-zeta", type=finite_float("--roll-zeta"), default=0.05, help="linear roll damping ratio (0.05)")
-    d.add_argument("--roll-quad", type=finite_float("--roll-quad", "1/rad"), default=0.0,
-                   help="quadratic roll damping, moment = -k I q|q| (1/rad)")
-    d.add_argument("--pitch-zeta", type=finite_float("--pitch-zeta"), default=0.0, help="pitch damping ratio (grid hulls)")
-    s = p.add_argument_group("start and end")
-    s.add_argument("--z0", type=finite_float("--z0", "m"), default=0.0, help="initial heave from equilibrium, m")
-    s.add_argument("--roll0", type=finite_float("--roll0", "deg"), default=0.0, help="initial roll, degrees")
-    s.add_argument("--pitch0", type=finite_float("--pitch0", "deg"), default=0.0, help="initial pitch, degrees (grid hulls)")
-    s.add_argument("--t-end", type=positive_float("--t-end", "s"), default=60.0, help="end time in s (default 60)")
+    p.add_argument(prog.flag_of("hull"), action="append", dest="hulls", metavar="NAME|CSV",
+                   help=help_of(fields["hull"]) + " (rao: repeat to compare)")
+    grouped = set(OWN_FIELDS)
+    for title, names in GROUPS:
+        add_params(p, prog, skip=set(fields) - set(names), title=title)
+        grouped.update(names)
+    if set(fields) - grouped:
+        add_params(p, prog, skip=grouped, title="other")
     r = p.add_argument_group("rao")
     r.add_argument("--periods", metavar="A:B:N", default="0.6:4:35",
-                   help="rao: wave periods from A to B s in N steps (default 0.6:4:35)")
+                   help="rao: wave periods from A to B s in N steps (default %(default)s)")
     r.add_argument("--rao-height", type=positive_float("--rao-height", "m"), default=0.02,
-                   help="rao: wave height in m (small: a linear response; default 0.02)")
-    add_method_options(p, "seed-pc2", 0.01)
+                   help="rao: wave height in m (small: a linear response; default %(default)s)")
+    add_method_options(p, prog.default_method, prog.default_dt)
     add_output_options(p)
     p.set_defaults(func=cmd)
 
 
-def params_from(args, hull=None):
-    from ..models.boat import BoatParams
+def boat_params(args, hull=None):
+    """BoatParams from the parsed flags: the generated ones, and ``hull`` (else the last ``--hull``)."""
+    from .. import programs
+    from .params_cli import params_from
 
-    return BoatParams(
-        hull=hull or (args.hull or ["seed"])[-1], bottle_area_m2=args.bottle_area, section_length_m=args.section_length,
-        grid_length_m=args.grid_length, grid_stations=args.grid_stations, cg_offset_m=args.cg_offset, axis=args.axis,
-        rho=args.rho, mass_kg=args.mass,
-        radius_of_gyration_m=args.radius_of_gyration, height_m=args.height, length_m=args.length,
-        period_s=args.period, depth_m=args.depth, heading_deg=args.heading, sea=args.sea, wind_mps=args.wind,
-        spectrum=args.spectrum, hs_m=args.hs, tp_s=args.tp, gamma=args.gamma, components=args.components,
-        seed=args.seed, heave_zeta=args.heave_zeta, roll_damping=args.roll_damping, roll_zeta=args.roll_zeta,
-        roll_quad=args.roll_quad, pitch_zeta=args.pitch_zeta, z0_m=args.z0, roll0_deg=args.roll0,
-        pitch0_deg=args.pitch0, t_end=args.t_end)
+    prm = params_from(args, programs.get("boat"))
+    hull = hull or (args.hulls[-1] if args.hulls else None)
+    return prm.replace(hull=hull) if hull else prm
 
 
 def cli_error(exc, flags=None):
@@ -125,11 +106,11 @@ def cmd(args) -> int:
         return cmd_rao(args)
     from ..core.errors import InputError
 
-    if args.hull and len(args.hull) > 1:
-        raise InputError("--hull", args.hull, "one hull for a run (several only with `motionsim boat rao`)")
+    if args.hulls and len(args.hulls) > 1:
+        raise InputError("--hull", args.hulls, "one hull for a run (several only with `motionsim boat rao`)")
     from ..models import boat
 
-    prm = params_from(args)
+    prm = boat_params(args)
     try:
         res = boat.run(prm, method=args.method, dt=args.dt)
     except InputError as exc:
@@ -207,10 +188,10 @@ def cmd_rao(args) -> int:
     from ..models import boat
 
     periods = parse_periods(args.periods)
-    hulls = args.hull or ["seed"]
+    hulls = args.hulls or [boat.BoatParams().hull]
     curves = []
     for h in hulls:
-        prm = params_from(args, hull=h).replace(sea=None, wind_mps=None, spectrum="none")
+        prm = boat_params(args, hull=h).replace(sea=None, wind_mps=None, spectrum="none")
         try:
             curves.append(boat.rao(prm, periods, method=args.method, dt=args.dt, height_m=args.rao_height))
         except InputError as exc:
@@ -236,7 +217,7 @@ def cmd_rao(args) -> int:
     for i, T in enumerate(periods):
         rows.append([float(T)] + [float(c["heave_rao"][i]) for c in curves] + [float(c["roll_deg_per_m"][i]) for c in curves])
     print_table(rows, headers, title=f"response per unit wave height (wave height {args.rao_height:g} m, "
-                + ("deep water)" if args.depth is None else f"depth {args.depth:g} m)"))
+                + ("deep water)" if args.depth_m is None else f"depth {args.depth_m:g} m)"))
     if args.plot:
         print(f"plot written to {args.plot}")
     return 0

@@ -20,8 +20,8 @@ class BoatParams(Params):
     grid_taper: float = param(0.5, "", lo=0, hi=1, help="draft at the ends of a grid hull, as a fraction of midships")
     axis: str = param("roll", "", choices=("roll", "pitch"),
                       help="roll (lateral sections) or pitch (longitudinal sections: the angle is pitch)")
-    rho: float = param(1025.0, "kg/m^3", lo=0, lo_open=True, help="water density (sea water 1025)")
-    g: float = param(9.8, "m/s^2", lo=0, lo_open=True, help="gravity (the seed's 9.8)")
+    rho: float = param(1025.0, "kg/m^3", lo=0, lo_open=True, help="water density (sea water; fresh water is 1000)")
+    g: float = param(9.8, "m/s^2", lo=0, lo_open=True, help="gravitational acceleration (the seed's value)")
     mass_kg: float | None = param(None, "kg", lo=0, lo_open=True,
                                   help="mass (default: the displaced water at the equilibrium drafts)")
     cg_offset_m: float = param(0.0, "m", lo=-10, hi=10,
@@ -40,8 +40,8 @@ class BoatParams(Params):
     heading_deg: float = param(0.0, "deg", lo=-180, hi=180,
                                help="wave direction: 0 along x (beam seas for roll), 90 along the hull (head seas for pitch)")
     # sea state table and irregular seas
-    sea: str | None = param(None, "", help="body of water from part 4 table 1 (river, lake, inlet, bay, open-sea)")
-    wind_mps: float | None = param(None, "m/s", help="wind speed of table 1 (2, 5, 10, 20)")
+    sea: str | None = param(None, "", help="body of water of part 4 table 1 (river, lake, inlet, bay, open-sea), with a wind")
+    wind_mps: float | None = param(None, "m/s", help="wind speed of part 4 table 1 (2, 5, 10 or 20), with a sea")
     spectrum: str = param("none", "", choices=("none", "pm", "jonswap"),
                           help="irregular sea: none (regular wave), pm (Pierson-Moskowitz) or jonswap")
     hs_m: float | None = param(None, "m", lo=0, lo_open=True, help="significant wave height (default: the wave height)")
@@ -53,14 +53,14 @@ class BoatParams(Params):
     heave_zeta: float = param(0.0, "", lo=0, hi=5, help="heave damping ratio (0: none, as the seed)")
     roll_damping: str = param("none", "", choices=("none", "linear", "quadratic"),
                               help="roll damping: none (the seed), linear, quadratic (= linear + quadratic)")
-    roll_zeta: float = param(0.05, "", lo=0, hi=5, help="linear roll damping ratio (with roll_damping linear/quadratic)")
-    roll_quad: float = param(0.0, "1/rad", lo=0, help="quadratic roll damping: moment = -roll_quad I q|q|")
+    roll_zeta: float = param(0.05, "", lo=0, hi=5, help="linear roll damping ratio (with roll damping linear or quadratic)")
+    roll_quad: float = param(0.0, "1/rad", lo=0, help="quadratic roll damping k: moment = -k I q|q| (with roll damping quadratic)")
     pitch_zeta: float = param(0.0, "", lo=0, hi=5, help="pitch damping ratio (grid hulls)")
     # start and end
     z0_m: float = param(0.0, "m", help="initial heave from equilibrium")
     roll0_deg: float = param(0.0, "deg", lo=-89, hi=89, help="initial roll angle")
     pitch0_deg: float = param(0.0, "deg", lo=-89, hi=89, help="initial pitch angle")
-    t_end: float = param(60.0, "s", lo=0, lo_open=True, help="end time")
+    t_end: float = param(60.0, "s", lo=0, lo_open=True, help="end time of the run")
 
 
 def classic_params(**overrides) -> BoatParams:
