@@ -29,6 +29,8 @@ SMALL = {
     "rocket": {"t_end_s": 1.0},
     "boat": {"t_end": 0.3},
     "suspension": {"t_end": 0.3},
+    "quarter_car": {"t_end": 0.3},
+    "half_car": {"t_end": 0.3},
     "jump": {},
     "lander": {"t_end_s": 1.0},
     "reference": {},
@@ -66,10 +68,7 @@ def _post_endpoints():
     return sorted(out)
 
 
-try:
-    POST_ENDPOINTS = _post_endpoints()
-except Exception:  # pragma: no cover (no web app in this tree)
-    POST_ENDPOINTS = []
+POST_ENDPOINTS = _post_endpoints()
 
 json_scalar = st.one_of(st.none(), st.booleans(), st.integers(-10**12, 10**12),
                         st.floats(allow_nan=False, allow_infinity=False), st.text(max_size=12),

@@ -1,9 +1,7 @@
 """The web app's JSON API and lander socket, in-process (fastapi TestClient)."""
 
-import importlib
 import json
 import math
-import sys
 from pathlib import Path
 
 import pytest
@@ -11,24 +9,9 @@ import pytest
 pytest.importorskip("fastapi")
 from fastapi.testclient import TestClient  # noqa: E402
 
-sys.path.insert(0, str(Path(__file__).parent))
-import web_standin  # noqa: E402
-
+from motionsim import programs  # noqa: E402
 from motionsim.web import create_app  # noqa: E402
 from motionsim.web.programs import MAX_STUDY_RUNS  # noqa: E402
-
-
-def has(mod):
-    try:
-        importlib.import_module(mod)
-        return True
-    except ModuleNotFoundError:
-        return False
-
-
-HAS_ROCKET = has("motionsim.models.rocket")
-HAS_BOAT = has("motionsim.models.boat")
-HAS_LANDER = has("motionsim.models.lander")
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -53,8 +36,9 @@ def client(logbook_home):
 
 
 @pytest.fixture(scope="module")
-def standin_client():
-    with TestClient(create_app(lander_module=web_standin, logbook=None, lander_time_scale=10.0)) as c:
+def fast_lander_client():
+    """The real lander, flown 50 times faster than the wall clock (the socket's pacing unchanged)."""
+    with TestClient(create_app(logbook=None, lander_time_scale=50.0)) as c:
         yield c
 
 
@@ -155,22 +139,20 @@ def test_trajectory_is_downsampled_but_csv_is_complete(client):
     assert x == pytest.approx(math.cos(t), abs=1e-6)
 
 
-@pytest.mark.skipif(not HAS_ROCKET, reason="the rocket model has not landed in this branch yet")
 def test_rocket_summary_equals_the_cli_json(client, run_cli):
-    rc, out, err = run_cli("rocket", "--motor", "Estes_C6", "--wind", "3", "--json") if has("motionsim.cli.rocket") else (None, "", "")
+    rc, out, err = run_cli("rocket", "--motor", "Estes_C6", "--wind", "3", "--json")
     r = client.post("/api/rocket/summary", json={"params": {"motor": "Estes_C6", "wind_mps": 3}})
     assert r.status_code == 200
     from motionsim.models.rocket import RocketParams, run
 
     direct = run(RocketParams(motor="Estes_C6", wind_mps=3)).summary
     assert r.json()["apogee_m"] == pytest.approx(direct["apogee_m"], rel=1e-12)
-    if rc == 0:
-        cli = json.loads(out)
-        for k, v in r.json().items():
-            assert cli[k] == (pytest.approx(v, rel=1e-12) if isinstance(v, float) else v), k
+    assert rc == 0, err
+    cli = json.loads(out)
+    for k, v in r.json().items():
+        assert cli[k] == (pytest.approx(v, rel=1e-12) if isinstance(v, float) else v), k
 
 
-@pytest.mark.skipif(not HAS_BOAT, reason="the boat model has not landed in this branch yet")
 def test_boat_run_and_rao_study(client):
     r = client.post("/api/boat/run", json={"params": {"hull": "deep-vee", "t_end": 10}})
     assert r.status_code == 200, r.text
@@ -219,7 +201,6 @@ def test_not_json_is_422(client):
     assert r.status_code == 422
 
 
-@pytest.mark.skipif(not HAS_ROCKET, reason="the rocket model has not landed in this branch yet")
 @pytest.mark.parametrize("motor", ["/etc/passwd", "../../motors/Estes_C6.eng", "Estes_C6.eng", "x:y"])
 def test_no_file_path_reaches_the_filesystem(client, motor):
     r = client.post("/api/rocket/run", json={"params": {"motor": motor}})
@@ -227,7 +208,6 @@ def test_no_file_path_reaches_the_filesystem(client, motor):
     assert detail_fields(r) == ["motor"]
 
 
-@pytest.mark.skipif(not HAS_BOAT, reason="the boat model has not landed in this branch yet")
 def test_boat_hull_file_refused(client):
     r = client.post("/api/boat/run", json={"params": {"hull": "/tmp/hull.csv"}})
     assert r.status_code == 422 and detail_fields(r) == ["hull"]
@@ -283,13 +263,13 @@ def frames_until(ws, kind, limit=5000):
     raise AssertionError(f"no {kind}")
 
 
-def test_socket_flight_inputs_and_verdict(standin_client):
-    c = standin_client
-    assert c.get("/api/lander/options").json()["scenarios"] == ["short", "long"]
+def test_socket_flight_inputs_and_verdict(fast_lander_client):
+    c = fast_lander_client
+    assert "fair" in c.get("/api/lander/options").json()["scenarios"]
     with c.websocket_connect("/ws/lander") as ws:
-        ws.send_json({"type": "start", "scenario": "short", "seed": 3})
+        ws.send_json({"type": "start", "scenario": "fair", "seed": 3})
         started, _ = frames_until(ws, "started")
-        assert started["start"]["scenario"] == "short"
+        assert started["start"]["scenario"] == "fair"
         ws.send_json({"type": "input", "vertical": 0.5, "horizontal": -0.25})
         state = None
         for _ in range(200):
@@ -300,19 +280,18 @@ def test_socket_flight_inputs_and_verdict(standin_client):
         ws.send_json({"type": "input", "vertical": 0.2, "horizontal": 0})
         ws.send_json({"type": "input", "vertical": 0.0, "horizontal": 0})   # latest wins
         verdict, seen = frames_until(ws, "verdict")
-        assert verdict["verdict"]["outcome"] in ("landed", "crashed")
-        assert verdict["history"]["t"][-1] > 0
+        assert verdict["verdict"]["outcome"] and verdict["verdict"]["touchdown_speed_mps"] > 0
         ts = [m["sim_t"] for m in seen if m["type"] == "state"]
-        assert ts == sorted(ts)
+        assert ts == sorted(ts) and verdict["history"]["t"][-1] > ts[-1] - 1.0 > 0   # the touchdown, interpolated
         steps = [m["steps"] for m in seen if m["type"] == "state"]
-        assert verdict["verdict"]["steps"] == steps[-1]
+        assert steps == sorted(steps) and steps[-1] > 0
         assert [m["throttle_v"] for m in seen if m["type"] == "state"][-1] == 0.0
 
 
-def test_socket_pause_stops_the_clock_and_reattach(standin_client):
-    c = standin_client
+def test_socket_pause_stops_the_clock_and_reattach(fast_lander_client):
+    c = fast_lander_client
     with c.websocket_connect("/ws/lander") as ws:
-        ws.send_json({"type": "start", "scenario": "long"})
+        ws.send_json({"type": "start", "scenario": "fair"})
         started, _ = frames_until(ws, "started")
         token = started["token"]
         ws.send_json({"type": "pause"})
@@ -338,15 +317,15 @@ def test_socket_pause_stops_the_clock_and_reattach(standin_client):
     ({"type": "launch"}, "type"),
     ({"type": "reattach", "token": "x"}, "token"),
 ])
-def test_socket_bad_messages_name_the_field(standin_client, msg, field):
-    with standin_client.websocket_connect("/ws/lander") as ws:
+def test_socket_bad_messages_name_the_field(fast_lander_client, msg, field):
+    with fast_lander_client.websocket_connect("/ws/lander") as ws:
         ws.send_json(msg)
         err, _ = frames_until(ws, "error")
         assert err["field"] == field
 
 
-def test_socket_bad_input_values(standin_client):
-    with standin_client.websocket_connect("/ws/lander") as ws:
+def test_socket_bad_input_values(fast_lander_client):
+    with fast_lander_client.websocket_connect("/ws/lander") as ws:
         ws.send_json({"type": "start"})
         frames_until(ws, "started")
         ws.send_json({"type": "input", "vertical": 2, "horizontal": 0})
@@ -357,10 +336,10 @@ def test_socket_bad_input_values(standin_client):
         assert err["field"] == "message"
 
 
-def test_socket_rate_limit_closes_a_flood(standin_client):
+def test_socket_rate_limit_closes_a_flood(fast_lander_client):
     from starlette.websockets import WebSocketDisconnect
 
-    with standin_client.websocket_connect("/ws/lander") as ws:
+    with fast_lander_client.websocket_connect("/ws/lander") as ws:
         for _ in range(2000):
             ws.send_json({"type": "ping"})
         with pytest.raises(WebSocketDisconnect) as exc:
@@ -372,7 +351,6 @@ def test_socket_rate_limit_closes_a_flood(standin_client):
 
 
 # ---------------------------------------------------------------- the real lander, flown by its autopilot
-@pytest.mark.skipif(not HAS_LANDER, reason="the lander model has not landed in this branch yet")
 def test_socket_lands_with_the_autopilot(logbook_home):
     with TestClient(create_app(lander_time_scale=25.0)) as c:
         opts = c.get("/api/lander/options").json()
@@ -397,12 +375,32 @@ def test_socket_lands_with_the_autopilot(logbook_home):
         assert verdict["logbook"]["id"] == book["flights"][0]["id"]
 
 
-def test_lander_absent_is_reported():
-    with TestClient(create_app(lander_module=None, logbook=None)) as c:
-        if c.get("/api/lander/options").json()["available"]:
-            pytest.skip("the lander model is present")
-        with c.websocket_connect("/ws/lander") as ws:
-            assert ws.receive_json()["field"] == "lander"
+def test_every_program_of_the_registry_is_served(client):
+    """Every program is there (none is "not installed"): its page, its parameters, its runs; the real-time
+    one its socket, the others a study."""
+    data = client.get("/api/programs").json()
+    assert [p["name"] for p in data["programs"]] == list(programs.REGISTRY)
+    assert all(p["available"] for p in data["programs"]) and data["lander_session"]
+    paths = client.get("/openapi.json").json()["paths"]
+    for p in data["programs"]:
+        prog = programs.get(p["name"])
+        assert p["page"] == prog.page_url() and client.get(p["page"]).status_code == 200
+        assert p["realtime"] == (prog.session is not None)
+        assert [q["name"] for q in p["params"]] == [f.name for f in prog.param_fields()]
+        assert ((f"/api/{prog.name}/study" in paths) == (not p["realtime"])), prog.name
+    assert client.get("/api/lander/options").json()["available"]
+
+
+@pytest.mark.parametrize("prog,mode", [("rocket", "rao"), ("reference", "variants"), ("boat", "variants")])
+def test_a_study_mode_the_program_does_not_offer_is_refused(client, prog, mode):
+    r = client.post(f"/api/{prog}/study", json={"grid": {"period_s": [6.0]} if prog == "boat" else {}, "mode": mode})
+    assert r.status_code == 422 and detail_fields(r) == ["mode"]
+    assert "grid" in r.json()["detail"][0]["msg"]
+
+
+def test_rao_needs_the_period_in_its_grid(client):
+    r = client.post("/api/boat/study", json={"grid": {"hull": ["seed"]}, "mode": "rao"})
+    assert r.status_code == 422 and detail_fields(r) == ["mode"] and "period_s" in r.text
 
 
 # ---------------------------------------------------------------- motionsim serve
@@ -434,8 +432,6 @@ CLI_CASES = [
 
 @pytest.mark.parametrize("prog,argv,params", CLI_CASES, ids=[" ".join(c[1]) for c in CLI_CASES])
 def test_api_summary_is_the_cli_json(client, run_cli, prog, argv, params):
-    if not (has(f"motionsim.models.{prog}") and has(f"motionsim.cli.{prog}")):
-        pytest.skip(f"the {prog} model or its CLI has not landed in this branch yet")
     rc, out, err = run_cli(*argv, "--json")
     assert rc == 0, err
     r = client.post(f"/api/{prog}/summary", json={"params": params})
@@ -443,7 +439,6 @@ def test_api_summary_is_the_cli_json(client, run_cli, prog, argv, params):
     assert r.json() == json.loads(out)
 
 
-@pytest.mark.skipif(not has("motionsim.models.jump"), reason="the EVEL model has not landed in this branch yet")
 def test_evel_run_has_a_verdict_and_the_course(client):
     d = client.post("/api/jump/run", json={"params": {"obstacle": "buses", "count": 12, "angle_deg": 30, "speed_mps": 45}}).json()
     assert d["summary"]["outcome"] == "crashed" and "bus number 10" in d["summary"]["verdict"]
@@ -453,7 +448,6 @@ def test_evel_run_has_a_verdict_and_the_course(client):
     assert r.status_code == 422 and detail_fields(r) == ["obstacle"]
 
 
-@pytest.mark.skipif(not has("motionsim.models.ride"), reason="the suspension model has not landed in this branch yet")
 def test_suspension_compare_ranks_the_models_own_variants(client):
     from motionsim.models import ride
     from motionsim.models.suspension import SuspensionParams
@@ -476,25 +470,24 @@ def test_suspension_compare_ranks_the_models_own_variants(client):
 
 def test_presets_are_valid_parameters(client):
     """Every preset on a form (the seed's tables, the listings' numbers) is accepted by the model's Params."""
-    from motionsim.web.programs import discover
+    from motionsim.web.programs import web_programs
     from motionsim.web.runner import make_params
 
-    progs = discover()
+    progs = web_programs()
     seen = 0
     for name in available(client):
         p = progs[name]
         for label, values in p.presets.items():
             vals = p.params_model.model_validate(values).model_dump()
-            prm = make_params(p, vals)
+            prm = make_params(p.program, vals)
             assert all(getattr(prm, k) == (tuple(v) if isinstance(v, list) else v) for k, v in values.items()), label
             seen += 1
-    if "suspension" in progs and progs["suspension"].available:
-        assert "compact heavy-duty (Nova, Aspen, etc; table 1)" in progs["suspension"].presets
-        assert progs["suspension"].presets["compact heavy-duty (Nova, Aspen, etc; table 1)"] == {"spring": 2800 * 1.2, "damper": 1000 * 1.2}
-        r = client.post("/api/suspension/summary", json={"params": progs["suspension"].presets["compact (Nova, Aspen, etc; table 1)"]})
-        assert r.status_code == 200 and r.json()["natural_frequency_hz"] == pytest.approx(
-            math.sqrt(2800 / 500) / (2 * math.pi), rel=1e-6)
-    assert seen or not available(client)
+    assert "compact heavy-duty (Nova, Aspen, etc; table 1)" in progs["suspension"].presets
+    assert progs["suspension"].presets["compact heavy-duty (Nova, Aspen, etc; table 1)"] == {"spring": 2800 * 1.2, "damper": 1000 * 1.2}
+    r = client.post("/api/suspension/summary", json={"params": progs["suspension"].presets["compact (Nova, Aspen, etc; table 1)"]})
+    assert r.status_code == 200 and r.json()["natural_frequency_hz"] == pytest.approx(
+        math.sqrt(2800 / 500) / (2 * math.pi), rel=1e-6)
+    assert seen >= 40 and client.get("/api/programs").json()["programs"][2]["presets"] == progs["suspension"].presets
 
 
 def test_serve_warns_for_a_remote_host_with_the_flag(run_cli, monkeypatch):

@@ -5,7 +5,6 @@ flown by a scripted keyboard and by a stubbed navigator.getGamepads until a verd
 Screenshots go to artifacts/ (gitignored).
 """
 
-import importlib
 import shutil
 import socket
 import sys
@@ -23,14 +22,6 @@ CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
         "--disable-sync", "--no-first-run", "--disable-quic"]
 TIME_SCALE = 5.0   # the test server's lander runs 5 simulated seconds per wall second (pacing unchanged otherwise)
-
-
-def has(mod):
-    try:
-        importlib.import_module(mod)
-        return True
-    except ModuleNotFoundError:
-        return False
 
 
 def free_port():
@@ -100,7 +91,6 @@ def test_page_loads_without_console_errors(server, page, path):
     assert page.errors == []
 
 
-@pytest.mark.skipif(not has("motionsim.models.rocket"), reason="the rocket model has not landed in this branch yet")
 def test_rocket_run_shows_a_plot_and_the_apogee(server, page):
     page.goto(server + "/rocket", wait_until="networkidle")
     page.wait_for_function("window.simRuns >= 1")   # the page's first run (defaults) is done
@@ -120,7 +110,6 @@ def test_rocket_run_shows_a_plot_and_the_apogee(server, page):
     assert page.errors == []
 
 
-@pytest.mark.skipif(not has("motionsim.models.jump"), reason="the EVEL model has not landed in this branch yet")
 def test_evel_jump_shows_the_models_verdict(server, page):
     page.goto(server + "/evel", wait_until="networkidle")
     page.wait_for_function("window.evelJumps >= 1", timeout=60_000)   # the jump the page makes on load
@@ -138,7 +127,6 @@ def test_evel_jump_shows_the_models_verdict(server, page):
     assert page.errors == []
 
 
-@pytest.mark.skipif(not has("motionsim.models.rocket"), reason="the rocket model has not landed in this branch yet")
 def test_rocket_best_angle_study_shows_progress_and_the_best(server, page):
     page.goto(server + "/study/rocket", wait_until="networkidle")
     page.wait_for_selector("body[data-ready='1']")      # the page has set its starting study
@@ -165,9 +153,6 @@ def test_bad_value_is_named_on_the_form(server, page):
     assert "bad" in page.get_attribute("input[name=k]", "class")
 
 
-needs_lander = pytest.mark.skipif(not has("motionsim.models.lander"), reason="the lander model has not landed in this branch yet")
-
-
 def hud_throttle(page):
     return int(page.text_content("#hud-throttle").strip().rstrip("%").strip())
 
@@ -185,7 +170,6 @@ def wait_for_hud(page, field, text):
         raise AssertionError(f"the HUD's {field} never read {text!r}: {seen}; page errors {page.errors}") from exc
 
 
-@needs_lander
 def test_lander_flown_by_keyboard_until_a_verdict(server, page):
     page.goto(server + "/lander", wait_until="networkidle")
     page.wait_for_function("document.getElementById('conn').textContent === 'connected'")
@@ -238,7 +222,6 @@ GAMEPAD_STUB = """
 """
 
 
-@needs_lander
 def test_lander_flown_by_a_stubbed_gamepad_until_a_verdict(server, page):
     page.add_init_script(GAMEPAD_STUB)
     page.goto(server + "/lander", wait_until="networkidle")
@@ -280,7 +263,6 @@ NONSTANDARD_STUB = """
 """
 
 
-@needs_lander
 def test_lander_calibrates_a_non_standard_pad(server, page):
     page.add_init_script(NONSTANDARD_STUB)
     page.goto(server + "/lander", wait_until="networkidle")
@@ -310,7 +292,6 @@ def test_lander_calibrates_a_non_standard_pad(server, page):
     assert page.errors == []
 
 
-@needs_lander
 def test_lander_autopilot_and_replay(server, page):
     page.goto(server + "/lander", wait_until="networkidle")
     page.wait_for_function("document.getElementById('conn').textContent === 'connected'")

@@ -14,6 +14,12 @@ these fields and nothing else: no module names guessed, no attribute probed, no 
 * ``choices``: the accepted names of each text field that a request may set (hulls, roads, motors):
   ``{field: callable returning a tuple}``; the web refuses any other text.
 * ``session``: for the real-time programs, a class ``session(params, dt) -> LiveSession``.
+* ``default_method``, ``default_dt``: what ``run`` uses when given None; ``default_dt`` is None for a
+  program that picks its own step (the suspension's, from its stiffest mode and its road).
+* ``page``, ``url``: the web page (a file of ``web/static``) and its path (``""``: ``/<name>``).
+* ``study``: the web study page's starting point (``mode``, ``p1``/``v1``, ``p2``/``v2``, ``metric``,
+  ``goal``, ...), or None for a program with no study of its own to suggest.
+* ``study_modes``: the studies a program offers beside the plain grid of runs, ``{mode: StudyMode}``.
 """
 
 from __future__ import annotations
@@ -42,6 +48,26 @@ def _no_presets() -> dict:
 
 
 @dataclass(frozen=True)
+class StudyMode:
+    """A study beside the plain grid of runs (the boat's response curve, the suspension's variants).
+
+    * ``help``: one line for the request schema.
+    * ``needs``: the fields the grid must have.
+    * ``points(base, grid, max_runs) -> [(point, params)]``: the runs, from the base Params and the
+      request's grid (the mode's own names); None: the product of the grid, field by field.
+    * ``common_dt(params_list, method) -> dt``: one step for every run when the request gives none
+      (so they compare sample by sample); None: each run's default.
+    * ``figures(params, method, dt) -> dict``: one point's figures; None: the run's summary.
+    """
+
+    help: str
+    needs: tuple[str, ...] = ()
+    points: Callable[..., list] | None = None
+    common_dt: Callable[..., float] | None = None
+    figures: Callable[..., dict] | None = None
+
+
+@dataclass(frozen=True)
 class Program:
     """One program as the front ends see it (see the module docstring for each field)."""
 
@@ -52,7 +78,7 @@ class Program:
     params: type[Params]
     run: Callable[..., Any]
     default_method: str
-    default_dt: float
+    default_dt: float | None
     figures: Callable[[Any], dict] | None = None
     batch_figures: Callable[..., dict] | None = None
     presets: Callable[[], dict] = _no_presets
@@ -61,6 +87,14 @@ class Program:
     terms: Mapping[str, str] = field(default_factory=dict)
     session: type | None = None
     variant_of: str = ""
+    page: str = "sim.html"
+    url: str = ""
+    study: Mapping[str, Any] | None = None
+    study_modes: Mapping[str, StudyMode] = field(default_factory=dict)
+
+    def page_url(self) -> str:
+        """The path of the program's web page (``url``, else ``/<name>``)."""
+        return self.url or "/" + self.name
 
     def param_fields(self) -> list[dataclasses.Field]:
         """The Params fields a user may set (those made with ``param``)."""

@@ -13,15 +13,15 @@ import importlib
 from ..core.errors import InputError
 from ..core.program import Program
 
-#: program name -> its module, in the order the front ends list them
+#: program name -> its module, in the order the front ends list them (the five parts, the variants, the reference)
 REGISTRY: dict[str, str] = {
     "lander": "motionsim.programs.lander",
     "jump": "motionsim.programs.jump",
     "suspension": "motionsim.programs.suspension",
-    "quarter_car": "motionsim.programs.quarter_car",
-    "half_car": "motionsim.programs.half_car",
     "rocket": "motionsim.programs.rocket",
     "boat": "motionsim.programs.boat",
+    "quarter_car": "motionsim.programs.quarter_car",
+    "half_car": "motionsim.programs.half_car",
     "reference": "motionsim.programs.reference",
 }
 

@@ -4,6 +4,15 @@ from __future__ import annotations
 
 from ..core.program import Program
 from ..models import half_car as M
+from .suspension import road_names
+
+
+def presets() -> dict:
+    """Part 2's question: is the heavy power supply in the back seat ruining the ride?"""
+    return {"a 50 kg power supply in the back seat": {"load": 50.0, "load_position": -0.8},
+            "a 150 kg load in the boot": {"load": 150.0, "load_position": -2.0},
+            "rear seat comfort (1 m behind the CG)": {"seat_position": -1.0}}
+
 
 PROGRAM = Program(
     name="half_car",
@@ -14,6 +23,8 @@ PROGRAM = Program(
     params=M.HalfCarParams,
     run=M.run,
     default_method="rk4",
-    default_dt=0.005,
+    default_dt=None,  # run() picks the step, as the suspension's
     variant_of="suspension",
+    presets=presets,
+    choices={"road": road_names},
 )

@@ -14,4 +14,6 @@ PROGRAM = Program(
     run=M.run,
     default_method="seed-pc2",
     default_dt=0.01,
+    page="evel.html",
+    url="/evel",
 )

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from ..core.program import Program
 from ..models import quarter_car as M
+from .suspension import road_names, vehicle_presets
 
 PROGRAM = Program(
     name="quarter_car",
@@ -14,6 +15,8 @@ PROGRAM = Program(
     params=M.QuarterCarParams,
     run=M.run,
     default_method="rk4",
-    default_dt=0.005,
+    default_dt=None,  # run() picks the step, as the suspension's
     variant_of="suspension",
+    presets=vehicle_presets,
+    choices={"road": road_names},
 )

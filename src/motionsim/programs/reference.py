@@ -14,6 +14,7 @@ def run(params=None, method=None, dt=None):
     res.summary = {**M.MODEL.summary(res), "method": method, "dt_s": dt}
     return res
 
+
 PROGRAM = Program(
     name="reference",
     title="Reference problem",

@@ -1,9 +1,58 @@
-"""The Car suspension program: Part 2: a car body on its spring and shock absorber over a road."""
+"""The Car suspension program: Part 2: a car body on its spring and shock absorber over a road.
+
+Also what its two variants (the quarter and the half car) share: the roads a request may name and
+the vehicle classes of the seed's table 1 as presets.
+"""
 
 from __future__ import annotations
 
-from ..core.program import Program
+from ..core.errors import InputError
+from ..core.program import Program, StudyMode
+from ..models import ride, roads
 from ..models import suspension as M
+
+
+def road_names() -> tuple:
+    """The roads a request may name: the seed's, the shapes and the ISO 8608 classes (never a CSV file)."""
+    return ("seed", *roads.SHAPES, *(f"iso-{c}" for c in roads.ISO_CLASSES))
+
+
+def vehicle_presets() -> dict:
+    """Spring and damper of every vehicle class of table 1, standard and heavy duty."""
+    out = {}
+    for v, (k, c, example) in ride.vehicles().items():
+        for hd in (False, True):
+            k2, c2 = ride.vehicle_values(v, heavy_duty=hd)
+            out[f"{v}{' heavy-duty' if hd else ''} ({example}; table 1)"] = {"spring": k2, "damper": c2}
+    return out
+
+
+def variant_points(base, grid, max_runs) -> list:
+    """The compare study's runs: vehicle classes of table 1 (or "base") x heavy duty x load, over the
+    base car's road, made by the model's own :func:`ride.variants`; ``[(point, params)]``."""
+    for k in grid:
+        if k not in ("vehicle", "heavy_duty", "load"):
+            raise InputError(f"grid.{k}", k, "vehicle, heavy_duty or load for a comparison of variants")
+    names = grid.get("vehicle") or ["base", *ride.vehicles()]
+    hds = grid.get("heavy_duty") or [False]
+    loads = grid.get("load") or [0.0]
+    if len(names) * len(hds) * len(loads) > max_runs:
+        raise InputError("grid", len(names) * len(hds) * len(loads), f"at most {max_runs} runs in one study")
+    out = []
+    for nm in names:
+        for hd in hds:
+            if not isinstance(hd, bool):
+                raise InputError("grid.heavy_duty", hd, "true or false")
+            vs = ride.variants(base, [str(nm)], heavy_duty=hd)
+            prm = vs[-1].params
+            for load in loads:
+                if isinstance(load, bool) or not isinstance(load, (int, float)) or not 0 <= load <= 10_000:
+                    raise InputError("grid.load", load, "a load in [0, 10000] kg")
+                q = prm.replace(load=float(load)) if load else prm
+                out.append(({"vehicle": nm, "heavy_duty": hd, "load": load,
+                             "label": vs[-1].label + (f" +{load:g} kg" if load else "")}, q))
+    return out
+
 
 PROGRAM = Program(
     name="suspension",
@@ -13,5 +62,11 @@ PROGRAM = Program(
     params=M.SuspensionParams,
     run=M.run,
     default_method="rk4",
-    default_dt=0.005,
+    default_dt=None,  # run() picks the step from the stiffest mode, the road table and the Wk band (at most 5 ms)
+    presets=vehicle_presets,
+    choices={"road": road_names},
+    study={"mode": "variants", "p1": "vehicle", "v1": ["base", *ride.vehicles()], "p2": "heavy_duty", "v2": [False, True],
+           "metric": "weighted_rms_accel_mps2", "goal": "min", "pseudo": ["vehicle", "heavy_duty", "load"]},
+    study_modes={"variants": StudyMode("vehicle classes x heavy_duty x load, over one road, at one common step",
+                                       points=variant_points, common_dt=ride.common_step)},
 )

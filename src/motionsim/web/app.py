@@ -1,9 +1,11 @@
-"""The FastAPI app: pages, the JSON API under /api and the lander's WebSocket."""
+"""The FastAPI app: pages, the JSON API under /api and the lander's WebSocket.
 
+Every program is served the same way, through its contract (:class:`motionsim.core.program.Program`):
+its page, its parameters and presets, its runs and its studies (the plain grid, or a mode it offers).
+"""
 
 import contextlib
 import math
-import importlib
 import threading
 from pathlib import Path
 
@@ -11,21 +13,30 @@ from fastapi import FastAPI, Request, WebSocket
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, HTMLResponse, JSONResponse, PlainTextResponse, Response
 from fastapi.staticfiles import StaticFiles
+from pydantic import ValidationError
 
 from .. import __version__
+from .. import logbook as flight_log
 from ..core.errors import InputError, SimulationError
+from ..models import lander as lander_model
 from . import runner
 from .jobs import Busy, Jobs
-from .lander_session import LanderAdapter, LanderHub, serve_socket
+from .lander_session import LanderAdapter, LanderHub, _safe, serve_socket
 from .limits import MAX_BODY_BYTES, BodySizeLimit
-from .programs import SIM_PROGRAMS, StudyRequest, discover, study_preset
+from .programs import study_request_model, web_programs
 
 STATIC = Path(__file__).with_name("static")
-PAGES = {"/": "index.html", "/lander": "lander.html", "/evel": "evel.html", "/suspension": "sim.html",
-         "/quarter_car": "sim.html", "/half_car": "sim.html",
-         "/rocket": "sim.html", "/boat": "sim.html", "/study/suspension": "study.html",
-         "/study/rocket": "study.html", "/study/boat": "study.html", "/reference": "sim.html",
-         "/study/reference": "study.html"}
+
+
+def pages(progs) -> dict:
+    """URL path -> html page: the home page, each program's page and the study page of each program
+    that is not real-time."""
+    out = {"/": "index.html"}
+    for w in progs.values():
+        out[w.program.page_url()] = w.program.page
+        if w.program.session is None:
+            out[f"/study/{w.name}"] = "study.html"
+    return out
 
 
 def plotly_js() -> Path | None:
@@ -54,80 +65,54 @@ def _input_error_response(exc: InputError, prefix=("body", "params")):
     return _field_error(field, str(exc), prefix)
 
 
-def default_logbook(lander_module):
+def default_logbook():
     """The lander's SQLite logbook (``motionsim.logbook``), as a callable (flight, verdict) -> entry
-    with ``.listing(limit)`` and ``.best(limit)``; (None, None) when it is not installed."""
-    try:
-        lb = importlib.import_module("motionsim.logbook")
-    except ModuleNotFoundError:
-        return None, None
-    if not (hasattr(lb, "add_flight") and hasattr(lb, "flights")):
-        return None, None
+    with ``.listing(limit)`` and ``.best(limit)``."""
 
     def record(flight, verdict):
         rec = flight.adapter.record() or {"format": "web", "start": flight.start}
-        fid = lb.add_flight(verdict, rec, mode="autopilot" if flight.autopilot else "manual", pilot="web")
+        fid = flight_log.add_flight(verdict, rec, mode="autopilot" if flight.autopilot else "manual", pilot="web")
         return {"id": fid}
 
-    record.listing = lambda limit=20: lb.flights(limit=limit)
-    record.best = lambda limit=10: lb.flights(limit=limit, best=True)
-    return record, lb
+    record.listing = lambda limit=20: flight_log.flights(limit=limit)
+    record.best = lambda limit=10: flight_log.flights(limit=limit, best=True)
+    return record
 
 
-def grid_points(p, base, req):
-    """(point, params) for every point of the grid, all validated before anything runs."""
-    points = runner.study_points(req.grid, set(base))
-    checked = []
-    for pt in points:
-        try:
-            vals = p.params_model.model_validate({**base, **pt}).model_dump()
-            prm = runner.make_params(p, vals)
-            runner.check_size(p, prm, req.dt)
-        except InputError:
-            raise
-        except Exception as exc:  # pydantic ValidationError: name the grid field
-            errs = getattr(exc, "errors", lambda: [])()
-            fld = ".".join(str(x) for x in errs[0]["loc"]) if errs else "grid"
-            raise InputError(f"grid.{fld}", pt.get(fld), errs[0]["msg"] if errs else str(exc)) from None
-        checked.append((pt, prm))
-    return checked
-
-
-def variant_points(p, base, req):
-    """The suspension's compare: vehicle classes of the seed's table x heavy duty x load, over one road,
-    built by the model's own ``ride.variants`` and run at one common step (sample by sample)."""
+def _validated(w, values, pt):
+    """Params of one grid point, validated like a run; a pydantic error names the grid's field."""
     try:
-        ride = importlib.import_module(p.module.__name__.rsplit(".", 1)[0] + ".ride")
-    except ModuleNotFoundError:
-        raise InputError("mode", req.mode, "grid (variants needs the suspension's ride module)") from None
-    allowed = {"vehicle", "heavy_duty", "load"}
-    for k in req.grid:
-        if k not in allowed:
-            raise InputError(f"grid.{k}", k, "vehicle, heavy_duty or load for a comparison of variants")
-    names = req.grid.get("vehicle") or ["base", *ride.vehicles()]
-    hds = req.grid.get("heavy_duty") or [False]
-    loads = req.grid.get("load") or [0.0]
-    if len(names) * len(hds) * len(loads) > runner.MAX_STUDY_RUNS:
-        raise InputError("grid", len(names) * len(hds) * len(loads), f"at most {runner.MAX_STUDY_RUNS} runs in one study")
-    base_prm = runner.make_params(p, base)
-    checked = []
-    for nm in names:
-        for hd in hds:
-            if not isinstance(hd, bool):
-                raise InputError("grid.heavy_duty", hd, "true or false")
-            vs = ride.variants(base_prm, [str(nm)], heavy_duty=hd)
-            prm = vs[-1].params
-            for load in loads:
-                if isinstance(load, bool) or not isinstance(load, (int, float)) or not 0 <= load <= 10_000:
-                    raise InputError("grid.load", load, "a load in [0, 10000] kg")
-                q = prm.replace(load=float(load)) if load else prm
-                runner.check_size(p, q, req.dt)
-                checked.append(({"vehicle": nm, "heavy_duty": hd, "load": load,
-                                 "label": vs[-1].label + (f" +{load:g} kg" if load else "")}, q))
-    dt = None
-    if req.dt is None and hasattr(ride, "common_step"):
-        dt = ride.common_step([q for _, q in checked], req.method or "rk4")
-    return checked, dt
+        values = w.params_model.model_validate(values).model_dump()
+    except ValidationError as exc:
+        errs = exc.errors()
+        fld = ".".join(str(x) for x in errs[0]["loc"]) if errs else "grid"
+        raise InputError(f"grid.{fld}", pt.get(fld), errs[0]["msg"] if errs else str(exc)) from None
+    return runner.make_params(w.program, values)
+
+
+def study_runs(w, base, req):
+    """(point, params) for every run of a study, all validated and size-checked before anything
+    runs, and the step common to them (None: each run's own)."""
+    prog = w.program
+    if req.mode == "grid":
+        checked = [(pt, _validated(w, {**base, **pt}, pt)) for pt in runner.study_points(req.grid, set(base))]
+        mode = None
+    else:
+        mode = prog.study_modes.get(req.mode)
+        if mode is None or any(k not in req.grid for k in mode.needs):
+            offered = ", ".join(["grid", *prog.study_modes])
+            needs = f"; {req.mode} needs " + ", ".join(mode.needs) + " in the grid" if mode is not None else ""
+            raise InputError("mode", req.mode, f"one of {offered} for the {prog.name}{needs}")
+        if mode.points is None:
+            checked = [(pt, _validated(w, {**base, **pt}, pt)) for pt in runner.study_points(req.grid, set(base))]
+        else:
+            checked = mode.points(runner.make_params(prog, base), req.grid, runner.MAX_STUDY_RUNS)
+    for _, prm in checked:
+        runner.check_size(prog, prm, req.dt)
+    dt = req.dt
+    if dt is None and mode is not None and mode.common_dt is not None:
+        dt = mode.common_dt([q for _, q in checked], req.method or prog.default_method)
+    return checked, dt, mode
 
 
 def _warm_lander(hub):
@@ -139,27 +124,22 @@ def _warm_lander(hub):
         pass
 
 
-def create_app(lander_module=None, logbook="default", include_reference=True, lander_time_scale: float = 1.0) -> FastAPI:
+def create_app(logbook="default", lander_time_scale: float = 1.0) -> FastAPI:
     """Build the web app.
 
-    lander_module: the module giving ``LanderSession`` (default ``motionsim.models.lander`` if it exists;
-    tests may pass a stand-in).  logbook: "default" (the lander's SQLite logbook if present), None,
-    or a callable ``(flight, verdict) -> entry`` with ``.listing()`` and ``.best()``.
+    logbook: "default" (the lander's SQLite logbook), None, or a callable ``(flight, verdict) -> entry``
+    with ``.listing()`` and ``.best()``.
     lander_time_scale: simulated seconds per wall second of the real-time lander (1 in play; tests fly faster).
     """
-    progs = discover(include_reference=include_reference)
-    lm = progs["lander"].module
-    if lander_module is None and lm is not None and (hasattr(lm, "LanderSession") or hasattr(lm, "make_scenario")):
-        lander_module = lm
+    progs = web_programs()
     if logbook == "default":
-        logbook, _ = default_logbook(lander_module)
+        logbook = default_logbook()
+
     @contextlib.asynccontextmanager
     async def lifespan(app):
-        hub = app.state.hub
-        if hub is not None:
-            # compile (or load from numba's cache) the lander's step now, not when the first player starts:
-            # on a fresh install that is a few seconds the player would otherwise wait
-            threading.Thread(target=_warm_lander, args=(hub,), name="motionsim-warm-lander", daemon=True).start()
+        # compile (or load from numba's cache) the lander's step now, not when the first player starts:
+        # on a fresh install that is a few seconds the player would otherwise wait
+        threading.Thread(target=_warm_lander, args=(app.state.hub,), name="motionsim-warm-lander", daemon=True).start()
         yield
         app.state.jobs.shutdown()
 
@@ -171,9 +151,23 @@ def create_app(lander_module=None, logbook="default", include_reference=True, la
     app.add_middleware(BodySizeLimit, limit=MAX_BODY_BYTES)
     app.state.programs = progs
     app.state.jobs = Jobs()
-    app.state.hub = LanderHub(lander_module, logbook=logbook, time_scale=lander_time_scale) if lander_module is not None else None
+    # web/lander_session.py flies the lander model's own session (its scenarios, bodies and autopilot)
+    app.state.hub = LanderHub(lander_model, logbook=logbook, time_scale=lander_time_scale)
     app.state.preview_cache = {}
     app.state.preview_lock = threading.Lock()
+    add_error_handlers(app)
+    add_pages(app, progs)
+    add_programs_route(app, progs)
+    study_request = study_request_model(w.program for w in progs.values())
+    for w in progs.values():
+        add_program_routes(app, w, study_request)
+    add_job_routes(app)
+    add_lander_routes(app)
+    return app
+
+
+def add_error_handlers(app):
+    """Every refusal is a 422 naming the field (the request's spelling)."""
 
     @app.exception_handler(InputError)
     async def _input_error(request: Request, exc: InputError):
@@ -200,7 +194,9 @@ def create_app(lander_module=None, logbook="default", include_reference=True, la
             errs.append(e)
         return JSONResponse(status_code=422, content={"detail": errs})
 
-    # ---------------------------------------------------------------- pages and static files
+
+def add_pages(app, progs):
+    """The html pages and the static files (plotly from the installed package)."""
     js = plotly_js()
 
     @app.get("/static/plotly.min.js", include_in_schema=False)
@@ -216,116 +212,115 @@ def create_app(lander_module=None, logbook="default", include_reference=True, la
             return HTMLResponse((STATIC / name).read_text(encoding="utf-8"))
         return handler
 
-    for route, name in PAGES.items():
+    for route, name in pages(progs).items():
         app.add_api_route(route, page(name), methods=["GET"], include_in_schema=False, response_class=HTMLResponse)
 
     @app.get("/favicon.ico", include_in_schema=False)
     def _favicon():
         return Response(status_code=204)
 
-    # ---------------------------------------------------------------- API
+
+def add_programs_route(app, progs):
     @app.get("/api/programs", tags=["programs"], summary="The programs, their parameters and availability")
     def programs():
         out = []
-        for p in progs.values():
-            out.append({"name": p.name, "title": p.title, "blurb": p.blurb, "available": p.available,
-                        "page": "/evel" if p.name == "jump" else f"/{p.name}",
-                        "realtime": p.name == "lander",
-                        "params": p.describe(), "presets": p.presets,
-                        "study": p.name in SIM_PROGRAMS, "study_preset": study_preset(p),
+        for w in progs.values():
+            p = w.program
+            out.append({"name": p.name, "title": p.title, "blurb": p.blurb, "available": True,
+                        "page": p.page_url(), "realtime": p.session is not None,
+                        "params": w.describe(), "presets": w.presets,
+                        "study": p.study is not None, "study_preset": p.study,
                         "variant_of": p.variant_of})
         return {"version": __version__, "programs": out,
-                "lander_session": app.state.hub is not None,
+                "lander_session": True,
                 "limits": {"max_steps": runner.MAX_STEPS, "max_points": runner.MAX_POINTS,
                            "max_study_runs": runner.MAX_STUDY_RUNS, "max_body_bytes": MAX_BODY_BYTES}}
 
-    def add_program_routes(p):
-        Req = p.request_model
 
-        def do_run(req):
-            params = runner.make_params(p, req.params.model_dump(exclude_unset=False))
-            return runner.run(p, params, method=req.method, dt=req.dt)
+def add_program_routes(app, w, study_request):
+    """A program's routes: params, run, summary, csv, preview, and (not real-time) study."""
+    p, Req = w.program, w.request_model
 
-        # the payloads are JSON-safe already (runner.jsonable): returned as JSONResponse, FastAPI does not
-        # walk them again (its jsonable_encoder took a fifth of the server's time under load)
-        def run_endpoint(req: Req):  # type: ignore[valid-type]
-            return JSONResponse(runner.run_payload(p, do_run(req)))
+    def do_run(req):
+        params = runner.make_params(p, req.params.model_dump(exclude_unset=False))
+        return runner.run(p, params, method=req.method, dt=req.dt)
 
-        def csv_endpoint(req: Req):  # type: ignore[valid-type]
-            res = do_run(req)
-            return Response(runner.to_csv(res), media_type="text/csv",
-                            headers={"Content-Disposition": f'attachment; filename="{p.name}.csv"'})
+    # the payloads are JSON-safe already (runner.jsonable): returned as JSONResponse, FastAPI does not
+    # walk them again (its jsonable_encoder took a fifth of the server's time under load)
+    def run_endpoint(req: Req):  # type: ignore[valid-type]
+        return JSONResponse(runner.run_payload(p, do_run(req)))
 
-        def summary_endpoint(req: Req):  # type: ignore[valid-type]
-            return JSONResponse(runner.summary_of(do_run(req)))
+    def csv_endpoint(req: Req):  # type: ignore[valid-type]
+        res = do_run(req)
+        return Response(runner.to_csv(res), media_type="text/csv",
+                        headers={"Content-Disposition": f'attachment; filename="{p.name}.csv"'})
 
-        def params_endpoint():
-            return {"program": p.name, "params": p.describe(), "presets": p.presets,
-                    "schema": p.params_model.model_json_schema()}
+    def summary_endpoint(req: Req):  # type: ignore[valid-type]
+        return JSONResponse(runner.summary_of(do_run(req)))
 
-        def study_endpoint(req: StudyRequest):
-            base = p.params_model.model_validate(req.params).model_dump()
-            if req.mode == "variants":
-                checked, dt_common = variant_points(p, base, req)
-            else:
-                checked, dt_common = grid_points(p, base, req), None
-            dt = req.dt if req.dt is not None else dt_common
-            metrics = list(req.metrics)
-            rao = getattr(p.module, "rao", None)
-            if req.mode == "rao" and (rao is None or "period_s" not in req.grid):
-                raise InputError("mode", req.mode, "grid (rao needs a model with a response curve and period_s in the grid)")
+    def params_endpoint():
+        return {"program": p.name, "params": w.describe(), "presets": w.presets,
+                "schema": w.params_model.model_json_schema()}
 
-            def point(pt, prm):
-                if req.mode == "rao":
-                    r = rao(prm, [prm.period_s], method=req.method, dt=dt)
-                    return runner.jsonable({k: (v[0] if hasattr(v, "__len__") and not isinstance(v, str) else v) for k, v in r.items()})
-                return runner.summary_of(runner.run(p, prm, method=req.method, dt=dt))
+    def study_endpoint(req: study_request):  # type: ignore[valid-type]
+        return submit_study(app, w, req)
 
-            def work(job):
-                for pt, prm in checked:
-                    if job["cancel"]:
-                        return
-                    try:
-                        s = point(pt, prm)
-                        row = {"point": pt, "summary": {k: s.get(k) for k in metrics} if metrics else s}
-                    except (InputError, SimulationError) as exc:
-                        row = {"point": pt, "error": str(exc)}
-                    job["rows"].append(row)
-                    job["done"] += 1
+    def preview_endpoint():
+        with app.state.preview_lock:
+            if p.name not in app.state.preview_cache:
+                res = runner.run(p, p.params())
+                app.state.preview_cache[p.name] = runner.run_payload(p, res, limit=300)
+        return app.state.preview_cache[p.name]
 
+    tag = [p.name]
+    app.add_api_route(f"/api/{p.name}/params", params_endpoint, methods=["GET"], tags=tag,
+                      summary=f"{p.title}: parameters (unit, range, help) and presets")
+    app.add_api_route(f"/api/{p.name}/run", run_endpoint, methods=["POST"], tags=tag,
+                      summary=f"{p.title}: run; the summary equals the CLI's --json, plus the trajectory")
+    app.add_api_route(f"/api/{p.name}/summary", summary_endpoint, methods=["POST"], tags=tag,
+                      summary=f"{p.title}: run; exactly the CLI's --json summary")
+    app.add_api_route(f"/api/{p.name}/csv", csv_endpoint, methods=["POST"], tags=tag,
+                      summary=f"{p.title}: run; the trajectory as CSV", response_class=Response)
+    app.add_api_route(f"/api/{p.name}/preview", preview_endpoint, methods=["GET"], tags=tag,
+                      summary=f"{p.title}: the default run, small (for the home page)")
+    if p.session is None:
+        app.add_api_route(f"/api/{p.name}/study", study_endpoint, methods=["POST"], tags=tag, status_code=202,
+                          summary=f"{p.title}: a grid of runs in the background (poll /api/jobs/{{id}})")
+
+
+def submit_study(app, w, req):
+    """Check every run of a study, then run them in the background; 202 with the job's address."""
+    p = w.program
+    base = w.params_model.model_validate(req.params).model_dump()
+    checked, dt, mode = study_runs(w, base, req)
+    metrics = list(req.metrics)
+
+    def point(prm):
+        if mode is not None and mode.figures is not None:
+            return runner.jsonable(mode.figures(prm, method=req.method, dt=dt))
+        return runner.summary_of(runner.run(p, prm, method=req.method, dt=dt))
+
+    def work(job):
+        for pt, prm in checked:
+            if job["cancel"]:
+                return
             try:
-                jid = app.state.jobs.submit(len(checked), work)
-            except Busy:
-                return JSONResponse(status_code=429, content={"detail": [{"type": "busy", "loc": ["body"], "field": "",
-                                                                          "msg": "two studies are running: try again soon"}]})
-            return JSONResponse(status_code=202, content={"job": jid, "total": len(checked), "status": f"/api/jobs/{jid}"})
+                s = point(prm)
+                row = {"point": pt, "summary": {k: s.get(k) for k in metrics} if metrics else s}
+            except (InputError, SimulationError) as exc:
+                row = {"point": pt, "error": str(exc)}
+            job["rows"].append(row)
+            job["done"] += 1
 
-        def preview_endpoint():
-            with app.state.preview_lock:
-                if p.name not in app.state.preview_cache:
-                    res = runner.run(p, p.params_cls())
-                    app.state.preview_cache[p.name] = runner.run_payload(p, res, limit=300)
-            return app.state.preview_cache[p.name]
+    try:
+        jid = app.state.jobs.submit(len(checked), work)
+    except Busy:
+        return JSONResponse(status_code=429, content={"detail": [{"type": "busy", "loc": ["body"], "field": "",
+                                                                  "msg": "two studies are running: try again soon"}]})
+    return JSONResponse(status_code=202, content={"job": jid, "total": len(checked), "status": f"/api/jobs/{jid}"})
 
-        tag = [p.name]
-        app.add_api_route(f"/api/{p.name}/params", params_endpoint, methods=["GET"], tags=tag,
-                          summary=f"{p.title}: parameters (unit, range, help) and presets")
-        app.add_api_route(f"/api/{p.name}/run", run_endpoint, methods=["POST"], tags=tag,
-                          summary=f"{p.title}: run; the summary equals the CLI's --json, plus the trajectory")
-        app.add_api_route(f"/api/{p.name}/summary", summary_endpoint, methods=["POST"], tags=tag,
-                          summary=f"{p.title}: run; exactly the CLI's --json summary")
-        app.add_api_route(f"/api/{p.name}/csv", csv_endpoint, methods=["POST"], tags=tag,
-                          summary=f"{p.title}: run; the trajectory as CSV", response_class=Response)
-        app.add_api_route(f"/api/{p.name}/preview", preview_endpoint, methods=["GET"], tags=tag,
-                          summary=f"{p.title}: the default run, small (for the home page)")
-        if p.name in SIM_PROGRAMS or p.name == "reference":
-            app.add_api_route(f"/api/{p.name}/study", study_endpoint, methods=["POST"], tags=tag, status_code=202,
-                              summary=f"{p.title}: a grid of runs in the background (poll /api/jobs/{{id}})")
 
-    for p in progs.values():
-        if p.available:
-            add_program_routes(p)
-
+def add_job_routes(app):
     @app.get("/api/jobs/{job_id}", tags=["studies"], summary="Progress and rows of a study")
     def job(job_id: str):
         j = app.state.jobs.get(job_id) if len(job_id) == 32 else None
@@ -343,25 +338,20 @@ def create_app(lander_module=None, logbook="default", include_reference=True, la
         j["cancel"] = True
         return {"id": job_id, "state": "cancelling"}
 
+
+def add_lander_routes(app):
+    """The real-time lander: its options, a preview flight, the logbook and the flight socket."""
+
     @app.get("/api/lander/options", tags=["lander"], summary="Scenarios, bodies and difficulties for a flight")
     def lander_options():
-        hub = app.state.hub
-        if hub is None:
-            return {"available": False, "scenarios": [], "bodies": [], "difficulties": []}
-        return {"available": True, **LanderAdapter.options(hub.module)}
+        return {"available": True, **LanderAdapter.options(app.state.hub.module)}
 
     @app.get("/api/lander/preview", tags=["lander"], summary="An autopilot flight, stepped at full speed (for the home page)")
     def lander_preview():
-        hub = app.state.hub
-        if hub is None:
-            return JSONResponse(status_code=404, content={"detail": [{"type": "not_found", "loc": ["path"], "field": "lander",
-                                                                      "msg": "the lander model is not installed yet"}]})
         with app.state.preview_lock:
             if "lander" not in app.state.preview_cache:
-                flight = hub.new_flight({"autopilot": True, "seed": 7})
+                flight = app.state.hub.new_flight({"autopilot": True, "seed": 7})
                 flight.run_unpaced()
-                from .lander_session import _safe
-
                 app.state.preview_cache["lander"] = {"history": _safe(flight.history), "verdict": _safe(flight.adapter.verdict())}
         return app.state.preview_cache["lander"]
 
@@ -369,22 +359,11 @@ def create_app(lander_module=None, logbook="default", include_reference=True, la
     def lander_logbook(limit: int = 20):
         if not 1 <= limit <= 200:
             raise InputError("limit", limit, "an integer in [1, 200]")
-        hub = app.state.hub
-        lb = hub.logbook if hub is not None else None
-        if lb is None or not hasattr(lb, "listing"):
+        lb = app.state.hub.logbook
+        if lb is None:
             return {"available": False, "flights": [], "best": []}
-        from .lander_session import _safe
-
         return {"available": True, "flights": _safe(lb.listing(limit)), "best": _safe(lb.best(min(limit, 20)))}
 
     @app.websocket("/ws/lander")
     async def lander_socket(ws: WebSocket):
-        hub = app.state.hub
-        if hub is None:
-            await ws.accept()
-            await ws.send_json({"type": "error", "field": "lander", "msg": "the lander model is not installed yet"})
-            await ws.close(code=1011)
-            return
-        await serve_socket(ws, hub)
-
-    return app
+        await serve_socket(ws, app.state.hub)

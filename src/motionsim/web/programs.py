@@ -1,26 +1,23 @@
-"""The programs the web app offers, found at start-up, and their request schemas.
+"""The programs the web app offers and their request schemas, made from each program's contract
+(:class:`motionsim.core.program.Program`, listed by :mod:`motionsim.programs`).
 
-Each simulation program is a module ``motionsim.models.<name>`` with ``MODEL``,
-its Params dataclass (``MODEL.Params``) and ``run(params, method=None, dt=None,
-**options) -> Result`` (the front-end contract).  A model that has not been
-written yet is simply absent: its page says so and its API routes are not made.
-
-Request bodies are pydantic models built from the Params dataclass, field by
-field (type, unit, accepted range, help), with ``extra="forbid"`` so that a
-misspelt parameter is refused instead of running silently with its default.
+Request bodies are pydantic models built from the Params dataclass, field by field (type, unit,
+accepted range, help; a text field the program lists in ``choices`` accepts only those names), with
+``extra="forbid"`` so that a misspelt parameter is refused instead of running silently with its default.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import importlib
 import math
 import typing
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, create_model
 
+from .. import programs
 from ..core.methods import METHODS
+from ..core.program import Program
 
 # Bounds on what one request may ask the server to compute.
 MAX_STEPS = 400_000          # fixed steps in one run
@@ -30,42 +27,31 @@ MAX_CSV_ROWS = 400_000
 
 
 @dataclass
-class Program:
-    name: str                    # url name: lander, jump, suspension, rocket, boat, reference
-    title: str
-    blurb: str
-    modules: tuple               # candidate module names, first found wins
-    page: str                    # html page
-    module: object = None
-    model: object = None
-    params_cls: type = None
-    request_model: type = None
-    params_model: type = None
-    presets: dict = field(default_factory=dict)
-    variant_of: str = ""         # another program's page this one is a variant of (quarter car -> suspension)
+class WebProgram:
+    """A program as the web app serves it: its contract, its request models and its presets."""
 
-    def choices_of(self, f):
-        if self.params_model is not None:
-            ann = self.params_model.model_fields[f.name].annotation
-            if typing.get_origin(ann) is typing.Literal:
-                return list(typing.get_args(ann))
-            args = [a for a in typing.get_args(ann) if a is not type(None)] or [ann]
-            for a in args:
-                if typing.get_origin(a) is typing.Literal:
-                    return list(typing.get_args(a))
-        return list(f.metadata["choices"]) if f.metadata.get("choices") else None
+    program: Program
+    params_model: type
+    request_model: type
+    presets: dict
 
     @property
-    def available(self) -> bool:
-        return self.module is not None and self.params_cls is not None
+    def name(self) -> str:
+        return self.program.name
+
+    def choices_of(self, f):
+        ann = self.params_model.model_fields[f.name].annotation
+        if typing.get_origin(ann) is typing.Literal:
+            return list(typing.get_args(ann))
+        args = [a for a in typing.get_args(ann) if a is not type(None)] or [ann]
+        for a in args:
+            if typing.get_origin(a) is typing.Literal:
+                return list(typing.get_args(a))
+        return list(f.metadata["choices"]) if f.metadata.get("choices") else None
 
     def describe(self) -> list[dict]:
-        if not self.available:
-            return []
         out = []
-        for f in dataclasses.fields(self.params_cls):
-            if not f.metadata:
-                continue
+        for f in self.program.param_fields():
             m = f.metadata
             default = f.default if f.default is not dataclasses.MISSING else None
             if isinstance(default, tuple):
@@ -77,32 +63,6 @@ class Program:
                 "type": _kind(f),
             })
         return out
-
-
-PROGRAMS: dict[str, Program] = {p.name: p for p in [
-    Program("lander", "Lunar lander", "Part 1: land the LEM in real time, with keyboard or gamepad.",
-            ("motionsim.models.lander",), "lander.html"),
-    Program("jump", "EVEL", "Part 3: leap a motorcycle over cars, buses or the Snake River Canyon.",
-            ("motionsim.models.jump", "motionsim.models.evel"), "evel.html"),
-    Program("suspension", "Car suspension", "Part 2: a car body on its spring and shock absorber over a road.",
-            ("motionsim.models.suspension", "motionsim.models.quarter_car"), "sim.html"),
-    Program("rocket", "Model rocket", "Part 3: a model rocket in the pitch plane, with its launch rod and the wind.",
-            ("motionsim.models.rocket",), "sim.html"),
-    Program("boat", "Boat in waves", "Part 4: a hull of bottles heaving and rolling in the waves.",
-            ("motionsim.models.boat",), "sim.html"),
-    Program("quarter_car", "Quarter car", "Part 2 grown up: body and wheel masses, suspension spring and damper, "
-            "a tyre that never pulls (the wheel can leave the road).",
-            ("motionsim.models.quarter_car",), "sim.html", variant_of="suspension"),
-    Program("half_car", "Half car", "Parts 3-4's suggestion: bounce and pitch, front and rear axles, the rear wheel "
-            "on the road a wheelbase later; a box in the back seat moves mass and centre of gravity.",
-            ("motionsim.models.half_car",), "sim.html", variant_of="suspension"),
-]}
-
-# The core's reference problem: always present, a closed-form check of the whole path.
-REFERENCE = Program("reference", "Reference problem", "Free fall, spring and damper with closed forms.",
-                    ("motionsim.models.reference",), "sim.html")
-
-SIM_PROGRAMS = ("suspension", "rocket", "boat")
 
 
 def _json_safe(v):
@@ -144,31 +104,8 @@ def _kind(f) -> str:
     return "any"
 
 
-# Text fields a model may read as a file path: in the web app they accept only the shipped names.
-# (No file path from a request reaches the filesystem.)
-def _rocket_motors(mod):
-    from ..motors import shipped_names
-
-    return tuple(shipped_names())
-
-
-def _boat_hulls(mod):
-    return tuple(getattr(mod, "HULL_PRESETS", ("seed",)))
-
-
-def _suspension_roads(mod):
-    roads = importlib.import_module(mod.__name__.rsplit(".", 1)[0] + ".roads")
-    return ("seed", *roads.SHAPES, *(f"iso-{c}" for c in roads.ISO_CLASSES))
-
-
-def _boat_seas(mod):
-    from ..data import read_csv
-
-    return tuple(dict.fromkeys(r["water"] for r in read_csv("waves.csv")))
-
-
-SAFE_CHOICES = {("rocket", "motor"): _rocket_motors, ("boat", "hull"): _boat_hulls, ("boat", "sea"): _boat_seas,
-                ("suspension", "road"): _suspension_roads, ("lander", "scenario_file"): None}
+# Text fields in the web app accept only a name (the program's choices, else NAME_PATTERN):
+# no file path from a request reaches the filesystem.
 NAME_PATTERN = r"^[A-Za-z0-9_+-][A-Za-z0-9 _.+-]{0,63}$"
 FILE_SUFFIXES = (".csv", ".eng", ".rse", ".toml", ".json", ".txt", ".parquet", ".png", ".svg", ".py")
 
@@ -228,23 +165,13 @@ def _pyd_field(f, choices=None):
 
 def build_models(prog: Program):
     """Make the pydantic params model and the run-request model for a program."""
-    cls = prog.params_cls
     fields = {}
-    for f in dataclasses.fields(cls):
-        if not f.metadata:
-            continue
-        key = (prog.name, f.name)
-        choices = None
-        if key in SAFE_CHOICES:
-            fn = SAFE_CHOICES[key]
-            try:
-                choices = fn(prog.module) if fn is not None else (f.default,) if isinstance(f.default, str) else None
-            except Exception:
-                choices = (f.default,) if isinstance(f.default, str) else None
+    for f in prog.param_fields():
+        choices = prog.choices[f.name]() if f.name in prog.choices else None
         fields[f.name] = _pyd_field(f, choices)
     base = prog.name.capitalize()
     forbid = ConfigDict(extra="forbid")
-    params_model = create_model(f"{base}Params", __config__=forbid, __doc__=(cls.__doc__ or "").strip()[:500], **fields)
+    params_model = create_model(f"{base}Params", __config__=forbid, __doc__=(prog.params.__doc__ or "").strip()[:500], **fields)
     method_ann = typing.Optional[typing.Literal[tuple(METHODS)]]
     request = create_model(
         f"{base}RunRequest", __config__=forbid,
@@ -255,100 +182,33 @@ def build_models(prog: Program):
     return params_model, request
 
 
-class StudyRequest(BaseModel):
-    """A grid of runs around a base set of parameters (the study pages use it)."""
-
-    model_config = ConfigDict(extra="forbid")
-    params: dict = Field(default_factory=dict, description="base parameters (validated like a run)")
-    grid: dict[str, list[typing.Union[float, int, str, bool]]] = Field(
-        ..., description="parameter name -> values; the runs are the product of the lists")
-    metrics: list[str] = Field(default_factory=list, max_length=20, description="summary keys to collect (default: all)")
-    method: typing.Optional[typing.Literal[tuple(METHODS)]] = None
-    dt: typing.Optional[float] = Field(None, gt=0, le=10, allow_inf_nan=False)
-    mode: typing.Literal["grid", "rao", "variants"] = Field(
-        "grid", description="grid: the run summary per point; rao (boat): the model's response amplitude per wave "
-                            "period (the grid needs period_s); variants (suspension): vehicle classes x heavy_duty x load")
-
-
-def load(prog: Program) -> Program:
-    prog.module = prog.model = prog.params_cls = None
-    for modname in prog.modules:
-        try:
-            mod = importlib.import_module(modname)
-        except ModuleNotFoundError as exc:
-            if exc.name and modname.startswith(exc.name) or exc.name == modname:
-                continue
-            raise
-        model = getattr(mod, "MODEL", None)
-        params_cls = getattr(model, "Params", None) if model is not None else None
-        if params_cls is None:
-            continue
-        prog.module, prog.model, prog.params_cls = mod, model, params_cls
-        prog.params_model, prog.request_model = build_models(prog)
-        presets = getattr(mod, "PRESETS", None) or getattr(mod, "WEB_PRESETS", None)
-        if isinstance(presets, dict):
-            prog.presets = {str(k): (v.as_dict() if hasattr(v, "as_dict") else dict(v)) for k, v in presets.items()}
-        else:
-            try:
-                prog.presets = seed_presets(prog)
-            except Exception:  # a preset the model no longer offers is simply not shown
-                prog.presets = {}
-        break
-    return prog
+def study_request_model(progs) -> type[BaseModel]:
+    """The study request: a grid of runs around a base set of parameters, in the plain grid mode or in
+    a mode one of the programs offers (``Program.study_modes``)."""
+    modes = {"grid": "grid: the run summary per point"}
+    for p in progs:
+        for mode, sm in p.study_modes.items():
+            modes[mode] = f"{modes[mode]}; ({p.name}) {sm.help}" if mode in modes else f"{mode} ({p.name}): {sm.help}"
+    mode_help = "; ".join(modes.values())
+    return create_model(
+        "StudyRequest", __config__=ConfigDict(extra="forbid"),
+        __doc__="A grid of runs around a base set of parameters (the study pages use it).",
+        params=(dict, Field(default_factory=dict, description="base parameters (validated like a run)")),
+        grid=(dict[str, list[typing.Union[float, int, str, bool]]],
+              Field(..., description="parameter name -> values; the runs are the product of the lists")),
+        metrics=(list[str], Field(default_factory=list, max_length=20, description="summary keys to collect (default: all)")),
+        method=(typing.Optional[typing.Literal[tuple(METHODS)]], None),
+        dt=(typing.Optional[float], Field(None, gt=0, le=10, allow_inf_nan=False)),
+        mode=(typing.Literal[tuple(modes)], Field("grid", description=mode_help)),
+    )
 
 
-def seed_presets(prog: Program) -> dict:
-    """Presets from the seed's tables (and the listings' own numbers), made by the models' helpers."""
-    mod, out = prog.module, {}
-    names = {f.name for f in dataclasses.fields(prog.params_cls)}
-    if callable(getattr(mod, "classic_params", None)):
-        label = {"rocket": "listing 3 (as published)", "boat": "listing 4 (as published)"}.get(prog.name, "classic listing")
-        out[label] = mod.classic_params().as_dict()
-    if prog.name == "half_car" and {"load", "load_position"} <= names:
-        # part 2's question: is the heavy power supply in the back seat ruining the ride?
-        out["a 50 kg power supply in the back seat"] = {"load": 50.0, "load_position": -0.8}
-        out["a 150 kg load in the boot"] = {"load": 150.0, "load_position": -2.0}
-        out["rear seat comfort (1 m behind the CG)"] = {"seat_position": -1.0}
-    if prog.name in ("suspension", "quarter_car") and {"spring", "damper"} <= names:
-        ride = importlib.import_module(mod.__name__.rsplit(".", 1)[0] + ".ride")
-        for v, (k, c, example) in ride.vehicles().items():
-            for hd in (False, True):
-                k2, c2 = ride.vehicle_values(v, heavy_duty=hd)
-                out[f"{v}{' heavy-duty' if hd else ''} ({example}; table 1)"] = {"spring": k2, "damper": c2}
-    if prog.name == "boat" and {"sea", "wind_mps"} <= names:
-        from ..data import read_csv
-
-        for r in read_csv("waves.csv"):
-            out[f"{r['water']}, wind {float(r['wind_mps']):g} m/s (table 1)"] = {"sea": r["water"], "wind_mps": float(r["wind_mps"])}
-    return out
+def web_program(prog: Program) -> WebProgram:
+    params_model, request = build_models(prog)
+    presets = {str(k): dict(v) for k, v in prog.presets().items()}
+    return WebProgram(prog, params_model, request, presets)
 
 
-def discover(include_reference=True) -> dict[str, Program]:
-    progs = {name: load(dataclasses.replace(p)) for name, p in PROGRAMS.items()}
-    if include_reference:
-        progs["reference"] = load(dataclasses.replace(REFERENCE))
-    return progs
-
-
-def study_preset(prog: Program) -> dict | None:
-    """The study page's starting point: suspension compare, rocket best angle, boat RAO."""
-    if not prog.available:
-        return None
-    names = {f.name for f in dataclasses.fields(prog.params_cls)}
-    if prog.name == "suspension":
-        try:
-            ride = importlib.import_module(prog.module.__name__.rsplit(".", 1)[0] + ".ride")
-            vehicles = ["base", *ride.vehicles()]
-        except ModuleNotFoundError:
-            return None
-        return {"mode": "variants", "p1": "vehicle", "v1": vehicles, "p2": "heavy_duty", "v2": [False, True],
-                "metric": "weighted_rms_accel_mps2", "goal": "min", "pseudo": ["vehicle", "heavy_duty", "load"]}
-    if prog.name == "rocket" and {"angle_deg", "wind_mps"} <= names:
-        return {"mode": "grid", "p1": "angle_deg", "v1": "60:120:5", "p2": "wind_mps", "v2": "0:10:2",
-                "metric": "apogee_m", "goal": "max"}
-    if prog.name == "boat" and "period_s" in names:
-        hulls = list(_boat_hulls(prog.module))
-        return {"mode": "rao" if hasattr(prog.module, "rao") else "grid", "p1": "period_s", "v1": "0.6:3:0.2",
-                "p2": "hull", "v2": hulls[:3], "metric": "heave_rao" if hasattr(prog.module, "rao") else "max_heave_m",
-                "goal": "max", "metrics": ["heave_rao", "roll_deg_per_m", "roll_rao_slope"]}
-    return None
+def web_programs() -> dict[str, WebProgram]:
+    """Every program of the registry, in its order, ready to serve."""
+    return {name: web_program(p) for name, p in programs.all_programs().items()}

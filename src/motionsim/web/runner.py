@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import itertools
 import math
@@ -10,27 +11,26 @@ import math
 import numpy as np
 
 from ..core.errors import InputError
+from ..core.program import Program
 from ..core.results import _clean
-from .programs import MAX_CSV_ROWS, MAX_POINTS, MAX_STEPS, MAX_STUDY_RUNS, Program
+from .programs import MAX_CSV_ROWS, MAX_POINTS, MAX_STEPS, MAX_STUDY_RUNS
 
 
 def make_params(prog: Program, values: dict):
     """Params from a validated request dict (unset optional fields keep their defaults)."""
-    cls = prog.params_cls
     kw = {}
-    import dataclasses
-
-    for f in dataclasses.fields(cls):
+    for f in dataclasses.fields(prog.params):
         if f.name in values:
             v = values[f.name]
             if isinstance(f.default, tuple) and isinstance(v, list):
                 v = tuple(v)
             kw[f.name] = v
-    return cls(**kw)
+    return prog.params(**kw)
 
 
 def check_size(prog: Program, params, dt):
-    """Refuse runs beyond MAX_STEPS fixed steps, with the field to change."""
+    """Refuse runs beyond MAX_STEPS fixed steps, with the field to change (a program that picks its
+    own step when given none is not checked then: its step suits its run)."""
     try:
         pk = prog.model.pack(params)
     except InputError:
@@ -40,24 +40,16 @@ def check_size(prog: Program, params, dt):
     span = float(pk.t1) - float(pk.t0)
     if not math.isfinite(span):
         raise InputError("t_end", span, "a finite run length")
-    step = dt if dt is not None else getattr(prog.module, "DEFAULT_DT", None)
+    step = dt if dt is not None else prog.default_dt
     if step and span / step > MAX_STEPS:
         raise InputError("dt", step, f"a step of at least {span / MAX_STEPS:.3g} s for this run of {span:g} s "
                                       f"(the web app runs at most {MAX_STEPS} steps; use the CLI for longer runs)")
 
 
 def run(prog: Program, params, method=None, dt=None):
+    """The program's own run (``Program.run``), after the size check."""
     check_size(prog, params, dt)
-    runner = getattr(prog.module, "run", None)
-    if runner is not None:
-        return runner(params, method=method, dt=dt)
-    from ..core.simulate import simulate
-
-    method = method or "rk4"
-    dt = dt or 0.01
-    res = simulate(prog.model, params, method=method, dt=dt)
-    res.summary = {**prog.model.summary(res), "method": method, "dt_s": dt}
-    return res
+    return prog.run(params, method=method, dt=dt)
 
 
 def summary_of(res) -> dict:
@@ -96,8 +88,6 @@ def jsonable(obj):
 
 
 def _small_dataclass(v, limit=20_000):
-    import dataclasses
-
     if not dataclasses.is_dataclass(v) or isinstance(v, type):
         return None
     d = {f.name: getattr(v, f.name) for f in dataclasses.fields(v)}
