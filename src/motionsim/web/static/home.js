@@ -8,10 +8,8 @@
     if (!p) continue;
     const cv = ms.el("canvas", { "data-program": name });
     const card = ms.el("a", { class: "card", href: p.page, id: `card-${name}` }, cv, ms.el("h3", { text: p.title }), ms.el("p", { text: p.blurb }));
-    const live = name === "lander" ? info.lander_session : p.available;
-    if (!live) card.append(ms.el("span", { class: "na", text: "model not installed yet" }));
     cards.append(card);
-    if (live) preview(name, cv).catch(e => card.append(ms.el("span", { class: "na", text: "preview: " + e.message })));
+    preview(name, cv).catch(e => card.append(ms.el("span", { class: "na", text: "preview: " + e.message })));
   }
   async function preview(name, cv) {
     const data = await ms.api(`/api/${name}/preview`);

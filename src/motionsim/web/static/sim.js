@@ -11,7 +11,7 @@
   $("blurb").textContent = prog ? prog.blurb : "";
   // the suspension's models: single mass (the listing), quarter car, half car: links between their pages
   const family = prog ? (prog.variant_of || prog.name) : name;
-  const kin = info.programs.filter(p => p.available && (p.name === family || p.variant_of === family));
+  const kin = info.programs.filter(p => p.name === family || p.variant_of === family);
   if (kin.length > 1) {
     const nav = ms.el("p", { class: "variants", id: "variants" }, "models: ");
     kin.forEach((p, i) => {
@@ -21,7 +21,7 @@
     $("blurb").after(nav);
   }
   ms.fillMethods($("method"));
-  if (!prog || !prog.available) { errBox.textContent = `The ${name} model is not installed yet.`; $("run").disabled = true; return; }
+  if (!prog) { errBox.textContent = `There is no program called ${name}.`; $("run").disabled = true; return; }
   if (prog.study) { $("study-link").href = `/study/${name}`; $("study-link").textContent = "studies →"; }
   ms.buildForm(form, prog.params);
   for (const k of Object.keys(prog.presets || {})) $("preset").append(ms.el("option", { value: k, text: k }));

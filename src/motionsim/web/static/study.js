@@ -10,7 +10,7 @@
     boat: ["Boat: response amplitude operator", "Wave period swept: heave and roll per unit wave height, hull against hull."] };
   const [title, blurb] = TITLES[name] || [`${name}: study`, ""];
   $("title").textContent = title; $("blurb").textContent = blurb; document.title = "motionsim: " + title;
-  if (!prog || !prog.available) { $("error").textContent = `The ${name} model is not installed yet.`; $("go").disabled = true; return; }
+  if (!prog) { $("error").textContent = `There is no program called ${name}.`; $("go").disabled = true; return; }
   ms.buildForm(form, prog.params);
   const names = prog.params.map(p => p.name), find = c => c.find(n => names.includes(n)) || "";
   for (const p of prog.params) { $("p1").append(ms.el("option", { value: p.name, text: p.name })); $("p2").append(ms.el("option", { value: p.name, text: p.name })); }
