@@ -52,7 +52,6 @@ def test_boat_long_step_stops_with_time_and_advice(run_cli):
 
 
 def test_quarter_car_at_0_2_s_stops_with_time_and_advice(run_cli):
-    pytest.importorskip("motionsim.models.quarter_car")
     t, msg = _diverged(run_cli, "suspension", "--model", "quarter", "--dt", "0.2", "--json")
     assert 0 < t < 20
     assert "use --dt 0.01" in msg
@@ -76,7 +75,8 @@ JSON_RUNS = [
     ("suspension", "compare", "--no-plot", "--json", "--t-end", "0.5"),
     ("suspension", "tune", "--springs", "1e5:2e5:2", "--dampers", "1e3:2e3:2", "--json", "--t-end", "0.5"),
     ("lander", "--fast", "--no-logbook", "--steps", "200", "--json"),
-    ("sweep", "--json"),
+    ("sweep", "reference", "--param", "k=1:2:1", "--out", "{tmp}/sweep.csv", "--no-progress", "--json"),
+    ("sweep", "rocket", "--param", "angle=85:90:5", "--out", "{tmp}/sweep.csv", "--no-progress", "--json"),
 ]
 
 
@@ -93,15 +93,8 @@ def _find(d, key):
 
 
 @pytest.mark.parametrize("argv", JSON_RUNS, ids=lambda a: " ".join(a[:2]))
-def test_every_json_summary_states_method_and_step(run_cli, argv):
-    from motionsim.cli.main import build_parser
-
-    choices = next(a for a in build_parser()._actions if hasattr(a, "choices") and a.choices).choices
-    if argv[0] not in choices:
-        pytest.skip(f"motionsim {argv[0]} is not in this tree yet")
-    rc, out, err = run_cli(*argv)
-    if rc == 2 and argv[0] in ("lander", "sweep"):
-        pytest.skip(f"motionsim {argv[0]} --json needs more arguments: {err.strip().splitlines()[-1]}")
+def test_every_json_summary_states_method_and_step(run_cli, argv, tmp_path):
+    rc, out, err = run_cli(*(a.replace("{tmp}", str(tmp_path)) for a in argv))
     assert rc == 0, err
     s = json.loads(out)
     methods = list(_find(s, "method"))

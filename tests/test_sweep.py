@@ -62,11 +62,11 @@ def test_names_are_cli_style_and_unknown_names_list_the_accepted():
 
 
 def test_names_without_unit_suffix_and_cli_flags():
-    from motionsim.sweep.spec import resolve_name
-
     import dataclasses
 
     from motionsim.core.params import Params, param
+    from motionsim.core.program import Program
+    from motionsim.sweep.spec import resolve_name
 
     @dataclasses.dataclass(frozen=True)
     class DemoParams(Params):
@@ -74,13 +74,24 @@ def test_names_without_unit_suffix_and_cli_flags():
         dry_mass_kg: float = param(1.0, "kg")
         wind_mps: float = param(0.0, "m/s")
         wind_gust_mps: float = param(0.0, "m/s")
+        gust_period_s: float = param(1.0, "s")
+        roll_zeta: float = param(0.1, "")
+        roll_quad: float = param(0.0, "")
 
-    assert resolve_name("angle", DemoParams) == "angle_deg"
-    assert resolve_name("dry-mass", DemoParams) == "dry_mass_kg"
-    assert resolve_name("wind-mps", DemoParams) == "wind_mps"
-    assert resolve_name("launch", DemoParams, {"launch": "angle_deg"}) == "angle_deg"
-    with pytest.raises(InputError):
-        resolve_name("wind", DemoParams)  # ambiguous: wind_mps, wind_gust_mps
+    demo = Program(name="demo", title="Demo", blurb="", model=None, params=DemoParams, run=None,
+                   default_method="rk4", default_dt=0.01, flags={"angle_deg": "--launch"})
+    assert resolve_name("angle", demo) == "angle_deg"            # the start of one field's name
+    assert resolve_name("angle_deg", demo) == "angle_deg"        # the field
+    assert resolve_name("dry-mass", demo) == "dry_mass_kg"       # the derived flag
+    assert resolve_name("dry-mass-kg", demo) == "dry_mass_kg"    # the field, dashed
+    assert resolve_name("wind-mps", demo) == "wind_mps"
+    assert resolve_name("wind", demo) == "wind_mps"              # the flag --wind, not ambiguous
+    assert resolve_name("launch", demo) == "angle_deg"           # a flag the program names
+    assert resolve_name("gust-period", demo) == "gust_period_s"
+    assert resolve_name("gust", demo) == "gust_period_s"         # the start of one field's name only
+    with pytest.raises(InputError) as exc:
+        resolve_name("roll", demo)  # ambiguous: roll_zeta, roll_quad (and no flag --roll)
+    assert "launch" in str(exc.value) and "dry-mass-kg" in str(exc.value)
 
 
 def test_out_of_range_grid_refused_before_running():
@@ -130,6 +141,7 @@ def test_grid_times_samples_common_draws():
 
 
 def test_reference_sweep_matches_closed_forms(tmp_path):
+    pytest.importorskip("pyarrow")  # .parquet files
     # undamped oscillator: x = x0 cos(w t), energy constant = k x0^2 / 2
     T = 3.0
     pl = plan("reference", params=["k=0.5:4:0.5"], fixed=["x0=1", f"t-end={T}"], chunk_size=3)
@@ -161,6 +173,7 @@ def test_reference_free_fall_event_columns(tmp_path):
 
 
 def test_reference_damping_and_method_option(tmp_path):
+    pytest.importorskip("pyarrow")  # .parquet files
     pl = plan("reference", params=["c=0:2:0.5"], fixed=["v0=1", "t_end=2"], method="dopri5", dt=0.1, rtol=1e-10)
     run_sweep(pl, tmp_path / "damp.parquet", progress=False)
     df = read_results(tmp_path / "damp.parquet")
@@ -178,13 +191,16 @@ def test_invalid_draws_are_marked_not_fatal(tmp_path):
     np.testing.assert_allclose(df.loc[~bad, "x_end"], np.cos(np.sqrt(df.loc[~bad, "k"])), atol=1e-7)
 
 
-def test_batch_summary_hook_adds_and_renames(tmp_path, monkeypatch):
-    mod = engine.load_program("reference")
+def test_batch_figures_add_and_drop_columns(tmp_path, monkeypatch):
+    import dataclasses
 
-    def batch_summary(out, params_rows):
+    from motionsim import programs
+
+    def batch_figures(out, params_rows):
         return {"apex_m": np.array([p.x0 for p in params_rows]) * 2, "min_energy": None}
 
-    monkeypatch.setattr(mod, "batch_summary", batch_summary, raising=False)
+    ref = dataclasses.replace(programs.get("reference"), batch_figures=batch_figures)
+    monkeypatch.setitem(programs._CACHE, "reference", ref)
     pl = plan("reference", params=["x0=1:3:1"], fixed=["t_end=1"])
     run_sweep(pl, tmp_path / "h.csv", progress=False)
     df = read_results(tmp_path / "h.csv")
@@ -241,6 +257,7 @@ def _count_chunks(monkeypatch):
 
 
 def test_interrupt_then_resume_computes_only_missing_chunks(tmp_path, monkeypatch):
+    pytest.importorskip("pyarrow")  # .parquet files
     args = dict(params=["k=1:10:1", "c=0:0.4:0.1"], fixed=["x0=1", "t_end=2"], chunk_size=4)  # 50 runs, 13 chunks
     out = tmp_path / "r.parquet"
     calls = _count_chunks(monkeypatch)
@@ -277,6 +294,7 @@ def test_interrupt_then_resume_computes_only_missing_chunks(tmp_path, monkeypatc
 
 
 def test_resumed_monte_carlo_keeps_its_seed(tmp_path):
+    pytest.importorskip("pyarrow")  # .parquet files
     args = dict(program="reference", samples=["k=uniform(1,2)"], n_samples=20, chunk_size=5, fixed=["x0=1", "t_end=1"])
     out = tmp_path / "mc.parquet"
 
@@ -377,6 +395,7 @@ def test_rocket_sweep_columns_are_the_cli_json_figures(tmp_path):
 def test_trajectories_of_chosen_runs_end_on_the_sweeps_final_states(run_cli, tmp_path):
     """--trajectories stores some runs whole: their last rows are the sweep's final states, and the
     steps follow the closed form of the oscillator."""
+    pytest.importorskip("pyarrow")  # .parquet files
     out = tmp_path / "osc.parquet"
     rc, text, err = run_cli("sweep", "reference", "--param", "k=0.5:4:0.5", "--set", "x0=1", "--set", "t-end=3",
                             "--chunk-size", "3", "--trajectories", "0,5-6", "--out", str(out))

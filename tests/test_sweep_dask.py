@@ -8,6 +8,7 @@ import pandas as pd
 import pytest
 
 distributed = pytest.importorskip("distributed")
+pytest.importorskip("pyarrow")  # the sweeps write .parquet files
 
 from motionsim.sweep import plan, read_results, run_sweep  # noqa: E402
 from motionsim.sweep.runner import _dask_config  # noqa: E402

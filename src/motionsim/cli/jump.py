@@ -1,50 +1,63 @@
-"""``motionsim jump``: EVEL, the motorcycle ramp jump of part 3."""
+"""``motionsim jump``: EVEL, the motorcycle ramp jump of part 3.
+
+The flags are the JumpParams' fields (:func:`~motionsim.cli.params_cli.add_params`), but ``obstacle``
+and ``count``, which ``--over`` sets; ``--solve`` and ``--no-picture`` are the command's own.
+"""
 
 from __future__ import annotations
 
 import argparse
 
 from ..core.errors import InputError
-from .common import add_method_options, add_output_options, check_output_names, emit, finite_float, positive_float
+from .common import add_method_options, add_output_options, check_output_names, emit
+from .params_cli import add_params, params_from
 
-EPILOG = """\
+#: the fields --over sets
+OVER_FIELDS = ("obstacle", "count")
+
+
+def _epilog(d) -> str:
+    """The examples, and the article's figures as the Params' defaults ``d`` hold them."""
+    return f"""\
 examples:
   motionsim jump --over 12 buses --angle 30 --speed 45
   motionsim jump --over 20 cars --angle 25 --speed 38 --plot jump.png
   motionsim jump --over canyon --angle 45 --solve      smallest take-off speed that reaches the ramp
 obstacles, as the article sizes them along the jump: a car 6 m, a bus 15 m, the Snake River
-Canyon 1451 m. Drag DRAG = C_d V^2 with the article's C_d 0.25 (motorcycle and rider), 150 kg.
+Canyon 1451 m. Drag DRAG = C_d V^2 with the article's C_d {d.cd_kgpm:g} (motorcycle and rider), {d.mass_kg:g} kg.
 """
 
 
+def _over_text(d) -> str:
+    return "canyon" if d.obstacle == "canyon" else f"{d.count} {d.obstacle}"
+
+
 def register(sub, help_text):
+    from .. import programs
+
+    prog = programs.get("jump")
+    d = prog.params()
     p = sub.add_parser("jump", help=help_text, description=(
         "EVEL (BYTE part 3): pick the ramp angle and speed, leap the motorcycle over cars, buses or the "
         "Snake River Canyon, and land on the downward ramp."),
-        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--over", nargs="+", default=["12", "buses"], metavar="WHAT",
-                   help="N cars, N buses, or canyon (default: 12 buses)")
-    p.add_argument("--angle", type=finite_float("--angle", "deg"), default=30.0, help="ramp angle, deg (30)")
-    p.add_argument("--speed", type=positive_float("--speed", "m/s"), default=45.0, help="take-off speed, m/s (45)")
+        epilog=_epilog(d), formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--over", nargs="+", default=None, metavar="WHAT",
+                   help=f"N cars, N buses, or canyon (default: {_over_text(d)})")
     p.add_argument("--solve", action="store_true", help="find the smallest take-off speed that lands on the ramp")
-    p.add_argument("--mass", type=positive_float("--mass", "kg"), default=150.0, help="kg (150)")
-    p.add_argument("--cd", type=finite_float("--cd", "kg/m"), default=0.25, help="folded drag coefficient (0.25)")
-    p.add_argument("--wind", type=finite_float("--wind", "m/s"), default=0.0, help="head wind + / tail wind - (0)")
-    p.add_argument("--lip-height", type=finite_float("--lip-height", "m"), default=4.0, help="ramp height, m (4)")
-    p.add_argument("--landing-slope", type=finite_float("--landing-slope", "deg"), default=15.0,
-                   help="landing ramp slope, deg (15)")
     p.add_argument("--no-picture", action="store_true", help="no ASCII picture")
+    add_params(p, prog, skip=OVER_FIELDS, title="the jump")
     add_output_options(p)
-    add_method_options(p, "seed-pc2", 0.01)
+    add_method_options(p, prog.default_method, prog.default_dt)
     p.set_defaults(func=main)
 
 
-def parse_over(words):
+def parse_over(words) -> dict:
+    """``--over`` words -> the fields they set (a count left out is the Params' default)."""
     words = [w.lower() for w in words]
     if len(words) == 1 and words[0] in ("canyon", "snake", "snake-river"):
-        return "canyon", 1
+        return {"obstacle": "canyon"}
     if len(words) == 1 and words[0] in ("cars", "buses", "car", "bus"):
-        return ("cars" if words[0].startswith("car") else "buses"), 12
+        return {"obstacle": "cars" if words[0].startswith("car") else "buses"}
     if len(words) == 2:
         n, kind = words
         kind = {"car": "cars", "cars": "cars", "bus": "buses", "buses": "buses", "busses": "buses"}.get(kind)
@@ -53,37 +66,38 @@ def parse_over(words):
         except ValueError:
             count = None
         if kind and count is not None and count >= 1:
-            return kind, count
+            return {"obstacle": kind, "count": count}
     raise InputError("--over", " ".join(words), "N cars, N buses, or canyon (e.g. --over 12 buses)")
 
 
 def main(args) -> int:
+    from .. import programs
     from ..models import jump as J
 
+    prog = programs.get("jump")
     check_output_names(args)
-    kind, count = parse_over(args.over)
-    prm = J.JumpParams(angle_deg=args.angle, speed_mps=args.speed, obstacle=kind, count=count, mass_kg=args.mass,
-                       cd_kgpm=args.cd, wind_mps=args.wind, lip_height_m=args.lip_height,
-                       landing_slope_deg=args.landing_slope)
+    over = parse_over(args.over) if args.over is not None else {}
+    prm = params_from(args, prog, extra=over, own={f: "--over" for f in OVER_FIELDS})
     solved = None
     if args.solve:
         v, res = J.solve_speed(prm, method=args.method, dt=args.dt)
         if v is None:
-            raise InputError("--solve", f"{args.angle:g} deg", "an angle from which some speed up to 5000 m/s reaches the ramp")
+            raise InputError("--solve", f"{prm.angle_deg:g} deg", "an angle from which some speed up to 5000 m/s reaches the ramp")
         prm = prm.replace(speed_mps=v)
         solved = v
     else:
-        res = J.run(prm, method=args.method, dt=args.dt)
+        res = prog.run(prm, method=args.method, dt=args.dt)
     s = dict(res.summary)
     if solved is not None:
         s = {"solved_speed_mps": round(solved, 2), **s}
 
     def text():
-        what = "the Snake River Canyon (1451 m)" if kind == "canyon" else f"{count} {kind}"
+        what = "the Snake River Canyon (1451 m)" if prm.obstacle == "canyon" else f"{prm.count} {prm.obstacle}"
         if solved is not None:
-            print(f"Smallest take-off speed that reaches the landing ramp over {what} from a {args.angle:g} deg ramp: "
+            print(f"Smallest take-off speed that reaches the landing ramp over {what} from a {prm.angle_deg:g} deg ramp: "
                   f"{solved:.2f} m/s ({solved * 3.6:.0f} km/h, Mach {solved / 340.3:.2f})")
-        print(f"EVEL jumps {what}: ramp {args.angle:g} deg, {prm.speed_mps:.2f} m/s, {args.mass:g} kg, C_d {args.cd:g}")
+        print(f"EVEL jumps {what}: ramp {prm.angle_deg:g} deg, {prm.speed_mps:.2f} m/s, {prm.mass_kg:g} kg, "
+              f"C_d {prm.cd_kgpm:g}")
         if not args.no_picture:
             print(ascii_picture(res, res.course))
         for k in ("max_height_m", "flight_time_s", "touchdown_x_m", "touchdown_speed_mps", "landing_ramp_start_m",

@@ -1,8 +1,8 @@
-"""``motionsim``: one subcommand per program.
+"""``motionsim``: one subcommand per program of the registry, and the tools.
 
-Each program's subcommand lives in ``motionsim/cli/<name>.py`` with a
-``register(subparsers)`` function; heavy imports happen inside the command so
-that ``motionsim --help`` stays fast.
+A program's subcommand lives in ``motionsim/cli/<name>.py`` with a ``register(subparsers, help)``
+function, its help is the program's blurb (:mod:`motionsim.programs`); heavy imports happen inside
+the command.  The tools (classic, sweep, serve, logbook) are listed here.
 """
 
 from __future__ import annotations
@@ -11,20 +11,24 @@ import argparse
 import importlib
 import sys
 
-from .. import __version__
+from .. import __version__, programs
 from ..core.errors import MotionsimError
 
-PROGRAMS = [
-    ("lander", "the real-time lunar lander game (part 1)"),
-    ("suspension", "car suspension over a road (part 2)"),
-    ("jump", "EVEL, the motorcycle ramp jump (part 3)"),
-    ("rocket", "model rocket flight in the pitch plane (part 3)"),
-    ("boat", "boat heave and roll in waves (part 4)"),
+#: programs of the registry without a subcommand: the reference problem is for sweeps and tests
+#: (the variants, quarter_car and half_car, are options of their parent: ``suspension --model quarter``)
+NO_COMMAND = ("reference",)
+
+TOOLS = [
     ("classic", "the four listings run as published"),
     ("sweep", "grids and Monte Carlo sweeps over any model parameter"),
     ("serve", "the local web app"),
     ("logbook", "flights and best scores of the lander"),
 ]
+
+
+def command_names() -> list[str]:
+    """Every name a command may start with (without importing any program)."""
+    return [n for n in programs.REGISTRY if n not in NO_COMMAND] + [n for n, _ in TOOLS]
 
 
 class _Parser(argparse.ArgumentParser):
@@ -43,23 +47,24 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
         "degrees of freedom, forces one by one, speed and position stepped into the future."))
     parser.add_argument("--version", action="version", version=f"motionsim {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="PROGRAM", parser_class=_Parser)
-    for name, help_text in PROGRAMS:
-        if only is not None and name != only:
+    for name in programs.REGISTRY:
+        if name in NO_COMMAND or (only is not None and name != only):
             continue
-        try:
-            mod = importlib.import_module(f"motionsim.cli.{name}")
-        except ModuleNotFoundError as exc:
-            if exc.name != f"motionsim.cli.{name}":
-                raise
-            continue
-        mod.register(sub, help_text)
+        prog = programs.get(name)
+        if not prog.variant_of:
+            importlib.import_module(f"motionsim.cli.{name}").register(sub, prog.blurb)
+    for name, help_text in TOOLS:
+        if only is None or name == only:
+            importlib.import_module(f"motionsim.cli.{name}").register(sub, help_text)
+    if only is not None and not sub.choices:  # a variant's name (no command of its own): the whole list
+        return build_parser()
     return parser
 
 
 def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     first = argv[0] if argv else None
-    parser = build_parser(only=first if first in dict(PROGRAMS) else None)
+    parser = build_parser(only=first if first in command_names() else None)
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()

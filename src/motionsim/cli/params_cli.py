@@ -110,21 +110,26 @@ def add_params(parser, program, skip: typing.Iterable[str] = (), title: str | No
     return dests
 
 
-def params_from(args, program, **extra):
-    """The program's Params from parsed flags (fields without a flag keep their defaults), and ``extra``."""
+def params_from(args, program, extra=None, own=None):
+    """The program's Params from parsed flags (fields without a flag keep their defaults) and ``extra``
+    ({field: value}, from the command's own options).  An error names the flag that set the field:
+    the generated one, or the command's own option that ``own`` ({field: option}) names."""
     kw = {}
     for f in program.param_fields():
         if hasattr(args, f.name):
             kw[f.name] = getattr(args, f.name)
-    kw.update(extra)
+    kw.update(extra or {})
     try:
         return program.params(**kw)
     except InputError as exc:
-        raise as_cli_error(exc, program) from None
+        raise as_cli_error(exc, program, own) from None
 
 
-def as_cli_error(exc: InputError, program) -> InputError:
-    """The same error with a Params field's name replaced by its CLI flag."""
+def as_cli_error(exc: InputError, program, own=None) -> InputError:
+    """The same error with a Params field's name replaced by its CLI flag (or by ``own[field]``)."""
+    own = own or {}
+    if exc.field in own:
+        return InputError(own[exc.field], exc.value, exc.accepted, exc.where)
     names = {f.name for f in program.param_fields()}
     if exc.field in names:
         return InputError(program.flag_of(exc.field), exc.value, exc.accepted, exc.where)

@@ -9,8 +9,8 @@ import sys
 from .common import positive_float, seed_int
 
 EPILOG = """\
-NAME is a parameter of the program, spelt like its CLI flag without the dashes
-(dry-mass for dry_mass), in the Params' SI units (angles in *_deg fields in degrees).
+NAME is a parameter of the program: its CLI flag without the dashes (dry-mass) or its
+field's name (dry_mass_kg), in the Params' SI units (angles in *_deg fields in degrees).
 
 examples:
   motionsim sweep reference --param k=1:4:0.5 --param c=0:1:0.25 --set x0=1 --out grid.csv
@@ -27,9 +27,11 @@ program's own summary columns where it defines them.
 
 
 def register(sub, help_text):
+    from ..programs import REGISTRY
+
     p = sub.add_parser("sweep", help=help_text, description=help_text + ".", epilog=EPILOG,
                        formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("program", help="the model to sweep (lander, suspension, jump, rocket, boat, reference)")
+    p.add_argument("program", help="the program to sweep: " + ", ".join(REGISTRY))
     g = p.add_argument_group("what to run")
     g.add_argument("--param", action="append", default=[], metavar="NAME=START:STOP:STEP",
                    help="a grid (STOP included when on the grid; also NAME=a,b,c); several are crossed")

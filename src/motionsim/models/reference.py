@@ -73,3 +73,13 @@ class ReferenceModel(Model):
 
 
 MODEL = ReferenceModel()
+
+
+def run(params: ReferenceParams | None = None, method=None, dt=None):
+    """One run of the reference problem; ``result.summary`` names the method and step."""
+    from ..core.simulate import simulate
+
+    method, dt = method or "rk4", dt or 0.01
+    res = simulate(MODEL, params if params is not None else ReferenceParams(), method=method, dt=dt)
+    res.summary = {**MODEL.summary(res), "method": method, "dt_s": dt}
+    return res

@@ -15,5 +15,6 @@ PROGRAM = Program(
     run=M.run,
     default_method="rk4",
     default_dt=0.005,
+    flags={"body_mass": "--mass", "road_seed": "--seed"},
     variant_of="suspension",
 )

@@ -15,4 +15,5 @@ PROGRAM = Program(
     default_method="semi-implicit-euler",
     default_dt=0.01,
     session=M.LanderSession,
+    flags={"burn_rate_kg_per_ns": "--burn-rate"},
 )

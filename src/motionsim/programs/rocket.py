@@ -14,4 +14,5 @@ PROGRAM = Program(
     run=M.run,
     default_method="seed-pc2",
     default_dt=0.01,
+    batch_figures=M.batch_summary,
 )

@@ -1,19 +1,17 @@
 """One chunk of a sweep: build the runs' parameters, pack them, run the compiled batch.
 
-Nothing here is special to a model: a program ``P`` is the module
-``motionsim.models.P`` with its ``MODEL`` (``Params``, ``pack``, ``state_vars``,
-``events``, ``outputs``).  For each run the Params are ``base.replace(**values)``,
-packed, and the ``p`` and ``y0`` rows are stacked; runs whose table shape, start or end
-time differ are run as separate groups (one ``run_batch`` each; the group's distinct tables
-are stacked and each run reads its own).
+Nothing here is special to a model: a program is what :func:`motionsim.programs.get` returns,
+its ``model`` (``Params``, ``pack``, ``state_vars``, ``events``, ``outputs``) and its numerics.  For
+each run the Params are ``base.replace(**values)``, packed, and the ``p`` and ``y0`` rows are
+stacked; runs whose table shape, start or end time differ are run as separate groups (one
+``run_batch`` each; the group's distinct tables are stacked and each run reads its own).
 
 The batch output becomes columns, in this order: the varied parameters,
 ``status``, ``t_end``, ``steps``, the final state (``<var>_end``), the first time
 of each event (``<event>_t_s``) and the state at it for non-terminal events
 (``<event>_<var>``; for a terminal event the final state is that state), then
-``max_``/``min_``/``rms_<output>``.  A model module may define
-``batch_summary(out, params_rows) -> dict[str, array]`` to add columns named as
-its CLI's ``--json`` keys (they come right after ``status``; a value of None
+``max_``/``min_``/``rms_<output>``.  A program's ``batch_figures(out, params_rows) -> dict[str, array]``
+adds columns named as its single run's summary (they come right after ``status``; a value of None
 drops a column of that name).
 
 :func:`compute_chunk` is a plain top-level function of plain data, so Dask can
@@ -24,7 +22,6 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-import importlib
 import math
 import os
 
@@ -36,38 +33,35 @@ STATUS = {0: "done", 1: "event", 2: "nonfinite", 3: "full", 4: "underflow", -1: 
 
 
 def load_program(program: str):
-    """The model module of a program; unknown names list the accepted ones."""
-    import pkgutil
+    """The program called ``program`` (an unknown name is an InputError listing the known ones)."""
+    from .. import programs
 
-    from .. import models
-
-    names = sorted(m.name for m in pkgutil.iter_modules(models.__path__) if not m.name.startswith("_"))
-    if program not in names:
-        raise InputError("program", program, "one of " + ", ".join(names))
-    mod = importlib.import_module(f"motionsim.models.{program}")
-    if not hasattr(mod, "MODEL"):
-        raise InputError("program", program, "a model module with MODEL (one of " + ", ".join(names) + ")")
-    return mod
+    return programs.get(program)
 
 
-def base_params(mod, fixed: dict):
-    model = mod.MODEL
-    return model.Params().replace(**fixed) if fixed else model.Params()
+def base_params(program, fixed: dict):
+    """The program's Params defaults with the sweep's fixed values."""
+    return program.params().replace(**fixed) if fixed else program.params()
+
+
+def coercer(params_cls, name: str):
+    """A converter to the type of field ``name``'s default: numpy scalars become Python's, and
+    whole floats become ints for int fields (a grid of counts ``1:3:1`` is parsed as floats)."""
+    d = {f.name: f for f in dataclasses.fields(params_cls)}[name].default
+    whole = isinstance(d, int) and not isinstance(d, bool)
+
+    def conv(v):
+        if isinstance(v, np.generic):
+            v = v.item()
+        if whole and isinstance(v, float) and v.is_integer():
+            return int(v)
+        return v
+    return conv
 
 
 def coerce(params_cls, name: str, value):
-    """A value for field ``name`` of the type of its default (int fields get ints)."""
-    import dataclasses
-
-    f = {f.name: f for f in dataclasses.fields(params_cls)}[name]
-    d = f.default
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(d, bool) or isinstance(value, str) or value is None:
-        return value
-    if isinstance(d, int) and isinstance(value, float) and value.is_integer():
-        return int(value)
-    return value
+    """``value`` converted for field ``name`` (see :func:`coercer`)."""
+    return coercer(params_cls, name)(value)
 
 
 def _tab_key(tab, known: list) -> str:
@@ -80,17 +74,6 @@ def _tab_key(tab, known: list) -> str:
     known.insert(0, (tab, key))
     del known[8:]
     return key
-
-
-def _coercer(params_cls, name: str):
-    """A converter to the type of the field's default (int fields get ints, numpy scalars become Python)."""
-    f = {f.name: f for f in dataclasses.fields(params_cls)}[name]
-    d = f.default
-    if isinstance(d, bool):
-        return lambda v: v.item() if isinstance(v, np.generic) else v
-    if isinstance(d, int):
-        return lambda v: int(v) if isinstance(v, float) and v.is_integer() else v
-    return lambda v: v.item() if isinstance(v, np.generic) else v
 
 
 def set_threads_for_worker():
@@ -125,9 +108,9 @@ def compute_chunk(task: dict) -> dict:
 
     if task.get("in_worker"):
         set_threads_for_worker()
-    mod = load_program(task["program"])
-    model = mod.MODEL
-    base = base_params(mod, task.get("fixed") or {})
+    program = load_program(task["program"])
+    model = program.model
+    base = base_params(program, task.get("fixed") or {})
     rows = {k: np.asarray(v) for k, v in task["rows"].items()}
     names = list(rows)
     n = len(next(iter(rows.values()))) if rows else int(task.get("n", 1))
@@ -137,7 +120,7 @@ def compute_chunk(task: dict) -> dict:
     first_error = ""
     groups: dict[tuple, list[int]] = {}  # runs with tables of one shape, one start and end: one batch
     tab_keys = [None] * n
-    conv = [_coercer(model.Params, k) for k in names]
+    conv = [coercer(program.params, k) for k in names]
     cols_py = [rows[k].tolist() for k in names]
     known_tabs: list[tuple[np.ndarray, str]] = []
     for i in range(n):
@@ -172,7 +155,7 @@ def compute_chunk(task: dict) -> dict:
     orms = np.full_like(omax, np.nan)
     extra: dict[str, np.ndarray] = {}
     extra_order: list[str] = []
-    hook = getattr(mod, "batch_summary", None)
+    hook = program.batch_figures
     method = task["method"]
     dt = float(task["dt"])
     for key, idx in groups.items():
@@ -249,31 +232,21 @@ def _blank_like(arr, n):
     return np.full(n, None, object)
 
 
-def default_numerics(program: str, mod, base) -> dict:
-    """The program's kind of run: its CLI's --method/--dt defaults, else what ``run`` picks."""
-    from .spec import cli_defaults
-
-    d = cli_defaults(program)
-    if "method" in d and "dt" in d:
-        return {"method": d["method"], "dt": float(d["dt"])}
-    run = getattr(mod, "run", None)
-    if run is not None:
-        try:
-            res = run(base)
-            meta = res.meta
-            return {"method": d.get("method", meta.get("method", "rk4")), "dt": float(d.get("dt", meta.get("dt", 0.01)))}
-        except MotionsimError:
-            pass
-    return {"method": d.get("method", "rk4"), "dt": float(d.get("dt", 0.01))}
+def default_numerics(program) -> dict:
+    """The program's own kind of run: its default method and step."""
+    return {"method": program.default_method, "dt": float(program.default_dt)}
 
 
-def model_digest(mod) -> str:
-    """Source of the model module and of the driver: a resumed sweep must use the same physics."""
+def model_digest(program) -> str:
+    """Source of the program's model modules and of the driver: a resumed sweep must use the same physics."""
     import inspect
+    import sys
 
     from ..core import kernels
 
-    text = inspect.getsource(mod) + kernels.TEMPLATE.read_text()
+    names = sorted({type(program.model).__module__, program.model.module, program.params.__module__,
+                    program.run.__module__})
+    text = "".join(inspect.getsource(sys.modules[n]) for n in names) + kernels.TEMPLATE.read_text()
     return hashlib.sha1(text.encode()).hexdigest()[:12]
 
 

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from .. import __version__
 from ..core.errors import InputError
 from . import engine
-from .spec import SweepSpec, cli_aliases, default_chunk_size, grid_values, parse_assignment, parse_sample, resolve_name, _value
+from .spec import SweepSpec, _value, default_chunk_size, grid_values, parse_assignment, parse_sample, resolve_name
 from .store import PartStore
 
 
@@ -34,13 +34,13 @@ class SweepInterrupted(KeyboardInterrupt):
 @dataclass
 class Plan:
     spec: SweepSpec
-    mod: object
+    program: object   # the :class:`~motionsim.core.program.Program` swept
     base: object
     digest: str
 
     @property
     def model(self):
-        return self.mod.MODEL
+        return self.program.model
 
 
 def plan(program: str, params=(), samples=(), n_samples: int = 0, seed: int | None = None, fixed=(),
@@ -54,25 +54,24 @@ def plan(program: str, params=(), samples=(), n_samples: int = 0, seed: int | No
     from ..core.methods import get_method
     from ..core.simulate import check_step
 
-    mod = engine.load_program(program)
-    P = mod.MODEL.Params
-    aliases = cli_aliases(program)
+    prog = engine.load_program(program)
+    P = prog.params
     fixed_d = {}
     for text in fixed:
         name, rhs = parse_assignment(text, "--set")
-        fixed_d[resolve_name(name, P, aliases)] = _value(rhs)
-    base = engine.base_params(mod, fixed_d)
+        fixed_d[resolve_name(name, prog)] = _value(rhs)
+    base = engine.base_params(prog, fixed_d)
     grids = {}
     for text in params:
         name, rhs = parse_assignment(text, "--param")
-        field_ = resolve_name(name, P, aliases)
+        field_ = resolve_name(name, prog)
         if field_ in grids:
             raise InputError("--param", text, f"each parameter once ({name} is given twice)")
         grids[field_] = grid_values(rhs, f"--param {name}")
     sampled = {}
     for text in samples:
         name, s = parse_sample(text)
-        field_ = resolve_name(name, P, aliases)
+        field_ = resolve_name(name, prog)
         if field_ in grids or field_ in sampled:
             raise InputError("--sample", text, f"a parameter not already swept ({name})")
         sampled[field_] = type(s)(field_, s.dist, s.args)
@@ -86,14 +85,14 @@ def plan(program: str, params=(), samples=(), n_samples: int = 0, seed: int | No
     firsts.update({name: engine.coerce(P, name, s.args[0] if s.dist == "choice" else s.center())
                    for name, s in sampled.items()})
     first = base.replace(**firsts) if firsts else base
-    pk = mod.MODEL.pack(first)
+    pk = prog.model.pack(first)
     for name, vals in grids.items():
         for v in (min(vals), max(vals)):
-            mod.MODEL.pack(first.replace(**{name: engine.coerce(P, name, v)}))
+            prog.model.pack(first.replace(**{name: engine.coerce(P, name, v)}))
     for name, s in sampled.items():
         for v in (s.args if s.dist == "choice" else (s.center(),)):
             first.replace(**{name: engine.coerce(P, name, v)})
-    num = engine.default_numerics(program, mod, first)
+    num = engine.default_numerics(prog)
     method = method or num["method"]
     dt = float(dt if dt is not None else num["dt"])
     get_method(method)
@@ -106,7 +105,7 @@ def plan(program: str, params=(), samples=(), n_samples: int = 0, seed: int | No
     spec.chunk_size = int(chunk_size) if chunk_size else default_chunk_size(spec.n_runs)
     if spec.chunk_size < 1:
         raise InputError("--chunk-size", chunk_size, "a number of runs >= 1")
-    return Plan(spec=spec, mod=mod, base=base, digest=engine.model_digest(mod))
+    return Plan(spec=spec, program=prog, base=base, digest=engine.model_digest(prog))
 
 
 def _task(pl: Plan, i: int, in_worker: bool) -> dict:
@@ -120,8 +119,7 @@ def _task(pl: Plan, i: int, in_worker: bool) -> dict:
 
 def compute_task(task: dict) -> dict:
     """What a worker runs: checks that it has the same physics as the client, then the chunk."""
-    mod = engine.load_program(task["program"])
-    mine = engine.model_digest(mod)
+    mine = engine.model_digest(engine.load_program(task["program"]))
     if task.get("digest") and mine != task["digest"]:
         raise RuntimeError(f"this worker's motionsim.models.{task['program']} differs from the client's "
                            f"({mine} != {task['digest']}): install the same motionsim on every machine")
@@ -366,7 +364,7 @@ def run_trajectories(pl: Plan, runs) -> "pd.DataFrame":  # noqa: F821
 
     spec = pl.spec
     model = pl.model
-    conv = {k: engine._coercer(model.Params, k) for k in spec.names}
+    conv = {k: engine.coercer(pl.program.params, k) for k in spec.names}
     frames = []
     for i in runs:
         vals = {k: conv[k](v[0]) for k, v in spec.rows(int(i), int(i) + 1).items()}

@@ -11,13 +11,12 @@ crc32(name))``: adding or reordering ``--sample`` options does not change the
 draws of the others, and the draws do not depend on the chunk size.
 
 Names are spelt like the program's CLI flags without the dashes (``dry-mass``
-for the field ``dry_mass``); :func:`resolve_name` maps them to the fields of
-the model's Params class.
+for the field ``dry_mass_kg``) or as the fields of its Params; :func:`resolve_name`
+maps them through the program's contract (:class:`~motionsim.core.program.Program`).
 """
 
 from __future__ import annotations
 
-import dataclasses
 import hashlib
 import json
 import math
@@ -166,80 +165,25 @@ def parse_assignment(text: str, option: str) -> tuple[str, str]:
 # names
 
 
-def cli_aliases(program: str) -> dict[str, str]:
-    """CLI flag (without dashes) -> Params field, read from the program's own parser.
+def resolve_name(name: str, program) -> str:
+    """A sweep NAME -> the field of ``program``'s Params it sets; unknown names list the accepted ones.
 
-    Only flags whose destination is a field of the Params class count (a flag
-    converted by the CLI into something else cannot be mapped generically).
+    NAME is the field's name (``dry_mass_kg``, or dashed), the program's CLI flag without its dashes
+    (``dry-mass``, :meth:`~motionsim.core.program.Program.field_of_flag`), or the start of exactly one
+    field's name before its unit suffix (``dry_mass``).
     """
-    found = _program_parser(program)
-    if found is None:
-        return {}
-    mod, sub = found
-    # a CLI module may map its flags' destinations to fields: FIELDS = {dest: field or (field, ...)}
-    mapping = {}
-    for dest, v in (getattr(mod, "FIELDS", None) or {}).items():
-        field_ = v[0] if isinstance(v, (tuple, list)) else v
-        if isinstance(field_, str):
-            mapping[dest] = field_
-    out = {}
-    for sp in sub.choices.values():
-        for act in sp._actions:
-            for opt in act.option_strings:
-                if opt.startswith("--"):
-                    out[opt[2:]] = mapping.get(act.dest, act.dest)
-    for dest, field_ in mapping.items():
-        out.setdefault(dest.replace("_", "-"), field_)
-    return out
-
-
-def _program_parser(program: str):
-    """(cli module, its registered subparsers) for a program, or None if it has no usable CLI."""
-    import argparse
-    import importlib
-
-    try:
-        mod = importlib.import_module(f"motionsim.cli.{program}")
-    except ModuleNotFoundError:
-        return None
-    sub = argparse.ArgumentParser(add_help=False).add_subparsers()
-    try:
-        mod.register(sub, "")
-    except Exception:  # a CLI module that cannot register here: no aliases, no defaults
-        return None
-    return mod, sub
-
-
-def cli_defaults(program: str) -> dict:
-    """Defaults of the program's own CLI (--method, --dt, ...), if it has a CLI module."""
-    found = _program_parser(program)
-    if found is None:
-        return {}
-    _, sub = found
-    out = {}
-    for sp in sub.choices.values():
-        for act in sp._actions:
-            if act.dest in ("method", "dt", "rtol", "atol") and act.default is not None:
-                out[act.dest] = act.default
-    return out
-
-
-def resolve_name(name: str, params_cls, aliases: dict[str, str] | None = None) -> str:
-    """``dry-mass`` -> ``dry_mass``; unknown names list the accepted ones."""
-    fields = [f.name for f in dataclasses.fields(params_cls) if f.metadata]
-    cand = name.strip().replace("-", "_")
+    fields = [f.name for f in program.param_fields()]
+    text = name.strip()
+    cand = text.replace("-", "_")
     if cand in fields:
         return cand
-    if aliases:
-        dest = aliases.get(name.strip())
-        if dest in fields:
-            return dest
-    # a name without its unit suffix: angle -> angle_deg, dry-mass -> dry_mass_kg (when unique)
+    found = program.field_of_flag(text)
+    if found is not None:
+        return found
     pref = [f for f in fields if f.startswith(cand + "_")]
     if len(pref) == 1:
         return pref[0]
-    accepted = sorted({f.replace("_", "-") for f in fields}
-                      | {a for a, d in (aliases or {}).items() if d in fields})
+    accepted = sorted({f.replace("_", "-") for f in fields} | {program.flag_of(f)[2:] for f in fields})
     raise InputError("parameter", name, "one of " + ", ".join(accepted))
 
 
