@@ -41,16 +41,20 @@ def fixed_options(name):
 
 
 def load(name):
-    from motionsim.sweep.engine import load_program
+    """A program as the benchmarks use it: its ``MODEL``, ``run`` and ``program`` (the registry's)."""
+    from types import SimpleNamespace
 
-    return load_program(name)
+    from motionsim import programs
+
+    prog = programs.get(name)
+    return SimpleNamespace(__name__=name, MODEL=prog.model, run=prog.run, program=prog)
 
 
 def numerics(name, mod):
-    """The program's own method and step (its CLI defaults, else what run() picks)."""
+    """The program's own method and step."""
     from motionsim.sweep.engine import default_numerics
 
-    return default_numerics(name, mod, base_of(name, mod))
+    return default_numerics(mod.program)
 
 
 def perturbed_batch(mod, n, seed=1, distinct=2000, spread=0.05, base=None):

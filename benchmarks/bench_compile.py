@@ -23,25 +23,21 @@ from _harness import ROOT, contention_note, fmt, table
 DEFAULT_MODELS = ["suspension", "rocket", "boat", "lander", "jump"]
 
 CHILD = r"""
-import importlib, json, sys, time
+import json, sys, time
 t0 = time.perf_counter()
 from motionsim.core.batch import run_batch
 from motionsim.core.simulate import simulate
-from motionsim.sweep.spec import cli_defaults
+from motionsim import programs
 name = sys.argv[1]
-mod = importlib.import_module("motionsim.models." + name)
-try:
-    d = cli_defaults(name)
-except Exception:
-    d = {}
-method, dt = d.get("method", "rk4"), float(d.get("dt", 0.01))
+prog = programs.get(name)
+method, dt = prog.default_method, float(prog.default_dt)
 method = "rk4" if method == "dopri5" else method
-prm = mod.MODEL.Params()
-pk = mod.MODEL.pack(prm)
+prm = prog.params()
+pk = prog.model.pack(prm)
 t1 = time.perf_counter()
-simulate(mod.MODEL, prm, method=method, dt=dt)
+simulate(prog.model, prm, method=method, dt=dt)
 t2 = time.perf_counter()
-run_batch(mod.MODEL, pk.p[None, :], pk.y0[None, :], pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0)
+run_batch(prog.model, pk.p[None, :], pk.y0[None, :], pk.tab, pk.t1, method=method, dt=dt, t0=pk.t0)
 t3 = time.perf_counter()
 print(json.dumps({"method": method, "import": t1 - t0, "drive": t2 - t1, "batch": t3 - t2}))
 """

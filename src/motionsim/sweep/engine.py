@@ -112,14 +112,37 @@ def compute_chunk(task: dict) -> dict:
     model = program.model
     base = base_params(program, task.get("fixed") or {})
     rows = {k: np.asarray(v) for k, v in task["rows"].items()}
-    names = list(rows)
     n = len(next(iter(rows.values()))) if rows else int(task.get("n", 1))
-    nstate = model.n_pos + model.n_vel
+    params_rows, packs, tab_keys, groups, first_error = _pack_runs(program, base, rows, n)
+    acc = _blank_batch(model, n)
+    figures = _Figures(n)
+    for idx in groups.values():
+        idx_a = np.asarray(idx, np.int64)
+        pk0 = packs[idx[0]]
+        P = np.stack([np.asarray(packs[i].p, float) for i in idx])
+        Y0 = np.stack([np.asarray(packs[i].y0, float) for i in idx])
+        tables, tab_idx = _group_tables(idx, packs, tab_keys)
+        out = run_batch(model, P, Y0, tables, pk0.t1, method=task["method"], dt=float(task["dt"]), t0=pk0.t0,
+                        rtol=float(task.get("rtol", 1e-9)), atol=float(task.get("atol", 1e-12)), tab_idx=tab_idx)
+        for k, arr in acc.items():
+            arr[idx_a] = out[k]
+        if program.batch_figures is not None:
+            figures.add(idx_a, program.batch_figures(out, [params_rows[i] for i in idx]) or {})
+    cols = figures.placed(_columns(model, rows, acc))
+    return {"index": task.get("index", 0), "columns": cols, "invalid": first_error,
+            "n_invalid": int((acc["status"] == -1).sum())}
+
+
+def _pack_runs(program, base, rows: dict, n: int):
+    """Each run's Params and Packed (None where its values are refused), the key of its table, the
+    groups of runs with tables of one shape, one start and end (one batch each), the first error."""
+    model = program.model
+    names = list(rows)
     params_rows = [None] * n
     packs = [None] * n
-    first_error = ""
-    groups: dict[tuple, list[int]] = {}  # runs with tables of one shape, one start and end: one batch
     tab_keys = [None] * n
+    first_error = ""
+    groups: dict[tuple, list[int]] = {}
     conv = [coercer(program.params, k) for k in names]
     cols_py = [rows[k].tolist() for k in names]
     known_tabs: list[tuple[np.ndarray, str]] = []
@@ -137,90 +160,84 @@ def compute_chunk(task: dict) -> dict:
         tab_keys[i] = _tab_key(pk.tab, known_tabs)
         key = (np.shape(pk.tab), float(pk.t0), float(pk.t1), np.asarray(pk.p).size)
         groups.setdefault(key, []).append(i)
+    return params_rows, packs, tab_keys, groups, first_error
 
-    ev_names = [e.name for e in model.events]
-    out_names = [o.name for o in model.outputs]
+
+def _group_tables(idx, packs, tab_keys):
+    """A group's distinct tables, stacked (a parameter such as a rocket's dry mass gives every run
+    its own; most sweeps share one), and each run's index into them."""
+    which: dict[str, int] = {}
+    tables = []
+    tab_idx = np.empty(len(idx), np.int64)
+    for j, i in enumerate(idx):
+        k = which.get(tab_keys[i])
+        if k is None:
+            k = which[tab_keys[i]] = len(tables)
+            tables.append(np.asarray(packs[i].tab, float))
+        tab_idx[j] = k
+    return np.stack(tables), tab_idx
+
+
+def _blank_batch(model, n: int) -> dict[str, np.ndarray]:
+    """The batch outputs of n runs, as ``run_batch`` names them, before any run (status -1: invalid)."""
+    nstate = model.n_pos + model.n_vel
+    n_ev = max(len(model.events), 1)
+    n_out = max(len(model.outputs), 1)
+    return {"status": np.full(n, -1, np.int64), "t_end": np.full(n, np.nan), "steps": np.zeros(n, np.int64),
+            "y_end": np.full((n, nstate), np.nan), "ev_t": np.full((n, n_ev), np.nan),
+            "ev_y": np.full((n, n_ev, nstate), np.nan), "out_max": np.full((n, n_out), np.nan),
+            "out_min": np.full((n, n_out), np.nan), "out_rms": np.full((n, n_out), np.nan)}
+
+
+def _columns(model, rows: dict, acc: dict) -> dict[str, np.ndarray]:
+    """The raw columns: the varied parameters, status, t_end, steps, final state, events, output statistics."""
     state = [v.name for v in model.state_vars]
-    cols: dict[str, np.ndarray] = {}
-    for k in names:
-        cols[k] = rows[k]
-    status = np.full(n, -1, np.int64)
-    t_end = np.full(n, np.nan)
-    steps = np.zeros(n, np.int64)
-    y_end = np.full((n, nstate), np.nan)
-    ev_t = np.full((n, max(len(ev_names), 1)), np.nan)
-    ev_y = np.full((n, max(len(ev_names), 1), nstate), np.nan)
-    omax = np.full((n, max(len(out_names), 1)), np.nan)
-    omin = np.full_like(omax, np.nan)
-    orms = np.full_like(omax, np.nan)
-    extra: dict[str, np.ndarray] = {}
-    extra_order: list[str] = []
-    hook = program.batch_figures
-    method = task["method"]
-    dt = float(task["dt"])
-    for key, idx in groups.items():
-        idx_a = np.asarray(idx, np.int64)
-        pk0 = packs[idx[0]]
-        P = np.stack([np.asarray(packs[i].p, float) for i in idx])
-        Y0 = np.stack([np.asarray(packs[i].y0, float) for i in idx])
-        # the group's distinct tables, stacked (a parameter such as a rocket's dry mass gives every
-        # run its own; most sweeps share one), and each run's index into them
-        which: dict[str, int] = {}
-        tables = []
-        tab_idx = np.empty(len(idx), np.int64)
-        for j, i in enumerate(idx):
-            k = which.get(tab_keys[i])
-            if k is None:
-                k = which[tab_keys[i]] = len(tables)
-                tables.append(np.asarray(packs[i].tab, float))
-            tab_idx[j] = k
-        out = run_batch(model, P, Y0, np.stack(tables), pk0.t1, method=method, dt=dt, t0=pk0.t0,
-                        rtol=float(task.get("rtol", 1e-9)), atol=float(task.get("atol", 1e-12)), tab_idx=tab_idx)
-        status[idx_a] = out["status"]
-        t_end[idx_a] = out["t_end"]
-        steps[idx_a] = out["steps"]
-        y_end[idx_a] = out["y_end"]
-        ev_t[idx_a] = out["ev_t"]
-        ev_y[idx_a] = out["ev_y"]
-        omax[idx_a] = out["out_max"]
-        omin[idx_a] = out["out_min"]
-        orms[idx_a] = out["out_rms"]
-        if hook is not None:
-            more = hook(out, [params_rows[i] for i in idx]) or {}
-            for name, arr in more.items():
-                if name not in extra:
-                    extra_order.append(name)
-                    extra[name] = None if arr is None else _blank_like(arr, n)
-                if arr is None or extra[name] is None:
-                    extra[name] = None
-                    continue
-                extra[name][idx_a] = np.asarray(arr)
-    cols["status"] = np.array([STATUS.get(int(s), str(s)) for s in status], object)
-    cols["t_end"] = t_end
-    cols["steps"] = steps
+    cols: dict[str, np.ndarray] = dict(rows)
+    cols["status"] = np.array([STATUS.get(int(s), str(s)) for s in acc["status"]], object)
+    cols["t_end"] = acc["t_end"]
+    cols["steps"] = acc["steps"]
     for j, v in enumerate(state):
-        cols[f"{v}_end"] = y_end[:, j]
-    for k, (e, spec) in enumerate(zip(ev_names, model.events)):
-        cols[f"{e}_t_s"] = ev_t[:, k]
+        cols[f"{v}_end"] = acc["y_end"][:, j]
+    for k, spec in enumerate(model.events):
+        cols[f"{spec.name}_t_s"] = acc["ev_t"][:, k]
         if not spec.terminal:
             for j, v in enumerate(state):
-                cols[f"{e}_{v}"] = ev_y[:, k, j]
-    for j, o in enumerate(out_names):
-        cols[f"max_{o}"] = omax[:, j]
-        cols[f"min_{o}"] = omin[:, j]
-        cols[f"rms_{o}"] = orms[:, j]
-    named = {name: extra[name] for name in extra_order if extra[name] is not None}
-    dropped = {name for name in extra_order if extra[name] is None}
-    ordered = {}
-    for k, v in cols.items():
-        if k in dropped or k in named:
-            continue
-        ordered[k] = v
-        if k == "status":
-            ordered.update(named)  # the --json figures first, the raw batch columns after
-    cols = ordered
-    return {"index": task.get("index", 0), "columns": cols, "invalid": first_error,
-            "n_invalid": int((status == -1).sum())}
+                cols[f"{spec.name}_{v}"] = acc["ev_y"][:, k, j]
+    for j, o in enumerate(model.outputs):
+        cols[f"max_{o.name}"] = acc["out_max"][:, j]
+        cols[f"min_{o.name}"] = acc["out_min"][:, j]
+        cols[f"rms_{o.name}"] = acc["out_rms"][:, j]
+    return cols
+
+
+class _Figures:
+    """The program's batch figures of a chunk, group by group; a name given None drops that column."""
+
+    def __init__(self, n: int):
+        self.n = n
+        self.cols: dict[str, np.ndarray | None] = {}  # in the order first given
+
+    def add(self, idx_a, more: dict):
+        for name, arr in more.items():
+            if name not in self.cols:
+                self.cols[name] = None if arr is None else _blank_like(arr, self.n)
+            if arr is None or self.cols[name] is None:
+                self.cols[name] = None
+                continue
+            self.cols[name][idx_a] = np.asarray(arr)
+
+    def placed(self, cols: dict) -> dict:
+        """``cols`` with the figures right after status (the single run's summary first, the raw batch
+        columns after) and the dropped names left out."""
+        named = {k: v for k, v in self.cols.items() if v is not None}
+        ordered = {}
+        for k, v in cols.items():
+            if k in self.cols:
+                continue
+            ordered[k] = v
+            if k == "status":
+                ordered.update(named)
+        return ordered
 
 
 def _blank_like(arr, n):
