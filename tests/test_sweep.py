@@ -368,9 +368,22 @@ def test_real_program_names_resolve_like_its_cli():
     pl = plan("rocket", params=["angle=85:90:5"], samples=["wind=uniform(0,5)", "dry-mass=uniform(0.03,0.04)"],
               n_samples=3, seed=1)
     assert list(pl.spec.grids) == ["angle_deg"] and list(pl.spec.samples) == ["wind_mps", "dry_mass_kg"]
-    assert pl.spec.method == "seed-pc2" and pl.spec.dt == 0.01  # the rocket CLI's own defaults
+    assert pl.spec.method == "seed-pc2" and pl.spec.dt == 0.01  # the rocket program's own defaults
     with pytest.raises(InputError, match="angle"):
         plan("rocket", params=["angle=0:200:100"])  # out of the field's range, before running
+
+
+@pytest.mark.parametrize("name", ["lander", "jump", "suspension", "quarter_car", "half_car", "rocket", "boat",
+                                  "reference"])
+def test_every_program_sweeps_with_its_own_numerics(name):
+    """The registry's programs, each with its default method and step (the contract's, not a CLI's)."""
+    from motionsim import programs
+
+    prog = programs.get(name)
+    pl = plan(name)
+    assert pl.program is prog and (pl.spec.method, pl.spec.dt) == (prog.default_method, prog.default_dt)
+    assert set(programs.REGISTRY) == {"lander", "jump", "suspension", "quarter_car", "half_car", "rocket", "boat",
+                                      "reference"}
 
 
 def test_rocket_sweep_columns_are_the_cli_json_figures(tmp_path):

@@ -121,7 +121,7 @@ def compute_task(task: dict) -> dict:
     """What a worker runs: checks that it has the same physics as the client, then the chunk."""
     mine = engine.model_digest(engine.load_program(task["program"]))
     if task.get("digest") and mine != task["digest"]:
-        raise RuntimeError(f"this worker's motionsim.models.{task['program']} differs from the client's "
+        raise RuntimeError(f"this worker's {task['program']} model differs from the client's "
                            f"({mine} != {task['digest']}): install the same motionsim on every machine")
     return engine.compute_chunk(task)
 
