@@ -24,6 +24,7 @@ PROGRAM = Program(
     run=M.run,
     default_method="rk4",
     default_dt=None,  # run() picks the step, as the suspension's
+    flags={"body_mass": "--mass", "road_seed": "--seed"},
     variant_of="suspension",
     presets=presets,
     choices={"road": road_names},

@@ -16,4 +16,5 @@ PROGRAM = Program(
     default_dt=0.01,
     session=M.LanderSession,
     page="lander.html",
+    flags={"burn_rate_kg_per_ns": "--burn-rate"},
 )

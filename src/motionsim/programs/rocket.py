@@ -32,4 +32,5 @@ PROGRAM = Program(
     # the article's figure 3: for each wind speed, the launcher elevation of the highest apogee
     study={"mode": "grid", "p1": "angle_deg", "v1": "60:120:5", "p2": "wind_mps", "v2": "0:10:2",
            "metric": "apogee_m", "goal": "max"},
+    batch_figures=M.batch_summary,
 )

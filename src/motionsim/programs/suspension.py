@@ -69,4 +69,5 @@ PROGRAM = Program(
            "metric": "weighted_rms_accel_mps2", "goal": "min", "pseudo": ["vehicle", "heavy_duty", "load"]},
     study_modes={"variants": StudyMode("vehicle classes x heavy_duty x load, over one road, at one common step",
                                        points=variant_points, common_dt=studies.common_step)},
+    flags={"body_mass": "--mass", "road_seed": "--seed"},
 )
