@@ -381,7 +381,11 @@ def test_every_program_sweeps_with_its_own_numerics(name):
 
     prog = programs.get(name)
     pl = plan(name)
-    assert pl.program is prog and (pl.spec.method, pl.spec.dt) == (prog.default_method, prog.default_dt)
+    assert pl.program is prog and pl.spec.method == prog.default_method
+    if prog.default_dt is not None:
+        assert pl.spec.dt == prog.default_dt
+    else:  # the program picks its step from the parameters: the sweep takes what its run of the base picks
+        assert pl.spec.dt == prog.run(prog.params()).meta["dt"]
     assert set(programs.REGISTRY) == {"lander", "jump", "suspension", "quarter_car", "half_car", "rocket", "boat",
                                       "reference"}
 
