@@ -1,8 +1,10 @@
 """``motionsim``: one subcommand per program of the registry, and the tools.
 
-A program's subcommand lives in ``motionsim/cli/<name>.py`` with a ``register(subparsers, help)``
-function, its help is the program's blurb (:mod:`motionsim.programs`); heavy imports happen inside
-the command.  The tools (classic, sweep, serve, logbook) are listed here.
+A program with a command of its own has it in the module :data:`COMMANDS` names, with a
+``register(subparsers, help)`` function; any other program of the registry gets the generic command
+of :mod:`motionsim.cli.program` (its Params as flags).  Help is the program's blurb
+(:mod:`motionsim.programs`); heavy imports happen inside the command.  The tools (classic, sweep,
+serve, logbook) are listed here.
 """
 
 from __future__ import annotations
@@ -17,6 +19,15 @@ from ..core.errors import MotionsimError
 #: programs of the registry without a subcommand: the reference problem is for sweeps and tests
 #: (the variants, quarter_car and half_car, are options of their parent: ``suspension --model quarter``)
 NO_COMMAND = ("reference",)
+
+#: programs with a command of their own: name -> its module
+COMMANDS = {
+    "lander": "motionsim.cli.lander",
+    "jump": "motionsim.cli.jump",
+    "suspension": "motionsim.cli.suspension",
+    "rocket": "motionsim.cli.rocket",
+    "boat": "motionsim.cli.boat",
+}
 
 TOOLS = [
     ("classic", "the four listings run as published"),
@@ -51,8 +62,12 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
         if name in NO_COMMAND or (only is not None and name != only):
             continue
         prog = programs.get(name)
-        if not prog.variant_of:
-            importlib.import_module(f"motionsim.cli.{name}").register(sub, prog.blurb)
+        if name in COMMANDS:
+            importlib.import_module(COMMANDS[name]).register(sub, prog.blurb)
+        elif not prog.variant_of:
+            from .program import register
+
+            register(sub, prog)
     for name, help_text in TOOLS:
         if only is None or name == only:
             importlib.import_module(f"motionsim.cli.{name}").register(sub, help_text)
