@@ -256,3 +256,56 @@ def test_negative_numbers_in_exponent_form_are_values(run_cli):
     rc2, out2, err2 = run_cli("rocket", "--cm", "-0.00003", "--wind", "-2", "--site-altitude", "-150", "--json")
     assert rc == rc2 == 0, err + err2
     assert json.loads(out) == json.loads(out2)
+
+
+def _rocket_parser():
+    import argparse
+
+    from motionsim.cli.main import build_parser
+
+    sub = next(a for a in build_parser("rocket")._actions if isinstance(a, argparse._SubParsersAction))
+    return sub.choices["rocket"]
+
+
+def test_cli_flags_are_the_params_fields_with_their_defaults():
+    """Each RocketParams field but classic has its flag (named by Program.flag_of, with the user's names of
+    today), and the parser's default of each is the Params default: the help's default is the model's."""
+    from motionsim.cli.params_cli import help_of
+    from motionsim.programs import get
+
+    prog = get("rocket")
+    fields = {f.name: f for f in prog.param_fields()}
+    acts = {a.param_field: a for a in _rocket_parser()._actions if hasattr(a, "param_field")}
+    assert set(acts) == set(fields) - {"classic"}
+    for name, a in acts.items():
+        assert a.default == fields[name].default and a.option_strings == [prog.flag_of(name)], name
+        assert a.help.startswith(help_of(fields[name]).replace("%%", "%")), name
+    flags = {a.option_strings[0] for a in acts.values()}
+    assert flags >= {"--motor", "--dry-mass", "--diameter", "--cd", "--drag-coeff", "--cm", "--inertia", "--rod-length",
+                     "--angle", "--wind", "--gust", "--gust-period", "--atmosphere", "--density", "--site-altitude",
+                     "--gravity", "--parachute-diameter", "--parachute-cd", "--delay", "--deploy-lag", "--t-end"}
+
+
+def test_toml_values_yield_only_to_flags_on_the_command_line(run_cli, tmp_path):
+    """A TOML value holds against a parser default (every default is the Params default), and a flag on the
+    command line wins over it even when the flag says the default (--wind 0)."""
+    cfg = tmp_path / "r.toml"
+    cfg.write_text("[rocket]\nwind = 3\nangle = 85\nt_end = 5\n")
+    runs = {}
+    for key, argv in {"toml": [str(cfg)], "flags": ["--wind", "3", "--angle", "85", "--t-end", "5"],
+                      "toml, wind 0": [str(cfg), "--wind", "0"], "wind 0, toml": ["--wind", "0", str(cfg)],
+                      "flags, wind 0": ["--angle", "85", "--t-end", "5"]}.items():
+        rc, out, err = run_cli("rocket", *argv, "--json")
+        assert rc == 0, (argv, err)
+        runs[key] = json.loads(out)
+    assert runs["toml"] == runs["flags"] != runs["toml, wind 0"]
+    assert runs["toml, wind 0"] == runs["wind 0, toml"] == runs["flags, wind 0"]
+
+
+def test_best_angle_wind_is_a_range_with_its_own_default(run_cli):
+    rc, out, err = run_cli("rocket", "best-angle", "--angles", "85:95:5", "--t-end", "2", "--json")
+    assert rc == 0, err
+    assert [r["wind_mps"] for r in json.loads(out)["rows"]] == [0.0, 2.0, 4.0, 6.0, 8.0, 10.0]
+    rc, out, err = run_cli("rocket", "best-angle", "--wind", "0", "--angles", "85:95:5", "--t-end", "2", "--json")
+    assert rc == 0, err
+    assert [r["wind_mps"] for r in json.loads(out)["rows"]] == [0.0]

@@ -1,4 +1,12 @@
-"""``motionsim rocket [fly|best-angle|dispersion]``: model rocket flight planner (part 3)."""
+"""``motionsim rocket [fly|best-angle|dispersion]``: model rocket flight planner (part 3).
+
+The rocket's flags are RocketParams' fields (:func:`~motionsim.cli.params_cli.add_params`: name, help
+and default from the field's metadata, ``Program.flag_of`` the name), but two: ``--wind`` is made here,
+as best-angle takes a range of winds, and ``--classic`` sets listing 3's numbers (``classic_params``),
+not the one field.  The action, the TOML file, ``--list-motors``, the studies' options and the method and
+output options are the command's own.  A TOML file sets the same keys (``dry_mass = 0.048``); a flag on
+the command line wins over it.
+"""
 
 from __future__ import annotations
 
@@ -8,20 +16,15 @@ import re
 from contextlib import contextmanager
 
 from ..core.errors import InputError
-from .common import add_method_options, add_output_options, check_output_names, emit, finite_float, positive_float, warn, seed_int
+from .common import add_method_options, add_output_options, check_output_names, emit, finite_float, warn, seed_int
 
 ACTIONS = ("fly", "best-angle", "dispersion")
-
-# flag dest -> RocketParams field (the TOML file uses the same keys, with - or _)
-FIELDS = {
-    "motor": "motor", "dry_mass": "dry_mass_kg", "diameter": "diameter_m", "cd": "cd", "cm": "cm",
-    "inertia": "inertia_kgm2", "rod_length": "rod_length_m", "angle": "angle_deg", "wind": "wind_mps",
-    "atmosphere": "atmosphere", "parachute_diameter": "parachute_diameter_m", "parachute_cd": "parachute_cd",
-    "delay": "delay_s", "drag_coeff": "drag_coeff_kgpm", "density": "density_kgm3",
-    "site_altitude": "site_altitude_m", "deploy_lag": "deploy_lag_s", "t_end": "t_end_s",
-    "gravity": "gravity_mps2", "gust": "gust_mps", "gust_period": "gust_period_s",
-}
-STRINGS = {"motor", "atmosphere"}
+#: RocketParams' fields that are not generated flags (see the module docstring)
+OWN_FIELDS = ("wind_mps", "classic")
+#: best-angle's winds when --wind is not given
+BEST_ANGLE_WINDS = "0:10:2"
+#: the namespace attribute that holds the dests of the options given on the command line
+GIVEN = "given_on_command_line"
 # the studies' argument names (in the model's errors) -> their flags
 STUDY_FLAGS = {"winds": "--wind", "angles": "--angles", "samples": "--samples"}
 # a negative number, also in exponent form ("-3e-5"), or a range or list starting with one ("-1e0:2:1"):
@@ -45,57 +48,69 @@ examples:
 """
 
 
+class _NoteGiven(argparse.Action):
+    """argparse's plain store, which also adds its dest to ``args.given_on_command_line``."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        setattr(namespace, self.dest, values)
+        setattr(namespace, GIVEN, getattr(namespace, GIVEN, frozenset()) | {self.dest})
+
+
 def register(sub, help_text):
+    from .. import programs
+    from .params_cli import add_params, help_of
+
+    prog = programs.get("rocket")
+    wind = next(f for f in prog.param_fields() if f.name == "wind_mps")
     p = sub.add_parser("rocket", help=help_text, description=(
         "Model rocket flight in the pitch plane (BYTE part 3, listing 3): thrust from a RASP .eng "
         "curve or the listing's table, drag, weathercocking moment, launch rod, wind, parachute."),
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     p._negative_number_matcher = NEGATIVE_NUMBER  # (argparse has no public setting for it)
+    # every default is the Params default, so a TOML value yields only to an option on the command
+    # line: each plain option of this parser notes that it was given (see `given`)
+    p.register("action", None, _NoteGiven)
     p.add_argument("action", nargs="?", default="fly", help="fly (default), best-angle or dispersion; "
                    "or the name of a TOML file with the rocket's keys")
     p.add_argument("config", nargs="?", help="a TOML file with the rocket's keys (after an action)")
-    g = p.add_argument_group("rocket")
-    g.add_argument("--motor", help="seed-c6 (default), a shipped motor (Estes_C6, Estes_A8, ...) or an .eng file")
-    g.add_argument("--list-motors", action="store_true", help="list the shipped motors and exit")
-    g.add_argument("--dry-mass", type=positive_float("--dry-mass", "kg"), help="kg, rocket without motor (default 0.0333)")
-    g.add_argument("--diameter", type=positive_float("--diameter", "m"), help="m, body diameter (with --cd)")
-    g.add_argument("--cd", type=positive_float("--cd"), help="drag coefficient (with --diameter)")
-    g.add_argument("--drag-coeff", type=positive_float("--drag-coeff", "kg/m"),
-                   help="the seed's folded C_d in DRAG = C_d V^2 (default 1e-4)")
-    g.add_argument("--cm", type=finite_float("--cm"), help="folded moment coefficient, < 0 (default -3e-5)")
-    g.add_argument("--inertia", type=positive_float("--inertia", "kg m^2"), help="kg m^2, pitch moment of inertia")
-    g.add_argument("--rod-length", type=finite_float("--rod-length", "m"), help="m (default 1)")
-    g.add_argument("--angle", type=finite_float("--angle", "deg"), help="launcher elevation, deg from horizontal (default 90)")
-    g.add_argument("--wind", help="m/s toward -x (default 0); best-angle: a range such as 0:10:2")
-    g.add_argument("--gust", type=finite_float("--gust", "m/s"), help="gust amplitude, m/s (0): wind N + G sin(2 pi t/T)")
-    g.add_argument("--gust-period", type=positive_float("--gust-period", "s"), help="gust period T, s (4)")
-    g.add_argument("--atmosphere", choices=["constant", "isa"], help="constant density or ISA (default isa)")
-    g.add_argument("--density", type=positive_float("--density", "kg/m^3"), help="constant atmosphere density (1.192)")
-    g.add_argument("--site-altitude", type=finite_float("--site-altitude", "m"), help="launch site altitude for ISA")
-    g.add_argument("--gravity", type=positive_float("--gravity", "m/s^2"), help="default 9.80665")
-    g.add_argument("--parachute-diameter", type=positive_float("--parachute-diameter", "m"),
-                   help="m; without it the flight is ballistic")
-    g.add_argument("--parachute-cd", type=positive_float("--parachute-cd"), help="parachute Cd (default 0.8)")
-    g.add_argument("--delay", type=finite_float("--delay", "s"), help="ejection delay: one of the motor's (default its longest)")
-    g.add_argument("--deploy-lag", type=finite_float("--deploy-lag", "s"), help="s from ejection to open canopy (0)")
-    g.add_argument("--t-end", type=positive_float("--t-end", "s"), help="longest flight simulated (600 s)")
+    add_params(p, prog, skip=OWN_FIELDS, title="rocket")
+    g = p.add_argument_group("wind, listing 3, motors")
+    act = g.add_argument(prog.flag_of(wind.name), dest=wind.name, default=wind.default, metavar="N",
+                         help=help_of(wind) + f"; best-angle: winds start:stop:step or a,b,c (default {BEST_ANGLE_WINDS})")
+    act.param_field = wind.name
     g.add_argument("--classic", action="store_true", help="listing 3's behaviour (rod, pi, rotation after burnout)")
+    g.add_argument("--list-motors", action="store_true", help="list the shipped motors and exit")
     s = p.add_argument_group("studies")
-    s.add_argument("--angles", default="60:120:1", help="best-angle: elevations searched, lo:hi:step (deg)")
-    s.add_argument("--samples", type=int, default=200, help="dispersion: number of flights (200)")
-    s.add_argument("--seed", type=seed_int(), default=1, help="dispersion: random seed (1)")
-    s.add_argument("--wind-sd", type=finite_float("--wind-sd", "m/s"), default=1.0, help="dispersion: wind speed sd (1 m/s)")
+    s.add_argument("--angles", default="60:120:1", help="best-angle: elevations searched, lo:hi:step in deg (default %(default)s)")
+    s.add_argument("--samples", type=int, default=200, help="dispersion: number of flights (default %(default)s)")
+    s.add_argument("--seed", type=seed_int(), default=1, help="dispersion: random seed (default %(default)s)")
+    s.add_argument("--wind-sd", type=finite_float("--wind-sd", "m/s"), default=1.0,
+                   help="dispersion: wind speed sd, m/s (default %(default)s)")
     s.add_argument("--wind-dir-sd", type=finite_float("--wind-dir-sd", "deg"), default=15.0,
-                   help="dispersion: wind direction sd (15 deg)")
-    s.add_argument("--thrust-sd", type=finite_float("--thrust-sd"), default=0.05, help="dispersion: thrust sd, fraction (0.05)")
-    s.add_argument("--cd-sd", type=finite_float("--cd-sd"), default=0.10, help="dispersion: drag sd, fraction (0.10)")
+                   help="dispersion: wind direction sd, deg (default %(default)s)")
+    s.add_argument("--thrust-sd", type=finite_float("--thrust-sd"), default=0.05,
+                   help="dispersion: thrust sd, fraction (default %(default)s)")
+    s.add_argument("--cd-sd", type=finite_float("--cd-sd"), default=0.10, help="dispersion: drag sd, fraction (default %(default)s)")
     add_output_options(p)
-    add_method_options(p, "seed-pc2", 0.01)
+    add_method_options(p, prog.default_method, prog.default_dt)
     p.set_defaults(func=main)
 
 
+def flag_fields(prog) -> list:
+    """The RocketParams fields a flag (or a TOML key) sets: all but ``classic`` (--classic is listing 3's numbers)."""
+    return [f for f in prog.param_fields() if f.name != "classic"]
+
+
+def toml_keys(prog) -> dict[str, str]:
+    """TOML key -> field: the keys are the flags' names without the dashes, - or _ (``dry_mass``)."""
+    return {prog.flag_of(f.name)[2:].replace("-", "_"): f.name for f in flag_fields(prog)}
+
+
 def load_toml(path) -> dict:
+    """The rocket's keys of a TOML file (in a ``[rocket]`` table or at the top), ``-`` spelt ``_``."""
     import tomllib
+
+    from .. import programs
 
     try:
         with open(path, "rb") as fh:
@@ -108,43 +123,63 @@ def load_toml(path) -> dict:
         raise InputError("config", str(path), f"a UTF-8 TOML text file (byte {exc.start}: {exc.reason})") from None
     if "rocket" in data and isinstance(data["rocket"], dict):
         data = data["rocket"]
+    keys = toml_keys(programs.get("rocket"))
     out = {}
     for k, v in data.items():
         key = k.replace("-", "_")
-        if key not in FIELDS:
-            raise InputError(k, v, "one of the keys " + ", ".join(sorted(FIELDS)), str(path))
+        if key not in keys:
+            raise InputError(k, v, "one of the keys " + ", ".join(sorted(keys)), str(path))
         out[key] = v
     return out
 
 
-def params_from(args, config: dict | None = None):
-    from ..models.rocket import RocketParams, classic_params
-
-    values = dict(config or {})
-    for dest in FIELDS:
-        v = getattr(args, dest, None)
-        if v is not None:
-            values[dest] = v
-    kw = {}
-    for dest, v in values.items():
-        if dest in STRINGS:
-            if not isinstance(v, str):
-                raise InputError(dest, v, "a text value")
-            kw[FIELDS[dest]] = v
+def given(args, prog, skip=()) -> dict:
+    """{field: value} of the flags the user gave: on the command line (noted by the parser), or, in a
+    namespace made some other way, set to a value other than the Params default."""
+    noted = getattr(args, GIVEN, frozenset())
+    out = {}
+    for f in flag_fields(prog):
+        if f.name in skip or not hasattr(args, f.name):
             continue
-        if dest == "wind" and isinstance(v, str):
-            try:
-                v = float(v)
-            except ValueError:
-                raise InputError("--wind", v, "a number in m/s (a range a:b:c only with best-angle)") from None
-        if isinstance(v, bool) or not isinstance(v, (int, float)):
-            raise InputError(dest, v, "a number")
-        kw[FIELDS[dest]] = float(v)
+        v = getattr(args, f.name)
+        if f.name in noted or v != f.default:
+            out[f.name] = v
+    return out
+
+
+def params_from(args, config: dict | None = None, skip=()):
+    """RocketParams from the TOML keys ``config`` and the flags given (which win); the rest are the Params'
+    defaults, or listing 3's numbers with --classic.  ``skip``: fields whose flag is not a value here."""
+    from .. import programs
+    from ..models.rocket import classic_params
+    from .params_cli import params_from as build
+
+    prog = programs.get("rocket")
+    keys = toml_keys(prog)
+    values = {keys[k]: (k, v) for k, v in (config or {}).items()}
+    values.update({name: (prog.flag_of(name), v) for name, v in given(args, prog, skip).items()})
+    kw = {name: _value(prog, name, key, v) for name, (key, v) in values.items()}
     with model_errors():
         if getattr(args, "classic", False):
             base = classic_params(kw.pop("angle_deg", 90.0), kw.pop("wind_mps", 0.0))
             return base.replace(**kw)
-        return RocketParams(**kw)
+        return build(argparse.Namespace(**kw), prog)
+
+
+def _value(prog, name, key, v):
+    """A flag's or a TOML key's value as the field ``name`` takes it; an error names the ``key``."""
+    if isinstance(prog.params.__dataclass_fields__[name].default, str):
+        if not isinstance(v, str):
+            raise InputError(key, v, "a text value")
+        return v
+    if name == "wind_mps" and isinstance(v, str):
+        try:
+            v = float(v)
+        except ValueError:
+            raise InputError("--wind", v, "a number in m/s (a range a:b:c only with best-angle)") from None
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        raise InputError(key, v, "a number")
+    return float(v)
 
 
 @contextmanager
@@ -286,14 +321,14 @@ def plot_flight(res, path):
 
 
 def best_angle_cmd(args, cfg) -> int:
+    from .. import programs
     from ..models.rocket.studies import best_angle, parse_range
 
+    wind = given(args, programs.get("rocket")).get("wind_mps", BEST_ANGLE_WINDS)
     with model_errors():
-        winds = parse_range(args.wind if args.wind is not None else "0:10:2")
+        winds = parse_range(wind)
     lo, hi, step = _angles(args.angles)
-    wind_saved, args.wind = args.wind, None
-    base = params_from(args, cfg)
-    args.wind = wind_saved
+    base = params_from(args, cfg, skip=("wind_mps",))
     with model_errors():
         rows, grids = best_angle(base, winds, lo=lo, hi=hi, step=step, method=args.method, dt=args.dt)
     for r in rows:

@@ -246,16 +246,17 @@ def _outputs_of(y, f, o):
 
 @dataclass(frozen=True)
 class RocketParams(Params):
-    motor: str = param("seed-c6", help="motor: seed-c6 (listing 3's table), a shipped name such as Estes_C6, or an .eng file")
+    motor: str = param("seed-c6", help="the motor: seed-c6 (listing 3's thrust table), a shipped name such as "
+                                       "Estes_C6, or a RASP .eng file")
     dry_mass_kg: float = param(0.0333, "kg", lo=0.0, lo_open=True,
-                               help="rocket without its motor (the motor's loaded mass is added); "
-                                    "default: listing 3's burnt-out rocket (seed-c6 is propellant only)")
+                               help="rocket without its motor, whose loaded mass is added (the default is listing 3's "
+                                    "burnt-out rocket, as seed-c6 is propellant only)")
     diameter_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=1.0,
                                      help="body diameter (with cd: physical drag 0.5 rho Cd A V^2)")
     cd: float | None = param(None, "", lo=0.0, lo_open=True, hi=5.0, help="drag coefficient on the body's frontal area")
     drag_coeff_kgpm: float = param(1.0e-4, "kg/m", lo=0.0,
                                    help="the seed's folded drag coefficient, DRAG = C_d V^2 at 1.192 kg/m^3 "
-                                        "(used when cd and diameter_m are not given)")
+                                        "(used unless a body diameter and cd are given)")
     cm: float = param(-3.0e-5, "N m s^2/m^2/rad", lo=-1.0, hi=0.0, hi_open=True,
                       help="folded moment coefficient: moment = C_m V^2 ALPHA at 1.192 kg/m^3 (negative: restoring)")
     inertia_kgm2: float | None = param(None, "kg m^2", lo=0.0, lo_open=True,
@@ -271,7 +272,7 @@ class RocketParams(Params):
     atmosphere: str = param("isa", choices=("constant", "isa"), help="constant density or the ISA standard atmosphere")
     density_kgm3: float = param(RHO_SEED, "kg/m^3", lo=0.01, hi=2.0, help="density of the constant atmosphere")
     site_altitude_m: float = param(0.0, "m", lo=-500.0, hi=8000.0, help="launch site altitude (ISA)")
-    gravity_mps2: float = param(9.80665, "m/s^2", lo=0.1, hi=30.0, help="gravity")
+    gravity_mps2: float = param(9.80665, "m/s^2", lo=0.1, hi=30.0, help="gravitational acceleration")
     parachute_diameter_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=10.0,
                                                help="parachute diameter (none: ballistic, no recovery device)")
     parachute_cd: float = param(0.8, "", lo=0.05, hi=3.0, help="parachute drag coefficient on its disc area")
