@@ -125,3 +125,70 @@ def test_softest_spring_named_in_the_message(run_cli):
     assert rc == 2 and "at least 49" in err and "100 m" in err
     rc, out, _ = run_cli("suspension", "--spring", "60", "--t-end", "0.5", "--json", "--no-plot")
     assert rc == 0 and json.loads(out)["natural_frequency_hz"] == pytest.approx((60 / 500) ** 0.5 / (2 * 3.141592653589793), rel=1e-6)
+
+
+# ---- the flags made from the three cars' Params --------------------------------------------
+
+def _suspension_parser():
+    import argparse
+
+    from motionsim.cli.main import build_parser
+
+    top = build_parser(only="suspension")
+    sub = next(a for a in top._actions if isinstance(a, argparse._SubParsersAction))
+    return sub.choices["suspension"]
+
+
+def test_every_params_field_is_one_flag_with_its_params_default():
+    """Each field of the single, quarter and half car is one flag; its default is the Params default of the
+    first car that has it (the single car's where they share a field: the half car's body is heavier)."""
+    from motionsim import programs
+    from motionsim.cli.suspension import MODEL_PROGRAMS
+
+    progs = [programs.get(name) for name in MODEL_PROGRAMS.values()]
+    defaults = {}
+    for prog in progs:
+        for f in prog.param_fields():
+            defaults.setdefault(f.name, (prog.flag_of(f.name), f.default))
+    acts = [a for a in _suspension_parser()._actions if getattr(a, "param_field", None)]
+    assert sorted(a.param_field for a in acts) == sorted(defaults)  # one flag a field
+    for a in acts:
+        flag, default = defaults[a.param_field]
+        assert a.option_strings == [flag] and a.default == default, (a.option_strings, a.default, default)
+
+
+def test_flags_of_before_are_kept():
+    flags = {s for a in _suspension_parser()._actions for s in a.option_strings}
+    for f in ("--mass", "--spring", "--damper", "--speed", "--load", "--gravity", "--start", "--initial-offset", "--t-end",
+              "--wheel-speed", "--wheel-mass", "--tyre-stiffness", "--tyre-damping", "--spring-front", "--spring-rear",
+              "--damper-front", "--damper-rear", "--cg-to-front", "--cg-to-rear", "--radius-of-gyration", "--wheels",
+              "--load-position", "--seat-position", "--road", "--road-length", "--seed", "--model", "--vehicle",
+              "--heavy-duty", "--front", "--list-vehicles", "--method", "--dt", "--travel-limit", "--springs", "--dampers",
+              "--json", "--out", "--plot", "--no-plot"):
+        assert f in flags, f
+
+
+def test_a_flag_left_out_keeps_the_models_own_default(run_cli):
+    rc, out, _ = run_cli("suspension", "--model", "half", "--t-end", "0.3", "--json")
+    assert rc == 0 and json.loads(out)["mass_kg"] == 1000.0  # the half car's own body
+    rc, out, _ = run_cli("suspension", "--model", "half", "--mass", "500", "--t-end", "0.3", "--json")
+    assert rc == 0 and json.loads(out)["mass_kg"] == 500.0  # typed: taken, even at the single car's default
+
+
+@pytest.mark.parametrize("argv,flag", [
+    (["--cg-to-front", "1.1"], "--cg-to-front"),  # a field the model lacks is refused when typed, even at its default
+    (["--model", "quarter", "--wheels", "tyre"], "--wheels"),
+])
+def test_a_field_the_model_lacks_is_refused(run_cli, argv, flag):
+    rc, _, err = run_cli("suspension", *argv, "--t-end", "0.3")
+    assert rc == 2 and f"{flag} = " in err and "expected --model half" in err
+
+
+def test_help_defaults_come_from_the_params(run_cli):
+    from motionsim.models.suspension.quarter import QuarterCarParams
+
+    rc, out, _ = run_cli("suspension", "--help")
+    assert rc == 0
+    text = " ".join(out.split())
+    assert "default 500" in text and "default 100000" in text and "default 9.80665" in text
+    assert f"default {QuarterCarParams().tyre_stiffness:g}" in text

@@ -21,49 +21,59 @@ import argparse
 import json
 import sys
 
-from .common import check_output_names, finite_float, fmt, positive_float, print_table, warn, seed_int
+from .common import check_output_names, fmt, positive_float, print_table, warn
 
-MODELS = ("single", "quarter", "half")
-# (kept here, not imported from models.suspension.roads, so that `motionsim --help` does not load numba)
-ROAD_HELP = ("seed (part 2's table, default), a CSV file (x_m,height_m), bump, pothole, step, washboard "
-             "(e.g. bump:height=0.05,length=1,at=10), or iso-A ... iso-H (ISO 8608 random road, --seed, --road-length)")
-
-# option -> (params field, models that have it)
-FIELDS = {
-    "mass": ("body_mass", MODELS), "spring": ("spring", MODELS), "damper": ("damper", MODELS),
-    "speed": ("speed", MODELS), "load": ("load", MODELS), "gravity": ("gravity", MODELS),
-    "road_length": ("road_length", MODELS), "seed": ("road_seed", MODELS), "start": ("start", MODELS),
-    "initial_offset": ("initial_offset", MODELS), "t_end": ("t_end", MODELS),
-    "wheel_speed": ("wheel_speed", ("single",)),
-    "wheel_mass": ("wheel_mass", ("quarter", "half")), "tyre_stiffness": ("tyre_stiffness", ("quarter", "half")),
-    "tyre_damping": ("tyre_damping", ("quarter", "half")),
-    "spring_front": ("spring_front", ("half",)), "spring_rear": ("spring_rear", ("half",)),
-    "damper_front": ("damper_front", ("half",)), "damper_rear": ("damper_rear", ("half",)),
-    "cg_to_front": ("cg_to_front", ("half",)), "cg_to_rear": ("cg_to_rear", ("half",)),
-    "radius_of_gyration": ("radius_of_gyration", ("half",)), "wheels": ("wheels", ("half",)),
-    "load_position": ("load_position", ("half",)), "seat_position": ("seat_position", ("half",)),
-}
+#: --model -> the program whose Params it runs
+MODEL_PROGRAMS = {"single": "suspension", "quarter": "quarter_car", "half": "half_car"}
+MODELS = tuple(MODEL_PROGRAMS)
+#: the road's fields, flags of their own group
+ROAD_FIELDS = ("road", "road_length", "road_seed")
 
 
-def nonneg_float(name, unit=""):
-    def conv(text):
-        v = finite_float(name, unit)(text)
-        if v < 0:
-            raise argparse.ArgumentTypeError(f"{name} = {text!r}: expected a number >= 0{' ' + unit if unit else ''}")
-        return v
-    return conv
+def model_programs() -> dict:
+    """{--model name: its Program}."""
+    from .. import programs
+
+    return {m: programs.get(name) for m, name in MODEL_PROGRAMS.items()}
+
+
+def field_models() -> dict[str, tuple[str, ...]]:
+    """{Params field: the models whose Params have it}, in flag order (the single car's fields first)."""
+    out: dict[str, list[str]] = {}
+    for m, prog in model_programs().items():
+        for f in prog.param_fields():
+            out.setdefault(f.name, []).append(m)
+    return {k: tuple(v) for k, v in out.items()}
+
+
+class _Store(argparse.Action):
+    """argparse's store that also notes the destination in ``namespace.typed``: a flag left out keeps
+    the chosen model's own default (the half car's body is heavier than the flag's default, the single
+    car's), and a flag of a field the model lacks is refused only when it is typed."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        setattr(namespace, self.dest, values)
+        namespace.typed = getattr(namespace, "typed", frozenset()) | {self.dest}
 
 
 def register(sub, help_text):
     from ..core.methods import METHODS
+    from .params_cli import add_params
 
+    progs = model_programs()
+    fields = {m: {f.name for f in prog.param_fields()} for m, prog in progs.items()}
+    half_mass = {f.name: f.default for f in progs["half"].param_fields()}["body_mass"]
     p = sub.add_parser("suspension", help=help_text, description=__doc__.split("\n\n")[1].replace("\n", " "),
                        epilog="actions: run (default), compare, tune. See also: motionsim classic suspension.")
+    p.register("action", None, _Store)  # every plain flag notes that it was typed (see _Store)
+    p.set_defaults(typed=frozenset())
     p.add_argument("action", nargs="?", choices=("run", "compare", "tune"), default="run",
                    help="run (default): one run; compare: variants over one road; tune: spring/damper grid search")
-    p.add_argument("--model", choices=MODELS, default="single",
+    p.add_argument("--model", choices=MODELS, default=MODELS[0],
                    help="single: part 2's body on a wheel that follows the road (default); quarter: body and wheel "
-                        "masses, tyre that can leave the road; half: bounce and pitch, front and rear axles")
+                        "masses, tyre that can leave the road; half: bounce and pitch, front and rear axles. "
+                        "A flag left out keeps the model's own default (the defaults shown are the single car's; "
+                        f"the half car's body is {half_mass:g} kg)")
     g = p.add_argument_group("vehicle (part 2, table 1: very soft values; their natural frequency is shown)")
     g.add_argument("--vehicle", metavar="NAME",
                    help="full-size, intermediate, compact, subcompact (compare: a comma list, 'base' for the car given by "
@@ -71,46 +81,20 @@ def register(sub, help_text):
     g.add_argument("--heavy-duty", action="store_true", help="+20 %% spring and damping (compare: adds heavy-duty variants)")
     g.add_argument("--front", action="store_true", help="-20 %% spring and damping (front wheel; single and quarter)")
     g.add_argument("--list-vehicles", action="store_true", help="print table 1 with each class's natural frequency and damping ratio")
-    d = p.add_argument_group("direct values (SI; override the vehicle)")
-    pf = positive_float
-    d.add_argument("--mass", type=pf("--mass", "kg"), help="body mass, kg (single/quarter default 500, half 1000)")
-    d.add_argument("--spring", type=pf("--spring", "N/m"), help="spring, N/m (default 100000)")
-    d.add_argument("--damper", type=nonneg_float("--damper", "N s/m"), help="damper, N s/m (default 2000)")
-    d.add_argument("--speed", type=pf("--speed", "m/s"), help="forward speed, m/s (default 10)")
-    d.add_argument("--load", type=nonneg_float("--load", "kg"),
-                   help="load, kg: on the body (single/quarter) or at --load-position (half; default the back seat)")
-    d.add_argument("--gravity", type=pf("--gravity", "m/s^2"), help="m/s^2 (default 9.80665; the listing: 9.8)")
-    d.add_argument("--start", type=finite_float("--start", "m"), help="position along the road at t = 0, m")
-    d.add_argument("--initial-offset", type=finite_float("--initial-offset", "m"), help="body displaced from equilibrium at t = 0, m")
-    d.add_argument("--t-end", type=pf("--t-end", "s"), help="end time, s (default: when the car reaches the road's end)")
-    d.add_argument("--wheel-speed", choices=("slope", "difference"), help="single: road slope x speed, or listing 2's backward difference")
-    q = p.add_argument_group("quarter and half car")
-    q.add_argument("--wheel-mass", type=pf("--wheel-mass", "kg"), help="unsprung mass per wheel, kg (default 60)")
-    q.add_argument("--tyre-stiffness", type=pf("--tyre-stiffness", "N/m"), help="N/m (default 200000)")
-    q.add_argument("--tyre-damping", type=nonneg_float("--tyre-damping", "N s/m"), help="N s/m (default 0)")
-    h = p.add_argument_group("half car")
-    h.add_argument("--spring-front", type=pf("--spring-front", "N/m"))
-    h.add_argument("--spring-rear", type=pf("--spring-rear", "N/m"))
-    h.add_argument("--damper-front", type=nonneg_float("--damper-front", "N s/m"))
-    h.add_argument("--damper-rear", type=nonneg_float("--damper-rear", "N s/m"))
-    h.add_argument("--cg-to-front", type=pf("--cg-to-front", "m"), help="a: front axle ahead of the CG, m (default 1.1)")
-    h.add_argument("--cg-to-rear", type=pf("--cg-to-rear", "m"), help="b: rear axle behind the CG, m (default 1.5)")
-    h.add_argument("--radius-of-gyration", type=pf("--radius-of-gyration", "m"), help="pitch, m (default 1.2)")
-    h.add_argument("--wheels", choices=("tyre", "road"), help="tyre (default) or road: wheels follow the road (2 DOF)")
-    h.add_argument("--load-position", type=finite_float("--load-position", "m"), help="ahead of the CG, m (default -0.8: back seat)")
-    h.add_argument("--seat-position", type=finite_float("--seat-position", "m"), help="where comfort is evaluated, ahead of the CG, m")
-    r = p.add_argument_group("road")
-    r.add_argument("--road", default="seed", metavar="FILE|NAME", help=ROAD_HELP)
-    r.add_argument("--road-length", type=pf("--road-length", "m"), help="length of a generated road, m (shapes 60, ISO 200)")
-    r.add_argument("--seed", type=seed_int(), help="random road seed (default 0)")
+    # one flag a field: the single car's fields, then those the quarter car adds, then the half car's
+    add_params(p, progs["single"], skip=ROAD_FIELDS, title="direct values (SI; override the vehicle)")
+    add_params(p, progs["quarter"], skip=fields["single"], title="quarter and half car")
+    add_params(p, progs["half"], skip=fields["single"] | fields["quarter"], title="half car")
+    add_params(p, progs["single"], skip=fields["single"] - set(ROAD_FIELDS), title="road")
     n = p.add_argument_group("numerics")
-    n.add_argument("--method", default="rk4", choices=list(METHODS), help="integration method (default rk4)")
-    n.add_argument("--dt", type=pf("--dt", "s"), default=None,
+    n.add_argument("--method", default=progs["single"].default_method, choices=list(METHODS),
+                   help="integration method (default %(default)s)")
+    n.add_argument("--dt", type=positive_float("--dt", "s"), default=None,
                    help="step, s (default: chosen from the stiffest mode, the road table and the Wk band; "
                         "a longer step than the model can take gets a warning naming the step to use)")
     t = p.add_argument_group("tune")
-    t.add_argument("--travel-limit", type=pf("--travel-limit", "m"), default=0.08,
-                   help="largest suspension travel allowed, m (default 0.08)")
+    t.add_argument("--travel-limit", type=positive_float("--travel-limit", "m"), default=0.08,
+                   help="largest suspension travel allowed, m (default %(default)s)")
     t.add_argument("--springs", metavar="LO:HI:N", help="spring grid, N/m (geometric; default 0.25-2 x the spring, 7 values)")
     t.add_argument("--dampers", metavar="LO:HI:N", help="damper grid, N s/m (geometric; default 0.25-4 x the damper, 7 values)")
     o = p.add_argument_group("output")
@@ -122,23 +106,21 @@ def register(sub, help_text):
 
 
 def build_params(args):
+    """The chosen model's Params from the flags typed (a flag left out keeps the model's default)."""
     from ..core.errors import InputError
-    from ..models.suspension.half import HalfCarParams
-    from ..models.suspension.quarter import QuarterCarParams
-    from ..models.suspension.single import SuspensionParams
     from ..models.suspension.studies import apply_vehicle
 
-    cls = {"single": SuspensionParams, "quarter": QuarterCarParams, "half": HalfCarParams}[args.model]
-    kw = {"road": args.road}
-    for opt, (field, models) in FIELDS.items():
-        v = getattr(args, opt, None)
-        if v is None or (opt == "load" and args.action == "compare"):
+    progs = model_programs()
+    kw = {}
+    for field, models in field_models().items():
+        if field not in args.typed or (field == "load" and args.action == "compare"):
             continue  # compare: --load makes loaded variants of each car
+        v = getattr(args, field)
         if args.model not in models:
-            raise InputError("--" + opt.replace("_", "-"), v, f"--model {' or '.join(models)}")
+            raise InputError(progs[models[0]].flag_of(field), v, f"--model {' or '.join(models)}")
         kw[field] = v
     direct = {k: kw.pop(k) for k in ("spring", "damper") if k in kw}
-    prm = cls(**kw)
+    prm = progs[args.model].params(**kw)
     if args.vehicle and args.action != "compare":
         if args.vehicle == "base":
             raise InputError("--vehicle", "base", "a vehicle class (base is for compare)")
@@ -153,8 +135,22 @@ def build_params(args):
 
 
 #: options of the model's functions that are flags of this command: a model error names the option
-#: (``front``), the user sees the flag (``--front``); Params fields keep their names, as the web shows them
-OPTION_FLAGS = {"front": "--front"}
+#: (``front``), the user sees the flag (``--front``)
+OPTION_FLAGS = {"front": "--front", "vehicle": "--vehicle"}
+
+
+def cli_error(exc, model: str):
+    """A model's error spelt as this command's flag: an option as its flag, a Params field as its flag
+    followed by the field's name where they differ (``--mass (body_mass)``), the name the web and the
+    sweep use."""
+    from .params_cli import as_cli_error
+
+    if exc.field in OPTION_FLAGS:
+        return type(exc)(OPTION_FLAGS[exc.field], exc.value, exc.accepted, exc.where)
+    err = as_cli_error(exc, model_programs()[model])
+    if err is exc or err.field == "--" + exc.field:
+        return err
+    return type(exc)(f"{err.field} ({exc.field})", exc.value, exc.accepted, exc.where)
 
 
 def cmd(args):
@@ -163,9 +159,7 @@ def cmd(args):
     try:
         return _cmd(args)
     except InputError as exc:
-        if exc.field in OPTION_FLAGS:
-            raise InputError(OPTION_FLAGS[exc.field], exc.value, exc.accepted, exc.where) from None
-        raise
+        raise cli_error(exc, args.model) from None
 
 
 def _cmd(args):

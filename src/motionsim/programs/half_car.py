@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from ..core.program import Program
 from ..models.suspension import half as M
+from .suspension import FLAGS
 
 PROGRAM = Program(
     name="half_car",
@@ -16,4 +17,5 @@ PROGRAM = Program(
     default_method="rk4",
     default_dt=0.005,
     variant_of="suspension",
+    flags=FLAGS,
 )

@@ -156,7 +156,7 @@ class HalfCarParams(SuspensionParams):
     tyre_stiffness: float = param(200000.0, "N/m", lo=0, lo_open=True, hi=1e9, help="each tyre's vertical stiffness")
     tyre_damping: float = param(0.0, "N s/m", lo=0, hi=1e8, help="each tyre's damping")
     wheels: str = param("tyre", "", choices=WHEELS, help="tyre: wheel masses on tyres; road: wheels follow the road (2 DOF)")
-    load_position: float = param(-0.8, "m", help="load position ahead of the CG (negative: behind; back seat)")
+    load_position: float = param(-0.8, "m", help="where the load sits, ahead of the CG (negative: behind it; the default is the back seat)")
     seat_position: float = param(0.0, "m", help="where comfort is evaluated, ahead of the CG")
 
     def geometry(self):

@@ -43,6 +43,7 @@ from ...core.params import Params, param
 from ...core.tables import lookup, slope
 from . import ride
 from .common import CarModel, check_sag, end_time, road_of
+from .roads import ISO_LENGTH, SHAPE_LENGTH
 
 # indices into p
 M, K, C, G, U, X0, DT, DIFF, ZSTAT = range(9)
@@ -121,17 +122,23 @@ class SuspensionParams(Params):
     spring: float = param(100000.0, "N/m", lo=0, lo_open=True, hi=1e9, help="spring constant (listing: K1 = -100000)")
     damper: float = param(2000.0, "N s/m", lo=0, hi=1e8, help="shock absorber damping constant (listing: K2 = -2000)")
     speed: float = param(10.0, "m/s", lo=0, lo_open=True, help="forward speed (listing: U = 10)")
-    load: float = param(0.0, "kg", lo=0, hi=1e6, help="extra load carried on this spring (a box in the back seat)")
+    load: float = param(0.0, "kg", lo=0, hi=1e6,
+                        help="extra load on the body, e.g. a box in the back seat (the half car carries it at load_position)")
     gravity: float = param(9.80665, "m/s^2", lo=0, help="gravitational acceleration (listing: 9.8)")
-    road: str = param("seed", "", help="road: seed, a CSV file, bump, pothole, step, washboard, iso-A..iso-H")
-    road_length: float | None = param(None, "m", lo=0, lo_open=True, hi=100_000, help="length of a generated road")
-    road_seed: int = param(0, "", lo=0, help="seed of a random (ISO 8608) road")
+    road: str = param("seed", "", help=("the road: seed (part 2's table 2), a CSV file (x_m,height_m), bump, pothole, step, washboard "
+                                    "(e.g. bump:height=0.05,length=1,at=10), or iso-A ... iso-H (ISO 8608 random road)"))
+    road_length: float | None = param(None, "m", lo=0, lo_open=True, hi=100_000,
+                                      help=f"length of a generated road (default {SHAPE_LENGTH:g} m for a shape, "
+                                           f"{ISO_LENGTH:g} m for an ISO road)")
+    road_seed: int = param(0, "", lo=0, help="random seed of an ISO 8608 road")
     start: float = param(0.0, "m", help="position along the road at t = 0")
     initial_offset: float = param(0.0, "m", help="body displaced from static equilibrium at t = 0 (free decay)")
     t_end: float | None = param(None, "s", lo=0, lo_open=True, help="end time (default: when the car reaches the road's end)")
     wheel_speed: str = param("slope", "", choices=WHEEL_SPEEDS,
-                             help="slope: road slope x speed; difference: listing 2's backward difference")
-    difference_step: float = param(0.05, "s", lo=0, lo_open=True, help="step of the backward difference (listing: D)")
+                             help=("the wheel's vertical speed: slope (road slope x speed) or difference (listing 2's "
+                                   "backward difference; the single car only)"))
+    difference_step: float = param(0.05, "s", lo=0, lo_open=True,
+                                   help="step of the backward difference, for wheel_speed difference (listing: D)")
 
     @property
     def mass(self):
