@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from ..core.program import Program
 from ..models.suspension import quarter as M
-from .suspension import FLAGS
+from .suspension import FLAGS, TERMS
 
 PROGRAM = Program(
     name="quarter_car",
@@ -18,4 +18,8 @@ PROGRAM = Program(
     default_dt=0.005,
     variant_of="suspension",
     flags=FLAGS,
+    terms={**TERMS,
+           "unsprung mass": "what moves with the wheel under the spring: wheel, tyre, brake and part of the links",
+           "wheel hop": "the wheel's own mode, bouncing between the tyre and the spring (10-15 Hz on a car)",
+           "time off the road": "how long the tyre left the road: no grip while it is in the air"},
 )
