@@ -13,6 +13,9 @@ load in the back) over the same road: a ranked table and one overlaid plot.
 
 tune: a spring/damper grid search for the setting with the least weighted
 acceleration whose suspension travel stays within a limit.
+
+The flags of the three cars' Params fields (their union, one flag a field) are made by
+:func:`.params_cli.add_params` from the fields' metadata; ``--model`` picks the Params class.
 """
 
 from __future__ import annotations
