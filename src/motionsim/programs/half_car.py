@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from ..core.program import Program
 from ..models.suspension import half as M
-from .suspension import road_names
+from .suspension import FLAGS, TERMS, road_names
 
 
 def presets() -> dict:
@@ -24,8 +24,13 @@ PROGRAM = Program(
     run=M.run,
     default_method="rk4",
     default_dt=None,  # run() picks the step, as the suspension's
-    flags={"body_mass": "--mass", "road_seed": "--seed"},
     variant_of="suspension",
     presets=presets,
     choices={"road": road_names},
+    flags=FLAGS,
+    terms={**TERMS,
+           "pitch": "the body's nose-up or nose-down rotation about its centre of gravity",
+           "radius of gyration": "the distance at which the whole body mass would give the same pitch inertia (I = m r^2)",
+           "unsprung mass": "what moves with each wheel under its spring: wheel, tyre, brake and part of the links",
+           "time off the road": "how long each tyre left the road: no grip while it is in the air"},
 )

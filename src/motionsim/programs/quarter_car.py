@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from ..core.program import Program
 from ..models.suspension import quarter as M
-from .suspension import road_names, vehicle_presets
+from .suspension import FLAGS, TERMS, road_names, vehicle_presets
 
 PROGRAM = Program(
     name="quarter_car",
@@ -16,8 +16,12 @@ PROGRAM = Program(
     run=M.run,
     default_method="rk4",
     default_dt=None,  # run() picks the step, as the suspension's
-    flags={"body_mass": "--mass", "road_seed": "--seed"},
     variant_of="suspension",
     presets=vehicle_presets,
     choices={"road": road_names},
+    flags=FLAGS,
+    terms={**TERMS,
+           "unsprung mass": "what moves with the wheel under the spring: wheel, tyre, brake and part of the links",
+           "wheel hop": "the wheel's own mode, bouncing between the tyre and the spring (10-15 Hz on a car)",
+           "time off the road": "how long the tyre left the road: no grip while it is in the air"},
 )

@@ -11,6 +11,23 @@ from ..core.program import Program, StudyMode
 from ..models.suspension import roads, studies
 from ..models import suspension as M
 
+#: the CLI's short flags of the three cars' fields (the others are the field's name, dashed)
+FLAGS = {"body_mass": "--mass", "road_seed": "--seed"}
+#: the words of the ride figures, shared by the three cars
+TERMS = {
+    "damping ratio": "a mode's damping over the damping that would just stop it without overshoot (1); real cars ride at 0.2-0.4",
+    "Wk-weighted r.m.s.": "the body acceleration filtered by ISO 2631-1's Wk curve (how much a seated person feels each "
+                          "frequency), then r.m.s.: the figure the comfort band and the ranking use",
+    "comfort": "ISO 2631-1 Annex C's likely reaction to a weighted r.m.s. acceleration, from not uncomfortable "
+               "(below 0.315 m/s^2) to extremely uncomfortable (above 2 m/s^2)",
+    "suspension travel": "the spring's stretch from its static length (+ extended, - compressed)",
+    "dynamic tyre load": "the road's push on the tyre minus its static share of the weight; the grip follows it",
+    "settling time": "the time after the last road feature until the body stays within 2 % of its largest excursion",
+    "ISO 8608 road": "a random road of class A (smooth) to H (very rough), drawn from the standard's spectrum",
+    "heavy duty": "part 2's table 1: springs and shock absorbers 20 % stiffer",
+}
+
+
 
 def road_names() -> tuple:
     """The roads a request may name: the seed's, the shapes and the ISO 8608 classes (never a CSV file)."""
@@ -69,5 +86,6 @@ PROGRAM = Program(
            "metric": "weighted_rms_accel_mps2", "goal": "min", "pseudo": ["vehicle", "heavy_duty", "load"]},
     study_modes={"variants": StudyMode("vehicle classes x heavy_duty x load, over one road, at one common step",
                                        points=variant_points, common_dt=studies.common_step)},
-    flags={"body_mass": "--mass", "road_seed": "--seed"},
+    flags=FLAGS,
+    terms=TERMS,
 )
