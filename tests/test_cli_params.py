@@ -47,7 +47,10 @@ def test_every_program_with_a_command_is_walked():
 
 @pytest.mark.parametrize("name", sorted(VARIANTS))
 def test_generated_flags_have_the_params_defaults(name):
-    defaults = _defaults(name)
+    defaults = {}
+    for prog_name in VARIANTS[name]:  # a field the variants share: the parent's default
+        for k, v in _defaults(prog_name).items():
+            defaults.setdefault(k, v)
     for _, parser in _parsers(_command_parser(name)):
         for a in parser._actions:
             if hasattr(a, "param_field"):
