@@ -242,6 +242,13 @@ def test_study_bad_grid(client, grid, field):
     assert field in detail_fields(r)
 
 
+@pytest.mark.parametrize("params,field", [({"": None}, "params."), ({"k": -1}, "params.k"), ({"x9": 1}, "params.x9")])
+def test_study_bad_base_params_are_422(client, params, field):
+    r = client.post("/api/reference/study", json={"params": params, "grid": {"x0": [1, 2]}})
+    assert r.status_code == 422, r.text
+    assert field in detail_fields(r)
+
+
 def test_unknown_job_is_404(client):
     assert client.get("/api/jobs/" + "0" * 32).status_code == 404
     assert client.delete("/api/jobs/nope").status_code == 404

@@ -291,7 +291,12 @@ def add_program_routes(app, w, study_request):
 def submit_study(app, w, req):
     """Check every run of a study, then run them in the background; 202 with the job's address."""
     p = w.program
-    base = w.params_model.model_validate(req.params).model_dump()
+    try:
+        base = w.params_model.model_validate(req.params).model_dump()
+    except ValidationError as exc:  # the study's base parameters: a 422 naming the field, as for a run
+        e = exc.errors()[0]
+        fld = ".".join(str(x) for x in e["loc"])
+        raise InputError(f"params.{fld}", e.get("input"), e["msg"]) from None
     checked, dt, mode = study_runs(w, base, req)
     metrics = list(req.metrics)
 
