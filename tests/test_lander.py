@@ -260,7 +260,7 @@ def test_bad_input_one_line(run_cli):
     rc, out, err = run_cli("lander", "--throttle", "120,0", "--fast")
     assert rc == 2 and "--throttle" in err and len(err.strip().splitlines()) == 1
     rc, out, err = run_cli("lander", "--fuel", "2000", "--mass", "1000", "--fast")
-    assert rc == 2 and "fuel_kg" in err
+    assert rc == 2 and "--fuel = 2000.0 is not accepted: expected less than the mass (1000 kg)" in err
 
 
 def test_json_landable_and_logbook(run_cli):
@@ -346,3 +346,77 @@ def test_odd_starts_never_break_the_session():
             json.dumps(r, allow_nan=False)
             json.dumps(s.state(), allow_nan=False)
             assert r["outcome"] in L.OUTCOMES
+
+
+# ---- the flags, made from LanderParams ----------------------------------------------------
+
+#: the flags `motionsim lander` has always had for LanderParams fields, each the field it sets
+TODAYS_FLAGS = {
+    "--mass": "mass_kg", "--max-thrust": "max_thrust_n", "--max-hthrust": "max_hthrust_n", "--fuel": "fuel_kg",
+    "--burn-rate": "burn_rate_kg_per_ns", "--exhaust-velocity": "exhaust_velocity_mps", "--altitude": "altitude_m",
+    "--vspeed": "vspeed_mps", "--range": "range_m", "--hspeed": "hspeed_mps", "--gravity": "gravity_mps2",
+}
+
+
+def _lander_parser():
+    import argparse
+
+    from motionsim.cli.main import build_parser
+
+    top = build_parser(only="lander")
+    sub = next(a for a in top._actions if isinstance(a, argparse._SubParsersAction))
+    return sub.choices["lander"]
+
+
+def test_lander_flags_are_generated_with_todays_names():
+    from motionsim import programs
+    from motionsim.cli.lander import OWN_FIELDS, START_FIELDS
+    from motionsim.cli.params_cli import help_of
+
+    prog = programs.get("lander")
+    fields = {f.name: f for f in prog.param_fields()}
+    gen = {a.option_strings[0]: a for a in _lander_parser()._actions if hasattr(a, "param_field")}
+    for flag, name in TODAYS_FLAGS.items():
+        assert flag in gen and gen[flag].param_field == name, flag
+    assert {a.param_field for a in gen.values()} == set(fields) - set(OWN_FIELDS)
+    for flag, a in gen.items():
+        f = fields[a.param_field]
+        assert a.dest == f.name and flag == prog.flag_of(f.name)
+        assert a.default is None  # set only when given: over the scenario file, over the start
+        text = a.help.replace("%%", "%")
+        if f.name in START_FIELDS:  # the start's value, not the Params default
+            assert text.startswith(help_of(f, None) + "; default: the start's"), text
+        else:
+            assert text == help_of(f), text
+
+
+def test_lander_flags_override_the_start_only_when_given(tmp_path):
+    from motionsim.cli.lander import build_params
+
+    parser = _lander_parser()
+
+    def params(*argv):
+        return build_params(parser.parse_args(list(argv)))[0]
+
+    assert params("--seed", "3") == L.make_scenario("fair", 3)
+    assert params("--start", "apollo") == L.make_scenario("apollo")
+    assert params("--start", "apollo", "--throttle-min", "0.2").throttle_min == 0.2
+    assert params("--seed", "3", "--t-end", "50") == L.make_scenario("fair", 3, t_end_s=50.0)  # no start value: fair
+    assert params("--seed", "3", "--altitude", "500") == L.make_scenario("custom", 3, altitude_m=500.0)
+    f = tmp_path / "s.toml"
+    f.write_text('start = "apollo"\nt_end = 100\nland_alt_m = 2\n')
+    assert params("--toml", str(f)).t_end_s == 100.0 and params("--toml", str(f)).land_alt_m == 2.0
+    assert params("--toml", str(f), "--t-end", "3600").t_end_s == 3600.0  # the flag wins, even at the Params default
+
+
+def test_lander_model_errors_name_the_flag(run_cli, tmp_path):
+    rc, _, err = run_cli("lander", "--mass", "-1", "--fast")
+    assert rc == 2 and "--mass = -1.0 is not accepted: expected a number > 0 kg" in err
+    rc, _, err = run_cli("lander", "--seed", "1", "--ap-k-lo", "2", "--fast")
+    assert rc == 2 and "--ap-k-lo = 2.0 is not accepted" in err
+    rc, _, err = run_cli("lander", "--mass-first", "maybe", "--fast")
+    assert rc == 2 and "--mass-first = 'maybe': expected true or false" in err
+    f = tmp_path / "s.toml"
+    f.write_text("fuel = 5000\n")
+    rc, _, err = run_cli("lander", "--toml", str(f), "--fast")
+    assert rc == 2 and f"{f}: --fuel = 5000 is not accepted" in err

@@ -6,6 +6,11 @@ throttle is sticky).  With --fast, --json, --throttle or --steps, or when not
 on a terminal, it flies without the game (fixed throttles or --autopilot).
 Every finished flight goes to the logbook (``motionsim logbook``) with its
 record (seed, scenario, inputs per step), which --replay flies again exactly.
+
+The flags of LanderParams' fields are made from the fields (:func:`~motionsim.cli.params_cli.add_params`:
+name, help and default from the metadata), each set only when given: a flag wins over the scenario
+file, which wins over the start.  The start (--start, --seed, --body, --safety), --autopilot, --assist,
+--throttle V,H, the pacing, the replay and the output options are the command's own.
 """
 
 from __future__ import annotations
@@ -15,7 +20,7 @@ import json
 import math
 import sys
 
-from .common import finite_float, positive_float, seed_int
+from .common import positive_float, seed_int
 
 KEYS_HELP = (
     "keys: w/up s/down vertical throttle +-10 %, a/left d/right horizontal +-10 % (a pushes left), "
@@ -23,40 +28,59 @@ KEYS_HELP = (
     "rate by 0.5 m/s), t autopilot, p pause, q quit"
 )
 
-FLAG_FIELDS = {
-    "mass": "mass_kg", "max_thrust": "max_thrust_n", "max_hthrust": "max_hthrust_n", "fuel": "fuel_kg",
-    "burn_rate": "burn_rate_kg_per_ns", "exhaust_velocity": "exhaust_velocity_mps", "altitude": "altitude_m",
-    "vspeed": "vspeed_mps", "range": "range_m", "hspeed": "hspeed_mps", "gravity": "gravity_mps2",
-}
+#: LanderParams' fields that the command's own options set: the start (--start, --seed, --body), the
+#: switches --autopilot and --assist, and --throttle V,H (in percent)
+OWN_FIELDS = ("scenario", "seed", "body", "autopilot", "assist", "throttle_v", "throttle_h")
+#: the fields a start sets (drawn from the seed, or Apollo's): a flag overrides the start's value when given
+START_FIELDS = ("gravity_mps2", "mass_kg", "fuel_kg", "max_thrust_n", "max_hthrust_n", "burn_rate_kg_per_ns",
+                "exhaust_velocity_mps", "altitude_m", "vspeed_mps", "range_m", "hspeed_mps", "throttle_min", "throttle_gap")
+#: scenario file keys that are no LanderParams field of their own
 TOML_EXTRA = ("start", "scenario", "seed", "safety", "body", "modern_gravity", "dt")
 
 
+def _program():
+    from .. import programs
+
+    return programs.get("lander")
+
+
+def flag_fields(prog=None) -> dict[str, str]:
+    """{generated flag without its dashes, underscored: field}: the scenario file's keys as the flags."""
+    prog = prog or _program()
+    return {prog.flag_of(f.name)[2:].replace("-", "_"): f.name for f in prog.param_fields() if f.name not in OWN_FIELDS}
+
+
 def register(sub, help_text):
+    from ..models.lander import DIFFICULTIES, SCENARIOS
+    from .params_cli import add_params
+
+    prog = _program()
+    fields = {f.name: f for f in prog.param_fields()}
     p = sub.add_parser("lander", help=help_text, description=__doc__.split("\n\n")[0] + " " + KEYS_HELP,
                        formatter_class=argparse.RawDescriptionHelpFormatter, epilog=_epilog())
     s = p.add_argument_group("start")
-    s.add_argument("--start", choices=["fair", "classic", "apollo", "custom"], default=None,
-                   help="fair: listing 1's random start made landable (default); classic: listing 1 lines 110-230 "
-                        "(not always landable); apollo: the LM from the low gate; custom: the flags below only")
-    s.add_argument("--seed", type=seed_int(), default=None, help="seed of the random start (default: drawn, and recorded)")
-    s.add_argument("--safety", type=positive_float("--safety"), default=1.3, help="fuel safety factor S (listing: 1.3)")
-    s.add_argument("--body", default=None, help="gravity of a body from the seed's table 2 (moon, mars, ...)")
+    s.add_argument(prog.flag_of("scenario"), choices=list(SCENARIOS), default=None,
+                   help="fair: listing 1's random start made landable (the default, but custom when a start value is "
+                        "given); classic: listing 1 lines 110-230 (not always landable); apollo: the LM from the low gate; "
+                        "custom: the start values below only (no fuel burnt without --burn-rate or --exhaust-velocity)")
+    s.add_argument(prog.flag_of("seed"), type=seed_int(), default=None, help="seed of the random start (default: drawn, and recorded)")
+    s.add_argument("--safety", type=positive_float("--safety"), default=DIFFICULTIES["normal"],
+                   help="fuel safety factor S of the random starts (default %(default)s, the listing's)")
+    s.add_argument(prog.flag_of("body"), default=None, help="gravity of a body from the seed's table 2 (moon, mars, ...)")
     s.add_argument("--modern-gravity", action="store_true", help="with --body: today's value instead of the 1977 one")
     s.add_argument("--scenario-file", "--toml", dest="toml", metavar="FILE", help="a TOML scenario (keys as the flags)")
-    for flag, unit, h in (("--mass", "kg", "start mass, fuel included"), ("--max-thrust", "N", "vertical engine"),
-                          ("--max-hthrust", "N", "horizontal thruster (default: as the vertical)"),
-                          ("--fuel", "kg", "fuel"), ("--burn-rate", "kg/(N s)", "fuel per N of thrust per s"),
-                          ("--exhaust-velocity", "m/s", "exhaust velocity (instead of a burn rate)"),
-                          ("--altitude", "m", "start altitude"), ("--vspeed", "m/s", "start vertical speed, up +"),
-                          ("--range", "m", "start range to base, left +"), ("--hspeed", "m/s", "start horizontal speed, left +"),
-                          ("--gravity", "m/s^2", "surface gravity")):
-        s.add_argument(flag, type=finite_float(flag, unit), default=None, help=f"{h} ({unit})")
+    own = set(OWN_FIELDS)
+    others = set(fields) - set(START_FIELDS) - own
+    # every generated flag defaults to None: a flag given wins over the scenario file, which wins over the start
+    add_params(p, prog, skip=others | own, title="start values (each overrides the start's when given)",
+               unset={name: _start_default(fields[name]) for name in START_FIELDS})
+    add_params(p, prog, skip=set(START_FIELDS) | own, title="engines, touchdown and autopilot", unset=dict.fromkeys(others, ""))
     f = p.add_argument_group("flying")
-    f.add_argument("--autopilot", action="store_true", help="the guidance law flies")
-    f.add_argument("--assist", action="store_true", help="start in descent-rate assist mode")
+    f.add_argument(prog.flag_of("autopilot"), action="store_true", help=fields["autopilot"].metadata["help"])
+    f.add_argument(prog.flag_of("assist"), action="store_true", help="start in " + fields["assist"].metadata["help"])
     f.add_argument("--throttle", metavar="V,H", default=None, help="fixed throttles in %%: vertical 0..100, horizontal -100..100")
     f.add_argument("--steps", type=int, default=None, help="stop after N steps (the summary then has the final state)")
-    f.add_argument("--dt", type=positive_float("--dt", "s"), default=0.01, help="physics step in s (default 0.01: 100 Hz)")
+    f.add_argument("--dt", type=positive_float("--dt", "s"), default=prog.default_dt, help="physics step in s (default %(default)s)")
     f.add_argument("--fast", action="store_true", help="no pacing to the wall clock, no game: fly and report")
     f.add_argument("--time-scale", type=positive_float("--time-scale"), default=1.0, help="simulated seconds per wall second")
     f.add_argument("--replay", metavar="FILE", help="fly a recorded flight again (a record file, or @ID from the logbook)")
@@ -66,6 +90,11 @@ def register(sub, help_text):
     o.add_argument("--record", metavar="FILE", help="write the flight's record (JSON) to FILE")
     o.add_argument("--no-logbook", action="store_true", help="do not write the flight to the logbook")
     p.set_defaults(func=cmd)
+
+
+def _start_default(f) -> str:
+    """What a start field's help gives as its default: the start's value, and the custom start's."""
+    return "the start's" if f.default is None else f"the start's (custom {f.default:g})"
 
 
 def _epilog():
@@ -95,6 +124,7 @@ def _parse_throttle(text):
 
 
 def load_toml(path) -> dict:
+    """A scenario file's keys, as LanderParams fields (keys as the flags or the fields) and TOML_EXTRA."""
     import tomllib
 
     from ..core.errors import InputError
@@ -109,35 +139,42 @@ def load_toml(path) -> dict:
         raise InputError("--scenario-file", str(path), f"a readable TOML file ({exc.strerror})") from None
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise InputError("--scenario-file", str(path), f"valid UTF-8 TOML ({exc})") from None
+    keys = flag_fields()
     fields = set(LanderParams.__dataclass_fields__)
     out = {}
     for k, v in data.items():
         key = k.replace("-", "_")
-        if key in FLAG_FIELDS:
-            out[FLAG_FIELDS[key]] = v
+        if key in keys:
+            out[keys[key]] = v
         elif key in fields or key in TOML_EXTRA:
             out[key] = v
         else:
-            raise InputError(k, v, "a lander scenario key: " + ", ".join(sorted(set(FLAG_FIELDS) | set(TOML_EXTRA))),
+            raise InputError(k, v, "a lander scenario key: " + ", ".join(sorted(set(keys) | set(TOML_EXTRA))),
                              where=str(path))
     return out
 
 
 def build_params(args):
-    """The start from --start/--seed/--body, a TOML file and the flags (flags win)."""
+    """The start from --start/--seed/--body, a TOML file and the flags (flags win), and the step."""
     import random
 
-    from ..models.lander import make_scenario
+    from ..core.errors import InputError
+    from ..models.lander import DIFFICULTIES, make_scenario
+    from .params_cli import as_cli_error
 
+    prog = _program()
     opts = load_toml(args.toml) if args.toml else {}
     start = opts.pop("start", None) or opts.pop("scenario", None)
-    overrides = {FLAG_FIELDS[k]: getattr(args, k) for k in FLAG_FIELDS if getattr(args, k) is not None}
+    overrides = {f.name: getattr(args, f.name) for f in prog.param_fields()
+                 if f.name not in OWN_FIELDS and getattr(args, f.name, None) is not None}
     file_over = {k: v for k, v in opts.items() if k not in TOML_EXTRA}
-    name = args.start or start or ("custom" if (overrides or file_over) and not args.start else "fair")
+    custom = file_over or any(k in START_FIELDS for k in overrides)
+    name = args.start or start or ("custom" if custom and not args.start else "fair")
     seed = args.seed if args.seed is not None else opts.get("seed")
     if seed is None and name in ("fair", "classic"):
         seed = random.SystemRandom().randrange(2**31)
-    safety = args.safety if args.safety != 1.3 else opts.get("safety", 1.3)
+    normal = DIFFICULTIES["normal"]
+    safety = args.safety if args.safety != normal else opts.get("safety", normal)
     body = args.body or opts.get("body")
     modern = args.modern_gravity or bool(opts.get("modern_gravity", False))
     over = {**file_over, **overrides}
@@ -148,8 +185,13 @@ def build_params(args):
     if args.assist:
         over["assist"] = True
     dt = opts.get("dt", None)
-    prm = make_scenario(name, seed, safety=safety, body=body, modern_gravity=modern, **over)
-    return prm, (dt if dt is not None and args.dt == 0.01 else args.dt)
+    try:
+        prm = make_scenario(name, seed, safety=safety, body=body, modern_gravity=modern, **over)
+    except InputError as exc:
+        err = as_cli_error(exc, prog)
+        from_file = exc.field in file_over and exc.field not in overrides and err.where is None
+        raise (InputError(err.field, err.value, err.accepted, str(args.toml)) if from_file else err) from None
+    return prm, (dt if dt is not None and args.dt == prog.default_dt else args.dt)
 
 
 def _load_record(text):

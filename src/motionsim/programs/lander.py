@@ -15,4 +15,13 @@ PROGRAM = Program(
     default_method="semi-implicit-euler",
     default_dt=0.01,
     session=M.LanderSession,
+    # the CLI's flags where they are not the field's name without its unit: the start (--start) and
+    # the throttles (--throttle V,H) are the command's own options
+    flags={"burn_rate_kg_per_ns": "--burn-rate", "scenario": "--start", "throttle_v": "--throttle", "throttle_h": "--throttle"},
+    terms={
+        "fair start": "listing 1's random start, drawn again until the best-burn bound says it can be landed",
+        "best-burn bound": "the touchdown speed of the best single full-thrust burn: below the pass line, a start is landable",
+        "assist": "descent-rate hold: the vertical input commands a vertical speed instead of a throttle",
+        "burn rate": "fuel used per newton of thrust per second (the listing's I), 1 / exhaust velocity",
+    },
 )
