@@ -34,6 +34,8 @@ OWN_FIELDS = ("scenario", "seed", "body", "autopilot", "assist", "throttle_v", "
 #: the fields a start sets (drawn from the seed, or Apollo's): a flag overrides the start's value when given
 START_FIELDS = ("gravity_mps2", "mass_kg", "fuel_kg", "max_thrust_n", "max_hthrust_n", "burn_rate_kg_per_ns",
                 "exhaust_velocity_mps", "altitude_m", "vspeed_mps", "range_m", "hspeed_mps", "throttle_min", "throttle_gap")
+#: the command's own options that set a field, for the model's errors (the others' flags are the fields' own)
+OWN_FLAGS = {"scenario": "--start", "throttle_v": "--throttle", "throttle_h": "--throttle"}
 #: scenario file keys that are no LanderParams field of their own
 TOML_EXTRA = ("start", "scenario", "seed", "safety", "body", "modern_gravity", "dt")
 
@@ -59,7 +61,7 @@ def register(sub, help_text):
     p = sub.add_parser("lander", help=help_text, description=__doc__.split("\n\n")[0] + " " + KEYS_HELP,
                        formatter_class=argparse.RawDescriptionHelpFormatter, epilog=_epilog())
     s = p.add_argument_group("start")
-    s.add_argument(prog.flag_of("scenario"), choices=list(SCENARIOS), default=None,
+    s.add_argument(OWN_FLAGS["scenario"], choices=list(SCENARIOS), default=None,
                    help="fair: listing 1's random start made landable (the default, but custom when a start value is "
                         "given); classic: listing 1 lines 110-230 (not always landable); apollo: the LM from the low gate; "
                         "custom: the start values below only (no fuel burnt without --burn-rate or --exhaust-velocity)")
@@ -188,7 +190,7 @@ def build_params(args):
     try:
         prm = make_scenario(name, seed, safety=safety, body=body, modern_gravity=modern, **over)
     except InputError as exc:
-        err = as_cli_error(exc, prog)
+        err = as_cli_error(exc, prog, OWN_FLAGS)
         from_file = exc.field in file_over and exc.field not in overrides and err.where is None
         raise (InputError(err.field, err.value, err.accepted, str(args.toml)) if from_file else err) from None
     return prm, (dt if dt is not None and args.dt == prog.default_dt else args.dt)

@@ -1,19 +1,17 @@
 """One chunk of a sweep: build the runs' parameters, pack them, run the compiled batch.
 
-Nothing here is special to a model: a program ``P`` is the module
-``motionsim.models.P`` with its ``MODEL`` (``Params``, ``pack``, ``state_vars``,
-``events``, ``outputs``).  For each run the Params are ``base.replace(**values)``,
-packed, and the ``p`` and ``y0`` rows are stacked; runs whose table shape, start or end
-time differ are run as separate groups (one ``run_batch`` each; the group's distinct tables
-are stacked and each run reads its own).
+Nothing here is special to a model: a program is what :func:`motionsim.programs.get` returns,
+its ``model`` (``Params``, ``pack``, ``state_vars``, ``events``, ``outputs``) and its numerics.  For
+each run the Params are ``base.replace(**values)``, packed, and the ``p`` and ``y0`` rows are
+stacked; runs whose table shape, start or end time differ are run as separate groups (one
+``run_batch`` each; the group's distinct tables are stacked and each run reads its own).
 
 The batch output becomes columns, in this order: the varied parameters,
 ``status``, ``t_end``, ``steps``, the final state (``<var>_end``), the first time
 of each event (``<event>_t_s``) and the state at it for non-terminal events
 (``<event>_<var>``; for a terminal event the final state is that state), then
-``max_``/``min_``/``rms_<output>``.  A model module may define
-``batch_summary(out, params_rows) -> dict[str, array]`` to add columns named as
-its CLI's ``--json`` keys (they come right after ``status``; a value of None
+``max_``/``min_``/``rms_<output>``.  A program's ``batch_figures(out, params_rows) -> dict[str, array]``
+adds columns named as its single run's summary (they come right after ``status``; a value of None
 drops a column of that name).
 
 :func:`compute_chunk` is a plain top-level function of plain data, so Dask can
@@ -24,7 +22,6 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-import importlib
 import math
 import os
 
@@ -36,30 +33,35 @@ STATUS = {0: "done", 1: "event", 2: "nonfinite", 3: "full", 4: "underflow", -1: 
 
 
 def load_program(program: str):
-    """The model module of a program (the registry's; unknown names list the accepted ones)."""
+    """The program called ``program`` (an unknown name is an InputError listing the known ones)."""
     from .. import programs
 
-    return importlib.import_module(type(programs.get(program).model).__module__)
+    return programs.get(program)
 
 
-def base_params(mod, fixed: dict):
-    model = mod.MODEL
-    return model.Params().replace(**fixed) if fixed else model.Params()
+def base_params(program, fixed: dict):
+    """The program's Params defaults with the sweep's fixed values."""
+    return program.params().replace(**fixed) if fixed else program.params()
+
+
+def coercer(params_cls, name: str):
+    """A converter to the type of field ``name``'s default: numpy scalars become Python's, and
+    whole floats become ints for int fields (a grid of counts ``1:3:1`` is parsed as floats)."""
+    d = {f.name: f for f in dataclasses.fields(params_cls)}[name].default
+    whole = isinstance(d, int) and not isinstance(d, bool)
+
+    def conv(v):
+        if isinstance(v, np.generic):
+            v = v.item()
+        if whole and isinstance(v, float) and v.is_integer():
+            return int(v)
+        return v
+    return conv
 
 
 def coerce(params_cls, name: str, value):
-    """A value for field ``name`` of the type of its default (int fields get ints)."""
-    import dataclasses
-
-    f = {f.name: f for f in dataclasses.fields(params_cls)}[name]
-    d = f.default
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(d, bool) or isinstance(value, str) or value is None:
-        return value
-    if isinstance(d, int) and isinstance(value, float) and value.is_integer():
-        return int(value)
-    return value
+    """``value`` converted for field ``name`` (see :func:`coercer`)."""
+    return coercer(params_cls, name)(value)
 
 
 def _tab_key(tab, known: list) -> str:
@@ -72,17 +74,6 @@ def _tab_key(tab, known: list) -> str:
     known.insert(0, (tab, key))
     del known[8:]
     return key
-
-
-def _coercer(params_cls, name: str):
-    """A converter to the type of the field's default (int fields get ints, numpy scalars become Python)."""
-    f = {f.name: f for f in dataclasses.fields(params_cls)}[name]
-    d = f.default
-    if isinstance(d, bool):
-        return lambda v: v.item() if isinstance(v, np.generic) else v
-    if isinstance(d, int):
-        return lambda v: int(v) if isinstance(v, float) and v.is_integer() else v
-    return lambda v: v.item() if isinstance(v, np.generic) else v
 
 
 def set_threads_for_worker():
@@ -117,19 +108,42 @@ def compute_chunk(task: dict) -> dict:
 
     if task.get("in_worker"):
         set_threads_for_worker()
-    mod = load_program(task["program"])
-    model = mod.MODEL
-    base = base_params(mod, task.get("fixed") or {})
+    program = load_program(task["program"])
+    model = program.model
+    base = base_params(program, task.get("fixed") or {})
     rows = {k: np.asarray(v) for k, v in task["rows"].items()}
-    names = list(rows)
     n = len(next(iter(rows.values()))) if rows else int(task.get("n", 1))
-    nstate = model.n_pos + model.n_vel
+    params_rows, packs, tab_keys, groups, first_error = _pack_runs(program, base, rows, n)
+    acc = _blank_batch(model, n)
+    figures = _Figures(n)
+    for idx in groups.values():
+        idx_a = np.asarray(idx, np.int64)
+        pk0 = packs[idx[0]]
+        P = np.stack([np.asarray(packs[i].p, float) for i in idx])
+        Y0 = np.stack([np.asarray(packs[i].y0, float) for i in idx])
+        tables, tab_idx = _group_tables(idx, packs, tab_keys)
+        out = run_batch(model, P, Y0, tables, pk0.t1, method=task["method"], dt=float(task["dt"]), t0=pk0.t0,
+                        rtol=float(task.get("rtol", 1e-9)), atol=float(task.get("atol", 1e-12)), tab_idx=tab_idx)
+        for k, arr in acc.items():
+            arr[idx_a] = out[k]
+        if program.batch_figures is not None:
+            figures.add(idx_a, program.batch_figures(out, [params_rows[i] for i in idx]) or {})
+    cols = figures.placed(_columns(model, rows, acc))
+    return {"index": task.get("index", 0), "columns": cols, "invalid": first_error,
+            "n_invalid": int((acc["status"] == -1).sum())}
+
+
+def _pack_runs(program, base, rows: dict, n: int):
+    """Each run's Params and Packed (None where its values are refused), the key of its table, the
+    groups of runs with tables of one shape, one start and end (one batch each), the first error."""
+    model = program.model
+    names = list(rows)
     params_rows = [None] * n
     packs = [None] * n
-    first_error = ""
-    groups: dict[tuple, list[int]] = {}  # runs with tables of one shape, one start and end: one batch
     tab_keys = [None] * n
-    conv = [_coercer(model.Params, k) for k in names]
+    first_error = ""
+    groups: dict[tuple, list[int]] = {}
+    conv = [coercer(program.params, k) for k in names]
     cols_py = [rows[k].tolist() for k in names]
     known_tabs: list[tuple[np.ndarray, str]] = []
     for i in range(n):
@@ -146,90 +160,84 @@ def compute_chunk(task: dict) -> dict:
         tab_keys[i] = _tab_key(pk.tab, known_tabs)
         key = (np.shape(pk.tab), float(pk.t0), float(pk.t1), np.asarray(pk.p).size)
         groups.setdefault(key, []).append(i)
+    return params_rows, packs, tab_keys, groups, first_error
 
-    ev_names = [e.name for e in model.events]
-    out_names = [o.name for o in model.outputs]
+
+def _group_tables(idx, packs, tab_keys):
+    """A group's distinct tables, stacked (a parameter such as a rocket's dry mass gives every run
+    its own; most sweeps share one), and each run's index into them."""
+    which: dict[str, int] = {}
+    tables = []
+    tab_idx = np.empty(len(idx), np.int64)
+    for j, i in enumerate(idx):
+        k = which.get(tab_keys[i])
+        if k is None:
+            k = which[tab_keys[i]] = len(tables)
+            tables.append(np.asarray(packs[i].tab, float))
+        tab_idx[j] = k
+    return np.stack(tables), tab_idx
+
+
+def _blank_batch(model, n: int) -> dict[str, np.ndarray]:
+    """The batch outputs of n runs, as ``run_batch`` names them, before any run (status -1: invalid)."""
+    nstate = model.n_pos + model.n_vel
+    n_ev = max(len(model.events), 1)
+    n_out = max(len(model.outputs), 1)
+    return {"status": np.full(n, -1, np.int64), "t_end": np.full(n, np.nan), "steps": np.zeros(n, np.int64),
+            "y_end": np.full((n, nstate), np.nan), "ev_t": np.full((n, n_ev), np.nan),
+            "ev_y": np.full((n, n_ev, nstate), np.nan), "out_max": np.full((n, n_out), np.nan),
+            "out_min": np.full((n, n_out), np.nan), "out_rms": np.full((n, n_out), np.nan)}
+
+
+def _columns(model, rows: dict, acc: dict) -> dict[str, np.ndarray]:
+    """The raw columns: the varied parameters, status, t_end, steps, final state, events, output statistics."""
     state = [v.name for v in model.state_vars]
-    cols: dict[str, np.ndarray] = {}
-    for k in names:
-        cols[k] = rows[k]
-    status = np.full(n, -1, np.int64)
-    t_end = np.full(n, np.nan)
-    steps = np.zeros(n, np.int64)
-    y_end = np.full((n, nstate), np.nan)
-    ev_t = np.full((n, max(len(ev_names), 1)), np.nan)
-    ev_y = np.full((n, max(len(ev_names), 1), nstate), np.nan)
-    omax = np.full((n, max(len(out_names), 1)), np.nan)
-    omin = np.full_like(omax, np.nan)
-    orms = np.full_like(omax, np.nan)
-    extra: dict[str, np.ndarray] = {}
-    extra_order: list[str] = []
-    hook = getattr(mod, "batch_summary", None)
-    method = task["method"]
-    dt = float(task["dt"])
-    for key, idx in groups.items():
-        idx_a = np.asarray(idx, np.int64)
-        pk0 = packs[idx[0]]
-        P = np.stack([np.asarray(packs[i].p, float) for i in idx])
-        Y0 = np.stack([np.asarray(packs[i].y0, float) for i in idx])
-        # the group's distinct tables, stacked (a parameter such as a rocket's dry mass gives every
-        # run its own; most sweeps share one), and each run's index into them
-        which: dict[str, int] = {}
-        tables = []
-        tab_idx = np.empty(len(idx), np.int64)
-        for j, i in enumerate(idx):
-            k = which.get(tab_keys[i])
-            if k is None:
-                k = which[tab_keys[i]] = len(tables)
-                tables.append(np.asarray(packs[i].tab, float))
-            tab_idx[j] = k
-        out = run_batch(model, P, Y0, np.stack(tables), pk0.t1, method=method, dt=dt, t0=pk0.t0,
-                        rtol=float(task.get("rtol", 1e-9)), atol=float(task.get("atol", 1e-12)), tab_idx=tab_idx)
-        status[idx_a] = out["status"]
-        t_end[idx_a] = out["t_end"]
-        steps[idx_a] = out["steps"]
-        y_end[idx_a] = out["y_end"]
-        ev_t[idx_a] = out["ev_t"]
-        ev_y[idx_a] = out["ev_y"]
-        omax[idx_a] = out["out_max"]
-        omin[idx_a] = out["out_min"]
-        orms[idx_a] = out["out_rms"]
-        if hook is not None:
-            more = hook(out, [params_rows[i] for i in idx]) or {}
-            for name, arr in more.items():
-                if name not in extra:
-                    extra_order.append(name)
-                    extra[name] = None if arr is None else _blank_like(arr, n)
-                if arr is None or extra[name] is None:
-                    extra[name] = None
-                    continue
-                extra[name][idx_a] = np.asarray(arr)
-    cols["status"] = np.array([STATUS.get(int(s), str(s)) for s in status], object)
-    cols["t_end"] = t_end
-    cols["steps"] = steps
+    cols: dict[str, np.ndarray] = dict(rows)
+    cols["status"] = np.array([STATUS.get(int(s), str(s)) for s in acc["status"]], object)
+    cols["t_end"] = acc["t_end"]
+    cols["steps"] = acc["steps"]
     for j, v in enumerate(state):
-        cols[f"{v}_end"] = y_end[:, j]
-    for k, (e, spec) in enumerate(zip(ev_names, model.events)):
-        cols[f"{e}_t_s"] = ev_t[:, k]
+        cols[f"{v}_end"] = acc["y_end"][:, j]
+    for k, spec in enumerate(model.events):
+        cols[f"{spec.name}_t_s"] = acc["ev_t"][:, k]
         if not spec.terminal:
             for j, v in enumerate(state):
-                cols[f"{e}_{v}"] = ev_y[:, k, j]
-    for j, o in enumerate(out_names):
-        cols[f"max_{o}"] = omax[:, j]
-        cols[f"min_{o}"] = omin[:, j]
-        cols[f"rms_{o}"] = orms[:, j]
-    named = {name: extra[name] for name in extra_order if extra[name] is not None}
-    dropped = {name for name in extra_order if extra[name] is None}
-    ordered = {}
-    for k, v in cols.items():
-        if k in dropped or k in named:
-            continue
-        ordered[k] = v
-        if k == "status":
-            ordered.update(named)  # the --json figures first, the raw batch columns after
-    cols = ordered
-    return {"index": task.get("index", 0), "columns": cols, "invalid": first_error,
-            "n_invalid": int((status == -1).sum())}
+                cols[f"{spec.name}_{v}"] = acc["ev_y"][:, k, j]
+    for j, o in enumerate(model.outputs):
+        cols[f"max_{o.name}"] = acc["out_max"][:, j]
+        cols[f"min_{o.name}"] = acc["out_min"][:, j]
+        cols[f"rms_{o.name}"] = acc["out_rms"][:, j]
+    return cols
+
+
+class _Figures:
+    """The program's batch figures of a chunk, group by group; a name given None drops that column."""
+
+    def __init__(self, n: int):
+        self.n = n
+        self.cols: dict[str, np.ndarray | None] = {}  # in the order first given
+
+    def add(self, idx_a, more: dict):
+        for name, arr in more.items():
+            if name not in self.cols:
+                self.cols[name] = None if arr is None else _blank_like(arr, self.n)
+            if arr is None or self.cols[name] is None:
+                self.cols[name] = None
+                continue
+            self.cols[name][idx_a] = np.asarray(arr)
+
+    def placed(self, cols: dict) -> dict:
+        """``cols`` with the figures right after status (the single run's summary first, the raw batch
+        columns after) and the dropped names left out."""
+        named = {k: v for k, v in self.cols.items() if v is not None}
+        ordered = {}
+        for k, v in cols.items():
+            if k in self.cols:
+                continue
+            ordered[k] = v
+            if k == "status":
+                ordered.update(named)
+        return ordered
 
 
 def _blank_like(arr, n):
@@ -241,31 +249,25 @@ def _blank_like(arr, n):
     return np.full(n, None, object)
 
 
-def default_numerics(program: str, mod, base) -> dict:
-    """The program's kind of run: its CLI's --method/--dt defaults, else what ``run`` picks."""
-    from .spec import cli_defaults
-
-    d = cli_defaults(program)
-    if "method" in d and "dt" in d:
-        return {"method": d["method"], "dt": float(d["dt"])}
-    run = getattr(mod, "run", None)
-    if run is not None:
-        try:
-            res = run(base)
-            meta = res.meta
-            return {"method": d.get("method", meta.get("method", "rk4")), "dt": float(d.get("dt", meta.get("dt", 0.01)))}
-        except MotionsimError:
-            pass
-    return {"method": d.get("method", "rk4"), "dt": float(d.get("dt", 0.01))}
+def default_numerics(program, base=None) -> dict:
+    """The program's own kind of run: its default method and step; for a program that picks its step
+    from the parameters (``default_dt`` None: the suspension's), the step its run of ``base`` takes."""
+    if program.default_dt is not None:
+        return {"method": program.default_method, "dt": float(program.default_dt)}
+    res = program.run(base if base is not None else program.params())
+    return {"method": res.meta.get("method", program.default_method), "dt": float(res.meta["dt"])}
 
 
-def model_digest(mod) -> str:
-    """Source of the model module and of the driver: a resumed sweep must use the same physics."""
+def model_digest(program) -> str:
+    """Source of the program's model modules and of the driver: a resumed sweep must use the same physics."""
     import inspect
+    import sys
 
     from ..core import kernels
 
-    text = inspect.getsource(mod) + kernels.TEMPLATE.read_text()
+    names = sorted({type(program.model).__module__, program.model.module, program.params.__module__,
+                    program.run.__module__})
+    text = "".join(inspect.getsource(sys.modules[n]) for n in names) + kernels.TEMPLATE.read_text()
     return hashlib.sha1(text.encode()).hexdigest()[:12]
 
 
