@@ -375,19 +375,23 @@ def test_lander_flags_are_generated_with_todays_names():
 
     prog = programs.get("lander")
     fields = {f.name: f for f in prog.param_fields()}
-    gen = {a.option_strings[0]: a for a in _lander_parser()._actions if hasattr(a, "param_field")}
+    actions = _lander_parser()._actions
+    # the start values: default None (the start's value), set only when given
+    start = {a.option_strings[0]: a for a in actions if a.dest in START_FIELDS}
     for flag, name in TODAYS_FLAGS.items():
-        assert flag in gen and gen[flag].param_field == name, flag
-    assert {a.param_field for a in gen.values()} == set(fields) - set(OWN_FIELDS)
+        assert flag in start and start[flag].dest == name, flag
+    assert {a.dest for a in start.values()} == set(START_FIELDS)
+    for flag, a in start.items():
+        f = fields[a.dest]
+        assert flag == prog.flag_of(f.name) and a.default is None
+        assert a.help.replace("%%", "%").startswith(help_of(f, None) + "; default: the start's"), a.help
+    # the other fields: add_params's flags, with the Params defaults
+    gen = {a.option_strings[0]: a for a in actions if hasattr(a, "param_field")}
+    assert {a.param_field for a in gen.values()} == set(fields) - set(OWN_FIELDS) - set(START_FIELDS)
     for flag, a in gen.items():
         f = fields[a.param_field]
-        assert a.dest == f.name and flag == prog.flag_of(f.name)
-        assert a.default is None  # set only when given: over the scenario file, over the start
-        text = a.help.replace("%%", "%")
-        if f.name in START_FIELDS:  # the start's value, not the Params default
-            assert text.startswith(help_of(f, None) + "; default: the start's"), text
-        else:
-            assert text == help_of(f), text
+        assert a.dest == f.name and flag == prog.flag_of(f.name) and a.default == f.default
+        assert a.help.replace("%%", "%") == help_of(f)
 
 
 def test_lander_flags_override_the_start_only_when_given(tmp_path):
@@ -406,7 +410,8 @@ def test_lander_flags_override_the_start_only_when_given(tmp_path):
     f = tmp_path / "s.toml"
     f.write_text('start = "apollo"\nt_end = 100\nland_alt_m = 2\n')
     assert params("--toml", str(f)).t_end_s == 100.0 and params("--toml", str(f)).land_alt_m == 2.0
-    assert params("--toml", str(f), "--t-end", "3600").t_end_s == 3600.0  # the flag wins, even at the Params default
+    assert params("--toml", str(f), "--t-end", "50").t_end_s == 50.0  # the flag wins
+    assert params("--toml", str(f), "--t-end", "3600").t_end_s == 100.0  # at its default, as --safety: the file's
 
 
 def test_lander_model_errors_name_the_flag(run_cli, tmp_path):

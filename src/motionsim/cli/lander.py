@@ -7,10 +7,12 @@ on a terminal, it flies without the game (fixed throttles or --autopilot).
 Every finished flight goes to the logbook (``motionsim logbook``) with its
 record (seed, scenario, inputs per step), which --replay flies again exactly.
 
-The flags of LanderParams' fields are made from the fields (:func:`~motionsim.cli.params_cli.add_params`:
-name, help and default from the metadata), each set only when given: a flag wins over the scenario
-file, which wins over the start.  The start (--start, --seed, --body, --safety), --autopilot, --assist,
---throttle V,H, the pacing, the replay and the output options are the command's own.
+The flags of LanderParams' fields are made from the fields' metadata (name, help, default):
+:func:`~motionsim.cli.params_cli.add_params` makes those no start sets (default: the Params
+default; a flag at it leaves the scenario file's value); the start values (altitude, mass, ...)
+default to None, the start's value, and are set only when given.  A flag wins over the scenario
+file, which wins over the start.  The start (--start, --seed, --body, --safety), --autopilot,
+--assist, --throttle V,H, the pacing, the replay and the output options are the command's own.
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ import json
 import math
 import sys
 
-from .common import positive_float, seed_int
+from .common import finite_float, positive_float, seed_int
 
 KEYS_HELP = (
     "keys: w/up s/down vertical throttle +-10 %, a/left d/right horizontal +-10 % (a pushes left), "
@@ -71,12 +73,8 @@ def register(sub, help_text):
     s.add_argument(prog.flag_of("body"), default=None, help="gravity of a body from the seed's table 2 (moon, mars, ...)")
     s.add_argument("--modern-gravity", action="store_true", help="with --body: today's value instead of the 1977 one")
     s.add_argument("--scenario-file", "--toml", dest="toml", metavar="FILE", help="a TOML scenario (keys as the flags)")
-    own = set(OWN_FIELDS)
-    others = set(fields) - set(START_FIELDS) - own
-    # every generated flag defaults to None: a flag given wins over the scenario file, which wins over the start
-    add_params(p, prog, skip=others | own, title="start values (each overrides the start's when given)",
-               unset={name: _start_default(fields[name]) for name in START_FIELDS})
-    add_params(p, prog, skip=set(START_FIELDS) | own, title="engines, touchdown and autopilot", unset=dict.fromkeys(others, ""))
+    _add_start_values(p, prog, fields)
+    add_params(p, prog, skip=set(START_FIELDS) | set(OWN_FIELDS), title="engines, touchdown and autopilot")
     f = p.add_argument_group("flying")
     f.add_argument(prog.flag_of("autopilot"), action="store_true", help=fields["autopilot"].metadata["help"])
     f.add_argument(prog.flag_of("assist"), action="store_true", help="start in " + fields["assist"].metadata["help"])
@@ -94,9 +92,17 @@ def register(sub, help_text):
     p.set_defaults(func=cmd)
 
 
-def _start_default(f) -> str:
-    """What a start field's help gives as its default: the start's value, and the custom start's."""
-    return "the start's" if f.default is None else f"the start's (custom {f.default:g})"
+def _add_start_values(p, prog, fields):
+    """The flags of the fields a start sets, made from their metadata as ``add_params`` makes the others',
+    but defaulting to None: the start's value (or the scenario file's) stands unless the flag is given."""
+    from .params_cli import help_of
+
+    g = p.add_argument_group("start values (each overrides the start's when given)")
+    for name in START_FIELDS:
+        f, flag = fields[name], prog.flag_of(name)
+        custom = "" if f.default is None else f" (custom {f.default:g})"
+        g.add_argument(flag, dest=name, type=finite_float(flag, f.metadata["unit"]), default=None, metavar="N",
+                       help=help_of(f, None) + f"; default: the start's{custom}")
 
 
 def _epilog():
@@ -167,8 +173,9 @@ def build_params(args):
     prog = _program()
     opts = load_toml(args.toml) if args.toml else {}
     start = opts.pop("start", None) or opts.pop("scenario", None)
-    overrides = {f.name: getattr(args, f.name) for f in prog.param_fields()
-                 if f.name not in OWN_FIELDS and getattr(args, f.name, None) is not None}
+    # a start value given, and a generated flag off its default (at it, the file's value stands, as for --safety)
+    overrides = {f.name: getattr(args, f.name) for f in prog.param_fields() if f.name not in OWN_FIELDS
+                 and getattr(args, f.name) is not None and (f.name in START_FIELDS or getattr(args, f.name) != f.default)}
     file_over = {k: v for k, v in opts.items() if k not in TOML_EXTRA}
     custom = file_over or any(k in START_FIELDS for k in overrides)
     name = args.start or start or ("custom" if custom and not args.start else "fair")

@@ -76,18 +76,14 @@ def help_of(f: dataclasses.Field, default=dataclasses.MISSING) -> str:
     return "; ".join(p for p in parts if p).replace("%", "%%")
 
 
-def add_params(parser, program, skip: typing.Iterable[str] = (), title: str | None = None,
-               unset: typing.Mapping[str, str] | None = None) -> dict[str, str]:
+def add_params(parser, program, skip: typing.Iterable[str] = (), title: str | None = None) -> dict[str, str]:
     """Add a flag for each of ``program``'s Params fields (but ``skip``) to ``parser``.
 
     Returns {argparse dest: field name}.  Each action's default is the Params default, and the action
-    carries ``param_field`` (the field it sets).  The flags of ``unset`` ({field: text}) default to None
-    instead, for a command that sets a field only when its flag is given (over a start or a file); the
-    help says ``default: text`` (text ``""``: the Params default, as the other flags).
+    carries ``param_field`` (the field it sets).
     """
     group = parser.add_argument_group(title or program.name)
     skip = set(skip)
-    unset = unset or {}
     dests = {}
     for f in program.param_fields():
         if f.name in skip:
@@ -98,10 +94,6 @@ def add_params(parser, program, skip: typing.Iterable[str] = (), title: str | No
         flag = program.flag_of(f.name)
         unit = f.metadata.get("unit", "")
         kw = {"default": f.default, "help": help_of(f), "dest": f.name}
-        if f.name in unset:
-            kw["default"] = None
-            if unset[f.name]:
-                kw["help"] = help_of(f, None) + "; default: " + unset[f.name].replace("%", "%%")
         if kind == "choice":
             kw["choices"] = list(f.metadata["choices"])
         elif kind is bool:
