@@ -43,12 +43,12 @@ def _bool(flag):
 
 
 def field_kind(f: dataclasses.Field):
-    """float, int, bool, str or None (anything else: not a flag of its own) for a Params field."""
+    """float, int, bool, str, "choice" or None (anything else: not a flag of its own) for a Params field."""
+    d = f.default
+    if isinstance(d, bool):  # before the choices: a bool's (False, True) are no words to type
+        return bool
     if f.metadata.get("choices"):
         return "choice"
-    d = f.default
-    if isinstance(d, bool):
-        return bool
     if isinstance(d, int):
         return int
     if isinstance(d, float):

@@ -17,4 +17,10 @@ PROGRAM = Program(
     session=M.LanderSession,
     page="lander.html",
     flags={"burn_rate_kg_per_ns": "--burn-rate"},
+    terms={
+        "fair start": "listing 1's random start, drawn again until the best-burn bound says it can be landed",
+        "best-burn bound": "the touchdown speed of the best single full-thrust burn: below the pass line, a start is landable",
+        "assist": "descent-rate hold: the vertical input commands a vertical speed instead of a throttle",
+        "burn rate": "fuel used per newton of thrust per second (the listing's I), 1 / exhaust velocity",
+    },
 )
