@@ -115,7 +115,7 @@ def test_boat_hull_csv_not_utf8_is_refused(tmp_path, run_cli):
 
 def test_suspension_huge_random_road_is_refused(run_cli):
     """Was a numpy MemoryError traceback (37 GiB asked for a 1e9 m ISO road)."""
-    _refused(run_cli, "suspension", "--road", "iso-c", "--road-length", "1e9", "--t-end", "0.5", names=["road_length"])
+    _refused(run_cli, "suspension", "--road", "iso-c", "--road-length", "1e9", "--t-end", "0.5", names=["road_length_m"])
 
 
 def test_classic_suspension_step_too_short_is_refused(run_cli):
@@ -219,4 +219,4 @@ def test_jump_out_json_is_written(tmp_path, run_cli):
 
 def test_suspension_absurd_body_mass_is_refused(run_cli):
     """Was a LinAlgError (a 500 in the web app) at 1.8e307 kg."""
-    _refused(run_cli, "suspension", "--mass", "1.8e307", "--t-end", "0.5", names=["body_mass"])
+    _refused(run_cli, "suspension", "--mass", "1.8e307", "--t-end", "0.5", names=["body_mass_kg"])

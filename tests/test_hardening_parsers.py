@@ -305,7 +305,7 @@ def test_fuzz_road_csv_files(tmp_path):
         assert x.size >= 2 and np.all(np.diff(x) > 0) and np.all(np.isfinite(rd.table.data))
         if run == 0:  # one accepted road in 5 is driven for 0.1 s
             try:
-                S.run(S.SuspensionParams(road=str(f), t_end=0.1))
+                S.run(S.SuspensionParams(road=str(f), t_end_s=0.1))
             except (InputError, SimulationError) as exc:
                 assert "expected" in str(exc) or "t = " in str(exc), str(exc)
 

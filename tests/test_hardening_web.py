@@ -34,7 +34,7 @@ def test_serve_listens_on_loopback_by_default():
 
 
 @pytest.mark.parametrize("prog, params", [("rocket", {"t_end_s": 36000}), ("boat", {"t_end": 36000}),
-                                          ("suspension", {"t_end": 3600})])
+                                          ("suspension", {"t_end_s": 3600})])
 def test_one_run_has_bounded_steps(client, prog, params):
     from motionsim.web import runner
 

@@ -84,12 +84,12 @@ def test_tune_recommends_within_travel_limit(run_cli):
     (["--road", "cobbles"], "road"),
     (["--wheel-mass", "40"], "--wheel-mass"),
     (["--model", "half", "--front", "--vehicle", "compact"], "--front"),
-    (["--model", "half", "--load", "2000", "--load-position", "-5"], "load_position"),
+    (["--model", "half", "--load", "2000", "--load-position", "-5"], "load_position_m"),
     (["--mass", "-3"], "--mass"),
     # a spring too soft to hold the car (a denormal one once reached numpy.linalg as inf: CI fuzz case)
-    (["run", "--spring", "1e-320", "--t-end", "0.5"], "spring"),
-    (["--model", "quarter", "--tyre-stiffness", "1e-300"], "tyre_stiffness"),
-    (["--model", "half", "--spring-rear", "1e-5"], "spring_rear"),
+    (["run", "--spring", "1e-320", "--t-end", "0.5"], "spring_npm"),
+    (["--model", "quarter", "--tyre-stiffness", "1e-300"], "tyre_stiffness_npm"),
+    (["--model", "half", "--spring-rear", "1e-5"], "spring_rear_npm"),
 ])
 def test_bad_input_one_line_exit_2(run_cli, argv, field):
     rc, _, err = run_cli("suspension", *argv)
@@ -191,4 +191,4 @@ def test_help_defaults_come_from_the_params(run_cli):
     assert rc == 0
     text = " ".join(out.split())
     assert "default 500" in text and "default 100000" in text and "default 9.80665" in text
-    assert f"default {QuarterCarParams().tyre_stiffness:g}" in text
+    assert f"default {QuarterCarParams().tyre_stiffness_npm:g}" in text

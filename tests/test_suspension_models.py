@@ -35,9 +35,9 @@ def _peaks(t, x):
 def test_free_decay_natural_frequency_and_damping_ratio(flat_road):
     """A free-decay run gives f_n = sqrt(k/m)/2pi and zeta = c/(2 sqrt(k m)) within 0.5 %."""
     m, k, c = 500.0, 100000.0, 2000.0
-    prm = suspension.SuspensionParams(body_mass=m, spring=k, damper=c, road=flat_road, initial_offset=0.02, t_end=3.0)
+    prm = suspension.SuspensionParams(body_mass_kg=m, spring_npm=k, damper_nspm=c, road=flat_road, initial_offset_m=0.02, t_end_s=3.0)
     r = simulate(suspension.MODEL, prm, method="rk4", dt=0.001)
-    dev = r["z"] - (-(prm.gravity * m) / k)
+    dev = r["z"] - (-(prm.gravity_mps2 * m) / k)
     zc = _crossings(r.t, dev)
     td = 2 * np.mean(np.diff(zc[:6]))  # damped period from successive zero crossings
     tp, xp = _peaks(r.t, dev)
@@ -68,7 +68,7 @@ def test_sinusoidal_road_transmissibility(f):
     m, k, c, u = 500.0, 100000.0, 2000.0, 10.0
     wl = u / f
     cycles = math.ceil(10.0 * f)
-    prm = suspension.SuspensionParams(body_mass=m, spring=k, damper=c, speed=u,
+    prm = suspension.SuspensionParams(body_mass_kg=m, spring_npm=k, damper_nspm=c, speed_mps=u,
                                       road=f"washboard:amplitude=0.01,wavelength={wl},at=0,cycles={cycles}")
     t_ss0 = 7.0
     r = simulate(suspension.MODEL, prm, method="rk4", dt=0.001, t1=cycles / f)
@@ -84,15 +84,15 @@ def test_sinusoidal_road_transmissibility(f):
 
 def test_two_dof_bounce_pitch_frequencies():
     """m 1000 kg, radius of gyration 0.9 m, a 1.0 m, b 1.5 m, kf 18 kN/m, kr 22 kN/m: 5.859 and 9.434 rad/s."""
-    prm = half_car.HalfCarParams(body_mass=1000.0, radius_of_gyration=0.9, cg_to_front=1.0, cg_to_rear=1.5,
-                                 spring_front=18000.0, spring_rear=22000.0, damper=0.0, wheels="road")
+    prm = half_car.HalfCarParams(body_mass_kg=1000.0, radius_of_gyration_m=0.9, cg_to_front_m=1.0, cg_to_rear_m=1.5,
+                                 spring_front_npm=18000.0, spring_rear_npm=22000.0, damper_nspm=0.0, wheels="road")
     ms = modes(half_car.MODEL, half_car.MODEL.pack(prm))
     w = sorted(2 * math.pi * m.natural_frequency_hz for m in ms)
     assert len(w) == 2
     assert w[0] == pytest.approx(5.859, abs=5e-4)
     assert w[1] == pytest.approx(9.434, abs=5e-4)
     # the same frequencies from a free vibration run (FFT peaks of the bounce and pitch)
-    pr = prm.replace(road="step:height=0,ramp=1,at=1", initial_offset=0.01, t_end=200.0)
+    pr = prm.replace(road="step:height=0,ramp=1,at=1", initial_offset_m=0.01, t_end_s=200.0)
     r = simulate(half_car.MODEL, pr, method="rk4", dt=0.01)
     sig = r["theta"] - r["theta"].mean()
     spec = np.abs(np.fft.rfft(sig * np.hanning(sig.size)))
@@ -103,12 +103,12 @@ def test_two_dof_bounce_pitch_frequencies():
 
 def test_spring_compressed_by_weight():
     """Part 2: 5000 N on a 100 000 N/m spring compresses it 0.05 m (single mass and quarter car statics)."""
-    prm = suspension.SuspensionParams(body_mass=500.0, spring=100000.0, gravity=10.0)
+    prm = suspension.SuspensionParams(body_mass_kg=500.0, spring_npm=100000.0, gravity_mps2=10.0)
     pk = suspension.MODEL.pack(prm)
     assert pk.y0[0] == pytest.approx(-0.05, abs=1e-15)
     r = simulate(suspension.MODEL, prm.replace(road="step:height=0,ramp=1,at=5"), method="rk4", dt=0.01, t1=2.0)
     assert np.max(np.abs(r["z"] + 0.05)) < 1e-12  # at rest there: the forces balance
-    q = quarter_car.QuarterCarParams(body_mass=500.0, spring=100000.0, gravity=10.0)
+    q = quarter_car.QuarterCarParams(body_mass_kg=500.0, spring_npm=100000.0, gravity_mps2=10.0)
     y = quarter_car.MODEL.pack(q).y0
     assert y[1] - y[0] == pytest.approx(0.05, abs=1e-12)  # the suspension spring carries the body's 5000 N
 
@@ -117,7 +117,7 @@ def test_wheel_speed_by_backward_difference(tmp_path):
     """Part 2: the wheel from 0.08 m to 0.04 m in 0.01 s moves at -4.0 m/s (listing 2's I2 = (Y - I1) / D)."""
     f = tmp_path / "r.csv"
     f.write_text("x_m,height_m\n0,0.08\n0.01,0.04\n1,0.04\n")
-    prm = suspension.SuspensionParams(road=str(f), speed=1.0, wheel_speed="difference", difference_step=0.01, t_end=0.03)
+    prm = suspension.SuspensionParams(road=str(f), speed_mps=1.0, wheel_speed="difference", difference_step_s=0.01, t_end_s=0.03)
     r = simulate(suspension.MODEL, prm, method="seed-abm4", dt=0.01)
     assert r["road"][1] == pytest.approx(0.04)
     assert r["wheel_speed"][1] == pytest.approx(-4.0)
@@ -128,7 +128,7 @@ def test_wheel_speed_by_backward_difference(tmp_path):
 
 def test_seed_road_at_x_11():
     """Part 2: the road table at x = 11 interpolates to 0.04 (the model's road input at t = 1.1 s, 10 m/s)."""
-    r = simulate(suspension.MODEL, suspension.SuspensionParams(t_end=1.2), method="rk4", dt=0.1)
+    r = simulate(suspension.MODEL, suspension.SuspensionParams(t_end_s=1.2), method="rk4", dt=0.1)
     i = int(np.argmin(np.abs(r.t - 1.1)))
     assert r["x"][i] == pytest.approx(11.0)
     assert r["road"][i] == pytest.approx(0.04)
@@ -146,7 +146,7 @@ def test_listing_car_figures():
 
 def test_quarter_car_wheel_leaves_road_on_pothole():
     """The tyre never pulls: over a sharp dip the wheel flies; the time off the road is reported."""
-    prm = quarter_car.QuarterCarParams(road="pothole:depth=0.05,length=0.3,at=5", speed=15.0)
+    prm = quarter_car.QuarterCarParams(road="pothole:depth=0.05,length=0.3,at=5", speed_mps=15.0)
     r = quarter_car.run(prm)
     assert r.summary["time_off_road_s"] > 0
     assert np.min(r["tyre_load"]) == 0.0  # never negative
@@ -156,10 +156,10 @@ def test_quarter_car_wheel_leaves_road_on_pothole():
 
 def test_half_car_load_in_back_moves_cg():
     """A 100 kg box 0.8 m behind the CG loads the rear axle by 100 g (a + 0.8) / (a + b) (moment balance)."""
-    base = half_car.HalfCarParams(t_end=0.5, road="step:height=0,ramp=1,at=30")
+    base = half_car.HalfCarParams(t_end_s=0.5, road="step:height=0,ramp=1,at=30")
     r0 = simulate(half_car.MODEL, base, method="rk4", dt=0.005)
-    r1 = simulate(half_car.MODEL, base.replace(load=100.0, load_position=-0.8), method="rk4", dt=0.005)
-    g, a, b = base.gravity, base.cg_to_front, base.cg_to_rear
+    r1 = simulate(half_car.MODEL, base.replace(load_kg=100.0, load_position_m=-0.8), method="rk4", dt=0.005)
+    g, a, b = base.gravity_mps2, base.cg_to_front_m, base.cg_to_rear_m
     d_rear = r1["tyre_load_rear"][0] - r0["tyre_load_rear"][0]
     d_front = r1["tyre_load_front"][0] - r0["tyre_load_front"][0]
     assert d_rear == pytest.approx(100 * g * (a + 0.8) / (a + b), rel=1e-9)
@@ -185,9 +185,9 @@ def test_quarter_car_recommended_step_is_stable_and_accurate():
 
 
 def test_half_car_rear_wheel_sees_the_road_a_wheelbase_later():
-    prm = half_car.HalfCarParams(road="bump:height=0.05,length=1,at=5", speed=8.0)
+    prm = half_car.HalfCarParams(road="bump:height=0.05,length=1,at=5", speed_mps=8.0)
     r = simulate(half_car.MODEL, prm, method="rk4", dt=0.005)
-    lag = (prm.cg_to_front + prm.cg_to_rear) / prm.speed
+    lag = (prm.cg_to_front_m + prm.cg_to_rear_m) / prm.speed_mps
     t = r.t
     later = t >= lag
     front_then = np.interp(t[later] - lag, t, r["road_front"])
@@ -203,7 +203,7 @@ def test_batch_runs_the_same_physics():
     from motionsim.core.batch import run_batch
 
     mod = quarter_car
-    prms = [mod.MODEL.Params(speed=v, road="bump", t_end=3.0) for v in (5.0, 12.0)]
+    prms = [mod.MODEL.Params(speed_mps=v, road="bump", t_end_s=3.0) for v in (5.0, 12.0)]
     packs = [mod.MODEL.pack(p) for p in prms]
     out = run_batch(mod.MODEL, np.array([pk.p for pk in packs]), np.array([pk.y0 for pk in packs]),
                     packs[0].tab, 3.0, method="rk4", dt=0.002)

@@ -468,8 +468,8 @@ def test_suspension_compare_ranks_the_models_own_variants(client):
     assert got == {v.label: pytest.approx(v.summary["weighted_rms_accel_mps2"], rel=1e-9) for v in ranked}
     r = client.post("/api/suspension/study", json={"grid": {"vehicle": ["limousine"]}, "mode": "variants"})
     assert r.status_code == 422 and "vehicle" in detail_fields(r)
-    r = client.post("/api/suspension/study", json={"grid": {"spring": [1.0]}, "mode": "variants"})
-    assert r.status_code == 422 and "grid.spring" in detail_fields(r)
+    r = client.post("/api/suspension/study", json={"grid": {"spring_npm": [1.0]}, "mode": "variants"})
+    assert r.status_code == 422 and "grid.spring_npm" in detail_fields(r)
     r = client.post("/api/suspension/run", json={"params": {"road": "roads/secret.csv"}})
     assert r.status_code == 422 and detail_fields(r) == ["road"]
 
@@ -489,7 +489,8 @@ def test_presets_are_valid_parameters(client):
             assert all(getattr(prm, k) == (tuple(v) if isinstance(v, list) else v) for k, v in values.items()), label
             seen += 1
     assert "compact heavy-duty (Nova, Aspen, etc; table 1)" in progs["suspension"].presets
-    assert progs["suspension"].presets["compact heavy-duty (Nova, Aspen, etc; table 1)"] == {"spring": 2800 * 1.2, "damper": 1000 * 1.2}
+    assert progs["suspension"].presets["compact heavy-duty (Nova, Aspen, etc; table 1)"] == {"spring_npm": 2800 * 1.2,
+                                                                                            "damper_nspm": 1000 * 1.2}
     r = client.post("/api/suspension/summary", json={"params": progs["suspension"].presets["compact (Nova, Aspen, etc; table 1)"]})
     assert r.status_code == 200 and r.json()["natural_frequency_hz"] == pytest.approx(
         math.sqrt(2800 / 500) / (2 * math.pi), rel=1e-6)
@@ -527,7 +528,7 @@ def test_no_page_needs_the_internet():
 @pytest.mark.parametrize("prog,argv,params", [
     ("quarter_car", ["--model", "quarter"], {}),
     ("quarter_car", ["--model", "quarter", "--vehicle", "compact", "--heavy-duty"], None),
-    ("half_car", ["--model", "half", "--load", "50"], {"load": 50.0}),
+    ("half_car", ["--model", "half", "--load", "50"], {"load_kg": 50.0}),
 ], ids=["quarter", "quarter-compact-hd", "half-load"])
 def test_quarter_and_half_car_summaries_are_the_cli_json(client, run_cli, prog, argv, params):
     if params is None:  # the page's preset for the same vehicle class
@@ -549,5 +550,5 @@ def test_quarter_and_half_car_pages_and_runs(client):
     assert {"zb", "zw", "road"} <= set(d["trajectory"]["columns"])
     d = client.post("/api/half_car/run", json={"params": {}}).json()
     assert {"z", "theta", "zwf", "zwr"} <= set(d["trajectory"]["columns"])
-    r = client.post("/api/half_car/summary", json={"params": {"spring_rear": 1e-5}})
-    assert r.status_code == 422 and "spring_rear" in r.text and "at least" in r.text
+    r = client.post("/api/half_car/summary", json={"params": {"spring_rear_npm": 1e-5}})
+    assert r.status_code == 422 and "spring_rear_npm" in r.text and "at least" in r.text

@@ -325,7 +325,7 @@ def test_suspension_pages_link_their_models_and_the_half_car_runs(server, page):
     page.wait_for_function("window.simRuns >= 2", timeout=60_000)
     from motionsim.models.suspension.half import HalfCarParams, run
 
-    want = run(HalfCarParams(load=50.0, load_position=-0.8)).summary["weighted_rms_accel_mps2"]
+    want = run(HalfCarParams(load_kg=50.0, load_position_m=-0.8)).summary["weighted_rms_accel_mps2"]
     got = float(page.locator('.figure[data-key="weighted_rms_accel_mps2"] .v').text_content())
     assert got == pytest.approx(want, rel=1e-3)
     shot(page, "half_car_run")

@@ -78,8 +78,8 @@ def listing_rows(spring=100000.0, damper=2000.0, mass=500.0, speed=10.0, dt=0.05
         n += 1
     if n == 0:
         return [], f"the first step reaches the end of the road table (x = {x_end:g} m)"
-    prm = S.SuspensionParams(body_mass=mass, spring=spring, damper=damper, speed=speed, gravity=9.8,
-                             wheel_speed="difference", difference_step=dt, t_end=n * dt)
+    prm = S.SuspensionParams(body_mass_kg=mass, spring_npm=spring, damper_nspm=damper, speed_mps=speed, gravity_mps2=9.8,
+                             wheel_speed="difference", difference_step_s=dt, t_end_s=n * dt)
     model = S.MODEL
     pk = model.pack(prm.replace(road="seed"))
     pk.tab = tab.data

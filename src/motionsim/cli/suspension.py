@@ -30,7 +30,7 @@ from .common import check_output_names, fmt, positive_float, print_table, warn
 MODEL_PROGRAMS = {"single": "suspension", "quarter": "quarter_car", "half": "half_car"}
 MODELS = tuple(MODEL_PROGRAMS)
 #: the road's fields, flags of their own group
-ROAD_FIELDS = ("road", "road_length", "road_seed")
+ROAD_FIELDS = ("road", "road_length_m", "road_seed")
 
 
 def model_programs() -> dict:
@@ -65,7 +65,7 @@ def register(sub, help_text):
 
     progs = model_programs()
     fields = {m: {f.name for f in prog.param_fields()} for m, prog in progs.items()}
-    half_mass = {f.name: f.default for f in progs["half"].param_fields()}["body_mass"]
+    half_mass = {f.name: f.default for f in progs["half"].param_fields()}["body_mass_kg"]
     p = sub.add_parser("suspension", help=help_text, description=__doc__.split("\n\n")[1].replace("\n", " "),
                        epilog="actions: run (default), compare, tune. See also: motionsim classic suspension.")
     p.register("action", None, _Store)  # every plain flag notes that it was typed (see _Store)
@@ -116,13 +116,13 @@ def build_params(args):
     progs = model_programs()
     kw = {}
     for field, models in field_models().items():
-        if field not in args.typed or (field == "load" and args.action == "compare"):
+        if field not in args.typed or (field == "load_kg" and args.action == "compare"):
             continue  # compare: --load makes loaded variants of each car
         v = getattr(args, field)
         if args.model not in models:
             raise InputError(progs[models[0]].flag_of(field), v, f"--model {' or '.join(models)}")
         kw[field] = v
-    direct = {k: kw.pop(k) for k in ("spring", "damper") if k in kw}
+    direct = {k: kw.pop(k) for k in ("spring_npm", "damper_nspm") if k in kw}
     prm = progs[args.model].params(**kw)
     if args.vehicle and args.action != "compare":
         if args.vehicle == "base":
@@ -132,8 +132,8 @@ def build_params(args):
         raise InputError("--heavy-duty/--front", True, "a --vehicle NAME to apply them to")
     if direct:
         prm = prm.replace(**direct)
-        if args.model == "half" and args.vehicle:
-            prm = prm.replace(**{f"{k}_{e}": None for k in direct for e in ("front", "rear")})
+        if args.model == "half" and args.vehicle:  # the direct values on both axles: spring_npm -> spring_front_npm ...
+            prm = prm.replace(**{k.replace("_", f"_{e}_", 1): None for k in direct for e in ("front", "rear")})
     return prm
 
 
@@ -144,7 +144,7 @@ OPTION_FLAGS = {"front": "--front", "vehicle": "--vehicle"}
 
 def cli_error(exc, model: str):
     """A model's error spelt as this command's flag: an option as its flag, a Params field as its flag
-    followed by the field's name where they differ (``--mass (body_mass)``), the name the web and the
+    followed by the field's name where they differ (``--mass (body_mass_kg)``), the name the web and the
     sweep use."""
     from .params_cli import as_cli_error
 
@@ -188,9 +188,10 @@ def list_vehicles(args):
             prm = apply_vehicle(base, name, hd, False)
             model = model_for(prm)
             m = modes(model, model.pack(prm))[0]
-            rows.append((name + (" heavy-duty" if hd else ""), ex, prm.spring, prm.damper, m.natural_frequency_hz, m.damping_ratio))
+            rows.append((name + (" heavy-duty" if hd else ""), ex, prm.spring_npm, prm.damper_nspm,
+                         m.natural_frequency_hz, m.damping_ratio))
     m0 = modes(model_for(base), model_for(base).pack(base))[0]
-    rows.append(("listing 2 car" if args.model != "half" else "default half car", "", base.spring, base.damper,
+    rows.append(("listing 2 car" if args.model != "half" else "default half car", "", base.spring_npm, base.damper_nspm,
                  m0.natural_frequency_hz, m0.damping_ratio))
     if args.json:
         print(json.dumps([dict(zip(("vehicle", "example", "spring_npm", "damper_nspm", "natural_frequency_hz", "damping_ratio"), r))
@@ -232,7 +233,7 @@ def cmd_run(args, prm):
     line = _preset_line(args, s)
     if line:
         print(line)
-    print(f"{args.model} model, road {s['road']} ({res.meta['road']}), {prm.speed:g} m/s, "
+    print(f"{args.model} model, road {s['road']} ({res.meta['road']}), {prm.speed_mps:g} m/s, "
           f"{s['method']} dt = {s['dt_s']:g} s, {s['duration_s']:g} s")
     print_table([(m["name"], m["natural_frequency_hz"], m["damping_ratio"]) for m in s["modes"]],
                 ["mode", "natural frequency Hz", "damping ratio"])
@@ -274,7 +275,7 @@ def cmd_compare(args, base):
     names = None
     if args.vehicle and args.vehicle != "all":
         names = [v.strip() for v in args.vehicle.split(",") if v.strip()]
-    vs = variants(base, names, args.heavy_duty, args.load if args.load else None, args.front)
+    vs = variants(base, names, args.heavy_duty, args.load_kg if args.load_kg else None, args.front)
     from ..models.suspension.ride import check_step
 
     for w in sorted({w for v in vs for w in check_step(v.params, args.method, args.dt)}):
@@ -284,7 +285,7 @@ def cmd_compare(args, base):
     for i, v in enumerate(ranked, 1):
         s = v.summary
         rows.append({
-            "rank": i, "variant": v.label, "spring_npm": v.params.spring, "damper_nspm": v.params.damper,
+            "rank": i, "variant": v.label, "spring_npm": v.params.spring_npm, "damper_nspm": v.params.damper_nspm,
             "mass_kg": v.params.mass, "natural_frequency_hz": s["natural_frequency_hz"], "damping_ratio": s["damping_ratio"],
             "weighted_rms_accel_mps2": s["weighted_rms_accel_mps2"], "comfort": s["comfort"],
             "max_body_accel_mps2": s["max_body_accel_mps2"], "max_travel_m": s["max_travel_m"],
@@ -310,7 +311,7 @@ def cmd_compare(args, base):
         keys.insert(-1, "time_off_road_s")
         heads.insert(-1, "off road s")
     print_table([[("n/a" if r[k] is None else r[k]) for k in keys] for r in rows], heads,
-                title=f"{args.model} model on road {ranked[0].summary['road']} at {base.speed:g} m/s, ranked by "
+                title=f"{args.model} model on road {ranked[0].summary['road']} at {base.speed_mps:g} m/s, ranked by "
                       f"ISO 2631-1 weighted acceleration (lower rides better)")
     if plot:
         print(f"plot written to {plot}")
@@ -373,8 +374,8 @@ def cmd_tune(args, base):
     from ..models.suspension.studies import grid_values, tune
 
     _check_table_out(args)
-    springs = grid_values(args.springs, base.spring, 0.25, 2.0, 7, "--springs")
-    dampers = grid_values(args.dampers, base.damper, 0.25, 4.0, 7, "--dampers")
+    springs = grid_values(args.springs, base.spring_npm, 0.25, 2.0, 7, "--springs")
+    dampers = grid_values(args.dampers, base.damper_nspm, 0.25, 4.0, 7, "--dampers")
     best, rows, dt = tune(base, springs, dampers, args.travel_limit, method=args.method, dt=args.dt)
     if args.out:
         _save_rows(rows, args.out)

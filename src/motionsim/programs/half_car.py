@@ -9,9 +9,9 @@ from .suspension import FLAGS, TERMS, road_names
 
 def presets() -> dict:
     """Part 2's question: is the heavy power supply in the back seat ruining the ride?"""
-    return {"a 50 kg power supply in the back seat": {"load": 50.0, "load_position": -0.8},
-            "a 150 kg load in the boot": {"load": 150.0, "load_position": -2.0},
-            "rear seat comfort (1 m behind the CG)": {"seat_position": -1.0}}
+    return {"a 50 kg power supply in the back seat": {"load_kg": 50.0, "load_position_m": -0.8},
+            "a 150 kg load in the boot": {"load_kg": 150.0, "load_position_m": -2.0},
+            "rear seat comfort (1 m behind the CG)": {"seat_position_m": -1.0}}
 
 
 PROGRAM = Program(

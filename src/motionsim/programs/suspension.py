@@ -12,7 +12,7 @@ from ..models.suspension import roads, studies
 from ..models import suspension as M
 
 #: the CLI's short flags of the three cars' fields (the others are the field's name, dashed)
-FLAGS = {"body_mass": "--mass", "road_seed": "--seed"}
+FLAGS = {"body_mass_kg": "--mass", "road_seed": "--seed"}
 #: the words of the ride figures, shared by the three cars
 TERMS = {
     "damping ratio": "a mode's damping over the damping that would just stop it without overshoot (1); real cars ride at 0.2-0.4",
@@ -40,7 +40,7 @@ def vehicle_presets() -> dict:
     for v, (k, c, example) in studies.vehicles().items():
         for hd in (False, True):
             k2, c2 = studies.vehicle_values(v, heavy_duty=hd)
-            out[f"{v}{' heavy-duty' if hd else ''} ({example}; table 1)"] = {"spring": k2, "damper": c2}
+            out[f"{v}{' heavy-duty' if hd else ''} ({example}; table 1)"] = {"spring_npm": k2, "damper_nspm": c2}
     return out
 
 
@@ -48,11 +48,11 @@ def variant_points(base, grid, max_runs) -> list:
     """The compare study's runs: vehicle classes of table 1 (or "base") x heavy duty x load, over the
     base car's road, made by the model's own :func:`studies.variants`; ``[(point, params)]``."""
     for k in grid:
-        if k not in ("vehicle", "heavy_duty", "load"):
+        if k not in ("vehicle", "heavy_duty", "load_kg"):
             raise InputError(f"grid.{k}", k, "vehicle, heavy_duty or load for a comparison of variants")
     names = grid.get("vehicle") or ["base", *studies.vehicles()]
     hds = grid.get("heavy_duty") or [False]
-    loads = grid.get("load") or [0.0]
+    loads = grid.get("load_kg") or [0.0]
     if len(names) * len(hds) * len(loads) > max_runs:
         raise InputError("grid", len(names) * len(hds) * len(loads), f"at most {max_runs} runs in one study")
     out = []
@@ -64,9 +64,9 @@ def variant_points(base, grid, max_runs) -> list:
             prm = vs[-1].params
             for load in loads:
                 if isinstance(load, bool) or not isinstance(load, (int, float)) or not 0 <= load <= 10_000:
-                    raise InputError("grid.load", load, "a load in [0, 10000] kg")
-                q = prm.replace(load=float(load)) if load else prm
-                out.append(({"vehicle": nm, "heavy_duty": hd, "load": load,
+                    raise InputError("grid.load_kg", load, "a load in [0, 10000] kg")
+                q = prm.replace(load_kg=float(load)) if load else prm
+                out.append(({"vehicle": nm, "heavy_duty": hd, "load_kg": load,
                              "label": vs[-1].label + (f" +{load:g} kg" if load else "")}, q))
     return out
 
@@ -83,7 +83,7 @@ PROGRAM = Program(
     presets=vehicle_presets,
     choices={"road": road_names},
     study={"mode": "variants", "p1": "vehicle", "v1": ["base", *studies.vehicles()], "p2": "heavy_duty", "v2": [False, True],
-           "metric": "weighted_rms_accel_mps2", "goal": "min", "pseudo": ["vehicle", "heavy_duty", "load"]},
+           "metric": "weighted_rms_accel_mps2", "goal": "min", "pseudo": ["vehicle", "heavy_duty", "load_kg"]},
     study_modes={"variants": StudyMode("vehicle classes x heavy_duty x load, over one road, at one common step",
                                        points=variant_points, common_dt=studies.common_step)},
     flags=FLAGS,

@@ -28,18 +28,18 @@ def check_sag(field: str, stiffness: float, load_n: float, what: str):
 
 
 def road_of(prm):
-    """The road a run drives over (``road``, ``road_length``, ``road_seed``)."""
-    return make_road(prm.road, prm.road_length, prm.road_seed)
+    """The road a run drives over (``road``, ``road_length_m``, ``road_seed``)."""
+    return make_road(prm.road, prm.road_length_m, prm.road_seed)
 
 
 def end_time(prm, road, rear_offset=0.0):
-    """``t_end``, or the time at which the car reaches the road's end."""
-    if prm.t_end is not None:
-        return prm.t_end
-    dist = road.table.x[-1] - prm.start
+    """``t_end_s``, or the time at which the car reaches the road's end."""
+    if prm.t_end_s is not None:
+        return prm.t_end_s
+    dist = road.table.x[-1] - prm.start_m
     if dist <= 0:
-        raise InputError("start", prm.start, f"a position before the road's end ({road.table.x[-1]:g} m)")
-    return dist / prm.speed
+        raise InputError("start_m", prm.start_m, f"a position before the road's end ({road.table.x[-1]:g} m)")
+    return dist / prm.speed_mps
 
 
 class CarModel(Model):

@@ -11,7 +11,7 @@ Description
     two-degree-of-freedom bounce-pitch model). A load (a box in the back seat)
     adds its mass at its position: the CG moves toward it, a and b change, and
     the pitch inertia grows by the parallel-axis terms. Comfort is evaluated at
-    the seat (``seat_position`` ahead of the unloaded CG).
+    the seat (``seat_position_m`` ahead of the unloaded CG).
 State
     z (m, CG height, up positive), theta (rad, pitch, nose up positive),
     zwf, zwr (m, wheel heights; unused with wheels="road"), and their speeds.
@@ -144,33 +144,34 @@ WHEELS = ("tyre", "road")
 
 @dataclass(frozen=True)
 class HalfCarParams(SuspensionParams):
-    body_mass: float = param(1000.0, "kg", lo=0, lo_open=True, hi=1e6, help="body mass (two of listing 2's 500 kg corners)")
-    spring_front: float | None = param(None, "N/m", lo=0, lo_open=True, hi=1e9, help="front spring (default: spring)")
-    spring_rear: float | None = param(None, "N/m", lo=0, lo_open=True, hi=1e9, help="rear spring (default: spring)")
-    damper_front: float | None = param(None, "N s/m", lo=0, hi=1e8, help="front damper (default: damper)")
-    damper_rear: float | None = param(None, "N s/m", lo=0, hi=1e8, help="rear damper (default: damper)")
-    cg_to_front: float = param(1.1, "m", lo=0, lo_open=True, help="a: front axle ahead of the CG")
-    cg_to_rear: float = param(1.5, "m", lo=0, lo_open=True, help="b: rear axle behind the CG")
-    radius_of_gyration: float = param(1.2, "m", lo=0, lo_open=True, help="pitch radius of gyration (I = m r^2)")
-    wheel_mass: float = param(60.0, "kg", lo=0, lo_open=True, hi=1e5, help="each wheel's unsprung mass")
-    tyre_stiffness: float = param(200000.0, "N/m", lo=0, lo_open=True, hi=1e9, help="each tyre's vertical stiffness")
-    tyre_damping: float = param(0.0, "N s/m", lo=0, hi=1e8, help="each tyre's damping")
+    body_mass_kg: float = param(1000.0, "kg", lo=0, lo_open=True, hi=1e6, help="body mass (two of listing 2's 500 kg corners)")
+    spring_front_npm: float | None = param(None, "N/m", lo=0, lo_open=True, hi=1e9, help="front spring (default: spring)")
+    spring_rear_npm: float | None = param(None, "N/m", lo=0, lo_open=True, hi=1e9, help="rear spring (default: spring)")
+    damper_front_nspm: float | None = param(None, "N s/m", lo=0, hi=1e8, help="front damper (default: damper)")
+    damper_rear_nspm: float | None = param(None, "N s/m", lo=0, hi=1e8, help="rear damper (default: damper)")
+    cg_to_front_m: float = param(1.1, "m", lo=0, lo_open=True, help="a: front axle ahead of the CG")
+    cg_to_rear_m: float = param(1.5, "m", lo=0, lo_open=True, help="b: rear axle behind the CG")
+    radius_of_gyration_m: float = param(1.2, "m", lo=0, lo_open=True, help="pitch radius of gyration (I = m r^2)")
+    wheel_mass_kg: float = param(60.0, "kg", lo=0, lo_open=True, hi=1e5, help="each wheel's unsprung mass")
+    tyre_stiffness_npm: float = param(200000.0, "N/m", lo=0, lo_open=True, hi=1e9, help="each tyre's vertical stiffness")
+    tyre_damping_nspm: float = param(0.0, "N s/m", lo=0, hi=1e8, help="each tyre's damping")
     wheels: str = param("tyre", "", choices=WHEELS, help="tyre: wheel masses on tyres; road: wheels follow the road (2 DOF)")
-    load_position: float = param(-0.8, "m", help="where the load sits, ahead of the CG (negative: behind it; the default is the back seat)")
-    seat_position: float = param(0.0, "m", help="where comfort is evaluated, ahead of the CG")
+    load_position_m: float = param(-0.8, "m",
+                                   help="where the load sits, ahead of the CG (negative: behind it; the default is the back seat)")
+    seat_position_m: float = param(0.0, "m", help="where comfort is evaluated, ahead of the CG")
 
     def geometry(self):
         """Mass, inertia, a, b, seat position with the load in place."""
-        m0 = self.body_mass
-        ml = self.load
+        m0 = self.body_mass_kg
+        ml = self.load_kg
         m = m0 + ml
-        d = ml * self.load_position / m  # CG shift forward
-        inertia = m0 * self.radius_of_gyration ** 2 + m0 * d * d + ml * (self.load_position - d) ** 2
-        a = self.cg_to_front - d
-        b = self.cg_to_rear + d
+        d = ml * self.load_position_m / m  # CG shift forward
+        inertia = m0 * self.radius_of_gyration_m ** 2 + m0 * d * d + ml * (self.load_position_m - d) ** 2
+        a = self.cg_to_front_m - d
+        b = self.cg_to_rear_m + d
         if a <= 0 or b <= 0:
-            raise InputError("load_position", self.load_position, "a load that leaves the CG between the axles")
-        return m, inertia, a, b, self.seat_position - d
+            raise InputError("load_position_m", self.load_position_m, "a load that leaves the CG between the axles")
+        return m, inertia, a, b, self.seat_position_m - d
 
 
 class HalfCarModel(CarModel):
@@ -204,34 +205,34 @@ class HalfCarModel(CarModel):
         m, inertia, a, b, seat = prm.geometry()
         p = np.zeros(N_P)
         p[M], p[I], p[A], p[B] = m, inertia, a, b
-        p[KF] = prm.spring_front if prm.spring_front is not None else prm.spring
-        p[KR] = prm.spring_rear if prm.spring_rear is not None else prm.spring
-        p[CF] = prm.damper_front if prm.damper_front is not None else prm.damper
-        p[CR] = prm.damper_rear if prm.damper_rear is not None else prm.damper
-        p[MWF] = p[MWR] = prm.wheel_mass
-        p[KTF] = p[KTR] = prm.tyre_stiffness
-        p[CTF] = p[CTR] = prm.tyre_damping
-        p[G], p[U], p[X0] = prm.gravity, prm.speed, prm.start
+        p[KF] = prm.spring_front_npm if prm.spring_front_npm is not None else prm.spring_npm
+        p[KR] = prm.spring_rear_npm if prm.spring_rear_npm is not None else prm.spring_npm
+        p[CF] = prm.damper_front_nspm if prm.damper_front_nspm is not None else prm.damper_nspm
+        p[CR] = prm.damper_rear_nspm if prm.damper_rear_nspm is not None else prm.damper_nspm
+        p[MWF] = p[MWR] = prm.wheel_mass_kg
+        p[KTF] = p[KTR] = prm.tyre_stiffness_npm
+        p[CTF] = p[CTR] = prm.tyre_damping_nspm
+        p[G], p[U], p[X0] = prm.gravity_mps2, prm.speed_mps, prm.start_m
         p[RIGID] = 1.0 if prm.wheels == "road" else 0.0
-        w = m * prm.gravity
+        w = m * prm.gravity_mps2
         ff, fr = w * b / (a + b), w * a / (a + b)
-        check_sag("spring_front" if prm.spring_front is not None else "spring", float(p[KF]), ff, "the front axle's load")
-        check_sag("spring_rear" if prm.spring_rear is not None else "spring", float(p[KR]), fr, "the rear axle's load")
+        check_sag("spring_front_npm" if prm.spring_front_npm is not None else "spring_npm", float(p[KF]), ff, "the front axle's load")
+        check_sag("spring_rear_npm" if prm.spring_rear_npm is not None else "spring_npm", float(p[KR]), fr, "the rear axle's load")
         if prm.wheels != "road":
-            wg = prm.wheel_mass * prm.gravity
-            check_sag("tyre_stiffness", prm.tyre_stiffness, max(ff, fr) + wg, "the heavier axle and its wheel")
+            wg = prm.wheel_mass_kg * prm.gravity_mps2
+            check_sag("tyre_stiffness_npm", prm.tyre_stiffness_npm, max(ff, fr) + wg, "the heavier axle and its wheel")
         p[SEAT] = seat
         notes = [f"road: {road.note}", f"a = {a:.4g} m, b = {b:.4g} m, I = {inertia:.5g} kg m^2 (with the load)"]
         pk = Packed(p=p, tab=road.table.data, y0=np.zeros(8), t1=end_time(prm, road), notes=notes)
         pk.road = road
-        y0 = self.static_state(pk, prm.start)
+        y0 = self.static_state(pk, prm.start_m)
         # static strut deflections and tyre loads, from the equilibrium itself
         f = np.empty(8)
         q = p.copy()
         q[U] = 0.0
         forces(0.0, y0, q, pk.tab, f)
         p[SSF], p[SSR], p[TSF], p[TSR] = f[6], f[7], f[2], f[3]
-        y0[0] += prm.initial_offset
+        y0[0] += prm.initial_offset_m
         pk.y0 = y0
         return pk
 

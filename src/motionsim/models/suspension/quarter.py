@@ -91,9 +91,9 @@ def outputs(t, y, p, tab, o):
 
 @dataclass(frozen=True)
 class QuarterCarParams(SuspensionParams):
-    wheel_mass: float = param(60.0, "kg", lo=0, lo_open=True, hi=1e5, help="unsprung mass: wheel, tyre, brake, half the links")
-    tyre_stiffness: float = param(200000.0, "N/m", lo=0, lo_open=True, hi=1e9, help="tyre vertical stiffness")
-    tyre_damping: float = param(0.0, "N s/m", lo=0, hi=1e8, help="tyre damping (acts only while the tyre touches the road)")
+    wheel_mass_kg: float = param(60.0, "kg", lo=0, lo_open=True, hi=1e5, help="unsprung mass: wheel, tyre, brake, half the links")
+    tyre_stiffness_npm: float = param(200000.0, "N/m", lo=0, lo_open=True, hi=1e9, help="tyre vertical stiffness")
+    tyre_damping_nspm: float = param(0.0, "N s/m", lo=0, hi=1e8, help="tyre damping (acts only while the tyre touches the road)")
 
 
 class QuarterCarModel(CarModel):
@@ -120,19 +120,19 @@ class QuarterCarModel(CarModel):
         if prm.wheel_speed != "slope":
             raise InputError("wheel_speed", prm.wheel_speed, "slope (the backward difference is listing 2's single-mass quirk)")
         road = road_of(prm)
-        mb, mw, g = prm.mass, prm.wheel_mass, prm.gravity
-        check_sag("spring", prm.spring, mb * g, "the body's weight")
-        check_sag("tyre_stiffness", prm.tyre_stiffness, (mb + mw) * g, "the weight of body and wheel")
+        mb, mw, g = prm.mass, prm.wheel_mass_kg, prm.gravity_mps2
+        check_sag("spring_npm", prm.spring_npm, mb * g, "the body's weight")
+        check_sag("tyre_stiffness_npm", prm.tyre_stiffness_npm, (mb + mw) * g, "the weight of body and wheel")
         p = np.zeros(N_P)
-        p[MB], p[MW], p[KS], p[CS], p[KT], p[CT] = mb, mw, prm.spring, prm.damper, prm.tyre_stiffness, prm.tyre_damping
-        p[G], p[U], p[X0] = g, prm.speed, prm.start
+        p[MB], p[MW], p[KS], p[CS], p[KT], p[CT] = mb, mw, prm.spring_npm, prm.damper_nspm, prm.tyre_stiffness_npm, prm.tyre_damping_nspm
+        p[G], p[U], p[X0] = g, prm.speed_mps, prm.start_m
         p[TSTAT] = (mb + mw) * g
-        p[SSTAT] = -mb * g / prm.spring
+        p[SSTAT] = -mb * g / prm.spring_npm
         pk = Packed(p=p, tab=road.table.data, y0=np.zeros(4), t1=end_time(prm, road),
-                    notes=[f"road: {road.note}"] + ([f"load {prm.load:g} kg added to the body"] if prm.load else []))
+                    notes=[f"road: {road.note}"] + ([f"load {prm.load_kg:g} kg added to the body"] if prm.load_kg else []))
         pk.road = road
-        y0 = self.static_state(pk, prm.start)
-        y0[0] += prm.initial_offset
+        y0 = self.static_state(pk, prm.start_m)
+        y0[0] += prm.initial_offset_m
         pk.y0 = y0
         return pk
 

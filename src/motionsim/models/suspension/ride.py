@@ -224,7 +224,7 @@ def check_step(prm, method="rk4", dt=None) -> list[str]:
         return []
     model = model_for(prm)
     pk = model.pack(prm)
-    return step_warnings(model, pk, meth.name, dt, prm.speed)
+    return step_warnings(model, pk, meth.name, dt, prm.speed_mps)
 
 
 def auto_step(model, pk, method_name, speed, classic=False):
@@ -393,7 +393,7 @@ def figures(result, model, pk, prm, mode_list):
     settle = None
     if road.features_end_m is not None:
         lag = model.rear_lag_m(pk)
-        t_from = (road.features_end_m + lag - prm.start) / prm.speed
+        t_from = (road.features_end_m + lag - prm.start_m) / prm.speed_mps
         if t_from < t[-1]:
             y_end = model.static_state(pk, road.table.x[-1] + lag)
             dev = result[model.positions[0].name] - y_end[0]
@@ -402,7 +402,7 @@ def figures(result, model, pk, prm, mode_list):
     out = {
         "model": model.kind,
         "road": road.name,
-        "speed_mps": prm.speed,
+        "speed_mps": prm.speed_mps,
         "mass_kg": prm.mass,
         "natural_frequency_hz": body.natural_frequency_hz if body else None,
         "damping_ratio": body.damping_ratio if body else None,
@@ -418,7 +418,7 @@ def figures(result, model, pk, prm, mode_list):
         "time_off_road_s": (sum(off.values()) if off and not model.wheels_follow_road(pk) else None),
         "settling_time_s": settle,
         "duration_s": float(t[-1] - t[0]),
-        "distance_m": float(prm.speed * (t[-1] - t[0])),
+        "distance_m": float(prm.speed_mps * (t[-1] - t[0])),
     }
     if model.kind == "half":
         out["pitch_natural_frequency_hz"] = next((m.natural_frequency_hz for m in mode_list if m.name.startswith("pitch")), None)
@@ -447,10 +447,10 @@ def run_ride(prm, method=None, dt=None, check=True, **options):
     meth = get_method(method or "rk4")
     pk = model.pack(prm)
     if dt is None:
-        dt = auto_step(model, pk, meth.name, prm.speed) if not meth.adaptive else 0.001
+        dt = auto_step(model, pk, meth.name, prm.speed_mps) if not meth.adaptive else 0.001
         warns = []
     else:
-        warns = step_warnings(model, pk, meth.name, dt, prm.speed) if check and not meth.adaptive else []
+        warns = step_warnings(model, pk, meth.name, dt, prm.speed_mps) if check and not meth.adaptive else []
     if meth.adaptive:
         # the figures need evenly spaced samples: dopri5 steps are capped at dt (and resampled)
         options.setdefault("dt_max", dt)
@@ -474,5 +474,5 @@ def summary_of(model, result):
 
 def _offset(model, prm):
     y = np.zeros(model.n_pos + model.n_vel)
-    y[0] = prm.initial_offset
+    y[0] = prm.initial_offset_m
     return y

@@ -76,7 +76,7 @@ def iso_profile(iso_class: str, length: float, seed: int = 0, dx: float = ISO_DX
     """
     n_pts = int(round(length / dx))
     if n_pts < 16:
-        raise InputError("road_length", length, f"a length of at least {16 * dx:g} m for a random road")
+        raise InputError("road_length_m", length, f"a length of at least {16 * dx:g} m for a random road")
     n_fft = n_pts
     dn = 1.0 / (n_fft * dx)
     k = np.arange(n_fft // 2 + 1)

@@ -8,7 +8,7 @@ Description
     is the road's slope times the forward speed (modern, exact for the
     piecewise-linear road) or, as the listing does it, the backward difference
     of two road heights one step apart (``wheel_speed="difference"``, needs the
-    step in ``difference_step``). ``motionsim classic suspension`` is this model
+    step in ``difference_step_s``). ``motionsim classic suspension`` is this model
     with ``seed-abm4`` (history copied), the difference, g = 9.8 and the
     listing's constants. This module is also the front end of the program
     ``suspension``: :func:`run` accepts the parameters of this model, of the
@@ -118,31 +118,31 @@ WHEEL_SPEEDS = ("slope", "difference")
 
 @dataclass(frozen=True)
 class SuspensionParams(Params):
-    body_mass: float = param(500.0, "kg", lo=0, lo_open=True, hi=1e6, help="mass supported by the spring (listing: M = 500)")
-    spring: float = param(100000.0, "N/m", lo=0, lo_open=True, hi=1e9, help="spring constant (listing: K1 = -100000)")
-    damper: float = param(2000.0, "N s/m", lo=0, hi=1e8, help="shock absorber damping constant (listing: K2 = -2000)")
-    speed: float = param(10.0, "m/s", lo=0, lo_open=True, help="forward speed (listing: U = 10)")
-    load: float = param(0.0, "kg", lo=0, hi=1e6,
-                        help="extra load on the body, e.g. a box in the back seat (the half car carries it at load_position)")
-    gravity: float = param(9.80665, "m/s^2", lo=0, help="gravitational acceleration (listing: 9.8)")
+    body_mass_kg: float = param(500.0, "kg", lo=0, lo_open=True, hi=1e6, help="mass supported by the spring (listing: M = 500)")
+    spring_npm: float = param(100000.0, "N/m", lo=0, lo_open=True, hi=1e9, help="spring constant (listing: K1 = -100000)")
+    damper_nspm: float = param(2000.0, "N s/m", lo=0, hi=1e8, help="shock absorber damping constant (listing: K2 = -2000)")
+    speed_mps: float = param(10.0, "m/s", lo=0, lo_open=True, help="forward speed (listing: U = 10)")
+    load_kg: float = param(0.0, "kg", lo=0, hi=1e6,
+                           help="extra load on the body, e.g. a box in the back seat (the half car carries it at load_position_m)")
+    gravity_mps2: float = param(9.80665, "m/s^2", lo=0, help="gravitational acceleration (listing: 9.8)")
     road: str = param("seed", "", help=("the road: seed (part 2's table 2), a CSV file (x_m,height_m), bump, pothole, step, washboard "
                                     "(e.g. bump:height=0.05,length=1,at=10), or iso-A ... iso-H (ISO 8608 random road)"))
-    road_length: float | None = param(None, "m", lo=0, lo_open=True, hi=100_000,
-                                      help=f"length of a generated road (default {SHAPE_LENGTH:g} m for a shape, "
-                                           f"{ISO_LENGTH:g} m for an ISO road)")
+    road_length_m: float | None = param(None, "m", lo=0, lo_open=True, hi=100_000,
+                                        help=f"length of a generated road (default {SHAPE_LENGTH:g} m for a shape, "
+                                             f"{ISO_LENGTH:g} m for an ISO road)")
     road_seed: int = param(0, "", lo=0, help="random seed of an ISO 8608 road")
-    start: float = param(0.0, "m", help="position along the road at t = 0")
-    initial_offset: float = param(0.0, "m", help="body displaced from static equilibrium at t = 0 (free decay)")
-    t_end: float | None = param(None, "s", lo=0, lo_open=True, help="end time (default: when the car reaches the road's end)")
+    start_m: float = param(0.0, "m", help="position along the road at t = 0")
+    initial_offset_m: float = param(0.0, "m", help="body displaced from static equilibrium at t = 0 (free decay)")
+    t_end_s: float | None = param(None, "s", lo=0, lo_open=True, help="end time (default: when the car reaches the road's end)")
     wheel_speed: str = param("slope", "", choices=WHEEL_SPEEDS,
                              help=("the wheel's vertical speed: slope (road slope x speed) or difference (listing 2's "
                                    "backward difference; the single car only)"))
-    difference_step: float = param(0.05, "s", lo=0, lo_open=True,
-                                   help="step of the backward difference, for wheel_speed difference (listing: D)")
+    difference_step_s: float = param(0.05, "s", lo=0, lo_open=True,
+                                     help="step of the backward difference, for wheel_speed difference (listing: D)")
 
     @property
     def mass(self):
-        return self.body_mass + self.load
+        return self.body_mass_kg + self.load_kg
 
 
 class SuspensionModel(CarModel):
@@ -169,19 +169,19 @@ class SuspensionModel(CarModel):
     def pack(self, prm: SuspensionParams) -> Packed:
         road = road_of(prm)
         m = prm.mass
-        check_sag("spring", prm.spring, prm.gravity * m, "the body's weight")
-        zstat = -(prm.gravity * m) / prm.spring
+        check_sag("spring_npm", prm.spring_npm, prm.gravity_mps2 * m, "the body's weight")
+        zstat = -(prm.gravity_mps2 * m) / prm.spring_npm
         p = np.zeros(N_P)
-        p[M], p[K], p[C], p[G], p[U], p[X0] = m, prm.spring, prm.damper, prm.gravity, prm.speed, prm.start
-        p[DT] = prm.difference_step
+        p[M], p[K], p[C], p[G], p[U], p[X0] = m, prm.spring_npm, prm.damper_nspm, prm.gravity_mps2, prm.speed_mps, prm.start_m
+        p[DT] = prm.difference_step_s
         p[DIFF] = 1.0 if prm.wheel_speed == "difference" else 0.0
         p[ZSTAT] = zstat
-        zr0 = float(lookup(road.table.data, 1, prm.start, False))
+        zr0 = float(lookup(road.table.data, 1, prm.start_m, False))
         # static equilibrium over the road at the start (listing line 170: P1 = 9.8 * M / K1)
-        y0 = np.array([zr0 + zstat + prm.initial_offset, 0.0])
+        y0 = np.array([zr0 + zstat + prm.initial_offset_m, 0.0])
         notes = [f"road: {road.note}"]
-        if prm.load:
-            notes.append(f"load {prm.load:g} kg added to the {prm.body_mass:g} kg body")
+        if prm.load_kg:
+            notes.append(f"load {prm.load_kg:g} kg added to the {prm.body_mass_kg:g} kg body")
         pk = Packed(p=p, tab=road.table.data, y0=y0, t1=end_time(prm, road), notes=notes)
         pk.road = road
         return pk

@@ -42,8 +42,8 @@ def apply_vehicle(prm, name, heavy_duty=False, front=False):
         if front:
             raise InputError("front", True, "single or quarter models (the half car has both axles; its front is -20 % already)")
         kf, cf = vehicle_values(name, heavy_duty, True)
-        return prm.replace(spring=k, damper=c, spring_front=kf, damper_front=cf, spring_rear=k, damper_rear=c)
-    return prm.replace(spring=k, damper=c)
+        return prm.replace(spring_npm=k, damper_nspm=c, spring_front_npm=kf, damper_front_nspm=cf, spring_rear_npm=k, damper_rear_nspm=c)
+    return prm.replace(spring_npm=k, damper_nspm=c)
 
 
 # ---------------------------------------------------------------------------
@@ -85,15 +85,15 @@ def variants(base, names=None, heavy_duty=False, load=None, front=False):
                 label = nm + (" heavy-duty" if hd else "") + (" front" if front else "")
             out.append(Variant(label, prm))
             if load:
-                out.append(Variant(f"{label} +{load:g} kg load", prm.replace(load=load)))
+                out.append(Variant(f"{label} +{load:g} kg load", prm.replace(load_kg=load)))
     return out
 
 
 def _scale_base(prm, f):
     if f == 1.0:
         return prm
-    kw = {"spring": prm.spring * f, "damper": prm.damper * f}
-    for k in ("spring_front", "spring_rear", "damper_front", "damper_rear"):
+    kw = {"spring_npm": prm.spring_npm * f, "damper_nspm": prm.damper_nspm * f}
+    for k in ("spring_front_npm", "spring_rear_npm", "damper_front_nspm", "damper_rear_nspm"):
         v = getattr(prm, k, None)
         if v is not None:
             kw[k] = v * f
@@ -106,7 +106,7 @@ def common_step(prms, method_name):
     for prm in prms:
         model = model_for(prm)
         pk = model.pack(prm)
-        steps.append(auto_step(model, pk, method_name, prm.speed))
+        steps.append(auto_step(model, pk, method_name, prm.speed_mps))
     return min(steps)
 
 
@@ -148,8 +148,9 @@ def tune(base, springs, dampers, travel_limit, method="rk4", dt=None):
 
     def with_kc(k, c):
         if half:
-            return base.replace(spring=k, damper=c, spring_front=None, spring_rear=None, damper_front=None, damper_rear=None)
-        return base.replace(spring=k, damper=c)
+            return base.replace(spring_npm=k, damper_nspm=c, spring_front_npm=None, spring_rear_npm=None,
+                                damper_front_nspm=None, damper_rear_nspm=None)
+        return base.replace(spring_npm=k, damper_nspm=c)
 
     prms = [with_kc(k, c) for k in springs for c in dampers]
     dt = common_step(prms, method) if dt is None else dt
@@ -158,7 +159,7 @@ def tune(base, springs, dampers, travel_limit, method="rk4", dt=None):
         r = run_ride(prm, method=method, dt=dt)
         s = r.summary
         rows.append({
-            "spring_npm": prm.spring, "damper_nspm": prm.damper,
+            "spring_npm": prm.spring_npm, "damper_nspm": prm.damper_nspm,
             "natural_frequency_hz": s["natural_frequency_hz"], "damping_ratio": s["damping_ratio"],
             "weighted_rms_accel_mps2": s["weighted_rms_accel_mps2"], "max_travel_m": s["max_travel_m"],
             "time_off_road_s": s["time_off_road_s"],

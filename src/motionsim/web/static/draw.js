@@ -105,7 +105,7 @@ ms.scenes.suspension = {
     const wk = ms.pick(c, ["z_wheel", "wheel", "zw", "wheel_m"]);
     const rk = ms.pick(c, ["road", "road_m", "zr", "road_height", "road_height_m"]);
     const sk = ms.pick(c, ["x", "s", "distance", "position", "x_road", "s_m"]);
-    const speed = Number(paramOf(payload, ["speed_mps", "speed", "u_mps", "forward_speed_mps"], 10)) || 10;
+    const speed = Number(paramOf(payload, ["speed_mps", "u_mps", "forward_speed_mps"], 10)) || 10;
     const s = sk ? c[sk] : tr.t.map(t => t * speed);
     // heights drawn from where they started: the body's static sag is not motion
     const off = a => a ? a.map(v => v - a[0]) : null;
