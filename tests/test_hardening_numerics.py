@@ -54,7 +54,7 @@ def test_boat_long_step_stops_with_time_and_advice(run_cli):
 def test_quarter_car_at_0_2_s_stops_with_time_and_advice(run_cli):
     t, msg = _diverged(run_cli, "suspension", "--model", "quarter", "--dt", "0.2", "--json")
     assert 0 < t < 20
-    assert "use --dt 0.01" in msg
+    assert "use a step dt of 0.01 s" in msg
 
 
 def test_boat_step_limit_is_not_triggered_by_a_good_step(run_cli):

@@ -44,7 +44,7 @@ def test_compare_compact_heavy_duty_prints_table_and_writes_plot(run_cli, tmp_pa
 
 def test_quarter_car_at_seed_step_warns_and_names_stable_step(run_cli):
     rc, out, err = run_cli("suspension", "--model", "quarter", "--dt", "0.05", "--method", "seed-abm4")
-    assert "warning" in err and "too long for the stiffest mode" in err and "use --dt 0.01" in err
+    assert "warning" in err and "too long for the stiffest mode" in err and "use a step dt of 0.01 s" in err
     assert rc == 2  # and the run does diverge, in one line with the same advice
     assert "Traceback" not in err
     rc, out, err = run_cli("suspension", "--model", "quarter", "--dt", "0.01", "--method", "seed-abm4")
@@ -56,7 +56,7 @@ def test_quarter_car_at_seed_step_warns_and_names_stable_step(run_cli):
 
 def test_road_spacing_warning(run_cli):
     rc, _, err = run_cli("suspension", "--road", "bump", "--dt", "0.01")
-    assert rc == 0 and "road table" in err and "use --dt" in err
+    assert rc == 0 and "road table" in err and "use a step dt of" in err
 
 
 def test_vehicle_front_and_list(run_cli):

@@ -174,7 +174,7 @@ def test_quarter_car_recommended_step_is_stable_and_accurate():
 
     prm = quarter_car.QuarterCarParams()
     warns = check_step(prm, "seed-abm4", 0.05)
-    assert warns and "use --dt 0.01" in warns[0]
+    assert warns and "use a step dt of 0.01 s" in warns[0]
     assert check_step(prm, "seed-abm4", 0.01) == []
     fine = quarter_car.run(prm, method="rk4", dt=0.001).summary
     ok = quarter_car.run(prm, method="seed-abm4", dt=0.01).summary

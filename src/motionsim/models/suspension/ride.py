@@ -208,10 +208,10 @@ def step_warnings(model, pk, method_name, dt, speed, rate=None) -> list[str]:
         out.append(
             f"step {dt:g} s is too long for the stiffest mode ({rate / (2 * math.pi):.3g} Hz, "
             f"omega*dt = {rate * dt:.3g} > {SAFE_OMEGA_DT[method_name]:g} for {method_name}): "
-            f"use --dt {need:g} or shorter")
+            f"use a step dt of {need:g} s or shorter")
     w = road.table.spacing_warning(speed, dt)
     if w:
-        out.append(f"road table: {w} (use --dt {road_step(road.table, speed):g})")
+        out.append(f"road table: {w} (use a step dt of {road_step(road.table, speed):g} s)")
     return out
 
 
@@ -244,7 +244,7 @@ def advice_text(model, params, method, dt):
     except Exception:  # pragma: no cover - advice must never fail
         return ""
     if s:
-        return f"the step is too long for the model's stiffest mode: use --dt {s:g} or shorter"
+        return f"the step is too long for the model's stiffest mode: use a step dt of {s:g} s or shorter"
     return ""
 
 
