@@ -1,4 +1,4 @@
-/* BENCHMARK-ONLY: src/motionsim/models/boat.py (part 4's bottles in waves) restated in C to measure
+/* BENCHMARK-ONLY: src/motionsim/models/boat/physics.py (part 4's bottles in waves) restated in C to measure
  * motionsim's compiled batch against hand-written C.  Not used by motionsim. */
 #include "../common.h"
 #define N_POS 3

@@ -1,4 +1,4 @@
-/* BENCHMARK-ONLY: src/motionsim/models/rocket.py (deriv, events, outputs) restated in C to measure
+/* BENCHMARK-ONLY: src/motionsim/models/rocket/physics.py (deriv, events, outputs) restated in C to measure
  * motionsim's compiled batch against hand-written C.  Not used by motionsim. */
 #include "../common.h"
 #define N_POS 3
