@@ -32,7 +32,7 @@ from pathlib import Path
 
 BODIES = {
     "rocket": {"params": {"t_end_s": 30.0}},
-    "boat": {"params": {"t_end": 2.0}},
+    "boat": {"params": {"t_end_s": 2.0}},
     "suspension": {"params": {"t_end_s": 2.0}},
     "jump": {"params": {}},
     "reference": {"params": {}},

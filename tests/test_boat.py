@@ -82,7 +82,7 @@ def test_calm_water_equilibrium_seed_pc2_holds_heun_drifts(mass):
     """In calm water the boat stays at equilibrium to 1e-9 over 60 s with the seed's integrator;
     textbook Heun, in the same test, amplifies any departure (its energy grows): started 1e-9 m off,
     it drifts more than 100-fold at the listing's 0.1 s step, while seed-pc2 stays within 2e-9."""
-    prm = BoatParams(**CALM, mass_kg=mass, t_end=60.0)
+    prm = BoatParams(**CALM, mass_kg=mass, t_end_s=60.0)
     for dt in (0.1, 0.01):
         res = boat.run(prm, method="seed-pc2", dt=dt)
         info = res.boat_info
@@ -101,7 +101,7 @@ def test_calm_water_equilibrium_seed_pc2_holds_heun_drifts(mass):
 
 
 def test_cg_off_the_centre_line_floats_heeled_and_stays_there():
-    prm = BoatParams(**CALM, cg_offset_m=0.05, t_end=60.0)
+    prm = BoatParams(**CALM, cg_offset_m=0.05, t_end_s=60.0)
     res = boat.run(prm, method="seed-pc2", dt=0.1)
     info = res.boat_info
     assert info.r_eq < 0                      # CG to the right: the right side sinks
@@ -112,9 +112,9 @@ def test_cg_off_the_centre_line_floats_heeled_and_stays_there():
     f, g, *_ = boat.forces(0.0, np.array([info.z_eq, info.r_eq, 0.0, 0.0, 0.0, 0.0]), pk.p, pk.tab)
     assert f == pytest.approx(info.mass * 9.8, rel=1e-12) and abs(g) < 1e-9
     # free decay: periods of the coupled linearised system within 1 %
-    r = boat.run(prm.replace(roll0_deg=0.2, t_end=30.0))
+    r = boat.run(prm.replace(roll0_deg=0.2, t_end_s=30.0))
     assert boat.observed_period(r.t, r["roll"]) == pytest.approx(info.roll_period, rel=0.01)
-    h = boat.run(prm.replace(z0_m=0.001, t_end=30.0))
+    h = boat.run(prm.replace(z0_m=0.001, t_end_s=30.0))
     assert boat.observed_period(h.t, h["z"]) == pytest.approx(info.heave_period, rel=0.01)
 
 
@@ -134,7 +134,7 @@ def test_seed_hull_natural_periods():
 
 @pytest.mark.parametrize("hull", ["seed", "deep-vee", "catamaran", "trihull"])
 def test_free_decay_periods_within_one_percent_of_hydrostatics(hull):
-    h = BoatParams(hull=hull, **CALM, z0_m=0.002, t_end=30.0)
+    h = BoatParams(hull=hull, **CALM, z0_m=0.002, t_end_s=30.0)
     rh = boat.run(h)
     r = boat.run(h.replace(z0_m=0.0, roll0_deg=0.2))
     info = rh.boat_info
@@ -146,7 +146,7 @@ def test_free_decay_periods_within_one_percent_of_hydrostatics(hull):
 
 
 def test_radius_of_gyration_and_given_mass():
-    prm = BoatParams(**CALM, mass_kg=600.0, radius_of_gyration_m=0.7, roll0_deg=0.2, t_end=30.0)
+    prm = BoatParams(**CALM, mass_kg=600.0, radius_of_gyration_m=0.7, roll0_deg=0.2, t_end_s=30.0)
     res = boat.run(prm)
     info = res.boat_info
     assert info.inertia_r == pytest.approx(600.0 * 0.49)
@@ -159,7 +159,7 @@ def test_radius_of_gyration_and_given_mass():
 # ---- damping ---------------------------------------------------------------------
 
 def test_damping_ratio_recovered_from_decay_within_5_percent():
-    base = BoatParams(**CALM, t_end=20.0)
+    base = BoatParams(**CALM, t_end_s=20.0)
     rh = boat.run(base.replace(z0_m=0.005, heave_zeta=0.1))
     zh = boat.damping_ratio_from_decay(rh.t, rh["z"])
     rr = boat.run(base.replace(roll0_deg=1.0, roll_damping="linear", roll_zeta=0.05))
@@ -173,7 +173,7 @@ def test_damping_ratio_recovered_from_decay_within_5_percent():
 
 
 def test_quadratic_roll_damping_decays_large_rolls_faster():
-    base = BoatParams(**CALM, roll0_deg=10.0, roll_damping="linear", roll_zeta=0.02, t_end=10.0)
+    base = BoatParams(**CALM, roll0_deg=10.0, roll_damping="linear", roll_zeta=0.02, t_end_s=10.0)
     lin = boat.run(base)
     quad = boat.run(base.replace(roll_damping="quadratic", roll_quad=0.5))
     assert np.max(np.abs(quad["roll"][-200:])) < 0.8 * np.max(np.abs(lin["roll"][-200:]))
@@ -276,9 +276,9 @@ def test_resonance_warning():
 def test_resonant_wave_without_damping_makes_the_boat_leap():
     """The seed: 'if you specify a resonant frequency of the hull as the wave period, the boat will
     appear to leap out of the water'; with damping it does not."""
-    leap = boat.run(BoatParams(period_s=1.25, height_m=0.2, t_end=30.0))
+    leap = boat.run(BoatParams(period_s=1.25, height_m=0.2, t_end_s=30.0))
     calm = boat.run(BoatParams(period_s=1.25, height_m=0.2, heave_zeta=0.3, roll_damping="linear", roll_zeta=0.2,
-                               t_end=30.0))
+                               t_end_s=30.0))
     assert leap.summary["hull_left_water"] and leap.summary["hull_left_water_s"] > 0
     assert not calm.summary["hull_left_water"]
 
@@ -301,7 +301,7 @@ def test_irregular_sea_has_the_significant_height_and_is_seeded(kind):
 
 def test_irregular_run_summary_has_motion_sickness_dose():
     prm = BoatParams(spectrum="jonswap", hs_m=0.2, tp_s=3.0, components=32, roll_damping="linear", heave_zeta=0.1,
-                     t_end=60.0)
+                     t_end_s=60.0)
     a = boat.run(prm)
     b = boat.run(prm)
     assert a.summary["msdv_m_s1_5"] == b.summary["msdv_m_s1_5"] > 0
@@ -340,7 +340,7 @@ def test_presets_and_csv_hull(tmp_path):
 def test_pitch_from_a_longitudinal_section_is_the_same_model(tmp_path):
     f = tmp_path / "profile.csv"
     f.write_text("x,draft\n" + "".join(f"{x:.2f},{0.4 - 0.1 * x:.3f}\n" for x in np.arange(0.25, 3.0, 0.5)))
-    prm = BoatParams(hull=str(f), axis="pitch", **CALM, roll0_deg=0.3, t_end=30.0)
+    prm = BoatParams(hull=str(f), axis="pitch", **CALM, roll0_deg=0.3, t_end_s=30.0)
     res = boat.run(prm)
     s = res.summary
     assert "max_pitch_deg" in s and "natural_pitch_period_s" in s
@@ -348,7 +348,7 @@ def test_pitch_from_a_longitudinal_section_is_the_same_model(tmp_path):
 
 
 def test_grid_hull_heave_roll_and_pitch_together():
-    prm = BoatParams(grid_length_m=4.0, **CALM, pitch0_deg=0.3, roll0_deg=0.2, z0_m=0.002, t_end=30.0)
+    prm = BoatParams(grid_length_m=4.0, **CALM, pitch0_deg=0.3, roll0_deg=0.2, z0_m=0.002, t_end_s=30.0)
     res = boat.run(prm)
     info = res.boat_info
     assert info.pitch_period is not None
@@ -356,14 +356,14 @@ def test_grid_hull_heave_roll_and_pitch_together():
     assert boat.observed_period(res.t, res["roll"]) == pytest.approx(info.roll_period, rel=0.01)
     assert boat.observed_period(res.t, res["z"] - info.z_eq) == pytest.approx(info.heave_period, rel=0.01)
     # head seas excite pitch, beam seas roll
-    head = boat.run(BoatParams(grid_length_m=4.0, period_s=2.5, heading_deg=90, t_end=20.0))
-    beam = boat.run(BoatParams(grid_length_m=4.0, period_s=2.5, heading_deg=0, t_end=20.0))
+    head = boat.run(BoatParams(grid_length_m=4.0, period_s=2.5, heading_deg=90, t_end_s=20.0))
+    beam = boat.run(BoatParams(grid_length_m=4.0, period_s=2.5, heading_deg=0, t_end_s=20.0))
     assert head.summary["max_pitch_deg"] > 5 * head.summary["max_roll_deg"]
     assert beam.summary["max_roll_deg"] > 5 * beam.summary["max_pitch_deg"]
 
 
 def test_events_are_located_inside_the_step():
-    res = boat.run(BoatParams(period_s=1.25, t_end=30.0))
+    res = boat.run(BoatParams(period_s=1.25, t_end_s=30.0))
     ev = res.event("bottle_out")
     assert ev is not None
     # at the event (between samples), the lowest bottle is at the surface
@@ -375,13 +375,13 @@ def test_events_are_located_inside_the_step():
 
 
 def test_run_front_end_contract():
-    res = boat.run(BoatParams(t_end=5.0), method="rk4", dt=0.02)
+    res = boat.run(BoatParams(t_end_s=5.0), method="rk4", dt=0.02)
     s = res.summary
     for key in ("max_heave_m", "max_roll_deg", "rms_roll_deg", "heave_period_s", "roll_period_s", "left_water",
                 "natural_heave_period_s", "natural_roll_period_s", "method", "dt_s"):
         assert key in s
     assert s["method"] == "rk4" and s["dt_s"] == 0.02
-    direct = simulate(boat.MODEL, BoatParams(t_end=5.0), method="rk4", dt=0.02)
+    direct = simulate(boat.MODEL, BoatParams(t_end_s=5.0), method="rk4", dt=0.02)
     assert direct.summary == s
 
 
@@ -396,7 +396,7 @@ def test_grid_hull_rao_pitch_follows_the_wave_slope_in_long_head_seas():
 def _recurring_events_case():
     """A short wave of 0.14 m at 1.2 s: bottles leave the water every wave, and the whole hull
     first leaves it at about 28 s, after 32 other events."""
-    return BoatParams(height_m=0.14, period_s=1.2, t_end=40.0)
+    return BoatParams(height_m=0.14, period_s=1.2, t_end_s=40.0)
 
 
 def test_batch_keeps_the_first_occurrence_of_an_event_after_many_others():

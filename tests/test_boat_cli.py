@@ -96,12 +96,12 @@ def test_boat_help_mentions_actions(run_cli):
 TODAYS_FLAGS = {
     "--bottle-area": "bottle_area_m2", "--section-length": "section_length_m", "--grid-length": "grid_length_m",
     "--grid-stations": "grid_stations", "--cg-offset": "cg_offset_m", "--axis": "axis", "--mass": "mass_kg",
-    "--radius-of-gyration": "radius_of_gyration_m", "--rho": "rho", "--sea": "sea", "--wind": "wind_mps",
+    "--radius-of-gyration": "radius_of_gyration_m", "--rho": "rho_kgm3", "--gravity": "gravity_mps2", "--sea": "sea", "--wind": "wind_mps",
     "--height": "height_m", "--length": "length_m", "--period": "period_s", "--depth": "depth_m",
     "--heading": "heading_deg", "--spectrum": "spectrum", "--hs": "hs_m", "--tp": "tp_s", "--gamma": "gamma",
     "--components": "components", "--seed": "seed", "--heave-zeta": "heave_zeta", "--roll-damping": "roll_damping",
     "--roll-zeta": "roll_zeta", "--roll-quad": "roll_quad", "--pitch-zeta": "pitch_zeta", "--z0": "z0_m",
-    "--roll0": "roll0_deg", "--pitch0": "pitch0_deg", "--t-end": "t_end",
+    "--roll0": "roll0_deg", "--pitch0": "pitch0_deg", "--t-end": "t_end_s",
 }
 
 
@@ -145,7 +145,7 @@ def test_boat_no_flags_is_the_params_defaults():
     parser = _boat_parser()
     assert boat_params(parser.parse_args([])) == BoatParams()
     args = parser.parse_args(["--hull", "seed", "--hull", "trihull", "--gravity", "9.81", "--wind", "5"])
-    assert boat_params(args) == BoatParams(hull="trihull", g=9.81, wind_mps=5.0)
+    assert boat_params(args) == BoatParams(hull="trihull", gravity_mps2=9.81, wind_mps=5.0)
     assert boat_params(args, hull="catamaran").hull == "catamaran"
 
 

@@ -27,7 +27,7 @@ SETTINGS = settings(max_examples=N_EXAMPLES, deadline=None, database=None,
 # a tiny valid request per program: runs in milliseconds once compiled
 SMALL = {
     "rocket": {"t_end_s": 1.0},
-    "boat": {"t_end": 0.3},
+    "boat": {"t_end_s": 0.3},
     "suspension": {"t_end_s": 0.3},
     "quarter_car": {"t_end_s": 0.3},
     "half_car": {"t_end_s": 0.3},

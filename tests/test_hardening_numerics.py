@@ -11,7 +11,7 @@ import re
 
 import pytest
 
-STEP_ADVICE = re.compile(r"(use (a step below|--dt|dt <=) [\d.e-]+|step[^;]*too long)")
+STEP_ADVICE = re.compile(r"(use (a step below|a step dt of|--dt|dt <=) [\d.e-]+|step[^;]*too long)")
 
 
 def _diverged(run_cli, *argv):
@@ -44,7 +44,7 @@ def test_boat_long_step_stops_with_time_and_advice(run_cli):
     """seed-pc2 at 5 s against a 1.1 s natural roll period: was exit 0 with max heave 87 km."""
     t, msg = _diverged(run_cli, "boat", "--dt", "5", "--t-end", "100", "--json")
     assert 0 < t <= 100
-    step = float(re.search(r"use --dt ([\d.e-]+)", msg).group(1))
+    step = float(re.search(r"use a step dt of ([\d.e-]+) s or shorter", msg).group(1))
     rc, out, err = run_cli("boat", "--dt", str(step), "--t-end", "20", "--json")  # the advice works
     assert rc == 0
     s = json.loads(out)

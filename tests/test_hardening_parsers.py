@@ -263,7 +263,7 @@ def test_fuzz_hull_csv_files(tmp_path):
         assert np.all(hull.x >= 0) and np.all(hull.draft >= 0) and np.any(hull.draft > 0)
         if run == 0:  # one accepted hull in 5 also floats for 0.05 s
             try:
-                boat.run(boat.BoatParams(hull=str(f), t_end=0.05), dt=0.01)
+                boat.run(boat.BoatParams(hull=str(f), t_end_s=0.05), dt=0.01)
             except (InputError, SimulationError) as exc:
                 assert "expected" in str(exc) or "t = " in str(exc), str(exc)
 

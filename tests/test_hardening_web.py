@@ -33,7 +33,7 @@ def test_serve_listens_on_loopback_by_default():
     assert args.host == "127.0.0.1" and not args.allow_remote
 
 
-@pytest.mark.parametrize("prog, params", [("rocket", {"t_end_s": 36000}), ("boat", {"t_end": 36000}),
+@pytest.mark.parametrize("prog, params", [("rocket", {"t_end_s": 36000}), ("boat", {"t_end_s": 36000}),
                                           ("suspension", {"t_end_s": 3600})])
 def test_one_run_has_bounded_steps(client, prog, params):
     from motionsim.web import runner

@@ -154,10 +154,10 @@ def test_rocket_summary_equals_the_cli_json(client, run_cli):
 
 
 def test_boat_run_and_rao_study(client):
-    r = client.post("/api/boat/run", json={"params": {"hull": "deep-vee", "t_end": 10}})
+    r = client.post("/api/boat/run", json={"params": {"hull": "deep-vee", "t_end_s": 10}})
     assert r.status_code == 200, r.text
     assert r.json()["summary"]["hull"] == "deep-vee"
-    r = client.post("/api/boat/study", json={"params": {"t_end": 10}, "grid": {"period_s": [6.0]}, "mode": "rao"})
+    r = client.post("/api/boat/study", json={"params": {"t_end_s": 10}, "grid": {"period_s": [6.0]}, "mode": "rao"})
     assert r.status_code == 202, r.text
     job = wait(client, r.json()["job"])
     assert job["state"] == "done"

@@ -35,11 +35,11 @@ roll 2 pi sqrt(I / (rho g sum A x^2))), with a warning when the wave period is w
 #: the sections of ``--help``: BoatParams' fields by what they set (a field in none lands in "other")
 GROUPS = (
     ("hull", ("bottle_area_m2", "section_length_m", "grid_length_m", "grid_stations", "grid_taper", "cg_offset_m", "axis",
-              "mass_kg", "radius_of_gyration_m", "inertia_rule", "rho", "g", "two_pi")),
+              "mass_kg", "radius_of_gyration_m", "inertia_rule", "rho_kgm3", "gravity_mps2", "two_pi")),
     ("waves", ("sea", "wind_mps", "height_m", "length_m", "period_s", "depth_m", "heading_deg", "spectrum", "hs_m", "tp_s",
                "gamma", "components", "seed")),
     ("damping", ("heave_zeta", "roll_damping", "roll_zeta", "roll_quad", "pitch_zeta")),
-    ("start and end", ("z0_m", "roll0_deg", "pitch0_deg", "t_end")),
+    ("start and end", ("z0_m", "roll0_deg", "pitch0_deg", "t_end_s")),
 )
 #: BoatParams' fields that are the command's own options (``--hull`` repeats for ``rao``)
 OWN_FIELDS = ("hull",)

@@ -88,7 +88,7 @@ def rows(height=0.2, length=5.0, period=2.0, dt=0.1, t_end=10.0, arithmetic="tek
     if ar is not None and t_end / dt > MAX_INTERPRETED_STEPS:
         raise InputError("--dt", dt, f"with --arithmetic tek4051 (interpreted) at most {MAX_INTERPRETED_STEPS} steps: "
                          f"a step of at least {t_end / MAX_INTERPRETED_STEPS:.3g} s, or --arithmetic ieee")
-    prm = boat.classic_params(height_m=height, length_m=length, period_s=period, t_end=t_end)
+    prm = boat.classic_params(height_m=height, length_m=length, period_s=period, t_end_s=t_end)
     res = boat.run(prm, method="seed-pc2", dt=dt, arithmetic=ar)
     deg = 57.296 if ar is None else ar.number(57.296)  # line 560: PRINT T, Z, R*57.296
     k1 = 0.1 / dt

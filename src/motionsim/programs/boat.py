@@ -42,7 +42,6 @@ PROGRAM = Program(
     run=M.run,
     default_method="seed-pc2",
     default_dt=0.01,
-    flags={"g": "--gravity"},
     presets=presets,
     choices={"hull": hulls, "sea": seas},
     study={"mode": "rao", "p1": "period_s", "v1": "0.6:3:0.2", "p2": "hull", "v2": list(M.HULL_PRESETS[:3]),

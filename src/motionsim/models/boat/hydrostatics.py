@@ -134,7 +134,7 @@ def _bottle_rows(prm: BoatParams, hull: Hull, area, yl, num):
     inertia = 0.0
     inertia_p = 0.0
     off = prm.cg_offset_m
-    rho, g = num(prm.rho), num(prm.g)
+    rho, g = num(prm.rho_kgm3), num(prm.gravity_mps2)
     for j in range(hull.x.size):
         xj, dj = num(hull.x[j]), num(hull.draft[j])
         kb = num(area[j]) * rho * g                    # B = "bottle area" * density * 9.8 (line 200)
@@ -168,7 +168,7 @@ def _mass_inertia(prm: BoatParams, hull: Hull, bott, mass_disp, inertia, inertia
     if pitch_on and inertia_p <= 0:
         raise InputError("hull", prm.hull, "a grid with bottles along the hull")
     kb_all = bott[:, KB]
-    if kb_all.sum() * (bott[:, DRAFT].max() + 1.0) < mass * prm.g:
+    if kb_all.sum() * (bott[:, DRAFT].max() + 1.0) < mass * prm.gravity_mps2:
         raise InputError("mass_kg", prm.mass_kg, "a mass the hull can float")
     return mass, inertia, inertia_p, pitch_on
 
@@ -176,10 +176,10 @@ def _mass_inertia(prm: BoatParams, hull: Hull, bott, mass_disp, inertia, inertia
 def _equilibrium(prm: BoatParams, bott, mass, notes: list) -> tuple[float, float]:
     """(z, heel) at rest in calm water."""
     off = prm.cg_offset_m
-    z_eq = 0.0 if prm.mass_kg is None else _equilibrium_z(bott[:, DRAFT], bott[:, KB], mass * prm.g)
+    z_eq = 0.0 if prm.mass_kg is None else _equilibrium_z(bott[:, DRAFT], bott[:, KB], mass * prm.gravity_mps2)
     r_eq = 0.0
     if off != 0.0:
-        eq = _equilibrium_heeled(bott, mass * prm.g, z_eq)
+        eq = _equilibrium_heeled(bott, mass * prm.gravity_mps2, z_eq)
         if eq is None:
             raise InputError("cg_offset_m", off, "a CG position the hull floats with (no equilibrium within 60 deg of heel)")
         z_eq, r_eq = eq
@@ -241,7 +241,7 @@ def _param_array(prm: BoatParams, nb, nw, mass, inertia, inertia_p, pitch_on, co
     p[MASS] = mass
     p[INERTIA_R] = inertia
     p[INERTIA_P] = inertia_p if pitch_on else 1.0
-    p[GRAV] = prm.g
+    p[GRAV] = prm.gravity_mps2
     p[TWO_PI] = prm.two_pi
     p[C_HEAVE] = c_heave
     p[C_ROLL1] = c_r1
@@ -286,4 +286,4 @@ def pack_info(prm: BoatParams, arithmetic=None) -> tuple[Packed, BoatInfo]:
                    0.0, 0.0, 0.0])
     _resonance_notes(prm, wave, periods, notes)
     info = BoatInfo(hull, mass, inertia, inertia_p, z_eq, *ks, *periods, wave, damping, notes, r_eq)
-    return Packed(p=p, tab=tab, y0=y0, t1=prm.t_end, notes=notes), info
+    return Packed(p=p, tab=tab, y0=y0, t1=prm.t_end_s, notes=notes), info

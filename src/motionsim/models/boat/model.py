@@ -40,8 +40,8 @@ class BoatModel(Model):
         return summarize(result, prm, info, result.meta.get("method", ""), result.meta.get("dt", 0.0))
 
     def advice(self, params, method, dt):
-        return ("the boat left the water or the step is too long: try a smaller --dt, damping "
-                "(--roll-damping linear, --heave-zeta 0.1) or a wave period away from the natural periods")
+        return ("the boat left the water or the step is too long: try a smaller step dt, damping "
+                "(roll_damping = linear, heave_zeta = 0.1) or a wave period away from the natural periods")
 
 
 MODEL = BoatModel()
@@ -55,7 +55,7 @@ def summarize(res, prm: BoatParams, info: BoatInfo, method: str, dt: float) -> d
     t = res.t
     z = res["z"] - info.z_eq
     ang = res["roll_deg"]
-    skip = min(prm.t_end / 2, 10.0) if prm.t_end > 20 else 0.0
+    skip = min(prm.t_end_s / 2, 10.0) if prm.t_end_s > 20 else 0.0
     out_ev = res.event("bottle_out")
     hull_ev = res.event("hull_out")
     a = "roll" if prm.axis == "roll" else "pitch"
@@ -165,4 +165,4 @@ def _check_diverged(res, prm: BoatParams, info: BoatInfo, method, dt):
         f"boat: the heave grew to {z[i]:.3g} m, past any physical size ({bound:.3g} m) ({m.name}, dt = {dt:g} s)",
         t=float(res.t[i]), state={k: float(res[k][i]) for k in ("z", "roll", "w", "q")},
         advice=(f"the step is too long for the fastest natural period {min(periods):.3g} s "
-                f"(omega*dt = {omega * dt:.3g} > {limit} for {m.name}): use --dt {safe:.3g} or shorter"))
+                f"(omega*dt = {omega * dt:.3g} > {limit} for {m.name}): use a step dt of {safe:.3g} s or shorter"))

@@ -20,8 +20,8 @@ class BoatParams(Params):
     grid_taper: float = param(0.5, "", lo=0, hi=1, help="draft at the ends of a grid hull, as a fraction of midships")
     axis: str = param("roll", "", choices=("roll", "pitch"),
                       help="roll (lateral sections) or pitch (longitudinal sections: the angle is pitch)")
-    rho: float = param(1025.0, "kg/m^3", lo=0, lo_open=True, help="water density (sea water; fresh water is 1000)")
-    g: float = param(9.8, "m/s^2", lo=0, lo_open=True, help="gravitational acceleration (the seed's value)")
+    rho_kgm3: float = param(1025.0, "kg/m^3", lo=0, lo_open=True, help="water density (sea water; fresh water is 1000)")
+    gravity_mps2: float = param(9.8, "m/s^2", lo=0, lo_open=True, help="gravitational acceleration (the seed's value)")
     mass_kg: float | None = param(None, "kg", lo=0, lo_open=True,
                                   help="mass (default: the displaced water at the equilibrium drafts)")
     cg_offset_m: float = param(0.0, "m", lo=-10, hi=10,
@@ -60,12 +60,12 @@ class BoatParams(Params):
     z0_m: float = param(0.0, "m", help="initial heave from equilibrium")
     roll0_deg: float = param(0.0, "deg", lo=-89, hi=89, help="initial roll angle")
     pitch0_deg: float = param(0.0, "deg", lo=-89, hi=89, help="initial pitch angle")
-    t_end: float = param(60.0, "s", lo=0, lo_open=True, help="end time of the run")
+    t_end_s: float = param(60.0, "s", lo=0, lo_open=True, help="end time of the run")
 
 
 def classic_params(**overrides) -> BoatParams:
     """Listing 4 as published: the same model with the listing's numbers and quirks."""
-    base = dict(hull="seed", bottle_area_m2=0.01, rho=1.03, g=9.8, inertia_rule="listing", two_pi=TWO_PI_LISTING,
-                height_m=0.2, length_m=5.0, period_s=2.0, roll_damping="none", heave_zeta=0.0, t_end=10.0)
+    base = dict(hull="seed", bottle_area_m2=0.01, rho_kgm3=1.03, gravity_mps2=9.8, inertia_rule="listing", two_pi=TWO_PI_LISTING,
+                height_m=0.2, length_m=5.0, period_s=2.0, roll_damping="none", heave_zeta=0.0, t_end_s=10.0)
     base.update(overrides)
     return BoatParams(**base)

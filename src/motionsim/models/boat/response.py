@@ -33,10 +33,10 @@ def rao(params: BoatParams, periods, method=None, dt=None, cycles=30, height_m=N
     out = {"period_s": [], "length_m": [], "heave_rao": [], "roll_deg_per_m": [], "roll_rao_slope": []}
     info0 = None
     for T in periods:
-        L = wave_length(T, params.depth_m, params.g)
+        L = wave_length(T, params.depth_m, params.gravity_mps2)
         t_end = max(40.0, cycles * T)
         prm = params.replace(period_s=float(T), length_m=L, height_m=h, sea=None, wind_mps=None, spectrum="none",
-                             t_end=t_end)
+                             t_end_s=t_end)
         res = run(prm, method=method, dt=dt)
         info = res.boat_info
         info0 = info0 or info

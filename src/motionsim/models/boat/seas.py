@@ -71,7 +71,7 @@ def depth_note(period_s: float, length_m: float, g: float = 9.8) -> str:
                 f"allows (deep water gives {deep:.3g} m at {period_s:g} s); it is used as given")
     return (f"note: the table's wave (period {period_s:g} s, length {length_m:g} m) is not deep-water consistent "
             f"(deep water gives {deep:.3g} m at {period_s:g} s): it implies a water depth of {h:.3g} m "
-            f"(give --depth to derive the length from period and depth instead)")
+            f"(give depth_m to derive the length from period and depth instead)")
 
 
 def spectrum(omega, hs_m: float, tp_s: float, kind: str = "pm", gamma: float = 3.3):
@@ -116,13 +116,13 @@ def resolve_wave(prm: BoatParams) -> tuple[dict, list]:
         source = f"part 4 table 1: {prm.sea}, wind {prm.wind_mps:g} m/s"
         if prm.depth_m is None:
             length = st["length_m"]
-            notes.append(depth_note(period, length, prm.g))
+            notes.append(depth_note(period, length, prm.gravity_mps2))
         else:
-            length = wave_length(period, prm.depth_m, prm.g)
+            length = wave_length(period, prm.depth_m, prm.gravity_mps2)
             notes.append(f"note: length {length:.4g} m from period {period:g} s and depth {prm.depth_m:g} m "
                          f"(the table gives {st['length_m']:g} m)")
     elif length is None:
-        length = wave_length(period, prm.depth_m, prm.g)
+        length = wave_length(period, prm.depth_m, prm.gravity_mps2)
         where = "deep water" if prm.depth_m is None else f"depth {prm.depth_m:g} m"
         notes.append(f"note: wave length {length:.4g} m from period {period:g} s in {where} (dispersion relation)")
     return {"height_m": height, "period_s": period, "length_m": length, "source": source}, notes
@@ -140,7 +140,7 @@ def wave_table(prm: BoatParams, wave: dict) -> tuple[np.ndarray, dict]:
         tp = prm.tp_s if prm.tp_s is not None else wave["period_s"]
         if not hs > 0:
             raise InputError("hs_m", hs, "a significant wave height > 0 m for an irregular sea")
-        c = irregular_components(hs, tp, prm.spectrum, prm.gamma, prm.components, prm.seed, prm.depth_m, prm.g)
+        c = irregular_components(hs, tp, prm.spectrum, prm.gamma, prm.components, prm.seed, prm.depth_m, prm.gravity_mps2)
         comps = np.column_stack([c, np.zeros(c.shape[0])])
         wave = {**wave, "spectrum": prm.spectrum, "hs_m": hs, "tp_s": tp, "components": prm.components, "seed": prm.seed}
         if prm.spectrum == "jonswap":
