@@ -197,3 +197,18 @@ def test_the_grep_finds_what_it_looks_for(tmp_path, text, hit):
     pattern = r'STATE_KEYS\|_call_with\|StepperLander\|rsplit("\.", 1)\[0\]\|_actions'
     found = subprocess.run(["grep", "-rn", pattern, str(tmp_path)], capture_output=True, text=True).stdout
     assert bool(found) is hit
+
+
+def test_every_live_session_has_the_contracts_interface():
+    """A real-time program's session gives what the game, the web socket and Gymnasium call."""
+    from motionsim import programs
+    from motionsim.core.program import LiveSession
+
+    members = [n for n in vars(LiveSession) if not n.startswith("_")] + list(LiveSession.__annotations__)
+    live = [p for p in programs.all_programs().values() if p.session is not None]
+    assert [p.name for p in live] == ["lander"]
+    for p in live:
+        s = p.session("fair", 1)
+        missing = [n for n in members if not hasattr(s, n)]
+        assert not missing, f"{p.name}'s session lacks {missing}"
+        assert set(p.session.choices()) >= {"scenarios", "bodies", "difficulties"}

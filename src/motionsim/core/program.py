@@ -13,7 +13,8 @@ these fields and nothing else: no module names guessed, no attribute probed, no 
 * ``presets()``: named starting points, ``{label: {field: value}}``.
 * ``choices``: the accepted names of each text field that a request may set (hulls, roads, motors):
   ``{field: callable returning a tuple}``; the web refuses any other text.
-* ``session``: for the real-time programs, a class ``session(params, dt) -> LiveSession``.
+* ``session``: for the real-time programs, the :class:`LiveSession` class that the terminal game, the
+  web's socket and the Gymnasium environment all drive.
 * ``default_method``, ``default_dt``: what ``run`` uses when given None; ``default_dt`` is None for a
   program that picks its own step (the suspension's, from its stiffest mode and its road).
 * ``page``, ``url``: the web page (a file of ``web/static``) and its path (``""``: ``/<name>``).
@@ -34,12 +35,20 @@ from .params import Params
 
 
 class LiveSession(Protocol):
-    """A real-time run, stepped by a front end at its own pace (the lander's game)."""
+    """A real-time run, stepped by a front end at its own pace (the lander's game).
 
-    def step(self, controls: Mapping[str, float], n: int = 1) -> None: ...
-    def state(self) -> dict[str, float]: ...
-    @property
-    def done(self) -> bool: ...
+    Made as ``session(scenario, seed, **options)`` from a start the front end offers from
+    ``choices()``; the inputs hold until changed; ``state()`` holds one JSON-ready value a figure.
+    """
+
+    done: bool
+
+    @staticmethod
+    def choices() -> dict: ...
+    def set_input(self, vertical: float, horizontal: float = 0.0) -> None: ...
+    def set_mode(self, mode: str, vs_cmd: float | None = None) -> None: ...
+    def step(self, n: int = 1) -> list: ...
+    def state(self) -> dict: ...
     def result(self) -> dict: ...
 
 

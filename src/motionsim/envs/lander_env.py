@@ -8,7 +8,7 @@ Episode: a seeded fair start (landable by construction); terminated at
 touchdown (altitude below 4 m) with the verdict in ``info["verdict"]``;
 truncated after ``max_time_s``.  Reward: at touchdown score/100 (0..15),
 minus 5 for a touchdown outside the speed pass line; nothing before.
-The physics is the model's (``LanderSession``), the same as the game's.
+The physics is the lander program's live session (``Program.session``), the same as the game's.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from ..models.lander import LanderSession, make_scenario
+from .. import programs
 from ..models.lander.hud import hud_lines
 
 OBS_LOW = np.array([-10.0, -2000.0, -5000.0, -500.0, 0.0], np.float32)
@@ -46,8 +46,7 @@ class Lander1977Env(gym.Env):
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)
         start_seed = int(self.np_random.integers(2**31))
-        prm = make_scenario(self.scenario, start_seed, safety=self.safety)
-        self.session = LanderSession(prm)
+        self.session = programs.get("lander").session(self.scenario, start_seed, safety=self.safety)
         return self._obs(), {"start_seed": start_seed, "landable": self.session.landable}
 
     def step(self, action):

@@ -16,9 +16,9 @@ from fastapi.staticfiles import StaticFiles
 from pydantic import ValidationError
 
 from .. import __version__
+from .. import programs as registry
 from .. import logbook as flight_log
 from ..core.errors import InputError, SimulationError
-from ..models import lander as lander_model
 from . import runner
 from .jobs import Busy, Jobs
 from .lander_session import LanderAdapter, LanderHub, _safe, serve_socket
@@ -152,7 +152,7 @@ def create_app(logbook="default", lander_time_scale: float = 1.0) -> FastAPI:
     app.state.programs = progs
     app.state.jobs = Jobs()
     # web/lander_session.py flies the lander model's own session (its scenarios, bodies and autopilot)
-    app.state.hub = LanderHub(lander_model, logbook=logbook, time_scale=lander_time_scale)
+    app.state.hub = LanderHub(registry.get("lander"), logbook=logbook, time_scale=lander_time_scale)
     app.state.preview_cache = {}
     app.state.preview_lock = threading.Lock()
     add_error_handlers(app)
@@ -349,7 +349,7 @@ def add_lander_routes(app):
 
     @app.get("/api/lander/options", tags=["lander"], summary="Scenarios, bodies and difficulties for a flight")
     def lander_options():
-        return {"available": True, **LanderAdapter.options(app.state.hub.module)}
+        return {"available": True, **LanderAdapter.options(app.state.hub.session_cls)}
 
     @app.get("/api/lander/preview", tags=["lander"], summary="An autopilot flight, stepped at full speed (for the home page)")
     def lander_preview():

@@ -35,31 +35,30 @@ MAX_SESSIONS = 64
 MAX_FLIGHT_S = 1800.0
 HISTORY_EVERY = 5         # one history sample every 5 physics steps (20 Hz)
 
-DEFAULT_DIFFICULTY = "normal"
 #: the session's figures the graphs after a flight show (with its clock ``t_s`` as the history's ``t``)
 HISTORY_KEYS = ("altitude_m", "range_m", "vspeed_mps", "hspeed_mps", "fuel_kg", "throttle_v", "throttle_h")
 INFO_KEYS = ("scenario", "seed", "body", "gravity_mps2", "mass_kg", "fuel_kg", "max_thrust_n", "altitude_m")
 
 
 class LanderAdapter:
-    """One web flight of the lander module's ``LanderSession``, started from a socket's choices.
+    """One web flight of the program's live session (``Program.session``), started from a socket's choices.
 
-    The module gives ``LanderSession``, ``SCENARIOS``, ``DIFFICULTIES`` (difficulty -> the start's fuel
-    safety factor) and ``bodies()``; the frames sent to the browser are the session's own ``state()``.
+    The session class gives ``choices()`` (scenarios, bodies, difficulties: difficulty -> the start's
+    fuel safety factor); the frames sent to the browser are the session's own ``state()``.
     """
 
-    def __init__(self, module, scenario=None, body=None, difficulty=None, seed=None):
+    def __init__(self, session_cls, scenario=None, body=None, difficulty=None, seed=None):
         opts = {}
         if body is not None:
             opts["body"] = body
         if difficulty is not None:
-            opts["safety"] = module.DIFFICULTIES[difficulty]
-        self.session = module.LanderSession(scenario or "fair", seed, **opts)
+            opts["safety"] = session_cls.choices()["difficulties"][difficulty]
+        self.session = session_cls(scenario or "fair", seed, **opts)
 
     @staticmethod
-    def options(module) -> dict:
-        return {"scenarios": list(module.SCENARIOS), "bodies": list(module.bodies()),
-                "difficulties": list(module.DIFFICULTIES), "default_difficulty": DEFAULT_DIFFICULTY}
+    def options(session_cls) -> dict:
+        c = session_cls.choices()
+        return {**c, "difficulties": list(c["difficulties"])}
 
     def set_input(self, vertical: float, horizontal: float):
         self.session.set_input(vertical, horizontal)
@@ -186,8 +185,8 @@ class Flight:
 class LanderHub:
     """Live and parked flights of one app."""
 
-    def __init__(self, module, logbook=None, time_scale=1.0):
-        self.module = module
+    def __init__(self, program, logbook=None, time_scale=1.0):
+        self.session_cls = program.session
         self.time_scale = float(time_scale)
         self.parked: dict[str, Flight] = {}
         self.live = 0
@@ -227,7 +226,7 @@ class LanderHub:
             del self.parked[min(self.parked, key=lambda k: self.parked[k].parked_at)]
 
     def new_flight(self, msg: dict) -> Flight:
-        opts = LanderAdapter.options(self.module)
+        opts = LanderAdapter.options(self.session_cls)
         scenario = msg.get("scenario")
         body = msg.get("body")
         difficulty = msg.get("difficulty")
@@ -238,7 +237,7 @@ class LanderHub:
                 raise InputError(name, val, "one of " + ", ".join(map(str, allowed or [])))
         if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**63):
             raise InputError("seed", seed, "an integer in [0, 2**63)")
-        adapter = LanderAdapter(self.module, scenario=scenario, body=body, difficulty=difficulty, seed=seed)
+        adapter = LanderAdapter(self.session_cls, scenario=scenario, body=body, difficulty=difficulty, seed=seed)
         return Flight(adapter, autopilot=bool(msg.get("autopilot")), time_scale=self.time_scale,
                       start={"scenario": scenario, "body": body, "difficulty": difficulty, "seed": seed})
 

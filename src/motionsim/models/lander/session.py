@@ -9,7 +9,7 @@ import numpy as np
 from ...core.errors import InputError
 from .model import MODEL
 from .physics import ALT, ASSIST, AUTO, HS, MASS, RNG, THR_H, THR_V, VS, VS_CMD, LanderParams
-from .scenarios import make_scenario
+from .scenarios import DIFFICULTIES, SCENARIOS, bodies, make_scenario
 from .scoring import flight_summary, landable
 
 MODES = ("manual", "assist", "autopilot")
@@ -49,7 +49,14 @@ class LanderSession:
       row), steps; ``LanderSession.replay(record)`` flies it again exactly and
       returns the finished session.
     * ``abort()`` ends the flight (outcome "aborted").
+    * ``LanderSession.choices()``: what a front end may offer at the start: the scenarios, the
+      bodies, the difficulties (name -> the start's fuel safety factor) and the default difficulty.
     """
+
+    @staticmethod
+    def choices() -> dict:
+        return {"scenarios": list(SCENARIOS), "bodies": list(bodies()), "difficulties": dict(DIFFICULTIES),
+                "default_difficulty": "normal"}
 
     def __init__(self, scenario="fair", seed=None, *, dt=0.01, method="semi-implicit-euler", mode="manual",
                  keep_track=False, **scenario_options):
