@@ -48,7 +48,7 @@ def test_boat_rao_writes_a_comparison_plot(run_cli, tmp_path):
     assert plot.stat().st_size > 5000
     assert "seed: natural periods heave 1.250 s, roll 1.112 s" in out
     assert "deep-vee: natural periods heave 1.250 s, roll 0.961 s" in out
-    assert f"plot written to {plot}" in out
+    assert f"wrote {plot}" in err.splitlines()
 
 
 def test_boat_rao_json_and_csv(run_cli, tmp_path):

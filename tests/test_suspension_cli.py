@@ -29,8 +29,10 @@ def test_compare_compact_heavy_duty_prints_table_and_writes_plot(run_cli, tmp_pa
     assert rc == 0
     assert "compact heavy-duty" in out and "compact" in out and "ranked" in out
     assert "0.37" in out  # compact: 2800 N/m on 500 kg, 0.377 Hz, shown next to the preset
-    png = tmp_path / "suspension_compare.png"
-    assert png.exists() and png.read_bytes()[:4] == b"\x89PNG"
+    assert list(tmp_path.iterdir()) == []  # no plot unless --plot asks
+    rc, _, err = run_cli("suspension", "compare", "--vehicle", "compact", "--heavy-duty", "--plot", "c.png")
+    png = tmp_path / "c.png"
+    assert rc == 0 and "wrote c.png" in err and png.read_bytes()[:4] == b"\x89PNG"
     rc, out, _ = run_cli("suspension", "compare", "--vehicle", "compact", "--heavy-duty", "--json",
                          "--plot", str(tmp_path / "c.svg"))
     data = json.loads(out)

@@ -17,7 +17,7 @@ import json
 import math
 import sys
 
-from .common import add_method_options, add_output_options, check_output_names, positive_float
+from .common import add_method_options, add_output_options, check_output_names, positive_float, wrote
 
 EPILOG = """examples:
   motionsim boat --sea inlet --wind 5
@@ -198,8 +198,10 @@ def cmd_rao(args) -> int:
             raise cli_error(exc, {"height_m": "--rao-height"}) from None
     if args.plot:
         plot_rao(curves, args.plot, args.rao_height)
+        wrote(args.plot)
     if args.out:
         write_rao_csv(curves, args.out)
+        wrote(args.out)
     if args.json:
         data = {"wave_height_m": args.rao_height, "method": args.method, "dt_s": args.dt, "hulls": [
             {k: (v.tolist() if hasattr(v, "tolist") else v) for k, v in c.items()} for c in curves]}
@@ -218,8 +220,6 @@ def cmd_rao(args) -> int:
         rows.append([float(T)] + [float(c["heave_rao"][i]) for c in curves] + [float(c["roll_deg_per_m"][i]) for c in curves])
     print_table(rows, headers, title=f"response per unit wave height (wave height {args.rao_height:g} m, "
                 + ("deep water)" if args.depth_m is None else f"depth {args.depth_m:g} m)"))
-    if args.plot:
-        print(f"plot written to {args.plot}")
     return 0
 
 

@@ -14,7 +14,7 @@ def add_output_options(p: argparse.ArgumentParser):
     g = p.add_argument_group("output")
     g.add_argument("--json", action="store_true", help="print a JSON summary to stdout")
     g.add_argument("--out", metavar="FILE", help="write the trajectory: .csv, .json (or .parquet with pyarrow)")
-    g.add_argument("--plot", metavar="FILE", help="write a plot: .png or .svg")
+    g.add_argument("--plot", metavar="FILE", help="write a plot: .png, .svg or .pdf")
 
 
 def add_method_options(p: argparse.ArgumentParser, method: str, dt: float):
@@ -76,8 +76,10 @@ def emit(result, args, text=None, summary=None, plot_columns=None):
     """Write --out / --plot, then print the JSON summary or the human text."""
     if getattr(args, "out", None):
         result.save(args.out)
+        wrote(args.out)
     if getattr(args, "plot", None):
         result.plot(columns=plot_columns, path=args.plot)
+        wrote(args.plot)
     if getattr(args, "json", False):
         data = summary if summary is not None else result.summary_json()
         from ..core.results import _clean
@@ -107,6 +109,11 @@ def fmt(v):
     if isinstance(v, float):
         return f"{v:.6g}"
     return str(v)
+
+
+def wrote(path):
+    """Confirm on stderr a file a command wrote (every --out, --plot, --record, export and sweep file)."""
+    print(f"wrote {path}", file=sys.stderr)
 
 
 def warn(msg: str):

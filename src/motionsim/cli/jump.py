@@ -9,7 +9,7 @@ from __future__ import annotations
 import argparse
 
 from ..core.errors import InputError
-from .common import add_method_options, add_output_options, check_output_names, emit
+from .common import add_method_options, add_output_options, check_output_names, emit, wrote
 from .params_cli import add_params, params_from
 
 #: the fields --over sets
@@ -109,6 +109,7 @@ def main(args) -> int:
 
     if args.plot:
         plot_jump(res, res.course, args.plot, s["verdict"])
+        wrote(args.plot)
     plot, args.plot = args.plot, None
     emit(res, args, text=text, summary=s)
     args.plot = plot

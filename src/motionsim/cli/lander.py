@@ -22,7 +22,7 @@ import json
 import math
 import sys
 
-from .common import finite_float, positive_float, seed_int
+from .common import check_output_names, finite_float, positive_float, seed_int, wrote
 
 KEYS_HELP = (
     "keys: w/up s/down vertical throttle +-10 %, a/left d/right horizontal +-10 % (a pushes left), "
@@ -87,6 +87,7 @@ def register(sub, help_text):
     o = p.add_argument_group("output")
     o.add_argument("--json", action="store_true", help="print the JSON summary")
     o.add_argument("--out", metavar="FILE", help="write the trajectory (.csv, .json)")
+    o.add_argument("--plot", metavar="FILE", help="write a plot of altitude, speeds and fuel over the flight (.png, .svg or .pdf)")
     o.add_argument("--record", metavar="FILE", help="write the flight's record (JSON) to FILE")
     o.add_argument("--no-logbook", action="store_true", help="do not write the flight to the logbook")
     p.set_defaults(func=cmd)
@@ -252,15 +253,14 @@ def cmd(args) -> int:
 
     if args.steps is not None and args.steps < 1:
         raise InputError("--steps", args.steps, "a whole number >= 1")
-    if args.out and not args.out.endswith((".csv", ".json", ".parquet")):
-        raise InputError("--out", args.out, "a file name ending in .csv, .json or .parquet")
+    check_output_names(args)
     interactive = (sys.stdin.isatty() and sys.stdout.isatty() and not args.fast and not args.json
                    and args.throttle is None and args.steps is None)
     if args.replay:
         rec = _load_record(args.replay)
         if interactive:
             return play_replay(rec, args)
-        sess = LanderSession.replay(rec)
+        sess = (_tracked_session() if args.plot else LanderSession).replay(rec)
         summary = finish(sess, args, log=False)
         prm = sess.params
     else:
@@ -272,7 +272,9 @@ def cmd(args) -> int:
 
             res = run(prm, dt=dt, steps=args.steps)
             res.save(args.out)
-        sess = LanderSession(prm, dt=dt, mode="autopilot" if prm.autopilot else ("assist" if prm.assist else "manual"))
+            wrote(args.out)
+        sess = LanderSession(prm, dt=dt, mode="autopilot" if prm.autopilot else ("assist" if prm.assist else "manual"),
+                             keep_track=bool(args.plot))
         if args.fast:
             sess.run(args.steps)
         else:
@@ -285,6 +287,53 @@ def cmd(args) -> int:
     else:
         print_summary(summary, prm)
     return 0
+
+
+def _tracked_session():
+    """LanderSession keeping its track (for --plot of a replay: ``replay`` builds its session with ``cls``)."""
+    from ..models.lander import LanderSession
+
+    class TrackedSession(LanderSession):
+        def __init__(self, *a, **k):
+            super().__init__(*a, **{**k, "keep_track": True})
+
+    return TrackedSession
+
+
+def plot_track(sess, path):
+    """Altitude, vertical and horizontal speed and fuel against time, from the flight's track."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from ..io import save_figure
+
+    tr = np.array(sess.track)
+    t, alt, vs, hs, mass = tr[:, 0], tr[:, 1], tr[:, 3], tr[:, 4], tr[:, 5]
+    if sess.touchdown is not None:  # the last step ends below the surface: end at the touchdown instead
+        t_td, st = sess.touchdown
+        t, alt, vs, hs, mass = (np.append(a[:-1], v) for a, v in
+                                ((t, t_td), (alt, st["altitude"]), (vs, st["vspeed"]), (hs, st["hspeed"]), (mass, st["mass"])))
+    fuel = np.maximum(mass - sess.params.dry_kg, 0.0)
+    fig, ax = plt.subplots(3, 1, sharex=True, figsize=(7, 7))
+    ax[0].plot(t, alt)
+    ax[0].set_ylabel("altitude (m)")
+    ax[1].plot(t, vs, label="vertical (up +)")
+    ax[1].plot(t, hs, label="horizontal (left +)")
+    ax[1].set_ylabel("speed (m/s)")
+    ax[1].legend()
+    ax[2].plot(t, fuel)
+    ax[2].set_ylabel("fuel (kg)")
+    ax[2].set_xlabel("time (s)")
+    for a in ax:
+        a.grid(alpha=0.3)
+    s = sess.result()
+    fig.suptitle(f"lander, scenario {s['scenario']}: {s['outcome']}")
+    fig.tight_layout()
+    save_figure(fig, path)
+    plt.close(fig)
 
 
 def _paced_teletype(sess, args):

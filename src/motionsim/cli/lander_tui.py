@@ -14,6 +14,7 @@ import sys
 import time
 
 from ..models.lander.hud import hud_lines
+from .common import wrote
 
 HUD_HZ = 20.0
 ESC = "\x1b"
@@ -161,6 +162,12 @@ def finish(sess, args, log=True):
         from ..io import atomic_write
 
         atomic_write(args.record, json.dumps(sess.record, indent=1))
+        wrote(args.record)
+    if getattr(args, "plot", None) and sess.keep_track:
+        from .lander import plot_track
+
+        plot_track(sess, args.plot)
+        wrote(args.plot)
     fid = None
     if log and not args.no_logbook and sess.done:
         fid = logbook.add_flight(summary, sess.record, mode=sess.inputs[2])
@@ -175,7 +182,7 @@ def play(prm, dt, args) -> int:
     mode = "autopilot" if prm.autopilot else ("assist" if prm.assist else "manual")
     with RawTerminal(fd):
         while True:
-            sess = LanderSession(prm, dt=dt, mode=mode)
+            sess = LanderSession(prm, dt=dt, mode=mode, keep_track=bool(getattr(args, "plot", None)))
             flown = fly(sess, args)
             summary = finish(sess, args, log=True)
             lines = hud_lines(sess, title="MOTIONSIM LANDER")
@@ -205,7 +212,8 @@ def play(prm, dt, args) -> int:
 def play_replay(rec, args) -> int:
     from ..models.lander import LanderParams, LanderSession
 
-    sess = LanderSession(LanderParams(**rec["params"]), dt=rec["dt"], method=rec.get("method", "semi-implicit-euler"))
+    sess = LanderSession(LanderParams(**rec["params"]), dt=rec["dt"], method=rec.get("method", "semi-implicit-euler"),
+                         keep_track=bool(getattr(args, "plot", None)))
     fd = sys.stdin.fileno()
     with RawTerminal(fd):
         fly(sess, args, keys=False, title="MOTIONSIM LANDER (REPLAY)", replay=rec)

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 
+from .common import wrote
+
 
 def register(sub, help_text):
     p = sub.add_parser("logbook", help=help_text, description=__doc__.split("\n\n")[0] +
@@ -31,6 +33,7 @@ def cmd(args) -> int:
             from ..io import atomic_write
 
             atomic_write(args.out, text)
+            wrote(args.out)
         else:
             print(text)
         return 0

@@ -16,7 +16,7 @@ import re
 from contextlib import contextmanager
 
 from ..core.errors import InputError
-from .common import add_method_options, add_output_options, check_output_names, emit, finite_float, warn, seed_int
+from .common import add_method_options, add_output_options, check_output_names, emit, finite_float, warn, seed_int, wrote
 
 ACTIONS = ("fly", "best-angle", "dispersion")
 #: RocketParams' fields that are not generated flags (see the module docstring)
@@ -272,6 +272,7 @@ def fly(args, cfg) -> int:
 
     if args.plot:
         plot_flight(res, args.plot)
+        wrote(args.plot)
     args_plot, args.plot = args.plot, None
     emit(res, args, text=text, summary=s)
     args.plot = args_plot
@@ -339,8 +340,10 @@ def best_angle_cmd(args, cfg) -> int:
                "angle_convention": "deg from the +x axis; the wind blows toward -x; above 90 leans downwind"}
     if args.plot:
         plot_best_angle(base, rows, args.plot, args.method, args.dt)
+        wrote(args.plot)
     if args.out:
         _write_rows(args.out, [r.as_dict() for r in rows])
+        wrote(args.out)
     if args.json:
         import json
 
@@ -446,11 +449,13 @@ def dispersion_cmd(args, cfg) -> int:
     summary = {**d.summary(), "method": args.method, "dt_s": args.dt}
     if args.plot:
         plot_dispersion(d, args.plot)
+        wrote(args.plot)
     if args.out:
         rows = [{"x_m": float(p[0]), "y_m": float(p[1]), "apogee_m": float(a), "wind_mps": float(w),
                  "wind_dir_deg": float(wd), "thrust_scale": float(t), "cd_scale": float(c)}
                 for p, a, w, wd, t, c in zip(d.points, d.apogee_m, d.wind_mps, d.wind_dir_deg, d.thrust_scale, d.cd_scale)]
         _write_rows(args.out, rows)
+        wrote(args.out)
     if args.json:
         import json
 

@@ -24,7 +24,7 @@ import argparse
 import json
 import sys
 
-from .common import check_output_names, fmt, positive_float, print_table, warn
+from .common import check_output_names, fmt, positive_float, print_table, warn, wrote
 
 #: --model -> the program whose Params it runs
 MODEL_PROGRAMS = {"single": "suspension", "quarter": "quarter_car", "half": "half_car"}
@@ -103,8 +103,8 @@ def register(sub, help_text):
     o = p.add_argument_group("output")
     o.add_argument("--json", action="store_true", help="print the figures as JSON (snake_case keys, units in the names)")
     o.add_argument("--out", metavar="FILE", help="run: write the trajectory (.csv, .json, .parquet); compare/tune: the table (.csv, .json)")
-    o.add_argument("--plot", metavar="FILE", help="write a plot (.png, .svg, .pdf); compare default suspension_compare.png")
-    o.add_argument("--no-plot", action="store_true", help="compare: write no plot")
+    o.add_argument("--plot", metavar="FILE", help="write a plot (.png, .svg or .pdf)")
+    o.add_argument("--no-plot", action="store_true", help="write no plot, even with --plot (no plot is written unless --plot asks)")
     p.set_defaults(func=cmd)
 
 
@@ -222,9 +222,11 @@ def cmd_run(args, prm):
     s = res.summary
     if args.out:
         res.save(args.out)
+        wrote(args.out)
     if args.plot:
         cols = _plot_columns(args.model)
         res.plot(columns=cols, path=args.plot, title=f"suspension ({args.model}) on {s['road']}")
+        wrote(args.plot)
     if args.json:
         from ..core.results import _clean
 
@@ -292,11 +294,13 @@ def cmd_compare(args, base):
             "max_dynamic_tyre_load_n": s["max_dynamic_tyre_load_n"], "time_off_road_s": s["time_off_road_s"],
             "settling_time_s": s["settling_time_s"],
         })
-    plot = None if args.no_plot else (args.plot or "suspension_compare.png")
+    plot = None if args.no_plot else args.plot
     if plot:
         _compare_plot(ranked, plot, args)
+        wrote(plot)
     if args.out:
         _save_rows(rows, args.out)
+        wrote(args.out)
     if args.json:
         from ..core.results import _clean
 
@@ -313,8 +317,6 @@ def cmd_compare(args, base):
     print_table([[("n/a" if r[k] is None else r[k]) for k in keys] for r in rows], heads,
                 title=f"{args.model} model on road {ranked[0].summary['road']} at {base.speed_mps:g} m/s, ranked by "
                       f"ISO 2631-1 weighted acceleration (lower rides better)")
-    if plot:
-        print(f"plot written to {plot}")
     return 0
 
 
@@ -379,8 +381,10 @@ def cmd_tune(args, base):
     best, rows, dt = tune(base, springs, dampers, args.travel_limit, method=args.method, dt=args.dt)
     if args.out:
         _save_rows(rows, args.out)
+        wrote(args.out)
     if args.plot:
         _tune_plot(rows, springs, dampers, best, args)
+        wrote(args.plot)
     if args.json:
         from ..core.results import _clean
 

@@ -6,7 +6,7 @@ import argparse
 import json
 import sys
 
-from .common import positive_float, seed_int
+from .common import positive_float, seed_int, wrote
 
 EPILOG = """\
 NAME is a parameter of the program: its CLI flag without the dashes (dry-mass) or its
@@ -82,12 +82,14 @@ def cmd_sweep(args) -> int:
     except SweepInterrupted as exc:
         print(f"motionsim: interrupted: {exc}", file=sys.stderr)
         return 130
+    wrote(st["out"])
     if st["n_invalid"]:
         print(f"warning: {st['n_invalid']} runs had parameters out of range (status 'invalid'); first: "
               f"{st['first_invalid']}", file=sys.stderr)
     if runs is not None:
         path, n_rows = write_trajectories(pl, runs, args.out)
         st["trajectories"], st["trajectory_rows"] = str(path), n_rows
+        wrote(path)
     if args.json:
         keys = ("out", "rows", "n_chunks", "skipped", "wall_s", "runs_per_s", "n_invalid", "seed", "hash", "method", "dt_s")
         more = {k: st[k] for k in ("trajectories", "trajectory_rows") if k in st}
