@@ -300,42 +300,6 @@ def _tracked_session():
     return TrackedSession
 
 
-def plot_track(sess, path):
-    """Altitude, vertical and horizontal speed and fuel against time, from the flight's track."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import numpy as np
-
-    from ..io import save_figure
-
-    tr = np.array(sess.track)
-    t, alt, vs, hs, mass = tr[:, 0], tr[:, 1], tr[:, 3], tr[:, 4], tr[:, 5]
-    if sess.touchdown is not None:  # the last step ends below the surface: end at the touchdown instead
-        t_td, st = sess.touchdown
-        t, alt, vs, hs, mass = (np.append(a[:-1], v) for a, v in
-                                ((t, t_td), (alt, st["altitude"]), (vs, st["vspeed"]), (hs, st["hspeed"]), (mass, st["mass"])))
-    fuel = np.maximum(mass - sess.params.dry_kg, 0.0)
-    fig, ax = plt.subplots(3, 1, sharex=True, figsize=(7, 7))
-    ax[0].plot(t, alt)
-    ax[0].set_ylabel("altitude (m)")
-    ax[1].plot(t, vs, label="vertical (up +)")
-    ax[1].plot(t, hs, label="horizontal (left +)")
-    ax[1].set_ylabel("speed (m/s)")
-    ax[1].legend()
-    ax[2].plot(t, fuel)
-    ax[2].set_ylabel("fuel (kg)")
-    ax[2].set_xlabel("time (s)")
-    for a in ax:
-        a.grid(alpha=0.3)
-    s = sess.result()
-    fig.suptitle(f"lander, scenario {s['scenario']}: {s['outcome']}")
-    fig.tight_layout()
-    save_figure(fig, path)
-    plt.close(fig)
-
-
 def _paced_teletype(sess, args):
     """Not on a terminal and not --fast: fly in real time, one status line per simulated second."""
     import time

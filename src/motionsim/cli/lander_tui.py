@@ -164,8 +164,6 @@ def finish(sess, args, log=True):
         atomic_write(args.record, json.dumps(sess.record, indent=1))
         wrote(args.record)
     if getattr(args, "plot", None) and sess.keep_track:
-        from .lander import plot_track
-
         plot_track(sess, args.plot)
         wrote(args.plot)
     fid = None
@@ -221,3 +219,39 @@ def play_replay(rec, args) -> int:
         lines = hud_lines(sess, title="MOTIONSIM LANDER (REPLAY)") + ["", "VERDICT: " + s["outcome"].upper() + "   " + s["message"]]
         draw(sys.stdout, lines)
     return 0
+
+
+def plot_track(sess, path):
+    """Altitude, vertical and horizontal speed and fuel against time, from the flight's track."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from ..io import save_figure
+
+    tr = np.array(sess.track)
+    t, alt, vs, hs, mass = tr[:, 0], tr[:, 1], tr[:, 3], tr[:, 4], tr[:, 5]
+    if sess.touchdown is not None:  # the last step ends below the surface: end at the touchdown instead
+        t_td, st = sess.touchdown
+        t, alt, vs, hs, mass = (np.append(a[:-1], v) for a, v in
+                                ((t, t_td), (alt, st["altitude"]), (vs, st["vspeed"]), (hs, st["hspeed"]), (mass, st["mass"])))
+    fuel = np.maximum(mass - sess.params.dry_kg, 0.0)
+    fig, ax = plt.subplots(3, 1, sharex=True, figsize=(7, 7))
+    ax[0].plot(t, alt)
+    ax[0].set_ylabel("altitude (m)")
+    ax[1].plot(t, vs, label="vertical (up +)")
+    ax[1].plot(t, hs, label="horizontal (left +)")
+    ax[1].set_ylabel("speed (m/s)")
+    ax[1].legend()
+    ax[2].plot(t, fuel)
+    ax[2].set_ylabel("fuel (kg)")
+    ax[2].set_xlabel("time (s)")
+    for a in ax:
+        a.grid(alpha=0.3)
+    s = sess.result()
+    fig.suptitle(f"lander, scenario {s['scenario']}: {s['outcome']}")
+    fig.tight_layout()
+    save_figure(fig, path)
+    plt.close(fig)
