@@ -29,7 +29,7 @@ METHOD_CODES = {"euler": 0, "semi-implicit-euler": 1, "heun": 2, "seed-pc2": 3, 
                 "seed-abm4-rk4start": 6}
 SKIP_FIELDS = {"t_end", "t1", "dt", "t0", "duration"}
 #: parameters set for the benchmarks where a model's defaults make a trivial run
-FIXED = {"reference": {"k": 4.0, "x0": 1.0, "c": 0.1}}
+FIXED = {"reference": {"k_ps2": 4.0, "x0_m": 1.0, "c_ps": 0.1}}
 
 
 def base_of(name, mod):

@@ -61,7 +61,7 @@ def test_53_bits_interpreted_equals_the_compiled_run_bit_for_bit(model_name, met
     M = mod.MODEL
     t1 = 2.0 if model_name != "rocket" else None
     # the reference: a damped spring thrown upward, with a ground event
-    prm = M.Params(k=4.0, c=0.3, v0=2.0, x0=0.5, ground=0.0) if model_name == "reference" else M.Params()
+    prm = M.Params(k_ps2=4.0, c_ps=0.3, v0_mps=2.0, x0_m=0.5, ground_m=0.0) if model_name == "reference" else M.Params()
     r1 = simulate(M, prm, method=method, dt=dt, t1=t1)
     r2 = simulate(M, prm, method=method, dt=dt, t1=t1, arithmetic=Arithmetic(53))
     assert len(r1.t) == len(r2.t) > 5 and max(np.ptp(r1[c]) for c in r1.columns) > 0.1
@@ -75,7 +75,7 @@ def test_fewer_bits_change_the_digits_but_not_the_answer():
     from motionsim.models import reference
 
     M = reference.MODEL
-    prm = M.Params(k=4.0, c=0.3, v0=2.0, x0=0.5)
+    prm = M.Params(k_ps2=4.0, c_ps=0.3, v0_mps=2.0, x0_m=0.5)
     r53 = simulate(M, prm, method="rk4", dt=0.05, t1=2.0)
     r30 = simulate(M, prm, method="rk4", dt=0.05, t1=2.0, arithmetic=Arithmetic(30))
     c = "x"

@@ -49,13 +49,13 @@ def test_grid_lists_and_errors():
 def test_grids_are_crossed_first_slowest():
     pl = plan("reference", params=["k=1:3:1", "c=0,0.5"], chunk_size=100)
     rows = pl.spec.rows(0, pl.spec.n_runs)
-    assert list(rows["k"]) == [1, 1, 2, 2, 3, 3]
-    assert list(rows["c"]) == [0, 0.5, 0, 0.5, 0, 0.5]
+    assert list(rows["k_ps2"]) == [1, 1, 2, 2, 3, 3]
+    assert list(rows["c_ps"]) == [0, 0.5, 0, 0.5, 0, 0.5]
 
 
 def test_names_are_cli_style_and_unknown_names_list_the_accepted():
     pl = plan("reference", params=["t-end=1:2:1"], chunk_size=10)
-    assert list(pl.spec.grids) == ["t_end"]
+    assert list(pl.spec.grids) == ["t_end_s"]
     with pytest.raises(InputError) as exc:
         plan("reference", params=["mass=1:2:1"])
     assert "t-end" in str(exc.value) and "x0" in str(exc.value)
@@ -95,7 +95,7 @@ def test_names_without_unit_suffix_and_cli_flags():
 
 
 def test_out_of_range_grid_refused_before_running():
-    with pytest.raises(InputError, match="k = -1"):
+    with pytest.raises(InputError, match="k_ps2 = -1"):
         plan("reference", params=["k=-1:1:1"])
 
 
@@ -107,14 +107,14 @@ def test_sample_reproducible_with_seed():
     b = plan("reference", samples=["c=uniform(0,1)", "k=normal(4,0.5)"], n_samples=1000, seed=7)
     c = plan("reference", samples=["k=normal(4,0.5)"], n_samples=1000, seed=8)
     ra, rb, rc = (p.spec.rows(0, 1000) for p in (a, b, c))
-    np.testing.assert_array_equal(ra["k"], rb["k"])  # order of options does not matter
-    np.testing.assert_array_equal(ra["c"], rb["c"])
-    assert not np.array_equal(ra["k"], rc["k"])
+    np.testing.assert_array_equal(ra["k_ps2"], rb["k_ps2"])  # order of options does not matter
+    np.testing.assert_array_equal(ra["c_ps"], rb["c_ps"])
+    assert not np.array_equal(ra["k_ps2"], rc["k_ps2"])
     # a slice is the same draws as the whole
-    np.testing.assert_array_equal(a.spec.rows(100, 200)["k"], ra["k"][100:200])
+    np.testing.assert_array_equal(a.spec.rows(100, 200)["k_ps2"], ra["k_ps2"][100:200])
     # the distributions are what they say (5 sigma bounds on the mean with n = 1000)
-    assert abs(ra["k"].mean() - 4) < 5 * 0.5 / math.sqrt(1000)
-    assert 0 <= ra["c"].min() and ra["c"].max() <= 1
+    assert abs(ra["k_ps2"].mean() - 4) < 5 * 0.5 / math.sqrt(1000)
+    assert 0 <= ra["c_ps"].min() and ra["c_ps"].max() <= 1
 
 
 def test_sample_distributions_parse():
@@ -133,8 +133,8 @@ def test_sample_distributions_parse():
 def test_grid_times_samples_common_draws():
     pl = plan("reference", params=["k=1,2"], samples=["c=uniform(0,1)"], n_samples=4, seed=1)
     r = pl.spec.rows(0, 8)
-    assert list(r["k"]) == [1, 1, 1, 1, 2, 2, 2, 2]
-    np.testing.assert_array_equal(r["c"][:4], r["c"][4:])
+    assert list(r["k_ps2"]) == [1, 1, 1, 1, 2, 2, 2, 2]
+    np.testing.assert_array_equal(r["c_ps"][:4], r["c_ps"][4:])
 
 
 # ---------------------------------------------------------------- columns vs closed forms
@@ -148,23 +148,23 @@ def test_reference_sweep_matches_closed_forms(tmp_path):
     st = run_sweep(pl, tmp_path / "osc.parquet", progress=False)
     df = read_results(tmp_path / "osc.parquet")
     assert st["rows"] == len(df) == 8 and st["n_chunks"] == 3
-    assert list(df.columns[:4]) == ["k", "status", "t_end", "steps"]
-    w = np.sqrt(df["k"])
+    assert list(df.columns[:4]) == ["k_ps2", "status", "t_end", "steps"]
+    w = np.sqrt(df["k_ps2"])
     np.testing.assert_allclose(df["x_end"], np.cos(w * T), atol=1e-7)
     np.testing.assert_allclose(df["v_end"], -w * np.sin(w * T), atol=1e-7)
-    np.testing.assert_allclose(df["max_energy"], 0.5 * df["k"], rtol=1e-9)
-    np.testing.assert_allclose(df["rms_energy"], 0.5 * df["k"], rtol=1e-6)
+    np.testing.assert_allclose(df["max_energy"], 0.5 * df["k_ps2"], rtol=1e-9)
+    np.testing.assert_allclose(df["rms_energy"], 0.5 * df["k_ps2"], rtol=1e-6)
     assert (df["status"] == "done").all() and (df["t_end"] == T).all() and (df["steps"] == 300).all()
     assert df["ground_t_s"].isna().all()
 
 
 def test_reference_free_fall_event_columns(tmp_path):
-    # fall from h with f = -g to the ground at 0: t = sqrt(2h/g), v = -sqrt(2 g h)
+    # fall from h with accel = -g to the ground at 0: t = sqrt(2h/g), v = -sqrt(2 g h)
     g = 9.81
-    pl = plan("reference", params=["x0=10:100:30"], fixed=[f"f={-g}", "ground=0", "t_end=20"])
+    pl = plan("reference", params=["x0=10:100:30"], fixed=[f"accel={-g}", "ground=0", "t_end=20"])
     run_sweep(pl, tmp_path / "fall.csv", progress=False)
     df = read_results(tmp_path / "fall.csv")
-    h = df["x0"].to_numpy()
+    h = df["x0_m"].to_numpy()
     np.testing.assert_allclose(df["ground_t_s"], np.sqrt(2 * h / g), rtol=1e-9)
     np.testing.assert_allclose(df["t_end"], np.sqrt(2 * h / g), rtol=1e-9)
     np.testing.assert_allclose(df["v_end"], -np.sqrt(2 * g * h), rtol=1e-9)
@@ -177,7 +177,7 @@ def test_reference_damping_and_method_option(tmp_path):
     pl = plan("reference", params=["c=0:2:0.5"], fixed=["v0=1", "t_end=2"], method="dopri5", dt=0.1, rtol=1e-10)
     run_sweep(pl, tmp_path / "damp.parquet", progress=False)
     df = read_results(tmp_path / "damp.parquet")
-    np.testing.assert_allclose(df["v_end"], np.exp(-2 * df["c"]), rtol=1e-8)
+    np.testing.assert_allclose(df["v_end"], np.exp(-2 * df["c_ps"]), rtol=1e-8)
     assert pl.spec.method == "dopri5"
 
 
@@ -185,10 +185,10 @@ def test_invalid_draws_are_marked_not_fatal(tmp_path):
     pl = plan("reference", samples=["k=normal(0.5,1)"], n_samples=50, seed=2, fixed=["x0=1", "t_end=1"])
     st = run_sweep(pl, tmp_path / "mc.csv", progress=False)
     df = read_results(tmp_path / "mc.csv")
-    bad = df["k"] < 0
+    bad = df["k_ps2"] < 0
     assert bad.any() and st["n_invalid"] == bad.sum()
     assert (df.loc[bad, "status"] == "invalid").all() and df.loc[bad, "x_end"].isna().all()
-    np.testing.assert_allclose(df.loc[~bad, "x_end"], np.cos(np.sqrt(df.loc[~bad, "k"])), atol=1e-7)
+    np.testing.assert_allclose(df.loc[~bad, "x_end"], np.cos(np.sqrt(df.loc[~bad, "k_ps2"])), atol=1e-7)
 
 
 def test_batch_figures_add_and_drop_columns(tmp_path, monkeypatch):
@@ -197,7 +197,7 @@ def test_batch_figures_add_and_drop_columns(tmp_path, monkeypatch):
     from motionsim import programs
 
     def batch_figures(out, params_rows):
-        return {"apex_m": np.array([p.x0 for p in params_rows]) * 2, "min_energy": None}
+        return {"apex_m": np.array([p.x0_m for p in params_rows]) * 2, "min_energy": None}
 
     ref = dataclasses.replace(programs.get("reference"), batch_figures=batch_figures)
     monkeypatch.setitem(programs._CACHE, "reference", ref)
@@ -307,7 +307,7 @@ def test_resumed_monte_carlo_keeps_its_seed(tmp_path):
     st = run_sweep(plan(**args), out, progress=False, resume=True)
     df = read_results(out)
     again = plan(**args, seed=st["seed"]).spec.rows(0, 20)
-    np.testing.assert_array_equal(df["k"], again["k"])
+    np.testing.assert_array_equal(df["k_ps2"], again["k_ps2"])
 
 
 def test_sigint_subprocess_then_resume(tmp_path):
@@ -343,7 +343,7 @@ def test_sigint_subprocess_then_resume(tmp_path):
     info = json.loads(res.stdout)
     assert info["skipped"] == len(done) and info["computed"] == 12 - len(done) and info["rows"] == 12
     df = read_results(out)
-    np.testing.assert_allclose(df["x_end"], np.cos(np.sqrt(df["k"]) * 2000), atol=1e-5)  # 10 million steps
+    np.testing.assert_allclose(df["x_end"], np.cos(np.sqrt(df["k_ps2"]) * 2000), atol=1e-5)  # 10 million steps
 
 
 # ---------------------------------------------------------------- CLI
@@ -426,7 +426,7 @@ def test_trajectories_of_chosen_runs_end_on_the_sweeps_final_states(run_cli, tmp
         one = tr[tr["run"] == i]
         assert len(one) == df.loc[i, "steps"] + 1
         assert one["x"].iloc[-1] == df.loc[i, "x_end"] and one["v"].iloc[-1] == df.loc[i, "v_end"]
-        w = math.sqrt(df.loc[i, "k"])
+        w = math.sqrt(df.loc[i, "k_ps2"])
         np.testing.assert_allclose(one["x"], np.cos(w * one["t"]), atol=1e-7)
     rc, _, err = run_cli("sweep", "reference", "--param", "k=1:2:0.5", "--trajectories", "3",
                          "--out", str(tmp_path / "e.csv"))
@@ -447,4 +447,4 @@ def test_trajectories_of_a_monte_carlo_use_its_draws(tmp_path):
     for i in (2, 15):
         one = tr[tr["run"] == i]
         assert one["x"].iloc[-1] == pytest.approx(df.loc[i, "x_end"], abs=1e-12)
-        assert one["x"].iloc[-1] == pytest.approx(math.cos(math.sqrt(df.loc[i, "k"]) * 2.0), abs=1e-6)
+        assert one["x"].iloc[-1] == pytest.approx(math.cos(math.sqrt(df.loc[i, "k_ps2"]) * 2.0), abs=1e-6)

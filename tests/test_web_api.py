@@ -85,7 +85,7 @@ def test_programs_lists_the_five_and_their_parameters(client):
     assert names[:5] == ["lander", "jump", "suspension", "rocket", "boat"]
     ref = next(p for p in data["programs"] if p["name"] == "reference")
     assert ref["available"]
-    k = next(q for q in ref["params"] if q["name"] == "k")
+    k = next(q for q in ref["params"] if q["name"] == "k_ps2")
     assert k["lo"] == 0 and k["unit"] == "1/s^2"
 
 
@@ -115,7 +115,7 @@ def test_openapi_schema_describes_every_run_request(client):
 
 # ---------------------------------------------------------------- runs: the closed form, the same summary as the CLI
 def test_reference_run_lands_where_the_closed_form_says(client):
-    r = client.post("/api/reference/run", json={"params": {"f": -9.8, "x0": 100, "ground": 0}, "method": "rk4", "dt": 0.01})
+    r = client.post("/api/reference/run", json={"params": {"accel_mps2": -9.8, "x0_m": 100, "ground_m": 0}, "method": "rk4", "dt": 0.01})
     assert r.status_code == 200
     d = r.json()
     ev = next(e for e in d["events"] if e["name"] == "ground")
@@ -126,7 +126,7 @@ def test_reference_run_lands_where_the_closed_form_says(client):
 
 
 def test_trajectory_is_downsampled_but_csv_is_complete(client):
-    body = {"params": {"k": 1.0, "x0": 1.0, "t_end": 100.0}, "method": "rk4", "dt": 0.01}
+    body = {"params": {"k_ps2": 1.0, "x0_m": 1.0, "t_end_s": 100.0}, "method": "rk4", "dt": 0.01}
     d = client.post("/api/reference/run", json=body).json()
     assert d["trajectory"]["n_points"] == 10001
     assert len(d["trajectory"]["t"]) <= 4000
@@ -167,14 +167,14 @@ def test_boat_run_and_rao_study(client):
 # ---------------------------------------------------------------- bad input: 422 naming the field
 @pytest.mark.parametrize("body,field", [
     ({"params": {"grond": 0}}, "grond"),                  # misspelt: refused, never run with the default
-    ({"params": {"k": -1}}, "k"),                          # below the accepted range
-    ({"params": {"k": "stiff"}}, "k"),                     # not a number
-    ({"params": {"t_end": 0}}, "t_end"),                   # open lower bound
+    ({"params": {"k_ps2": -1}}, "k_ps2"),                        # below the accepted range
+    ({"params": {"k_ps2": "stiff"}}, "k_ps2"),                   # not a number
+    ({"params": {"t_end_s": 0}}, "t_end_s"),                 # open lower bound
     ({"params": {}, "method": "magic"}, "method"),
     ({"params": {}, "dt": -0.1}, "dt"),
     ({"params": {}, "dt": 1e-7}, "dt"),                    # more steps than the server runs
     ({"params": {}, "speed": 3}, "speed"),                 # unknown top-level field
-    ({"params": {"ground": 1e9, "x0": float("nan")}}, "x0"),
+    ({"params": {"ground_m": 1e9, "x0_m": float("nan")}}, "x0_m"),
 ])
 def test_bad_input_gets_422_naming_the_field(client, body, field):
     r = client.post("/api/reference/run", content=json.dumps(body).replace("NaN", "NaN"),
@@ -185,7 +185,7 @@ def test_bad_input_gets_422_naming_the_field(client, body, field):
 
 
 def test_simulation_error_is_422_not_500(client):
-    r = client.post("/api/reference/run", json={"params": {"k": 1e8, "x0": 1, "t_end": 50}, "method": "euler", "dt": 0.001})
+    r = client.post("/api/reference/run", json={"params": {"k_ps2": 1e8, "x0_m": 1, "t_end_s": 50}, "method": "euler", "dt": 0.001})
     assert r.status_code == 422
     assert detail_fields(r) == ["simulation"]
 
@@ -226,25 +226,25 @@ def wait(client, job_id, polls=2000):
 
 
 def test_study_runs_the_grid_with_progress(client):
-    r = client.post("/api/reference/study", json={"params": {"f": -9.8, "ground": 0}, "grid": {"x0": [5, 20, 80]},
+    r = client.post("/api/reference/study", json={"params": {"accel_mps2": -9.8, "ground_m": 0}, "grid": {"x0_m": [5, 20, 80]},
                                                   "method": "rk4", "dt": 0.01})
     assert r.status_code == 202
     job = wait(client, r.json()["job"])
     assert job["state"] == "done" and job["done"] == job["total"] == 3
-    assert [row["point"]["x0"] for row in job["rows"]] == [5, 20, 80]
+    assert [row["point"]["x0_m"] for row in job["rows"]] == [5, 20, 80]
 
 
-@pytest.mark.parametrize("grid,field", [({"x9": [1]}, "grid.x9"), ({"x0": []}, "grid.x0"),
-                                        ({"x0": list(range(MAX_STUDY_RUNS + 1))}, "grid"), ({"k": [1, -1]}, "grid.k")])
+@pytest.mark.parametrize("grid,field", [({"x9": [1]}, "grid.x9"), ({"x0_m": []}, "grid.x0_m"),
+                                        ({"x0_m": list(range(MAX_STUDY_RUNS + 1))}, "grid"), ({"k_ps2": [1, -1]}, "grid.k_ps2")])
 def test_study_bad_grid(client, grid, field):
     r = client.post("/api/reference/study", json={"grid": grid})
     assert r.status_code == 422
     assert field in detail_fields(r)
 
 
-@pytest.mark.parametrize("params,field", [({"": None}, "params."), ({"k": -1}, "params.k"), ({"x9": 1}, "params.x9")])
+@pytest.mark.parametrize("params,field", [({"": None}, "params."), ({"k_ps2": -1}, "params.k_ps2"), ({"x9": 1}, "params.x9")])
 def test_study_bad_base_params_are_422(client, params, field):
-    r = client.post("/api/reference/study", json={"params": params, "grid": {"x0": [1, 2]}})
+    r = client.post("/api/reference/study", json={"params": params, "grid": {"x0_m": [1, 2]}})
     assert r.status_code == 422, r.text
     assert field in detail_fields(r)
 

@@ -147,10 +147,10 @@ def test_rocket_best_angle_study_shows_progress_and_the_best(server, page):
 
 def test_bad_value_is_named_on_the_form(server, page):
     page.goto(server + "/reference", wait_until="networkidle")
-    page.fill("input[name=k]", "-3")
+    page.fill("input[name=k_ps2]", "-3")
     page.click("#run")
-    page.wait_for_function("document.getElementById('error').textContent.includes('k')")
-    assert "bad" in page.get_attribute("input[name=k]", "class")
+    page.wait_for_function("document.getElementById('error').textContent.includes('k_ps2')")
+    assert "bad" in page.get_attribute("input[name=k_ps2]", "class")
 
 
 def hud_throttle(page):

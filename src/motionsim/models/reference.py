@@ -1,10 +1,10 @@
 """Reference problem with closed-form solutions, for testing the core.
 
 Description
-    One degree of freedom: ``a = f - k x - c v``.  With k = c = 0 it is free
-    fall with constant thrust (f = F/m - g); with c = 0 an undamped harmonic
-    oscillator (k = omega^2); with k = 0 the speed decays exponentially
-    (dv/dt = -c v).
+    One degree of freedom: ``a = f - k x - c v`` (``f`` is ``accel_mps2``, ``k`` is
+    ``k_ps2``, ``c`` is ``c_ps``).  With k = c = 0 it is free fall with constant
+    thrust (f = F/m - g); with c = 0 an undamped harmonic oscillator
+    (k = omega^2); with k = 0 the speed decays exponentially (dv/dt = -c v).
 State
     x (m), v (m/s).
 Parameters
@@ -12,7 +12,7 @@ Parameters
 Forces
     constant f, spring -k x, damper -c v (per unit mass).
 Events
-    ``ground``: x falls through ``ground`` (terminal when ``stop_at_ground``).
+    ``ground``: x falls through ``ground_m`` (only when ``ground_m`` is set).
 Source article
     Part 1's free fall and part 2's spring and damper, reduced to closed forms.
 """
@@ -49,13 +49,13 @@ def outputs(t, y, p, tab, o):
 
 @dataclass(frozen=True)
 class ReferenceParams(Params):
-    f: float = param(0.0, "m/s^2", help="constant acceleration")
-    k: float = param(0.0, "1/s^2", lo=0, help="spring constant per unit mass")
-    c: float = param(0.0, "1/s", lo=0, help="damping per unit mass")
-    x0: float = param(0.0, "m", help="initial position")
-    v0: float = param(0.0, "m/s", help="initial speed")
-    ground: float | None = param(None, "m", help="height of the ground event (None: no ground)")
-    t_end: float = param(10.0, "s", lo=0, lo_open=True, help="end time")
+    accel_mps2: float = param(0.0, "m/s^2", help="constant acceleration")
+    k_ps2: float = param(0.0, "1/s^2", lo=0, help="spring constant per unit mass")
+    c_ps: float = param(0.0, "1/s", lo=0, help="damping per unit mass")
+    x0_m: float = param(0.0, "m", help="initial position")
+    v0_mps: float = param(0.0, "m/s", help="initial speed")
+    ground_m: float | None = param(None, "m", help="height of the ground event (None: no ground)")
+    t_end_s: float = param(10.0, "s", lo=0, lo_open=True, help="end time")
 
 
 class ReferenceModel(Model):
@@ -68,8 +68,8 @@ class ReferenceModel(Model):
     Params = ReferenceParams
 
     def pack(self, prm: ReferenceParams) -> Packed:
-        p = np.array([prm.f, prm.k, prm.c, prm.ground or 0.0, prm.ground is not None])
-        return Packed(p=p, tab=np.zeros((2, 2)), y0=np.array([prm.x0, prm.v0]), t1=prm.t_end)
+        p = np.array([prm.accel_mps2, prm.k_ps2, prm.c_ps, prm.ground_m or 0.0, prm.ground_m is not None])
+        return Packed(p=p, tab=np.zeros((2, 2)), y0=np.array([prm.x0_m, prm.v0_mps]), t1=prm.t_end_s)
 
 
 MODEL = ReferenceModel()

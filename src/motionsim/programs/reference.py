@@ -14,4 +14,5 @@ PROGRAM = Program(
     run=M.run,
     default_method="rk4",
     default_dt=0.01,
+    flags={"k_ps2": "--k", "c_ps": "--c"},
 )
