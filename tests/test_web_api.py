@@ -167,9 +167,9 @@ def test_boat_run_and_rao_study(client):
 # ---------------------------------------------------------------- bad input: 422 naming the field
 @pytest.mark.parametrize("body,field", [
     ({"params": {"grond": 0}}, "grond"),                  # misspelt: refused, never run with the default
-    ({"params": {"k_ps2": -1}}, "k_ps2"),                        # below the accepted range
-    ({"params": {"k_ps2": "stiff"}}, "k_ps2"),                   # not a number
-    ({"params": {"t_end_s": 0}}, "t_end_s"),                 # open lower bound
+    ({"params": {"k_ps2": -1}}, "k_ps2"),                 # below the accepted range
+    ({"params": {"k_ps2": "stiff"}}, "k_ps2"),            # not a number
+    ({"params": {"t_end_s": 0}}, "t_end_s"),              # open lower bound
     ({"params": {}, "method": "magic"}, "method"),
     ({"params": {}, "dt": -0.1}, "dt"),
     ({"params": {}, "dt": 1e-7}, "dt"),                    # more steps than the server runs
