@@ -104,13 +104,13 @@ def test_overflow_and_division_by_zero_give_what_ieee_gives():
 
 
 def test_the_address_intrinsics_stand_ins_read_the_memory_at_the_address():
-    """The template's _floats_at/_ints_at (run_at's views of arrays given by address) as plain
+    """core/intrinsics.py's floats_at/ints_at (run_at's views of arrays given by address) as plain
     Python, for the interpreted driver's copy of the template: the same memory, not a copy."""
     from motionsim.core.arithmetic import _INTRINSICS
 
     f, i = np.array([1.5, -2.0, 3.25]), np.array([7, -8], np.int64)
-    view = _INTRINSICS["_floats_at"](f.ctypes.data, 3)
+    view = _INTRINSICS["floats_at"](f.ctypes.data, 3)
     assert view.dtype == np.float64 and view.tolist() == [1.5, -2.0, 3.25]
     view[1] = 9.0
     assert f[1] == 9.0
-    assert _INTRINSICS["_ints_at"](i.ctypes.data, 2).tolist() == [7, -8]
+    assert _INTRINSICS["ints_at"](i.ctypes.data, 2).tolist() == [7, -8]

@@ -389,7 +389,8 @@ def test_an_adaptive_method_chooses_its_first_step_when_dt_is_none():
 
 def test_a_runner_repeats_runs_and_equals_simulate():
     """core.simulate.Runner: the driver's buffers and arguments prepared once; each call is a run."""
-    from motionsim.core.simulate import ST_EVENT, Runner
+    from motionsim.core.simulate import Runner
+    from motionsim.core.status import Status
 
     prm, _ = free_fall_thrust()
     prm = prm.replace(f=-3.0, t_end=30.0, ground=0.0)  # falls to the ground: a terminal event
@@ -398,19 +399,19 @@ def test_a_runner_repeats_runs_and_equals_simulate():
     pk = MODEL.pack(prm)
     for _ in range(2):
         status, n, n_ev, t_end, steps = run(pk, 30.0, 0.01)
-        assert status == ST_EVENT and t_end == ref.t[-1] and steps == ref.meta["steps"]
+        assert status == Status.EVENT and t_end == ref.t[-1] and steps == ref.meta["steps"]
         assert np.array_equal(run.ts[:n], ref.t) and np.array_equal(run.ys[:n, 0], ref["x"])
         assert [(MODEL.events[run.ev_k[e]].name, run.ev_t[e]) for e in range(n_ev)] == \
             [(e.name, e.t) for e in ref.events]
     status, n, *_ = run(MODEL.pack(prm.replace(x0=50.0)), 30.0, 0.01)  # the next run overwrites the views
     assert run.ys[0, 0] == 50.0 and n < len(ref.t)
     small = Runner(MODEL, "rk4", outputs=False, cap=10)
-    assert small(pk, 30.0, 0.01)[0] == 3  # ST_FULL: simulate grows the storage and runs again
+    assert small(pk, 30.0, 0.01)[0] == Status.FULL  # simulate grows the storage and runs again
     # an adaptive method: its tableau, error weights and events come from the runner's packed arrays
     ref5 = simulate(MODEL, prm, method="dopri5", dt=None, rtol=1e-6, atol=1e-9, outputs=False)
     run5 = Runner(MODEL, "dopri5", outputs=False, cap=4000)
     status, n, n_ev, t_end, steps = run5(pk, 30.0, 0.0, 1e-6, 1e-9)
-    assert status == ST_EVENT and steps == ref5.meta["steps"] < 40
+    assert status == Status.EVENT and steps == ref5.meta["steps"] < 40
     # a quadratic (x = 100 - 5 t - 1.5 t^2): dopri5 is exact to rounding, the ground is hit at 20/3 s
     assert abs(t_end - 20 / 3) < 1e-9
     assert np.allclose(run5.ys[:n, 0], 100 - 5 * run5.ts[:n] - 1.5 * run5.ts[:n] ** 2, rtol=0, atol=1e-9)
@@ -420,14 +421,15 @@ def test_a_runner_repeats_runs_and_equals_simulate():
 def test_a_runner_s_run_of_no_length_returns_the_start_whatever_the_method():
     """Was a ZeroDivisionError from the first-step rule (the step over a span of 0 s) when an
     adaptive run was asked to end where it starts with its first step to be chosen."""
-    from motionsim.core.simulate import ST_DONE, Runner
+    from motionsim.core.simulate import Runner
+    from motionsim.core.status import Status
 
     prm, _ = free_fall_thrust()
     pk = MODEL.pack(prm)
     for method, dt in (("dopri5", 0.0), ("dopri5", 0.01), ("rk4", 0.01)):
         run = Runner(MODEL, method, outputs=False, cap=10)
         status, n, n_ev, t_end, steps = run(pk, pk.t0, dt, 1e-6, 1e-9)
-        assert (status, n, n_ev, t_end, steps) == (ST_DONE, 1, 0, pk.t0, 0), method
+        assert (status, n, n_ev, t_end, steps) == (Status.DONE, 1, 0, pk.t0, 0), method
         assert np.array_equal(run.ys[0], pk.y0)
 
 
@@ -525,23 +527,22 @@ def test_a_stage_that_uses_only_the_stage_before_it_gives_the_full_sum_to_the_la
     depends on the time of each stage."""
     from motionsim.core.arithmetic import Arithmetic
     from motionsim.core.methods import get_method
-    from motionsim.core.simulate import method_arrays
     from motionsim.models import suspension
 
     ar = Arithmetic(53)
     g = ar.kernels(suspension.MODEL).drive.__globals__
-    bidiagonal = g["_bidiagonal"]
+    bidiagonal = g["bidiagonal"]
     assert suspension.MODEL.fast_rk4 and g["FAST_RK4"]
-    assert [bidiagonal(method_arrays(get_method(m))[0]) for m in ("euler", "heun", "rk4", "dopri5")] == [
+    assert [bidiagonal(get_method(m).tableau_arrays()[0]) for m in ("euler", "heun", "rk4", "dopri5")] == [
         True, True, True, False]
     prm = suspension.SuspensionParams()
     for method in ("heun", "rk4"):
         fast = simulate(suspension.MODEL, prm, method=method, dt=0.005, t1=1.5)  # compiled: the shortcut
-        g["_bidiagonal"] = lambda A: False
+        g["bidiagonal"] = lambda A: False
         try:
             full = simulate(suspension.MODEL, prm, method=method, dt=0.005, t1=1.5, arithmetic=ar)
         finally:
-            g["_bidiagonal"] = bidiagonal
+            g["bidiagonal"] = bidiagonal
         assert fast.meta["steps"] == full.meta["steps"] == 300
         assert np.ptp(fast["z"]) > 0.1  # the bump is felt
         for col in fast.columns:
@@ -555,11 +556,11 @@ def test_a_dopri5_step_equals_the_textbook_sums_to_the_last_bit():
     input depends on each stage's time), at a fixed step (rtol 0), against that sum written out
     here in Python, step by step, with the model's own derivative (its Python function)."""
     from motionsim.core.methods import get_method
-    from motionsim.core.simulate import Runner, method_arrays
+    from motionsim.core.simulate import Runner
     from motionsim.models import suspension
 
     model = suspension.MODEL
-    A, b, c, berr = method_arrays(get_method("dopri5"))
+    A, b, c, berr = get_method("dopri5").tableau_arrays()
     pk = model.pack(suspension.SuspensionParams())
     n_pos, n = model.n_pos, model.n_pos + model.n_vel
 
@@ -602,7 +603,7 @@ def test_the_step_growth_cap_holds_wherever_the_driver_skips_the_power():
     only if the power's factor is above the cap there.  Checked at the interval's ends and at
     points spread over it; and at 1e-3 the factor is below the cap (the threshold is not loose
     by a decade)."""
-    src = (Path(__file__).parents[1] / "src/motionsim/core/kernel_template.py").read_text()
+    src = (Path(__file__).parents[1] / "src/motionsim/core/kernel_drive.py").read_text()
     assert "hh * (5.0 if en < 1e-4 else min(5.0, 0.9 * en ** (-0.2)))" in src
     for en in np.concatenate([np.geomspace(1e-10, 1e-4, 2001)[:-1], [np.nextafter(1e-4, 0.0)]]):
         assert 0.9 * float(en) ** (-0.2) > 5.0, en

@@ -3,7 +3,7 @@
 The 1977 listings ran on a Tektronix 4051, whose BASIC did not compute in IEEE doubles: listing
 4's published table is reproduced to every printed digit only when each operation is rounded to
 a 47-bit significand (53 bits gives three values off by one in the 12th digit).  This module
-replays *the same code* (the compiled driver of ``kernel_template.py`` and the model's own
+replays *the same code* (the compiled driver, ``kernel_step.py`` and ``kernel_drive.py``, and the model's own
 ``deriv``/``events``/``outputs``) in the Python interpreter, with numbers of a float type whose
 every arithmetic operation rounds its result.  Nothing of the physics or the integrator is
 copied: their numba functions are rebuilt from their own Python code (``py_func``) with the
@@ -23,13 +23,10 @@ import ctypes
 import math
 import types
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
 from .errors import InputError
-
-_TEMPLATE = Path(__file__).with_name("kernel_template.py")
 
 
 def _claimed(counter, n):
@@ -39,33 +36,18 @@ def _claimed(counter, n):
     return old
 
 
-#: the template's ``@intrinsic`` functions (reference-count-free array views, the batch's claim)
-#: as plain Python
+#: core/intrinsics.py's functions (reference-count-free array views, the batch's claim) as plain Python
 _INTRINSICS = {
-    "_borrow": lambda arr: arr,
-    "_block": lambda buf, at, rows, cols: buf[at:at + rows * cols].reshape(rows, cols),
-    "_stack": lambda rows, cols: np.empty((rows, cols)),  # (rebound to the arithmetic's numbers: _build_kernels)
-    "_claim": _claimed,
-    "_floats_at": lambda address, n: np.ctypeslib.as_array((ctypes.c_double * int(n)).from_address(int(address))),
-    "_ints_at": lambda address, n: np.ctypeslib.as_array((ctypes.c_int64 * int(n)).from_address(int(address))),
+    "borrow": lambda arr: arr,
+    "block": lambda buf, at, rows, cols: buf[at:at + rows * cols].reshape(rows, cols),
+    "stack": lambda rows, cols: np.empty((rows, cols)),  # (rebound to the arithmetic's numbers: _build_kernels)
+    "claim": _claimed,
+    "floats_at": lambda address, n: np.ctypeslib.as_array((ctypes.c_double * int(n)).from_address(int(address))),
+    "ints_at": lambda address, n: np.ctypeslib.as_array((ctypes.c_int64 * int(n)).from_address(int(address))),
 }
 
-
-def _intrinsic_standin(fn=None, **options):
-    if fn is None:  # @intrinsic(prefer_literal=True)
-        return _intrinsic_standin
-    try:
-        return _INTRINSICS[fn.__name__]
-    except KeyError:
-        raise RuntimeError(f"core/arithmetic.py has no plain-Python stand-in for the template's intrinsic "
-                           f"{fn.__name__}: add one to _INTRINSICS") from None
-
-
-#: what the template imports from numba, as plain Python: the jit decorators do nothing, an
-#: ``@intrinsic`` is its entry in _INTRINSICS, and names used only inside an intrinsic's code
-#: generation are never reached
-_NUMBA_STANDINS = {"njit": lambda *a, **k: _identity_decorator(*a, **k), "prange": range,
-                   "intrinsic": _intrinsic_standin, "types": None, "cgutils": None}
+#: what the templates import from numba, as plain Python: the jit decorators do nothing
+_NUMBA_STANDINS = {"njit": lambda *a, **k: _identity_decorator(*a, **k), "prange": range}
 
 
 def _rounder(bits: int):
@@ -248,39 +230,54 @@ class Arithmetic:
     def _build_kernels(self, model):
         import importlib
 
-        src = _template_source()
         phys = importlib.import_module(model.module)
         _, _, m, npshim = self._parts()
         rebuild = _Rebuilder(m, npshim)
+        src, imported = _template_source(rebuild)
         ns = {
             "__name__": f"motionsim_arith{self.bits}_{model.module.replace('.', '_')}",
-            "np": npshim, "math": m, **_NUMBA_STANDINS,
+            "np": npshim, "math": m, **_NUMBA_STANDINS, **imported,
             "DERIV": rebuild.function(phys.deriv), "EVENTS": rebuild.function(phys.events),
             "OUTPUTS": rebuild.function(phys.outputs),
             "DERIV_OUTPUTS": rebuild.function(phys.deriv_outputs) if hasattr(phys, "deriv_outputs") else None,
             "N_POS": model.n_pos, "N_VEL": model.n_vel, "N_EV": len(model.events), "N_OUT": len(model.outputs),
             "FAST_RK4": model.fast_rk4,
         }
-        exec(compile(src, str(_TEMPLATE), "exec"), ns)
-        ns["_stack"] = lambda rows, cols: npshim.empty((rows, cols))  # (scratch of this arithmetic's numbers)
+        exec(compile(src, "<motionsim driver templates>", "exec"), ns)
+        ns["stack"] = lambda rows, cols: npshim.empty((rows, cols))  # (scratch of this arithmetic's numbers)
         return types.SimpleNamespace(**{k: v for k, v in ns.items() if callable(v)})
 
 
-def _template_source() -> str:
-    """kernel_template.py with its numpy and numba imports commented out (the namespace provides them)."""
+def _template_source(rebuild):
+    """The driver's templates with their imports commented out, and what those imports give, as
+    plain Python: numba's decorators (_NUMBA_STANDINS), core/intrinsics.py's stand-ins
+    (_INTRINSICS), numba functions rebuilt over this arithmetic, other names (constants) as they are."""
+    import importlib
     import re
 
-    src = _TEMPLATE.read_text()
-    for m in re.finditer(r"^from numba(?:\.[\w.]+)? import (.+)$", src, flags=re.M):
-        names = [n.strip() for n in m.group(1).split(",")]
-        unknown = [n for n in names if n not in _NUMBA_STANDINS]
-        if unknown:
-            raise RuntimeError(f"core/arithmetic.py has no plain-Python stand-in for numba's {', '.join(unknown)} "
-                               "(imported by kernel_template.py): add one to _NUMBA_STANDINS")
-    src, n = re.subn(r"^(import numpy as np|import math|from numba(?:\.[\w.]+)? import .+)$", r"pass  # \1", src, flags=re.M)
-    if n < 2:
-        raise RuntimeError("kernel_template.py's imports are not where core/arithmetic.py expects them")
-    return src
+    from .kernels import template_source
+
+    src = template_source()
+    imported = {}
+    for m in re.finditer(r"^from ([\w.]+) import (.+)$", src, flags=re.M):
+        names = [n.strip() for n in m.group(2).split(",")]
+        for n in names:
+            if m.group(1) == "numba":
+                if n not in _NUMBA_STANDINS:
+                    raise RuntimeError(f"core/arithmetic.py has no plain-Python stand-in for numba's {n} "
+                                       "(imported by the driver's templates): add one to _NUMBA_STANDINS")
+            elif m.group(1) == "motionsim.core.intrinsics":
+                if n not in _INTRINSICS:
+                    raise RuntimeError(f"core/arithmetic.py has no plain-Python stand-in for the intrinsic {n}: "
+                                       "add one to _INTRINSICS")
+                imported[n] = _INTRINSICS[n]
+            else:
+                v = getattr(importlib.import_module(m.group(1)), n)
+                imported[n] = rebuild.function(v) if hasattr(v, "py_func") else v
+    src, n = re.subn(r"^(import numpy as np|import math|from [\w.]+ import .+)$", r"pass  # \1", src, flags=re.M)
+    if n < 4:
+        raise RuntimeError("the driver templates' imports are not where core/arithmetic.py expects them")
+    return src, imported
 
 
 def _identity_decorator(*args, **kwargs):

@@ -8,7 +8,7 @@ import numba
 import numpy as np
 
 from .methods import get_method
-from .simulate import check_step, method_arrays
+from .simulate import check_step
 
 
 def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, atol=1e-12, dt_max=math.inf,
@@ -41,7 +41,7 @@ def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, a
     n = model.n_pos + model.n_vel
     n_ev = max(len(model.events), 1)
     n_out = max(len(model.outputs), 1)
-    A, b, c, berr = method_arrays(method)
+    A, b, c, berr = method.tableau_arrays()
     ev_dir, ev_term = model.event_spec  # (the same argument types as simulate's: one compiled driver)
     status = np.empty(runs, np.int64)
     t_end = np.empty(runs)
@@ -62,8 +62,8 @@ def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, a
         args = (Y0, float(t0), float(t1), float(dt), P, tabs, tab_idx, int(method.kind_code),
                 int(method.start_code), A, b, c, berr, float(rtol) if method.adaptive else 0.0, float(atol),
                 float(dt_max), ev_dir, ev_term, status, t_end, y_end, ev_t, ev_y, ostats, steps, workers, chunk)
-        # (not for RK4 in a model's own four-stage loop, the template's FAST_RK4: it is one method's
-        # code already, and a constant kind made the single-spring car's batch 3 % slower, measured)
+        # (not for RK4 in a model's own four-stage loop, kernel_step.py's _rk4_step: it is one
+        # method's code already, and a constant kind made it slower)
         batch_for(kern, args, literal_kind=not (model.fast_rk4 and method.name == "rk4"))(*args)
     finally:
         numba.set_parallel_chunksize(old)
@@ -75,7 +75,7 @@ def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, a
     }
 
 
-#: the position of the method's kind among the arguments of the template's ``batch``
+#: the position of the method's kind among the arguments of the driver's ``batch`` (kernel_drive.py)
 _KIND_ARG = 7
 _COMPILED: dict = {}
 
@@ -85,16 +85,11 @@ def batch_for(kern, args, literal_kind=True):
     method's kind a compile-time constant (numba's literal type), as a callable skipping numba's
     dispatch.
 
-    With the kind a constant, LLVM drops the other methods' branches of the step (the template's
-    ``_step`` and ``_drive`` test it at each stage of each step) and lays out the step as one
-    method's, as the C loop's hand-written steppers are: the rocket's batch, one thread, 952 -> 792
-    instructions a step in its compiled code (callgrind, 10 runs, 22,889 steps), numba/C-O3 0.95 ->
-    1.10 (one thread each, at the same time on the two cores).  A kind is compiled the first time a
-    batch uses it (then loaded from numba's cache), not for every batch.  numba's ``literally``
-    does the same but re-dispatches every call (37 ms a call, measured).  The types are the
-    arguments' own (``numba.typeof``): a call with other types gets code for them.  The single run
-    (core.simulate) keeps one driver for every method, the kind a run-time value; so does a batch
-    with ``literal_kind`` false.
+    With the kind a constant, LLVM drops the other methods' branches of the step and lays it out
+    as one method's (faster; numba's ``literally`` does the same but re-dispatches every call).
+    A kind is compiled the first time a batch uses it, then loaded from numba's cache.  The types
+    are the arguments' own (``numba.typeof``).  The single run (core.simulate) keeps one driver for
+    every method, the kind a run-time value; so does a batch with ``literal_kind`` false.
     """
     from numba import typeof, types
 

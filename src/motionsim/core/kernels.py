@@ -1,10 +1,10 @@
-"""Bind the compiled driver (kernel_template.py) to one model's physics.
+"""Bind the compiled driver (the templates kernel_step.py and kernel_drive.py) to one model's physics.
 
 numba caches compiled code on disk only for functions whose callees are module
 globals; a function passed as an argument makes the caller uncacheable.  So for
 each model we write a tiny module to the cache folder: an import of the model's
 ``deriv``, ``events`` and ``outputs``, and ``deriv_outputs`` when it has one (the
-physics stays in the model's file), and the template's source.  It is rewritten
+physics stays in the model's file), and the templates' source.  It is rewritten
 only when the template or the model changes, and numba's cache sits beside it.
 
 The cache folder is ``$MOTIONSIM_CACHE`` or ``~/.cache/motionsim``.
@@ -27,7 +27,10 @@ from types import ModuleType
 
 from .jit import load_module_quickly
 
-TEMPLATE = Path(__file__).with_name("kernel_template.py")
+#: the driver's source, in this order, after the generated header
+TEMPLATES = (Path(__file__).with_name("kernel_step.py"), Path(__file__).with_name("kernel_drive.py"))
+#: the ordinary modules the templates import compiled code or constants from: part of the cache key
+_TEMPLATE_IMPORTS = ("intrinsics.py", "stepping.py", "status.py", "methods.py")
 
 _LOADED: dict[str, ModuleType] = {}
 
@@ -65,6 +68,11 @@ def inline_clone(fn, _memo=None):
         if isinstance(v, CPUDispatcher):
             glb[name] = inline_clone(v, memo)
     return clone
+
+
+def template_source() -> str:
+    """The driver's source without its header (the templates, concatenated)."""
+    return "\n\n".join(t.read_text() for t in TEMPLATES)
 
 
 def _callee_modules(model_module: str) -> list[str]:
@@ -116,7 +124,7 @@ def kernels_for(model_module: str, n_pos: int, n_vel: int, n_ev: int, n_out: int
     name = "motionsim_kernel_" + model_module.replace(".", "_")
     if name in _LOADED:
         return _LOADED[name]
-    src = _header(*key) + TEMPLATE.read_text()
+    src = _header(*key) + template_source()
     model_src = inspect.getsource(sys.modules[model_module]) if model_module in sys.modules else ""
     for m in _callee_modules(model_module):
         if m != model_module and m in sys.modules:
@@ -126,7 +134,9 @@ def kernels_for(model_module: str, n_pos: int, n_vel: int, n_ev: int, n_out: int
     # with whether this machine's compiled code calls libmvec and the C library's fmod
     from . import vmath
 
-    digest = hashlib.sha1((src + model_src + Path(__file__).read_text() + Path(vmath.__file__).read_text()
+    here = Path(__file__)
+    imported = "".join(here.with_name(n).read_text() for n in _TEMPLATE_IMPORTS)
+    digest = hashlib.sha1((src + model_src + imported + here.read_text() + Path(vmath.__file__).read_text()
                            + str(vmath.HAVE_LIBMVEC) + str(vmath.HAVE_LIBC_FMOD)).encode()).hexdigest()[:12]
     folder = cache_dir()
     folder.mkdir(parents=True, exist_ok=True)

@@ -13,26 +13,42 @@ plain first-order states (fuel mass, for instance).
 
 Adding a method
 ---------------
-* An explicit Runge-Kutta method: build an :class:`ExplicitRK` with its
-  tableau (``a`` strictly lower triangular, ``b`` weights, ``c`` nodes, and for
-  an adaptive method the embedded weights ``b_err = b - b_hat``) and its
-  order.  Nothing else needs to change: the compiled driver reads the tableau
-  (and reuses the last stage as the next step's first when the tableau is
-  "first same as last", as Dormand-Prince's is: ``c[-1] = 1``, the last row
-  of ``a`` equal to ``b``, ``b[-1] = 0``).
-* A partitioned method needs a branch in ``core/kernel_template.py``
-  (``_step``) keyed by a new ``kind`` code in :data:`KIND_CODES`, plus a test
-  of its order in ``tests/test_integrators.py``.
+Methods are data; the compiled driver (``core/kernel_step.py``) has one short stage function per
+*kind* of method, and ``_step`` evaluates the model at one place for all of them.
+
+An explicit Runge-Kutta method needs no code:
+
+1. Build an :class:`ExplicitRK` with its tableau: ``a`` (strictly lower triangular rows),
+   ``b`` (weights), ``c`` (nodes), its ``order``, and for an adaptive method ``adaptive=True``
+   and the embedded weights ``b_err = b - b_hat`` (the error estimate is h * sum(b_err * K)).
+   A "first same as last" tableau (``c[-1] = 1``, the last row of ``a`` equal to ``b``,
+   ``b[-1] = 0``, as Dormand-Prince's) has its last stage reused as the next step's first.
+2. Add it to :data:`METHODS` (its ``name`` is what ``--method`` and the web accept).
+3. Add it with its order to ``ORDERS`` in ``tests/test_integrators.py`` (the order test).
+
+A method that is not an explicit Runge-Kutta one (it treats positions and speeds apart, or keeps
+a history) is a new kind:
+
+1. Give it a code in :data:`KIND_CODES` and a constant of that name in ``kernel_step.py``.
+2. Write its stage function in ``kernel_step.py`` (as ``_seed_pc2_stage``): for stage ``i`` of
+   ``n`` it writes the state to evaluate in ``yp``, or on the last stage the result in ``y1``;
+   ``_step`` then evaluates the model there (into ``fp``, or ``f1`` for the last).  Call it
+   from ``_step``'s chain of kinds and give its number of evaluations (``n_eval``).  Never call
+   the model from a stage function: its code would be compiled once more for each call site.
+3. Define the method as a :class:`Method` (or a subclass carrying its settings, as
+   :class:`SeedABM4`) with ``kind`` the new code's name, and add it to :data:`METHODS`.
+4. Add it to ``ORDERS`` in ``tests/test_integrators.py``, and add a stand-in to
+   ``core/arithmetic.py`` only if it uses a new intrinsic.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
 
-#: kind codes understood by the compiled driver (core/kernel_template.py)
+#: kind codes understood by the compiled driver (core/kernel_step.py's _step)
 KIND_CODES = {"erk": 0, "semi_implicit_euler": 1, "seed_pc2": 2, "seed_abm4": 3}
 
 
@@ -184,13 +200,3 @@ def get_method(name: str | Method) -> Method:
         return METHODS[name]
     except KeyError:
         raise InputError("method", name, "one of " + ", ".join(METHODS)) from None
-
-
-@dataclass(frozen=True)
-class StepControl:
-    """Step settings: a fixed step ``dt`` or, for adaptive methods, tolerances."""
-
-    dt: float = 0.01
-    rtol: float = 1e-9
-    atol: float = 1e-12
-    dt_max: float = field(default=float("inf"))

@@ -15,21 +15,7 @@ from .errors import InputError, SimulationError
 from .methods import get_method
 from .model import address_of
 from .results import EventRecord, Result
-
-ST_DONE, ST_EVENT, ST_NONFINITE, ST_FULL, ST_UNDERFLOW = range(5)
-STATUS_TEXT = {
-    ST_DONE: "reached the end time",
-    ST_EVENT: "stopped by an end condition",
-    ST_NONFINITE: "a non-finite value appeared",
-    ST_FULL: "trajectory storage full",
-    ST_UNDERFLOW: "adaptive step underflow",
-}
-
-
-def method_arrays(method):
-    A, b, c, berr = method.tableau_arrays()
-    return A, b, c, berr
-
+from .status import Status
 
 #: most fixed steps one run may take (each is stored: 20 million steps of 8 states is 1.3 GB)
 MAX_STEPS = 20_000_000
@@ -54,7 +40,7 @@ class Runner:
     building a :class:`Result`; for loops of many short runs).
 
     outputs: store the model's outputs after the state (False: OUTPUTS is not evaluated).
-    cap: rows of trajectory storage (a run that needs more returns status ST_FULL);
+    cap: rows of trajectory storage (a run that needs more returns Status.FULL);
     max_events: the event log's length (a run with more returns n_events = max_events + 1).
     arithmetic: an :class:`~.arithmetic.Arithmetic` (the interpreted, rounded driver) or None.
 
@@ -75,7 +61,7 @@ class Runner:
         tableau = m.packed_tableau
         spec = model.event_spec
         s, ne = tableau.shape[1], spec.shape[1]
-        # everything but the run's own numbers, in the compiled run()'s two arrays (kernel_template.run_layout)
+        # everything but the run's own numbers, in the compiled run()'s two arrays (kernel_drive.py: run_layout)
         head = np.array([m.kind_code, m.start_code, cap, width, max_events, s, ne], np.int64)
         f_ts, f_ys, f_et, f_ey, f_os, f_end, i_dir, i_term, i_ek, i_end = (int(v) for v in kern.run_layout(head))
         ws = np.zeros(f_end)
@@ -140,26 +126,11 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
         pass  # the driver chooses the first step
     else:
         check_step(dt, t0, t_end)
-    warnings = []
-    if not method.adaptive and hasattr(model, "fastest_mode"):
-        from .stability import step_warning
-
-        w = step_warning(method.name, float(model.fastest_mode(params)), dt)
-        if w:
-            warnings.append(w)
+    warnings = _step_warnings(model, params, method, dt)
     cap = int(math.ceil((t_end - t0) / dt)) + 3 if not method.adaptive else 20000
-    runner = None
-    while True:
-        if runner is None or runner.cap != cap or runner.max_events != max_events:
-            runner = Runner(model, method, outputs, cap, max_events, arithmetic)
-        status, n_st, n_e, t_stop, n_steps = runner(pk, t_end, dt if dt is not None else 0.0, rtol, atol, dt_max)
-        if status == ST_FULL and cap < 50_000_000:
-            cap *= 4
-            continue
-        if n_e > max_events and max_events < MAX_EVENT_LOG:
-            max_events = min(8 * max_events, MAX_EVENT_LOG)  # the log filled up: run again, none lost
-            continue
-        break
+    runner, (status, n_st, n_e, t_stop, n_steps) = _run_growing(
+        model, method, outputs, cap, max_events, arithmetic, pk, t_end, dt, rtol, atol, dt_max)
+    max_events = runner.max_events
     ts, ys, ev_t, ev_y, ev_k = runner.ts[:n_st], runner.ys[:n_st], runner.ev_t, runner.ev_y, runner.ev_k
     if arithmetic is not None:
         ts, ys, ev_t, ev_y = (np.asarray(a, float) for a in (ts, ys, ev_t, ev_y))
@@ -168,27 +139,11 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
         n_e = max_events
         warnings.append(f"more than {max_events:,} events: those after t = {float(ev_t[-1]):.6g} s are not listed")
     names = [v.name for v in model.state_vars]
-    n = model.n_pos + model.n_vel
-    if status in (ST_NONFINITE, ST_UNDERFLOW):
-        last = {nm: float(ys[-1, j]) for j, nm in enumerate(names)}
-        advice = model.advice(params, method, dt) if hasattr(model, "advice") else ""
-        raise SimulationError(
-            f"{model.name}: {STATUS_TEXT[status]} ({method.name}, "
-            + (f"dt = {dt:g} s)" if dt is not None else "first step chosen)"),
-            t=float(ts[-1]), state=last,
-            advice=advice or "the step is probably too long for the model's fastest motion: try a step 4x smaller or method dopri5",
-        )
-    columns = {nm: ys[:, j].copy() for j, nm in enumerate(names)}
-    units = {v.name: v.unit for v in model.state_vars}
-    if outputs and model.outputs:
-        out = ys[:, n:]
-        for j, v in enumerate(model.outputs):
-            columns[v.name] = out[:, j].copy()
-            units[v.name] = v.unit
-    events = []
-    for e in range(n_e):
-        spec = model.events[int(ev_k[e])]
-        events.append(EventRecord(spec.name, float(ev_t[e]), {nm: float(ev_y[e, j]) for j, nm in enumerate(names)}))
+    if status in (Status.NONFINITE, Status.UNDERFLOW):
+        raise _failed(model, params, method, dt, Status(status), float(ts[-1]), {nm: float(ys[-1, j]) for j, nm in enumerate(names)})
+    columns, units = _columns(model, ys, outputs)
+    events = [EventRecord(model.events[int(ev_k[e])].name, float(ev_t[e]), {nm: float(ev_y[e, j]) for j, nm in enumerate(names)})
+              for e in range(n_e)]
     if dt is None:  # the first step was chosen: the one taken is the run's dt (summaries sample at it)
         dt = float(ts[1] - ts[0]) if len(ts) > 1 else float(t_stop) - t0
     meta = {
@@ -198,7 +153,7 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
         "dt": dt,
         "t_end": float(t_stop),
         "steps": int(n_steps),
-        "status": STATUS_TEXT[status],
+        "status": Status(status).text,
         "params": params.as_dict() if hasattr(params, "as_dict") else {},
         "units": {"t": "s", **units},
         "notes": list(pk.notes),
@@ -216,6 +171,58 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     if warnings:
         res.summary.setdefault("warnings", warnings)
     return res
+
+
+def _step_warnings(model, params, method, dt):
+    """A warning (in a list) when a fixed step is too long for the model's fastest motion."""
+    if not method.adaptive and hasattr(model, "fastest_mode"):
+        from .stability import step_warning
+
+        w = step_warning(method.name, float(model.fastest_mode(params)), dt)
+        if w:
+            return [w]
+    return []
+
+
+def _failed(model, params, method, dt, status, t, last):
+    """The SimulationError of a run that diverged or whose step underflowed (at t, in state last)."""
+    advice = model.advice(params, method, dt) if hasattr(model, "advice") else ""
+    return SimulationError(
+        f"{model.name}: {status.text} ({method.name}, " + (f"dt = {dt:g} s)" if dt is not None else "first step chosen)"),
+        t=t, state=last,
+        advice=advice or "the step is probably too long for the model's fastest motion: try a step 4x smaller or method dopri5",
+    )
+
+
+def _run_growing(model, method, outputs, cap, max_events, arithmetic, pk, t_end, dt, rtol, atol, dt_max):
+    """Run, again with more storage or a longer event log while the run needs them.  Returns the
+    Runner (its buffers hold the run) and what it returned."""
+    runner = None
+    while True:
+        if runner is None or runner.cap != cap or runner.max_events != max_events:
+            runner = Runner(model, method, outputs, cap, max_events, arithmetic)
+        got = runner(pk, t_end, dt if dt is not None else 0.0, rtol, atol, dt_max)
+        status, n_e = got[0], got[2]
+        if status == Status.FULL and cap < 50_000_000:
+            cap *= 4
+            continue
+        if n_e > max_events and max_events < MAX_EVENT_LOG:
+            max_events = min(8 * max_events, MAX_EVENT_LOG)  # the log filled up: run again, none lost
+            continue
+        return runner, got
+
+
+def _columns(model, ys, outputs):
+    """The Result's columns (the state, then the outputs if stored) and their units."""
+    n = model.n_pos + model.n_vel
+    columns = {v.name: ys[:, j].copy() for j, v in enumerate(model.state_vars)}
+    units = {v.name: v.unit for v in model.state_vars}
+    if outputs and model.outputs:
+        out = ys[:, n:]
+        for j, v in enumerate(model.outputs):
+            columns[v.name] = out[:, j].copy()
+            units[v.name] = v.unit
+    return columns, units
 
 
 def _in_arithmetic(ar, run):

@@ -1,0 +1,478 @@
+"""The compiled driver, part 2 of 2: the run loop (steps, events, outputs, storage), its entry
+points and the batch.  A template appended to kernel_step.py's source (see that file's doc)."""
+
+# N, N_EV, N_OUT and EVENTS are bound by core/kernels.py; _step ... _locate come from kernel_step.py:
+# ruff: noqa: F821
+
+import numpy as np
+from numba import njit, prange
+
+from motionsim.core.intrinsics import block, borrow, claim, floats_at, ints_at, stack
+from motionsim.core.stepping import all_finite, bidiagonal, crossed, fsal, logged
+
+
+@njit(cache=True)
+def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
+          ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only):
+    """Integrate from t0 to t1 (or a terminal event).
+
+    h: the fixed step, or an adaptive method's first step (h <= 0: chosen by _first_step).
+    store: keep every accepted step in ts/ys (capacity ts.size); when ys has N + N_OUT columns
+    the outputs at each stored state follow the state.
+    ev_t/ev_y/ev_k: event log (capacity ev_t.size): time, state, event index.  When it fills up,
+    later events are not logged and n_events is returned as ev_t.size + 1 (the caller runs again
+    with a longer log: simulate does).
+    first_only: log only the first occurrence of each event (a batch's summary: an event that
+    recurs, e.g. a wheel hopping, cannot then crowd out the first occurrence of another).
+    ostats[3, N_OUT]: running max, min and sum of squares (time weighted) of OUTPUTS (not kept
+    when the run stores its states without the outputs: OUTPUTS is then not evaluated at all).
+    Returns (status, n_stored, n_events, t_end, n_steps).
+    """
+    # the stages' scratch, two separate blocks: LLVM then knows that they do not overlap
+    K = np.empty((max(b.size, 4), N))
+    hist = np.empty((4, N))
+    return _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
+                  ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only, K, hist)
+
+
+@njit(cache=True)
+def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
+           ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only, K, hist):
+    """:func:`drive` on borrowed views of its arrays (no reference counting in the step loop: the
+    caller owns the memory), with its small scratch on this function's stack."""
+    p = borrow(p)
+    tab = borrow(tab)
+    A = borrow(A)
+    b = borrow(b)
+    c = borrow(c)
+    berr = borrow(berr)
+    ts = borrow(ts)
+    ys = borrow(ys)
+    ev_t = borrow(ev_t)
+    ev_y = borrow(ev_y)
+    ev_k = borrow(ev_k)
+    ostats_out = borrow(ostats)
+    K = borrow(K)
+    hist = borrow(hist)
+    # the state rows, the event values, the outputs and their running statistics on the stack:
+    # LLVM then keeps what it read from p and tab in registers across the writes to them, and the
+    # statistics of neighbouring runs of a batch do not share cache lines between threads
+    W = stack(8, N)
+    G = stack(3, _NE)
+    o = stack(1, _NO)[0]
+    ostats = stack(3, _NO)
+    return _integrate(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax, ev_dir, ev_term,
+                      store, ts, ys, ev_t, ev_y, ev_k, ostats_out, first_only, K, hist, W, G, o, ostats)
+
+
+@njit(cache=True, forceinline=True)
+def _integrate(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax, ev_dir, ev_term,
+               store, ts, ys, ev_t, ev_y, ev_k, ostats_out, first_only, K, hist, W, G, o, ostats):
+    """The step loop of :func:`drive` (W: 8 state rows, G: 3 rows of event values, o: the
+    outputs, ostats: their statistics, copied to ostats_out at the end)."""
+    y = W[0]
+    f0 = W[1]
+    f1 = W[2]
+    y1 = W[3]
+    yp = W[4]
+    fp = W[5]
+    err = W[6]
+    yt = W[7]
+    g0 = G[0]
+    g1 = G[1]
+    gt = G[2]
+    t = t0
+    want_out, keep_out, n_stored = _start(t, y0, p, tab, store, ts, ys, y, f0, g0, o, ostats, hist)
+    n_ev = 0
+    lost = False
+    n_steps = 0
+    adaptive = kind == ERK and rtol > 0.0
+    is_fsal = kind == ERK and fsal(A, b, c)  # the tableau's last stage is the next step's first
+    bidiag = kind == ERK and bidiagonal(A)
+    span = t1 - t0
+    en = 1.0
+    hh, status, t1 = _first_h(adaptive, t, y, f0, t1, h, p, tab, rtol, atol, hmax, y1, f1)
+    while True:
+        remaining = t1 - t
+        if remaining <= 1e-12 * max(1.0, abs(t1)):
+            break
+        if adaptive:
+            hh = min(hh, hmax, remaining)
+        else:
+            hh = h if remaining > h * (1.0 + 1e-9) else remaining  # the last fixed step lands on t1
+        _method_step(t, y, f0, hist, hh, p, tab, kind, start, n_steps, A, b, c, berr, K, yp, fp, y1, f1, err,
+                     is_fsal, bidiag, o, want_out)
+        if adaptive:
+            en = _error_norm(y, y1, err, rtol, atol)
+            if en > 1.0:  # rejected: try a shorter step
+                hh = hh * max(0.2, 0.9 * en ** (-0.2))
+                if hh < 1e-14 * max(1.0, abs(span)):
+                    status = ST_UNDERFLOW
+                    break
+                continue
+        t_new = t + hh
+        n_steps += 1
+        if not all_finite(y1) or not all_finite(f1):
+            status = ST_NONFINITE
+            break
+        EVENTS(t_new, y1, p, tab, g1)
+        t_stop, stop, n_ev, lost = _log_events(t, y, f0, g0, t_new, y1, f1, g1, p, tab, yt, gt, ev_dir, ev_term,
+                                               first_only, ev_t, ev_y, ev_k, n_ev, lost)
+        if stop:
+            n_ev = _end_at_event(t, y, f0, t_new, y1, f1, t_stop, n_ev, ev_t, ev_y, ev_k, yt, p, tab)
+            t_new = t_stop
+            status = ST_EVENT
+        if want_out:
+            # the step computed the outputs at y1 with f1; a terminal event has moved y1 since
+            if stop:
+                outputs_at(t_new, y1, p, tab, o)
+            _add_stats(o, ostats, t_new - t)
+        _accept(kind, hist, y, f0, g0, y1, f1, g1)
+        t = t_new
+        if store:
+            if n_stored >= ts.size:
+                status = ST_FULL
+                break
+            _store_row(ts, ys, n_stored, t, y, o, keep_out)
+            n_stored += 1
+        if adaptive:
+            en = max(en, 1e-10)
+            # the growth is capped at 5x, which 0.9 * en ** -0.2 exceeds for any en < 1e-4: no power then
+            hh = hh * (5.0 if en < 1e-4 else min(5.0, 0.9 * en ** (-0.2)))
+        if status == ST_EVENT:
+            break
+    _finish(store, ts, ys, t, y, ostats, ostats_out)
+    return status, n_stored, ev_t.size + 1 if lost else n_ev, t, n_steps
+
+
+@njit(cache=True, forceinline=True)
+def _start(t, y0, p, tab, store, ts, ys, y, f0, g0, o, ostats, hist):
+    """The run's first state: y, f0, the event values g0, the outputs' statistics, ABM4's history
+    (f0 copied, as listing 2 does) and the first stored row.  Returns (want_out, keep_out, n_stored).
+
+    One-off evaluations go through the separately compiled entry points: the model's code is
+    inlined only where it runs every step (compile time)."""
+    for j in range(N):
+        y[j] = y0[j]
+    deriv_at(t, y, p, tab, f0)
+    events_at(t, y, p, tab, g0)
+    keep_out = store and ys.shape[1] >= N + N_OUT  # (ys may carry the outputs after the state)
+    want_out = keep_out or not store  # a run storing the states only does not evaluate OUTPUTS
+    if want_out:
+        outputs_at(t, y, p, tab, o)
+    for j in range(N_OUT):
+        ostats[0, j] = o[j] if want_out else np.nan
+        ostats[1, j] = o[j] if want_out else np.nan
+        ostats[2, j] = 0.0 if want_out else np.nan
+    for r in range(4):
+        for j in range(N):
+            hist[r, j] = f0[j]
+    n_stored = 0
+    if store:
+        ts[0] = t
+        for j in range(N):
+            ys[0, j] = y[j]
+        if keep_out:
+            for j in range(N_OUT):
+                ys[0, N + j] = o[j]
+        n_stored = 1
+    return want_out, keep_out, n_stored
+
+
+@njit(cache=True, forceinline=True)
+def _finish(store, ts, ys, t, y, ostats, ostats_out):
+    """The last state as the only row of a run that stores none; the outputs' statistics out."""
+    if not store:
+        ts[0] = t
+        for j in range(N):
+            ys[0, j] = y[j]
+    for r in range(3):
+        for j in range(N_OUT):
+            ostats_out[r, j] = ostats[r, j]
+
+
+@njit(cache=True, forceinline=True)
+def _first_h(adaptive, t, y, f0, t1, h, p, tab, rtol, atol, hmax, y1, f1):
+    """The first step (an adaptive method given none: _first_step's), the status, the end time
+    (a fixed step not > 0 ends the run where it starts, status UNDERFLOW)."""
+    hh = h
+    status = ST_DONE
+    if adaptive and not h > 0.0 and t1 > t:  # (none for a run of no length)
+        hh = _first_step(t, y, f0, t1, p, tab, rtol, atol, hmax, y1, f1)
+    elif not adaptive and not h > 0.0:
+        status = ST_UNDERFLOW  # a fixed step must be > 0 (simulate checks it; so does this)
+        t1 = t
+    return hh, status, t1
+
+
+@njit(cache=True, forceinline=True)
+def _method_step(t, y, f0, hist, h, p, tab, kind, start, n_steps, A, b, c, berr, K, yp, fp, y1, f1, err,
+                 is_fsal, bidiag, o, with_out):
+    """_step, with ABM4's first three steps by RK4 when the method starts so (start 1)."""
+    if kind == SEED_ABM4 and start == 1 and n_steps < 3:
+        # (the constants borrowed: typed as A, b, c, berr are, _step is compiled once)
+        _step(t, y, f0, hist, h, p, tab, ERK, borrow(_RK4_A), borrow(_RK4_B), borrow(_RK4_C), borrow(_RK4_E),
+              K, yp, fp, y1, f1, err, False, True, o, with_out)
+    else:
+        _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, is_fsal, bidiag,
+              o, with_out)
+
+
+@njit(cache=True, forceinline=True)
+def _error_norm(y, y1, err, rtol, atol):
+    """The RMS of the error estimate scaled by the tolerances (1e10 when not finite)."""
+    en = 0.0
+    for j in range(N):
+        sc = atol + rtol * max(abs(y[j]), abs(y1[j]))
+        en += (err[j] / sc) ** 2
+    en = np.sqrt(en / N)
+    if not np.isfinite(en):
+        en = 1e10
+    return en
+
+
+@njit(cache=True, forceinline=True)
+def _log_events(t, y, f0, g0, t_new, y1, f1, g1, p, tab, yt, gt, ev_dir, ev_term, first_only,
+                ev_t, ev_y, ev_k, n_ev, lost):
+    """Locate and log the events that crossed inside the step.  Returns (t_stop, stop, n_ev,
+    lost): the earliest terminal event's time (t_new if none), whether one crossed, the log's
+    length, and whether an event did not fit in the log."""
+    t_stop = t_new
+    stop = False
+    # which events crossed, first, in a loop short enough to unroll: most steps cross nothing
+    any_crossed = False
+    for k in range(N_EV):
+        any_crossed = any_crossed | crossed(g0[k], g1[k], ev_dir[k])
+    if any_crossed:
+        for k in range(N_EV):
+            if crossed(g0[k], g1[k], ev_dir[k]):
+                te = _locate(k, t, y, f0, g0[k], t_new, y1, f1, g1[k], p, tab, yt, gt)
+                if ev_term[k] and te <= t_stop:
+                    t_stop = te
+                    stop = True
+                if first_only and logged(ev_k, n_ev, k):
+                    pass
+                elif n_ev < ev_t.size:
+                    ev_t[n_ev] = te
+                    ev_k[n_ev] = k
+                    _hermite(t, y, f0, t_new, y1, f1, te, yt)
+                    for j in range(N):
+                        ev_y[n_ev, j] = yt[j]
+                    n_ev += 1
+                else:
+                    lost = True
+    return t_stop, stop, n_ev, lost
+
+
+@njit(cache=True, forceinline=True)
+def _end_at_event(t, y, f0, t_new, y1, f1, t_stop, n_ev, ev_t, ev_y, ev_k, yt, p, tab):
+    """Keep only the events up to the terminal one at t_stop, move y1 and f1 to its state;
+    returns the log's length."""
+    kept = 0
+    for e in range(n_ev):
+        if ev_t[e] <= t_stop:
+            ev_t[kept] = ev_t[e]
+            ev_k[kept] = ev_k[e]
+            for j in range(N):
+                ev_y[kept, j] = ev_y[e, j]
+            kept += 1
+    _hermite(t, y, f0, t_new, y1, f1, t_stop, yt)
+    for j in range(N):
+        y1[j] = yt[j]
+    deriv_at(t_stop, y1, p, tab, f1)
+    return kept
+
+
+@njit(cache=True, forceinline=True)
+def _add_stats(o, ostats, dt):
+    """The outputs' running max, min and time-weighted sum of squares."""
+    for j in range(N_OUT):
+        if o[j] > ostats[0, j]:
+            ostats[0, j] = o[j]
+        if o[j] < ostats[1, j]:
+            ostats[1, j] = o[j]
+        ostats[2, j] += o[j] * o[j] * dt
+
+
+@njit(cache=True, forceinline=True)
+def _accept(kind, hist, y, f0, g0, y1, f1, g1):
+    """The step's end becomes the next step's start (and, for ABM4, the newest of its history)."""
+    if kind == SEED_ABM4:
+        for r in range(3, 0, -1):
+            for j in range(N):
+                hist[r, j] = hist[r - 1, j]
+        for j in range(N):
+            hist[0, j] = f1[j]
+    for j in range(N):
+        y[j] = y1[j]
+        f0[j] = f1[j]
+    for k in range(N_EV):
+        g0[k] = g1[k]
+
+
+@njit(cache=True, forceinline=True)
+def _store_row(ts, ys, row, t, y, o, keep_out):
+    """Store the accepted state (and the outputs computed with it) as row ``row``."""
+    ts[row] = t
+    for j in range(N):
+        ys[row, j] = y[j]
+    if keep_out:
+        for j in range(N_OUT):
+            ys[row, N + j] = o[j]
+
+
+#: run()'s integer header: kind, start, cap, width, cap_e, stages, events (the rest of wsi: run_layout)
+RUN_HEAD = 7
+
+
+@njit(cache=True, forceinline=True)
+def run_layout(wsi):
+    """Where run()'s parts lie in its two arrays, from wsi's header (kind, start, cap, width,
+    cap_e, s = the method's stages, ne = max(N_EV, 1)):
+    ws (floats): the tableau's A (s x s), b, c, berr (s each); ts (cap); ys (cap x width: the
+    state, then the outputs when width is N + N_OUT); the event log's ev_t (cap_e) and ev_y
+    (cap_e x N); ostats (3 x max(N_OUT, 1)); then the stages' scratch (K: max(s, 4) x N, hist: 4 x N);
+    wsi (int64): the header, each event's direction (ne) and 1 if terminal (ne), the event log's
+    ev_k (cap_e).
+    Returns the offsets (ts, ys, ev_t, ev_y, ostats, end) in ws and (dir, term, ev_k, end) in wsi."""
+    cap, width, cap_e, s, ne = wsi[2], wsi[3], wsi[4], wsi[5], wsi[6]
+    f_ts = (s + 3) * s
+    f_ys = f_ts + cap
+    f_et = f_ys + cap * width
+    f_ey = f_et + cap_e
+    f_os = f_ey + cap_e * N
+    f_end = _scratch_at(f_os + 3 * max(N_OUT, 1), s)[1]
+    i_dir = RUN_HEAD
+    i_term = i_dir + ne
+    i_ek = i_term + ne
+    return f_ts, f_ys, f_et, f_ey, f_os, f_end, i_dir, i_term, i_ek, i_ek + cap_e
+
+
+@njit(cache=True, forceinline=True)
+def _scratch_at(f_k, s):
+    """Where the stages' scratch lies in run()'s ws when it starts at f_k: K (max(s, 4) x N) at
+    f_k, then hist (4 x N).  Returns the offset of hist and the end."""
+    f_h = f_k + max(s, 4) * N
+    return f_h, f_h + 4 * N
+
+
+@njit(cache=True)
+def run(y0, p, tab, ws, wsi, t0, t1, h, rtol, atol, hmax):
+    """:func:`drive` storing every step, with everything but the run's own numbers (and the
+    stages' scratch) packed in two arrays made once (``core.simulate.Runner``; their layout:
+    :func:`run_layout`): few arguments to dispatch, no allocation, nothing reference counted.
+    Returns what drive returns.
+    """
+    ws = borrow(ws)  # borrowed: the caller owns them (views of them are then free of reference counting)
+    wsi = borrow(wsi)
+    y0 = borrow(y0)
+    p = borrow(p)
+    tab = borrow(tab)
+    kind, start, cap, width, cap_e, s = wsi[0], wsi[1], wsi[2], wsi[3], wsi[4], wsi[5]
+    f_ts, f_ys, f_et, f_ey, f_os, f_end, i_dir, i_term, i_ek, i_end = run_layout(wsi)
+    A = block(ws, 0, s, s)
+    b = ws[s * s:s * s + s]
+    c = ws[s * s + s:s * s + 2 * s]
+    berr = ws[s * s + 2 * s:f_ts]
+    n_o = max(N_OUT, 1)
+    f_k = f_os + 3 * n_o
+    f_h = _scratch_at(f_k, s)[0]
+    return _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
+                  wsi[i_dir:i_term], wsi[i_term:i_ek], True, ws[f_ts:f_ys], block(ws, f_ys, cap, width),
+                  ws[f_et:f_ey], block(ws, f_ey, cap_e, N), wsi[i_ek:i_end], block(ws, f_os, 3, n_o), False,
+                  block(ws, f_k, max(s, 4), N), block(ws, f_h, 4, N))
+
+
+@njit(cache=True)
+def run_at(packed_at, runner_at, t0, t1, h, rtol, atol, hmax):
+    """:func:`run`, its five arrays given by address: ``packed_at`` is that of a ``Packed``'s
+    header (int64: y0's address and length, p's address and length, tab's address, rows and
+    columns), ``runner_at`` that of a ``Runner``'s (ws's address and length, wsi's).
+    Kept because two ints unbox faster than five arrays: a short Runner call, 4.3 -> 3.1 us.
+    Nothing is checked: the owners of the headers keep them and their arrays alive and right."""
+    hp = ints_at(packed_at, 7)
+    hr = ints_at(runner_at, 4)
+    rows, cols = hp[5], hp[6]
+    return run(floats_at(hp[0], hp[1]), floats_at(hp[2], hp[3]), block(floats_at(hp[4], rows * cols), 0, rows, cols),
+               floats_at(hr[0], hr[1]), ints_at(hr[2], hr[3]), t0, t1, h, rtol, atol, hmax)
+
+
+@njit(cache=True)
+def step_once(t, y, h, p, tab, kind, A, b, c, berr, y1):
+    """One fixed step from (t, y); the real-time shell's building block (ABM4 steps as seed-pc2)."""
+    f0 = np.empty(N)
+    f1 = np.empty(N)
+    yp = np.empty(N)
+    fp = np.empty(N)
+    err = np.empty(N)
+    K = np.empty((max(b.size, 1), N))
+    hist = np.empty((4, N))
+    _f(t, y, p, tab, f0)
+    _step(t, y, f0, hist, h, p, tab, kind if kind < SEED_ABM4 else SEED_PC2, A, b, c, berr, K, yp, fp, y1, f1, err,
+          kind == ERK and fsal(A, b, c), kind == ERK and bidiagonal(A), err, False)  # (no outputs: err unused as o)
+
+
+@njit(cache=True)
+def events_at(t, y, p, tab, g):
+    EVENTS(t, y, p, tab, g)
+
+
+@njit(cache=True)
+def outputs_at(t, y, p, tab, o):
+    OUTPUTS(t, y, p, tab, o)
+
+
+@njit(cache=True)
+def deriv_at(t, y, p, tab, dy):
+    _f(t, y, p, tab, dy)
+
+
+@njit(cache=True, parallel=True)
+def batch(Y0, t0, t1, h, P, tabs, tab_idx, kind, start, A, b, c, berr, rtol, atol, hmax,
+          ev_dir, ev_term, status, t_end, y_end, ev_first_t, ev_first_y, ostats, n_steps, workers, chunk):
+    """Run many parameter sets (rows of P, initial states rows of Y0), in parallel.
+
+    Run r reads the table tabs[tab_idx[r]] (the distinct tables of the batch, stacked: one for
+    runs that share theirs, one a run when a parameter changes the table, e.g. a rocket's dry mass).
+
+    Summaries only: final state, first occurrence of each event (time and
+    state, NaN if none), output statistics.
+
+    Scheduling: ``workers`` loop iterations (one a thread), each taking the next ``chunk`` runs
+    not yet taken until none is left (a shared counter, added to atomically).  numba's prange
+    hands each thread one fixed block of the iterations whatever its chunk size (omp and workqueue
+    layers alike, measured): a prange over the runs themselves left a thread idle for as long as
+    the other was slowed, by other work or by longer runs, as a dynamic schedule does not.
+    """
+    n_runs = P.shape[0]
+    cap = 4 * max(N_EV, 1) + 4
+    taken = np.zeros(1, np.int64)
+    chunk = max(chunk, 1)  # (0 would claim nothing, for ever; no worker would run nothing)
+    for w in prange(max(workers, 1)):
+        ts = np.empty(1)
+        ys = np.empty((1, N))
+        ev_t = np.empty(cap)
+        ev_y = np.empty((cap, N))
+        ev_k = np.empty(cap, np.int64)
+        while True:
+            r0 = claim(taken, chunk)
+            if r0 >= n_runs:
+                break
+            for r in range(r0, min(r0 + chunk, n_runs)):
+                st, _, n_ev, te, ns = drive(Y0[r], t0, t1, h, P[r], tabs[tab_idx[r]], kind, start, A, b, c, berr,
+                                            rtol, atol, hmax, ev_dir, ev_term, False, ts, ys,
+                                            ev_t, ev_y, ev_k, ostats[r], True)
+                status[r] = st
+                t_end[r] = te
+                n_steps[r] = ns
+                for j in range(N):
+                    y_end[r, j] = ys[0, j]
+                for k in range(ev_first_t.shape[1]):  # (all: a model without events has one column all the same)
+                    ev_first_t[r, k] = np.nan
+                    for j in range(N):
+                        ev_first_y[r, k, j] = np.nan
+                for e in range(min(n_ev, cap) - 1, -1, -1):  # (first_only: at most N_EV entries, cap >= N_EV)
+                    k = ev_k[e]
+                    ev_first_t[r, k] = ev_t[e]
+                    for j in range(N):
+                        ev_first_y[r, k, j] = ev_y[e, j]
