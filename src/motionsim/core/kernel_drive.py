@@ -37,23 +37,11 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
 
 @njit(cache=True)
 def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
-           ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only, K, hist):
-    """:func:`drive` on borrowed views of its arrays (no reference counting in the step loop: the
-    caller owns the memory), with its small scratch on this function's stack."""
-    p = borrow(p)
-    tab = borrow(tab)
-    A = borrow(A)
-    b = borrow(b)
-    c = borrow(c)
-    berr = borrow(berr)
-    ts = borrow(ts)
-    ys = borrow(ys)
-    ev_t = borrow(ev_t)
-    ev_y = borrow(ev_y)
-    ev_k = borrow(ev_k)
-    ostats_out = borrow(ostats)
-    K = borrow(K)
-    hist = borrow(hist)
+           ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats_out, first_only, K, hist):
+    """:func:`drive`'s step loop, on borrowed views of its arrays (the caller owns the memory). One
+    function: each level of forceinline function holding the model's code costs an LLVM pass over it."""
+    p, tab, A, b, c, berr, ts, ys, ev_t, ev_y, ev_k, ostats_out, K, hist = _borrowed(
+        p, tab, A, b, c, berr, ts, ys, ev_t, ev_y, ev_k, ostats_out, K, hist)
     # the state rows, the event values, the outputs and their running statistics on the stack:
     # LLVM then keeps what it read from p and tab in registers across the writes to them, and the
     # statistics of neighbouring runs of a batch do not share cache lines between threads
@@ -61,37 +49,12 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     G = stack(3, _NE)
     o = stack(1, _NO)[0]
     ostats = stack(3, _NO)
-    return _integrate(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax, ev_dir, ev_term,
-                      store, ts, ys, ev_t, ev_y, ev_k, ostats_out, first_only, K, hist, W, G, o, ostats)
-
-
-@njit(cache=True, forceinline=True)
-def _integrate(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax, ev_dir, ev_term,
-               store, ts, ys, ev_t, ev_y, ev_k, ostats_out, first_only, K, hist, W, G, o, ostats):
-    """The step loop of :func:`drive` (W: 8 state rows, G: 3 rows of event values, o: the
-    outputs, ostats: their statistics, copied to ostats_out at the end)."""
-    y = W[0]
-    f0 = W[1]
-    f1 = W[2]
-    y1 = W[3]
-    yp = W[4]
-    fp = W[5]
-    err = W[6]
-    yt = W[7]
-    g0 = G[0]
-    g1 = G[1]
-    gt = G[2]
+    y, f0, f1, y1, yp, fp, err, yt = W[0], W[1], W[2], W[3], W[4], W[5], W[6], W[7]
+    g0, g1, gt = G[0], G[1], G[2]
     t = t0
     want_out, keep_out, n_stored = _start(t, y0, p, tab, store, ts, ys, y, f0, g0, o, ostats, hist)
-    n_ev = 0
-    lost = False
-    n_steps = 0
-    adaptive = kind == ERK and rtol > 0.0
-    is_fsal = kind == ERK and fsal(A, b, c)  # the tableau's last stage is the next step's first
-    bidiag = kind == ERK and bidiagonal(A)
-    span = t1 - t0
-    en = 1.0
-    hh, status, t1 = _first_h(adaptive, t, y, f0, t1, h, p, tab, rtol, atol, hmax, y1, f1)
+    n_ev, lost, n_steps, en, span = 0, False, 0, 1.0, t1 - t0
+    adaptive, is_fsal, bidiag, hh, status, t1 = _setup(kind, t, y, f0, t1, h, p, tab, A, b, c, rtol, atol, hmax, y1, f1)
     while True:
         remaining = t1 - t
         if remaining <= 1e-12 * max(1.0, abs(t1)):
@@ -100,8 +63,12 @@ def _integrate(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hm
             hh = min(hh, hmax, remaining)
         else:
             hh = h if remaining > h * (1.0 + 1e-9) else remaining  # the last fixed step lands on t1
-        _method_step(t, y, f0, hist, hh, p, tab, kind, start, n_steps, A, b, c, berr, K, yp, fp, y1, f1, err,
-                     is_fsal, bidiag, o, want_out)
+        if kind == SEED_ABM4 and start == 1 and n_steps < 3:  # ABM4 started by RK4 steps
+            # (the constants borrowed: typed as A, b, c, berr are, _step is compiled once)
+            _step(t, y, f0, hist, hh, p, tab, ERK, borrow(_RK4_A), borrow(_RK4_B), borrow(_RK4_C), borrow(_RK4_E),
+                  K, yp, fp, y1, f1, err, False, True, o, want_out)
+        else:
+            _step(t, y, f0, hist, hh, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, is_fsal, bidiag, o, want_out)
         if adaptive:
             en = _error_norm(y, y1, err, rtol, atol)
             if en > 1.0:  # rejected: try a shorter step
@@ -123,10 +90,7 @@ def _integrate(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hm
             t_new = t_stop
             status = ST_EVENT
         if want_out:
-            # the step computed the outputs at y1 with f1; a terminal event has moved y1 since
-            if stop:
-                outputs_at(t_new, y1, p, tab, o)
-            _add_stats(o, ostats, t_new - t)
+            _add_stats(t, t_new, y1, p, tab, o, ostats, stop)
         _accept(kind, hist, y, f0, g0, y1, f1, g1)
         t = t_new
         if store:
@@ -143,6 +107,13 @@ def _integrate(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hm
             break
     _finish(store, ts, ys, t, y, ostats, ostats_out)
     return status, n_stored, ev_t.size + 1 if lost else n_ev, t, n_steps
+
+
+@njit(cache=True, forceinline=True)
+def _borrowed(p, tab, A, b, c, berr, ts, ys, ev_t, ev_y, ev_k, ostats, K, hist):
+    """The arrays without reference counting (core/intrinsics.py's borrow)."""
+    return (borrow(p), borrow(tab), borrow(A), borrow(b), borrow(c), borrow(berr), borrow(ts), borrow(ys),
+            borrow(ev_t), borrow(ev_y), borrow(ev_k), borrow(ostats), borrow(K), borrow(hist))
 
 
 @njit(cache=True, forceinline=True)
@@ -192,9 +163,13 @@ def _finish(store, ts, ys, t, y, ostats, ostats_out):
 
 
 @njit(cache=True, forceinline=True)
-def _first_h(adaptive, t, y, f0, t1, h, p, tab, rtol, atol, hmax, y1, f1):
-    """The first step (an adaptive method given none: _first_step's), the status, the end time
-    (a fixed step not > 0 ends the run where it starts, status UNDERFLOW)."""
+def _setup(kind, t, y, f0, t1, h, p, tab, A, b, c, rtol, atol, hmax, y1, f1):
+    """Whether the step adapts, whether the tableau is first-same-as-last (its last stage is the
+    next step's first) and bidiagonal; the first step (an adaptive method given none: _first_step's),
+    the status and the end time (a fixed step not > 0 ends the run where it starts: UNDERFLOW)."""
+    adaptive = kind == ERK and rtol > 0.0
+    is_fsal = kind == ERK and fsal(A, b, c)
+    bidiag = kind == ERK and bidiagonal(A)
     hh = h
     status = ST_DONE
     if adaptive and not h > 0.0 and t1 > t:  # (none for a run of no length)
@@ -202,20 +177,7 @@ def _first_h(adaptive, t, y, f0, t1, h, p, tab, rtol, atol, hmax, y1, f1):
     elif not adaptive and not h > 0.0:
         status = ST_UNDERFLOW  # a fixed step must be > 0 (simulate checks it; so does this)
         t1 = t
-    return hh, status, t1
-
-
-@njit(cache=True, forceinline=True)
-def _method_step(t, y, f0, hist, h, p, tab, kind, start, n_steps, A, b, c, berr, K, yp, fp, y1, f1, err,
-                 is_fsal, bidiag, o, with_out):
-    """_step, with ABM4's first three steps by RK4 when the method starts so (start 1)."""
-    if kind == SEED_ABM4 and start == 1 and n_steps < 3:
-        # (the constants borrowed: typed as A, b, c, berr are, _step is compiled once)
-        _step(t, y, f0, hist, h, p, tab, ERK, borrow(_RK4_A), borrow(_RK4_B), borrow(_RK4_C), borrow(_RK4_E),
-              K, yp, fp, y1, f1, err, False, True, o, with_out)
-    else:
-        _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, is_fsal, bidiag,
-              o, with_out)
+    return adaptive, is_fsal, bidiag, hh, status, t1
 
 
 @njit(cache=True, forceinline=True)
@@ -284,14 +246,17 @@ def _end_at_event(t, y, f0, t_new, y1, f1, t_stop, n_ev, ev_t, ev_y, ev_k, yt, p
 
 
 @njit(cache=True, forceinline=True)
-def _add_stats(o, ostats, dt):
-    """The outputs' running max, min and time-weighted sum of squares."""
+def _add_stats(t, t_new, y1, p, tab, o, ostats, stop):
+    """The outputs' running max, min and time-weighted sum of squares, with the outputs the step
+    computed at y1 (again after a terminal event, which has moved y1)."""
+    if stop:
+        outputs_at(t_new, y1, p, tab, o)
     for j in range(N_OUT):
         if o[j] > ostats[0, j]:
             ostats[0, j] = o[j]
         if o[j] < ostats[1, j]:
             ostats[1, j] = o[j]
-        ostats[2, j] += o[j] * o[j] * dt
+        ostats[2, j] += o[j] * o[j] * (t_new - t)
 
 
 @njit(cache=True, forceinline=True)
