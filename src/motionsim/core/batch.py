@@ -62,7 +62,7 @@ def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, a
         args = (Y0, float(t0), float(t1), float(dt), P, tabs, tab_idx, int(method.kind_code),
                 int(method.start_code), A, b, c, berr, float(rtol) if method.adaptive else 0.0, float(atol),
                 float(dt_max), ev_dir, ev_term, status, t_end, y_end, ev_t, ev_y, ostats, steps, workers, chunk)
-        # (not for RK4 in a model's own four-stage loop, kernel_step.py's _rk4_step: it is one
+        # (not for RK4 in a model's own four-stage loop, kernel_step.py's FAST_RK4 path: it is one
         # method's code already, and a constant kind made it slower)
         batch_for(kern, args, literal_kind=not (model.fast_rk4 and method.name == "rk4"))(*args)
     finally:

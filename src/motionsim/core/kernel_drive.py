@@ -406,7 +406,7 @@ def batch(Y0, t0, t1, h, P, tabs, tab_idx, kind, start, A, b, c, berr, rtol, ato
     Scheduling: ``workers`` loop iterations (one a thread), each taking the next ``chunk`` runs
     not yet taken until none is left (a shared counter, added to atomically).  numba's prange
     hands each thread one fixed block of the iterations whatever its chunk size (omp and workqueue
-    layers alike, measured): a prange over the runs themselves left a thread idle for as long as
+    layers alike): a prange over the runs themselves left a thread idle for as long as
     the other was slowed, by other work or by longer runs, as a dynamic schedule does not.
     """
     n_runs = P.shape[0]

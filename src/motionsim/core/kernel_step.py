@@ -161,10 +161,29 @@ def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err
     when ``with_out`` the outputs at (t + h, y1) in o, from the same evaluation as f1.
 
     Each evaluation builds its state with the method's stage function, and the model is evaluated
-    at ONE place below: its code, inlined, is compiled once, not once per method and stage.
+    at ONE place in the loop below: its code, inlined, is compiled once, not once per method and stage.
     """
     if FAST_RK4 and kind == ERK and bidiag and b.size == 4 and not is_fsal:
-        _rk4_step(t, y, f0, h, p, tab, A, b, c, berr, K, yp, y1, f1, err, o, with_out)
+        # the classic RK4 (four stages, each from the one before) in a loop of fixed length that LLVM
+        # unrolls: the same numbers as the general loop, faster for cheap physics.  The model's code
+        # is compiled twice more for it, so a model asks for it (Model.fast_rk4).  (Here, not in a
+        # function of its own: that would be compiled to machine code on its own, model and all.)
+        for j in range(N):
+            K[0, j] = f0[j]
+        for i in range(1, 4):
+            a = A[i, i - 1]
+            for j in range(N):
+                yp[j] = y[j] + h * (a * K[i - 1, j])
+            _f(t + c[i] * h, yp, p, tab, K[i])
+        for j in range(N):
+            acc = 0.0
+            e = 0.0
+            for m in range(4):
+                acc += b[m] * K[m, j]
+                e += berr[m] * K[m, j]
+            y1[j] = y[j] + h * acc
+            err[j] = h * e
+        _f_out(t + h, y1, p, tab, f1, o, with_out)
         return
     if kind == ERK:
         for j in range(N):
@@ -192,29 +211,6 @@ def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err
             # it (its state is summed as y1 is, plus b's last weight, 0, times the last stage).
             # (A step the error control rejects has computed outputs that are not kept.)
             _f_out(tt, src, p, tab, dst, o, with_out and (last or (is_fsal and i == n_eval - 1)))
-
-
-@njit(cache=True, forceinline=True)
-def _rk4_step(t, y, f0, h, p, tab, A, b, c, berr, K, yp, y1, f1, err, o, with_out):
-    """The classic RK4 (four stages, each from the one before) in a loop of fixed length that LLVM
-    unrolls: the same numbers as _step's general loop, faster for cheap physics; the model's code
-    is compiled twice more for it, so a model asks for it (Model.fast_rk4)."""
-    for j in range(N):
-        K[0, j] = f0[j]
-    for i in range(1, 4):
-        a = A[i, i - 1]
-        for j in range(N):
-            yp[j] = y[j] + h * (a * K[i - 1, j])
-        _f(t + c[i] * h, yp, p, tab, K[i])
-    for j in range(N):
-        acc = 0.0
-        e = 0.0
-        for m in range(4):
-            acc += b[m] * K[m, j]
-            e += berr[m] * K[m, j]
-        y1[j] = y[j] + h * acc
-        err[j] = h * e
-    _f_out(t + h, y1, p, tab, f1, o, with_out)
 
 
 @njit(cache=True, forceinline=True)

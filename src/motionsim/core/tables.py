@@ -27,9 +27,8 @@ POLICIES = ("error", "hold", "extrapolate")
 
 #: a row index as an unsigned integer, for the compiled lookups below: numba gives every signed
 #: index it cannot prove non-negative Python's wraparound (i < 0: i += rows), a test and a select
-#: at each use, and an unsigned index none.  The rows indexed below are never negative.  (Every
-#: index in the batch kernels left unwrapped measured as fast as these alone: the suspension's
-#: batch, one thread, 143-155 -> 128-142 ns a step; two threads, in one process, 5.8 % faster.)
+#: at each use, and an unsigned index none (faster in the step loop).  The rows indexed below are
+#: never negative.
 _row = np.uint64
 
 

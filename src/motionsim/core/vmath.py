@@ -1,11 +1,10 @@
 """Four sines at once: :func:`sin4`, for physics that takes many sines per evaluation (the boat's
 water surface at each bottle).
 
-A compiled loop calls ``math.sin`` one number at a time (glibc's scalar ``sin``: about 23 ns for
-arguments of a few radians on this project's machine), and numba from pip cannot vectorise it: it
-has no vector maths library.  glibc ships one, ``libmvec``: ``_ZGVdN4v_sin`` takes four doubles
-in one AVX2 register (about 4 ns a number when all four lanes are used; glibc documents at most
-4 ulp of error, against < 1 ulp for the scalar ``sin``).  ``sin4(a, b, c, d)`` calls it when this
+A compiled loop calls ``math.sin`` one number at a time, and numba from pip cannot vectorise it:
+it has no vector maths library.  glibc ships one, ``libmvec``: ``_ZGVdN4v_sin`` takes four doubles
+in one AVX2 register, several times faster a number when all four lanes are used (glibc documents
+at most 4 ulp of error, against < 1 ulp for the scalar ``sin``).  ``sin4(a, b, c, d)`` calls it when this
 machine has it (glibc's libmvec and an AVX2 CPU), and ``math.sin`` four times otherwise.
 
 Called from Python, and in the interpreters of ``core.arithmetic`` (the classic runs' rounded
@@ -15,8 +14,8 @@ arithmetic still equals the compiled run bit for bit.
 
 Also :func:`fmod` and :func:`floor_mod` (Python's float ``%``), which compiled code computes with
 the C library's ``fmod``.  numba computes ``%`` and ``np.fmod`` with its own helper
-(``numba_fmod``, in numba's ``_helperlib``): an x87 ``fprem`` loop, which took 8 ns a call here
-(AMD EPYC, perf) against 2 ns for glibc's ``fmod``.  fmod is exact (its result is representable),
+(``numba_fmod``, in numba's ``_helperlib``): an x87 ``fprem`` loop, a few times slower than
+glibc's ``fmod``.  fmod is exact (its result is representable),
 so every correct implementation gives the same number: only the time differs.
 """
 
@@ -33,8 +32,8 @@ from numba.extending import intrinsic, overload
 from .jit import njit
 
 #: glibc's AVX2 variants (x86-64 vector ABI names: 'd' = AVX2, 4 lanes, one vector argument).
-#: (A cosine would be "_ZGVdN4v_cos".  The rocket's sin(th), cos(th) and sin(th - gama) in two such
-#: calls measured no faster than glibc's scalar sincos and sin: four used lanes are what pays.)
+#: (A cosine would be "_ZGVdN4v_cos"; two such calls with lanes unused are no faster than the
+#: scalar functions: four used lanes are what pays.)
 _SYMBOLS = {"sin": "_ZGVdN4v_sin"}
 
 
