@@ -21,17 +21,17 @@ T = 2.0
 
 def oscillator():
     # x'' = -x, x(0)=1, v(0)=0 -> x = cos t
-    return ReferenceParams(k=1.0, x0=1.0, v0=0.0, t_end=T), lambda t: math.cos(t)
+    return ReferenceParams(k_ps2=1.0, x0_m=1.0, v0_mps=0.0, t_end_s=T), lambda t: math.cos(t)
 
 
 def decay():
     # v' = -0.7 v, v(0)=2 -> v = 2 exp(-0.7 t); x = x0 + 2/0.7 (1 - exp(-0.7 t))
-    return ReferenceParams(c=0.7, x0=0.0, v0=2.0, t_end=T), lambda t: 2 / 0.7 * (1 - math.exp(-0.7 * t))
+    return ReferenceParams(c_ps=0.7, x0_m=0.0, v0_mps=2.0, t_end_s=T), lambda t: 2 / 0.7 * (1 - math.exp(-0.7 * t))
 
 
 def free_fall_thrust():
     # x'' = F/m - g = 3.2, x = 100 - 5 t + 1.6 t^2
-    return ReferenceParams(f=3.2, x0=100.0, v0=-5.0, t_end=T), lambda t: 100 - 5 * t + 1.6 * t * t
+    return ReferenceParams(accel_mps2=3.2, x0_m=100.0, v0_mps=-5.0, t_end_s=T), lambda t: 100 - 5 * t + 1.6 * t * t
 
 
 PROBLEMS = {"oscillator": oscillator, "decay": decay, "free-fall-thrust": free_fall_thrust}
@@ -74,7 +74,7 @@ def test_abm4_copied_history_start_costs_order():
 
 def test_dopri5_is_accurate():
     prm, exact = oscillator()
-    r = simulate(MODEL, prm.replace(t_end=20.0), method="dopri5", dt=0.1, rtol=1e-10, atol=1e-12)
+    r = simulate(MODEL, prm.replace(t_end_s=20.0), method="dopri5", dt=0.1, rtol=1e-10, atol=1e-12)
     assert abs(r.final["x"] - math.cos(20.0)) < 1e-8
     assert r.meta["steps"] < 2000
 
@@ -86,7 +86,7 @@ def energy(r):
 def test_seed_pc2_keeps_oscillator_energy_bounded_where_heun_grows():
     """SEED-NOTES: correcting position with the corrected speed is neutrally stable."""
     dt = 0.1  # omega = 2 rad/s, omega * dt = 0.2
-    prm = ReferenceParams(k=4.0, x0=0.5, t_end=10_000 * dt)
+    prm = ReferenceParams(k_ps2=4.0, x0_m=0.5, t_end_s=10_000 * dt)
     seed = simulate(MODEL, prm, method="seed-pc2", dt=dt)
     heun = simulate(MODEL, prm, method="heun", dt=dt)
     assert len(seed) == 10_001
@@ -106,12 +106,12 @@ def test_every_method_is_listed_with_an_order():
 
 def test_lander_worked_example_semi_implicit_euler():
     """Part 1: 1000 kg, 10 000 N, g 1.62, dt 0.1: speed -100 -> -99.162, altitude 10 000 -> 9990.0838."""
-    prm = ReferenceParams(f=10_000 / 1000 - 1.62, x0=10_000.0, v0=-100.0, t_end=0.1)
+    prm = ReferenceParams(accel_mps2=10_000 / 1000 - 1.62, x0_m=10_000.0, v0_mps=-100.0, t_end_s=0.1)
     r = simulate(MODEL, prm, method="semi-implicit-euler", dt=0.1)
     assert r.final["v"] == pytest.approx(-99.162, abs=1e-9)
     assert r.final["x"] == pytest.approx(9990.0838, abs=1e-9)
     # horizontal: -10 m/s with +5000 N on 1000 kg -> -9.5 m/s, 100 -> 99.05 m
-    h = simulate(MODEL, ReferenceParams(f=5.0, x0=100.0, v0=-10.0, t_end=0.1), method="semi-implicit-euler", dt=0.1)
+    h = simulate(MODEL, ReferenceParams(accel_mps2=5.0, x0_m=100.0, v0_mps=-10.0, t_end_s=0.1), method="semi-implicit-euler", dt=0.1)
     assert h.final["v"] == pytest.approx(-9.5, abs=1e-12)
     assert h.final["x"] == pytest.approx(99.05, abs=1e-12)
 
@@ -119,7 +119,7 @@ def test_lander_worked_example_semi_implicit_euler():
 def test_free_fall_event_located_inside_the_step():
     """Free fall from 100 m, RK4 (exact here), dt 0.01: contact time and speed within 1e-6."""
     g = 9.8
-    r = simulate(MODEL, ReferenceParams(f=-g, x0=100.0, ground=0.0, t_end=10.0), method="rk4", dt=0.01)
+    r = simulate(MODEL, ReferenceParams(accel_mps2=-g, x0_m=100.0, ground_m=0.0, t_end_s=10.0), method="rk4", dt=0.01)
     ev = r.event("ground")
     t_exact = math.sqrt(2 * 100 / g)
     assert ev is not None
@@ -132,7 +132,7 @@ def test_free_fall_event_located_inside_the_step():
 
 
 def test_results_carry_units_method_and_step(tmp_path):
-    r = simulate(MODEL, ReferenceParams(k=1.0, x0=1.0, t_end=1.0), method="seed-pc2", dt=0.05)
+    r = simulate(MODEL, ReferenceParams(k_ps2=1.0, x0_m=1.0, t_end_s=1.0), method="seed-pc2", dt=0.05)
     assert r.units["x"] == "m" and r.units["v"] == "m/s"
     assert r.meta["method"] == "seed-pc2" and r.meta["dt"] == 0.05
     df = r.to_dataframe()
@@ -150,7 +150,7 @@ def test_nonfinite_run_stops_with_time_and_advice():
 
     # a stiff spring (omega = 100 rad/s) with explicit Euler at dt = 0.1 s blows up
     with pytest.raises(SimulationError) as exc:
-        simulate(MODEL, ReferenceParams(k=1e4, x0=1.0, t_end=1e6), method="euler", dt=0.1)
+        simulate(MODEL, ReferenceParams(k_ps2=1e4, x0_m=1.0, t_end_s=1e6), method="euler", dt=0.1)
     msg = str(exc.value)
     assert "non-finite" in msg and "t = " in msg and "step" in msg
 
@@ -159,7 +159,7 @@ def test_batch_matches_single_runs():
     from motionsim.core.batch import run_batch
 
     ks = np.array([0.5, 1.0, 2.0, 4.0])
-    prms = [ReferenceParams(k=k, x0=1.0, t_end=3.0) for k in ks]
+    prms = [ReferenceParams(k_ps2=k, x0_m=1.0, t_end_s=3.0) for k in ks]
     packs = [MODEL.pack(p) for p in prms]
     out = run_batch(MODEL, np.array([pk.p for pk in packs]), np.array([pk.y0 for pk in packs]), packs[0].tab,
                     t1=3.0, method="rk4", dt=0.01)
@@ -176,7 +176,7 @@ def test_a_batch_compiled_for_its_method_gives_the_single_runs_numbers_bit_for_b
     every method (each kind's code compiled separately; an event ends the runs)."""
     from motionsim.core import batch
 
-    prms = [ReferenceParams(k=k, c=0.3, x0=1.0, v0=0.5, ground=-0.2, t_end=4.0) for k in (0.7, 2.0, 5.0)]
+    prms = [ReferenceParams(k_ps2=k, c_ps=0.3, x0_m=1.0, v0_mps=0.5, ground_m=-0.2, t_end_s=4.0) for k in (0.7, 2.0, 5.0)]
     packs = [MODEL.pack(p) for p in prms]
     dt = 0.05 if METHODS[method].adaptive else 0.01
     P, Y0 = np.array([pk.p for pk in packs]), np.array([pk.y0 for pk in packs])
@@ -200,7 +200,7 @@ def test_a_batch_computes_every_run_once_into_its_own_row_whatever_the_threads()
 
     from motionsim.core.batch import run_batch
 
-    prms = [ReferenceParams(k=k, x0=1.0, v0=0.1 * i, t_end=3.0) for i, k in enumerate(np.linspace(0.5, 4.0, 67))]
+    prms = [ReferenceParams(k_ps2=k, x0_m=1.0, v0_mps=0.1 * i, t_end_s=3.0) for i, k in enumerate(np.linspace(0.5, 4.0, 67))]
     packs = [MODEL.pack(p) for p in prms]
     P, Y0 = np.array([pk.p for pk in packs]), np.array([pk.y0 for pk in packs])
 
@@ -274,13 +274,13 @@ def test_step_too_long_for_fastest_mode_warns_with_safe_step():
 
     class Stiff(type(MODEL)):
         def fastest_mode(self, prm):
-            return prm.k ** 0.5
+            return prm.k_ps2 ** 0.5
 
     model = Stiff()
-    r = simulate(model, ReferenceParams(k=2500.0, x0=0.01, t_end=0.2), method="seed-pc2", dt=0.05)
+    r = simulate(model, ReferenceParams(k_ps2=2500.0, x0_m=0.01, t_end_s=0.2), method="seed-pc2", dt=0.05)
     assert r.meta["warnings"] and "use dt <=" in r.meta["warnings"][0]
     assert "warnings" in r.summary
-    ok = simulate(model, ReferenceParams(k=2500.0, x0=0.01, t_end=0.2), method="seed-pc2", dt=0.01)
+    ok = simulate(model, ReferenceParams(k_ps2=2500.0, x0_m=0.01, t_end_s=0.2), method="seed-pc2", dt=0.01)
     assert not ok.meta["warnings"]
     # the safe step the warning names is indeed stable
     assert step_warning("rk4", 50.0, 0.02) is None
@@ -296,7 +296,7 @@ def test_json_output_survives_objects_in_metadata(tmp_path):
     class Course:
         length: float
 
-    r = simulate(MODEL, ReferenceParams(k=1.0, x0=1.0, t_end=0.1), method="rk4", dt=0.05)
+    r = simulate(MODEL, ReferenceParams(k_ps2=1.0, x0_m=1.0, t_end_s=0.1), method="rk4", dt=0.05)
     r.meta["course"] = Course(3.0)
     r.meta["array"] = np.arange(3.0)
     r.meta["other"] = object()
@@ -379,7 +379,7 @@ def test_an_adaptive_method_chooses_its_first_step_when_dt_is_none():
     assert chosen.meta["steps"] < tiny.meta["steps"]
     # constant acceleration: a quadratic, exact for dopri5 at any step
     prm, exact = free_fall_thrust()
-    r = simulate(MODEL, prm.replace(t_end=50.0), method="dopri5", dt=None, rtol=1e-6, atol=1e-9)
+    r = simulate(MODEL, prm.replace(t_end_s=50.0), method="dopri5", dt=None, rtol=1e-6, atol=1e-9)
     assert abs(r.final["x"] - exact(50.0)) < 1e-9 * exact(50.0)
     assert r.meta["steps"] <= 8
     with pytest.raises(InputError) as e:
@@ -393,7 +393,7 @@ def test_a_runner_repeats_runs_and_equals_simulate():
     from motionsim.core.status import Status
 
     prm, _ = free_fall_thrust()
-    prm = prm.replace(f=-3.0, t_end=30.0, ground=0.0)  # falls to the ground: a terminal event
+    prm = prm.replace(accel_mps2=-3.0, t_end_s=30.0, ground_m=0.0)  # falls to the ground: a terminal event
     ref = simulate(MODEL, prm, method="rk4", dt=0.01, outputs=False)
     run = Runner(MODEL, "rk4", outputs=False, cap=4000)
     pk = MODEL.pack(prm)
@@ -403,7 +403,7 @@ def test_a_runner_repeats_runs_and_equals_simulate():
         assert np.array_equal(run.ts[:n], ref.t) and np.array_equal(run.ys[:n, 0], ref["x"])
         assert [(MODEL.events[run.ev_k[e]].name, run.ev_t[e]) for e in range(n_ev)] == \
             [(e.name, e.t) for e in ref.events]
-    status, n, *_ = run(MODEL.pack(prm.replace(x0=50.0)), 30.0, 0.01)  # the next run overwrites the views
+    status, n, *_ = run(MODEL.pack(prm.replace(x0_m=50.0)), 30.0, 0.01)  # the next run overwrites the views
     assert run.ys[0, 0] == 50.0 and n < len(ref.t)
     small = Runner(MODEL, "rk4", outputs=False, cap=10)
     assert small(pk, 30.0, 0.01)[0] == Status.FULL  # simulate grows the storage and runs again
@@ -471,7 +471,7 @@ def test_a_runner_takes_ints_and_numpy_numbers_and_gives_the_float_run():
     from motionsim.core.simulate import Runner
 
     prm, _ = free_fall_thrust()
-    prm = prm.replace(f=-3.0, t_end=30.0, ground=0.0)
+    prm = prm.replace(accel_mps2=-3.0, t_end_s=30.0, ground_m=0.0)
     pk = MODEL.pack(prm)
     run = Runner(MODEL, "dopri5", outputs=False, cap=4000)
     ref = run(pk, 30.0, 0.0, 1e-6, 1e-9)
@@ -494,7 +494,7 @@ def test_a_runner_reads_a_packed_s_arrays_as_they_are_now_and_in_its_copies():
     from motionsim.core.simulate import Runner
 
     prm, _ = free_fall_thrust()
-    prm = prm.replace(f=-3.0, t_end=30.0, ground=-1e9)  # no ground: the end state is x(30)
+    prm = prm.replace(accel_mps2=-3.0, t_end_s=30.0, ground_m=-1e9)  # no ground: the end state is x(30)
     run = Runner(MODEL, "rk4", outputs=False, cap=4000)
 
     def end(pk):
@@ -503,7 +503,7 @@ def test_a_runner_reads_a_packed_s_arrays_as_they_are_now_and_in_its_copies():
 
     pk = MODEL.pack(prm)
     x5 = end(pk)
-    assert np.allclose(x5, [prm.x0 + prm.v0 * 5 - 1.5 * 25, prm.v0 - 3.0 * 5], atol=1e-9)  # x = x0 + v0 t - 1.5 t^2
+    assert np.allclose(x5, [prm.x0_m + prm.v0_mps * 5 - 1.5 * 25, prm.v0_mps - 3.0 * 5], atol=1e-9)  # x = x0 + v0 t - 1.5 t^2
     pk.y0 = pk.y0 + [10.0, 0.0]  # a new array: the header is rebuilt
     assert np.allclose(end(pk), x5 + [10.0, 0.0], atol=1e-9)
     pk.y0[1] += 2.0  # in place: the same memory

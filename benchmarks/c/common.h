@@ -3,7 +3,7 @@
  * measure how close the compiled numba batch gets to hand-written C.  Each model header
  * (models/<name>.h) defines N_POS, N_VEL, N_EV, N_OUT, EV_DIR[], EV_TERM[] and the inline
  * functions deriv/events/outputs with the same arguments as the Python model; the driver
- * (scalar.c or simd.c) supplies the integrators and event location of core/kernel_template.py.
+ * (scalar.c or simd.c) supplies the integrators and event location of core/kernel_step.py and core/kernel_drive.py.
  */
 #ifndef MS_COMMON_H
 #define MS_COMMON_H

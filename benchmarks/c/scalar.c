@@ -1,5 +1,5 @@
 /* BENCHMARK-ONLY scalar C loop: one run per iteration, OpenMP over runs (gcc -O3 -fopenmp).
- * The same work per step as motionsim's compiled batch (core/kernel_template.py `drive`/`batch`):
+ * The same work per step as motionsim's compiled batch (core/kernel_drive.py `drive`/`batch`):
  * the integrator step, finite check, event functions with crossing test and location,
  * output statistics (max, min, time-weighted sum of squares), the outputs taken with the step's last
  * evaluation (the model's deriv_outputs, when its header has one; -DMS_UNSHARED: outputs() after the

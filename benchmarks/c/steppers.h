@@ -1,5 +1,5 @@
 /* BENCHMARK-ONLY: the fixed-step integrators, Hermite interpolation and Illinois event location
- * of src/motionsim/core/kernel_template.py, restated in C (same operation order). */
+ * of src/motionsim/core/kernel_step.py and core/kernel_drive.py, restated in C (same operation order). */
 #ifndef MS_STEPPERS_H
 #define MS_STEPPERS_H
 #include MODEL_H
@@ -26,7 +26,7 @@ static inline void fullf(double t, const double *y, const double *p, const Tab *
 }
 
 /* fullf and the outputs at the same state: the model's deriv_outputs (its forces computed once for
- * both) when it defines HAS_DERIV_OUTPUTS, as core/kernel_template.py's _f_out does */
+ * both) when it defines HAS_DERIV_OUTPUTS, as the driver's _f_out does (core/kernel_step.py) */
 static inline void fullf_out(double t, const double *y, const double *p, const Tab *T, double *dy, double *o) {
 #ifdef HAS_DERIV_OUTPUTS
     double a[N_VEL];

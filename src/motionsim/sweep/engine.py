@@ -28,8 +28,10 @@ import os
 import numpy as np
 
 from ..core.errors import InputError, MotionsimError
+from ..core.status import Status
 
-STATUS = {0: "done", 1: "event", 2: "nonfinite", 3: "full", 4: "underflow", -1: "invalid"}
+#: a row's status column: the driver's status (core.status.Status) by its short name; -1 a row refused before running
+STATUS = {int(st): st.name.lower() for st in Status} | {-1: "invalid"}
 
 
 def load_program(program: str):
@@ -267,7 +269,7 @@ def model_digest(program) -> str:
 
     names = sorted({type(program.model).__module__, program.model.module, program.params.__module__,
                     program.run.__module__})
-    text = "".join(inspect.getsource(sys.modules[n]) for n in names) + kernels.TEMPLATE.read_text()
+    text = "".join(inspect.getsource(sys.modules[n]) for n in names) + kernels.template_source()
     return hashlib.sha1(text.encode()).hexdigest()[:12]
 
 

@@ -7,6 +7,7 @@ import math
 import numpy as np
 
 from ...core.errors import InputError
+from ...core.status import Status
 from .model import MODEL
 from .physics import ALT, ASSIST, AUTO, HS, MASS, RNG, THR_H, THR_V, VS, VS_CMD, LanderParams
 from .scenarios import DIFFICULTIES, SCENARIOS, bodies, make_scenario
@@ -281,7 +282,7 @@ def run(params: LanderParams | None = None, method=None, dt=None, steps=None, **
         for nm in names:
             cols[nm][-1] = st[nm]
     meta = {"model": MODEL.name, "method": sess.method, "method_order": 1, "dt": sess.dt, "t_end": float(t[-1]),
-            "steps": sess.n_steps, "status": "stopped by an end condition" if sess.done else "reached the end time",
+            "steps": sess.n_steps, "status": (Status.EVENT if sess.done else Status.DONE).text,
             "params": prm.as_dict(), "units": {"t": "s", **units}, "notes": []}
     res = Result(t=t, columns=cols, units=units, events=events, meta=meta)
     res.summary = sess.result()

@@ -160,7 +160,7 @@ class SuspensionModel(CarModel):
         Var("dynamic_tyre_load", "N"), Var("x", "m"),
     )
     Params = SuspensionParams
-    fast_rk4 = True  # its program steps by RK4, and its physics is cheap (core/kernel_template.py _step)
+    fast_rk4 = True  # its program steps by RK4, and its physics is cheap (core/kernel_step.py _step)
     mode_names = ("body bounce",)
     wheel_contacts = ()
     travel_columns = ("travel",)
