@@ -30,7 +30,8 @@ from motionsim.core.simulate import simulate
 from motionsim import programs
 name = sys.argv[1]
 prog = programs.get(name)
-method, dt = prog.default_method, float(prog.default_dt)
+method = prog.default_method
+dt = 0.005 if prog.default_dt is None else float(prog.default_dt)  # (the step is data: any compiles the same code)
 method = "rk4" if method == "dopri5" else method
 prm = prog.params()
 pk = prog.model.pack(prm)

@@ -19,6 +19,7 @@ and their result rounded, as a machine with a correctly rounded library would.
 
 from __future__ import annotations
 
+import builtins
 import ctypes
 import math
 import types
@@ -187,10 +188,15 @@ class Arithmetic:
 
     bits: int = 47
     name: str = ""
+    #: plain IEEE doubles (bits must be 53): the driver interpreted with Python's floats and numpy's
+    #: arrays, nothing rounded; what a first run uses while its compiled code builds
+    native: bool = False
 
     def __post_init__(self):
         if not (isinstance(self.bits, int) and 8 <= self.bits <= 53):
             raise InputError("bits", self.bits, "an integer number of significand bits from 8 to 53")
+        if self.native and self.bits != 53:
+            raise InputError("bits", self.bits, "53 for native (IEEE double) arithmetic")
 
     @property
     def label(self) -> str:
@@ -198,6 +204,8 @@ class Arithmetic:
 
     # -- numbers -----------------------------------------------------------------------------
     def _parts(self):
+        if self.native:
+            return float, float, math, np
         cached = _PARTS.get(self.bits)
         if cached is None:
             num = _number_type(self.bits)
@@ -211,16 +219,16 @@ class Arithmetic:
         return num(rnd(float(x)))
 
     def array(self, a):
-        """An object array of this arithmetic's numbers (values rounded on the way in)."""
-        return self._parts()[3]._conv(a)
+        """An object array of this arithmetic's numbers (values rounded on the way in); native: ``a``."""
+        return a if self.native else self._parts()[3]._conv(a)
 
     def empty(self, shape):
-        return self._parts()[3].zeros(shape)
+        return np.zeros(shape) if self.native else self._parts()[3].zeros(shape)
 
     # -- code ---------------------------------------------------------------------------------
     def kernels(self, model):
         """The compiled driver of ``model`` rebuilt as Python functions over this arithmetic."""
-        key = (self.bits, model.module, model.n_pos, model.n_vel, len(model.events), len(model.outputs),
+        key = (self.bits, self.native, model.module, model.n_pos, model.n_vel, len(model.events), len(model.outputs),
                model.fast_rk4)
         mod = _KERNELS.get(key)
         if mod is None:
@@ -230,54 +238,61 @@ class Arithmetic:
     def _build_kernels(self, model):
         import importlib
 
+        from .kernels import template_source
+
         phys = importlib.import_module(model.module)
         _, _, m, npshim = self._parts()
         rebuild = _Rebuilder(m, npshim)
-        src, imported = _template_source(rebuild)
         ns = {
-            "__name__": f"motionsim_arith{self.bits}_{model.module.replace('.', '_')}",
-            "np": npshim, "math": m, **_NUMBA_STANDINS, **imported,
+            "__name__": f"motionsim_arith{'native' if self.native else self.bits}_{model.module.replace('.', '_')}",
+            "__builtins__": dict(vars(builtins), __import__=_importer(rebuild, m, npshim)),
             "DERIV": rebuild.function(phys.deriv), "EVENTS": rebuild.function(phys.events),
             "OUTPUTS": rebuild.function(phys.outputs),
             "DERIV_OUTPUTS": rebuild.function(phys.deriv_outputs) if hasattr(phys, "deriv_outputs") else None,
             "N_POS": model.n_pos, "N_VEL": model.n_vel, "N_EV": len(model.events), "N_OUT": len(model.outputs),
             "FAST_RK4": model.fast_rk4,
         }
-        exec(compile(src, "<motionsim driver templates>", "exec"), ns)
+        exec(compile(template_source(), "<motionsim driver templates>", "exec"), ns)
         ns["stack"] = lambda rows, cols: npshim.empty((rows, cols))  # (scratch of this arithmetic's numbers)
         return types.SimpleNamespace(**{k: v for k, v in ns.items() if callable(v)})
 
 
-def _template_source(rebuild):
-    """The driver's templates with their imports commented out, and what those imports give, as
-    plain Python: numba's decorators (_NUMBA_STANDINS), core/intrinsics.py's stand-ins
-    (_INTRINSICS), numba functions rebuilt over this arithmetic, other names (constants) as they are."""
+def _importer(rebuild, math_shim, np_shim):
+    """``__import__`` for the driver's unmodified source: its imports answered in this arithmetic.
+
+    ``numpy`` and ``math`` are the rounding stand-ins, ``numba`` gives decorators that do nothing,
+    core/intrinsics.py plain-Python equivalents (_INTRINSICS), and any other module its names with
+    numba functions rebuilt over this arithmetic (constants as they are)."""
     import importlib
-    import re
 
-    from .kernels import template_source
+    def stand_in(module, table, what):
+        def get(name):
+            if name not in table:
+                raise RuntimeError(f"core/arithmetic.py has no plain-Python stand-in for {what} {name} "
+                                   f"(imported by the driver's templates from {module})")
+            return table[name]
+        return get
 
-    src = template_source()
-    imported = {}
-    for m in re.finditer(r"^from ([\w.]+) import (.+)$", src, flags=re.M):
-        names = [n.strip() for n in m.group(2).split(",")]
-        for n in names:
-            if m.group(1) == "numba":
-                if n not in _NUMBA_STANDINS:
-                    raise RuntimeError(f"core/arithmetic.py has no plain-Python stand-in for numba's {n} "
-                                       "(imported by the driver's templates): add one to _NUMBA_STANDINS")
-            elif m.group(1) == "motionsim.core.intrinsics":
-                if n not in _INTRINSICS:
-                    raise RuntimeError(f"core/arithmetic.py has no plain-Python stand-in for the intrinsic {n}: "
-                                       "add one to _INTRINSICS")
-                imported[n] = _INTRINSICS[n]
-            else:
-                v = getattr(importlib.import_module(m.group(1)), n)
-                imported[n] = rebuild.function(v) if hasattr(v, "py_func") else v
-    src, n = re.subn(r"^(import numpy as np|import math|from [\w.]+ import .+)$", r"pass  # \1", src, flags=re.M)
-    if n < 4:
-        raise RuntimeError("the driver templates' imports are not where core/arithmetic.py expects them")
-    return src, imported
+    def imp(name, globals=None, locals=None, fromlist=(), level=0):
+        if level or not fromlist:
+            if name == "numpy":
+                return np_shim
+            if name == "math":
+                return math_shim
+            return builtins.__import__(name, globals, locals, fromlist, level)
+        if name == "numba":
+            get = stand_in(name, _NUMBA_STANDINS, "numba's")
+        elif name == "motionsim.core.intrinsics":
+            get = stand_in(name, _INTRINSICS, "the intrinsic")
+        else:
+            mod = importlib.import_module(name)
+
+            def get(n):
+                v = getattr(mod, n)
+                return rebuild.function(v) if hasattr(v, "py_func") else v
+        return types.SimpleNamespace(**{n: get(n) for n in fromlist})
+
+    return imp
 
 
 def _identity_decorator(*args, **kwargs):
@@ -344,3 +359,5 @@ _KERNELS: dict[tuple, types.SimpleNamespace] = {}
 
 #: the arithmetic of the Tektronix 4051 as listing 4's published table shows it
 TEK4051 = Arithmetic(47, "Tektronix 4051 (47-bit significand)")
+#: IEEE doubles, the compiled driver's arithmetic, run by the interpreter (core/firstrun.py)
+INTERPRETED = Arithmetic(53, "IEEE double, interpreted", native=True)
