@@ -35,13 +35,23 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
                   ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only, K, hist)
 
 
+#: the kind and flags of ABM4's RK4 start steps (see _drive)
+_ERK_KIND = np.int64(ERK)
+_FALSE, _TRUE = np.bool_(False), np.bool_(True)
+
+
+# One function on purpose, its parts marked "# --": numba types and compiles each helper on its
+# own, once for each caller's argument types, before inlining it, and the loop's parts written as
+# nine helpers made the cold compile about a fifth slower (benchmarks/bench_compile.py).
+# long: see above
 @njit(cache=True)
 def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
            ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats_out, first_only, K, hist):
-    """:func:`drive`'s step loop, on borrowed views of its arrays (the caller owns the memory). One
-    function: each level of forceinline function holding the model's code costs an LLVM pass over it."""
-    p, tab, A, b, c, berr, ts, ys, ev_t, ev_y, ev_k, ostats_out, K, hist = _borrowed(
-        p, tab, A, b, c, berr, ts, ys, ev_t, ev_y, ev_k, ostats_out, K, hist)
+    """:func:`drive`'s step loop, on borrowed views of its arrays (the caller owns the memory)."""
+    # (borrowed: views of them are then free of reference counting)
+    p, tab, A, b, c, berr = borrow(p), borrow(tab), borrow(A), borrow(b), borrow(c), borrow(berr)
+    ts, ys, ev_t, ev_y, ev_k = borrow(ts), borrow(ys), borrow(ev_t), borrow(ev_y), borrow(ev_k)
+    ostats_out, K, hist = borrow(ostats_out), borrow(K), borrow(hist)
     # the state rows, the event values, the outputs and their running statistics on the stack:
     # LLVM then keeps what it read from p and tab in registers across the writes to them, and the
     # statistics of neighbouring runs of a batch do not share cache lines between threads
@@ -51,78 +61,11 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     ostats = stack(3, _NO)
     y, f0, f1, y1, yp, fp, err, yt = W[0], W[1], W[2], W[3], W[4], W[5], W[6], W[7]
     g0, g1, gt = G[0], G[1], G[2]
+
+    # -- the first state: y, f0, the event values g0, the outputs' statistics, ABM4's history (f0
+    # copied, as listing 2 does) and the first stored row.  One-off evaluations go through the
+    # separately compiled entry points: the model's code is inlined only where it runs every step.
     t = t0
-    want_out, keep_out, n_stored = _start(t, y0, p, tab, store, ts, ys, y, f0, g0, o, ostats, hist)
-    n_ev, lost, n_steps, en, span = 0, False, 0, 1.0, t1 - t0
-    adaptive, is_fsal, bidiag, hh, status, t1 = _setup(kind, t, y, f0, t1, h, p, tab, A, b, c, rtol, atol, hmax, y1, f1)
-    while True:
-        remaining = t1 - t
-        if remaining <= 1e-12 * max(1.0, abs(t1)):
-            break
-        if adaptive:
-            hh = min(hh, hmax, remaining)
-        else:
-            hh = h if remaining > h * (1.0 + 1e-9) else remaining  # the last fixed step lands on t1
-        if kind == SEED_ABM4 and start == 1 and n_steps < 3:  # ABM4 started by RK4 steps
-            # (the constants borrowed: typed as A, b, c, berr are, _step is compiled once)
-            _step(t, y, f0, hist, hh, p, tab, ERK, borrow(_RK4_A), borrow(_RK4_B), borrow(_RK4_C), borrow(_RK4_E),
-                  K, yp, fp, y1, f1, err, False, True, o, want_out)
-        else:
-            _step(t, y, f0, hist, hh, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, is_fsal, bidiag, o, want_out)
-        if adaptive:
-            en = _error_norm(y, y1, err, rtol, atol)
-            if en > 1.0:  # rejected: try a shorter step
-                hh = hh * max(0.2, 0.9 * en ** (-0.2))
-                if hh < 1e-14 * max(1.0, abs(span)):
-                    status = ST_UNDERFLOW
-                    break
-                continue
-        t_new = t + hh
-        n_steps += 1
-        if not all_finite(y1) or not all_finite(f1):
-            status = ST_NONFINITE
-            break
-        EVENTS(t_new, y1, p, tab, g1)
-        t_stop, stop, n_ev, lost = _log_events(t, y, f0, g0, t_new, y1, f1, g1, p, tab, yt, gt, ev_dir, ev_term,
-                                               first_only, ev_t, ev_y, ev_k, n_ev, lost)
-        if stop:
-            n_ev = _end_at_event(t, y, f0, t_new, y1, f1, t_stop, n_ev, ev_t, ev_y, ev_k, yt, p, tab)
-            t_new = t_stop
-            status = ST_EVENT
-        if want_out:
-            _add_stats(t, t_new, y1, p, tab, o, ostats, stop)
-        _accept(kind, hist, y, f0, g0, y1, f1, g1)
-        t = t_new
-        if store:
-            if n_stored >= ts.size:
-                status = ST_FULL
-                break
-            _store_row(ts, ys, n_stored, t, y, o, keep_out)
-            n_stored += 1
-        if adaptive:
-            en = max(en, 1e-10)
-            # the growth is capped at 5x, which 0.9 * en ** -0.2 exceeds for any en < 1e-4: no power then
-            hh = hh * (5.0 if en < 1e-4 else min(5.0, 0.9 * en ** (-0.2)))
-        if status == ST_EVENT:
-            break
-    _finish(store, ts, ys, t, y, ostats, ostats_out)
-    return status, n_stored, ev_t.size + 1 if lost else n_ev, t, n_steps
-
-
-@njit(cache=True, forceinline=True)
-def _borrowed(p, tab, A, b, c, berr, ts, ys, ev_t, ev_y, ev_k, ostats, K, hist):
-    """The arrays without reference counting (core/intrinsics.py's borrow)."""
-    return (borrow(p), borrow(tab), borrow(A), borrow(b), borrow(c), borrow(berr), borrow(ts), borrow(ys),
-            borrow(ev_t), borrow(ev_y), borrow(ev_k), borrow(ostats), borrow(K), borrow(hist))
-
-
-@njit(cache=True, forceinline=True)
-def _start(t, y0, p, tab, store, ts, ys, y, f0, g0, o, ostats, hist):
-    """The run's first state: y, f0, the event values g0, the outputs' statistics, ABM4's history
-    (f0 copied, as listing 2 does) and the first stored row.  Returns (want_out, keep_out, n_stored).
-
-    One-off evaluations go through the separately compiled entry points: the model's code is
-    inlined only where it runs every step (compile time)."""
     for j in range(N):
         y[j] = y0[j]
     deriv_at(t, y, p, tab, f0)
@@ -147,26 +90,12 @@ def _start(t, y0, p, tab, store, ts, ys, y, f0, g0, o, ostats, hist):
             for j in range(N_OUT):
                 ys[0, N + j] = o[j]
         n_stored = 1
-    return want_out, keep_out, n_stored
 
+    n_ev, lost, n_steps, en, span = 0, False, 0, 1.0, t1 - t0
 
-@njit(cache=True, forceinline=True)
-def _finish(store, ts, ys, t, y, ostats, ostats_out):
-    """The last state as the only row of a run that stores none; the outputs' statistics out."""
-    if not store:
-        ts[0] = t
-        for j in range(N):
-            ys[0, j] = y[j]
-    for r in range(3):
-        for j in range(N_OUT):
-            ostats_out[r, j] = ostats[r, j]
-
-
-@njit(cache=True, forceinline=True)
-def _setup(kind, t, y, f0, t1, h, p, tab, A, b, c, rtol, atol, hmax, y1, f1):
-    """Whether the step adapts, whether the tableau is first-same-as-last (its last stage is the
-    next step's first) and bidiagonal; the first step (an adaptive method given none: _first_step's),
-    the status and the end time (a fixed step not > 0 ends the run where it starts: UNDERFLOW)."""
+    # -- the method: adaptive or not, first-same-as-last (its last stage is the next step's first),
+    # bidiagonal; the first step (an adaptive method given none: _first_step's); a fixed step not
+    # > 0 ends the run where it starts (UNDERFLOW)
     adaptive = kind == ERK and rtol > 0.0
     is_fsal = kind == ERK and fsal(A, b, c)
     bidiag = kind == ERK and bidiagonal(A)
@@ -177,10 +106,135 @@ def _setup(kind, t, y, f0, t1, h, p, tab, A, b, c, rtol, atol, hmax, y1, f1):
     elif not adaptive and not h > 0.0:
         status = ST_UNDERFLOW  # a fixed step must be > 0 (simulate checks it; so does this)
         t1 = t
-    return adaptive, is_fsal, bidiag, hh, status, t1
+
+    while True:
+        # -- one step
+        remaining = t1 - t
+        if remaining <= 1e-12 * max(1.0, abs(t1)):
+            break
+        if adaptive:
+            hh = min(hh, hmax, remaining)
+        else:
+            hh = h if remaining > h * (1.0 + 1e-9) else remaining  # the last fixed step lands on t1
+        if kind == SEED_ABM4 and start == 1 and n_steps < 3:  # ABM4 started by RK4 steps
+            # (the constants borrowed and the flags numpy scalars: typed as the main call's arguments
+            # are, not as literals, _step is compiled once for both calls)
+            _step(t, y, f0, hist, hh, p, tab, _ERK_KIND, borrow(_RK4_A), borrow(_RK4_B), borrow(_RK4_C),
+                  borrow(_RK4_E), K, yp, fp, y1, f1, err, _FALSE, _TRUE, o, want_out)
+        else:
+            _step(t, y, f0, hist, hh, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, is_fsal, bidiag, o, want_out)
+        if adaptive:
+            en = _error_norm(y, y1, err, rtol, atol)
+            if en > 1.0:  # rejected: try a shorter step
+                hh = hh * max(0.2, 0.9 * en ** (-0.2))
+                if hh < 1e-14 * max(1.0, abs(span)):
+                    status = ST_UNDERFLOW
+                    break
+                continue
+        t_new = t + hh
+        n_steps += 1
+        if not all_finite(y1) or not all_finite(f1):
+            status = ST_NONFINITE
+            break
+
+        # -- the events that crossed inside the step, located and logged; the earliest terminal
+        # one ends the run there (the log then keeps the events up to it, y1 and f1 move to it)
+        EVENTS(t_new, y1, p, tab, g1)
+        t_stop = t_new
+        stop = False
+        any_crossed = False  # (first, in a loop short enough to unroll: most steps cross nothing)
+        for k in range(N_EV):
+            any_crossed = any_crossed | crossed(g0[k], g1[k], ev_dir[k])
+        if any_crossed:
+            for k in range(N_EV):
+                if crossed(g0[k], g1[k], ev_dir[k]):
+                    te = _locate(k, t, y, f0, g0[k], t_new, y1, f1, g1[k], p, tab, yt, gt)
+                    if ev_term[k] and te <= t_stop:
+                        t_stop = te
+                        stop = True
+                    if first_only and logged(ev_k, n_ev, k):
+                        pass
+                    elif n_ev < ev_t.size:
+                        ev_t[n_ev] = te
+                        ev_k[n_ev] = k
+                        _hermite(t, y, f0, t_new, y1, f1, te, yt)
+                        for j in range(N):
+                            ev_y[n_ev, j] = yt[j]
+                        n_ev += 1
+                    else:
+                        lost = True
+        if stop:
+            kept = 0
+            for e in range(n_ev):
+                if ev_t[e] <= t_stop:
+                    ev_t[kept] = ev_t[e]
+                    ev_k[kept] = ev_k[e]
+                    for j in range(N):
+                        ev_y[kept, j] = ev_y[e, j]
+                    kept += 1
+            n_ev = kept
+            _hermite(t, y, f0, t_new, y1, f1, t_stop, yt)
+            for j in range(N):
+                y1[j] = yt[j]
+            deriv_at(t_stop, y1, p, tab, f1)
+            t_new = t_stop
+            status = ST_EVENT
+
+        # -- the outputs' running max, min and time-weighted sum of squares, with the outputs the
+        # step computed at y1 (again after a terminal event, which has moved y1)
+        if want_out:
+            if stop:
+                outputs_at(t_new, y1, p, tab, o)
+            for j in range(N_OUT):
+                if o[j] > ostats[0, j]:
+                    ostats[0, j] = o[j]
+                if o[j] < ostats[1, j]:
+                    ostats[1, j] = o[j]
+                ostats[2, j] += o[j] * o[j] * (t_new - t)
+
+        # -- the step's end becomes the next step's start (and, for ABM4, the newest of its history)
+        if kind == SEED_ABM4:
+            for r in range(3, 0, -1):
+                for j in range(N):
+                    hist[r, j] = hist[r - 1, j]
+            for j in range(N):
+                hist[0, j] = f1[j]
+        for j in range(N):
+            y[j] = y1[j]
+            f0[j] = f1[j]
+        for k in range(N_EV):
+            g0[k] = g1[k]
+        t = t_new
+        if store:
+            if n_stored >= ts.size:
+                status = ST_FULL
+                break
+            ts[n_stored] = t
+            for j in range(N):
+                ys[n_stored, j] = y[j]
+            if keep_out:
+                for j in range(N_OUT):
+                    ys[n_stored, N + j] = o[j]
+            n_stored += 1
+        if adaptive:
+            en = max(en, 1e-10)
+            # the growth is capped at 5x, which 0.9 * en ** -0.2 exceeds for any en < 1e-4: no power then
+            hh = hh * (5.0 if en < 1e-4 else min(5.0, 0.9 * en ** (-0.2)))
+        if status == ST_EVENT:
+            break
+
+    # -- the last state as the only row of a run that stores none; the outputs' statistics out
+    if not store:
+        ts[0] = t
+        for j in range(N):
+            ys[0, j] = y[j]
+    for r in range(3):
+        for j in range(N_OUT):
+            ostats_out[r, j] = ostats[r, j]
+    return status, n_stored, ev_t.size + 1 if lost else n_ev, t, n_steps
 
 
-@njit(cache=True, forceinline=True)
+@njit(forceinline=True)
 def _error_norm(y, y1, err, rtol, atol):
     """The RMS of the error estimate scaled by the tolerances (1e10 when not finite)."""
     en = 0.0
@@ -193,104 +247,11 @@ def _error_norm(y, y1, err, rtol, atol):
     return en
 
 
-@njit(cache=True, forceinline=True)
-def _log_events(t, y, f0, g0, t_new, y1, f1, g1, p, tab, yt, gt, ev_dir, ev_term, first_only,
-                ev_t, ev_y, ev_k, n_ev, lost):
-    """Locate and log the events that crossed inside the step.  Returns (t_stop, stop, n_ev,
-    lost): the earliest terminal event's time (t_new if none), whether one crossed, the log's
-    length, and whether an event did not fit in the log."""
-    t_stop = t_new
-    stop = False
-    # which events crossed, first, in a loop short enough to unroll: most steps cross nothing
-    any_crossed = False
-    for k in range(N_EV):
-        any_crossed = any_crossed | crossed(g0[k], g1[k], ev_dir[k])
-    if any_crossed:
-        for k in range(N_EV):
-            if crossed(g0[k], g1[k], ev_dir[k]):
-                te = _locate(k, t, y, f0, g0[k], t_new, y1, f1, g1[k], p, tab, yt, gt)
-                if ev_term[k] and te <= t_stop:
-                    t_stop = te
-                    stop = True
-                if first_only and logged(ev_k, n_ev, k):
-                    pass
-                elif n_ev < ev_t.size:
-                    ev_t[n_ev] = te
-                    ev_k[n_ev] = k
-                    _hermite(t, y, f0, t_new, y1, f1, te, yt)
-                    for j in range(N):
-                        ev_y[n_ev, j] = yt[j]
-                    n_ev += 1
-                else:
-                    lost = True
-    return t_stop, stop, n_ev, lost
-
-
-@njit(cache=True, forceinline=True)
-def _end_at_event(t, y, f0, t_new, y1, f1, t_stop, n_ev, ev_t, ev_y, ev_k, yt, p, tab):
-    """Keep only the events up to the terminal one at t_stop, move y1 and f1 to its state;
-    returns the log's length."""
-    kept = 0
-    for e in range(n_ev):
-        if ev_t[e] <= t_stop:
-            ev_t[kept] = ev_t[e]
-            ev_k[kept] = ev_k[e]
-            for j in range(N):
-                ev_y[kept, j] = ev_y[e, j]
-            kept += 1
-    _hermite(t, y, f0, t_new, y1, f1, t_stop, yt)
-    for j in range(N):
-        y1[j] = yt[j]
-    deriv_at(t_stop, y1, p, tab, f1)
-    return kept
-
-
-@njit(cache=True, forceinline=True)
-def _add_stats(t, t_new, y1, p, tab, o, ostats, stop):
-    """The outputs' running max, min and time-weighted sum of squares, with the outputs the step
-    computed at y1 (again after a terminal event, which has moved y1)."""
-    if stop:
-        outputs_at(t_new, y1, p, tab, o)
-    for j in range(N_OUT):
-        if o[j] > ostats[0, j]:
-            ostats[0, j] = o[j]
-        if o[j] < ostats[1, j]:
-            ostats[1, j] = o[j]
-        ostats[2, j] += o[j] * o[j] * (t_new - t)
-
-
-@njit(cache=True, forceinline=True)
-def _accept(kind, hist, y, f0, g0, y1, f1, g1):
-    """The step's end becomes the next step's start (and, for ABM4, the newest of its history)."""
-    if kind == SEED_ABM4:
-        for r in range(3, 0, -1):
-            for j in range(N):
-                hist[r, j] = hist[r - 1, j]
-        for j in range(N):
-            hist[0, j] = f1[j]
-    for j in range(N):
-        y[j] = y1[j]
-        f0[j] = f1[j]
-    for k in range(N_EV):
-        g0[k] = g1[k]
-
-
-@njit(cache=True, forceinline=True)
-def _store_row(ts, ys, row, t, y, o, keep_out):
-    """Store the accepted state (and the outputs computed with it) as row ``row``."""
-    ts[row] = t
-    for j in range(N):
-        ys[row, j] = y[j]
-    if keep_out:
-        for j in range(N_OUT):
-            ys[row, N + j] = o[j]
-
-
 #: run()'s integer header: kind, start, cap, width, cap_e, stages, events (the rest of wsi: run_layout)
 RUN_HEAD = 7
 
 
-@njit(cache=True, forceinline=True)
+@njit(cache=True, forceinline=True)  # (cached: simulate.Runner calls it from Python too)
 def run_layout(wsi):
     """Where run()'s parts lie in its two arrays, from wsi's header (kind, start, cap, width,
     cap_e, s = the method's stages, ne = max(N_EV, 1)):
@@ -313,7 +274,7 @@ def run_layout(wsi):
     return f_ts, f_ys, f_et, f_ey, f_os, f_end, i_dir, i_term, i_ek, i_ek + cap_e
 
 
-@njit(cache=True, forceinline=True)
+@njit(forceinline=True)
 def _scratch_at(f_k, s):
     """Where the stages' scratch lies in run()'s ws when it starts at f_k: K (max(s, 4) x N) at
     f_k, then hist (4 x N).  Returns the offset of hist and the end."""

@@ -47,7 +47,7 @@ _RK4_C = np.array([0.0, 0.5, 0.5, 1.0])
 _RK4_E = np.zeros(4)
 
 
-@njit(cache=True, forceinline=True)
+@njit(forceinline=True)
 def _f(t, y, p, tab, dy):
     """Full first-order derivative: dq/dt = v[:N_POS], dv/dt = DERIV."""
     DERIV(t, y, p, tab, dy[N_POS:])
@@ -57,7 +57,7 @@ def _f(t, y, p, tab, dy):
 
 if DERIV_OUTPUTS is None:  # (the model has no deriv_outputs)
 
-    @njit(cache=True, forceinline=True)
+    @njit(forceinline=True)
     def _f_out(t, y, p, tab, dy, o, with_out):
         """_f, and when ``with_out`` the outputs at (t, y) in o."""
         _f(t, y, p, tab, dy)
@@ -66,7 +66,7 @@ if DERIV_OUTPUTS is None:  # (the model has no deriv_outputs)
 
 else:
 
-    @njit(cache=True, forceinline=True)
+    @njit(forceinline=True)
     def _f_out(t, y, p, tab, dy, o, with_out):
         """_f, and when ``with_out`` the outputs at (t, y) in o, the model's forces computed once
         for both (its DERIV_OUTPUTS)."""
@@ -78,7 +78,7 @@ else:
             _f(t, y, p, tab, dy)
 
 
-@njit(cache=True, forceinline=True)
+@njit(forceinline=True)
 def _erk_stage(i, last, t, y, h, A, b, c, berr, K, yp, y1, err, bidiag):
     """Explicit Runge-Kutta: the state of stage i in yp (the last: the result y1 and the error
     estimate err = h * sum(berr * K)); returns the time to evaluate it at."""
@@ -114,7 +114,7 @@ def _erk_stage(i, last, t, y, h, A, b, c, berr, K, yp, y1, err, bidiag):
     return t + c[i] * h
 
 
-@njit(cache=True, forceinline=True)
+@njit(forceinline=True)
 def _semi_implicit_euler_stage(y, f0, h, y1):
     """Semi-implicit Euler (listing 1): speeds first, then positions with the new speeds."""
     for m in range(N_VEL):
@@ -123,7 +123,7 @@ def _semi_implicit_euler_stage(y, f0, h, y1):
         y1[m] = y[m] + h * y1[N_POS + m]
 
 
-@njit(cache=True, forceinline=True)
+@njit(forceinline=True)
 def _seed_pc2_stage(last, y, f0, h, yp, fp, y1):
     """The seed's predictor-corrector (listings 3/4): an Euler predictor in yp; then (last, with
     fp = f(t + h, yp)) speeds by the trapezoid rule, positions with the corrected speed."""
@@ -138,7 +138,7 @@ def _seed_pc2_stage(last, y, f0, h, yp, fp, y1):
         y1[m] = y[m] + 0.5 * h * (y[N_POS + m] + y1[N_POS + m])
 
 
-@njit(cache=True, forceinline=True)
+@njit(forceinline=True)
 def _seed_abm4_stage(last, y, hist, h, yp, fp, y1):
     """The seed's ABM4 (listing 2; hist[0] = f_n ... hist[3] = f_{n-3}): the Adams-Bashforth
     predictor in yp; then (last) the Adams-Moulton corrector, positions with the corrected speed
@@ -155,7 +155,7 @@ def _seed_abm4_stage(last, y, hist, h, yp, fp, y1):
         y1[m] = y[m] + h / 24.0 * (9.0 * y1[k] + 19.0 * hist[0, m] - 5.0 * hist[1, m] + hist[2, m])
 
 
-@njit(cache=True, forceinline=True)
+@njit(forceinline=True)
 def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err, is_fsal, bidiag, o, with_out):
     """One step of method ``kind`` from (t, y) with f0 = f(t, y): y1 and f1 = f(t + h, y1), and
     when ``with_out`` the outputs at (t + h, y1) in o, from the same evaluation as f1.
@@ -213,7 +213,7 @@ def _step(t, y, f0, hist, h, p, tab, kind, A, b, c, berr, K, yp, fp, y1, f1, err
             _f_out(tt, src, p, tab, dst, o, with_out and (last or (is_fsal and i == n_eval - 1)))
 
 
-@njit(cache=True, forceinline=True)
+@njit(forceinline=True)
 def _hermite(t0, y0, f0, t1, y1, f1, t, out):
     """Cubic Hermite interpolation of the state inside a step (exact for cubics)."""
     h = t1 - t0
@@ -228,7 +228,7 @@ def _hermite(t0, y0, f0, t1, y1, f1, t, out):
         out[j] = h00 * y0[j] + h10 * h * f0[j] + h01 * y1[j] + h11 * h * f1[j]
 
 
-@njit(cache=True, forceinline=True)
+@njit(forceinline=True)
 def _first_step(t, y, f0, t1, p, tab, rtol, atol, hmax, y1, f1):
     """A first step for the adaptive step control (Hairer, Norsett and Wanner, Solving Ordinary
     Differential Equations I, section II.4): the step over which an Euler step from y would change

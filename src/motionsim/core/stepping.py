@@ -6,7 +6,7 @@ from __future__ import annotations
 from numba import njit
 
 
-@njit(cache=True, forceinline=True)
+@njit(forceinline=True)
 def fsal(A, b, c):
     """True if the tableau's last stage is evaluated at the step's result (c = 1, its row of A
     equal to b, and b's last weight 0): that stage is then f(t + h, y1), the next step's first."""
@@ -19,7 +19,7 @@ def fsal(A, b, c):
     return True
 
 
-@njit(cache=True, forceinline=True)
+@njit(forceinline=True)
 def bidiagonal(A):
     """True if each stage of the tableau uses only the stage before it (A[i, m] = 0 for m < i - 1:
     Euler, Heun, the classic RK4): a stage's state is then y + h * (A[i, i-1] * K[i-1]), the same
@@ -31,7 +31,7 @@ def bidiagonal(A):
     return True
 
 
-@njit(cache=True, forceinline=True)
+@njit(forceinline=True)
 def crossed(g0, g1, direction):
     """True if an event function went from g0 to g1 through zero in its direction (+1 rising,
     -1 falling, 0 either)."""
@@ -42,7 +42,7 @@ def crossed(g0, g1, direction):
     return (g0 < 0.0 and g1 >= 0.0) or (g0 > 0.0 and g1 <= 0.0)
 
 
-@njit(cache=True, forceinline=True)
+@njit(forceinline=True)
 def logged(ev_k, n_ev, k):
     """True if event k is among the first n_ev entries of the log."""
     for e in range(n_ev):
@@ -51,7 +51,7 @@ def logged(ev_k, n_ev, k):
     return False
 
 
-@njit(cache=True, forceinline=True)
+@njit(forceinline=True)
 def all_finite(y):
     """False at NaN, inf or a magnitude past 1e100 (a run that has diverged)."""
     for j in range(y.size):
