@@ -1,4 +1,10 @@
+import os
+
 import pytest
+
+# the suite's numbers are the compiled driver's, bit for bit, from the first run (a model's first run
+# on a fresh cache is otherwise interpreted while it compiles: core/firstrun.py, tests/test_firstrun.py)
+os.environ.setdefault("MOTIONSIM_FIRST_RUN", "compile")
 
 
 @pytest.fixture

@@ -34,6 +34,7 @@ SKIP = {
 SHRINK = [
     ("--samples 1000000", "--samples 300"),
     ("--samples 100000", "--samples 300"),
+    ("motionsim warmup ", "motionsim warmup jump "),  # (every program: minutes on a cold cache)
 ]
 
 TIMEOUT_S = 300  # a cold cache compiles a model on first use (20-40 s on 2 loaded cores)

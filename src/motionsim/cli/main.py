@@ -4,7 +4,7 @@ A program with a command of its own has it in the module :data:`COMMANDS` names,
 ``register(subparsers, help)`` function; any other program of the registry gets the generic command
 of :mod:`motionsim.cli.program` (its Params as flags).  Help is the program's blurb
 (:mod:`motionsim.programs`); heavy imports happen inside the command.  The tools (classic, sweep,
-serve, logbook) are listed here.
+serve, logbook, warmup) are listed here.
 """
 
 from __future__ import annotations
@@ -34,6 +34,7 @@ TOOLS = [
     ("sweep", "grids and Monte Carlo sweeps over any model parameter"),
     ("serve", "the local web app"),
     ("logbook", "flights and best scores of the lander"),
+    ("warmup", "compile every program now, so that its first run starts at once"),
 ]
 
 

@@ -64,6 +64,9 @@ def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, a
                 float(dt_max), ev_dir, ev_term, status, t_end, y_end, ev_t, ev_y, ostats, steps, workers, chunk)
         # (not for RK4 in a model's own four-stage loop, kernel_step.py's FAST_RK4 path: it is one
         # method's code already, and a constant kind made it slower)
+        from .firstrun import note_batch_compile
+
+        note_batch_compile(model, kern)
         batch_for(kern, args, literal_kind=not (model.fast_rk4 and method.name == "rk4"))(*args)
     finally:
         numba.set_parallel_chunksize(old)

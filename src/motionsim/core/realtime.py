@@ -62,17 +62,24 @@ class Stepper:
     """State of one run advanced by the model's compiled ``step_once``.
 
     ``p`` is the model's parameter array; a caller may change inputs in it
-    (throttle, say) between steps.  Single-step methods only.
+    (throttle, say) between steps.  Single-step methods only.  arithmetic: "first-run" (compiled,
+    or interpreted while the compiled step builds: core/firstrun.py), None (compiled) or an
+    :class:`~.arithmetic.Arithmetic`.
     """
 
-    def __init__(self, model, packed, method="semi-implicit-euler", dt=0.01):
+    def __init__(self, model, packed, method="semi-implicit-euler", dt=0.01, arithmetic="first-run"):
         self.model = model
         self.method = get_method(method)
         if self.method.kind == "seed_abm4" or self.method.adaptive:
             from .errors import InputError
 
             raise InputError("method", self.method.name, "a single-step fixed-step method for real time")
-        self.kern = model.kernels()
+        if arithmetic == "first-run":  # the compiled step, or interpreted while it builds (core/firstrun.py)
+            from .firstrun import stepper_kernels
+
+            self.kern = stepper_kernels(model)
+        else:
+            self.kern = model.kernels() if arithmetic is None else arithmetic.kernels(model)
         self.p = packed.p.copy()
         self.tab = packed.tab
         self.y = np.asarray(packed.y0, float).copy()

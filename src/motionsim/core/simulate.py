@@ -12,6 +12,7 @@ import math
 import numpy as np
 
 from .errors import InputError, SimulationError
+from .firstrun import first_run_arithmetic, note_compile
 from .methods import get_method
 from .model import address_of
 from .results import EventRecord, Result
@@ -79,6 +80,7 @@ class Runner:
         if arithmetic is not None:  # the interpreted driver (ws holds its own numbers): run() itself
             self._interpreted = _in_arithmetic(arithmetic, kern.run)
         else:
+            note_compile(model)
             # the compiled run_at(): the arrays by address, through the Packed's header and this
             # one (the runner keeps it, ws and wsi alive), its code for its one signature called
             # without numba's dispatch
@@ -114,6 +116,12 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     arithmetic: None (compiled, IEEE doubles) or a :class:`~.arithmetic.Arithmetic`: the same
     driver and physics interpreted with every operation rounded to its significand (slow; for
     classic runs that reproduce a 1977 machine's printed digits).
+
+    The first run of a model on a machine, before its compiled driver is in the cache, takes a few
+    seconds: it runs interpreted (``meta["arithmetic"]`` says so; the figures agree with the
+    compiled run's to about 9 digits) while the driver compiles in a background process, and says
+    so in one line on stderr (core/firstrun.py; ``MOTIONSIM_FIRST_RUN=compile`` waits for the
+    compiler instead, about 20 s).
     """
     params = params if params is not None else model.Params()
     method = get_method(method)
@@ -128,6 +136,8 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
         check_step(dt, t0, t_end)
     warnings = _step_warnings(model, params, method, dt)
     cap = int(math.ceil((t_end - t0) / dt)) + 3 if not method.adaptive else 20000
+    if arithmetic is None:  # a model not compiled yet: its first runs interpreted (core/firstrun.py)
+        arithmetic = first_run_arithmetic(model, None if method.adaptive else cap)
     runner, (status, n_st, n_e, t_stop, n_steps) = _run_growing(
         model, method, outputs, cap, max_events, arithmetic, pk, t_end, dt, rtol, atol, dt_max)
     max_events = runner.max_events

@@ -4,6 +4,7 @@ Every program is served the same way, through its contract (:class:`motionsim.co
 its page, its parameters and presets, its runs and its studies (the plain grid, or a mode it offers).
 """
 
+import collections
 import contextlib
 import math
 import threading
@@ -154,7 +155,9 @@ def create_app(logbook="default", lander_time_scale: float = 1.0) -> FastAPI:
     # web/lander_session.py flies the lander model's own session (its scenarios, bodies and autopilot)
     app.state.hub = LanderHub(registry.get("lander"), logbook=logbook, time_scale=lander_time_scale)
     app.state.preview_cache = {}
-    app.state.preview_lock = threading.Lock()
+    # one lock a program: the home page's previews are computed side by side (a cold cache interprets
+    # each first run while its compiled code builds: core/firstrun.py)
+    app.state.preview_locks = collections.defaultdict(threading.Lock)
     add_error_handlers(app)
     add_pages(app, progs)
     add_programs_route(app, progs)
@@ -266,7 +269,7 @@ def add_program_routes(app, w, study_request):
         return submit_study(app, w, req)
 
     def preview_endpoint():
-        with app.state.preview_lock:
+        with app.state.preview_locks[p.name]:
             if p.name not in app.state.preview_cache:
                 res = runner.run(p, p.params())
                 app.state.preview_cache[p.name] = runner.run_payload(p, res, limit=300)
@@ -353,7 +356,7 @@ def add_lander_routes(app):
 
     @app.get("/api/lander/preview", tags=["lander"], summary="An autopilot flight, stepped at full speed (for the home page)")
     def lander_preview():
-        with app.state.preview_lock:
+        with app.state.preview_locks["lander"]:
             if "lander" not in app.state.preview_cache:
                 flight = app.state.hub.new_flight({"autopilot": True, "seed": 7})
                 flight.run_unpaced()

@@ -1,0 +1,74 @@
+"""A model's first run with an empty cache: an answer in seconds, one status line, the same figures.
+
+The suite runs with MOTIONSIM_FIRST_RUN=compile (conftest.py: its numbers are the compiled ones);
+these tests run the CLI in fresh processes without it, as a new user does.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from motionsim import programs
+from motionsim.core.arithmetic import INTERPRETED
+from motionsim.core.simulate import simulate
+
+
+def _cli(cache, *argv):
+    env = {k: v for k, v in os.environ.items() if k not in ("MOTIONSIM_FIRST_RUN", "NUMBA_CACHE_DIR")}
+    env["MOTIONSIM_CACHE"] = str(cache)
+    t0 = time.perf_counter()
+    p = subprocess.run([sys.executable, "-m", "motionsim.cli.main", *argv], capture_output=True, text=True, env=env,
+                       timeout=300)
+    return p, time.perf_counter() - t0
+
+
+def _numbers(d):
+    return {k: v for k, v in d.items() if isinstance(v, (int, float)) and not isinstance(v, bool)}
+
+
+def test_first_run_answers_uncompiled_then_compiled(tmp_path):
+    first, t_first = _cli(tmp_path, "jump", "--json")
+    assert first.returncode == 0, first.stderr
+    assert "first run of the jump model: running it uncompiled" in first.stderr
+    assert t_first < 20, f"the first run took {t_first:.1f} s"
+    lock = next((tmp_path / "kernels").glob("*.building"), None)
+    deadline = time.time() + 240  # the background build compiles the driver into the same cache
+    while lock is not None and lock.exists() and time.time() < deadline:
+        time.sleep(1)
+    assert lock is None or not lock.exists(), "the background build did not finish"
+    second, _ = _cli(tmp_path, "jump", "--json")
+    assert second.returncode == 0, second.stderr
+    assert "first run" not in second.stderr and "compiling" not in second.stderr
+    a, b = _numbers(json.loads(first.stdout)), _numbers(json.loads(second.stdout))
+    assert a.keys() == b.keys() and a
+    for k in a:
+        assert a[k] == pytest.approx(b[k], rel=1e-9, abs=1e-12), k
+
+
+@pytest.mark.parametrize("name", ["lander", "jump", "suspension", "rocket", "boat"])
+def test_interpreted_equals_compiled(name):
+    """Every program's default run, interpreted, gives the compiled figures to 9 digits (what the
+    CLI and the web print: 4-6)."""
+    prog = programs.get(name)
+    prm = prog.params()
+    kw = dict(method=prog.default_method, dt=prog.default_dt)
+    if kw["dt"] is None and not prog.default_method.startswith("dopri"):
+        kw["dt"] = 0.005
+    comp = simulate(prog.model, prm, **kw)
+    interp = simulate(prog.model, prm, arithmetic=INTERPRETED, **kw)
+    assert interp.meta["arithmetic"] == INTERPRETED.label
+    assert len(comp.t) == len(interp.t)
+    a, b = _numbers(comp.summary), _numbers(interp.summary)
+    assert a.keys() == b.keys() and a
+    for k in a:
+        if math.isfinite(a[k]):
+            assert b[k] == pytest.approx(a[k], rel=1e-9, abs=1e-9), k
+    assert Path  # (pathlib used by the test above)
