@@ -330,3 +330,54 @@ def test_suspension_pages_link_their_models_and_the_half_car_runs(server, page):
     assert got == pytest.approx(want, rel=1e-3)
     shot(page, "half_car_run")
     assert page.errors == []
+
+
+HOME_CARDS_JS = """() => [...document.querySelectorAll('#cards canvas')].map(cv => {
+  if (!cv.width || !cv.height) return 0;
+  const d = cv.getContext('2d').getImageData(0, 0, cv.width, cv.height).data, seen = new Set();
+  for (let i = 0; i < d.length && seen.size < 8; i += 4 * 97) seen.add(d[i] * 65536 + d[i + 1] * 256 + d[i + 2]);
+  return seen.size;
+})"""
+
+
+def test_home_page_shows_every_preview_within_5_s_on_a_cold_cache(browser, tmp_path):
+    """A fresh install's first page: a server on an empty cache, every card drawn within 5 s of load."""
+    import os
+    import subprocess
+
+    port = free_port()
+    env = {k: v for k, v in os.environ.items() if k not in ("MOTIONSIM_FIRST_RUN", "NUMBA_CACHE_DIR")}
+    env["MOTIONSIM_CACHE"] = str(tmp_path / "cache")
+    srv = subprocess.Popen([sys.executable, "-m", "motionsim.cli.main", "serve", "--port", str(port)], env=env,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        base = f"http://127.0.0.1:{port}"
+        for _ in range(300):
+            try:
+                with socket.create_connection(("127.0.0.1", port), timeout=0.2):
+                    break
+            except OSError:
+                time.sleep(0.1)
+        ctx = browser.new_context(viewport={"width": 1360, "height": 900})
+        pg = ctx.new_page()
+        t0 = time.perf_counter()
+        pg.goto(base + "/")
+        colours = []
+        while time.perf_counter() - t0 < 5.0:
+            colours = pg.evaluate(HOME_CARDS_JS)
+            if len(colours) == 5 and min(colours) > 2:
+                break
+            time.sleep(0.1)
+        waited = time.perf_counter() - t0
+        shot(pg, "home-cold")
+        ctx.close()
+        assert len(colours) == 5, f"{len(colours)} cards"
+        assert min(colours) > 2, f"a blank card after {waited:.1f} s (colours a card: {colours})"
+        assert waited < 5.0
+    finally:
+        srv.terminate()
+        try:
+            srv.wait(10)
+        except subprocess.TimeoutExpired:
+            srv.kill()
+            srv.wait(10)

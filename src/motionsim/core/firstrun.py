@@ -129,25 +129,42 @@ def _alive(pid: int) -> bool:
     return True
 
 
-def start_build(model) -> bool:
-    """Start a detached process compiling the model's driver into the cache, unless one runs;
-    returns True if this call started it."""
-    lock = lock_of(model)
+def _building(model) -> bool:
     try:
+        lock = lock_of(model)
         pid = int(lock.read_text().split()[0])
-        if _alive(pid) and time.time() - lock.stat().st_mtime < 600:
-            return False
+        return _alive(pid) and time.time() - lock.stat().st_mtime < 900
     except (OSError, ValueError, IndexError):
-        pass
-    args = [sys.executable, "-m", "motionsim.core.warm", type(model).__module__, model.name]
+        return False
+
+
+def start_builds(models) -> list:
+    """Start one detached process compiling, one after another, the drivers of those models that are
+    neither in the cache nor being built; returns the models it will build."""
+    todo, seen = [], set()
+    for m in models:
+        if model_key(m) not in seen and not compiled_ready(m) and not _building(m):
+            seen.add(model_key(m))
+            todo.append(m)
+    if not todo:
+        return []
+    args = [sys.executable, "-m", "motionsim.core.warm"]
+    for m in todo:
+        args += [type(m).__module__, m.name]
     try:
-        lock.parent.mkdir(parents=True, exist_ok=True)
+        lock_of(todo[0]).parent.mkdir(parents=True, exist_ok=True)
         proc = subprocess.Popen(args, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                 start_new_session=True, close_fds=True, env=dict(os.environ, MOTIONSIM_FIRST_RUN="compile"))
-        lock.write_text(f"{proc.pid}\n")
+        for m in todo:
+            lock_of(m).write_text(f"{proc.pid}\n")
     except OSError:
-        return False
-    return True
+        return []
+    return todo
+
+
+def start_build(model) -> bool:
+    """:func:`start_builds` for one model; True if this call started its build."""
+    return bool(start_builds([model]))
 
 
 def stepper_kernels(model):

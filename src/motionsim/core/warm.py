@@ -29,21 +29,20 @@ def warm(model) -> float:
 
 
 def main(argv=None) -> int:
-    """``python -m motionsim.core.warm MODULE NAME``: compile the model called NAME (a Model
-    instance in MODULE) into the cache, at a low priority (the background build)."""
-    module, name = sys.argv[1:] if argv is None else argv
+    """``python -m motionsim.core.warm MODULE NAME [MODULE NAME ...]``: compile each model called NAME
+    (a Model instance in MODULE) into the cache, one after another, at a low priority (the
+    background build of core/firstrun.py, which wrote each model's lock file with this process's id)."""
+    args = sys.argv[1:] if argv is None else list(argv)
     os.environ["MOTIONSIM_FIRST_RUN"] = "compile"
     try:
         os.nice(10)
     except OSError:
         pass
-    model = None
-    try:
-        mod = importlib.import_module(module)
-        model = next(v for v in vars(mod).values() if isinstance(v, Model) and v.name == name)
-        warm(model)
-    finally:
-        if model is not None:
+    for module, name in zip(args[::2], args[1::2]):
+        model = next(v for v in vars(importlib.import_module(module)).values() if isinstance(v, Model) and v.name == name)
+        try:
+            warm(model)
+        finally:
             lock = firstrun.lock_of(model)
             try:
                 if lock.read_text().split()[0] == str(os.getpid()):

@@ -19,8 +19,9 @@ from pydantic import ValidationError
 from .. import __version__
 from .. import programs as registry
 from .. import logbook as flight_log
+from ..core import firstrun
 from ..core.errors import InputError, SimulationError
-from . import runner
+from . import previews, runner
 from .jobs import Busy, Jobs
 from .lander_session import LanderAdapter, LanderHub, _safe, serve_socket
 from .limits import MAX_BODY_BYTES, BodySizeLimit
@@ -116,7 +117,11 @@ def study_runs(w, base, req):
     return checked, dt, mode
 
 
-def _warm_lander(hub):
+def _warm(hub, models):
+    """Start the background build of the models not in the cache, then load (or, while that build
+    runs, interpret) the lander's step before the first player starts."""
+    if firstrun.mode() != "compile":
+        firstrun.start_builds(models)
     try:
         flight = hub.new_flight({"type": "start"})
         flight.adapter.step()
@@ -140,7 +145,10 @@ def create_app(logbook="default", lander_time_scale: float = 1.0) -> FastAPI:
     async def lifespan(app):
         # compile (or load from numba's cache) the lander's step now, not when the first player starts:
         # on a fresh install that is a few seconds the player would otherwise wait
-        threading.Thread(target=_warm_lander, args=(app.state.hub,), name="motionsim-warm-lander", daemon=True).start()
+        # and every model's compiled code, first, in one background process (none of it is in the cache
+        # on a fresh install: each page's first run is interpreted meanwhile, core/firstrun.py)
+        models = [w.program.model for w in progs.values()]
+        threading.Thread(target=_warm, args=(app.state.hub, models), name="motionsim-warm", daemon=True).start()
         yield
         app.state.jobs.shutdown()
 
@@ -271,8 +279,7 @@ def add_program_routes(app, w, study_request):
     def preview_endpoint():
         with app.state.preview_locks[p.name]:
             if p.name not in app.state.preview_cache:
-                res = runner.run(p, p.params())
-                app.state.preview_cache[p.name] = runner.run_payload(p, res, limit=300)
+                app.state.preview_cache[p.name] = previews.stored(p.name) or previews.compute(p)
         return app.state.preview_cache[p.name]
 
     tag = [p.name]
@@ -358,9 +365,8 @@ def add_lander_routes(app):
     def lander_preview():
         with app.state.preview_locks["lander"]:
             if "lander" not in app.state.preview_cache:
-                flight = app.state.hub.new_flight({"autopilot": True, "seed": 7})
-                flight.run_unpaced()
-                app.state.preview_cache["lander"] = {"history": _safe(flight.history), "verdict": _safe(flight.adapter.verdict())}
+                app.state.preview_cache["lander"] = previews.stored("lander") or previews.compute(
+                    registry.get("lander"), app.state.hub)
         return app.state.preview_cache["lander"]
 
     @app.get("/api/lander/logbook", tags=["lander"], summary="Recent flights and best scores")
