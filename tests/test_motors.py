@@ -136,3 +136,15 @@ def test_delay_must_be_one_of_the_motor():
         m.check_delay(4)
     with pytest.raises(InputError, match="plugged"):
         load_motor("Estes_C6-0_thrustcurve2015").check_delay(3)
+
+
+@pytest.mark.parametrize("dt, warned", [(0.01, False), (0.0101, True), (0.02, True)])
+def test_step_warning_takes_the_files_decimal_intervals(run_cli, dt, warned):
+    """Estes_A8's shortest interval is 0.01 s (0.236 - 0.226, 0.00999999999999998 in binary): a step
+    of 0.01 s resolves it and is not warned about; a longer one is."""
+    import json
+
+    rc, out, err = run_cli("rocket", "--motor", "Estes_A8", "--dt", str(dt), "--json")
+    assert rc == 0, err
+    warnings = [w for w in json.loads(out).get("warnings", []) + err.splitlines() if "shortest interval" in w]
+    assert bool(warnings) is warned, warnings

@@ -459,9 +459,10 @@ def step_warnings(res, prm: RocketParams, dt: float, adaptive: bool) -> list[str
     out = []
     motor = motor_of(prm)
     gaps = np.diff(motor.time)
-    if gaps.size and dt > gaps.min():
-        out.append(f"step {dt:g} s is longer than the thrust curve's shortest interval {gaps.min():.3g} s "
-                   f"(the seed's rule: table interval > movement per step): use dt <= {gaps.min():.3g} s")
+    # (the file's times are decimals: 0.236 - 0.226 is 0.00999999999999998, an interval of 0.01 s)
+    if gaps.size and dt > gaps.min() * (1 + 1e-9):
+        out.append(f"step {dt:g} s is longer than the thrust curve's shortest interval {gaps.min():.4g} s "
+                   f"(the seed's rule: table interval > movement per step): use dt <= {gaps.min():.4g} s")
     alpha = np.abs(res["alpha"])
     moving = res["airspeed"] > 1.0
     if moving.any() and np.max(alpha[moving & (res["thrust"] > 0)], initial=0.0) > 1.0:
