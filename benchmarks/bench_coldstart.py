@@ -20,6 +20,8 @@ import time
 from _harness import ROOT, contention_note, table
 
 PROGRAMS = ["lander", "jump", "suspension", "rocket", "boat"]
+#: a program's extra CLI flags (the lander's game, flown by its autopilot without real-time pacing)
+CLI_FLAGS = {"lander": ["--autopilot", "--fast"]}
 
 API = r"""
 import sys
@@ -66,7 +68,7 @@ def main(argv=None):
     print(f"# cold start, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; {contention_note()}")
     rows = []
     for name in a.programs or PROGRAMS:
-        cli = [sys.executable, "-m", "motionsim", name, "--json"]
+        cli = [sys.executable, "-m", "motionsim", name, *CLI_FLAGS.get(name, []), "--json"]
         with tempfile.TemporaryDirectory(prefix="mscache-coldstart-") as cache:
             t_cli, status = timed(cli, _env(cache))
             built = wait_built(cache)
