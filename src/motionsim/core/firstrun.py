@@ -90,6 +90,11 @@ def first_run_arithmetic(model, steps: int | None):
     long = steps is not None and steps > MAX_INTERPRETED_STEPS and not any(e.terminal for e in model.events)
     if mode() == "compile" or long:
         return None  # (the Runner compiles it, and says so: note_compile)
+    return _interpreted(model)
+
+
+def _interpreted(model):
+    """INTERPRETED, with the model's background build started and the status line said."""
     from .arithmetic import INTERPRETED
 
     started = start_build(model)
@@ -124,8 +129,8 @@ def _alive(pid: int) -> bool:
         os.kill(pid, 0)
     except ProcessLookupError:
         return False
-    except PermissionError:
-        return True
+    except PermissionError:  # (alive, another user's)
+        pass
     return True
 
 
@@ -171,14 +176,6 @@ def stepper_kernels(model):
     """The kernels a real-time Stepper steps with: the compiled ones when they are in the cache, else
     the interpreted driver while they build in the background (with the status line)."""
     kern = model.kernels()
-    if _cached(kern.step_once):
+    if _cached(kern.step_once) or mode() == "compile":
         return kern
-    if mode() == "compile":
-        return kern
-    from .arithmetic import INTERPRETED
-
-    started = start_build(model)
-    status(f"first run of the {model.name} model: running it uncompiled while its compiled code builds in the"
-           f" background ({ABOUT}{'' if started else ', already started'}); later runs start at once",
-           ("interpret", model.name))
-    return INTERPRETED.kernels(model)
+    return _interpreted(model).kernels(model)
