@@ -381,3 +381,48 @@ def test_home_page_shows_every_preview_within_5_s_on_a_cold_cache(browser, tmp_p
         except subprocess.TimeoutExpired:
             srv.kill()
             srv.wait(10)
+
+
+# A raw name with a unit suffix (dry_mass_kg, max_speed_mps, inertia_kgm2) where a label belongs,
+# and a number in scientific notation below 1e-9 (rounding noise shown as a result).
+RAW_NAME = (r"\b[a-z][a-z0-9]*(?:_[a-z0-9]+)*_(?:kg|m|s|n|hz|deg|rad|mps|mps2|kgm2|kgm3|kgpm|npm|nspm|m2|m3|pct)\b"
+            r"|\b[a-z_]*(?:mps|kgm2|kgm3)\b|\b(?:kg|m|s|n|hz|deg|rad)\s+\((?:kg|m|s|N|Hz|deg|rad)\)")
+TINY_SCI = r"(?<![\w.])[-+−]?\d+(?:\.\d+)?\s*(?:e|E|×\s*10\^?)\s*[-−⁻](?:\d{2,}|[1-9]\d|[⁰¹²³⁴⁵⁶⁷⁸⁹]{2,})|\b\d+(?:\.\d+)?[fpa]\b"
+LABEL_PAGES = ["/evel", "/suspension", "/quarter_car", "/half_car", "/rocket", "/boat", "/reference",
+               "/study/suspension", "/study/rocket", "/study/boat", "/lander"]
+
+
+def visible_words(pg) -> str:
+    """Every text the page shows: its HTML and the plots' SVG (axis titles, ticks, legends)."""
+    return pg.evaluate("""() => {
+      const out = [];
+      const walk = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+      for (let n = walk.nextNode(); n; n = walk.nextNode()) {
+        const p = n.parentElement;
+        if (!p || p.closest("script,style")) continue;
+        const t = n.textContent.trim(); if (t) out.push(t);
+      }
+      return out.join("\\n");
+    }""")
+
+
+#: when a page has shown what it shows first: the first run's figures, the study form, the lander's start
+READY = {"/evel": "window.evelJumps >= 1", "/lander": "document.querySelectorAll('#scenario option').length > 1"}
+
+
+@pytest.mark.parametrize("path", LABEL_PAGES)
+def test_page_labels_are_words_and_figures_are_rounded(server, page, path):
+    import re
+
+    page.goto(server + path, wait_until="networkidle")
+    ready = READY.get(path, "document.querySelectorAll('select option').length > 5" if path.startswith("/study/")
+                      else "window.simRuns >= 1 && document.querySelector('#plot .main-svg')")
+    page.wait_for_function(ready, timeout=120_000)
+    page.wait_for_timeout(1000)   # the plots' ticks and the animation's first frames
+    text = visible_words(page)
+    raw = sorted(set(m.group(0) for m in re.finditer(RAW_NAME, text)))
+    tiny = sorted(set(m.group(0) for m in re.finditer(TINY_SCI, text)))
+    shot(page, "labels" + path.replace("/", "_"))
+    assert len(text) > 300, f"{path} shows almost nothing: {text!r}"
+    assert not raw, f"{path} shows raw names where labels belong: {raw}"
+    assert not tiny, f"{path} shows rounding noise in scientific notation: {tiny}"

@@ -14,11 +14,17 @@ import math
 from dataclasses import dataclass, field, fields
 
 
-def param(default, unit: str = "", lo=None, hi=None, help: str = "", lo_open=False, hi_open=False, choices=None):
-    """A parameter field: default, unit, accepted range [lo, hi] (open ends if asked), help."""
+def param(default, unit: str = "", lo=None, hi=None, help: str = "", lo_open=False, hi_open=False, choices=None,
+          label: str = "", advanced: bool = False):
+    """A parameter field: default, unit, accepted range [lo, hi] (open ends if asked), help.
+
+    ``label``: the words a form shows (default: the name in words, :mod:`motionsim.core.labels`);
+    ``advanced``: a constant of nature or of the listing that only experts change (the web form
+    folds it away under "Advanced").
+    """
     return field(default=default, metadata={
         "unit": unit, "lo": lo, "hi": hi, "help": help, "lo_open": lo_open, "hi_open": hi_open,
-        "choices": choices,
+        "choices": choices, "label": label, "advanced": advanced,
     })
 
 

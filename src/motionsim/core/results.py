@@ -12,6 +12,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .labels import tidy, tidy_array
+
 
 @dataclass
 class EventRecord:
@@ -136,18 +138,22 @@ class Result:
 
 
 def _clean(obj):
-    """JSON-safe: numpy scalars to float, NaN/inf to None."""
+    """JSON-safe and as shown: numpy scalars to float, NaN/inf to None, figures tidied
+    (:func:`motionsim.core.labels.tidy`: rounding noise is no result)."""
     if isinstance(obj, dict):
         return {k: _clean(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
         return [_clean(v) for v in obj]
     if isinstance(obj, (np.floating, float)):
         f = float(obj)
-        return f if math.isfinite(f) else None
+        return tidy(f) if math.isfinite(f) else None
     if isinstance(obj, np.integer):
         return int(obj)
     if isinstance(obj, np.bool_):
         return bool(obj)
+    if isinstance(obj, np.ndarray) and obj.dtype.kind == "f":
+        a = tidy_array(obj)
+        return [None if v is None or not math.isfinite(v) else v for v in a.tolist()] if a.ndim == 1 else _clean(a.tolist())
     if isinstance(obj, np.ndarray):
         return _clean(obj.tolist())
     if dataclasses.is_dataclass(obj) and not isinstance(obj, type):

@@ -89,21 +89,23 @@ def outputs(t, y, p, tab, o):
 
 @dataclass(frozen=True)
 class JumpParams(Params):
-    angle_deg: float = param(30.0, "deg", lo=1.0, hi=89.0, help="take-off ramp angle")
-    speed_mps: float = param(45.0, "m/s", lo=0.1, hi=5000.0, help="speed at the lip of the take-off ramp")
+    angle_deg: float = param(30.0, "deg", lo=1.0, hi=89.0, help="take-off ramp angle", label="Ramp angle")
+    speed_mps: float = param(45.0, "m/s", lo=0.1, hi=5000.0, help="speed at the lip of the take-off ramp", label="Speed at the lip")
     obstacle: str = param("buses", choices=("cars", "buses", "canyon"), help="what to jump")
-    count: int = param(12, "", lo=1, hi=500, help="number of cars or buses (ignored for the canyon)")
-    mass_kg: float = param(150.0, "kg", lo=1.0, hi=10000.0, help="motorcycle and rider")
+    count: int = param(12, "", lo=1, hi=500, help="number of cars or buses (ignored for the canyon)", label="Number of cars or buses")
+    mass_kg: float = param(150.0, "kg", lo=1.0, hi=10000.0, help="motorcycle and rider", label="Motorcycle and rider mass")
     cd_kgpm: float = param(0.25, "kg/m", lo=0.0, hi=100.0,
-                           help="folded drag coefficient, DRAG = C_d V^2 (table 1: motorcycle and rider 0.25)")
-    gravity_mps2: float = param(9.8, "m/s^2", lo=0.1, hi=30.0, help="gravity (the article's 9.8)")
-    wind_mps: float = param(0.0, "m/s", lo=-60.0, hi=60.0, help="head wind (+) or tail wind (-)")
-    lip_height_m: float = param(4.0, "m", lo=0.0, hi=100.0, help="height of the take-off lip and of the landing ramp's top")
-    gap_m: float = param(2.0, "m", lo=0.0, hi=100.0, help="ground between each ramp and the obstacles")
+                           help="folded drag coefficient, DRAG = C_d V^2 (table 1: motorcycle and rider 0.25)", label="Drag constant")
+    gravity_mps2: float = param(9.8, "m/s^2", lo=0.1, hi=30.0, help="gravity (the article's 9.8)", advanced=True)
+    wind_mps: float = param(0.0, "m/s", lo=-60.0, hi=60.0, help="head wind (+) or tail wind (-)", label="Head wind")
+    lip_height_m: float = param(4.0, "m", lo=0.0, hi=100.0, help="height of the take-off lip and of the landing ramp's top",
+                                label="Ramp height")
+    gap_m: float = param(2.0, "m", lo=0.0, hi=100.0, help="ground between each ramp and the obstacles", label="Gap to the obstacles")
     landing_slope_deg: float = param(15.0, "deg", lo=2.0, hi=60.0, help="slope of the landing ramp")
     canyon_depth_m: float = param(150.0, "m", lo=1.0, hi=2000.0, help="depth of the canyon")
-    safe_impact_mps: float = param(10.0, "m/s", lo=0.1, help="speed across the landing ramp a rider survives unhurt")
-    t_end_s: float = param(600.0, "s", lo=0.0, lo_open=True, help="longest flight simulated")
+    safe_impact_mps: float = param(10.0, "m/s", lo=0.1, help="speed across the landing ramp a rider survives unhurt",
+                                   label="Safe impact speed", advanced=True)
+    t_end_s: float = param(600.0, "s", lo=0.0, lo_open=True, help="longest flight simulated", label="Longest flight", advanced=True)
 
     def __post_init__(self):
         super().__post_init__()

@@ -49,12 +49,12 @@ def outputs(t, y, p, tab, o):
 
 @dataclass(frozen=True)
 class ReferenceParams(Params):
-    accel_mps2: float = param(0.0, "m/s^2", help="constant acceleration")
-    k_ps2: float = param(0.0, "1/s^2", lo=0, help="spring constant per unit mass")
-    c_ps: float = param(0.0, "1/s", lo=0, help="damping per unit mass")
-    x0_m: float = param(0.0, "m", help="initial position")
-    v0_mps: float = param(0.0, "m/s", help="initial speed")
-    ground_m: float | None = param(None, "m", help="height of the ground event (None: no ground)")
+    accel_mps2: float = param(0.0, "m/s^2", help="constant acceleration", label="Constant acceleration")
+    k_ps2: float = param(0.0, "1/s^2", lo=0, help="spring constant per unit mass", label="Spring per unit mass")
+    c_ps: float = param(0.0, "1/s", lo=0, help="damping per unit mass", label="Damping per unit mass")
+    x0_m: float = param(0.0, "m", help="initial position", label="Start position")
+    v0_mps: float = param(0.0, "m/s", help="initial speed", label="Start speed")
+    ground_m: float | None = param(None, "m", help="height of the ground event (None: no ground)", label="Ground height")
     t_end_s: float = param(10.0, "s", lo=0, lo_open=True, help="end time")
 
 

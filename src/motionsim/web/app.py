@@ -23,7 +23,7 @@ from ..core import firstrun
 from ..core.errors import InputError, SimulationError
 from . import previews, runner
 from .jobs import Busy, Jobs
-from .lander_session import LanderAdapter, LanderHub, _safe, serve_socket
+from .lander_session import LanderAdapter, LanderHub, _safe, figure_labels, serve_socket
 from .limits import MAX_BODY_BYTES, BodySizeLimit
 from .programs import study_request_model, web_programs
 
@@ -376,7 +376,8 @@ def add_lander_routes(app):
         lb = app.state.hub.logbook
         if lb is None:
             return {"available": False, "flights": [], "best": []}
-        return {"available": True, "flights": _safe(lb.listing(limit)), "best": _safe(lb.best(min(limit, 20)))}
+        flights, best = lb.listing(limit), lb.best(min(limit, 20))
+        return {"available": True, "flights": _safe(flights), "best": _safe(best), "labels": figure_labels(*flights, *best)}
 
     @app.websocket("/ws/lander")
     async def lander_socket(ws: WebSocket):

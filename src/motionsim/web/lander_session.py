@@ -379,7 +379,8 @@ class _Connection:
             verdict = f.adapter.verdict()
             entry = self.hub.log(f, verdict)
             await self.send({"type": "verdict", "verdict": _safe(verdict), "logbook": _safe(entry),
-                             "history": _safe(f.history_for_graphs()), "start": f.start})
+                             "history": _safe(f.history_for_graphs()), "start": f.start,
+                             "labels": figure_labels(verdict)})
 
     async def stepper(self):
         self.hub.register(self.tick)
@@ -419,6 +420,13 @@ async def serve_socket(ws, hub: LanderHub):
     finally:
         hub.live -= 1
         conn.park()
+
+
+def figure_labels(*rows) -> dict:
+    """The words for the keys of some figure rows (a verdict, logbook rows): core/labels.py's."""
+    from ..core.labels import figure_label
+
+    return {k: figure_label(k) for r in rows for k in r}
 
 
 def _safe(obj):

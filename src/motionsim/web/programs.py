@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, create_model
 
 from .. import programs
+from ..core import labels
 from ..core.methods import METHODS
 from ..core.program import Program
 
@@ -57,7 +58,8 @@ class WebProgram:
             if isinstance(default, tuple):
                 default = list(default)
             out.append({
-                "name": f.name, "default": _json_safe(default), "unit": m.get("unit", ""),
+                "name": f.name, "label": labels.param_label(f), "advanced": bool(m.get("advanced")),
+                "default": _json_safe(default), "unit": m.get("unit", ""),
                 "lo": m.get("lo"), "hi": m.get("hi"), "help": m.get("help", ""),
                 "choices": self.choices_of(f),
                 "type": _kind(f),

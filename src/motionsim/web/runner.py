@@ -10,6 +10,7 @@ import math
 
 import numpy as np
 
+from ..core import labels
 from ..core.errors import InputError
 from ..core.program import Program
 from ..core.results import _clean
@@ -64,8 +65,8 @@ def downsample_index(n: int, limit: int = MAX_POINTS) -> np.ndarray:
 
 def trajectory(res, limit: int = MAX_POINTS) -> dict:
     idx = downsample_index(len(res.t), limit)
-    cols = {k: np.asarray(v)[idx].tolist() for k, v in res.columns.items()}
-    return _clean({"t": np.asarray(res.t)[idx].tolist(), "columns": cols, "units": dict(res.units),
+    cols = {k: np.asarray(v)[idx] for k, v in res.columns.items()}
+    return _clean({"t": np.asarray(res.t)[idx], "columns": cols, "units": dict(res.units),
                    "n_points": int(len(res.t))})
 
 
@@ -105,8 +106,19 @@ def run_payload(prog: Program, res, limit: int = MAX_POINTS) -> dict:
             dc = _small_dataclass(v)   # e.g. the EVEL course: the ground profile the model flew over
             if dc is not None:
                 meta[k] = dc
-    return {"program": prog.name, "summary": summary_of(res), "events": events_of(res),
-            "trajectory": trajectory(res, limit), "meta": jsonable(meta)}
+    events = events_of(res)
+    return {"program": prog.name, "summary": summary_of(res), "events": events,
+            "trajectory": trajectory(res, limit), "meta": jsonable(meta), "labels": labels_of(res, events)}
+
+
+def labels_of(res, events=()) -> dict:
+    """The words the page shows for each key figure, trajectory column and event-table column
+    (:mod:`motionsim.core.labels`), so that the browser never makes a label from a name."""
+    units = {"t": "s", **dict(res.units)}
+    event_cols = {k for e in events for k in e if k != "name"}
+    return {"summary": {k: labels.figure_label(k) for k in res.summary},
+            "columns": {k: labels.column_label(k, units.get(k, "")) for k in ["t", *res.columns]},
+            "events": {"name": "Event", **{k: labels.column_label(k, units.get(k, "")) for k in sorted(event_cols)}}}
 
 
 def to_csv(res) -> str:

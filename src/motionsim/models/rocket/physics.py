@@ -253,39 +253,46 @@ class RocketParams(Params):
                                     "burnt-out rocket, as seed-c6 is propellant only)")
     diameter_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=1.0,
                                      help="body diameter (with cd: physical drag 0.5 rho Cd A V^2)")
-    cd: float | None = param(None, "", lo=0.0, lo_open=True, hi=5.0, help="drag coefficient on the body's frontal area")
+    cd: float | None = param(None, "", lo=0.0, lo_open=True, hi=5.0, help="drag coefficient on the body's frontal area",
+                             label="Drag coefficient Cd")
     drag_coeff_kgpm: float = param(1.0e-4, "kg/m", lo=0.0,
                                    help="the seed's folded drag coefficient, DRAG = C_d V^2 at 1.192 kg/m^3 "
-                                        "(used unless a body diameter and cd are given)")
+                                        "(used unless a body diameter and cd are given)", label="Drag constant (listing)")
     cm: float = param(-3.0e-5, "N m s^2/m^2/rad", lo=-1.0, hi=0.0, hi_open=True,
-                      help="folded moment coefficient: moment = C_m V^2 ALPHA at 1.192 kg/m^3 (negative: restoring)")
+                      help="folded moment coefficient: moment = C_m V^2 ALPHA at 1.192 kg/m^3 (negative: restoring)",
+                          label="Restoring moment coefficient (listing)", advanced=True)
     inertia_kgm2: float | None = param(None, "kg m^2", lo=0.0, lo_open=True,
                                        help="pitch moment of inertia (default: listing 3's table for seed-c6, "
-                                            "else 1.1e-4 scaled by mass)")
+                                            "else 1.1e-4 scaled by mass)", label="Pitch inertia", advanced=True)
     rod_length_m: float = param(1.0, "m", lo=0.0, hi=20.0, help="launch rod length")
     angle_deg: float = param(90.0, "deg", lo=1.0, hi=179.0,
-                             help="launcher elevation from the horizontal (below 90: tilted toward +x, upwind)")
-    wind_mps: float = param(0.0, "m/s", lo=-50.0, hi=50.0, help="steady wind of speed N blowing toward -x")
+                             help="launcher elevation from the horizontal (below 90: tilted toward +x, upwind)", label="Launch angle")
+    wind_mps: float = param(0.0, "m/s", lo=-50.0, hi=50.0, help="steady wind of speed N blowing toward -x", label="Wind")
     gust_mps: float = param(0.0, "m/s", lo=0.0, hi=30.0,
                             help="gust amplitude: the wind is N + gust sin(2 pi t / gust period)")
     gust_period_s: float = param(4.0, "s", lo=0.1, hi=600.0, help="gust period")
     atmosphere: str = param("isa", choices=("constant", "isa"), help="constant density or the ISA standard atmosphere")
-    density_kgm3: float = param(RHO_SEED, "kg/m^3", lo=0.01, hi=2.0, help="density of the constant atmosphere")
+    density_kgm3: float = param(RHO_SEED, "kg/m^3", lo=0.01, hi=2.0, help="density of the constant atmosphere",
+                                label="Air density (constant)", advanced=True)
     site_altitude_m: float = param(0.0, "m", lo=-500.0, hi=8000.0, help="launch site altitude (ISA)")
-    gravity_mps2: float = param(9.80665, "m/s^2", lo=0.1, hi=30.0, help="gravitational acceleration")
+    gravity_mps2: float = param(9.80665, "m/s^2", lo=0.1, hi=30.0, help="gravitational acceleration", advanced=True)
     parachute_diameter_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=10.0,
                                                help="parachute diameter (none: ballistic, no recovery device)")
     parachute_cd: float = param(0.8, "", lo=0.05, hi=3.0, help="parachute drag coefficient on its disc area")
     delay_s: float | None = param(None, "s", lo=0.0, hi=30.0,
-                                  help="ejection delay after burnout: one of the motor's (default its longest)")
-    deploy_lag_s: float = param(0.0, "s", lo=0.0, hi=10.0, help="time from ejection to an open parachute")
-    thrust_scale: float = param(1.0, "", lo=0.1, hi=3.0, help="thrust multiplier (dispersion studies)")
+                                  help="ejection delay after burnout: one of the motor's (default its longest)", label="Ejection delay")
+    deploy_lag_s: float = param(0.0, "s", lo=0.0, hi=10.0, help="time from ejection to an open parachute",
+                                label="Parachute opening lag", advanced=True)
+    thrust_scale: float = param(1.0, "", lo=0.1, hi=3.0, help="thrust multiplier (dispersion studies)", advanced=True)
     pitch_damping_ratio: float = param(0.0, "", lo=0.0, hi=2.0,
-                                       help="damping ratio of the pitch (weathercock) oscillation; the seed has none (0)")
-    safe_rod_speed_mps: float = param(13.4, "m/s", lo=0.0, help="warn when the rocket leaves the rod slower (44 ft/s rule)")
-    z0_m: float = param(0.0, "m", lo=0.0, hi=1000.0, help="initial altitude of the rocket (listing 3: 1 m)")
-    classic: bool = param(False, help="listing 3's behaviour (see the module docstring)")
-    t_end_s: float = param(600.0, "s", lo=0.0, lo_open=True, hi=36000.0, help="longest flight simulated")
+                                       help="damping ratio of the pitch (weathercock) oscillation; the seed has none (0)", advanced=True)
+    safe_rod_speed_mps: float = param(13.4, "m/s", lo=0.0, help="warn when the rocket leaves the rod slower (44 ft/s rule)",
+                                      label="Safe rod clear speed", advanced=True)
+    z0_m: float = param(0.0, "m", lo=0.0, hi=1000.0, help="initial altitude of the rocket (listing 3: 1 m)",
+                        label="Start height", advanced=True)
+    classic: bool = param(False, help="listing 3's behaviour (see the module docstring)", label="Listing 3's behaviour", advanced=True)
+    t_end_s: float = param(600.0, "s", lo=0.0, lo_open=True, hi=36000.0, help="longest flight simulated",
+                           label="Longest flight", advanced=True)
 
     def __post_init__(self):
         super().__post_init__()

@@ -93,7 +93,8 @@ def outputs(t, y, p, tab, o):
 class QuarterCarParams(SuspensionParams):
     wheel_mass_kg: float = param(60.0, "kg", lo=0, lo_open=True, hi=1e5, help="unsprung mass: wheel, tyre, brake, half the links")
     tyre_stiffness_npm: float = param(200000.0, "N/m", lo=0, lo_open=True, hi=1e9, help="tyre vertical stiffness")
-    tyre_damping_nspm: float = param(0.0, "N s/m", lo=0, hi=1e8, help="tyre damping (acts only while the tyre touches the road)")
+    tyre_damping_nspm: float = param(0.0, "N s/m", lo=0, hi=1e8, help="tyre damping (acts only while the tyre touches the road)",
+                                     advanced=True)
 
 
 class QuarterCarModel(CarModel):

@@ -119,26 +119,32 @@ WHEEL_SPEEDS = ("slope", "difference")
 @dataclass(frozen=True)
 class SuspensionParams(Params):
     body_mass_kg: float = param(500.0, "kg", lo=0, lo_open=True, hi=1e6, help="mass supported by the spring (listing: M = 500)")
-    spring_npm: float = param(100000.0, "N/m", lo=0, lo_open=True, hi=1e9, help="spring constant (listing: K1 = -100000)")
-    damper_nspm: float = param(2000.0, "N s/m", lo=0, hi=1e8, help="shock absorber damping constant (listing: K2 = -2000)")
+    spring_npm: float = param(100000.0, "N/m", lo=0, lo_open=True, hi=1e9, help="spring constant (listing: K1 = -100000)",
+                              label="Spring constant")
+    damper_nspm: float = param(2000.0, "N s/m", lo=0, hi=1e8, help="shock absorber damping constant (listing: K2 = -2000)",
+                               label="Shock absorber damping")
     speed_mps: float = param(10.0, "m/s", lo=0, lo_open=True, help="forward speed (listing: U = 10)")
     load_kg: float = param(0.0, "kg", lo=0, hi=1e6,
-                           help="extra load on the body, e.g. a box in the back seat (the half car carries it at load_position_m)")
-    gravity_mps2: float = param(9.80665, "m/s^2", lo=0, help="gravitational acceleration (listing: 9.8)")
+                           help="extra load on the body, e.g. a box in the back seat (the half car carries it at load_position_m)",
+                               label="Load carried")
+    gravity_mps2: float = param(9.80665, "m/s^2", lo=0, help="gravitational acceleration (listing: 9.8)", advanced=True)
     road: str = param("seed", "", help=("the road: seed (part 2's table 2), a CSV file (x_m,height_m), bump, pothole, step, washboard "
                                     "(e.g. bump:height=0.05,length=1,at=10), or iso-A ... iso-H (ISO 8608 random road)"))
     road_length_m: float | None = param(None, "m", lo=0, lo_open=True, hi=100_000,
                                         help=f"length of a generated road (default {SHAPE_LENGTH:g} m for a shape, "
-                                             f"{ISO_LENGTH:g} m for an ISO road)")
-    road_seed: int = param(0, "", lo=0, help="random seed of an ISO 8608 road")
-    start_m: float = param(0.0, "m", help="position along the road at t = 0")
-    initial_offset_m: float = param(0.0, "m", help="body displaced from static equilibrium at t = 0 (free decay)")
-    t_end_s: float | None = param(None, "s", lo=0, lo_open=True, help="end time (default: when the car reaches the road's end)")
+                                             f"{ISO_LENGTH:g} m for an ISO road)", label="Road length")
+    road_seed: int = param(0, "", lo=0, help="random seed of an ISO 8608 road", label="Random road seed")
+    start_m: float = param(0.0, "m", help="position along the road at t = 0", label="Start position on the road", advanced=True)
+    initial_offset_m: float = param(0.0, "m", help="body displaced from static equilibrium at t = 0 (free decay)",
+                                    label="Start offset from rest")
+    t_end_s: float | None = param(None, "s", lo=0, lo_open=True, help="end time (default: when the car reaches the road's end)",
+                                  label="Run length", advanced=True)
     wheel_speed: str = param("slope", "", choices=WHEEL_SPEEDS,
                              help=("the wheel's vertical speed: slope (road slope x speed) or difference (listing 2's "
-                                   "backward difference; the single car only)"))
+                                   "backward difference; the single car only)"), label="Wheel speed rule (listing)", advanced=True)
     difference_step_s: float = param(0.05, "s", lo=0, lo_open=True,
-                                     help="step of the backward difference, for wheel_speed difference (listing: D)")
+                                     help="step of the backward difference, for wheel_speed difference (listing: D)",
+                                         label="Difference step (listing)", advanced=True)
 
     @property
     def mass(self):

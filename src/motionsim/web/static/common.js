@@ -23,17 +23,22 @@ ms.fmt = function (v, digits) {
   if (v === null || v === undefined) return "–";
   if (typeof v === "number") {
     if (!isFinite(v)) return "–";
-    if (Number.isInteger(v) && digits === undefined && Math.abs(v) < 1e15) return String(v);
     const a = Math.abs(v);
-    if (a !== 0 && (a < 1e-3 || a >= 1e6)) return v.toExponential(3);
-    return v.toFixed(digits === undefined ? (a >= 100 ? 1 : a >= 10 ? 2 : 3) : digits);
+    if (a < 1e-9) v = 0;   // rounding noise is no result: zero is zero (the server tidies figures the same way)
+    if (Number.isInteger(v) && digits === undefined && a < 1e15) return String(v);
+    let s;
+    if (digits !== undefined) s = a >= 1e9 ? v.toExponential(3) : v.toFixed(digits);
+    else if (a < 1e-3 || a >= 1e6) s = v.toExponential(3);
+    else s = v.toFixed(a >= 100 ? 1 : a >= 10 ? 2 : 3);
+    return /^-0(\.0*)?$/.test(s) ? s.slice(1) : s;
   }
   if (typeof v === "boolean") return v ? "yes" : "no";
   if (Array.isArray(v)) return v.map(x => ms.fmt(x)).join(", ");
   if (typeof v === "object") return JSON.stringify(v);
   return String(v);
 };
-ms.label = function (key) { return key.replace(/_/g, " "); };
+// the words the server made for a name (core/labels.py); the name itself only if it sent none
+ms.label = function (key, labels) { return (labels && labels[key]) || key.replace(/_/g, " "); };
 ms.el = function (tag, attrs, ...kids) {
   const e = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs || {})) {
@@ -50,13 +55,13 @@ ms.nav = function () {
   if (!nav) return;
   for (const [href, text] of links) nav.append(ms.el("a", { href, text, class: location.pathname === href ? "here" : "" }));
 };
-ms.figures = function (container, summary, skip) {
+ms.figures = function (container, summary, skip, labels) {
   container.innerHTML = "";
   for (const [k, v] of Object.entries(summary || {})) {
     if (skip && skip.includes(k)) continue;
     if (v !== null && typeof v === "object" && !Array.isArray(v)) continue;
     if (Array.isArray(v) && (v.length === 0 || v.some(x => x !== null && typeof x === "object"))) continue;
-    container.append(ms.el("div", { class: "figure", "data-key": k }, ms.el("div", { class: "k", text: ms.label(k) }), ms.el("div", { class: "v", text: ms.fmt(v) })));
+    container.append(ms.el("div", { class: "figure", "data-key": k }, ms.el("div", { class: "k", text: ms.label(k, labels) }), ms.el("div", { class: "v", text: ms.fmt(v) })));
   }
 };
 // first column whose name matches one of the candidates (exact, then prefix)

@@ -1,7 +1,9 @@
 // A parameter form generated from the model's Params (unit, range, help, choices) as the server describes them.
 "use strict";
+// Fields marked advanced (constants of nature or of the listing) go in an "Advanced" fold.
 ms.buildForm = function (form, params) {
   form.innerHTML = "";
+  let fold = null;
   for (const p of params) {
     let input;
     if (p.choices) {
@@ -19,8 +21,13 @@ ms.buildForm = function (form, params) {
     }
     input.dataset.kind = p.choices ? "choice" : p.type;
     input.title = `${p.help}${p.unit ? " [" + p.unit + "]" : ""}${p.lo !== null || p.hi !== null ? `, ${p.lo ?? "-∞"} … ${p.hi ?? "∞"}` : ""}`;
-    form.append(ms.el("label", { title: input.title, "data-field": p.name }, ms.el("span", {}, p.name.replace(/_/g, " ") + " ", ms.el("span", { class: "u", text: p.unit ? `(${p.unit})` : "" })), input));
+    const row = ms.el("label", { title: input.title, "data-field": p.name }, ms.el("span", { text: p.label || p.name }), input);
+    if (p.advanced) {
+      if (!fold) fold = ms.el("details", { class: "advanced" }, ms.el("summary", { text: "Advanced" }));
+      fold.append(row);
+    } else form.append(row);
   }
+  if (fold) form.append(fold);
 };
 ms.readForm = function (form, params) {
   const out = {};
@@ -42,11 +49,16 @@ ms.setForm = function (form, values) {
     const input = form.elements[k];
     if (!input) continue;
     if (input.type === "checkbox") input.checked = !!v; else input.value = v === null ? "" : (Array.isArray(v) ? v.join(",") : v);
+    const fold = input.closest("details");   // a preset that sets an advanced field shows it
+    if (fold) fold.open = true;
   }
 };
 ms.markErrors = function (form, err) {
   for (const el of form.querySelectorAll(".bad")) el.classList.remove("bad");
-  for (const f of ms.errorFields(err)) { const input = form.elements[f]; if (input) input.classList.add("bad"); }
+  for (const f of ms.errorFields(err)) {
+    const input = form.elements[f];
+    if (input) { input.classList.add("bad"); const fold = input.closest("details"); if (fold) fold.open = true; }
+  }
 };
 ms.fillMethods = function (select) {
   for (const m of ["", "euler", "semi-implicit-euler", "heun", "seed-pc2", "rk4", "seed-abm4", "seed-abm4-rk4start", "dopri5"])

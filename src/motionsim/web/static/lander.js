@@ -227,7 +227,7 @@
       "flight_time_s", "crater_depth_m", "landable", "scenario", "seed", "body"];
     const shown = KEYS.filter(k => k in v);
     for (const k of (shown.length ? shown : Object.keys(v).filter(k => typeof v[k] !== "object" && !["outcome", "message", "score"].includes(k))))
-      if (!(k === "crater_depth_m" && !v[k])) rows.append(ms.el("tr", {}, ms.el("td", { text: ms.label(k) }), ms.el("td", { text: ms.fmt(v[k]) })));
+      if (!(k === "crater_depth_m" && !v[k])) rows.append(ms.el("tr", {}, ms.el("td", { text: ms.label(k, m.labels) }), ms.el("td", { text: ms.fmt(v[k]) })));
     const btns = ms.el("div", { class: "row", style: "justify-content:center" },
       ms.el("button", { class: "primary", type: "button", text: "Fly again (Enter)", onclick: start }),
       ms.el("button", { type: "button", text: "Replay (R)", onclick: replay }));
@@ -272,7 +272,7 @@
         const pref = ["flown_at", "scenario", "seed", "mode", "outcome", "score", "touchdown_speed_mps", "range_m", "fuel_left_kg"];
         const cols = pref.filter(k => k in rows[0]).length >= 4 ? pref.filter(k => k in rows[0])
           : Object.keys(rows[0]).filter(k => typeof rows[0][k] !== "object").slice(0, 8);
-        const t = ms.el("table", { class: "data" }, ms.el("tr", {}, ...cols.map(c => ms.el("th", { text: ms.label(c) }))));
+        const t = ms.el("table", { class: "data" }, ms.el("tr", {}, ...cols.map(c => ms.el("th", { text: ms.label(c, lb.labels) }))));
         for (const r of rows) t.append(ms.el("tr", {}, ...cols.map(c => ms.el("td", { text: ms.fmt(r[c]) }))));
         return ms.el("div", {}, ms.el("h3", { text: title }), t);
       };

@@ -48,17 +48,18 @@
       last = data;
       window.simRuns = (window.simRuns || 0) + 1; document.body.dataset.runs = window.simRuns;
       ms.markErrors(form, null);
-      ms.figures($("figures"), data.summary);
+      const words = data.labels || {};
+      ms.figures($("figures"), data.summary, null, words.summary);
       $("csv").disabled = false; $("replay").disabled = false;
       const cols = $("cols"); cols.innerHTML = "";
-      const keys = Object.keys(data.trajectory.columns);
-      keys.forEach((k, i) => cols.append(ms.el("option", { value: k, text: `${k} (${data.trajectory.units[k] || "-"})`, selected: i < 4 })));
+      const keys = Object.keys(data.trajectory.columns).filter(k => !shownInDegrees(data.trajectory, k + "_deg"));
+      keys.forEach((k, i) => cols.append(ms.el("option", { value: k, text: axisTitle(k), selected: i < 4 })));
       plot();
       const ev = data.events || [];
       $("events").innerHTML = "";
       if (ev.length) {
         const cols2 = Object.keys(ev[0]);
-        const t = ms.el("table", { class: "data" }, ms.el("tr", {}, ...cols2.map(c => ms.el("th", { text: c }))));
+        const t = ms.el("table", { class: "data" }, ms.el("tr", {}, ...cols2.map(c => ms.el("th", { text: ms.label(c, words.events) }))));
         for (const e of ev) t.append(ms.el("tr", {}, ...cols2.map(c => ms.el("td", { text: ms.fmt(e[c]) }))));
         $("events").append(t);
       } else $("events").textContent = "none";
@@ -71,12 +72,22 @@
     if (!last) return;
     const sel = [...$("cols").selectedOptions].map(o => o.value);
     const tr = last.trajectory, n = Math.max(sel.length, 1);
-    const traces = sel.map((k, i) => ({ x: tr.t, y: tr.columns[k], name: k, xaxis: "x", yaxis: i ? `y${i + 1}` : "y", line: { width: 1.6 } }));
+    const traces = sel.map((k, i) => ({ x: tr.t, y: inDegrees(tr, k) ? tr.columns[k].map(v => v === null ? null : v * 180 / Math.PI) : tr.columns[k],
+      name: axisTitle(k), xaxis: "x", yaxis: i ? `y${i + 1}` : "y", line: { width: 1.6 } }));
     const layout = ms.plotLayout({ height: 150 + 150 * n, grid: { rows: n, columns: 1, pattern: "independent", roworder: "top to bottom" } });
-    sel.forEach((k, i) => { layout[i ? `yaxis${i + 1}` : "yaxis"] = { title: { text: `${k} [${tr.units[k] || ""}]` }, gridcolor: "#30363d" };
-      layout[i ? `xaxis${i + 1}` : "xaxis"] = { title: { text: i === n - 1 ? "t [s]" : "" }, gridcolor: "#30363d", matches: i ? "x" : undefined }; });
+    sel.forEach((k, i) => { layout[i ? `yaxis${i + 1}` : "yaxis"] = { title: { text: axisTitle(k) }, gridcolor: "#30363d", exponentformat: "power" };
+      layout[i ? `xaxis${i + 1}` : "xaxis"] = { title: { text: i === n - 1 ? ms.label("t", (last.labels || {}).columns) : "" }, gridcolor: "#30363d",
+        matches: i ? "x" : undefined }; });
     traces.forEach((tr2, i) => { tr2.xaxis = i ? `x${i + 1}` : "x"; });
     Plotly.react("plot", traces, layout, { displaylogo: false, responsive: true });
+  }
+  // angles are plotted in degrees, as every figure gives them (the server's columns stay SI)
+  function inDegrees(tr, k) { return tr.units[k] === "rad" || tr.units[k] === "rad/s"; }
+  function shownInDegrees(tr, k) { return k in tr.columns; }
+  function axisTitle(k) {
+    const tr = last.trajectory, words = (last.labels || {}).columns || {};
+    if (!inDegrees(tr, k)) return ms.label(k, words);
+    return (words[k] || k).replace(/\(rad(\/s)?\)$/, (m, per) => per ? "(deg/s)" : "(deg)");
   }
   $("cols").addEventListener("change", plot);
   $("run").addEventListener("click", run);
