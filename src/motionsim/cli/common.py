@@ -8,6 +8,7 @@ import math
 import sys
 
 from ..core.errors import InputError
+from ..core.labels import tidy
 
 
 def add_output_options(p: argparse.ArgumentParser):
@@ -107,8 +108,13 @@ def print_table(rows, headers, title=None):
 
 def fmt(v):
     if isinstance(v, float):
-        return f"{v:.6g}"
+        return f"{tidy(v) + 0.0:.6g}"
     return str(v)
+
+
+def shown(v: float, digits: int) -> float:
+    """``v`` as it prints with ``digits`` decimals, without a minus on a zero ("-0.00" is 0.00)."""
+    return 0.0 if round(v, digits) == 0 else v
 
 
 def wrote(path):

@@ -9,7 +9,7 @@ from __future__ import annotations
 import argparse
 
 from ..core.errors import InputError
-from .common import add_method_options, add_output_options, check_output_names, emit, wrote
+from .common import add_method_options, add_output_options, check_output_names, emit, shown, wrote
 from .params_cli import add_params, params_from
 
 #: the fields --over sets
@@ -103,7 +103,7 @@ def main(args) -> int:
         for k in ("max_height_m", "flight_time_s", "touchdown_x_m", "touchdown_speed_mps", "landing_ramp_start_m",
                   "landing_ramp_end_m"):
             v = s.get(k)
-            print(f"  {k:22s} {'-' if v is None else f'{v:.2f}'}")
+            print(f"  {k:22s} {'-' if v is None else f'{shown(v, 2):.2f}'}")
         print()
         print(s["verdict"])
 

@@ -16,7 +16,8 @@ import re
 from contextlib import contextmanager
 
 from ..core.errors import InputError
-from .common import add_method_options, add_output_options, check_output_names, emit, finite_float, warn, seed_int, wrote
+from ..core.labels import tidy
+from .common import add_method_options, add_output_options, check_output_names, emit, finite_float, seed_int, shown, warn, wrote
 
 ACTIONS = ("fly", "best-angle", "dispersion")
 #: RocketParams' fields that are not generated flags (see the module docstring)
@@ -267,7 +268,7 @@ def fly(args, cfg) -> int:
         print("events:")
         for e in res.events:
             spd = math.hypot(e.state["vx"], e.state["vz"])
-            print(f"  {e.name:10s} t = {e.t:8.3f} s  x = {e.state['x']:9.2f} m  z = {e.state['z']:8.2f} m  "
+            print(f"  {e.name:10s} t = {e.t:8.3f} s  x = {shown(e.state['x'], 2):9.2f} m  z = {shown(e.state['z'], 2):8.2f} m  "
                   f"speed = {spd:7.2f} m/s")
 
     if args.plot:
@@ -283,7 +284,7 @@ def _fmt(v):
     if v is None:
         return "-"
     if isinstance(v, float):
-        return f"{v:.4g}"
+        return f"{tidy(v) + 0.0:.4g}"
     return str(v)
 
 
