@@ -132,7 +132,8 @@ ms.scenes.suspension = {
     for (let j = 0; j <= n; j++) { const yy = top + (bot - top) * j / n; ctx.lineTo(X(s0) + (j % 2 ? 8 : -8) * (j && j < n ? 1 : 0), yy); } ctx.stroke();
     ctx.fillStyle = "#c0392b"; ctx.fillRect(X(s0) - 2.2 * k, bodyY - 0.55 * k, 4.4 * k, 0.65 * k);
     ctx.fillStyle = "#7fb3d5"; ctx.fillRect(X(s0) - 1.2 * k, bodyY - 1.0 * k, 2.2 * k, 0.45 * k);
-    label(ctx, `t ${ms.fmt(time, 2)} s   body ${ms.fmt(z * 1000, 1)} mm   road ${ms.fmt(r * 1000, 1)} mm   (heights ×${ms.fmt(mag, 1)})`, 10, 20, 12);
+    label(ctx, `t ${ms.fmt(time, 2)} s   body ${ms.fmt(z * 1000, 1)} mm   road ${ms.fmt(r * 1000, 1)} mm`, 10, 20, 12);
+    label(ctx, `heights ×${ms.fmt(mag, 1)}`, 10, 36, 11, "#9aa4ae");
   },
 };
 
