@@ -13,6 +13,10 @@ these fields and nothing else: no module names guessed, no attribute probed, no 
 * ``presets()``: named starting points, ``{label: {field: value}}``.
 * ``choices``: the accepted names of each text field that a request may set (hulls, roads, motors):
   ``{field: callable returning a tuple}``; the web refuses any other text.
+* ``terms``: the words a newcomer meets on the program's help and page (bottles, RAO, weathercocking),
+  ``{word: Term}``, each explained in a sentence or two; a Term's ``keys`` name the Params fields and key
+  figures it explains, whose labels carry it as a tooltip (a plain string is a Term with no keys).
+  ``glossary()`` lists them as the CLI's help ("terms:") and ``/api/programs`` show them.
 * ``session``: for the real-time programs, the :class:`LiveSession` class that the terminal game, the
   web's socket and the Gymnasium environment all drive.
 * ``default_method``, ``default_dt``: what ``run`` uses when given None; ``default_dt`` is None for a
@@ -57,6 +61,23 @@ def _no_presets() -> dict:
 
 
 @dataclass(frozen=True)
+class Term:
+    """A word a newcomer does not know, explained in one or two plain sentences (``text``).
+
+    ``keys``: the Params fields and key figures (summary names) the word explains: the web shows the
+    text as their labels' tooltip.  A term with no keys is only listed.
+    """
+
+    text: str
+    keys: tuple[str, ...] = ()
+
+
+def term(text: str, *keys: str) -> Term:
+    """A :class:`Term`: ``term("The highest point of the flight.", "apogee_m")``."""
+    return Term(text, tuple(keys))
+
+
+@dataclass(frozen=True)
 class StudyMode:
     """A study beside the plain grid of runs (the boat's response curve, the suspension's variants).
 
@@ -93,7 +114,7 @@ class Program:
     presets: Callable[[], dict] = _no_presets
     choices: Mapping[str, Callable[[], tuple]] = field(default_factory=dict)
     flags: Mapping[str, str] = field(default_factory=dict)
-    terms: Mapping[str, str] = field(default_factory=dict)
+    terms: Mapping[str, Term | str] = field(default_factory=dict)
     session: type | None = None
     variant_of: str = ""
     page: str = "sim.html"
@@ -104,6 +125,14 @@ class Program:
     def page_url(self) -> str:
         """The path of the program's web page (``url``, else ``/<name>``)."""
         return self.url or "/" + self.name
+
+    def glossary(self) -> list[dict]:
+        """The terms in their order, JSON-ready: ``[{"term": word, "text": ..., "keys": [...]}]``."""
+        out = []
+        for word, t in self.terms.items():
+            t = Term(t) if isinstance(t, str) else t
+            out.append({"term": word, "text": t.text, "keys": list(t.keys)})
+        return out
 
     def param_fields(self) -> list[dataclasses.Field]:
         """The Params fields a user may set (those made with ``param``)."""

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..core.program import Program
+from ..core.program import Program, term
 from ..models.suspension import half as M
 from .suspension import FLAGS, TERMS, road_names
 
@@ -29,8 +29,29 @@ PROGRAM = Program(
     choices={"road": road_names},
     flags=FLAGS,
     terms={**TERMS,
-           "pitch": "the body's nose-up or nose-down rotation about its centre of gravity",
-           "radius of gyration": "the distance at which the whole body mass would give the same pitch inertia (I = m r^2)",
-           "unsprung mass": "what moves with each wheel under its spring: wheel, tyre, brake and part of the links",
-           "time off the road": "how long each tyre left the road: no grip while it is in the air"},
+           "spring and damper": term(TERMS["spring and damper"].text, *TERMS["spring and damper"].keys, "spring_front_npm",
+                                     "spring_rear_npm", "damper_front_nspm", "damper_rear_nspm"),
+           "pitch": term(
+               "The body's nose-up or nose-down rotation about its centre of gravity.",
+               "pitch_natural_frequency_hz", "max_pitch_accel_radps2"),
+           "wheelbase": term(
+               "The front axle is ahead of the centre of gravity (CG) and the rear axle behind it; their distance "
+               "apart is the wheelbase, and the rear wheel meets each bump a wheelbase after the front one.",
+               "cg_to_front_m", "cg_to_rear_m"),
+           "radius of gyration": term(
+               "The distance at which the whole body mass would give the same pitch moment of inertia (I = m r^2).",
+               "radius_of_gyration_m"),
+           "unsprung mass": term(
+               "What moves with each wheel under its spring: wheel, tyre, brake and part of the links.",
+               "wheel_mass_kg"),
+           "tyre stiffness": term(
+               "Each tyre is a stiff spring between its wheel and the road: it can push but not pull, so a wheel "
+               "can leave the road.",
+               "tyre_stiffness_npm", "tyre_damping_nspm"),
+           "wheel hop": term(
+               "Each wheel's own mode, bouncing between its tyre and its spring (10-15 Hz on a car).",
+               "wheel_hop_frequency_hz"),
+           "time off the road": term(
+               "How long each tyre left the road: no grip while it is in the air.",
+               "time_off_road_s", "time_off_road_by_wheel_s")},
 )

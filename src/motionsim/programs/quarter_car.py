@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..core.program import Program
+from ..core.program import Program, term
 from ..models.suspension import quarter as M
 from .suspension import FLAGS, TERMS, road_names, vehicle_presets
 
@@ -21,7 +21,17 @@ PROGRAM = Program(
     choices={"road": road_names},
     flags=FLAGS,
     terms={**TERMS,
-           "unsprung mass": "what moves with the wheel under the spring: wheel, tyre, brake and part of the links",
-           "wheel hop": "the wheel's own mode, bouncing between the tyre and the spring (10-15 Hz on a car)",
-           "time off the road": "how long the tyre left the road: no grip while it is in the air"},
+           "unsprung mass": term(
+               "What moves with the wheel under the spring: wheel, tyre, brake and part of the links.",
+               "wheel_mass_kg"),
+           "tyre stiffness": term(
+               "The tyre is a stiff spring between the wheel and the road: it can push but not pull, so the wheel "
+               "can leave the road.",
+               "tyre_stiffness_npm", "tyre_damping_nspm"),
+           "wheel hop": term(
+               "The wheel's own mode, bouncing between the tyre and the spring (10-15 Hz on a car).",
+               "wheel_hop_frequency_hz"),
+           "time off the road": term(
+               "How long the tyre left the road: no grip while it is in the air.",
+               "time_off_road_s")},
 )

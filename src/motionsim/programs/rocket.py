@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..core.program import Program
+from ..core.program import Program, term
 from ..models import rocket as M
 
 
@@ -11,6 +11,71 @@ def motors() -> tuple:
     from ..models.rocket.motors import shipped_names
 
     return tuple(shipped_names())
+
+
+#: the words of the rocket's flags and figures, for a newcomer (see ``Program.terms``)
+TERMS = {
+    "weathercocking": term(
+        "Like a weathervane, the fins turn the rocket's nose toward the way it moves through the air. In a side wind "
+        "that way leans into the wind, so once off the rod the rocket turns and flies upwind (toward +x here).",
+        "cm", "wind_mps"),
+    "launch rod": term(
+        "The guide rod the rocket slides up at the launcher's elevation (90 deg: vertical); on it the rocket cannot "
+        "turn, so it keeps its direction until its fins have air speed enough to steer it.",
+        "rod_length_m", "angle_deg"),
+    "rod clear speed": term(
+        "The speed as the rocket leaves the top of the rod. Below about 13.4 m/s (the 44 ft/s rule of thumb) the fins "
+        "steer weakly and the wind turns the rocket much further.",
+        "rod_clear_speed_mps", "safe_rod_speed_mps"),
+    "Cd (drag coefficient)": term(
+        "How much drag a shape makes: drag = 0.5 rho Cd A V^2 on the frontal area A (model rockets are near 0.4-0.75). "
+        "The seed folds 0.5 rho Cd A into one number, DRAG = C_d V^2 (the drag coeff field, kg/m).",
+        "cd", "drag_coeff_kgpm", "diameter_m", "parachute_cd"),
+    "C_m (restoring moment coefficient)": term(
+        "The seed's folded coefficient of the turning moment C_m V^2 alpha, where alpha (the angle of attack) is the "
+        "angle between where the rocket points and where it moves through the air. Negative: the moment turns the "
+        "nose back toward the flight direction, which is what makes the rocket weathercock.",
+        "cm"),
+    "moment of inertia": term(
+        "The turning counterpart of mass (kg m^2): how hard the rocket is to swing about its centre, which depends on "
+        "its mass and on how far from the centre that mass is spread.",
+        "inertia_kgm2"),
+    "motor designation (C6-5)": term(
+        "The letter is the total impulse class (A 1.26-2.5 N s, B up to 5, C up to 10: each letter doubles), the "
+        "number the average thrust in newtons, and the number after the dash the delay in seconds from burnout to "
+        "the ejection charge.",
+        "motor"),
+    "thrust curve": term(
+        "A motor's thrust against time as measured on a test stand, in the RASP .eng format that thrustcurve.org "
+        "publishes; seed-c6 is listing 3's own table of thrust, mass and moment of inertia.",
+        "motor", "thrust_scale"),
+    "burnout": term(
+        "The moment the propellant is spent and the thrust ends; the rocket then coasts upward on its speed.",
+        "burnout_time_s"),
+    "apogee": term(
+        "The highest point of the flight, where the vertical speed passes through zero.",
+        "apogee_m", "apogee_time_s", "range_at_apogee_m"),
+    "ejection delay": term(
+        "The seconds from burnout to the motor's ejection charge, which pushes the parachute out; a delay close to "
+        "the coast time to apogee opens it near the top.",
+        "delay_s", "deploy_lag_s", "parachute_diameter_m"),
+    "ISA atmosphere": term(
+        "The International Standard Atmosphere: the air's density falls with height from 1.225 kg/m^3 at sea level. "
+        "The seed keeps a constant 1.192 kg/m^3, close enough within a few thousand metres of sea level.",
+        "atmosphere", "density_kgm3", "site_altitude_m"),
+    "pitch damping ratio": term(
+        "How quickly the rocket's nodding about its flight direction dies out: 0 never (the seed), 1 just without "
+        "overshoot; model rockets are usually designed for 0.05-0.3.",
+        "pitch_damping_ratio"),
+    "range": term(
+        "The horizontal distance from the launcher: + is upwind, where a weathercocking rocket goes while it burns; "
+        "under a parachute it drifts back downwind.",
+        "range_at_apogee_m", "landing_range_m"),
+    "classic": term(
+        "Listing 3 as published, kept to reproduce it: no turning until the rocket is a rod's length up, none after "
+        "burnout, the listing's mass and inertia table, 3.14159 for pi and g = 9.8.",
+        "classic"),
+}
 
 
 def presets() -> dict:
@@ -33,4 +98,5 @@ PROGRAM = Program(
     study={"mode": "grid", "p1": "angle_deg", "v1": "60:120:5", "p2": "wind_mps", "v2": "0:10:2",
            "metric": "apogee_m", "goal": "max"},
     batch_figures=M.batch_summary,
+    terms=TERMS,
 )

@@ -7,24 +7,60 @@ the vehicle classes of the seed's table 1 as presets.
 from __future__ import annotations
 
 from ..core.errors import InputError
-from ..core.program import Program, StudyMode
+from ..core.program import Program, StudyMode, term
 from ..models.suspension import roads, studies
 from ..models import suspension as M
 
 #: the CLI's short flags of the three cars' fields (the others are the field's name, dashed)
 FLAGS = {"body_mass_kg": "--mass", "road_seed": "--seed"}
-#: the words of the ride figures, shared by the three cars
+#: the words of the ride figures, shared by the three cars (see ``Program.terms``)
 TERMS = {
-    "damping ratio": "a mode's damping over the damping that would just stop it without overshoot (1); real cars ride at 0.2-0.4",
-    "Wk-weighted r.m.s.": "the body acceleration filtered by ISO 2631-1's Wk curve (how much a seated person feels each "
-                          "frequency), then r.m.s.: the figure the comfort band and the ranking use",
-    "comfort": "ISO 2631-1 Annex C's likely reaction to a weighted r.m.s. acceleration, from not uncomfortable "
-               "(below 0.315 m/s^2) to extremely uncomfortable (above 2 m/s^2)",
-    "suspension travel": "the spring's stretch from its static length (+ extended, - compressed)",
-    "dynamic tyre load": "the road's push on the tyre minus its static share of the weight; the grip follows it",
-    "settling time": "the time after the last road feature until the body stays within 2 % of its largest excursion",
-    "ISO 8608 road": "a random road of class A (smooth) to H (very rough), drawn from the standard's spectrum",
-    "heavy duty": "part 2's table 1: springs and shock absorbers 20 % stiffer",
+    "spring and damper": term(
+        "The spring pushes back by its constant (N/m) times how far it is compressed; the shock absorber (damper) "
+        "resists by its constant (N s/m) times how fast it is compressed.",
+        "spring_npm", "damper_nspm"),
+    "natural frequency": term(
+        "How many times a second the body bounces on its springs once disturbed and left alone, sqrt(k/m) / (2 pi) "
+        "for one mass; cars ride near 1-1.5 Hz (listing 2's car 2.25 Hz, part 2's table 1 values only 0.4 Hz).",
+        "natural_frequency_hz", "modes"),
+    "damping ratio": term(
+        "A mode's damping over the damping that would just stop it without overshoot (1): at 0 it bounces for "
+        "ever; cars ride at 0.2-0.4.",
+        "damping_ratio", "modes"),
+    "r.m.s.": term(
+        "Root mean square: the square root of the mean of the squares of a signal, its typical size whether it "
+        "swings up or down.",
+        "rms_body_accel_mps2", "rms_travel_m", "rms_dynamic_tyre_load_n"),
+    "weighted r.m.s. acceleration": term(
+        "The body's acceleration filtered by ISO 2631-1's Wk curve, which weights each frequency by how strongly a "
+        "seated person feels it (most at 4-8 Hz), then r.m.s.: the figure the comfort band and the ranking use.",
+        "weighted_rms_accel_mps2"),
+    "comfort": term(
+        "ISO 2631-1 Annex C's likely reaction to a weighted r.m.s. acceleration, from not uncomfortable (below "
+        "0.315 m/s^2) to extremely uncomfortable (above 2 m/s^2).",
+        "comfort"),
+    "suspension travel": term(
+        "The spring's stretch from its length at rest (positive: extended, negative: compressed): how much of "
+        "the suspension's room a road uses.",
+        "max_travel_m", "rms_travel_m"),
+    "dynamic tyre load": term(
+        "The road's push on the tyre minus its share of the car's weight at rest; the grip follows it, and when it "
+        "falls to minus that share the tyre leaves the road.",
+        "max_dynamic_tyre_load_n", "rms_dynamic_tyre_load_n"),
+    "settling time": term(
+        "The time after the last road feature until the body stays within 2 % of its largest excursion.",
+        "settling_time_s"),
+    "ISO 8608 road class": term(
+        "A random road drawn from ISO 8608's roughness spectrum, class A (very smooth) to H (very rough); each "
+        "class is twice as rough, in height, as the one before.",
+        "road", "road_seed", "road_length_m"),
+    "wheel speed": term(
+        "How the damper gets the wheel's vertical speed: slope multiplies the road's slope by the forward speed; "
+        "difference divides the change between two road heights one difference step apart by that step, as "
+        "listing 2 does (the single car only).",
+        "wheel_speed", "difference_step_s"),
+    "heavy duty": term(
+        "Part 2's table 1: spring and damping constants 20 % higher than standard."),
 }
 
 
