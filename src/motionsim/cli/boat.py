@@ -49,12 +49,12 @@ def register(sub, help_text):
     import argparse
 
     from .. import programs
-    from .params_cli import add_params, help_of
+    from .params_cli import add_params, help_of, terms_epilog
 
     prog = programs.get("boat")
     fields = {f.name: f for f in prog.param_fields()}
-    p = sub.add_parser("boat", help=help_text, description=__doc__.split("\n\n")[0], epilog=EPILOG,
-                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = sub.add_parser("boat", help=help_text, description=__doc__.split("\n\n")[0],
+                       epilog=EPILOG + "\n\n" + terms_epilog(prog), formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("action", nargs="?", choices=["run", "rao"], default="run",
                    help="run (default): one run; rao: response curves over wave period")
     p.add_argument(prog.flag_of("hull"), action="append", dest="hulls", metavar="NAME|CSV",

@@ -10,7 +10,7 @@ import argparse
 
 from ..core.errors import InputError
 from .common import add_method_options, add_output_options, check_output_names, emit, wrote
-from .params_cli import add_params, params_from
+from .params_cli import add_params, params_from, terms_epilog
 
 #: the fields --over sets
 OVER_FIELDS = ("obstacle", "count")
@@ -40,7 +40,7 @@ def register(sub, help_text):
     p = sub.add_parser("jump", help=help_text, description=(
         "EVEL (BYTE part 3): pick the ramp angle and speed, leap the motorcycle over cars, buses or the "
         "Snake River Canyon, and land on the downward ramp."),
-        epilog=_epilog(d), formatter_class=argparse.RawDescriptionHelpFormatter)
+        epilog=_epilog(d) + "\n" + terms_epilog(prog), formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--over", nargs="+", default=None, metavar="WHAT",
                    help=f"N cars, N buses, or canyon (default: {_over_text(d)})")
     p.add_argument("--solve", action="store_true", help="find the smallest take-off speed that lands on the ramp")

@@ -56,12 +56,13 @@ def flag_fields(prog=None) -> dict[str, str]:
 
 def register(sub, help_text):
     from ..models.lander import DIFFICULTIES, SCENARIOS
-    from .params_cli import add_params
+    from .params_cli import add_params, terms_epilog
 
     prog = _program()
     fields = {f.name: f for f in prog.param_fields()}
     p = sub.add_parser("lander", help=help_text, description=__doc__.split("\n\n")[0] + " " + KEYS_HELP,
-                       formatter_class=argparse.RawDescriptionHelpFormatter, epilog=_epilog())
+                       formatter_class=argparse.RawDescriptionHelpFormatter,
+                       epilog=_epilog() + "\n\n" + terms_epilog(prog))
     s = p.add_argument_group("start")
     s.add_argument(OWN_FLAGS["scenario"], choices=list(SCENARIOS), default=None,
                    help="fair: listing 1's random start made landable (the default, but custom when a start value is "

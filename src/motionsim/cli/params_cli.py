@@ -4,7 +4,8 @@
 field's type, its default and a help line built from its metadata (help text, unit, accepted values,
 default), the same metadata the web forms are built from.  ``params_from(args, program)`` builds the
 Params from the parsed flags; validation is the Params' own, and ``as_cli_error`` renames the field
-of a model's InputError to its flag (``wind_mps`` -> ``--wind``).
+of a model's InputError to its flag (``wind_mps`` -> ``--wind``).  ``terms_epilog(*programs)`` is the
+help's "terms:" section, from the programs' ``terms`` (the words a newcomer does not know).
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import math
+import textwrap
 import typing
 
 from ..core.errors import InputError
@@ -74,6 +76,20 @@ def help_of(f: dataclasses.Field, default=dataclasses.MISSING) -> str:
     if d is not None and d is not dataclasses.MISSING:
         parts.append(f"default {d:g}" if isinstance(d, float) else f"default {d}")
     return "; ".join(p for p in parts if p).replace("%", "%%")
+
+
+def terms_epilog(*progs, width: int = 92) -> str:
+    """The help's "terms:" section: each word of the programs' ``terms`` once (the first program's text
+    wins), wrapped under its word, for a parser with ``RawDescriptionHelpFormatter``; "" for none."""
+    seen, lines = set(), []
+    for prog in progs:
+        for t in prog.glossary():
+            if t["term"] in seen:
+                continue
+            seen.add(t["term"])
+            lines.append(textwrap.fill(f"{t['term']}: {t['text']}", width, initial_indent="  ", subsequent_indent="      ",
+                                       break_on_hyphens=False))
+    return "terms:\n" + "\n".join(lines) + "\n" if lines else ""
 
 
 def add_params(parser, program, skip: typing.Iterable[str] = (), title: str | None = None) -> dict[str, str]:

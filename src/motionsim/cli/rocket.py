@@ -58,14 +58,14 @@ class _NoteGiven(argparse.Action):
 
 def register(sub, help_text):
     from .. import programs
-    from .params_cli import add_params, help_of
+    from .params_cli import add_params, help_of, terms_epilog
 
     prog = programs.get("rocket")
     wind = next(f for f in prog.param_fields() if f.name == "wind_mps")
     p = sub.add_parser("rocket", help=help_text, description=(
         "Model rocket flight in the pitch plane (BYTE part 3, listing 3): thrust from a RASP .eng "
         "curve or the listing's table, drag, weathercocking moment, launch rod, wind, parachute."),
-        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+        epilog=EPILOG + "\n" + terms_epilog(prog), formatter_class=argparse.RawDescriptionHelpFormatter)
     p._negative_number_matcher = NEGATIVE_NUMBER  # (argparse has no public setting for it)
     # every default is the Params default, so a TOML value yields only to an option on the command
     # line: each plain option of this parser notes that it was given (see `given`)

@@ -23,6 +23,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import textwrap
 
 from .common import check_output_names, fmt, positive_float, print_table, warn, wrote
 
@@ -61,13 +62,14 @@ class _Store(argparse.Action):
 
 def register(sub, help_text):
     from ..core.methods import METHODS
-    from .params_cli import add_params
+    from .params_cli import add_params, terms_epilog
 
     progs = model_programs()
     fields = {m: {f.name for f in prog.param_fields()} for m, prog in progs.items()}
     half_mass = {f.name: f.default for f in progs["half"].param_fields()}["body_mass_kg"]
-    p = sub.add_parser("suspension", help=help_text, description=__doc__.split("\n\n")[1].replace("\n", " "),
-                       epilog="actions: run (default), compare, tune. See also: motionsim classic suspension.")
+    p = sub.add_parser("suspension", help=help_text, description=textwrap.fill(__doc__.split("\n\n")[1], 92, break_on_hyphens=False),
+                       epilog="actions: run (default), compare, tune. See also: motionsim classic suspension.\n\n"
+                              + terms_epilog(*progs.values()), formatter_class=argparse.RawDescriptionHelpFormatter)
     p.register("action", None, _Store)  # every plain flag notes that it was typed (see _Store)
     p.set_defaults(typed=frozenset())
     p.add_argument("action", nargs="?", choices=("run", "compare", "tune"), default="run",
