@@ -91,6 +91,44 @@ def test_page_loads_without_console_errors(server, page, path):
     assert page.errors == []
 
 
+#: each program page and the program whose terms it lists
+TERM_PAGES = {"/lander": "lander", "/evel": "jump", "/suspension": "suspension", "/quarter_car": "quarter_car",
+              "/half_car": "half_car", "/rocket": "rocket", "/boat": "boat", "/reference": "reference",
+              "/study/suspension": "suspension", "/study/rocket": "rocket", "/study/boat": "boat"}
+
+
+@pytest.mark.parametrize("path", sorted(TERM_PAGES))
+def test_every_program_page_lists_its_terms(server, page, path):
+    from motionsim import programs
+
+    page.goto(server + path, wait_until="networkidle")
+    page.wait_for_selector("#terms dt", state="attached")
+    words = [t["term"] for t in programs.get(TERM_PAGES[path]).glossary()]
+    assert page.locator("#terms dt").all_text_contents() == words
+    assert page.locator("[data-term]").count() >= 3   # fields (and figures) that carry a term's tooltip
+    assert page.errors == []
+
+
+def test_rocket_page_explains_weathercocking_beside_its_inputs_and_outputs(server, page):
+    page.goto(server + "/rocket", wait_until="networkidle")
+    page.wait_for_function("window.simRuns >= 1", timeout=60_000)
+    block = page.locator("#terms")
+    assert "weathercocking" in block.text_content()
+    block.locator("summary").click()
+    assert page.locator("#terms dt", has_text="weathercocking").is_visible()
+    assert "upwind" in page.locator("#terms dd").first.text_content()
+    cm = 'form label[data-field="cm"]'
+    title = page.get_attribute(cm, "title")
+    assert "weathercocking: " in title and "C_m (restoring moment coefficient): " in title
+    assert title.startswith(page.get_attribute("input[name=cm]", "title"))   # the field's help first
+    assert page.get_attribute('.figure[data-key="apogee_m"]', "title").startswith("apogee: The highest point")
+    page.select_option("#preset", index=1)   # a preset rebuilds the form: its labels get their terms again
+    page.wait_for_function(f"(document.querySelector('{cm}') || {{dataset: {{}}}}).dataset.term !== undefined")
+    assert "weathercocking" in page.get_attribute(cm, "data-term")
+    shot(page, "rocket_terms")
+    assert page.errors == []
+
+
 def test_rocket_run_shows_a_plot_and_the_apogee(server, page):
     page.goto(server + "/rocket", wait_until="networkidle")
     page.wait_for_function("window.simRuns >= 1")   # the page's first run (defaults) is done

@@ -241,7 +241,7 @@ def add_programs_route(app, progs):
                         "page": p.page_url(), "realtime": p.session is not None,
                         "params": w.describe(), "presets": w.presets,
                         "study": p.study is not None, "study_preset": p.study,
-                        "variant_of": p.variant_of})
+                        "variant_of": p.variant_of, "terms": p.glossary()})
         return {"version": __version__, "programs": out,
                 "lander_session": True,
                 "limits": {"max_steps": runner.MAX_STEPS, "max_points": runner.MAX_POINTS,

@@ -227,7 +227,7 @@
       "flight_time_s", "crater_depth_m", "landable", "scenario", "seed", "body"];
     const shown = KEYS.filter(k => k in v);
     for (const k of (shown.length ? shown : Object.keys(v).filter(k => typeof v[k] !== "object" && !["outcome", "message", "score"].includes(k))))
-      if (!(k === "crater_depth_m" && !v[k])) rows.append(ms.el("tr", {}, ms.el("td", { text: ms.label(k) }), ms.el("td", { text: ms.fmt(v[k]) })));
+      if (!(k === "crater_depth_m" && !v[k])) rows.append(ms.el("tr", { "data-key": k }, ms.el("td", { text: ms.label(k) }), ms.el("td", { text: ms.fmt(v[k]) })));
     const btns = ms.el("div", { class: "row", style: "justify-content:center" },
       ms.el("button", { class: "primary", type: "button", text: "Fly again (Enter)", onclick: start }),
       ms.el("button", { type: "button", text: "Replay (R)", onclick: replay }));

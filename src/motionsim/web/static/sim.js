@@ -24,6 +24,7 @@
   if (!prog) { errBox.textContent = `There is no program called ${name}.`; $("run").disabled = true; return; }
   if (prog.study) { $("study-link").href = `/study/${name}`; $("study-link").textContent = "studies →"; }
   ms.buildForm(form, prog.params);
+  ms.terms(prog, errBox, form, $("figures"));
   for (const k of Object.keys(prog.presets || {})) $("preset").append(ms.el("option", { value: k, text: k }));
   $("preset").addEventListener("change", () => { ms.buildForm(form, prog.params); ms.setForm(form, prog.presets[$("preset").value] || {}); });
   let last = null, stop = null;

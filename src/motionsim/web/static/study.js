@@ -12,6 +12,7 @@
   $("title").textContent = title; $("blurb").textContent = blurb; document.title = "motionsim: " + title;
   if (!prog) { $("error").textContent = `There is no program called ${name}.`; $("go").disabled = true; return; }
   ms.buildForm(form, prog.params);
+  ms.terms(prog, $("error"), form, $("table"));
   const names = prog.params.map(p => p.name), find = c => c.find(n => names.includes(n)) || "";
   for (const p of prog.params) { $("p1").append(ms.el("option", { value: p.name, text: p.name })); $("p2").append(ms.el("option", { value: p.name, text: p.name })); }
   const choicesOf = n => { const p = prog.params.find(q => q.name === n); return p && p.choices ? p.choices.join(",") : ""; };
@@ -88,7 +89,7 @@
     const first = rows.find(r => r.summary);
     const keys = first ? [metric, ...Object.keys(first.summary).filter(k => k !== metric && typeof first.summary[k] === "number")].slice(0, 8) : [];
     if (rows.length && rows[0].point.label !== undefined) keys.unshift("label");
-    const t = ms.el("table", { class: "data" }, ms.el("tr", {}, ...[p1, p2].filter(Boolean).map(k => ms.el("th", { text: k })), ...keys.map(k => ms.el("th", { text: k }))));
+    const t = ms.el("table", { class: "data" }, ms.el("tr", {}, ...[p1, p2].filter(Boolean).map(k => ms.el("th", { text: k, "data-field": k })), ...keys.map(k => ms.el("th", { text: k, "data-key": k }))));
     const ranked = rows.slice().sort((a, b) => { const x = a.summary ? a.summary[metric] : null, y = b.summary ? b.summary[metric] : null;
       if (typeof x !== "number") return 1; if (typeof y !== "number") return -1; return goal === "max" ? y - x : x - y; });
     for (const r of ranked) t.append(ms.el("tr", {}, ...[p1, p2].filter(Boolean).map(k => ms.el("td", { text: ms.fmt(r.point[k]) })), ...(r.summary ? keys.map(k => ms.el("td", { text: ms.fmt(k === "label" ? r.point.label : r.summary[k]) })) : [ms.el("td", { text: r.error || "" })])));
