@@ -27,6 +27,9 @@ TERMS = {
         "c = damping constant / mass (1/s): the acceleration -c v opposes the speed; with k = 0 the speed "
         "decays as exp(-c t).",
         "c_ps"),
+    "energy": term(
+        "The plotted energy per unit mass, v^2 / 2 + k x^2 / 2 (J/kg): with no damping and no constant "
+        "acceleration it never changes, so its drift shows a method's error."),
     "ground event": term(
         "The moment x falls through the ground height: the run stops there, at the time the driver locates "
         "inside its step.",
