@@ -65,10 +65,12 @@ def register(sub, help_text):
         grouped.update(names)
     if set(fields) - grouped:
         add_params(p, prog, skip=grouped, title="other")
-    r = p.add_argument_group("rao")
-    r.add_argument("--periods", metavar="A:B:N", default="0.6:4:35",
+    from ..models.boat.response import RAO_HEIGHT_M, RAO_PERIODS
+
+    r = p.add_argument_group("rao (the web study page's defaults too)")
+    r.add_argument("--periods", metavar="A:B:N", default="{:g}:{:g}:{:d}".format(*RAO_PERIODS),
                    help="rao: wave periods from A to B s in N steps (default %(default)s)")
-    r.add_argument("--rao-height", type=positive_float("--rao-height", "m"), default=0.02,
+    r.add_argument("--rao-height", type=positive_float("--rao-height", "m"), default=RAO_HEIGHT_M,
                    help="rao: wave height in m (small: a linear response; default %(default)s)")
     add_method_options(p, prog.default_method, prog.default_dt)
     add_output_options(p)
@@ -178,9 +180,9 @@ def parse_periods(text):
         raise InputError("--periods", text, "A:B:N, e.g. 0.6:4:35 (periods A to B s in N steps)") from None
     if not (0 < a < b and math.isfinite(b) and 2 <= n <= 400):
         raise InputError("--periods", text, "0 < A < B and 2 <= N <= 400")
-    import numpy as np
+    from ..models.boat.response import rao_periods
 
-    return np.linspace(a, b, n)
+    return rao_periods(a, b, n)
 
 
 def cmd_rao(args) -> int:
@@ -202,13 +204,16 @@ def cmd_rao(args) -> int:
     if args.out:
         write_rao_csv(curves, args.out)
         wrote(args.out)
+    ran = boat.describe_rao([c["hull"] for c in curves], periods, args.rao_height, args.depth_m, args.method, args.dt)
     if args.json:
-        data = {"wave_height_m": args.rao_height, "method": args.method, "dt_s": args.dt, "hulls": [
-            {k: (v.tolist() if hasattr(v, "tolist") else v) for k, v in c.items()} for c in curves]}
+        data = {"ran": ran, "wave_height_m": args.rao_height, "periods_s": periods.tolist(), "depth_m": args.depth_m,
+                "method": args.method, "dt_s": args.dt, "hulls": [
+                    {k: (v.tolist() if hasattr(v, "tolist") else v) for k, v in c.items()} for c in curves]}
         print(json.dumps(data, indent=2))
         return 0
     from .common import print_table
 
+    print(ran)
     for c in curves:
         print(f"{c['hull']}: natural periods heave {c['natural_heave_period_s']:.3f} s, "
               f"{args.axis} {c['natural_roll_period_s']:.3f} s; peak heave RAO {c['heave_rao'].max():.3g} at "

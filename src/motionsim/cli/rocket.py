@@ -21,8 +21,6 @@ from .common import add_method_options, add_output_options, check_output_names, 
 ACTIONS = ("fly", "best-angle", "dispersion")
 #: RocketParams' fields that are not generated flags (see the module docstring)
 OWN_FIELDS = ("wind_mps", "classic")
-#: best-angle's winds when --wind is not given
-BEST_ANGLE_WINDS = "0:10:2"
 #: the namespace attribute that holds the dests of the options given on the command line
 GIVEN = "given_on_command_line"
 # the studies' argument names (in the model's errors) -> their flags
@@ -58,6 +56,7 @@ class _NoteGiven(argparse.Action):
 
 def register(sub, help_text):
     from .. import programs
+    from ..models.rocket.studies import ANGLES, WINDS
     from .params_cli import add_params, help_of
 
     prog = programs.get("rocket")
@@ -76,12 +75,14 @@ def register(sub, help_text):
     add_params(p, prog, skip=OWN_FIELDS, title="rocket")
     g = p.add_argument_group("wind, listing 3, motors")
     act = g.add_argument(prog.flag_of(wind.name), dest=wind.name, default=wind.default, metavar="N",
-                         help=help_of(wind) + f"; best-angle: winds start:stop:step or a,b,c (default {BEST_ANGLE_WINDS})")
+                         help=help_of(wind) + f"; best-angle: winds start:stop:step or a,b,c (default {WINDS})")
     act.param_field = wind.name
     g.add_argument("--classic", action="store_true", help="listing 3's behaviour (rod, pi, rotation after burnout)")
     g.add_argument("--list-motors", action="store_true", help="list the shipped motors and exit")
     s = p.add_argument_group("studies")
-    s.add_argument("--angles", default="60:120:1", help="best-angle: elevations searched, lo:hi:step in deg (default %(default)s)")
+    s.add_argument("--angles", default="{:g}:{:g}:{:g}".format(*ANGLES),
+                   help="best-angle: elevations searched, lo:hi:step in deg, then a tenth of a degree around the best "
+                        "(default %(default)s)")
     s.add_argument("--samples", type=int, default=200, help="dispersion: number of flights (default %(default)s)")
     s.add_argument("--seed", type=seed_int(), default=1, help="dispersion: random seed (default %(default)s)")
     s.add_argument("--wind-sd", type=finite_float("--wind-sd", "m/s"), default=1.0,
@@ -323,20 +324,23 @@ def plot_flight(res, path):
 
 def best_angle_cmd(args, cfg) -> int:
     from .. import programs
-    from ..models.rocket.studies import best_angle, parse_range
+    from ..models.rocket.studies import REFINE, WINDS, best_angle, describe_best_angle, parse_range
 
-    wind = given(args, programs.get("rocket")).get("wind_mps", BEST_ANGLE_WINDS)
+    wind = given(args, programs.get("rocket")).get("wind_mps", WINDS)
     with model_errors():
         winds = parse_range(wind)
     lo, hi, step = _angles(args.angles)
     base = params_from(args, cfg, skip=("wind_mps",))
     with model_errors():
-        rows, grids = best_angle(base, winds, lo=lo, hi=hi, step=step, method=args.method, dt=args.dt)
+        rows, grids = best_angle(base, winds, lo=lo, hi=hi, step=step, method=args.method, dt=args.dt, refine=REFINE)
+        ran = describe_best_angle(base, winds, lo, hi, step, REFINE, args.method, args.dt)
     for r in rows:
         if min(r.best_angle_deg - lo, hi - r.best_angle_deg) < step:
             warn(f"wind {r.wind_mps:g} m/s: the best elevation {r.best_angle_deg:g} deg is at the edge of "
                  f"--angles {lo:g}:{hi:g}: widen the range")
-    summary = {"rows": [r.as_dict() for r in rows], "method": args.method, "dt_s": args.dt,
+    summary = {"ran": ran, "rows": [r.as_dict() for r in rows], "motor": base.motor,
+               "angles_deg": {"low": lo, "high": hi, "step": step, "refine": REFINE},
+               "method": args.method, "dt_s": args.dt,
                "angle_convention": "deg from the +x axis; the wind blows toward -x; above 90 leans downwind"}
     if args.plot:
         plot_best_angle(base, rows, args.plot, args.method, args.dt)
@@ -353,6 +357,7 @@ def best_angle_cmd(args, cfg) -> int:
     else:
         from .common import print_table
 
+        print(ran)
         print_table([(r.wind_mps, r.best_angle_deg, r.tilt_downwind_deg, r.apogee_m, r.vertical_apogee_m,
                       r.apogee_m - r.vertical_apogee_m) for r in rows],
                     ["wind m/s", "best elevation deg", "tilt downwind deg", "apogee m", "apogee at 90 deg m", "gain m"],

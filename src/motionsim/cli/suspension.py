@@ -271,7 +271,7 @@ def _check_table_out(args):
 
 
 def cmd_compare(args, base):
-    from ..models.suspension.studies import compare, variants
+    from ..models.suspension.studies import compare, describe_variants, variants
 
     _check_table_out(args)
     names = None
@@ -283,6 +283,7 @@ def cmd_compare(args, base):
     for w in sorted({w for v in vs for w in check_step(v.params, args.method, args.dt)}):
         warn(w)
     ranked = compare(vs, method=args.method, dt=args.dt)
+    ran = describe_variants([v.params for v in vs], ranked[0].summary["method"], ranked[0].summary["dt_s"])
     rows = []
     for i, v in enumerate(ranked, 1):
         s = v.summary
@@ -304,12 +305,13 @@ def cmd_compare(args, base):
     if args.json:
         from ..core.results import _clean
 
-        print(json.dumps(_clean({"variants": rows, "plot": plot, "road": ranked[0].summary["road"],
+        print(json.dumps(_clean({"ran": ran, "variants": rows, "plot": plot, "road": ranked[0].summary["road"],
                                  "method": ranked[0].summary["method"], "dt_s": ranked[0].summary["dt_s"]}), indent=2))
         return 0
-    keys = ["rank", "variant", "spring_npm", "damper_nspm", "natural_frequency_hz", "damping_ratio",
+    print(ran)
+    keys = ["rank", "variant", "spring_npm", "damper_nspm", "mass_kg", "natural_frequency_hz", "damping_ratio",
             "weighted_rms_accel_mps2", "comfort", "max_travel_m", "max_body_accel_mps2", "settling_time_s"]
-    heads = ["#", "variant", "spring N/m", "damper N s/m", "f_n Hz", "zeta", "a_w m/s^2", "comfort",
+    heads = ["#", "variant", "spring N/m", "damper N s/m", "mass kg", "f_n Hz", "zeta", "a_w m/s^2", "comfort",
              "travel m", "peak acc m/s^2", "settle s"]
     if args.model != "single":
         keys.insert(-1, "time_off_road_s")

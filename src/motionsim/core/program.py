@@ -19,7 +19,8 @@ these fields and nothing else: no module names guessed, no attribute probed, no 
   program that picks its own step (the suspension's, from its stiffest mode and its road).
 * ``page``, ``url``: the web page (a file of ``web/static``) and its path (``""``: ``/<name>``).
 * ``study``: the web study page's starting point (``mode``, ``p1``/``v1``, ``p2``/``v2``, ``metric``,
-  ``goal``, ...), or None for a program with no study of its own to suggest.
+  ``goal``, ``params`` the base parameters it sets on the form, ``best`` "each" where every point is
+  already the best of a search), or None for a program with no study of its own to suggest.
 * ``study_modes``: the studies a program offers beside the plain grid of runs, ``{mode: StudyMode}``.
 """
 
@@ -67,6 +68,8 @@ class StudyMode:
     * ``common_dt(params_list, method) -> dt``: one step for every run when the request gives none
       (so they compare sample by sample); None: each run's default.
     * ``figures(params, method, dt) -> dict``: one point's figures; None: the run's summary.
+    * ``describe(params_list, method, dt) -> str``: one line saying what the study runs (wave height,
+      periods, motor, winds, step), the words the CLI prints for the same study; None: a plain count.
     """
 
     help: str
@@ -74,6 +77,7 @@ class StudyMode:
     points: Callable[..., list] | None = None
     common_dt: Callable[..., float] | None = None
     figures: Callable[..., dict] | None = None
+    describe: Callable[..., str] | None = None
 
 
 @dataclass(frozen=True)

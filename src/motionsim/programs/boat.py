@@ -33,6 +33,17 @@ def rao_point(params, method=None, dt=None) -> dict:
     return {k: (v[0] if isinstance(v, np.ndarray) else v) for k, v in r.items()}
 
 
+def rao_describe(prms, method=None, dt=None) -> str:
+    """The response curves a study runs, in the words of ``motionsim boat rao``."""
+    heights = sorted({p.height_m for p in prms})
+    depths = {p.depth_m for p in prms}
+    text = M.describe_rao([p.hull for p in prms], [p.period_s for p in prms], heights[0],
+                          depths.pop() if len(depths) == 1 else None, method, dt)
+    if len(heights) > 1:
+        text = text.replace(f"wave height {heights[0]:g} m", "wave heights " + ", ".join(f"{h:g}" for h in heights) + " m")
+    return text
+
+
 PROGRAM = Program(
     name="boat",
     title="Boat in waves",
@@ -44,8 +55,11 @@ PROGRAM = Program(
     default_dt=0.01,
     presets=presets,
     choices={"hull": hulls, "sea": seas},
-    study={"mode": "rao", "p1": "period_s", "v1": "0.6:3:0.2", "p2": "hull", "v2": list(M.HULL_PRESETS[:3]),
-           "metric": "heave_rao", "goal": "max", "metrics": ["heave_rao", "roll_deg_per_m", "roll_rao_slope"]},
-    study_modes={"rao": StudyMode("the model's response amplitude per wave period (the grid needs period_s)",
-                                  needs=("period_s",), figures=rao_point)},
+    # the response curve of `motionsim boat rao`: its periods and its small wave (models/boat/response.py)
+    study={"mode": "rao", "p1": "period_s", "v1": M.rao_grid_text(), "p2": "hull", "v2": list(M.HULL_PRESETS[:3]),
+           "metric": "heave_rao", "goal": "max", "metrics": ["heave_rao", "roll_deg_per_m", "roll_rao_slope"],
+           "params": {"height_m": M.RAO_HEIGHT_M}},
+    study_modes={"rao": StudyMode("the model's response amplitude per wave period, at the params' wave height "
+                                  "(the grid needs period_s)", needs=("period_s",), figures=rao_point,
+                                  describe=rao_describe)},
 )

@@ -71,6 +71,11 @@ def variant_points(base, grid, max_runs) -> list:
     return out
 
 
+def variants_describe(prms, method=None, dt=None) -> str:
+    """The comparison's runs, in the words of ``motionsim suspension compare``."""
+    return studies.describe_variants(prms, method or "rk4", dt if dt is not None else studies.common_step(prms, method or "rk4"))
+
+
 PROGRAM = Program(
     name="suspension",
     title="Car suspension",
@@ -85,7 +90,8 @@ PROGRAM = Program(
     study={"mode": "variants", "p1": "vehicle", "v1": ["base", *studies.vehicles()], "p2": "heavy_duty", "v2": [False, True],
            "metric": "weighted_rms_accel_mps2", "goal": "min", "pseudo": ["vehicle", "heavy_duty", "load_kg"]},
     study_modes={"variants": StudyMode("vehicle classes x heavy_duty x load, over one road, at one common step",
-                                       points=variant_points, common_dt=studies.common_step)},
+                                       points=variant_points, common_dt=studies.common_step,
+                                       describe=variants_describe)},
     flags=FLAGS,
     terms=TERMS,
 )

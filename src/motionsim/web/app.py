@@ -309,6 +309,7 @@ def submit_study(app, w, req):
         raise InputError(f"params.{fld}", e.get("input"), e["msg"]) from None
     checked, dt, mode = study_runs(w, base, req)
     metrics = list(req.metrics)
+    ran = describe_study(p, mode, [q for _, q in checked], req.method, dt)
 
     def point(prm):
         if mode is not None and mode.figures is not None:
@@ -328,11 +329,22 @@ def submit_study(app, w, req):
             job["done"] += 1
 
     try:
-        jid = app.state.jobs.submit(len(checked), work)
+        jid = app.state.jobs.submit(len(checked), work, ran=ran)
     except Busy:
         return JSONResponse(status_code=429, content={"detail": [{"type": "busy", "loc": ["body"], "field": "",
                                                                   "msg": "two studies are running: try again soon"}]})
-    return JSONResponse(status_code=202, content={"job": jid, "total": len(checked), "status": f"/api/jobs/{jid}"})
+    return JSONResponse(status_code=202, content={"job": jid, "total": len(checked), "status": f"/api/jobs/{jid}",
+                                                  "ran": ran})
+
+
+def describe_study(prog, mode, prms, method, dt) -> str:
+    """One line saying what a study runs: the mode's own words (those its CLI command prints), else a
+    count of the runs, their method and their step."""
+    if mode is not None and mode.describe is not None:
+        return mode.describe(prms, method, dt)
+    step = dt if dt is not None else prog.default_dt
+    return (f"{len(prms)} runs of the {prog.title.lower()}; {method or prog.default_method}, "
+            + (f"dt {step:g} s" if step is not None else "each run's own step (chosen from its stiffest mode)"))
 
 
 def add_job_routes(app):
@@ -342,7 +354,7 @@ def add_job_routes(app):
         if j is None:
             return JSONResponse(status_code=404, content={"detail": [{"type": "not_found", "loc": ["path", "job_id"],
                                                                       "field": "job_id", "msg": "no such study"}]})
-        return {k: j[k] for k in ("id", "state", "done", "total", "rows", "error")}
+        return {k: j.get(k) for k in ("id", "state", "done", "total", "rows", "error", "ran")}
 
     @app.delete("/api/jobs/{job_id}", tags=["studies"], summary="Cancel a study")
     def cancel(job_id: str):

@@ -21,8 +21,9 @@ class Jobs:
         self.lock = threading.Lock()
         self.jobs: dict[str, dict] = {}
 
-    def submit(self, total: int, work) -> str:
-        """``work(job)`` runs in a thread; it updates ``job['done']`` and appends to ``job['rows']``."""
+    def submit(self, total: int, work, **info) -> str:
+        """``work(job)`` runs in a thread; it updates ``job['done']`` and appends to ``job['rows']``.
+        ``info`` (what the study runs, in words) is kept on the job as it is."""
         with self.lock:
             running = sum(1 for j in self.jobs.values() if j["state"] in ("queued", "running"))
             if running >= MAX_JOBS_RUNNING:
@@ -33,7 +34,7 @@ class Jobs:
                     del self.jobs[k]
             jid = uuid.uuid4().hex
             job = {"id": jid, "state": "queued", "done": 0, "total": total, "rows": [], "error": None,
-                   "created": time.time(), "cancel": False}
+                   "created": time.time(), "cancel": False, **info}
             self.jobs[jid] = job
 
         def runner():

@@ -21,7 +21,7 @@ from .physics import (
     NW, PER, PHASE, PITCH_ON, SIN_HEAD, TWO_PI, TWO_PI_LISTING, TWO_PI_TRUE, X, YL, bottle_height, deriv, deriv_outputs,
     events, forces, immersion, immersion_in, outputs, surface, surface4, wave_phase,
 )
-from .response import rao
+from .response import RAO_HEIGHT_M, RAO_PERIODS, describe_rao, rao, rao_grid_text, rao_periods
 from .seas import (
     SEAS, WINDS, depth_note, implied_depth, irregular_components, resolve_wave, sea_state, spectrum, wave_length, wave_table,
     wavenumber,
@@ -30,10 +30,11 @@ from .seas import (
 __all__ = [
     "AMP", "C_HEAVE", "C_PITCH", "C_ROLL1", "C_ROLL2", "COS_HEAD", "DEFAULT_DT", "DEFAULT_METHOD", "DRAFT", "GRAV",
     "HULL_PRESETS", "INERTIA_P", "INERTIA_R", "KB", "LEN", "MASS", "MODEL", "N_P", "N_TAB_COLS", "NB", "NW", "PER", "PHASE",
-    "PITCH_ON", "SEAS", "SIN_HEAD", "TWO_PI", "TWO_PI_LISTING", "TWO_PI_TRUE", "WINDS", "X", "YL",
+    "PITCH_ON", "RAO_HEIGHT_M", "RAO_PERIODS", "SEAS", "SIN_HEAD", "TWO_PI", "TWO_PI_LISTING", "TWO_PI_TRUE", "WINDS", "X", "YL",
     "BoatInfo", "BoatModel", "BoatParams", "Hull",
     "attach", "bottle_height", "classic_params", "damping_ratio_from_decay", "depth_note", "deriv", "deriv_outputs",
     "events", "fit_amplitude", "forces", "grid_hull", "immersion", "immersion_in", "implied_depth", "irregular_components",
-    "load_hull", "msdv", "observed_period", "outputs", "pack_info", "peaks", "rao", "resolve_wave", "run", "sea_state",
+    "describe_rao", "load_hull", "msdv", "observed_period", "outputs", "pack_info", "peaks", "rao", "rao_grid_text",
+    "rao_periods", "resolve_wave", "run", "sea_state",
     "spectrum", "summarize", "surface", "surface4", "wave_length", "wave_phase", "wave_table", "wavenumber", "wf_sos",
 ]

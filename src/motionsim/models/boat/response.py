@@ -12,8 +12,41 @@ from .model import DEFAULT_DT, DEFAULT_METHOD, run
 from .params import BoatParams
 from .seas import wave_length
 
+#: a response curve's wave height when none is asked for, the CLI's and the web study's: small, so
+#: that the response is linear (at the params' own 0.2 m bottles leave the water near resonance)
+RAO_HEIGHT_M = 0.02
+#: a response curve's periods when none are asked for: A to B s in N steps (0.6 to 4 s every 0.1 s,
+#: around the seed hull's heave and roll periods of 1.1-1.3 s)
+RAO_PERIODS = (0.6, 4.0, 35)
+#: wave periods a run lasts (at least 40 s)
+RAO_CYCLES = 30
 
-def rao(params: BoatParams, periods, method=None, dt=None, cycles=30, height_m=None):
+
+def rao_periods(a=RAO_PERIODS[0], b=RAO_PERIODS[1], n=RAO_PERIODS[2]) -> np.ndarray:
+    """``n`` periods from ``a`` to ``b`` s, rounded to 12 digits (0.6, 0.7, ... as typed, not 0.7000000000000001)."""
+    return np.round(np.linspace(a, b, n), 12)
+
+
+def rao_grid_text(a=RAO_PERIODS[0], b=RAO_PERIODS[1], n=RAO_PERIODS[2]) -> str:
+    """The same periods as the study page's ``start:stop:step``."""
+    return f"{a:g}:{b:g}:{(b - a) / (n - 1):.12g}"
+
+
+def describe_rao(hulls, periods, height_m, depth_m, method, dt) -> str:
+    """What a response curve runs, in one line: the CLI prints it and the web study page shows it."""
+    ps = sorted({float(p) for p in periods})
+    if len(ps) > 2:
+        steps = np.diff(ps)
+        every = f" every {steps[0]:.3g} s" if np.allclose(steps, steps[0], rtol=1e-6) else ""
+        per = f"{len(ps)} wave periods {ps[0]:g}-{ps[-1]:g} s{every}"
+    else:
+        per = "wave period " + " and ".join(f"{p:g}" for p in ps) + " s"
+    water = "deep water" if depth_m is None else f"depth {depth_m:g} m"
+    return (f"response curve of {', '.join(dict.fromkeys(hulls))}: wave height {height_m:g} m, {per}, {water}; "
+            f"{method or DEFAULT_METHOD}, dt {dt or DEFAULT_DT:g} s, {RAO_CYCLES} wave periods a run (at least 40 s)")
+
+
+def rao(params: BoatParams, periods, method=None, dt=None, cycles=RAO_CYCLES, height_m=None):
     """Sweep the wave period; heave and roll amplitude per unit wave height, from simulations.
 
     Each run lasts ``cycles`` wave periods (at least 40 s); the steady response at the wave

@@ -17,7 +17,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...core.errors import InputError
-from .physics import RocketParams, run, run_many
+from .physics import RocketParams, motor_of, run, run_many
+
+#: the best-angle study's defaults, the CLI's and the web study page's: the winds (m/s), the
+#: elevations searched (low, high, step in deg) and the finer step around the best one
+WINDS = "0:10:2"
+ANGLES = (60.0, 120.0, 1.0)
+REFINE = 0.1
+#: the method and step of the study's flights (the rocket program's defaults)
+METHOD, DT = "seed-pc2", 0.01
 
 
 def parse_range(text: str, name: str = "winds") -> list[float]:
@@ -75,8 +83,19 @@ def _apogees(out, missing=-np.inf):
     return np.where(np.isfinite(out["apogee_time_s"]), out["apogee_m"], missing)
 
 
-def best_angle(base: RocketParams, winds, lo=60.0, hi=120.0, step=1.0, method="seed-pc2", dt=0.01,
-               refine=0.1):
+def describe_best_angle(base: RocketParams, winds, lo=ANGLES[0], hi=ANGLES[1], step=ANGLES[2], refine=REFINE,
+                        method=None, dt=None) -> str:
+    """What a best-angle study runs, in one line: the CLI prints it and the web study page shows it."""
+    m = motor_of(base)
+    who = m.maker if m.designation == base.motor else f"{m.designation}, {m.maker}"
+    ws = ", ".join(f"{float(w):g}" for w in winds)
+    return (f"best elevation: motor {base.motor} ({who}, {m.total_impulse:.3g} N s), dry mass "
+            f"{base.dry_mass_kg * 1000:.4g} g, no parachute; wind {ws} m/s; elevations {lo:g}-{hi:g} deg every "
+            f"{step:g} deg, then every {refine:g} deg around the best; {method or METHOD}, dt {dt or DT:g} s")
+
+
+def best_angle(base: RocketParams, winds, lo=ANGLES[0], hi=ANGLES[1], step=ANGLES[2], method=METHOD, dt=DT,
+               refine=REFINE):
     """For each wind: the elevation (deg from the +x axis; > 90 leans downwind) maximising apogee.
 
     A grid at ``step`` degrees, then a finer grid (``refine``) around the best point.

@@ -110,6 +110,21 @@ def common_step(prms, method_name):
     return min(steps)
 
 
+def describe_variants(prms, method, dt) -> str:
+    """What a comparison runs, in one line: ``motionsim suspension compare`` prints it and the web's
+    compare page shows it.  Table 1 gives each class a spring and a damper, not a mass: every class
+    rides on the base car's body, and the line says which."""
+    base = prms[0]
+    masses = sorted({p.body_mass_kg for p in prms})
+    loads = sorted({p.load_kg for p in prms if p.load_kg})
+    body = " or ".join(f"{m:g}" for m in masses) + " kg"
+    kind = {"single": "single-mass car", "quarter": "quarter car", "half": "half car"}.get(model_for(base).kind, "car")
+    return (f"{len(prms)} variants of the {kind} over road {base.road} at {base.speed_mps:g} m/s; "
+            f"every class on the base car's {body} body (table 1 gives springs and dampers, no masses)"
+            + (f", loads {', '.join(f'{v:g}' for v in loads)} kg" if loads else "")
+            + f"; {method}, dt {dt:g} s, one step for all")
+
+
 def compare(vs, method="rk4", dt=None):
     """Run every variant; returns them ranked by weighted r.m.s. acceleration (best first)."""
     dt = common_step([v.params for v in vs], method) if dt is None else dt
