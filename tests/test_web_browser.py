@@ -127,21 +127,110 @@ def test_evel_jump_shows_the_models_verdict(server, page):
     assert page.errors == []
 
 
+def wait_study(page, runs):
+    page.wait_for_function("/ · (done|error|cancelled)/.test(document.getElementById('status').textContent)", timeout=180_000)
+    assert page.text_content("#status") == f"{runs} / {runs} runs · done", page.text_content("#error")
+
+
+def best_cells(page):
+    return [r.locator("td").all_text_contents() for r in page.locator("#best-table tr").all()[1:]]
+
+
 def test_rocket_best_angle_study_shows_progress_and_the_best(server, page):
     page.goto(server + "/study/rocket", wait_until="networkidle")
-    page.wait_for_selector("body[data-ready='1']")      # the page has set its starting study
+    page.wait_for_selector("body[data-ready='1']")      # the page has set its starting study: the CLI's best-angle
+    assert page.input_value("#p1") == "wind_mps" and page.input_value("#metric") == "best_angle_deg"
+    page.fill("#v1", "0,8")
+    page.click("#go")
+    wait_study(page, 2)
+    assert page.get_attribute("#bar", "style").replace(" ", "") == "width:100%;"
+    # each wind's best elevation, searched as `motionsim rocket best-angle` searches it
+    from motionsim.models.rocket import RocketParams
+    from motionsim.models.rocket.studies import best_angle
+
+    want = [r.best_angle_deg for r in best_angle(RocketParams(), [0.0, 8.0])[0]]
+    cells = best_cells(page)
+    assert [c[0] for c in cells] == ["0", "8"]
+    assert [float(c[1]) for c in cells] == pytest.approx(want, abs=0.051) and want[1] > 100
+    ran = page.text_content("#ran")
+    assert "motor seed-c6" in ran and "wind 0, 8 m/s" in ran and "dt 0.01 s" in ran
+    shot(page, "study_rocket")
+    # any other parameter varied: the plain grid of runs, the best of each group
+    page.select_option("#p1", "angle_deg")
     page.fill("#v1", "80,90,100")
+    page.select_option("#p2", "wind_mps")
     page.fill("#v2", "0,8")
     page.click("#go")
-    page.wait_for_function("/ · (done|error|cancelled)/.test(document.getElementById('status').textContent)", timeout=120_000)
-    assert page.text_content("#status") == "6 / 6 runs · done", page.text_content("#error")
-    assert page.get_attribute("#bar", "style").replace(" ", "") == "width:100%;"
-    rows = page.locator("#best-table tr").all_text_contents()
-    assert len(rows) == 3                       # header + one row per wind
-    cells = [page.locator("#best-table tr").nth(i).locator("td").all_text_contents() for i in (1, 2)]
+    wait_study(page, 6)
+    cells = best_cells(page)
     assert cells[0][0] == "0" and cells[1][0] == "8"
     assert float(cells[0][1]) == 90 and float(cells[1][1]) == 100   # in wind the best elevation tilts away from vertical
-    shot(page, "study_rocket")
+    assert page.text_content("#ran").startswith("6 runs of the model rocket")
+    assert page.errors == []
+
+
+def test_boat_rao_study_runs_the_clis_small_wave(server, page):
+    page.goto(server + "/study/boat", wait_until="networkidle")
+    page.wait_for_selector("body[data-ready='1']")
+    assert page.input_value("#v1") == "0.6:4:0.1"
+    assert float(page.input_value("input[name=height_m]")) == 0.02     # the study's base wave, set on the form
+    page.fill("#v1", "1.2:1.4:0.1")
+    page.fill("#v2", "seed")
+    page.click("#go")
+    wait_study(page, 3)
+    assert "wave height 0.02 m, 3 wave periods 1.2-1.4 s every 0.1 s" in page.text_content("#ran")
+    cells = best_cells(page)
+    assert cells[0][0] == "seed" and float(cells[0][1]) == pytest.approx(1.3)   # the CLI's peak period
+    assert page.errors == []
+
+
+def boxes_overlap(a, b):
+    return not (a["x"] + a["width"] <= b["x"] or b["x"] + b["width"] <= a["x"]
+                or a["y"] + a["height"] <= b["y"] or b["y"] + b["height"] <= a["y"])
+
+
+def test_suspension_compare_page_fits_and_says_its_mass(server, page):
+    page.goto(server + "/study/suspension", wait_until="networkidle")
+    page.wait_for_selector("body[data-ready='1']")
+    page.click("#go")
+    wait_study(page, 10)
+    page.wait_for_timeout(500)
+    shot(page, "study_suspension")
+    # table 1 gives each class a spring and a damper: their natural frequencies differ, the mass is the base car's
+    heads = page.locator("#table tr").first.locator("th").all_text_contents()
+    rows = [r.locator("td").all_text_contents() for r in page.locator("#table tr").all()[1:]]
+    fn = heads.index("natural_frequency_hz")
+    classes = {r[2]: float(r[fn]) for r in rows if r[0] != "base"}
+    assert len(classes) == 8 and len(set(classes.values())) == 8, classes
+    assert "500 kg body (table 1 gives springs and dampers, no masses)" in page.text_content("#ran")
+    # the ranked table and the best table stay within their column; the legend clears the axis titles
+    for box in ("#table", "#best"):
+        inner = page.locator(f"{box} table").bounding_box()
+        outer = page.locator(box).bounding_box()
+        assert inner["x"] + inner["width"] <= outer["x"] + outer["width"] + 1, box
+        assert outer["x"] + outer["width"] <= 1360, box
+    legend = page.locator("#plot .legend").bounding_box()
+    for title in ("#plot .xtitle", "#plot .ytitle"):
+        assert not boxes_overlap(legend, page.locator(title).bounding_box()), title
+    assert page.errors == []
+
+
+def test_preset_select_stays_in_its_panel(server, page):
+    page.goto(server + "/half_car", wait_until="networkidle")
+    sel, panel = page.locator("#preset").bounding_box(), page.locator(".panel").first.bounding_box()
+    assert sel["x"] + sel["width"] <= panel["x"] + panel["width"], (sel, panel)
+
+
+@pytest.mark.parametrize("path, wheels", [("/half_car", "2"), ("/quarter_car", "1")])
+def test_car_picture_draws_its_wheels(server, page, path, wheels):
+    page.goto(server + path, wait_until="networkidle")
+    page.wait_for_function("window.simRuns >= 1", timeout=60_000)
+    page.wait_for_function("document.getElementById('anim').dataset.wheels !== undefined")
+    assert page.get_attribute("#anim", "data-wheels") == wheels
+    if wheels == "2":   # the body pitches with the model's theta
+        page.wait_for_timeout(1500)
+        assert abs(float(page.get_attribute("#anim", "data-pitch-deg"))) > 0.05
+        shot(page, "half_car_picture")
     assert page.errors == []
 
 

@@ -267,5 +267,13 @@ MODEL = ride.register(HalfCarModel())
 
 
 def run(params=None, method=None, dt=None, **options):
-    """Run the half car (or the model of whatever suspension Params are given); see :func:`.ride.run_ride`."""
-    return ride.run_ride(params if params is not None else HalfCarParams(), method=method, dt=dt, **options)
+    """Run the half car (or the model of whatever suspension Params are given); see :func:`.ride.run_ride`.
+
+    A half car's result also holds its axles (``meta["axles"]``: the CG to each axle with the load in
+    place), so that a picture puts both wheels and the body's pitch where the model had them."""
+    prm = params if params is not None else HalfCarParams()
+    res = ride.run_ride(prm, method=method, dt=dt, **options)
+    if isinstance(prm, HalfCarParams):
+        _, _, a, b, seat = prm.geometry()
+        res.meta["axles"] = {"cg_to_front_m": a, "cg_to_rear_m": b, "seat_m": seat}
+    return res

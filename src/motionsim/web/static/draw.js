@@ -132,13 +132,67 @@ ms.scenes.suspension = {
     for (let j = 0; j <= n; j++) { const yy = top + (bot - top) * j / n; ctx.lineTo(X(s0) + (j % 2 ? 8 : -8) * (j && j < n ? 1 : 0), yy); } ctx.stroke();
     ctx.fillStyle = "#c0392b"; ctx.fillRect(X(s0) - 2.2 * k, bodyY - 0.55 * k, 4.4 * k, 0.65 * k);
     ctx.fillStyle = "#7fb3d5"; ctx.fillRect(X(s0) - 1.2 * k, bodyY - 1.0 * k, 2.2 * k, 0.45 * k);
+    ctx.canvas.dataset.wheels = "1";
     label(ctx, `t ${ms.fmt(time, 2)} s   body ${ms.fmt(z * 1000, 1)} mm   road ${ms.fmt(r * 1000, 1)} mm   (heights ×${ms.fmt(mag, 1)})`, 10, 20, 12);
   },
 };
 
-// the quarter and half car: the same picture (body, wheel when there is one, road)
+// the quarter car: the same picture (body, its wheel, road)
 ms.scenes.quarter_car = ms.scenes.suspension;
-ms.scenes.half_car = ms.scenes.suspension;
+
+// ---------------------------------------------------------------- half car: both wheels and the body's pitch
+// The front wheel is at the server's x, the rear one a wheelbase (a + b, meta.axles) behind; the body
+// is the line through its two strut tops, z + a theta ahead and z - b theta behind, as the model has it.
+ms.scenes.half_car = {
+  prepare(payload) {
+    const tr = payload.trajectory, c = tr.columns, ax = (payload.meta || {}).axles || {};
+    const a = Number(ax.cg_to_front_m) || 1.1, b = Number(ax.cg_to_rear_m) || 1.5;
+    const rf = c.road_front, rr = c.road_rear || c.road_front, n = tr.t.length;
+    const speed = Number(paramOf(payload, ["speed_mps"], 10)) || 10;
+    const x = c.x || tr.t.map(t => t * speed);
+    // heights from where they started (the static sag is not motion), each over its own road's start
+    const from = (arr, r0) => arr.map(v => v - arr[0] + r0);
+    const top = sign => c.z.map((z, i) => z + sign * (sign > 0 ? a : b) * c.theta[i]);
+    const bodyF = from(top(1), rf[0]), bodyR = from(top(-1), rr[0]);
+    const wheelF = c.zwf ? from(c.zwf, rf[0]) : rf, wheelR = c.zwr ? from(c.zwr, rr[0]) : rr;
+    // the road: the rear wheel's samples behind the front wheel's start, then the front wheel's
+    const rs = [], rz = [];
+    for (let j = 0; j < n; j++) if (x[j] - a - b < x[0]) { rs.push(x[j] - a - b); rz.push(rr[j]); }
+    for (let j = 0; j < n; j++) { rs.push(x[j]); rz.push(rf[j]); }
+    return { t: tr.t, x, a, b, bodyF, bodyR, wheelF, wheelR, rf, rr, theta: c.theta, rs, rz,
+      zr: finiteRange(bodyF.concat(bodyR, rf, rr)) };
+  },
+  draw(ctx, w, h, sc, time) {
+    sky(ctx, w, h, "#1e2530", "#39424f");
+    const L = sc.a + sc.b, view = Math.max(12, 2.2 * L), k = w / view;
+    const mag = Math.min(8, 0.25 * h / Math.max(1e-3, sc.zr[1] - sc.zr[0]) / k * 4) || 1;
+    const s0 = ms.lerpAt(sc.t, sc.x, time), base = h * 0.72;
+    const X = s => w * 0.5 + (s - (s0 - sc.a)) * k, Y = y => base - y * k * mag;   // the CG in the middle
+    ctx.strokeStyle = "#aaa"; ctx.lineWidth = 3; ctx.fillStyle = "#2b2b2b"; ctx.beginPath(); ctx.moveTo(0, h);
+    for (let j = 0; j < sc.rs.length; j++) { const px = X(sc.rs[j]); if (px < -20 || px > w + 20) continue; ctx.lineTo(px, Y(sc.rz[j] || 0)); }
+    ctx.lineTo(w, h); ctx.closePath(); ctx.fill(); ctx.stroke();
+    const R = 0.33 * k, at = arr => ms.lerpAt(sc.t, arr, time) || 0;
+    const wheels = [[X(s0), Y(at(sc.wheelF)) - R, Y(at(sc.bodyF)) - 1.1 * k], [X(s0 - L), Y(at(sc.wheelR)) - R, Y(at(sc.bodyR)) - 1.1 * k]];
+    for (const [px, wy, by] of wheels) {
+      ctx.fillStyle = "#111"; ctx.strokeStyle = "#777"; ctx.lineWidth = 3;
+      ctx.beginPath(); ctx.arc(px, wy, R, 0, 7); ctx.fill(); ctx.stroke();
+      ctx.strokeStyle = "#f0b429"; ctx.lineWidth = 2; ctx.beginPath(); const m = 8, t0 = by + 0.1 * k;
+      for (let j = 0; j <= m; j++) ctx.lineTo(px + (j % 2 ? 8 : -8) * (j && j < m ? 1 : 0), t0 + (wy - t0) * j / m);
+      ctx.stroke();
+    }
+    // the body: a beam through the two strut tops (its pitch drawn with the heights' magnification)
+    const [fx, , fy] = wheels[0], [rx, , ry] = wheels[1], ang = Math.atan2(fy - ry, fx - rx), len = Math.hypot(fx - rx, fy - ry);
+    ctx.save(); ctx.translate((fx + rx) / 2, (fy + ry) / 2); ctx.rotate(ang);
+    const over = 0.9 * k;
+    ctx.fillStyle = "#c0392b"; ctx.fillRect(-len / 2 - over, -0.55 * k, len + 2 * over, 0.65 * k);
+    ctx.fillStyle = "#7fb3d5"; ctx.fillRect(-len / 2 + 0.1 * len, -1.0 * k, 0.65 * len, 0.45 * k);
+    ctx.restore();
+    const th = at(sc.theta), r = at(sc.rf);
+    ctx.canvas.dataset.wheels = "2"; ctx.canvas.dataset.pitchDeg = (th * 180 / Math.PI).toFixed(3);
+    const deg = v => ms.fmt(v * 180 / Math.PI, 2);
+    label(ctx, `t ${ms.fmt(time, 2)} s   pitch ${deg(th)}° (${deg(sc.theta[0])}° at rest; nose up +)   road ${ms.fmt(r * 1000, 1)} mm   (heights ×${ms.fmt(mag, 1)})`, 10, 20, 12);
+  },
+};
 
 // ---------------------------------------------------------------- EVEL: the jump over the model's own course
 ms.scenes.jump = {

@@ -12,11 +12,12 @@
   $("title").textContent = title; $("blurb").textContent = blurb; document.title = "motionsim: " + title;
   if (!prog) { $("error").textContent = `There is no program called ${name}.`; $("go").disabled = true; return; }
   ms.buildForm(form, prog.params);
+  const P = prog.study_preset || {};
+  ms.setForm(form, P.params || {});   // the base parameters the study sets (the boat's small wave for a response curve)
   const names = prog.params.map(p => p.name), find = c => c.find(n => names.includes(n)) || "";
   for (const p of prog.params) { $("p1").append(ms.el("option", { value: p.name, text: p.name })); $("p2").append(ms.el("option", { value: p.name, text: p.name })); }
   const choicesOf = n => { const p = prog.params.find(q => q.name === n); return p && p.choices ? p.choices.join(",") : ""; };
   // the server's starting study for this program (the study itself is generic: any parameter, any figure)
-  const P = prog.study_preset || {};
   const D = { p1: P.p1 || names[0], v1: Array.isArray(P.v1) ? P.v1.join(",") : (P.v1 || ""), p2: P.p2 || "",
     v2: Array.isArray(P.v2) ? P.v2.join(",") : (P.v2 || ""), metric: P.metric || "", goal: P.goal || "max", mode: P.mode || "grid" };
   if (D.mode === "variants") {  // vehicle classes x heavy duty x load: the only choices of a comparison
@@ -42,14 +43,14 @@
   }
   let job = null, timer = null, lastRows = [];
   async function go() {
-    $("error").textContent = ""; $("best").innerHTML = ""; $("table").innerHTML = ""; $("bar").style.width = "0";
+    $("error").textContent = ""; $("best").innerHTML = ""; $("table").innerHTML = ""; $("bar").style.width = "0"; $("ran").textContent = "";
     const grid = {}; grid[$("p1").value] = parseValues($("v1").value, $("p1").value);
     if ($("p2").value) grid[$("p2").value] = parseValues($("v2").value, $("p2").value);
     const body = { params: ms.readForm(form, prog.params), grid };
     if (D.mode !== "grid" && $("p1").value === D.p1) body.mode = D.mode;   // the model's own fit or variants
     try {
       const r = await ms.api(`/api/${name}/study`, body);
-      job = r.job; $("go").disabled = true; $("cancel").disabled = false; $("status").textContent = `0 / ${r.total} runs`;
+      job = r.job; $("ran").textContent = r.ran || ""; $("go").disabled = true; $("cancel").disabled = false; $("status").textContent = `0 / ${r.total} runs`;
       poll();
     } catch (e) { $("error").textContent = e.message; }
   }
@@ -65,12 +66,17 @@
     $("status").textContent = `${j.done} / ${j.total} runs · ${j.state}`;
     const first = j.rows.find(r => r.summary);
     if (first) for (const [k, v] of Object.entries(first.summary)) if (typeof v === "number") addMetric(k);
+    if (first && typeof first.summary[$("metric").value] !== "number") {   // a figure these runs do not give: their first
+      const k = Object.keys(first.summary).find(k => typeof first.summary[k] === "number"); if (k) $("metric").value = k;
+    }
     lastRows = j.rows; show(j.rows);
     if (j.state === "queued" || j.state === "running") timer = setTimeout(poll, 300);
     else { $("go").disabled = false; $("cancel").disabled = true; if (j.error) $("error").textContent = j.error; job = null; }
   }
   function show(rows) {
     const p1 = $("p1").value, p2 = $("p2").value, metric = $("metric").value, goal = $("goal").value;
+    // a mode whose every point is already the best of a search (the rocket's best angle per wind) lists them all
+    const each = P.best === "each" && D.mode !== "grid" && p1 === D.p1;
     const groups = new Map();
     for (const r of rows) { const g = p2 ? String(r.point[p2]) : "all"; if (!groups.has(g)) groups.set(g, []); groups.get(g).push(r); }
     const traces = [], best = [];
@@ -79,14 +85,20 @@
       traces.push({ x: ok.map(r => r.point[p1]), y: ok.map(r => r.summary[metric]), name: p2 ? `${p2} = ${g}` : metric,
         mode: typeof (ok[0] || { point: {} }).point[p1] === "string" ? "markers" : "lines+markers", marker: { size: 9 },
         type: "scatter" });
+      if (each) { for (const r of ok) best.push([g, r.point[p1], r.summary[metric]]); continue; }
       if (ok.length) { const b = ok.reduce((a, r) => (goal === "max" ? r.summary[metric] > a.summary[metric] : r.summary[metric] < a.summary[metric]) ? r : a); best.push([g, b.point[p1], b.summary[metric]]); }
     }
-    Plotly.react("plot", traces, ms.plotLayout({ height: 420, xaxis: { title: { text: p1 }, gridcolor: "#30363d" }, yaxis: { title: { text: metric }, gridcolor: "#30363d" } }), { displaylogo: false, responsive: true });
-    const bt = ms.el("table", { class: "data", id: "best-table" }, ms.el("tr", {}, ms.el("th", { text: p2 || "" }), ms.el("th", { text: `best ${p1}` }), ms.el("th", { text: metric })));
-    for (const [g, x, y] of best) bt.append(ms.el("tr", {}, ms.el("td", { text: g }), ms.el("td", { text: ms.fmt(x) }), ms.el("td", { text: ms.fmt(y) })));
+    // the legend above the plot, the axis titles in margins of their own: nothing overlaps
+    Plotly.react("plot", traces, ms.plotLayout({ height: 420, margin: { l: 70, r: 20, t: 50, b: 60 },
+      legend: { orientation: "h", x: 0, xanchor: "left", y: 1.02, yanchor: "bottom" },
+      xaxis: { title: { text: p1, standoff: 12 }, automargin: true, gridcolor: "#30363d" },
+      yaxis: { title: { text: metric, standoff: 8 }, automargin: true, gridcolor: "#30363d" } }), { displaylogo: false, responsive: true });
+    const group = p2 ? [ms.el("th", { text: p2 })] : [];   // no second parameter: no column of groups
+    const bt = ms.el("table", { class: "data", id: "best-table" }, ms.el("tr", {}, ...group, ms.el("th", { text: each ? p1 : `best ${p1}` }), ms.el("th", { text: metric })));
+    for (const [g, x, y] of best) bt.append(ms.el("tr", {}, ...(p2 ? [ms.el("td", { text: g })] : []), ms.el("td", { text: ms.fmt(x) }), ms.el("td", { text: ms.fmt(y) })));
     $("best").innerHTML = ""; $("best").append(bt);
     const first = rows.find(r => r.summary);
-    const keys = first ? [metric, ...Object.keys(first.summary).filter(k => k !== metric && typeof first.summary[k] === "number")].slice(0, 8) : [];
+    const keys = first ? [metric, ...Object.keys(first.summary).filter(k => k !== metric && k !== p1 && k !== p2 && typeof first.summary[k] === "number")].slice(0, 8) : [];
     if (rows.length && rows[0].point.label !== undefined) keys.unshift("label");
     const t = ms.el("table", { class: "data" }, ms.el("tr", {}, ...[p1, p2].filter(Boolean).map(k => ms.el("th", { text: k })), ...keys.map(k => ms.el("th", { text: k }))));
     const ranked = rows.slice().sort((a, b) => { const x = a.summary ? a.summary[metric] : null, y = b.summary ? b.summary[metric] : null;
