@@ -1,6 +1,7 @@
 """Every file a command writes is asked for and confirmed on stderr ("wrote FILE"); --plot on every simulation subcommand.
 
-The formats --plot accepts are the README's (.png, .svg, .pdf), and every --help says the same.
+The formats --plot accepts are the README's (.png, .svg, .pdf, in any case; ``motionsim.io.PLOT_FORMATS``), every
+--help says the same, and any other suffix is refused with one line and exit code 2 before anything runs.
 """
 
 from __future__ import annotations
@@ -9,6 +10,8 @@ from pathlib import Path
 
 import pytest
 
+from motionsim.io import PLOT_FORMATS
+
 # every simulation subcommand that the README says takes --plot, with small sizes (seconds each)
 PLOTTING = {
     "lander": ["lander", "--start", "classic", "--seed", "1", "--autopilot", "--fast", "--no-logbook"],
@@ -16,6 +19,9 @@ PLOTTING = {
     "jump": ["jump", "--over", "4", "buses"],
     "suspension": ["suspension", "--t-end", "1"],
     "suspension-compare": ["suspension", "compare", "--vehicle", "compact", "--t-end", "1"],
+    "suspension-quarter": ["suspension", "--model", "quarter", "--t-end", "1"],
+    "suspension-half": ["suspension", "--model", "half", "--t-end", "1"],
+    "suspension-compare-half": ["suspension", "compare", "--model", "half", "--vehicle", "base", "--load", "50", "--t-end", "1"],
     "suspension-tune": ["suspension", "tune", "--springs", "1e5:2e5:2", "--dampers", "1e3:2e3:2", "--t-end", "1"],
     "rocket": ["rocket", "--t-end", "3"],
     "rocket-best-angle": ["rocket", "best-angle", "--angles", "85:95:5", "--wind", "0:2:2"],
@@ -55,11 +61,23 @@ def test_lander_replay_plot(run_cli, in_tmp):
     assert (in_tmp / "replay.pdf").read_bytes()[:4] == b"%PDF"
 
 
-@pytest.mark.parametrize("name", ["lander", "jump", "suspension-compare", "rocket-best-angle", "boat-rao"])
-def test_plot_refuses_other_formats(run_cli, in_tmp, name):
-    rc, _, err = run_cli(*PLOTTING[name], "--plot", "x.jpg")
-    assert rc == 2 and "--plot" in err and ".png, .svg or .pdf" in err
+@pytest.mark.parametrize("name", [k for k, v in PLOTTING.items() if v is not None])
+@pytest.mark.parametrize("plot", ["x.jpg", "x.eps", "x", "x.png.txt"])
+def test_plot_refuses_other_formats(run_cli, in_tmp, name, plot):
+    rc, out, err = run_cli(*PLOTTING[name], "--plot", plot)
+    assert rc == 2 and out == ""
+    assert err.strip().splitlines() == [f"motionsim: error: --plot = {plot!r} is not accepted: expected a file name "
+                                        f"ending in {PLOT_FORMATS} (matplotlib's other formats are not offered)"]
     assert _files(in_tmp) == []
+
+
+@pytest.mark.parametrize("name, plot", [("rocket", "P.PNG"), ("boat-rao", "Rao.Svg"), ("suspension-compare", "C.PDF")])
+def test_plot_suffix_in_any_case(run_cli, in_tmp, name, plot):
+    rc, _, err = run_cli(*PLOTTING[name], "--plot", plot)
+    assert rc == 0, err
+    assert f"wrote {plot}" in err.splitlines() and _files(in_tmp) == [plot]
+    head = (in_tmp / plot).read_bytes()[:5]
+    assert head[:4] == b"\x89PNG" if plot.endswith("PNG") else (b"<" in head if plot.endswith("Svg") else head[:4] == b"%PDF")
 
 
 @pytest.mark.parametrize("argv", [["lander"], ["jump"], ["suspension"], ["rocket"], ["boat"]])
@@ -67,7 +85,46 @@ def test_help_names_the_plot_formats(run_cli, argv):
     rc, out, _ = run_cli(*argv, "--help")
     assert rc == 0
     flat = " ".join(out.split())
-    assert ".png, .svg or .pdf" in flat
+    assert PLOT_FORMATS in flat
+
+
+def test_readme_names_the_plot_formats():
+    readme = " ".join((Path(__file__).resolve().parents[1] / "README.md").read_text().split())
+    assert f"`--plot FILE` ({PLOT_FORMATS}, in any case; another suffix, such as .jpg, is refused" in readme
+    for sub in ("lander", "jump", "suspension", "compare", "tune", "best-angle", "dispersion", "rao"):
+        assert sub in readme.split("Every simulation subcommand (", 1)[1].split(")", 1)[0], sub
+
+
+@pytest.mark.parametrize("argv", [["suspension", "--t-end", "1"], PLOTTING["suspension-compare"], PLOTTING["suspension-tune"]])
+def test_suspension_no_plot_wins_over_plot(run_cli, in_tmp, argv):
+    rc, _, err = run_cli(*argv, "--plot", "p.png", "--no-plot")
+    assert rc in (0, 1), err
+    assert _files(in_tmp) == [] and "wrote" not in err
+
+
+@pytest.mark.parametrize("argv", [
+    ["suspension", "--model", "half", "--t-end", "1", "--plot", "a.png", "--out", "b.csv"],
+    ["rocket", "best-angle", "--angles", "85:95:5", "--wind", "0", "--plot", "a.svg", "--out", "b.json"],
+    ["rocket", "dispersion", "--samples", "3", "--plot", "d.png", "--out", "d.csv"],
+    ["boat", "rao", "--periods", "2:4:3", "--plot", "r.pdf", "--out", "r.csv", "--json"],
+    ["jump", "--over", "4", "buses", "--plot", "j.svg", "--out", "j.json"],
+])
+def test_plot_and_out_both_confirmed(run_cli, in_tmp, argv):
+    rc, _, err = run_cli(*argv)
+    assert rc == 0, err
+    written = sorted(ln[len("wrote "):] for ln in err.splitlines() if ln.startswith("wrote "))
+    assert written == _files(in_tmp) == sorted(argv[argv.index("--plot") + 1: argv.index("--plot") + 2]
+                                               + argv[argv.index("--out") + 1: argv.index("--out") + 2])
+
+
+def test_sweep_keep_parts_confirmed(run_cli, in_tmp):
+    rc, _, err = run_cli("sweep", "reference", "--param", "k=1:2:1", "--out", "s.csv", "--keep-parts", "--no-progress")
+    assert rc == 0, err
+    written = [ln[len("wrote "):] for ln in err.splitlines() if ln.startswith("wrote ")]
+    assert written[0] == "s.csv" and written[1].startswith("s.csv.parts/ (")
+    parts = sorted(p.name for p in (in_tmp / "s.csv.parts").iterdir())
+    assert "manifest.json" in parts and len(parts) >= 2
+    assert _files(in_tmp) == ["s.csv"]
 
 
 def test_suspension_compare_writes_nothing_unasked(run_cli, in_tmp):

@@ -75,15 +75,26 @@ def atomic_write_parquet(path, df):
     atomic_write(path, buf.getvalue(), mode="wb")
 
 
+#: the formats ``--plot`` writes (the README and every ``--help`` say the same); any case: ``P.PNG`` too
+PLOT_SUFFIXES = (".png", ".svg", ".pdf")
+PLOT_FORMATS = ".png, .svg or .pdf"
+
+
+def plot_format(path) -> str:
+    """The format of a plot file named ``path`` (``png``, ``svg`` or ``pdf``), else an InputError naming --plot."""
+    path = str(path)
+    if not path.lower().endswith(PLOT_SUFFIXES):
+        from .core.errors import InputError
+
+        raise InputError("--plot", path, f"a file name ending in {PLOT_FORMATS} (matplotlib's other formats are not offered)")
+    return path.rsplit(".", 1)[-1].lower()
+
+
 def save_figure(fig, path):
     import io
 
     path = str(path)
-    fmt = path.rsplit(".", 1)[-1].lower()
-    if fmt not in ("png", "svg", "pdf"):
-        from .core.errors import InputError
-
-        raise InputError("--plot", path, "a file name ending in .png, .svg or .pdf")
+    fmt = plot_format(path)
     buf = io.BytesIO()
     fig.savefig(buf, format=fmt, dpi=110)
     atomic_write(path, buf.getvalue(), mode="wb")

@@ -14,7 +14,9 @@ def add_output_options(p: argparse.ArgumentParser):
     g = p.add_argument_group("output")
     g.add_argument("--json", action="store_true", help="print a JSON summary to stdout")
     g.add_argument("--out", metavar="FILE", help="write the trajectory: .csv, .json (or .parquet with pyarrow)")
-    g.add_argument("--plot", metavar="FILE", help="write a plot: .png, .svg or .pdf")
+    from ..io import PLOT_FORMATS
+
+    g.add_argument("--plot", metavar="FILE", help=f"write a plot: {PLOT_FORMATS}")
 
 
 def add_method_options(p: argparse.ArgumentParser, method: str, dt: float):
@@ -68,8 +70,10 @@ def check_output_names(args):
     if out and not out.endswith((".csv", ".json", ".parquet")):
         raise InputError("--out", out, "a file name ending in .csv, .json or .parquet")
     plot = getattr(args, "plot", None)
-    if plot and not plot.endswith((".png", ".svg", ".pdf")):
-        raise InputError("--plot", plot, "a file name ending in .png, .svg or .pdf")
+    if plot:
+        from ..io import plot_format
+
+        plot_format(plot)
 
 
 def emit(result, args, text=None, summary=None, plot_columns=None):

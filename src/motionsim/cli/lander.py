@@ -22,6 +22,7 @@ import json
 import math
 import sys
 
+from ..io import PLOT_FORMATS
 from .common import check_output_names, finite_float, positive_float, seed_int, wrote
 
 KEYS_HELP = (
@@ -87,7 +88,7 @@ def register(sub, help_text):
     o = p.add_argument_group("output")
     o.add_argument("--json", action="store_true", help="print the JSON summary")
     o.add_argument("--out", metavar="FILE", help="write the trajectory (.csv, .json)")
-    o.add_argument("--plot", metavar="FILE", help="write a plot of altitude, speeds and fuel over the flight (.png, .svg or .pdf)")
+    o.add_argument("--plot", metavar="FILE", help=f"write a plot of altitude, speeds and fuel over the flight ({PLOT_FORMATS})")
     o.add_argument("--record", metavar="FILE", help="write the flight's record (JSON) to FILE")
     o.add_argument("--no-logbook", action="store_true", help="do not write the flight to the logbook")
     p.set_defaults(func=cmd)

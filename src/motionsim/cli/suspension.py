@@ -24,6 +24,7 @@ import argparse
 import json
 import sys
 
+from ..io import PLOT_FORMATS
 from .common import check_output_names, fmt, positive_float, print_table, warn, wrote
 
 #: --model -> the program whose Params it runs
@@ -103,7 +104,7 @@ def register(sub, help_text):
     o = p.add_argument_group("output")
     o.add_argument("--json", action="store_true", help="print the figures as JSON (snake_case keys, units in the names)")
     o.add_argument("--out", metavar="FILE", help="run: write the trajectory (.csv, .json, .parquet); compare/tune: the table (.csv, .json)")
-    o.add_argument("--plot", metavar="FILE", help="write a plot (.png, .svg or .pdf)")
+    o.add_argument("--plot", metavar="FILE", help=f"write a plot ({PLOT_FORMATS})")
     o.add_argument("--no-plot", action="store_true", help="write no plot, even with --plot (no plot is written unless --plot asks)")
     p.set_defaults(func=cmd)
 
@@ -166,6 +167,8 @@ def cmd(args):
 
 
 def _cmd(args):
+    if args.no_plot:   # run, compare and tune alike: --no-plot wins over --plot
+        args.plot = None
     check_output_names(args)
     if args.list_vehicles:
         return list_vehicles(args)

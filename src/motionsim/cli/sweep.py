@@ -83,6 +83,8 @@ def cmd_sweep(args) -> int:
         print(f"motionsim: interrupted: {exc}", file=sys.stderr)
         return 130
     wrote(st["out"])
+    if "parts" in st:   # --keep-parts: the chunk files stay, and are said like every file written
+        wrote(f"{st['parts']}/ ({st['n_chunks']} chunk files and their manifest)")
     if st["n_invalid"]:
         print(f"warning: {st['n_invalid']} runs had parameters out of range (status 'invalid'); first: "
               f"{st['first_invalid']}", file=sys.stderr)

@@ -246,6 +246,8 @@ def run_sweep(pl: Plan, out, resume: bool = False, workers: int = 0, scheduler: 
     bar.close()
     wall = time.perf_counter() - t0
     stats["rows"] = store.assemble(n_chunks, keep_parts=keep_parts)
+    if keep_parts:
+        stats["parts"] = str(store.parts)
     stats["wall_s"] = wall
     computed_runs = sum(spec.chunk_bounds(i)[1] - spec.chunk_bounds(i)[0] for i in stats["computed"])
     stats["runs_per_s"] = computed_runs / wall if wall > 0 else math.inf
