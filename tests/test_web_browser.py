@@ -221,12 +221,15 @@ def test_preset_select_stays_in_its_panel(server, page):
     assert sel["x"] + sel["width"] <= panel["x"] + panel["width"], (sel, panel)
 
 
-@pytest.mark.parametrize("path, wheels", [("/half_car", "2"), ("/quarter_car", "1")])
-def test_car_picture_draws_its_wheels(server, page, path, wheels):
+@pytest.mark.parametrize("path, wheels, column", [("/half_car", "2", None), ("/quarter_car", "1", "zw"),
+                                                 ("/suspension", "1", "road")])
+def test_car_picture_draws_its_wheels(server, page, path, wheels, column):
     page.goto(server + path, wait_until="networkidle")
     page.wait_for_function("window.simRuns >= 1", timeout=60_000)
     page.wait_for_function("document.getElementById('anim').dataset.wheels !== undefined")
     assert page.get_attribute("#anim", "data-wheels") == wheels
+    if column:   # the wheel's height: the quarter car's wheel, the single car's road (never its wheel_speed)
+        assert page.get_attribute("#anim", "data-wheel-column") == column
     if wheels == "2":   # the body pitches with the model's theta
         page.wait_for_timeout(1500)
         assert abs(float(page.get_attribute("#anim", "data-pitch-deg"))) > 0.05

@@ -102,7 +102,8 @@ ms.scenes.suspension = {
   prepare(payload) {
     const tr = payload.trajectory, c = tr.columns;
     const zk = ms.pick(c, ["z", "body", "z_body", "zb", "y", "x_body", "body_m"], Object.keys(c)[0]);
-    const wk = ms.pick(c, ["z_wheel", "wheel", "zw", "wheel_m"]);
+    // the wheel's height by its exact name: a prefix would take the single car's wheel_speed (m/s) for one
+    const wk = ["zw", "z_wheel", "wheel", "wheel_m"].find(n => n in c) || null;
     const rk = ms.pick(c, ["road", "road_m", "zr", "road_height", "road_height_m"]);
     const sk = ms.pick(c, ["x", "s", "distance", "position", "x_road", "s_m"]);
     const speed = Number(paramOf(payload, ["speed_mps", "u_mps", "forward_speed_mps"], 10)) || 10;
@@ -110,7 +111,7 @@ ms.scenes.suspension = {
     // heights drawn from where they started: the body's static sag is not motion
     const off = a => a ? a.map(v => v - a[0]) : null;
     const z = off(c[zk]), road = rk ? c[rk] : null, wheel = wk ? off(c[wk]).map((v, i) => v + (road ? road[0] : 0)) : null;
-    return { t: tr.t, z: road ? z.map(v => v + road[0]) : z, wheel, road, s, zr: finiteRange(z.concat(road || [])) };
+    return { t: tr.t, z: road ? z.map(v => v + road[0]) : z, wheel, wheelColumn: wk || rk, road, s, zr: finiteRange(z.concat(road || [])) };
   },
   draw(ctx, w, h, sc, time) {
     sky(ctx, w, h, "#1e2530", "#39424f");
@@ -132,7 +133,7 @@ ms.scenes.suspension = {
     for (let j = 0; j <= n; j++) { const yy = top + (bot - top) * j / n; ctx.lineTo(X(s0) + (j % 2 ? 8 : -8) * (j && j < n ? 1 : 0), yy); } ctx.stroke();
     ctx.fillStyle = "#c0392b"; ctx.fillRect(X(s0) - 2.2 * k, bodyY - 0.55 * k, 4.4 * k, 0.65 * k);
     ctx.fillStyle = "#7fb3d5"; ctx.fillRect(X(s0) - 1.2 * k, bodyY - 1.0 * k, 2.2 * k, 0.45 * k);
-    ctx.canvas.dataset.wheels = "1";
+    ctx.canvas.dataset.wheels = "1"; ctx.canvas.dataset.wheelColumn = sc.wheelColumn || "";
     label(ctx, `t ${ms.fmt(time, 2)} s   body ${ms.fmt(z * 1000, 1)} mm   road ${ms.fmt(r * 1000, 1)} mm   (heights ×${ms.fmt(mag, 1)})`, 10, 20, 12);
   },
 };
