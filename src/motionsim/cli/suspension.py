@@ -25,6 +25,7 @@ import json
 import sys
 import textwrap
 
+from ..io import PLOT_FORMATS
 from .common import check_output_names, fmt, positive_float, print_table, warn, wrote
 
 #: --model -> the program whose Params it runs
@@ -105,7 +106,7 @@ def register(sub, help_text):
     o = p.add_argument_group("output")
     o.add_argument("--json", action="store_true", help="print the figures as JSON (snake_case keys, units in the names)")
     o.add_argument("--out", metavar="FILE", help="run: write the trajectory (.csv, .json, .parquet); compare/tune: the table (.csv, .json)")
-    o.add_argument("--plot", metavar="FILE", help="write a plot (.png, .svg or .pdf)")
+    o.add_argument("--plot", metavar="FILE", help=f"write a plot ({PLOT_FORMATS})")
     o.add_argument("--no-plot", action="store_true", help="write no plot, even with --plot (no plot is written unless --plot asks)")
     p.set_defaults(func=cmd)
 
@@ -168,6 +169,8 @@ def cmd(args):
 
 
 def _cmd(args):
+    if args.no_plot:   # run, compare and tune alike: --no-plot wins over --plot
+        args.plot = None
     check_output_names(args)
     if args.list_vehicles:
         return list_vehicles(args)
@@ -273,7 +276,7 @@ def _check_table_out(args):
 
 
 def cmd_compare(args, base):
-    from ..models.suspension.studies import compare, variants
+    from ..models.suspension.studies import compare, describe_variants, variants
 
     _check_table_out(args)
     names = None
@@ -285,6 +288,7 @@ def cmd_compare(args, base):
     for w in sorted({w for v in vs for w in check_step(v.params, args.method, args.dt)}):
         warn(w)
     ranked = compare(vs, method=args.method, dt=args.dt)
+    ran = describe_variants([v.params for v in vs], ranked[0].summary["method"], ranked[0].summary["dt_s"])
     rows = []
     for i, v in enumerate(ranked, 1):
         s = v.summary
@@ -306,12 +310,13 @@ def cmd_compare(args, base):
     if args.json:
         from ..core.results import _clean
 
-        print(json.dumps(_clean({"variants": rows, "plot": plot, "road": ranked[0].summary["road"],
+        print(json.dumps(_clean({"ran": ran, "variants": rows, "plot": plot, "road": ranked[0].summary["road"],
                                  "method": ranked[0].summary["method"], "dt_s": ranked[0].summary["dt_s"]}), indent=2))
         return 0
-    keys = ["rank", "variant", "spring_npm", "damper_nspm", "natural_frequency_hz", "damping_ratio",
+    print(ran)
+    keys = ["rank", "variant", "spring_npm", "damper_nspm", "mass_kg", "natural_frequency_hz", "damping_ratio",
             "weighted_rms_accel_mps2", "comfort", "max_travel_m", "max_body_accel_mps2", "settling_time_s"]
-    heads = ["#", "variant", "spring N/m", "damper N s/m", "f_n Hz", "zeta", "a_w m/s^2", "comfort",
+    heads = ["#", "variant", "spring N/m", "damper N s/m", "mass kg", "f_n Hz", "zeta", "a_w m/s^2", "comfort",
              "travel m", "peak acc m/s^2", "settle s"]
     if args.model != "single":
         keys.insert(-1, "time_off_road_s")
