@@ -204,6 +204,7 @@ def test_rocket_best_angle_study_shows_progress_and_the_best(server, page):
     assert cells[0][0] == "0" and cells[1][0] == "8"
     assert float(cells[0][1]) == 90 and float(cells[1][1]) == 100   # in wind the best elevation tilts away from vertical
     assert page.text_content("#ran").startswith("6 runs of the model rocket")
+    assert_words(page, "/study/rocket")
     assert page.errors == []
 
 
@@ -219,6 +220,7 @@ def test_boat_rao_study_runs_the_clis_small_wave(server, page):
     assert "wave height 0.02 m, 3 wave periods 1.2-1.4 s every 0.1 s" in page.text_content("#ran")
     cells = best_cells(page)
     assert cells[0][0] == "seed" and float(cells[0][1]) == pytest.approx(1.3)   # the CLI's peak period
+    assert_words(page, "/study/boat")
     assert page.errors == []
 
 
@@ -235,7 +237,7 @@ def test_suspension_compare_page_fits_and_says_its_mass(server, page):
     page.wait_for_timeout(500)
     shot(page, "study_suspension")
     # table 1 gives each class a spring and a damper: their natural frequencies differ, the mass is the base car's
-    heads = page.locator("#table tr").first.locator("th").all_text_contents()
+    heads = [h.get_attribute("data-key") or h.get_attribute("data-field") for h in page.locator("#table tr").first.locator("th").all()]
     rows = [r.locator("td").all_text_contents() for r in page.locator("#table tr").all()[1:]]
     fn = heads.index("natural_frequency_hz")
     classes = {r[2]: float(r[fn]) for r in rows if r[0] != "base"}
@@ -250,6 +252,7 @@ def test_suspension_compare_page_fits_and_says_its_mass(server, page):
     legend = page.locator("#plot .legend").bounding_box()
     for title in ("#plot .xtitle", "#plot .ytitle"):
         assert not boxes_overlap(legend, page.locator(title).bounding_box()), title
+    assert_words(page, "/study/suspension")
     assert page.errors == []
 
 
@@ -542,17 +545,23 @@ READY = {"/evel": "window.evelJumps >= 1", "/lander": "document.querySelectorAll
 
 @pytest.mark.parametrize("path", LABEL_PAGES)
 def test_page_labels_are_words_and_figures_are_rounded(server, page, path):
-    import re
-
     page.goto(server + path, wait_until="networkidle")
     ready = READY.get(path, "document.querySelectorAll('select option').length > 5" if path.startswith("/study/")
                       else "window.simRuns >= 1 && document.querySelector('#plot .main-svg')")
     page.wait_for_function(ready, timeout=120_000)
     page.wait_for_timeout(1000)   # the plots' ticks and the animation's first frames
-    text = visible_words(page)
+    shot(page, "labels" + path.replace("/", "_"))
+    assert_words(page, path)
+
+
+def assert_words(pg, path):
+    """What the page shows has no raw name where a label belongs and no rounding noise (the study pages
+    call it after their studies ran, so their tables and plots are checked too)."""
+    import re
+
+    text = visible_words(pg)
     raw = sorted(set(m.group(0) for m in re.finditer(RAW_NAME, text)))
     tiny = sorted(set(m.group(0) for m in re.finditer(TINY_SCI, text)))
-    shot(page, "labels" + path.replace("/", "_"))
     assert len(text) > 300, f"{path} shows almost nothing: {text!r}"
     assert not raw, f"{path} shows raw names where labels belong: {raw}"
     assert not tiny, f"{path} shows rounding noise in scientific notation: {tiny}"

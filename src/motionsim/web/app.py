@@ -19,7 +19,7 @@ from pydantic import ValidationError
 from .. import __version__
 from .. import programs as registry
 from .. import logbook as flight_log
-from ..core import firstrun
+from ..core import firstrun, labels
 from ..core.errors import InputError, SimulationError
 from . import previews, runner
 from .jobs import Busy, Jobs
@@ -231,6 +231,14 @@ def add_pages(app, progs):
         return Response(status_code=204)
 
 
+def _study_names(study) -> list:
+    """The names a study page shows before its first run: its parameters, pseudo-parameters, figures."""
+    if not study:
+        return []
+    names = [study.get("p1"), study.get("p2"), study.get("metric"), *study.get("pseudo", ()), *study.get("metrics", ())]
+    return [n for n in names if n]
+
+
 def add_programs_route(app, progs):
     @app.get("/api/programs", tags=["programs"], summary="The programs, their parameters and availability")
     def programs():
@@ -241,7 +249,7 @@ def add_programs_route(app, progs):
                         "page": p.page_url(), "realtime": p.session is not None,
                         "params": w.describe(), "presets": w.presets,
                         "study": p.study is not None, "study_preset": p.study,
-                        "variant_of": p.variant_of, "terms": p.glossary()})
+                        "variant_of": p.variant_of, "terms": p.glossary(), "labels": w.words(_study_names(p.study))})
         return {"version": __version__, "programs": out,
                 "lander_session": True,
                 "limits": {"max_steps": runner.MAX_STEPS, "max_points": runner.MAX_POINTS,
@@ -329,7 +337,7 @@ def submit_study(app, w, req):
             job["done"] += 1
 
     try:
-        jid = app.state.jobs.submit(len(checked), work, ran=ran)
+        jid = app.state.jobs.submit(len(checked), work, ran=ran, program=w)
     except Busy:
         return JSONResponse(status_code=429, content={"detail": [{"type": "busy", "loc": ["body"], "field": "",
                                                                   "msg": "two studies are running: try again soon"}]})
@@ -354,7 +362,11 @@ def add_job_routes(app):
         if j is None:
             return JSONResponse(status_code=404, content={"detail": [{"type": "not_found", "loc": ["path", "job_id"],
                                                                       "field": "job_id", "msg": "no such study"}]})
-        return {k: j.get(k) for k in ("id", "state", "done", "total", "rows", "error", "ran")}
+        out = {k: j.get(k) for k in ("id", "state", "done", "total", "rows", "error", "ran")}
+        keys = {k for r in j.get("rows") or () for part in ("point", "summary") for k in (r.get(part) or {})}
+        w = j.get("program")
+        out["labels"] = w.words(sorted(keys)) if w is not None else {k: labels.figure_label(k) for k in keys}
+        return out
 
     @app.delete("/api/jobs/{job_id}", tags=["studies"], summary="Cancel a study")
     def cancel(job_id: str):

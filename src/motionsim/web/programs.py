@@ -50,6 +50,11 @@ class WebProgram:
                 return list(typing.get_args(a))
         return list(f.metadata["choices"]) if f.metadata.get("choices") else None
 
+    def words(self, keys=()) -> dict:
+        """Labels for names a page shows: a parameter's own label, else the figure's words (core/labels.py)."""
+        fields = {f.name: f for f in self.program.param_fields()}
+        return {k: labels.param_label(fields[k]) if k in fields else labels.figure_label(k) for k in keys}
+
     def describe(self) -> list[dict]:
         out = []
         for f in self.program.param_fields():

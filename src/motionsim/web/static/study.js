@@ -16,17 +16,20 @@
   ms.setForm(form, P.params || {});   // the base parameters the study sets (the boat's small wave for a response curve)
   ms.terms(prog, $("error"), form, $("table"));
   const names = prog.params.map(p => p.name), find = c => c.find(n => names.includes(n)) || "";
-  for (const p of prog.params) { $("p1").append(ms.el("option", { value: p.name, text: p.name })); $("p2").append(ms.el("option", { value: p.name, text: p.name })); }
+  // the words for every name shown: the parameters' labels, the study's figures, then each job's (the server's)
+  const words = Object.assign({}, ...prog.params.map(p => ({ [p.name]: p.label })), prog.labels || {});
+  const L = k => ms.label(k, words);
+  for (const p of prog.params) { $("p1").append(ms.el("option", { value: p.name, text: L(p.name) })); $("p2").append(ms.el("option", { value: p.name, text: L(p.name) })); }
   const choicesOf = n => { const p = prog.params.find(q => q.name === n); return p && p.choices ? p.choices.join(",") : ""; };
   // the server's starting study for this program (the study itself is generic: any parameter, any figure)
   const D = { p1: P.p1 || names[0], v1: Array.isArray(P.v1) ? P.v1.join(",") : (P.v1 || ""), p2: P.p2 || "",
     v2: Array.isArray(P.v2) ? P.v2.join(",") : (P.v2 || ""), metric: P.metric || "", goal: P.goal || "max", mode: P.mode || "grid" };
   if (D.mode === "variants") {  // vehicle classes x heavy duty x load: the only choices of a comparison
     for (const sel of ["p1", "p2"]) { $(sel).innerHTML = ""; if (sel === "p2") $(sel).append(ms.el("option", { value: "", text: "(nothing)" }));
-      for (const n of P.pseudo) $(sel).append(ms.el("option", { value: n, text: n })); }
+      for (const n of P.pseudo) $(sel).append(ms.el("option", { value: n, text: L(n) })); }
   }
   $("p1").value = D.p1; $("v1").value = D.v1; $("p2").value = D.p2; $("v2").value = D.v2; $("goal").value = D.goal;
-  const addMetric = m => { if (m && ![...$("metric").options].some(o => o.value === m)) $("metric").append(ms.el("option", { value: m, text: m })); };
+  const addMetric = m => { if (m && ![...$("metric").options].some(o => o.value === m)) $("metric").append(ms.el("option", { value: m, text: L(m) })); };
   addMetric(D.metric);
   for (const m of P.metrics || []) addMetric(m);
   $("p1").addEventListener("change", () => { $("v1").value = choicesOf($("p1").value); });
@@ -63,6 +66,7 @@
       if (!e.status) timer = setTimeout(poll, 1000);   // the network hiccuped: ask again
       return;
     }
+    Object.assign(words, j.labels || {});
     $("bar").style.width = `${(100 * j.done / Math.max(1, j.total)).toFixed(0)}%`;
     $("status").textContent = `${j.done} / ${j.total} runs · ${j.state}`;
     const first = j.rows.find(r => r.summary);
@@ -83,7 +87,7 @@
     const traces = [], best = [];
     for (const [g, rs] of groups) {
       const ok = rs.filter(r => r.summary && typeof r.summary[metric] === "number");
-      traces.push({ x: ok.map(r => r.point[p1]), y: ok.map(r => r.summary[metric]), name: p2 ? `${p2} = ${g}` : metric,
+      traces.push({ x: ok.map(r => r.point[p1]), y: ok.map(r => r.summary[metric]), name: p2 ? `${L(p2)} = ${g}` : L(metric),
         mode: typeof (ok[0] || { point: {} }).point[p1] === "string" ? "markers" : "lines+markers", marker: { size: 9 },
         type: "scatter" });
       if (each) { for (const r of ok) best.push([g, r.point[p1], r.summary[metric]]); continue; }
@@ -92,16 +96,16 @@
     // the legend above the plot, the axis titles in margins of their own: nothing overlaps
     Plotly.react("plot", traces, ms.plotLayout({ height: 420, margin: { l: 70, r: 20, t: 50, b: 60 },
       legend: { orientation: "h", x: 0, xanchor: "left", y: 1.02, yanchor: "bottom" },
-      xaxis: { title: { text: p1, standoff: 12 }, automargin: true, gridcolor: "#30363d" },
-      yaxis: { title: { text: metric, standoff: 8 }, automargin: true, gridcolor: "#30363d" } }), { displaylogo: false, responsive: true });
-    const group = p2 ? [ms.el("th", { text: p2 })] : [];   // no second parameter: no column of groups
-    const bt = ms.el("table", { class: "data", id: "best-table" }, ms.el("tr", {}, ...group, ms.el("th", { text: each ? p1 : `best ${p1}` }), ms.el("th", { text: metric })));
+      xaxis: { title: { text: L(p1), standoff: 12 }, automargin: true, gridcolor: "#30363d" },
+      yaxis: { title: { text: L(metric), standoff: 8 }, automargin: true, gridcolor: "#30363d" } }), { displaylogo: false, responsive: true });
+    const group = p2 ? [ms.el("th", { text: L(p2) })] : [];   // no second parameter: no column of groups
+    const bt = ms.el("table", { class: "data", id: "best-table" }, ms.el("tr", {}, ...group, ms.el("th", { text: each ? L(p1) : `Best ${L(p1)}` }), ms.el("th", { text: L(metric) })));
     for (const [g, x, y] of best) bt.append(ms.el("tr", {}, ...(p2 ? [ms.el("td", { text: g })] : []), ms.el("td", { text: ms.fmt(x) }), ms.el("td", { text: ms.fmt(y) })));
     $("best").innerHTML = ""; $("best").append(bt);
     const first = rows.find(r => r.summary);
     const keys = first ? [metric, ...Object.keys(first.summary).filter(k => k !== metric && k !== p1 && k !== p2 && typeof first.summary[k] === "number")].slice(0, 8) : [];
     if (rows.length && rows[0].point.label !== undefined) keys.unshift("label");
-    const t = ms.el("table", { class: "data" }, ms.el("tr", {}, ...[p1, p2].filter(Boolean).map(k => ms.el("th", { text: k, "data-field": k })), ...keys.map(k => ms.el("th", { text: k, "data-key": k }))));
+    const t = ms.el("table", { class: "data" }, ms.el("tr", {}, ...[p1, p2].filter(Boolean).map(k => ms.el("th", { text: L(k), "data-field": k })), ...keys.map(k => ms.el("th", { text: L(k), "data-key": k }))));
     const ranked = rows.slice().sort((a, b) => { const x = a.summary ? a.summary[metric] : null, y = b.summary ? b.summary[metric] : null;
       if (typeof x !== "number") return 1; if (typeof y !== "number") return -1; return goal === "max" ? y - x : x - y; });
     for (const r of ranked) t.append(ms.el("tr", {}, ...[p1, p2].filter(Boolean).map(k => ms.el("td", { text: ms.fmt(r.point[k]) })), ...(r.summary ? keys.map(k => ms.el("td", { text: ms.fmt(k === "label" ? r.point.label : r.summary[k]) })) : [ms.el("td", { text: r.error || "" })])));
