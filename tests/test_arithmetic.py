@@ -114,3 +114,21 @@ def test_the_address_intrinsics_stand_ins_read_the_memory_at_the_address():
     view[1] = 9.0
     assert f[1] == 9.0
     assert _INTRINSICS["ints_at"](i.ctypes.data, 2).tolist() == [7, -8]
+
+
+@pytest.mark.parametrize("model_name", ["boat", "suspension", "rocket"])
+def test_the_first_runs_interpreter_computes_in_python_floats_and_equals_the_compiled_run(model_name):
+    """INTERPRETED (a first run's arithmetic while the compiled code builds) holds Python floats in
+    object arrays, not numpy scalars (several times slower), and gives the compiled run's numbers."""
+    import importlib
+
+    from motionsim.core.arithmetic import INTERPRETED
+
+    a = INTERPRETED.array(np.arange(3.0))
+    assert a.dtype == object and all(type(v) is float for v in a) and list(a) == [0.0, 1.0, 2.0]
+    M = importlib.import_module(f"motionsim.models.{model_name}").MODEL
+    r1 = simulate(M, M.Params(), method="seed-pc2", dt=0.01, t1=3.0)
+    r2 = simulate(M, M.Params(), method="seed-pc2", dt=0.01, t1=3.0, arithmetic=INTERPRETED)
+    for c in r1.columns:
+        assert np.array_equal(r1[c], r2[c]), c
+    assert r2.meta["arithmetic"] == INTERPRETED.label

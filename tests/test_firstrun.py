@@ -72,3 +72,25 @@ def test_interpreted_equals_compiled(name):
         if math.isfinite(a[k]):
             assert b[k] == pytest.approx(a[k], rel=1e-9, abs=1e-9), k
     assert Path  # (pathlib used by the test above)
+
+
+def test_a_first_run_whose_interpreter_raises_runs_compiled(monkeypatch):
+    """The interpreter's floats raise where compiled code gives inf or nan (x / 0.0, sqrt(-1)):
+    such a first run compiles in its process and answers, rather than failing."""
+    import importlib
+
+    sim = importlib.import_module("motionsim.core.simulate")
+    prog = programs.get("jump")
+    monkeypatch.setattr(sim, "first_run_arithmetic", lambda model, steps: INTERPRETED)
+    real = sim._run_growing
+
+    def growing(model, method, outputs, cap, max_events, arithmetic, *rest):
+        if arithmetic is not None:
+            raise ZeroDivisionError("float division by zero")
+        return real(model, method, outputs, cap, max_events, arithmetic, *rest)
+
+    monkeypatch.setattr(sim, "_run_growing", growing)
+    r = simulate(prog.model, prog.params(), method=prog.default_method, dt=prog.default_dt)
+    assert "arithmetic" not in r.meta and r.summary["max_height_m"] > 0
+    with pytest.raises(ZeroDivisionError):  # (an arithmetic asked for is not replaced)
+        simulate(prog.model, prog.params(), method=prog.default_method, dt=prog.default_dt, arithmetic=INTERPRETED)

@@ -109,3 +109,14 @@ def test_compiled_floor_mod_calls_the_c_librarys_fmod_not_numbas_helper():
 @njit(cache=False)
 def _compiled_floor_mod(x, y):
     return floor_mod(x, y)
+
+
+@pytest.mark.skipif(not vmath.HAVE_LIBMVEC, reason="no glibc libmvec (or no AVX2) on this machine")
+def test_python_calls_libmvec_without_compiling_a_numba_function():
+    """sin4 from Python (and so a first run's interpreter) calls libmvec through llvmlite's JIT: no
+    numba compile, whose start-up an interpreted first run would otherwise wait for."""
+    from numba.core.dispatcher import Dispatcher
+
+    native = dict(zip(sin4.__code__.co_freevars, (c.cell_contents for c in sin4.__closure__)))["native"]
+    assert native is not None and not isinstance(native, Dispatcher)
+    assert native(0.5, 1.0, 2.0, 3.0) == sin4(0.5, 1.0, 2.0, 3.0)

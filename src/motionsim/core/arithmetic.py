@@ -150,6 +150,8 @@ class _NumpyShim:
         self._num, self._rnd, self._math = num, rnd, math_shim
 
     def _conv(self, a):
+        if self._num is float:  # (native: numpy converts each element to a Python float itself)
+            return np.asarray(a, dtype=float).astype(object)
         out = np.empty(np.shape(a), dtype=object)
         flat = np.asarray(a, dtype=object).ravel()
         out.ravel()[:] = [self._num(self._rnd(float(v))) for v in flat] if flat.size else []
@@ -188,8 +190,11 @@ class Arithmetic:
 
     bits: int = 47
     name: str = ""
-    #: plain IEEE doubles (bits must be 53): the driver interpreted with Python's floats and numpy's
-    #: arrays, nothing rounded; what a first run uses while its compiled code builds
+    #: plain IEEE doubles (bits must be 53): the driver interpreted with Python's floats, nothing
+    #: rounded; what a first run uses while its compiled code builds.  Its arrays are object arrays
+    #: of floats, as the rounded arithmetic's: a float64 array's elements would be numpy scalars,
+    #: whose arithmetic is several times slower than a float's (and raises no ZeroDivisionError:
+    #: a float's does, where compiled code gives inf or nan)
     native: bool = False
 
     def __post_init__(self):
@@ -205,7 +210,10 @@ class Arithmetic:
     # -- numbers -----------------------------------------------------------------------------
     def _parts(self):
         if self.native:
-            return float, float, math, np
+            cached = _PARTS.get("native")
+            if cached is None:
+                cached = _PARTS["native"] = (float, float, math, _NumpyShim(float, float, math))
+            return cached
         cached = _PARTS.get(self.bits)
         if cached is None:
             num = _number_type(self.bits)
@@ -219,11 +227,11 @@ class Arithmetic:
         return num(rnd(float(x)))
 
     def array(self, a):
-        """An object array of this arithmetic's numbers (values rounded on the way in); native: ``a``."""
-        return a if self.native else self._parts()[3]._conv(a)
+        """An object array of this arithmetic's numbers (values rounded on the way in)."""
+        return self._parts()[3]._conv(a)
 
     def empty(self, shape):
-        return np.zeros(shape) if self.native else self._parts()[3].zeros(shape)
+        return self._parts()[3].zeros(shape)
 
     # -- code ---------------------------------------------------------------------------------
     def kernels(self, model):
@@ -354,7 +362,7 @@ def python_function(fn):
     return _Rebuilder(math, np).function(fn)
 
 
-_PARTS: dict[int, tuple] = {}
+_PARTS: dict = {}
 _KERNELS: dict[tuple, types.SimpleNamespace] = {}
 
 #: the arithmetic of the Tektronix 4051 as listing 4's published table shows it

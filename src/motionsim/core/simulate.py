@@ -136,10 +136,20 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
         check_step(dt, t0, t_end)
     warnings = _step_warnings(model, params, method, dt)
     cap = int(math.ceil((t_end - t0) / dt)) + 3 if not method.adaptive else 20000
-    if arithmetic is None:  # a model not compiled yet: its first runs interpreted (core/firstrun.py)
+    first_run = arithmetic is None
+    if first_run:  # a model not compiled yet: its first runs interpreted (core/firstrun.py)
         arithmetic = first_run_arithmetic(model, None if method.adaptive else cap)
-    runner, (status, n_st, n_e, t_stop, n_steps) = _run_growing(
-        model, method, outputs, cap, max_events, arithmetic, pk, t_end, dt, rtol, atol, dt_max)
+    try:
+        runner, (status, n_st, n_e, t_stop, n_steps) = _run_growing(
+            model, method, outputs, cap, max_events, arithmetic, pk, t_end, dt, rtol, atol, dt_max)
+    except (ArithmeticError, ValueError):
+        if not first_run or arithmetic is None:
+            raise
+        # the interpreter's floats raised (x / 0, math.sqrt(-1)) where compiled code gives inf or
+        # nan: this run compiles here
+        arithmetic = None
+        runner, (status, n_st, n_e, t_stop, n_steps) = _run_growing(
+            model, method, outputs, cap, max_events, arithmetic, pk, t_end, dt, rtol, atol, dt_max)
     max_events = runner.max_events
     ts, ys, ev_t, ev_y, ev_k = runner.ts[:n_st], runner.ys[:n_st], runner.ev_t, runner.ev_y, runner.ev_k
     if arithmetic is not None:

@@ -9,7 +9,7 @@ machine has it (glibc's libmvec and an AVX2 CPU), and ``math.sin`` four times ot
 
 Called from Python, and in the interpreters of ``core.arithmetic`` (the classic runs' rounded
 arithmetic rounds each of the four results), these functions give the numbers compiled code gets:
-libmvec's, through a compiled call, when compiled code uses it.  So a run interpreted with 53-bit
+libmvec's, through a call compiled with llvmlite, when compiled code uses it.  So a run interpreted with 53-bit
 arithmetic still equals the compiled run bit for bit.
 
 Also :func:`fmod` and :func:`floor_mod` (Python's float ``%``), which compiled code computes with
@@ -91,6 +91,60 @@ def _vector_call(symbol):
     return call
 
 
+#: LLVM's JIT engines of the Python-callable libmvec calls (kept alive: their code runs from them)
+_ENGINES: list = []
+
+
+def _python_call(symbol):
+    """The libmvec function ``symbol`` on four doubles as a Python callable ``(a, b, c, d) -> tuple``.
+
+    A few lines of LLVM IR compiled by llvmlite's JIT, for this CPU as numba compiles: the same
+    vector call, so the same numbers as compiled code, without numba's compiler (whose start-up a
+    model's interpreted first run would otherwise wait for).  None if llvmlite cannot build it
+    (numba compiles the call instead)."""
+    try:
+        import llvmlite.binding as ll
+        from llvmlite import ir
+
+        ll.initialize_native_target()
+        ll.initialize_native_asmprinter()
+        dbl, i32 = ir.DoubleType(), ir.IntType(32)
+        vec = ir.VectorType(dbl, 4)
+        mod = ir.Module(name=f"motionsim_vmath_{symbol}")
+        callee = ir.Function(mod, ir.FunctionType(vec, [vec]), symbol)
+        fn = ir.Function(mod, ir.FunctionType(ir.VoidType(), [dbl] * 4 + [dbl.as_pointer()]), "motionsim_call")
+        b = ir.IRBuilder(fn.append_basic_block())
+        v = ir.Constant(vec, ir.Undefined)
+        for i in range(4):
+            v = b.insert_element(v, fn.args[i], ir.Constant(i32, i))
+        r = b.call(callee, [v])
+        for i in range(4):
+            b.store(b.extract_element(r, ir.Constant(i32, i)), b.gep(fn.args[4], [ir.Constant(i32, i)]))
+        b.ret_void()
+        machine = ll.Target.from_default_triple().create_target_machine(
+            cpu=ll.get_host_cpu_name(), features=ll.get_host_cpu_features().flatten(), opt=2)
+        code = ll.parse_assembly(str(mod))
+        code.verify()
+        engine = ll.create_mcjit_compiler(code, machine)
+        engine.finalize_object()
+        address = engine.get_function_address("motionsim_call")
+        if not address:
+            return None
+    except (ImportError, OSError, RuntimeError):
+        return None
+    _ENGINES.append(engine)
+    c_double = ctypes.c_double
+    call = ctypes.CFUNCTYPE(None, c_double, c_double, c_double, c_double, ctypes.POINTER(c_double))(address)
+    out = (c_double * 4)()
+
+    def four(a, b, c, d):
+        call(a, b, c, d, out)
+        return out[0], out[1], out[2], out[3]
+
+    four._keep = call
+    return four
+
+
 def _define(name, scalar):
     """The Python function ``name``4, its compiled overload, and a compiled copy for Python to call."""
     vector = _vector_call(_SYMBOLS[name]) if HAVE_LIBMVEC else None
@@ -110,7 +164,9 @@ def _define(name, scalar):
             return lambda a, b, c, d: vector(float(a), float(b), float(c), float(d))
         return lambda a, b, c, d: (scalar(a), scalar(b), scalar(c), scalar(d))
 
-    native = njit(lambda a, b, c, d: py(a, b, c, d)) if vector is not None else None
+    native = None
+    if vector is not None:
+        native = _python_call(_SYMBOLS[name]) or njit(lambda a, b, c, d: py(a, b, c, d))
     return py
 
 
