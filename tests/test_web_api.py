@@ -89,6 +89,34 @@ def test_programs_lists_the_five_and_their_parameters(client):
     assert k["lo"] == 0 and k["unit"] == "1/s^2"
 
 
+def test_status_says_which_models_are_compiled_and_which_build(client, monkeypatch, tmp_path):
+    """GET /api/status: each program's model ready, compiling in the background, queued or cold; a
+    background build is known by its lock file (a live process id, and "compiling" once it is at
+    that model)."""
+    import os
+
+    from motionsim.core import firstrun
+
+    monkeypatch.setattr(firstrun, "lock_of", lambda model: tmp_path / f"{model.name}.building")
+    data = client.get("/api/status").json()
+    assert set(data["programs"]) == set(programs.REGISTRY) and data["building"] is False
+    for name, s in data["programs"].items():
+        assert s["page"] == programs.get(name).page_url() and s["model"] == programs.get(name).model.name
+        assert s["state"] in ("ready", "cold") and s["message"] and s["short"]
+    (tmp_path / "boat.building").write_text(f"{os.getpid()} compiling\n")
+    (tmp_path / "quarter_car.building").write_text(f"{os.getpid()}\n")
+    data = client.get("/api/status").json()
+    boat, quarter = data["programs"]["boat"], data["programs"]["quarter_car"]
+    assert data["building"] is True
+    assert boat["state"] == "compiling" and "compiling the boat model in the background" in boat["message"]
+    assert "interpreted" in boat["message"] and quarter["state"] == "queued" and "interpreted" in quarter["message"]
+    assert data["programs"]["rocket"]["state"] in ("ready", "cold")
+    (tmp_path / "boat.building").write_text("999999999 compiling\n")  # (its process is gone: no build)
+    (tmp_path / "quarter_car.building").unlink()
+    data = client.get("/api/status").json()
+    assert data["building"] is False and data["programs"]["boat"]["state"] in ("ready", "cold")
+
+
 def test_params_endpoint_matches_the_dataclass(client):
     from motionsim.models.reference import ReferenceParams
 

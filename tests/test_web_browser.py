@@ -332,6 +332,38 @@ def test_suspension_pages_link_their_models_and_the_half_car_runs(server, page):
     assert page.errors == []
 
 
+def test_pages_say_while_a_model_compiles_in_the_background(server, page, monkeypatch, tmp_path):
+    """While the boat model compiles in the background (its build's lock file says so: GET
+    /api/status), its home-page card and its page say so, and that runs meanwhile are interpreted;
+    once it is compiled the page's line says so, then goes."""
+    import os
+
+    from motionsim.core import firstrun
+
+    lock = tmp_path / "boat.building"
+    monkeypatch.setattr(firstrun, "lock_of", lambda model: tmp_path / f"{model.name}.building")
+    monkeypatch.setattr(firstrun, "compiled_ready", lambda model: True)
+    lock.write_text(f"{os.getpid()} compiling\n")
+    page.goto(server + "/", wait_until="load")
+    card = page.locator("#card-boat .build-status")
+    card.wait_for(state="visible", timeout=10_000)
+    assert "compiling in the background" in card.text_content()
+    assert page.locator("#card-rocket .build-status").is_hidden()
+    page.goto(server + "/boat", wait_until="load")
+    line = page.locator("#build-status")
+    line.wait_for(state="visible", timeout=10_000)
+    assert "compiling the boat model in the background" in line.text_content()
+    assert "interpreted" in line.text_content()
+    page.wait_for_function("window.simRuns >= 1", timeout=60_000)
+    assert page.evaluate("ms.build.building('boat')")
+    shot(page, "boat-compiling")
+    lock.unlink()
+    page.wait_for_function("document.getElementById('build-status').classList.contains('ready')", timeout=10_000)
+    assert "is compiled" in line.text_content()
+    line.wait_for(state="hidden", timeout=10_000)
+    assert page.errors == []
+
+
 HOME_CARDS_JS = """() => [...document.querySelectorAll('#cards canvas')].map(cv => {
   if (!cv.width || !cv.height) return 0;
   const d = cv.getContext('2d').getImageData(0, 0, cv.width, cv.height).data, seen = new Set();

@@ -135,12 +135,47 @@ def _alive(pid: int) -> bool:
 
 
 def _building(model) -> bool:
+    return bool(_lock_words(model))
+
+
+def _lock_words(model) -> list:
+    """The words of the model's build lock (its process id, then "compiling" once that process is
+    at this model), or [] when no background build of it runs."""
     try:
         lock = lock_of(model)
-        pid = int(lock.read_text().split()[0])
-        return _alive(pid) and time.time() - lock.stat().st_mtime < 900
+        words = lock.read_text().split()
+        alive = _alive(int(words[0])) and time.time() - lock.stat().st_mtime < 900
     except (OSError, ValueError, IndexError):
-        return False
+        return []
+    return words if alive else []
+
+
+def build_status(model) -> dict:
+    """Where the model's compiled code is, for a front end to show: ``state`` is "ready" (in the
+    cache or loaded: runs start at once), "compiling" (the background build is at this model),
+    "queued" (it builds the models before this one first), or "cold" (neither: the next run is
+    interpreted and starts the build, or compiles in its process in the compile mode); with
+    ``message``, one line saying so and what runs do meanwhile, and ``short`` (a few words)."""
+    name = model.name.replace("_", " ")
+    words = _lock_words(model)
+    if words and "compiling" in words[1:]:
+        state = "compiling"
+        message = f"compiling the {name} model in the background ({ABOUT}); runs meanwhile are interpreted, slower"
+        short = f"compiling in the background, {ABOUT}"
+    elif words:
+        state = "queued"
+        message = (f"the {name} model compiles in the background after the models before it ({ABOUT} each); "
+                   "runs meanwhile are interpreted, slower")
+        short = "waiting to compile in the background"
+    elif compiled_ready(model):
+        state, message, short = "ready", f"the {name} model is compiled: runs start at once", "compiled: ready"
+    elif mode() == "compile":
+        state, short = "cold", "not compiled yet"
+        message = f"the {name} model is not compiled yet: its first run compiles it, {ABOUT}"
+    else:
+        state, short = "cold", "not compiled yet"
+        message = f"the {name} model is not compiled yet: its first run is interpreted while it compiles in the background"
+    return {"model": model.name, "state": state, "message": message, "short": short}
 
 
 def start_builds(models) -> list:

@@ -28,6 +28,17 @@ def warm(model) -> float:
     return time.perf_counter() - t0
 
 
+def _say(model, word: str) -> None:
+    """Add ``word`` to the model's lock file if this process holds it."""
+    lock = firstrun.lock_of(model)
+    try:
+        words = lock.read_text().split()
+        if words and words[0] == str(os.getpid()):
+            lock.write_text(f"{words[0]} {word}\n")
+    except OSError:
+        pass
+
+
 def main(argv=None) -> int:
     """``python -m motionsim.core.warm MODULE NAME [MODULE NAME ...]``: compile each model called NAME
     (a Model instance in MODULE) into the cache, one after another, at a low priority (the
@@ -41,6 +52,7 @@ def main(argv=None) -> int:
     for module, name in zip(args[::2], args[1::2]):
         model = next(v for v in vars(importlib.import_module(module)).values() if isinstance(v, Model) and v.name == name)
         try:
+            _say(model, "compiling")  # (core.firstrun.build_status: this model, not one queued after it)
             warm(model)
         finally:
             lock = firstrun.lock_of(model)

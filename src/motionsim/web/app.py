@@ -169,6 +169,7 @@ def create_app(logbook="default", lander_time_scale: float = 1.0) -> FastAPI:
     add_error_handlers(app)
     add_pages(app, progs)
     add_programs_route(app, progs)
+    add_status_route(app, progs)
     study_request = study_request_model(w.program for w in progs.values())
     for w in progs.values():
         add_program_routes(app, w, study_request)
@@ -246,6 +247,16 @@ def add_programs_route(app, progs):
                 "lander_session": True,
                 "limits": {"max_steps": runner.MAX_STEPS, "max_points": runner.MAX_POINTS,
                            "max_study_runs": runner.MAX_STUDY_RUNS, "max_body_bytes": MAX_BODY_BYTES}}
+
+
+def add_status_route(app, progs):
+    """GET /api/status: each program's compiled model, ready or building in the background (its runs
+    meanwhile interpreted, slower): what the pages show while a fresh install compiles."""
+
+    @app.get("/api/status", tags=["programs"], summary="Whether each program's compiled model is ready or building")
+    def status():
+        out = {w.name: {"page": w.program.page_url(), **firstrun.build_status(w.program.model)} for w in progs.values()}
+        return {"building": any(s["state"] in ("compiling", "queued") for s in out.values()), "programs": out}
 
 
 def add_program_routes(app, w, study_request):

@@ -11,6 +11,7 @@
     cards.append(card);
     preview(name, cv).catch(e => card.append(ms.el("span", { class: "na", text: "preview: " + e.message })));
   }
+  if (ms.build) ms.build.render();  // (the models' build line on each card: status.js)
   async function preview(name, cv) {
     const data = await ms.api(`/api/${name}/preview`);
     const t = (data.trajectory ? data.trajectory.t : (data.history || {}).t) || [0];

@@ -40,7 +40,7 @@
     $("status").textContent = "playing";
   }
   async function run() {
-    errBox.textContent = ""; $("run").disabled = true; $("status").textContent = "running on the server…";
+    errBox.textContent = ""; $("run").disabled = true; ms.build.running($("status"), name);
     const body = request();
     try {
       const data = await ms.api(`/api/${name}/run`, body);
