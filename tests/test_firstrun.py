@@ -94,3 +94,13 @@ def test_a_first_run_whose_interpreter_raises_runs_compiled(monkeypatch):
     assert "arithmetic" not in r.meta and r.summary["max_height_m"] > 0
     with pytest.raises(ZeroDivisionError):  # (an arithmetic asked for is not replaced)
         simulate(prog.model, prog.params(), method=prog.default_method, dt=prog.default_dt, arithmetic=INTERPRETED)
+
+
+@pytest.mark.parametrize("name", list(programs.REGISTRY))
+def test_the_run_a_notebook_calls_says_its_first_run_is_interpreted(name):
+    """simulate() and each program's run() (what a notebook calls) say that a fresh install's first
+    run is interpreted while the compiled code builds, and that later runs are compiled."""
+    for fn in (simulate, programs.get(name).run):
+        doc = " ".join((fn.__doc__ or "").split()).lower()
+        assert "fresh install" in doc and "first run" in doc and "interpreted" in doc, fn
+        assert "later runs" in doc and "are compiled" in doc, fn

@@ -7,7 +7,8 @@ these fields and nothing else: no module names guessed, no attribute probed, no 
 
 * ``params``: the frozen Params dataclass.  CLI flags, web forms and sweep columns are made from its
   fields' metadata (unit, range, help, choices); ``flags`` only renames a field's CLI flag.
-* ``run(params, method=None, dt=None) -> Result``: one run, ``result.summary`` its key figures.
+* ``run(params, method=None, dt=None) -> Result``: one run, ``result.summary`` its key figures (a
+  fresh install's first run is interpreted while the compiled code builds; later runs are compiled).
 * ``figures(result) -> dict``: the key figures of a run, the one definition the single run, the web
   and the sweep use (a batch row is reduced by ``batch_figures`` with the same names).
 * ``presets()``: named starting points, ``{label: {field: value}}``.

@@ -117,11 +117,15 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     driver and physics interpreted with every operation rounded to its significand (slow; for
     classic runs that reproduce a 1977 machine's printed digits).
 
-    The first run of a model on a machine, before its compiled driver is in the cache, takes a few
-    seconds: it runs interpreted (``meta["arithmetic"]`` says so; the figures agree with the
-    compiled run's to about 9 digits) while the driver compiles in a background process, and says
-    so in one line on stderr (core/firstrun.py; ``MOTIONSIM_FIRST_RUN=compile`` waits for the
-    compiler instead, about 20 s).
+    First run on a fresh install: while a model's compiled driver is not in the cache yet (the
+    first run on a machine, or ``$MOTIONSIM_CACHE`` empty), its runs are interpreted: the same
+    driver and physics run by Python, a few seconds a run (``meta["arithmetic"]`` says so; the
+    figures are the compiled run's to the printed digits), while one background process compiles
+    the driver into the cache (about 20 s), and one line on stderr says so (a run too long to
+    interpret in seconds compiles in this process instead).  Later runs, once that build is done
+    (in this process or any other), are compiled: they start at once.  ``MOTIONSIM_FIRST_RUN=compile``
+    compiles in this process and waits instead; ``motionsim warmup`` compiles every model now
+    (core/firstrun.py).
     """
     params = params if params is not None else model.Params()
     method = get_method(method)

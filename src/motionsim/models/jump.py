@@ -261,7 +261,10 @@ def verdict(res, prm: JumpParams, c: Course | None = None) -> tuple[str, str, di
 
 
 def run(params: JumpParams | None = None, method=None, dt=None, **options):
-    """One jump; ``result.summary`` is the CLI's --json (with outcome and verdict)."""
+    """One jump; ``result.summary`` is the CLI's --json (with outcome and verdict).
+
+    A fresh install's first run is interpreted while the compiled code builds; later runs are
+    compiled (:func:`~motionsim.core.simulate.simulate`)."""
     from ..core.simulate import simulate
 
     params = params or JumpParams()

@@ -76,7 +76,10 @@ MODEL = ReferenceModel()
 
 
 def run(params: ReferenceParams | None = None, method=None, dt=None):
-    """One run of the reference problem; ``result.summary`` names the method and step."""
+    """One run of the reference problem; ``result.summary`` names the method and step.
+
+    A fresh install's first run is interpreted while the compiled code builds; later runs are
+    compiled (:func:`~motionsim.core.simulate.simulate`)."""
     from ..core.simulate import simulate
 
     method, dt = method or "rk4", dt or 0.01

@@ -124,7 +124,10 @@ def attach(res, info: BoatInfo):
 
 
 def run(params: BoatParams | None = None, method=None, dt=None, **options):
-    """Run the boat; ``result.summary`` is the ``--json`` dict; ``result.meta['boat']`` the BoatInfo."""
+    """Run the boat; ``result.summary`` is the ``--json`` dict; ``result.meta['boat']`` the BoatInfo.
+
+    A fresh install's first run is interpreted while the compiled code builds; later runs are
+    compiled (:func:`~motionsim.core.simulate.simulate`)."""
     from ...core.simulate import simulate
 
     prm = params if params is not None else BoatParams()

@@ -261,6 +261,8 @@ def run(params: LanderParams | None = None, method=None, dt=None, steps=None, **
 
     ``steps``: stop after that many steps (the final state is in the summary).
     ``result.summary`` is the CLI's ``--json`` dict.
+    A fresh install's first run is interpreted while the compiled code builds (its step, a few
+    seconds); later runs are compiled (:func:`~motionsim.core.simulate.simulate`).
     """
     from ...core.results import EventRecord, Result
 

@@ -479,7 +479,10 @@ def step_warnings(res, prm: RocketParams, dt: float, adaptive: bool) -> list[str
 
 
 def run(params: RocketParams | None = None, method=None, dt=None, **options):
-    """One flight; ``result.summary`` is the CLI's --json; warnings in ``result.meta['warnings']``."""
+    """One flight; ``result.summary`` is the CLI's --json; warnings in ``result.meta['warnings']``.
+
+    A fresh install's first run is interpreted while the compiled code builds; later runs are
+    compiled (:func:`~motionsim.core.simulate.simulate`)."""
     from ...core.methods import get_method
     from ...core.simulate import simulate
 

@@ -147,5 +147,9 @@ MODEL = ride.register(QuarterCarModel())
 
 
 def run(params=None, method=None, dt=None, **options):
-    """Run the quarter car (or the model of whatever suspension Params are given); see :func:`.ride.run_ride`."""
+    """Run the quarter car (or the model of whatever suspension Params are given); see :func:`.ride.run_ride`.
+
+    A fresh install's first run is interpreted while the compiled code builds; later runs are
+    compiled (:func:`~motionsim.core.simulate.simulate`).
+    """
     return ride.run_ride(params if params is not None else QuarterCarParams(), method=method, dt=dt, **options)

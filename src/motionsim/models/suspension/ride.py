@@ -439,6 +439,8 @@ def run_ride(prm, method=None, dt=None, check=True, **options):
     stiffest mode, the road table's spacing and the Wk band (at most 5 ms).
     ``result.summary`` holds the figures, ``result.meta["warnings"]`` the step
     warnings (also in the summary as ``warnings``).
+    A fresh install's first run is interpreted while the compiled code builds; later
+    runs are compiled (:func:`~motionsim.core.simulate.simulate`).
     """
     from ...core.methods import get_method
     from ...core.simulate import simulate

@@ -196,5 +196,9 @@ MODEL = ride.register(SuspensionModel())
 
 
 def run(params=None, method=None, dt=None, **options):
-    """Run any of the three suspension models (by the type of ``params``); see :func:`.ride.run_ride`."""
+    """Run any of the three suspension models (by the type of ``params``); see :func:`.ride.run_ride`.
+
+    A fresh install's first run is interpreted while the compiled code builds; later runs are
+    compiled (:func:`~motionsim.core.simulate.simulate`).
+    """
     return ride.run_ride(params if params is not None else SuspensionParams(), method=method, dt=dt, **options)
