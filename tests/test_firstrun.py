@@ -104,3 +104,23 @@ def test_the_run_a_notebook_calls_says_its_first_run_is_interpreted(name):
         doc = " ".join((fn.__doc__ or "").split()).lower()
         assert "fresh install" in doc and "first run" in doc and "interpreted" in doc, fn
         assert "later runs" in doc and "are compiled" in doc, fn
+
+
+def test_a_first_runs_one_off_evaluations_are_interpreted_too(monkeypatch):
+    """A suspension's run evaluates its physics outside the run as well (its modes, its stable
+    step): while the compiled code is not in the cache, interpreted (not compiled in the run's
+    process), with the compiled numbers."""
+    from numba.core.dispatcher import Dispatcher
+
+    from motionsim.core import firstrun
+    from motionsim.models.suspension import ride
+
+    prog = programs.get("suspension")
+    pk = prog.model.pack(prog.params())
+    compiled = ride.modes(prog.model, pk)  # (the suite's compile mode)
+    assert isinstance(firstrun.eval_kernels(prog.model).deriv_at, Dispatcher)
+    monkeypatch.setenv("MOTIONSIM_FIRST_RUN", "interpret")
+    monkeypatch.setattr(firstrun, "_cached", lambda fn: False)
+    assert not isinstance(firstrun.eval_kernels(prog.model).deriv_at, Dispatcher)
+    assert ride.modes(prog.model, pk) == compiled and compiled
+    assert ride.max_rate(prog.model, pk) > 0

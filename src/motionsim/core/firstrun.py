@@ -207,6 +207,19 @@ def start_build(model) -> bool:
     return bool(start_builds([model]))
 
 
+def eval_kernels(model):
+    """The kernels for one-off evaluations of the model's physics outside a run (``deriv_at`` for a
+    Jacobian or an equilibrium): the compiled ones when the cache holds them, else the driver
+    interpreted (the same numbers; compiling them here would keep a first run waiting for the
+    compiler, and the background build compiles them with the run's driver)."""
+    kern = model.kernels()
+    if mode() == "compile" or _cached(kern.deriv_at):
+        return kern
+    from .arithmetic import INTERPRETED
+
+    return INTERPRETED.kernels(model)
+
+
 def stepper_kernels(model):
     """The kernels a real-time Stepper steps with: the compiled ones when they are in the cache, else
     the interpreted driver while they build in the background (with the status line)."""

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...core.errors import InputError
+from ...core.firstrun import eval_kernels
 
 # ---------------------------------------------------------------------------
 # statics and modes from the compiled deriv
@@ -40,7 +41,7 @@ def _static_p(model, pk, x):
 
 def equilibrium(model, pk, x, guess, n_free=None, iters=30):
     """Static equilibrium at road position x: positions where every acceleration is zero (Newton)."""
-    kern = model.kernels()
+    kern = eval_kernels(model)  # (interpreted while the compiled code builds: a first run)
     n_pos = model.n_pos
     nf = n_pos if n_free is None else n_free
     q = _static_p(model, pk, x)
@@ -86,7 +87,7 @@ class Mode:
 
 
 def jacobian(model, pk, y_eq):
-    kern = model.kernels()
+    kern = eval_kernels(model)  # (interpreted while the compiled code builds: a first run)
     q = _static_p(model, pk, pk.p[model.start_index])
     n = y_eq.size
     J = np.empty((n, n))
