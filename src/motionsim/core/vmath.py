@@ -134,7 +134,10 @@ def _python_call(symbol):
         return None
     _ENGINES.append(engine)
     c_double = ctypes.c_double
-    call = ctypes.CFUNCTYPE(None, c_double, c_double, c_double, c_double, ctypes.POINTER(c_double))(address)
+    # (PYFUNCTYPE: called holding the GIL, which ctypes' CFUNCTYPE releases around each call: for a
+    # call this short the release costs more than the call, the most in a thread beside an event
+    # loop, as a web server's run is; the code touches no Python object)
+    call = ctypes.PYFUNCTYPE(None, c_double, c_double, c_double, c_double, ctypes.POINTER(c_double))(address)
     out = (c_double * 4)()
 
     def four(a, b, c, d):
