@@ -93,13 +93,27 @@ def wait_built(cache, limit=600):
 
 
 def stop_builds(cache):
-    """End the background build a cold server started in this cache (its process id is in the lock files)."""
-    for pid in {open(lock).read().split()[0] for lock in _locks(cache) if os.path.exists(lock)}:
+    """End the background build a cold server started in this cache (its process id is in the lock
+    files, which it leaves behind) and wait until it is gone."""
+    pids = set()
+    for lock in _locks(cache):
         try:
-            os.kill(int(pid), signal.SIGTERM)
-        except (ProcessLookupError, ValueError):
+            pids.add(int(open(lock).read().split()[0]))
+        except (OSError, ValueError, IndexError):
+            continue
+    for pid in pids:
+        try:
+            os.kill(pid, signal.SIGTERM)
+        except ProcessLookupError:
             pass
-    wait_built(cache, limit=20)
+    t0 = time.perf_counter()
+    while pids and time.perf_counter() - t0 < 20:
+        for pid in list(pids):
+            try:
+                os.kill(pid, 0)
+            except ProcessLookupError:
+                pids.discard(pid)
+        time.sleep(0.05)
 
 
 def free_port():
