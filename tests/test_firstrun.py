@@ -72,3 +72,55 @@ def test_interpreted_equals_compiled(name):
         if math.isfinite(a[k]):
             assert b[k] == pytest.approx(a[k], rel=1e-9, abs=1e-9), k
     assert Path  # (pathlib used by the test above)
+
+
+def test_a_first_run_whose_interpreter_raises_runs_compiled(monkeypatch):
+    """The interpreter's floats raise where compiled code gives inf or nan (x / 0.0, sqrt(-1)):
+    such a first run compiles in its process and answers, rather than failing."""
+    import importlib
+
+    sim = importlib.import_module("motionsim.core.simulate")
+    prog = programs.get("jump")
+    monkeypatch.setattr(sim, "first_run_arithmetic", lambda model, steps: INTERPRETED)
+    real = sim._run_growing
+
+    def growing(model, method, outputs, cap, max_events, arithmetic, *rest):
+        if arithmetic is not None:
+            raise ZeroDivisionError("float division by zero")
+        return real(model, method, outputs, cap, max_events, arithmetic, *rest)
+
+    monkeypatch.setattr(sim, "_run_growing", growing)
+    r = simulate(prog.model, prog.params(), method=prog.default_method, dt=prog.default_dt)
+    assert "arithmetic" not in r.meta and r.summary["max_height_m"] > 0
+    with pytest.raises(ZeroDivisionError):  # (an arithmetic asked for is not replaced)
+        simulate(prog.model, prog.params(), method=prog.default_method, dt=prog.default_dt, arithmetic=INTERPRETED)
+
+
+@pytest.mark.parametrize("name", list(programs.REGISTRY))
+def test_the_run_a_notebook_calls_says_its_first_run_is_interpreted(name):
+    """simulate() and each program's run() (what a notebook calls) say that a fresh install's first
+    run is interpreted while the compiled code builds, and that later runs are compiled."""
+    for fn in (simulate, programs.get(name).run):
+        doc = " ".join((fn.__doc__ or "").split()).lower()
+        assert "fresh install" in doc and "first run" in doc and "interpreted" in doc, fn
+        assert "later runs" in doc and "are compiled" in doc, fn
+
+
+def test_a_first_runs_one_off_evaluations_are_interpreted_too(monkeypatch):
+    """A suspension's run evaluates its physics outside the run as well (its modes, its stable
+    step): while the compiled code is not in the cache, interpreted (not compiled in the run's
+    process), with the compiled numbers."""
+    from numba.core.dispatcher import Dispatcher
+
+    from motionsim.core import firstrun
+    from motionsim.models.suspension import ride
+
+    prog = programs.get("suspension")
+    pk = prog.model.pack(prog.params())
+    compiled = ride.modes(prog.model, pk)  # (the suite's compile mode)
+    assert isinstance(firstrun.eval_kernels(prog.model).deriv_at, Dispatcher)
+    monkeypatch.setenv("MOTIONSIM_FIRST_RUN", "interpret")
+    monkeypatch.setattr(firstrun, "_cached", lambda fn: False)
+    assert not isinstance(firstrun.eval_kernels(prog.model).deriv_at, Dispatcher)
+    assert ride.modes(prog.model, pk) == compiled and compiled
+    assert ride.max_rate(prog.model, pk) > 0

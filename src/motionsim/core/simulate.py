@@ -117,11 +117,15 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     driver and physics interpreted with every operation rounded to its significand (slow; for
     classic runs that reproduce a 1977 machine's printed digits).
 
-    The first run of a model on a machine, before its compiled driver is in the cache, takes a few
-    seconds: it runs interpreted (``meta["arithmetic"]`` says so; the figures agree with the
-    compiled run's to about 9 digits) while the driver compiles in a background process, and says
-    so in one line on stderr (core/firstrun.py; ``MOTIONSIM_FIRST_RUN=compile`` waits for the
-    compiler instead, about 20 s).
+    First run on a fresh install: while a model's compiled driver is not in the cache yet (the
+    first run on a machine, or ``$MOTIONSIM_CACHE`` empty), its runs are interpreted: the same
+    driver and physics run by Python, a few seconds a run (``meta["arithmetic"]`` says so; the
+    figures are the compiled run's to the printed digits), while one background process compiles
+    the driver into the cache (about 20 s), and one line on stderr says so (a run too long to
+    interpret in seconds compiles in this process instead).  Later runs, once that build is done
+    (in this process or any other), are compiled: they start at once.  ``MOTIONSIM_FIRST_RUN=compile``
+    compiles in this process and waits instead; ``motionsim warmup`` compiles every model now
+    (core/firstrun.py).
     """
     params = params if params is not None else model.Params()
     method = get_method(method)
@@ -136,10 +140,20 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
         check_step(dt, t0, t_end)
     warnings = _step_warnings(model, params, method, dt)
     cap = int(math.ceil((t_end - t0) / dt)) + 3 if not method.adaptive else 20000
-    if arithmetic is None:  # a model not compiled yet: its first runs interpreted (core/firstrun.py)
+    first_run = arithmetic is None
+    if first_run:  # a model not compiled yet: its first runs interpreted (core/firstrun.py)
         arithmetic = first_run_arithmetic(model, None if method.adaptive else cap)
-    runner, (status, n_st, n_e, t_stop, n_steps) = _run_growing(
-        model, method, outputs, cap, max_events, arithmetic, pk, t_end, dt, rtol, atol, dt_max)
+    try:
+        runner, (status, n_st, n_e, t_stop, n_steps) = _run_growing(
+            model, method, outputs, cap, max_events, arithmetic, pk, t_end, dt, rtol, atol, dt_max)
+    except (ArithmeticError, ValueError):
+        if not first_run or arithmetic is None:
+            raise
+        # the interpreter's floats raised (x / 0, math.sqrt(-1)) where compiled code gives inf or
+        # nan: this run compiles here
+        arithmetic = None
+        runner, (status, n_st, n_e, t_stop, n_steps) = _run_growing(
+            model, method, outputs, cap, max_events, arithmetic, pk, t_end, dt, rtol, atol, dt_max)
     max_events = runner.max_events
     ts, ys, ev_t, ev_y, ev_k = runner.ts[:n_st], runner.ys[:n_st], runner.ev_t, runner.ev_y, runner.ev_k
     if arithmetic is not None:

@@ -275,7 +275,10 @@ def run(params=None, method=None, dt=None, **options):
     """Run the half car (or the model of whatever suspension Params are given); see :func:`.ride.run_ride`.
 
     A half car's result also holds its axles (``meta["axles"]``: the CG to each axle with the load in
-    place), so that a picture puts both wheels and the body's pitch where the model had them."""
+    place), so that a picture puts both wheels and the body's pitch where the model had them.
+    A fresh install's first run is interpreted while the compiled code builds; later runs are
+    compiled (:func:`~motionsim.core.simulate.simulate`).
+    """
     prm = params if params is not None else HalfCarParams()
     res = ride.run_ride(prm, method=method, dt=dt, **options)
     if isinstance(prm, HalfCarParams):
