@@ -117,15 +117,10 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     driver and physics interpreted with every operation rounded to its significand (slow; for
     classic runs that reproduce a 1977 machine's printed digits).
 
-    First run on a fresh install: while a model's compiled driver is not in the cache yet (the
-    first run on a machine, or ``$MOTIONSIM_CACHE`` empty), its runs are interpreted: the same
-    driver and physics run by Python, a few seconds a run (``meta["arithmetic"]`` says so; the
-    figures are the compiled run's to the printed digits), while one background process compiles
-    the driver into the cache (about 20 s), and one line on stderr says so (a run too long to
-    interpret in seconds compiles in this process instead).  Later runs, once that build is done
-    (in this process or any other), are compiled: they start at once.  ``MOTIONSIM_FIRST_RUN=compile``
-    compiles in this process and waits instead; ``motionsim warmup`` compiles every model now
-    (core/firstrun.py).
+    First run on a fresh install: until a model's compiled driver is in the cache, its runs are
+    interpreted (the same driver and physics run by Python, the compiled figures to the printed
+    digits; ``meta["arithmetic"]`` says so) while a background process compiles it (about 20 s),
+    and one line on stderr says so; later runs are compiled and start at once (core/firstrun.py).
     """
     params = params if params is not None else model.Params()
     method = get_method(method)
