@@ -101,6 +101,17 @@ class Runner:
                                  float(rtol) if self._adaptive else 0.0, float(atol), float(dt_max))
 
 
+def _run_first(first_run, model, method, outputs, cap, max_events, arithmetic, *args):
+    """``_run_growing``, and (arithmetic, runner, outcome). A first run interpreted whose Python floats
+    raise (x / 0, math.sqrt(-1)) where compiled code gives inf or nan compiles here instead."""
+    try:
+        return (arithmetic, *_run_growing(model, method, outputs, cap, max_events, arithmetic, *args))
+    except (ArithmeticError, ValueError):
+        if not first_run or arithmetic is None:
+            raise
+        return (None, *_run_growing(model, method, outputs, cap, max_events, None, *args))
+
+
 def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol=1e-12,
              dt_max=math.inf, packed=None, outputs=True, max_events=256, arithmetic=None) -> Result:
     """Run ``model`` with ``params`` and return its :class:`Result`.
@@ -138,17 +149,8 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     first_run = arithmetic is None
     if first_run:  # a model not compiled yet: its first runs interpreted (core/firstrun.py)
         arithmetic = first_run_arithmetic(model, None if method.adaptive else cap)
-    try:
-        runner, (status, n_st, n_e, t_stop, n_steps) = _run_growing(
-            model, method, outputs, cap, max_events, arithmetic, pk, t_end, dt, rtol, atol, dt_max)
-    except (ArithmeticError, ValueError):
-        if not first_run or arithmetic is None:
-            raise
-        # the interpreter's floats raised (x / 0, math.sqrt(-1)) where compiled code gives inf or
-        # nan: this run compiles here
-        arithmetic = None
-        runner, (status, n_st, n_e, t_stop, n_steps) = _run_growing(
-            model, method, outputs, cap, max_events, arithmetic, pk, t_end, dt, rtol, atol, dt_max)
+    arithmetic, runner, (status, n_st, n_e, t_stop, n_steps) = _run_first(
+        first_run, model, method, outputs, cap, max_events, arithmetic, pk, t_end, dt, rtol, atol, dt_max)
     max_events = runner.max_events
     ts, ys, ev_t, ev_y, ev_k = runner.ts[:n_st], runner.ys[:n_st], runner.ev_t, runner.ev_y, runner.ev_k
     if arithmetic is not None:
