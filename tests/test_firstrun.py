@@ -124,3 +124,20 @@ def test_a_first_runs_one_off_evaluations_are_interpreted_too(monkeypatch):
     assert not isinstance(firstrun.eval_kernels(prog.model).deriv_at, Dispatcher)
     assert ride.modes(prog.model, pk) == compiled and compiled
     assert ride.max_rate(prog.model, pk) > 0
+
+
+def test_compiled_ready_on_an_empty_cache_writes_and_loads_nothing(monkeypatch, tmp_path):
+    """On a fresh install the server asks for every model whether it is compiled: with no driver
+    module in the cache the answer is no, without writing or importing one (the driver module's
+    name holds the digest of its code: core.kernels.kernel_file)."""
+    from pathlib import Path
+
+    from motionsim.core import firstrun, kernels
+
+    model = programs.get("rocket").model
+    assert Path(model.kernels().__file__) == kernels.kernel_file(*firstrun.model_key(model))[0]
+    monkeypatch.setenv("MOTIONSIM_CACHE", str(tmp_path))
+    monkeypatch.setattr(kernels, "_LOADED", {})
+    monkeypatch.setattr(firstrun, "_READY", set())
+    assert firstrun.compiled_ready(model) is False
+    assert not any(tmp_path.rglob("*.py")) and not kernels._LOADED

@@ -48,6 +48,10 @@ def compiled_ready(model) -> bool:
     key = model_key(model)
     if key in _READY:
         return True
+    from .kernels import is_loaded, kernel_file
+
+    if not is_loaded(model.module) and not kernel_file(*key)[0].exists():
+        return False  # (not even its driver's module in the cache: nothing to load it for)
     if _cached(model.kernels().run_at):
         _READY.add(key)
         return True

@@ -117,13 +117,13 @@ def _header(model_module: str, n_pos: int, n_vel: int, n_ev: int, n_out: int, fa
     )
 
 
-def kernels_for(model_module: str, n_pos: int, n_vel: int, n_ev: int, n_out: int,
-                fast_rk4: bool = False) -> ModuleType:
-    """Return the compiled-driver module for the model defined in ``model_module``."""
+def kernel_file(model_module: str, n_pos: int, n_vel: int, n_ev: int, n_out: int,
+                fast_rk4: bool = False) -> tuple[Path, str]:
+    """The path of the generated driver module of the model defined in ``model_module`` (it may not
+    be written yet) and its source.  The file's name holds a digest of everything compiled into
+    the driver: no file of that name, no compiled driver for it in the cache."""
     key = (model_module, n_pos, n_vel, n_ev, n_out, bool(fast_rk4))
     name = "motionsim_kernel_" + model_module.replace(".", "_")
-    if name in _LOADED:
-        return _LOADED[name]
     src = _header(*key) + template_source()
     model_src = inspect.getsource(sys.modules[model_module]) if model_module in sys.modules else ""
     for m in _callee_modules(model_module):
@@ -138,15 +138,28 @@ def kernels_for(model_module: str, n_pos: int, n_vel: int, n_ev: int, n_out: int
     imported = "".join(here.with_name(n).read_text() for n in _TEMPLATE_IMPORTS)
     digest = hashlib.sha1((src + model_src + imported + here.read_text() + Path(vmath.__file__).read_text()
                            + str(vmath.HAVE_LIBMVEC) + str(vmath.HAVE_LIBC_FMOD)).encode()).hexdigest()[:12]
-    folder = cache_dir()
-    folder.mkdir(parents=True, exist_ok=True)
-    path = folder / f"{name}_{digest}.py"
+    return cache_dir() / f"{name}_{digest}.py", src
+
+
+def is_loaded(model_module: str) -> bool:
+    """True if this process has loaded the driver module of the model defined in ``model_module``."""
+    return "motionsim_kernel_" + model_module.replace(".", "_") in _LOADED
+
+
+def kernels_for(model_module: str, n_pos: int, n_vel: int, n_ev: int, n_out: int,
+                fast_rk4: bool = False) -> ModuleType:
+    """Return the compiled-driver module for the model defined in ``model_module``."""
+    name = "motionsim_kernel_" + model_module.replace(".", "_")
+    if name in _LOADED:
+        return _LOADED[name]
+    path, src = kernel_file(model_module, n_pos, n_vel, n_ev, n_out, fast_rk4)
+    path.parent.mkdir(parents=True, exist_ok=True)
     if not path.exists():
-        fd, tmp = tempfile.mkstemp(dir=folder, suffix=".tmp")
+        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
         with os.fdopen(fd, "w") as fh:
             fh.write(src)
         os.replace(tmp, path)
-    modname = f"{name}_{digest}"
+    modname = path.stem
     spec = importlib.util.spec_from_file_location(modname, path)
     mod = importlib.util.module_from_spec(spec)
     sys.modules[modname] = mod  # numba's cache re-imports the module by name
