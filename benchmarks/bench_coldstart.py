@@ -64,7 +64,9 @@ print(len(r.t))
 
 
 def _env(cache):
-    env = dict(os.environ, MOTIONSIM_CACHE=cache, PYTHONPATH=str(ROOT / "src"))
+    """A fresh process's environment: the empty cache, and a logbook of its own beside it (the
+    lander's flights are never written into the user's logbook)."""
+    env = dict(os.environ, MOTIONSIM_CACHE=cache, MOTIONSIM_HOME=os.path.join(cache, "home"), PYTHONPATH=str(ROOT / "src"))
     for k in ("MOTIONSIM_FIRST_RUN", "NUMBA_CACHE_DIR", "PYTHONDONTWRITEBYTECODE"):
         env.pop(k, None)
     return env
