@@ -30,7 +30,7 @@ TERMS = {
         "rod_clear_speed_mps", "safe_rod_speed_mps"),
     "Cd (drag coefficient)": term(
         "How much drag a shape makes: drag = 0.5 rho Cd A V^2 on the frontal area A (model rockets are near 0.4-0.75). "
-        "The seed folds 0.5 rho Cd A into one number, DRAG = C_d V^2 (the "Drag constant (listing)" field, kg/m).",
+        "The seed folds 0.5 rho Cd A into one number, DRAG = C_d V^2 (the field Drag constant (listing), in kg/m).",
         "cd", "drag_coeff_kgpm", "diameter_m", "parachute_cd"),
     "C_m (restoring moment coefficient)": term(
         "The seed's folded coefficient of the turning moment C_m V^2 alpha, where alpha (the angle of attack) is the "
