@@ -166,7 +166,9 @@ def test_evel_jump_shows_the_models_verdict(server, page):
 
 
 def wait_study(page, runs):
-    page.wait_for_function("/ · (done|error|cancelled)/.test(document.getElementById('status').textContent)", timeout=180_000)
+    # this study's end: its own count done, or an error (a status left by the study before is not it)
+    page.wait_for_function(f"/^{runs} \\/ {runs} runs · done$| · (error|cancelled)/.test(document.getElementById('status').textContent)",
+                           timeout=180_000)
     assert page.text_content("#status") == f"{runs} / {runs} runs · done", page.text_content("#error")
 
 

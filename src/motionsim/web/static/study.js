@@ -48,6 +48,7 @@
   let job = null, timer = null, lastRows = [];
   async function go() {
     $("error").textContent = ""; $("best").innerHTML = ""; $("table").innerHTML = ""; $("bar").style.width = "0"; $("ran").textContent = "";
+    $("status").textContent = "sending the study to the server…";
     const grid = {}; grid[$("p1").value] = parseValues($("v1").value, $("p1").value);
     if ($("p2").value) grid[$("p2").value] = parseValues($("v2").value, $("p2").value);
     const body = { params: ms.readForm(form, prog.params), grid };
@@ -56,7 +57,7 @@
       const r = await ms.api(`/api/${name}/study`, body);
       job = r.job; $("ran").textContent = r.ran || ""; $("go").disabled = true; $("cancel").disabled = false; $("status").textContent = `0 / ${r.total} runs`;
       poll();
-    } catch (e) { $("error").textContent = e.message; }
+    } catch (e) { $("error").textContent = e.message; $("status").textContent = ""; }
   }
   async function poll() {
     if (!job) return;
