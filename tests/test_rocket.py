@@ -65,7 +65,8 @@ def test_json_summary_keys_exactly(run_cli):
     assert rc == 0, err
     s = json.loads(out)
     assert list(s) == ["apogee_m", "apogee_time_s", "max_speed_mps", "max_accel_mps2", "rod_clear_speed_mps",
-                       "burnout_time_s", "range_at_apogee_m", "landing_range_m", "flight_time_s", "method", "dt_s"]
+                       "burnout_time_s", "range_at_apogee_m", "landing_range_m", "flight_time_s", "max_mach",
+                       "optimum_delay_s", "ejection_altitude_m", "ejection_speed_mps", "method", "dt_s"]
     assert 300 < s["apogee_m"] < 900 and s["burnout_time_s"] == pytest.approx(1.7)
     assert s["flight_time_s"] > s["apogee_time_s"] > s["burnout_time_s"]
 
@@ -123,7 +124,8 @@ def test_ballistic_without_parachute_and_terminal_speed_with_one():
     base = R.RocketParams(**VALIDATION)
     a3 = R.run(base.replace(delay_s=3)).summary
     a7 = R.run(base.replace(delay_s=7)).summary
-    assert a3 == a7                                          # no recovery device: ejection changes nothing
+    flight = [k for k in a3 if not k.startswith("ejection_")]  # (the charge fires, at another time)
+    assert [a3[k] for k in flight] == [a7[k] for k in flight]  # no recovery device: ejection changes nothing
     chute = R.run(base.replace(parachute_diameter_m=0.3, delay_s=5, atmosphere="constant"))
     land = chute.event("landing")
     v_land = math.hypot(land.state["vx"], land.state["vz"])

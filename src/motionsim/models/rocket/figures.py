@@ -91,6 +91,12 @@ FIGURES = (
     Figure("range_at_apogee_m", "m", "range at apogee", lambda f: f.at("apogee", "x")),
     Figure("landing_range_m", "m", "range where the rocket lands", lambda f: f.at("landing", "x")),
     Figure("flight_time_s", "s", "time of landing", lambda f: f.time("landing")),
+    Figure("max_mach", "", "highest Mach number (airspeed over the speed of sound)", lambda f: f.out_max("mach")),
+    Figure("optimum_delay_s", "s", "the ejection delay that would fire at apogee (apogee time less burnout time)",
+           lambda f: f.time("apogee") - f.time("burnout")),
+    Figure("ejection_altitude_m", "m", "altitude at the ejection charge", lambda f: f.at("ejection", "z")),
+    Figure("ejection_speed_mps", "m/s", "speed at the ejection charge",
+           lambda f: np.hypot(f.at("ejection", "vx"), f.at("ejection", "vz"))),
 )
 
 #: each figure's unit, by name

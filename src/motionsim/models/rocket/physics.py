@@ -68,9 +68,12 @@ from .motors import load_motor
 # ---- parameter indices ------------------------------------------------------
 (MODE, GRAV, WIND, ATM, RHO_C, SITE_ALT, CDA, CM_RHO, CHUTE_CDA, T_DEPLOY, T_EJECT, T_BURN,
  ROD_LEN, ROD_EX, ROD_EZ, MASS_FROM_IMPULSE, M_LOADED, M_PROP, I_TOT, THRUST_SCALE, Z_GROUND,
- ZETA, Z0, GUST, GUST_T, NP) = range(26)
+ ZETA, Z0, GUST, GUST_T, DESIGN, A_REF, D_REF, DAMP_K, MACH_DM, CD_FIXED, NP) = range(32)
 # ---- table columns ----------------------------------------------------------
 C_THRUST, C_IMPULSE, C_MASS, C_INERTIA = 1, 2, 3, 4
+# a rocket from its parts (DESIGN): the CG by time, and by Mach number on a uniform grid of MACH_DM
+# (row k at Mach k * MACH_DM) the normal-force slope, the CP and the drag coefficients
+C_CG, C_CNA, C_CP, C_CD_OFF, C_CD_ON, NCOL_DESIGN = 5, 6, 7, 8, 9, 10
 # ---- state ------------------------------------------------------------------
 IX, IZ, ITH, IVX, IVZ, IQ, IROD = range(7)
 # ---- events -----------------------------------------------------------------
@@ -85,8 +88,15 @@ NEVER = 1.0e30
 @njit(cache=True)
 def density(p, z):
     """Air density: constant, or the ISA troposphere / lower stratosphere."""
+    return air(p, z)[0]
+
+
+@njit(cache=True)
+def air(p, z):
+    """Air density and temperature (K): constant density at 15 C, or the ISA troposphere / lower
+    stratosphere."""
     if p[ATM] < 0.5:
-        return p[RHO_C]
+        return p[RHO_C], 288.15
     h = p[SITE_ALT] + z
     if h < 11000.0:
         temp = 288.15 - 0.0065 * h
@@ -96,7 +106,21 @@ def density(p, z):
     else:
         temp = 216.65
         pres = 22632.06 * math.exp(-9.80665 * (h - 11000.0) / (287.05287 * 216.65))
-    return pres / (287.05287 * temp)
+    return pres / (287.05287 * temp), temp
+
+
+@njit(cache=True)
+def by_mach(tab, col, mach, dm):
+    """Linear interpolation of a column tabulated at Mach k * dm in row k (held past the last row)."""
+    u = mach / dm
+    last = tab.shape[0] - 1
+    if u >= last:
+        return tab[last, col]
+    if u <= 0.0:
+        return tab[0, col]
+    i = int(u)
+    f = u - i
+    return tab[i, col] + f * (tab[i + 1, col] - tab[i, col])
 
 
 @njit(cache=True)
@@ -109,7 +133,7 @@ def impulse_delivered(tab, t):
 def forces(t, y, p, tab):
     """Everything the rocket feels at (t, y).
 
-    Returns (ax, az, qdot, roddot, gama, v_air, thrust, mass, drag, rho).
+    Returns (ax, az, qdot, roddot, gama, v_air, thrust, mass, drag, rho, temperature).
     """
     z = y[IZ]
     th = y[ITH]
@@ -122,7 +146,7 @@ def forces(t, y, p, tab):
     else:
         m = lookup(tab, C_MASS, t, False)
     inertia = lookup(tab, C_INERTIA, t, False)
-    rho = density(p, z)
+    rho, temp = air(p, z)
     wind = p[WIND]
     if p[GUST] != 0.0:
         wind += p[GUST] * math.sin(2.0 * math.pi * t / p[GUST_T])
@@ -141,7 +165,17 @@ def forces(t, y, p, tab):
     else:
         gama = math.atan2(uz, ux) if v > 0.0 else th
     # ---- drag (body, and the parachute once open) ------------------------
-    cda = p[CDA]
+    design = p[DESIGN] > 0.5
+    mach = 0.0
+    if design:
+        # a rocket from its parts: drag, normal-force slope and CP at this Mach number
+        mach = v / math.sqrt(401.87430 * temp)  # speed of sound sqrt(gamma R T), gamma 1.4
+        if p[CD_FIXED] > 0.0:
+            cda = p[CD_FIXED] * p[A_REF]
+        else:
+            cda = by_mach(tab, C_CD_ON if thrust > 0.0 else C_CD_OFF, mach, p[MACH_DM]) * p[A_REF]
+    else:
+        cda = p[CDA]
     if t >= p[T_DEPLOY]:
         cda += p[CHUTE_CDA]
     drag = 0.5 * rho * cda * v2
@@ -163,6 +197,15 @@ def forces(t, y, p, tab):
             qdot = p[CM_RHO] * rho * v2 * (th - gama) / inertia
     elif on_rod:
         qdot = 0.0
+    elif design:
+        # corrective moment 0.5 rho V^2 A CN_alpha (CP - CG) sin(alpha), and pitch damping
+        # 0.5 rho A d K q|q| from the body's and fins' geometry
+        lever = by_mach(tab, C_CP, mach, p[MACH_DM]) - lookup(tab, C_CG, t, False)
+        k = -0.5 * rho * p[A_REF] * by_mach(tab, C_CNA, mach, p[MACH_DM]) * lever
+        q = y[IQ]
+        qdot = (k * v2 * math.sin(th - gama) - 0.5 * rho * p[A_REF] * p[D_REF] * p[DAMP_K] * q * abs(q)) / inertia
+        if p[ZETA] > 0.0 and k < 0.0:
+            qdot -= 2.0 * p[ZETA] * math.sqrt(-k / inertia) * v * q
     else:
         k = p[CM_RHO] * rho
         qdot = k * v2 * math.sin(th - gama) / inertia
@@ -182,7 +225,7 @@ def forces(t, y, p, tab):
             ax = a_s * ex
             az = a_s * ez
         roddot = vx * ex + vz * ez
-    return ax, az, qdot, roddot, gama, v, thrust, m, drag, rho
+    return ax, az, qdot, roddot, gama, v, thrust, m, drag, rho, temp
 
 
 @njit(cache=True)
@@ -192,7 +235,7 @@ def deriv(t, y, p, tab, a):
 
 @njit(cache=True)
 def _deriv_of(f, a):
-    ax, az, qdot, roddot, gama, v, thrust, m, drag, rho = f
+    ax, az, qdot, roddot, gama, v, thrust, m, drag, rho, temp = f
     a[0] = ax
     a[1] = az
     a[2] = qdot
@@ -226,7 +269,7 @@ def deriv_outputs(t, y, p, tab, a, o):
 
 @njit(cache=True)
 def _outputs_of(y, f, o):
-    ax, az, qdot, roddot, gama, v, thrust, m, drag, rho = f
+    ax, az, qdot, roddot, gama, v, thrust, m, drag, rho, temp = f
     alpha = y[ITH] - gama
     alpha = floor_mod(alpha + math.pi, 2.0 * math.pi) - math.pi  # (alpha + pi) % 2 pi - pi
     o[0] = math.sqrt(y[IVX] ** 2 + y[IVZ] ** 2)
@@ -238,6 +281,7 @@ def _outputs_of(y, f, o):
     o[6] = m
     o[7] = drag
     o[8] = rho
+    o[9] = v / math.sqrt(401.87430 * temp)
 
 
 # ---------------------------------------------------------------------------
@@ -293,12 +337,30 @@ class RocketParams(Params):
     classic: bool = param(False, help="listing 3's behaviour (see the module docstring)", label="Listing 3's behaviour", advanced=True)
     t_end_s: float = param(600.0, "s", lo=0.0, lo_open=True, hi=36000.0, help="longest flight simulated",
                            label="Longest flight", advanced=True)
+    design: str | None = param(None, help="the rocket from its parts: an OpenRocket .ork or a TOML design (mass, "
+                                          "inertia, drag and stability from its geometry; dry mass, cm and the folded "
+                                          "drag are then not used)", label="Design file")
+    simulation: str | None = param(None, help="an .ork design's stored simulation (number or name): its motor, delay, "
+                                              "rod, launch angle, wind and site replace those left at their defaults",
+                                   label="Stored simulation")
 
     def __post_init__(self):
         super().__post_init__()
-        if (self.cd is None) != (self.diameter_m is None):
-            raise InputError("cd" if self.cd is None else "diameter_m",
-                             None, "both cd and diameter_m for physical drag (or neither: the folded coefficient)")
+        if self.design is not None and not isinstance(self.design, str):
+            from .design.flight import register
+
+            object.__setattr__(self, "design", register(self.design))
+        if self.design is None:
+            if self.simulation is not None:
+                raise InputError("simulation", self.simulation, "a design (.ork) whose stored simulation to fly")
+            if (self.cd is None) != (self.diameter_m is None):
+                raise InputError("cd" if self.cd is None else "diameter_m",
+                                 None, "both cd and diameter_m for physical drag (or neither: the folded coefficient)")
+            return
+        from .design.flight import apply_defaults
+
+        for name, value in apply_defaults(self).items():
+            object.__setattr__(self, name, value)
 
 
 def classic_params(angle_deg: float = 90.0, wind_mps: float = 5.0) -> RocketParams:
@@ -344,7 +406,8 @@ class RocketModel(Model):
     )
     outputs = (Var("speed", "m/s", "ground-relative"), Var("airspeed", "m/s"), Var("accel", "m/s^2"),
                Var("alpha", "deg", "angle of attack THETA - GAMA"), Var("gama", "deg", "flight elevation"),
-               Var("thrust", "N"), Var("mass", "kg"), Var("drag", "N"), Var("density", "kg/m^3"))
+               Var("thrust", "N"), Var("mass", "kg"), Var("drag", "N"), Var("density", "kg/m^3"),
+               Var("mach", "", "airspeed over the speed of sound"))
     Params = RocketParams
 
     def table(self, prm: RocketParams, motor=None) -> np.ndarray:
@@ -414,13 +477,43 @@ class RocketModel(Model):
         p[Z0] = prm.z0_m
         p[GUST] = prm.gust_mps
         p[GUST_T] = prm.gust_period_s
-        tab = self.table(prm, motor)
+        if prm.design is not None and not classic:
+            tab = self._pack_design(prm, motor, p, delay, notes)
+        else:
+            tab = self.table(prm, motor)
         y0 = np.array([0.0, prm.z0_m, theta0, 0.0, 0.0, 0.0, 0.0])
         weight = p[GRAV] * (tab[0, C_MASS] if classic else p[M_LOADED])
         if motor.peak_thrust * prm.thrust_scale <= weight:
             notes.append(f"peak thrust {motor.peak_thrust * prm.thrust_scale:.3g} N does not exceed the weight "
                          f"{weight:.3g} N: the rocket stays on the pad")
         return Packed(p=p, tab=tab, y0=y0, t0=0.0, t1=prm.t_end_s, notes=notes)
+
+    def _pack_design(self, prm, motor, p, delay, notes):
+        """A rocket from its parts: its table (time and Mach columns) and the p entries it sets."""
+        from .design.flight import MACH_DM as GRID_DM, design_table, load_design, recovery_cda
+
+        d = load_design(prm.design)
+        tab, aero, struct = design_table(d, motor, motor.time, motor.thrust, motor.cumulative_impulse,
+                                         prm.site_altitude_m, prm.atmosphere == "isa")
+        if prm.inertia_kgm2 is not None:
+            tab[:, C_INERTIA] = prm.inertia_kgm2
+        p[DESIGN] = 1.0
+        p[A_REF] = aero.area
+        p[D_REF] = aero.diameter
+        p[DAMP_K] = aero.damping
+        p[MACH_DM] = GRID_DM
+        p[CD_FIXED] = prm.cd if prm.cd is not None else 0.0
+        p[M_LOADED] = struct.mass + motor.total_kg
+        if prm.parachute_diameter_m is None:
+            cda, said = recovery_cda(d)
+            notes.extend(said)
+            if cda > 0.0:
+                if delay is None:
+                    notes.append(f"the design's recovery is not flown: {motor.designation} is plugged (no ejection)")
+                else:
+                    p[CHUTE_CDA] = cda
+                    p[T_DEPLOY] = p[T_EJECT] + prm.deploy_lag_s
+        return tab
 
     def advice(self, params, method, dt):
         return ("the pitch motion is the fastest (about sqrt(|C_m| rho/1.192 V^2 / I) rad/s): "
@@ -454,8 +547,10 @@ def warnings_for(res, prm: RocketParams) -> list[str]:
         spd = math.hypot(ej.state["vx"], ej.state["vz"])
         if abs(dt) > 1.0:
             when = "before" if dt < 0 else "after"
+            burn = res.event("burnout")
+            best = f" (the optimum delay is {ap.t - burn.t:.1f} s)" if burn is not None else ""
             out.append(f"ejection {abs(dt):.1f} s {when} apogee at {spd:.1f} m/s: "
-                       f"choose a {'longer' if dt < 0 else 'shorter'} delay")
+                       f"choose a {'longer' if dt < 0 else 'shorter'} delay{best}")
     return out
 
 
@@ -505,6 +600,12 @@ def run(params: RocketParams | None = None, method=None, dt=None, **options):
                              "4 steps of thrust; the seed's rule wants one step shorter than the thrust table's interval)")
     res = simulate(MODEL, params, method=method, dt=dt, **options)
     res.meta["warnings"] = warnings_for(res, params) + step_warnings(res, params, dt, method.adaptive)
+    if params.design is not None and not params.classic:
+        from .design.flight import stability, stability_warnings
+
+        fig = stability(res, params, MODEL.pack(params))
+        res.summary.update(fig)
+        res.meta["warnings"] += stability_warnings(fig, params)
     return res
 
 

@@ -1,0 +1,370 @@
+"""From a design to what the flight reads: reference size, damping and the tables by Mach and time.
+
+:func:`load_design` opens a design (a TOML or OpenRocket file, a shipped example by name, or one
+registered in memory: an upload, a :class:`~.components.Rocket` built in Python) once and keeps
+it; :func:`aero_of` evaluates its aerodynamics on a uniform Mach grid at the launch site's air;
+:func:`design_table` joins them with the motor's curve and the mass properties over the burn
+into the one table the compiled flight reads (columns in :mod:`..physics`).
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ....core.errors import InputError
+from .components import Rocket
+from .layout import layout
+
+#: the Mach grid's spacing and its least extent (rows beyond it, if the thrust curve is longer,
+#: continue the grid)
+MACH_DM = 0.02
+MACH_MAX = 4.0
+
+#: designs registered in memory (uploads, Python objects), by key
+_MEMORY: dict[str, Design] = {}
+
+
+@dataclass
+class Design:
+    """A loaded design: the laid-out rocket, the file's stored simulations (an .ork), its default
+    motor (a TOML's ``motor``), and what reading it found worth saying."""
+
+    rocket: Rocket
+    simulations: list = field(default_factory=list)
+    motor: str | None = None
+    warnings: list = field(default_factory=list)
+    source: str = ""
+
+    def simulation(self, which):
+        """A stored simulation by its number (1-based) or name."""
+        sims = self.simulations
+        if not sims:
+            raise InputError("simulation", which, f"a design with stored simulations ({self.source} has none)")
+        text = str(which).strip()
+        if text.isdigit() and 1 <= int(text) <= len(sims):
+            return sims[int(text) - 1]
+        for s in sims:
+            if s.name.lower() == text.lower():
+                return s
+        raise InputError("simulation", which, "a number from 1 to " + str(len(sims)) + " or one of: "
+                         + "; ".join(s.name for s in sims))
+
+
+def shipped_designs() -> dict[str, Path]:
+    """The example designs shipped with motionsim, by name (``simple``)."""
+    from ....data import path
+
+    d = path("designs")
+    if not d.is_dir():
+        return {}
+    return {p.stem: p for p in sorted(d.iterdir()) if p.suffix in (".toml", ".ork")}
+
+
+def register(obj, name: str = "design") -> str:
+    """Keep a design in memory and give its key (``mem:...``), for a Python object or an upload's
+    bytes (``name``'s suffix says .ork or .toml)."""
+    if isinstance(obj, Rocket):
+        key = f"mem:{id(obj):x}"
+        _MEMORY[key] = Design(rocket=layout(obj), source=obj.name or name)
+        return key
+    data = bytes(obj)
+    key = "mem:" + hashlib.sha256(data + name.encode()).hexdigest()[:24]
+    if key not in _MEMORY:
+        _MEMORY[key] = _read_bytes(data, name)
+    return key
+
+
+def _read_bytes(data: bytes, name: str) -> Design:
+    suffix = Path(name).suffix.lower()
+    if suffix == ".toml":
+        from .toml_io import read_toml
+
+        try:
+            text = data.decode("utf-8")
+        except UnicodeDecodeError as e:
+            raise InputError("design", name, "a TOML file in UTF-8") from e
+        rocket, motor = _toml(read_toml(text))
+        return Design(rocket=rocket, motor=motor, source=name)
+    if suffix == ".ork":
+        from .ork import read_ork
+
+        f = read_ork(data, name=name)
+        return Design(rocket=f.rocket, simulations=list(f.simulations), warnings=list(f.warnings), source=name)
+    raise InputError("design", name, "an OpenRocket .ork or a TOML .toml design")
+
+
+def _toml(out):
+    """read_toml gives a Rocket, or (Rocket, motor name)."""
+    if isinstance(out, tuple):
+        return out[0], out[1]
+    return out, getattr(out, "motor", None)
+
+
+@functools.lru_cache(maxsize=16)
+def _load_file(path: str, mtime: float, size: int) -> Design:
+    p = Path(path)
+    if size > 20_000_000:
+        raise InputError("design", path, "a design file under 20 MB")
+    return _read_bytes(p.read_bytes(), p.name)
+
+
+def load_design(spec) -> Design:
+    """A design from a key of :func:`register`, a shipped example's name or a file's path."""
+    if isinstance(spec, Rocket):
+        spec = register(spec)
+    if not isinstance(spec, str) or not spec.strip():
+        raise InputError("design", spec, "a design file (.ork or .toml) or a shipped example's name")
+    spec = spec.strip()
+    if spec.startswith("mem:"):
+        if spec not in _MEMORY:
+            raise InputError("design", spec, "a design registered in this process (upload it again)")
+        return _MEMORY[spec]
+    shipped = shipped_designs()
+    if spec in shipped and not Path(spec).exists():
+        p = shipped[spec]
+    else:
+        p = Path(spec)
+    if not p.is_file():
+        raise InputError("design", spec, "an existing .ork or .toml file, or a shipped example: "
+                         + (", ".join(shipped) or "none"))
+    st = p.stat()
+    return _load_file(str(p.resolve()), st.st_mtime, st.st_size)
+
+
+# ---- air at the site, and the aerodynamic tables ----------------------------------------------
+
+def site_air(site_altitude_m: float = 0.0, isa: bool = True, density: float | None = None):
+    """(density, speed of sound, kinematic viscosity) at the launch site: ISA, or 15 C at a given density."""
+    h = site_altitude_m if isa else 0.0
+    temp = max(288.15 - 0.0065 * min(h, 11000.0), 216.65)
+    pres = 101325.0 * (temp / 288.15) ** 5.255877
+    rho = pres / (287.05287 * temp) if isa or density is None else density
+    mu = 1.458e-6 * temp ** 1.5 / (temp + 110.4)  # Sutherland's law
+    return rho, math.sqrt(1.4 * 287.05287 * temp), mu / rho
+
+
+@dataclass(frozen=True)
+class Aero:
+    """A design's aerodynamics for the flight: reference area and diameter, damping coefficient,
+    and the columns on the Mach grid ``machs``."""
+
+    area: float
+    diameter: float
+    damping: float
+    machs: np.ndarray
+    cn_alpha: np.ndarray
+    cp: np.ndarray
+    cd_off: np.ndarray
+    cd_on: np.ndarray
+    cd_friction: np.ndarray
+    cd_pressure: np.ndarray
+    cd_base: np.ndarray
+
+    def at(self, name: str, mach) -> np.ndarray:
+        return np.interp(mach, self.machs, getattr(self, name))
+
+
+def mach_grid(rows: int = 0) -> np.ndarray:
+    n = max(int(round(MACH_MAX / MACH_DM)) + 1, rows)
+    return MACH_DM * np.arange(n)
+
+
+_AERO: dict = {}
+
+
+def aero_of(design: Design, site_altitude_m: float = 0.0, isa: bool = True, rows: int = 0) -> Aero:
+    """The design's :class:`Aero` at the site's air (cached per design and site)."""
+    from . import aero
+
+    key = (id(design), round(site_altitude_m, 3), isa, rows)
+    hit = _AERO.get(key)
+    if hit is not None and hit[0] is design:
+        return hit[1]
+    rocket = design.rocket
+    _, a, nu = site_air(site_altitude_m, isa)
+    machs = mach_grid(rows)
+    tab = aero.tables(rocket, machs, speed_of_sound=a, kinematic_viscosity=nu)
+    area, diameter = aero.reference(rocket)
+    out = Aero(area=area, diameter=diameter, damping=float(aero.damping(rocket)), machs=machs,
+               cn_alpha=np.asarray(tab["cn_alpha"], float), cp=np.asarray(tab["cp_m"], float),
+               cd_off=np.asarray(tab["cd_off"], float), cd_on=np.asarray(tab["cd_on"], float),
+               cd_friction=np.asarray(tab["cd_friction"], float), cd_pressure=np.asarray(tab["cd_pressure"], float),
+               cd_base=np.asarray(tab["cd_base"], float))
+    for name in ("cn_alpha", "cp", "cd_off", "cd_on"):
+        col = getattr(out, name)
+        if not np.all(np.isfinite(col)):
+            raise InputError("design", design.source, f"a rocket whose {name} is finite at every Mach number")
+    _AERO[key] = (design, out)
+    return out
+
+
+def design_table(design: Design, motor, time, thrust, impulse, site_altitude_m=0.0, isa=True):
+    """The flight's table for a design: thrust and impulse by time (rows past the curve's end hold
+    them), mass, inertia and CG by time, and the aerodynamic columns by Mach (row k: Mach k * MACH_DM).
+
+    Returns (table, aero, structure mass)."""
+    from .mass import flight_table, structure
+
+    n_t = time.size
+    rows = max(n_t, int(round(MACH_MAX / MACH_DM)) + 1)
+    aero = aero_of(design, site_altitude_m, isa, rows)
+    t = np.empty(rows)
+    t[:n_t] = time
+    if rows > n_t:
+        t[n_t:] = time[-1] + 10.0 * np.arange(1, rows - n_t + 1)
+    tab = np.zeros((rows, 10))
+    tab[:, 0] = t
+    tab[:n_t, 1] = thrust
+    tab[:n_t, 2] = impulse
+    tab[n_t:, 2] = impulse[-1]
+    mp = flight_table(design.rocket, motor, t)
+    tab[:, 3] = mp["mass"]
+    tab[:, 4] = mp["inertia"]
+    tab[:, 5] = mp["cg"]
+    tab[:, 6] = aero.cn_alpha[:rows]
+    tab[:, 7] = aero.cp[:rows]
+    tab[:, 8] = aero.cd_off[:rows]
+    tab[:, 9] = aero.cd_on[:rows]
+    return tab, aero, structure(design.rocket)
+
+
+# ---- recovery and a stored simulation's conditions ----------------------------------------------
+
+def recovery_cda(design: Design) -> tuple[float, list[str]]:
+    """The CdA (m^2) of the recovery devices the motor's ejection opens, and a note for each device
+    that opens on another event (flown in a later version: not silently dropped)."""
+    from . import aero
+    from .components import Parachute, Streamer
+
+    cda = 0.0
+    notes = []
+    for c in design.rocket.walk():
+        if not isinstance(c, (Parachute, Streamer)):
+            continue
+        if c.deploy_event != "ejection":
+            when = {"apogee": "at apogee", "altitude": f"at {c.deploy_altitude_m:g} m on the way down",
+                    "launch": "at launch", "never": "never",
+                    "lower_stage_separation": "at stage separation"}.get(c.deploy_event, c.deploy_event)
+            notes.append(f"{c.name} opens {when}: this flight opens recovery devices at the motor's ejection only, "
+                         "so it is not flown")
+            continue
+        cda += aero.parachute_cda(c) if isinstance(c, Parachute) else aero.streamer_cda(c)
+    return cda, notes
+
+
+#: the fields a stored simulation sets, when a run leaves them at their defaults
+SIMULATION_FIELDS = ("motor", "delay_s", "rod_length_m", "angle_deg", "wind_mps", "site_altitude_m")
+
+
+def simulation_values(sim) -> dict:
+    """A stored .ork simulation's launch conditions and motor as RocketParams fields."""
+    out = {}
+    c = sim.conditions
+    if c.get("rod_length_m") is not None:
+        out["rod_length_m"] = float(c["rod_length_m"])
+    if c.get("rod_angle_deg") is not None:
+        out["angle_deg"] = 90.0 - float(c["rod_angle_deg"])
+    if c.get("wind_speed_mps") is not None:
+        out["wind_mps"] = float(c["wind_speed_mps"])
+    if c.get("site_altitude_m") is not None:
+        out["site_altitude_m"] = float(c["site_altitude_m"])
+    motors = sim.motors
+    if motors:
+        m = motors[0]
+        out["motor"] = m.spec()
+        if m.delay_s is not None and math.isfinite(m.delay_s):
+            out["delay_s"] = float(m.delay_s)
+    return out
+
+
+def apply_defaults(prm) -> dict:
+    """The fields a design sets on ``prm`` (a RocketParams) where they are left at their defaults:
+    a stored simulation's (``prm.simulation``), else a TOML design's own motor."""
+    from dataclasses import fields as dc_fields
+
+    defaults = {f.name: f.default for f in dc_fields(prm)}
+    d = load_design(prm.design)
+    values = {}
+    if prm.simulation is not None:
+        values = simulation_values(d.simulation(prm.simulation))
+    elif d.motor:
+        values = {"motor": d.motor}
+    out = {}
+    for name, v in values.items():
+        if getattr(prm, name) == defaults[name] and v != defaults[name]:
+            out[name] = v
+    return out
+
+
+# ---- stability ---------------------------------------------------------------------------------
+
+#: the margins a rocketeer is warned about (calibers): below it unstable, above it over-stable
+MARGIN_LOW, MARGIN_HIGH = 1.0, 3.0
+
+
+def stability(res, prm, pk) -> dict:
+    """CP, CG and the stability margin (calibers) at launch, at rod exit and the least in powered and
+    coasting flight up to apogee; the drag coefficient at Mach 0.3 (motor off)."""
+    from .. import physics as P
+
+    d = load_design(prm.design)
+    tab = pk.tab
+    dm = pk.p[P.MACH_DM]
+    aero = aero_of(d, prm.site_altitude_m, prm.atmosphere == "isa", tab.shape[0])
+    dref = aero.diameter
+
+    def cp_at(mach):
+        return np.interp(mach, dm * np.arange(tab.shape[0]), tab[:, P.C_CP])
+
+    def cg_at(t):
+        return np.interp(t, tab[:, 0], tab[:, P.C_CG])
+
+    out = {"cg_m": float(cg_at(0.0)), "cp_m": float(cp_at(0.0)), "reference_diameter_m": dref,
+           "margin_launch_cal": float((cp_at(0.0) - cg_at(0.0)) / dref),
+           "cd_mach03": float(aero.at("cd_off", 0.3)), "cn_alpha": float(aero.at("cn_alpha", 0.0)),
+           "dry_mass_kg": float(pk.p[P.M_LOADED] - motor_total(prm))}
+    rod = res.event("rod_clear")
+    if rod is not None:
+        mach = float(np.interp(rod.t, res.t, res["mach"]))
+        out["margin_rod_cal"] = float((cp_at(mach) - cg_at(rod.t)) / dref)
+    else:
+        out["margin_rod_cal"] = None
+    t = res.t
+    ap = res.event("apogee")
+    t_top = ap.t if ap is not None else t[-1]
+    sel = (t >= (rod.t if rod is not None else 0.0)) & (t <= t_top)
+    if sel.any():
+        margin = (cp_at(res["mach"][sel]) - cg_at(t[sel])) / dref
+        out["margin_min_cal"] = float(np.min(margin))
+    else:
+        out["margin_min_cal"] = None
+    return out
+
+
+def motor_total(prm) -> float:
+    from ..physics import motor_of
+
+    return motor_of(prm).total_kg
+
+
+def stability_warnings(fig: dict, prm) -> list[str]:
+    """What a rocketeer is told about the margin."""
+    out = []
+    m = fig.get("margin_rod_cal")
+    m = fig["margin_launch_cal"] if m is None else m
+    if m < 0:
+        out.append(f"unstable: the centre of pressure is {abs(m):.2f} calibers ahead of the centre of gravity "
+                   "(it will tumble): add nose weight or larger fins")
+    elif m < MARGIN_LOW:
+        out.append(f"marginally stable: {m:.2f} calibers at rod exit (at least {MARGIN_LOW:g} is the rule): add nose "
+                   "weight or larger fins")
+    elif m > MARGIN_HIGH:
+        out.append(f"over-stable: {m:.2f} calibers at rod exit (above about {MARGIN_HIGH:g}): it will weathercock "
+                   "strongly into any wind")
+    return out
