@@ -257,8 +257,13 @@ def fly(args, cfg) -> int:
 
     def text():
         motor = R.motor_of(prm)
+        dry = s.get("dry_mass_kg", prm.dry_mass_kg)
+        if prm.design is not None:
+            print(f"design {prm.design}: CG {s['cg_m']:.3f} m, CP {s['cp_m']:.3f} m from the nose tip, stability "
+                  f"{s['margin_launch_cal']:.2f} cal at launch, {_fmt(s['margin_rod_cal'])} at rod exit; "
+                  f"Cd {s['cd_mach03']:.3f} at Mach 0.3")
         print(f"motor {motor.designation} ({motor.maker}): {motor.total_impulse:.2f} N s, burnout {motor.burnout_time:.3g} s; "
-              f"lift-off mass {(prm.dry_mass_kg + motor.total_kg) * 1000:.1f} g"
+              f"lift-off mass {(dry + motor.total_kg) * 1000:.1f} g"
               + (" (classic listing 3)" if prm.classic else ""))
         print(f"launcher {prm.angle_deg:g} deg, rod {prm.rod_length_m:g} m, wind {prm.wind_mps:g} m/s toward -x, "
               f"atmosphere {prm.atmosphere}, " + (f"parachute {prm.parachute_diameter_m:g} m" if prm.parachute_diameter_m
@@ -273,7 +278,10 @@ def fly(args, cfg) -> int:
                   f"speed = {spd:7.2f} m/s")
 
     if args.plot:
-        plot_flight(res, args.plot)
+        if prm.design is not None and not prm.classic:
+            plot_design_flight(res, prm, args.plot)
+        else:
+            plot_flight(res, args.plot)
         wrote(args.plot)
     args_plot, args.plot = args.plot, None
     emit(res, args, text=text, summary=s)
@@ -287,6 +295,86 @@ def _fmt(v):
     if isinstance(v, float):
         return f"{tidy(v) + 0.0:.4g}"
     return str(v)
+
+
+def plot_design_flight(res, prm, path):
+    """The design's side view with its CG and CP (as OpenRocket's design view), its Cd against Mach,
+    and the flight."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ..io import save_figure
+    from ..models import rocket as R
+    from ..models.rocket.design.drawing import side_view
+    from ..models.rocket.design.flight import aero_of, design_for
+
+    d = design_for(prm)
+    view = side_view(d.rocket, R.motor_of(prm))
+    aero = aero_of(d, prm.site_altitude_m, prm.atmosphere == "isa")
+    s = res.summary
+    fig = plt.figure(figsize=(12, 9))
+    grid = fig.add_gridspec(3, 2, height_ratios=[1.0, 1.3, 1.3])
+    side = fig.add_subplot(grid[0, :])
+    draw_side_view(side, view, s["cg_m"], s["cp_m"])
+    side.set_title(f"{d.rocket.name}: stability {s['margin_launch_cal']:.2f} cal at launch, "
+                   f"{_fmt(s['margin_rod_cal'])} cal at rod exit")
+    cd = fig.add_subplot(grid[1, 0])
+    top = max(1.0, 1.2 * (s.get("max_mach") or 0.0))
+    sel = aero.machs <= top
+    cd.plot(aero.machs[sel], aero.cd_off[sel], label="Cd, motor off")
+    cd.plot(aero.machs[sel], aero.cd_on[sel], label="Cd, motor burning", lw=0.8)
+    cd.plot(aero.machs[sel], aero.cd_friction[sel], ":", label="friction")
+    cd.plot(aero.machs[sel], aero.cd_pressure[sel], ":", label="pressure")
+    cd.plot(aero.machs[sel], aero.cd_base[sel], ":", label="base")
+    cd.set_xlabel("Mach number")
+    cd.set_ylabel("drag coefficient")
+    cd.legend(fontsize=7)
+    cd.grid(alpha=0.3)
+    alt = fig.add_subplot(grid[1, 1])
+    alt.plot(res.t, res["z"])
+    alt.set_xlabel("t [s]")
+    alt.set_ylabel("altitude [m]")
+    alt.grid(alpha=0.3)
+    spd = fig.add_subplot(grid[2, 0])
+    spd.plot(res.t, res["speed"], label="ground speed")
+    spd.plot(res.t, res["airspeed"], label="airspeed", lw=0.8)
+    spd.set_xlabel("t [s]")
+    spd.set_ylabel("speed [m/s]")
+    spd.legend(fontsize=7)
+    spd.grid(alpha=0.3)
+    arc = fig.add_subplot(grid[2, 1])
+    arc.plot(res["x"], res["z"])
+    arc.set_xlabel("range x [m] (+ upwind)")
+    arc.set_ylabel("altitude z [m]")
+    arc.set_aspect("equal", adjustable="datalim")
+    arc.grid(alpha=0.3)
+    fig.suptitle(f"rocket flight: apogee {s['apogee_m']:.1f} m, max speed {s['max_speed_mps']:.1f} m/s")
+    fig.tight_layout()
+    save_figure(fig, path)
+    plt.close(fig)
+
+
+def draw_side_view(ax, view, cg, cp):
+    """The side view's shapes on a matplotlib axis, with OpenRocket's CG (blue) and CP (red) marks."""
+    from matplotlib.patches import Polygon
+
+    for sh in view["shapes"]:
+        inner = sh["inner"]
+        ax.add_patch(Polygon(sh["points"], closed=True, fill=not inner, facecolor="#d9d4c7",
+                             edgecolor="#555" if inner else "#222", lw=0.6 if inner else 1.0,
+                             ls="--" if inner else "-", zorder=1 if not inner else 2,
+                             alpha=1.0 if not inner else 0.8))
+    r = max([abs(pt[1]) for sh in view["shapes"] for pt in sh["points"]] + [view["radius_m"]])
+    ax.plot([cg], [0], marker="o", ms=11, mfc="none", mec="#1f5fbf", mew=2, zorder=5, label=f"CG {cg:.3f} m")
+    ax.plot([cp], [0], marker="o", ms=11, mfc="#d62728", mec="#d62728", alpha=0.7, zorder=5, label=f"CP {cp:.3f} m")
+    x1 = max([pt[0] for sh in view["shapes"] for pt in sh["points"]] + [view["length_m"]])
+    ax.set_xlim(-0.02 * x1, 1.02 * x1)
+    ax.set_ylim(-1.3 * r, 1.3 * r)
+    ax.set_aspect("equal")
+    ax.set_xlabel("from the nose tip [m]")
+    ax.legend(loc="upper right", fontsize=8)
 
 
 def plot_flight(res, path):

@@ -343,6 +343,18 @@ class RocketParams(Params):
     simulation: str | None = param(None, help="an .ork design's stored simulation (number or name): its motor, delay, "
                                               "rod, launch angle, wind and site replace those left at their defaults",
                                    label="Stored simulation")
+    fin_span_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=2.0,
+                                     help="a design's fin span, for every fin set (sweeps and studies of a design)",
+                                     advanced=True)
+    fin_root_chord_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=2.0,
+                                           help="a design's fin root chord, for every fin set", advanced=True)
+    fin_tip_chord_m: float | None = param(None, "m", lo=0.0, hi=2.0,
+                                          help="a design's fin tip chord, for every trapezoidal fin set", advanced=True)
+    nose_length_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=5.0, help="a design's nose cone length",
+                                        advanced=True)
+    nose_weight_kg: float | None = param(None, "kg", lo=0.0, hi=10.0,
+                                         help="ballast added in a design's nose cone (to move the CG forward)",
+                                         advanced=True)
 
     def __post_init__(self):
         super().__post_init__()
@@ -351,6 +363,9 @@ class RocketParams(Params):
 
             object.__setattr__(self, "design", register(self.design))
         if self.design is None:
+            for name in DESIGN_EDITS:
+                if getattr(self, name) is not None:
+                    raise InputError(name, getattr(self, name), "a design to change (give --design)")
             if self.simulation is not None:
                 raise InputError("simulation", self.simulation, "a design (.ork) whose stored simulation to fly")
             if (self.cd is None) != (self.diameter_m is None):
@@ -361,6 +376,10 @@ class RocketParams(Params):
 
         for name, value in apply_defaults(self).items():
             object.__setattr__(self, name, value)
+
+
+#: the fields that change a design's parts (see design.flight.design_for)
+DESIGN_EDITS = ("fin_span_m", "fin_root_chord_m", "fin_tip_chord_m", "nose_length_m", "nose_weight_kg")
 
 
 def classic_params(angle_deg: float = 90.0, wind_mps: float = 5.0) -> RocketParams:
@@ -490,9 +509,9 @@ class RocketModel(Model):
 
     def _pack_design(self, prm, motor, p, delay, notes):
         """A rocket from its parts: its table (time and Mach columns) and the p entries it sets."""
-        from .design.flight import MACH_DM as GRID_DM, design_table, load_design, recovery_cda
+        from .design.flight import MACH_DM as GRID_DM, design_for, design_table, recovery_cda
 
-        d = load_design(prm.design)
+        d = design_for(prm)
         tab, aero, struct = design_table(d, motor, motor.time, motor.thrust, motor.cumulative_impulse,
                                          prm.site_altitude_m, prm.atmosphere == "isa")
         if prm.inertia_kgm2 is not None:

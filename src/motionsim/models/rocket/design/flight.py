@@ -137,6 +137,55 @@ def load_design(spec) -> Design:
     return _load_file(str(p.resolve()), st.st_mtime, st.st_size)
 
 
+_EDITED: dict = {}
+
+
+def design_for(prm) -> Design:
+    """The design a RocketParams flies: its file's, with the parts its edit fields change (fin span
+    and chords, nose length, nose weight), so that sweeps and Monte Carlo runs can vary them."""
+    import copy
+
+    from ..physics import DESIGN_EDITS
+    from .components import FinSet, MassComponent, NoseCone
+
+    base = load_design(prm.design)
+    edits = tuple((n, getattr(prm, n)) for n in DESIGN_EDITS if getattr(prm, n) is not None)
+    if not edits:
+        return base
+    key = (id(base), edits)
+    hit = _EDITED.get(key)
+    if hit is not None and hit[0] is base:
+        return hit[1]
+    rocket = copy.deepcopy(base.rocket)
+    e = dict(edits)
+    fins = [c for c in rocket.walk() if isinstance(c, FinSet) and c.shape != "freeform"]
+    noses = [c for c in rocket.external() if isinstance(c, NoseCone)]
+    for name, what in (("fin_span_m", fins), ("fin_root_chord_m", fins), ("fin_tip_chord_m", fins),
+                       ("nose_length_m", noses), ("nose_weight_kg", noses)):
+        if name in e and not what:
+            raise InputError(name, e[name], f"a design with a {'fin set (not free-form)' if what is fins else 'nose cone'}")
+    for c in fins:
+        if "fin_span_m" in e:
+            c.span_m = e["fin_span_m"]
+        if "fin_root_chord_m" in e:
+            c.root_chord_m = e["fin_root_chord_m"]
+        if "fin_tip_chord_m" in e and c.shape == "trapezoidal":
+            c.tip_chord_m = e["fin_tip_chord_m"]
+        c.validate()
+    if noses and "nose_length_m" in e:
+        noses[0].length_m = e["nose_length_m"]
+    if noses and e.get("nose_weight_kg"):
+        n = noses[0]
+        n.children.append(MassComponent(name="nose weight", mass_kg=e["nose_weight_kg"], length_m=0.0, radius_m=0.0,
+                                        position=n.length_m * 0.6, position_from="top"))
+    d = Design(rocket=layout(rocket), simulations=base.simulations, motor=base.motor, warnings=base.warnings,
+               source=base.source)
+    if len(_EDITED) > 512:
+        _EDITED.clear()
+    _EDITED[key] = (base, d)
+    return d
+
+
 # ---- air at the site, and the aerodynamic tables ----------------------------------------------
 
 def site_air(site_altitude_m: float = 0.0, isa: bool = True, density: float | None = None):
@@ -200,6 +249,8 @@ def aero_of(design: Design, site_altitude_m: float = 0.0, isa: bool = True, rows
         col = getattr(out, name)
         if not np.all(np.isfinite(col)):
             raise InputError("design", design.source, f"a rocket whose {name} is finite at every Mach number")
+    if len(_AERO) > 512:
+        _AERO.clear()
     _AERO[key] = (design, out)
     return out
 
@@ -313,7 +364,7 @@ def stability(res, prm, pk) -> dict:
     coasting flight up to apogee; the drag coefficient at Mach 0.3 (motor off)."""
     from .. import physics as P
 
-    d = load_design(prm.design)
+    d = design_for(prm)
     tab = pk.tab
     dm = pk.p[P.MACH_DM]
     aero = aero_of(d, prm.site_altitude_m, prm.atmosphere == "isa", tab.shape[0])
