@@ -198,7 +198,8 @@ class FinSet(Component):
     leading-edge sweep length), ``elliptical`` (root chord and span) or ``freeform`` (``points``:
     (x, y) from the root's leading edge, x aft, y outward, the first and last on the root).
     Positions place the root chord along the parent.  ``cant_deg`` the cant angle; ``tab_*`` a
-    through-the-wall tab (mass only)."""
+    through-the-wall tab (mass only): ``tab_height_m`` deep, ``tab_length_m`` long, its fore end
+    ``tab_position_m`` aft of the root's leading edge."""
 
     shape: str = "trapezoidal"
     count: int = 3
@@ -280,8 +281,10 @@ class FinSet(Component):
 
     @property
     def length_along(self) -> float:
-        xs = [p[0] for p in self.outline()]
-        return max(xs) - min(xs) if self.shape == "freeform" else self.root_chord_m
+        """The root chord (as OpenRocket places a fin set; a free-form tip may reach past it)."""
+        if self.shape == "freeform":
+            return self.points[-1][0] - self.points[0][0]
+        return self.root_chord_m
 
 
 def _segments_cross(p1, p2, p3, p4) -> bool:
@@ -314,12 +317,13 @@ class TubeFinSet(Component):
 
 @dataclass
 class LaunchLug(Component):
-    """A launch lug: a short tube on the body's side."""
+    """A launch lug: a short tube on the body's side (``count`` of them, ``separation_m`` apart)."""
 
     outer_radius_m: float = 0.0035
     length_m: float = 0.035
     thickness_m: float = 0.0005
     count: int = 1
+    separation_m: float = 0.0
     position_from: str = "middle"
 
     kind = "launchlug"
@@ -332,11 +336,16 @@ class LaunchLug(Component):
 
 @dataclass
 class RailButton(Component):
-    """Rail buttons (``count`` of them, spaced ``separation_m`` apart)."""
+    """Rail buttons (``count`` of them, spaced ``separation_m`` apart); ``height_m`` the whole button,
+    of which ``base_height_m`` the base and ``flange_height_m`` the flange (OpenRocket's profile), and
+    ``screw_height_m`` a screw head standing in the body."""
 
     outer_diameter_m: float = 0.0097
     inner_diameter_m: float = 0.008
     height_m: float = 0.0081
+    base_height_m: float = 0.0
+    flange_height_m: float = 0.0
+    screw_height_m: float = 0.0
     count: int = 2
     separation_m: float = 0.1
     default_material = "delrin"
@@ -347,7 +356,8 @@ class RailButton(Component):
     def validate(self):
         positive(self, "outer_diameter_m")
         positive(self, "height_m")
-        positive(self, "inner_diameter_m", allow_zero=True)
+        for n in ("inner_diameter_m", "base_height_m", "flange_height_m", "screw_height_m"):
+            positive(self, n, allow_zero=True)
 
 
 @dataclass
@@ -371,7 +381,9 @@ class PodSet(Component):
 @dataclass
 class InnerTube(Component):
     """An inner tube; ``motor_mount`` makes it hold the motor, its aft end ``overhang_m`` behind
-    the tube's aft end (OpenRocket's motor overhang)."""
+    the tube's aft end (OpenRocket's motor overhang).  ``cluster`` names OpenRocket's cluster
+    configuration (``single``, ``2``, ``3-ring``, ``4-ring``, ...; tubes spaced by ``cluster_scale``
+    tube diameters, the pattern turned by ``cluster_rotation_deg``)."""
 
     length_m: float = 0.075
     outer_radius_m: float = 0.0095
@@ -379,6 +391,8 @@ class InnerTube(Component):
     motor_mount: bool = False
     overhang_m: float = 0.0
     cluster: str = "single"
+    cluster_scale: float = 1.0
+    cluster_rotation_deg: float = 0.0
     position_from: str = "bottom"
 
     kind = "innertube"
@@ -392,12 +406,15 @@ class InnerTube(Component):
 @dataclass
 class Ring(Component):
     """A centering ring, bulkhead, engine block or tube coupler: a ring between an outer and an
-    inner radius (None: auto, the tube around it and the inner tube it centres)."""
+    inner radius (None: auto, the tube around it and the inner tube it centres).  ``thickness_m``
+    (tube couplers and engine blocks, as OpenRocket gives them) sets the inner radius to the outer
+    one minus the wall."""
 
     ring: str = "centeringring"
     length_m: float = 0.002
     outer_radius_m: float | None = None
     inner_radius_m: float | None = None
+    thickness_m: float | None = None
 
     kind = "ring"
 
@@ -407,6 +424,7 @@ class Ring(Component):
         positive(self, "length_m")
         positive(self, "outer_radius_m", allow_none=True)
         positive(self, "inner_radius_m", allow_zero=True, allow_none=True)
+        positive(self, "thickness_m", allow_zero=True, allow_none=True)
 
 
 @dataclass
@@ -512,12 +530,32 @@ class ShockCord(Component):
 
 # ---- the whole ----------------------------------------------------------------------------
 
+SEPARATION_EVENTS = ("upper_ignition", "ignition", "burnout", "ejection", "launch", "never")
+
+
 @dataclass
 class Stage:
-    """A stage: its external components from fore to aft."""
+    """A stage: its external components from fore to aft; a lower stage separates from the one
+    above at ``separation_event`` (OpenRocket's: the upper stage's ignition, ...) plus
+    ``separation_delay_s``.  Mass and CG overrides as a component's (``override_subcomponents``:
+    the mass stands for the whole stage)."""
 
     name: str = "Sustainer"
     components: list = field(default_factory=list)
+    separation_event: str = "upper_ignition"
+    separation_delay_s: float = 0.0
+    separation_altitude_m: float = 200.0
+    override_mass_kg: float | None = None
+    override_cg_m: float | None = None
+    override_subcomponents: bool = False
+
+    def __post_init__(self):
+        _check(self, "separation_event", self.separation_event, "one of " + ", ".join(SEPARATION_EVENTS),
+               self.separation_event in SEPARATION_EVENTS)
+        positive(self, "separation_delay_s", allow_zero=True)
+        positive(self, "override_mass_kg", allow_zero=True, allow_none=True)
+        if self.override_cg_m is not None:
+            _check(self, "override_cg_m", self.override_cg_m, "a finite number (m)", math.isfinite(self.override_cg_m))
 
 
 @dataclass

@@ -104,6 +104,8 @@ def _children(parent: Component, body_radius: float):
         if isinstance(ch, Ring):
             if ch.outer_radius_m is None:
                 ch.outer_radius_m = inner_radius_of(parent)
+            if ch.inner_radius_m is None and ch.thickness_m is not None:
+                ch.inner_radius_m = max(ch.outer_radius_m - ch.thickness_m, 0.0)
             if ch.inner_radius_m is None:
                 ch.inner_radius_m = _inner_tube_radius_at(parent, ch) if ch.ring in ("centeringring", "engineblock",
                                                                                     "tubecoupler") else 0.0
