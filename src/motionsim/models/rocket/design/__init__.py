@@ -2,6 +2,9 @@
 
 * :mod:`.components`: the parts (nose cone, tubes, fins, inner parts, recovery) and :class:`Rocket`;
 * :mod:`.materials`: densities of the usual materials;
+* :mod:`.layout`: where each part sits, auto radii resolved;
+* :mod:`.ork`: OpenRocket's .ork files with their stored simulations (:func:`read_ork`);
+* :mod:`.toml_io`: the TOML design format (:func:`read_toml`, :func:`write_toml`).
 """
 
 from .components import (
@@ -9,9 +12,23 @@ from .components import (
     RailButton, Ring, Rocket, ShockCord, Stage, Streamer, Transition, TubeFinSet,
 )
 from .materials import TABLE as MATERIALS, Material, material
+from .ork import (
+    OrkBranch, OrkConditions, OrkEvent, OrkFile, OrkMotor, OrkRecovery, OrkSeparation, OrkSimulation, read_ork,
+)
+from .toml_io import read_toml, write_toml
 
 __all__ = [
     "KINDS", "BodyTube", "Component", "FinSet", "InnerTube", "LaunchLug", "MassComponent", "NoseCone", "Parachute",
     "PodSet", "RailButton", "Ring", "Rocket", "ShockCord", "Stage", "Streamer", "Transition", "TubeFinSet",
     "MATERIALS", "Material", "material",
+    "OrkBranch", "OrkConditions", "OrkEvent", "OrkFile", "OrkMotor", "OrkRecovery", "OrkSeparation", "OrkSimulation",
+    "read_ork", "read_toml", "write_toml", "design_path",
 ]
+
+
+def design_path(name: str):
+    """The path of a design shipped with motionsim (``simple.toml``, ``payload-boattail.toml``)."""
+    from ....data import path
+
+    return path("designs", name)
+
