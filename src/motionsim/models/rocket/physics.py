@@ -512,14 +512,14 @@ class RocketModel(Model):
         from .design.flight import MACH_DM as GRID_DM, design_for, design_table, recovery_cda
 
         d = design_for(prm)
-        tab, aero, struct = design_table(d, motor, motor.time, motor.thrust, motor.cumulative_impulse,
+        tab, aero, struct, damp = design_table(d, motor, motor.time, motor.thrust, motor.cumulative_impulse,
                                          prm.site_altitude_m, prm.atmosphere == "isa")
         if prm.inertia_kgm2 is not None:
             tab[:, C_INERTIA] = prm.inertia_kgm2
         p[DESIGN] = 1.0
         p[A_REF] = aero.area
         p[D_REF] = aero.diameter
-        p[DAMP_K] = aero.damping
+        p[DAMP_K] = damp
         p[MACH_DM] = GRID_DM
         p[CD_FIXED] = prm.cd if prm.cd is not None else 0.0
         p[M_LOADED] = struct.mass + motor.total_kg

@@ -67,14 +67,14 @@ def shipped_designs() -> dict[str, Path]:
 
 
 def register(obj, name: str = "design") -> str:
-    """Keep a design in memory and give its key (``mem:...``), for a Python object or an upload's
+    """Keep a design in memory and give its key (``design-...``), for a Python object or an upload's
     bytes (``name``'s suffix says .ork or .toml)."""
     if isinstance(obj, Rocket):
-        key = f"mem:{id(obj):x}"
+        key = f"design-{id(obj):x}"
         _MEMORY[key] = Design(rocket=layout(obj), source=obj.name or name)
         return key
     data = bytes(obj)
-    key = "mem:" + hashlib.sha256(data + name.encode()).hexdigest()[:24]
+    key = "design-" + hashlib.sha256(data + name.encode()).hexdigest()[:24]
     if key not in _MEMORY:
         _MEMORY[key] = _read_bytes(data, name)
     return key
@@ -121,7 +121,7 @@ def load_design(spec) -> Design:
     if not isinstance(spec, str) or not spec.strip():
         raise InputError("design", spec, "a design file (.ork or .toml) or a shipped example's name")
     spec = spec.strip()
-    if spec.startswith("mem:"):
+    if spec.startswith("design-") and spec in _MEMORY:
         if spec not in _MEMORY:
             raise InputError("design", spec, "a design registered in this process (upload it again)")
         return _MEMORY[spec]
@@ -259,7 +259,8 @@ def design_table(design: Design, motor, time, thrust, impulse, site_altitude_m=0
     """The flight's table for a design: thrust and impulse by time (rows past the curve's end hold
     them), mass, inertia and CG by time, and the aerodynamic columns by Mach (row k: Mach k * MACH_DM).
 
-    Returns (table, aero, structure mass)."""
+    Returns (table, aero, structure mass, pitch-damping coefficient about the CG at launch: the
+    published method; OpenRocket 24.12 takes it about the nose tip)."""
     from .mass import flight_table, structure
 
     n_t = time.size
@@ -282,7 +283,9 @@ def design_table(design: Design, motor, time, thrust, impulse, site_altitude_m=0
     tab[:, 7] = aero.cp[:rows]
     tab[:, 8] = aero.cd_off[:rows]
     tab[:, 9] = aero.cd_on[:rows]
-    return tab, aero, structure(design.rocket)
+    from . import aero as aero_mod
+
+    return tab, aero, structure(design.rocket), float(aero_mod.damping(design.rocket, about_m=float(mp["cg"][0])))
 
 
 # ---- recovery and a stored simulation's conditions ----------------------------------------------
@@ -314,21 +317,15 @@ SIMULATION_FIELDS = ("motor", "delay_s", "rod_length_m", "angle_deg", "wind_mps"
 
 
 def simulation_values(sim) -> dict:
-    """A stored .ork simulation's launch conditions and motor as RocketParams fields."""
-    out = {}
+    """A stored .ork simulation's launch conditions and motor as RocketParams fields (the sustainer's
+    motor; the rod's angle from the vertical becomes the elevation)."""
     c = sim.conditions
-    if c.get("rod_length_m") is not None:
-        out["rod_length_m"] = float(c["rod_length_m"])
-    if c.get("rod_angle_deg") is not None:
-        out["angle_deg"] = 90.0 - float(c["rod_angle_deg"])
-    if c.get("wind_speed_mps") is not None:
-        out["wind_mps"] = float(c["wind_speed_mps"])
-    if c.get("site_altitude_m") is not None:
-        out["site_altitude_m"] = float(c["site_altitude_m"])
-    motors = sim.motors
+    out = {"rod_length_m": float(c.rod_length_m), "angle_deg": 90.0 - float(c.rod_angle_deg),
+           "wind_mps": float(c.wind_speed_mps), "site_altitude_m": float(c.site_altitude_m)}
+    motors = sorted(sim.motors, key=lambda m: m.stage)
     if motors:
         m = motors[0]
-        out["motor"] = m.spec()
+        out["motor"] = m.name
         if m.delay_s is not None and math.isfinite(m.delay_s):
             out["delay_s"] = float(m.delay_s)
     return out
