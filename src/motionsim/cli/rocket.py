@@ -170,7 +170,9 @@ def params_from(args, config: dict | None = None, skip=()):
 
 def _value(prog, name, key, v):
     """A flag's or a TOML key's value as the field ``name`` takes it; an error names the ``key``."""
-    if isinstance(prog.params.__dataclass_fields__[name].default, str):
+    from .params_cli import field_kind
+
+    if field_kind(prog.params.__dataclass_fields__[name]) is str:
         if not isinstance(v, str):
             raise InputError(key, v, "a text value")
         return v

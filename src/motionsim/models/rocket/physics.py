@@ -502,14 +502,15 @@ class RocketModel(Model):
             tab = self.table(prm, motor)
         y0 = np.array([0.0, prm.z0_m, theta0, 0.0, 0.0, 0.0, 0.0])
         weight = p[GRAV] * (tab[0, C_MASS] if classic else p[M_LOADED])
-        if motor.peak_thrust * prm.thrust_scale <= weight:
-            notes.append(f"peak thrust {motor.peak_thrust * prm.thrust_scale:.3g} N does not exceed the weight "
+        if motor.peak_thrust * p[THRUST_SCALE] <= weight:
+            notes.append(f"peak thrust {motor.peak_thrust * p[THRUST_SCALE]:.3g} N does not exceed the weight "
                          f"{weight:.3g} N: the rocket stays on the pad")
         return Packed(p=p, tab=tab, y0=y0, t0=0.0, t1=prm.t_end_s, notes=notes)
 
     def _pack_design(self, prm, motor, p, delay, notes):
         """A rocket from its parts: its table (time and Mach columns) and the p entries it sets."""
         from .design.flight import MACH_DM as GRID_DM, design_for, design_table, recovery_cda
+        from .design.mass import motor_count
 
         d = design_for(prm)
         tab, aero, struct, damp = design_table(d, motor, motor.time, motor.thrust, motor.cumulative_impulse,
@@ -522,7 +523,10 @@ class RocketModel(Model):
         p[DAMP_K] = damp
         p[MACH_DM] = GRID_DM
         p[CD_FIXED] = prm.cd if prm.cd is not None else 0.0
-        p[M_LOADED] = struct.mass + motor.total_kg
+        n = motor_count(d.rocket)
+        p[M_LOADED] = struct.mass + n * motor.total_kg
+        p[M_PROP] = n * motor.propellant_kg
+        p[THRUST_SCALE] = n * prm.thrust_scale
         if prm.parachute_diameter_m is None:
             cda, said = recovery_cda(d)
             notes.extend(said)

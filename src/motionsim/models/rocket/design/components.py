@@ -16,6 +16,7 @@ checks its own numbers when built and names the offending field with the compone
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field, fields
 
 from ....core.errors import InputError
@@ -396,6 +397,12 @@ class InnerTube(Component):
     position_from: str = "bottom"
 
     kind = "innertube"
+
+    @property
+    def tube_count(self) -> int:
+        """Tubes in the cluster (``4-ring``: 4), each holding its own motor when a mount."""
+        m = re.match(r"\s*(\d+)", self.cluster or "")
+        return int(m.group(1)) if m else 1
 
     def validate(self):
         positive(self, "length_m")

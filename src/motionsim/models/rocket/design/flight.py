@@ -360,6 +360,7 @@ def stability(res, prm, pk) -> dict:
     """CP, CG and the stability margin (calibers) at launch, at rod exit and the least in powered and
     coasting flight up to apogee; the drag coefficient at Mach 0.3 (motor off)."""
     from .. import physics as P
+    from .mass import motor_count, structure
 
     d = design_for(prm)
     tab = pk.tab
@@ -376,7 +377,7 @@ def stability(res, prm, pk) -> dict:
     out = {"cg_m": float(cg_at(0.0)), "cp_m": float(cp_at(0.0)), "reference_diameter_m": dref,
            "margin_launch_cal": float((cp_at(0.0) - cg_at(0.0)) / dref),
            "cd_mach03": float(aero.at("cd_off", 0.3)), "cn_alpha": float(aero.at("cn_alpha", 0.0)),
-           "dry_mass_kg": float(pk.p[P.M_LOADED] - motor_total(prm))}
+           "dry_mass_kg": float(structure(d.rocket).mass), "motors": motor_count(d.rocket)}
     rod = res.event("rod_clear")
     if rod is not None:
         mach = float(np.interp(rod.t, res.t, res["mach"]))
@@ -393,12 +394,6 @@ def stability(res, prm, pk) -> dict:
     else:
         out["margin_min_cal"] = None
     return out
-
-
-def motor_total(prm) -> float:
-    from ..physics import motor_of
-
-    return motor_of(prm).total_kg
 
 
 def stability_warnings(fig: dict, prm) -> list[str]:

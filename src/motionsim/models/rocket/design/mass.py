@@ -212,6 +212,14 @@ def component_mass(c, body_radius: float = 0.0) -> Mass:
             return NONE
         own = Mass(pod.mass * c.count, pod.cg, c.count * (pod.inertia + pod.mass * c.radial_offset_m ** 2 / 2))
         return _override(c, own) if c.override_subcomponents else own
+    if isinstance(c, InnerTube) and c.tube_count > 1:
+        # a cluster: each tube with its rings and blocks, spread on a ring around the axis
+        one = _override(c, own)
+        for ch in c.children:
+            one = one + component_mass(ch, r)
+        n = c.tube_count
+        ring = c.cluster_scale * c.outer_radius_m / math.sin(math.pi / n) if n > 1 else 0.0
+        return Mass(one.mass * n, one.cg, n * (one.inertia + one.mass * ring * ring / 2))
     if c.override_subcomponents:
         total = own
         for ch in c.children:
@@ -263,11 +271,17 @@ def motor_mass(motor, mass_kg: float, fore_x: float) -> Mass:
     return Mass(mass_kg, fore_x + ln / 2, mass_kg * (r * r / 4 + ln * ln / 12))
 
 
+def motor_count(rocket) -> int:
+    """Motors the mount holds: one, or one per tube of a clustered inner tube."""
+    mount = motor_mount(rocket)
+    return mount.tube_count if isinstance(mount, InnerTube) else 1
+
+
 def flight_table(rocket, motor, times) -> dict[str, np.ndarray]:
-    """Mass, CG and pitch inertia (about the CG) of rocket and motor at each time."""
+    """Mass, CG and pitch inertia (about the CG) of rocket and motors at each time."""
     s = structure(rocket)
     fore = motor_fore_x(rocket, motor.length_m)
-    mm = np.asarray(motor.mass_at(np.asarray(times, float)), float)
+    mm = motor_count(rocket) * np.asarray(motor.mass_at(np.asarray(times, float)), float)
     out = {"mass": np.empty(mm.size), "cg": np.empty(mm.size), "inertia": np.empty(mm.size)}
     for k, m in enumerate(mm):
         tot = s + motor_mass(motor, float(m), fore)
