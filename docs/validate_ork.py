@@ -1,0 +1,76 @@
+"""motionsim from the geometry alone against OpenRocket's stored flights (docs/rocket-validation.md).
+
+Flies every stored simulation of the shared OpenRocket examples that motionsim can represent (one
+stage; clusters included) from the design, its motor and its launch conditions, and prints the
+table of docs/rocket-validation.md section 3: apogee, maximum speed, stability margin at rod exit,
+Cd at Mach 0.3, each beside OpenRocket's stored figure.
+
+    PYTHONPATH=src python3 docs/validate_ork.py [--examples ../shared/data/ork]
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import statistics
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "src"))
+
+
+def rows(examples: Path):
+    from motionsim.models.rocket.design import read_ork
+    from motionsim.models.rocket.design.stored import compare, representable
+
+    out, skipped = [], []
+    for f in sorted(examples.glob("*.ork")):
+        for sim in read_ork(f).simulations:
+            why = representable(sim)
+            if why:
+                skipped.append((f.stem, sim.name, why))
+                continue
+            out.append(compare(f, sim.number))
+    return out, skipped
+
+
+def table(comparisons, skipped) -> str:
+    lines = ["| design | simulation | motor | apogee m (OR) | error | max speed m/s (OR) | error | "
+             "margin at rod exit cal (OR) | difference | Cd (OR) at Mach | error |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for c in comparisons:
+        f = c.figures
+
+        def pair(name, fmt):
+            a, b = f[name]
+            return "-" if a is None or b is None else f"{a:{fmt}} ({b:{fmt}})"
+
+        lines.append(f"| {c.design} | {c.simulation} | {c.motor} | {pair('apogee_m', '.2f')} | "
+                     f"{100 * c.error('apogee_m'):+.2f} % | {pair('max_speed_mps', '.2f')} | "
+                     f"{100 * c.error('max_speed_mps'):+.2f} % | {pair('margin_rod_cal', '.2f')} | "
+                     f"{c.error('margin_rod_cal'):+.3f} | {pair('cd', '.3f')} at {f['cd_mach'][0]:.2f} | "
+                     f"{100 * c.error('cd'):+.2f} % |")
+    ap = [abs(c.error("apogee_m")) for c in comparisons]
+    sp = [abs(c.error("max_speed_mps")) for c in comparisons]
+    mg = [abs(c.error("margin_rod_cal")) for c in comparisons if not math.isnan(c.error("margin_rod_cal"))]
+    cd = [abs(c.error("cd")) for c in comparisons if not math.isnan(c.error("cd"))]
+    lines.append("")
+    lines.append(f"{len(comparisons)} flights. Apogee: mean absolute error {100 * statistics.mean(ap):.2f} %, largest "
+                 f"{100 * max(ap):.2f} %. Max speed: largest {100 * max(sp):.2f} %. Margin at rod exit: largest "
+                 f"difference {max(mg):.3f} cal. Cd: largest {100 * max(cd):.2f} %.")
+    for design, sim, why in skipped:
+        lines.append(f"Not flown: {design}, {sim}: {why}.")
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--examples", default=str(ROOT.parent / "shared" / "data" / "ork"))
+    a = ap.parse_args(argv)
+    comparisons, skipped = rows(Path(a.examples))
+    print(table(comparisons, skipped))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,89 @@
+"""A design's flight against the flight OpenRocket stored with it (an acceptance test on real data).
+
+:func:`compare` flies an .ork file's stored simulation from the geometry alone (the design, its
+motor and launch conditions; no stored coefficient is an input) and reads OpenRocket's figures
+beside motionsim's: apogee, maximum speed, the stability margin at rod exit (OpenRocket's stored
+margin at the time motionsim's rocket leaves the rod) and the drag coefficient at Mach 0.3 (or,
+when the flight stays slower, at its highest Mach on the way up).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Comparison:
+    design: str
+    simulation: str
+    motor: str
+    figures: dict  # name -> (motionsim, OpenRocket)
+
+    def error(self, name) -> float:
+        """motionsim's relative error (apogee, speeds, Cd) or difference (the margin, calibers)."""
+        ours, theirs = self.figures[name]
+        if ours is None or theirs is None:
+            return float("nan")
+        return ours - theirs if name == "margin_rod_cal" else (ours - theirs) / theirs
+
+
+def representable(sim) -> str | None:
+    """Why motionsim cannot fly this stored simulation as OpenRocket did (None: it can)."""
+    if len(sim.active_stages) > 1 or len({m.stage for m in sim.motors}) > 1:
+        return "several stages (staging comes with recovery events and stages)"
+    return None
+
+
+def _stored_at(data, column, t):
+    tt = np.asarray(data["Time"], float)
+    col = np.asarray(data[column], float)
+    ok = np.isfinite(col)
+    return float(np.interp(t, tt[ok], col[ok])) if ok.any() else None
+
+
+def _stored_cd(data, mach_target=0.3):
+    """OpenRocket's Cd where its ascent passes Mach ``mach_target`` (or at its highest Mach below it)."""
+    mach = np.asarray(data["Mach number"], float)
+    cd = np.asarray(data["Drag coefficient"], float)
+    vz = np.asarray(data["Vertical velocity"], float)
+    up = np.nonzero((vz > 0) & np.isfinite(cd))[0]
+    if up.size == 0:
+        return None, None
+    k = up[np.argmax(mach[up])]
+    if mach[k] <= mach_target:
+        return float(mach[k]), float(cd[k])
+    first = up[np.argmax(mach[up] >= mach_target)]
+    i0, i1 = first - 1, first
+    f = (mach_target - mach[i0]) / (mach[i1] - mach[i0])
+    return mach_target, float(cd[i0] + f * (cd[i1] - cd[i0]))
+
+
+def compare(path, number: int, method=None, dt=None) -> Comparison:
+    """Fly stored simulation ``number`` of the .ork at ``path`` and set its figures beside OpenRocket's."""
+    from ..physics import RocketParams, run
+    from .flight import aero_of, design_for
+
+    prm = RocketParams(design=str(path), simulation=str(number))
+    d = design_for(prm)
+    sim = d.simulation(number)
+    res = run(prm, method=method, dt=dt)
+    s = res.summary
+    stored = sim.summary
+    data = sim.data
+    rod = res.event("rod_clear")
+    margin = _stored_at(data, "Stability margin calibers", rod.t) if rod is not None else None
+    mach, cd_or = _stored_cd(data)
+    ours_cd = float(aero_of(d, prm.site_altitude_m, prm.atmosphere == "isa").at("cd_off", mach)) if mach else None
+    figures = {
+        "apogee_m": (s["apogee_m"], float(stored["maxaltitude"])),
+        "max_speed_mps": (s["max_speed_mps"], float(stored["maxvelocity"])),
+        "margin_rod_cal": (s.get("margin_rod_cal"), margin),
+        "cd": (ours_cd, cd_or),
+        "cd_mach": (mach, mach),
+        "time_to_apogee_s": (s["apogee_time_s"], float(stored["timetoapogee"])),
+        "optimum_delay_s": (s["optimum_delay_s"], float(stored["optimumdelay"]) if "optimumdelay" in stored else None),
+    }
+    motor = ", ".join(m.name + (f" x {m.count}" if m.count > 1 else "") for m in sim.motors)
+    return Comparison(design=d.rocket.name, simulation=sim.name, motor=motor, figures=figures)
