@@ -11,6 +11,7 @@ design's tables already built) and a compiled batch of N flights (``run_many``) 
 from __future__ import annotations
 
 import argparse
+import math
 import statistics
 import time
 
@@ -27,10 +28,14 @@ def main(argv=None):
 
     from motionsim.models.rocket import RocketParams, run, run_many
 
+    from motionsim.models.rocket.design.flight import load_design, recovery_cda
+
     design = RocketParams(design=a.design, motor=a.motor, delay_s=None)
     s = run(design).summary
+    chute = recovery_cda(load_design(a.design))[0]  # the same parachute on both
     cd = RocketParams(motor=a.motor, dry_mass_kg=s["dry_mass_kg"], diameter_m=s["reference_diameter_m"],
-                      cd=s["cd_mach03"], inertia_kgm2=1e-3, delay_s=design.delay_s)
+                      cd=s["cd_mach03"], inertia_kgm2=1e-3, delay_s=design.delay_s,
+                      parachute_diameter_m=(4 * chute / (math.pi * 0.8)) ** 0.5 if chute else None, parachute_cd=0.8)
     cases = {"--cd": cd, "design": design}
     for prm in cases.values():  # compile and build the tables once
         run(prm)

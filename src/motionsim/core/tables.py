@@ -101,6 +101,53 @@ def integral(tab, col, cum_col, x):
     return tab[i0, cum_col] + f0 * tau + 0.5 * s * tau * tau
 
 
+@njit(cache=True)
+def lookup_upto(tab, col, x, last):
+    """:func:`lookup` (values held past the ends) of a table in the first ``last + 1`` rows of ``tab``
+    (the rows below may hold another table of the same array)."""
+    lr = _row(last)
+    if x <= tab[0, 0]:
+        return tab[0, col]
+    if x >= tab[lr, 0]:
+        return tab[lr, col]
+    lo = 0
+    hi = last + 1
+    while lo < hi:
+        mid = (lo + hi) >> 1
+        if tab[_row(mid), 0] <= x:
+            lo = mid + 1
+        else:
+            hi = mid
+    i0 = _row(max(lo - 1, 0))
+    i1 = _row(max(lo - 1, 0) + 1)
+    x0 = tab[i0, 0]
+    return tab[i0, col] + (tab[i1, col] - tab[i0, col]) * (x - x0) / (tab[i1, 0] - x0)
+
+
+@njit(cache=True)
+def integral_upto(tab, col, cum_col, x, last):
+    """:func:`integral` of a table in the first ``last + 1`` rows of ``tab``."""
+    lr = _row(last)
+    if x <= tab[0, 0]:
+        return 0.0
+    if x >= tab[lr, 0]:
+        return tab[lr, cum_col]
+    lo = 0
+    hi = last + 1
+    while lo < hi:
+        mid = (lo + hi) >> 1
+        if tab[_row(mid), 0] <= x:
+            lo = mid + 1
+        else:
+            hi = mid
+    i0 = _row(max(lo - 1, 0))
+    i1 = _row(max(lo - 1, 0) + 1)
+    tau = x - tab[i0, 0]
+    f0 = tab[i0, col]
+    s = (tab[i1, col] - f0) / (tab[i1, 0] - tab[i0, 0])
+    return tab[i0, cum_col] + f0 * tau + 0.5 * s * tau * tau
+
+
 @dataclass(frozen=True)
 class Table:
     """An interpolation table: ``x`` strictly increasing, named value columns."""

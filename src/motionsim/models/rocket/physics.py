@@ -60,7 +60,7 @@ from ...core.errors import InputError
 from ...core.jit import njit
 from ...core.model import EventSpec, Model, Packed, Var
 from ...core.params import Params, param
-from ...core.tables import integral, lookup
+from ...core.tables import integral, integral_upto, lookup, lookup_upto
 from ...core.vmath import floor_mod
 from .figures import batch_figures, summary as run_summary
 from .motors import load_motor
@@ -68,11 +68,12 @@ from .motors import load_motor
 # ---- parameter indices ------------------------------------------------------
 (MODE, GRAV, WIND, ATM, RHO_C, SITE_ALT, CDA, CM_RHO, CHUTE_CDA, T_DEPLOY, T_EJECT, T_BURN,
  ROD_LEN, ROD_EX, ROD_EZ, MASS_FROM_IMPULSE, M_LOADED, M_PROP, I_TOT, THRUST_SCALE, Z_GROUND,
- ZETA, Z0, GUST, GUST_T, DESIGN, A_REF, D_REF, DAMP_K, MACH_DM, CD_FIXED, NP) = range(32)
+ ZETA, Z0, GUST, GUST_T, DESIGN, A_REF, D_REF, DAMP_K, MACH_DM, CD_FIXED, T_LAST_ROW, NP) = range(33)
 # ---- table columns ----------------------------------------------------------
 C_THRUST, C_IMPULSE, C_MASS, C_INERTIA = 1, 2, 3, 4
-# a rocket from its parts (DESIGN): the CG by time, and by Mach number on a uniform grid of MACH_DM
-# (row k at Mach k * MACH_DM) the normal-force slope, the CP and the drag coefficients
+# a rocket from its parts (DESIGN): the CG by time (the time columns fill rows 0..T_LAST_ROW), and by
+# Mach number on a uniform grid of MACH_DM (row k at Mach k * MACH_DM) the normal-force slope, the CP
+# and the drag coefficients
 C_CG, C_CNA, C_CP, C_CD_OFF, C_CD_ON, NCOL_DESIGN = 5, 6, 7, 8, 9, 10
 # ---- state ------------------------------------------------------------------
 IX, IZ, ITH, IVX, IVZ, IQ, IROD = range(7)
@@ -140,12 +141,19 @@ def forces(t, y, p, tab):
     vx = y[IVX]
     vz = y[IVZ]
     classic = p[MODE] > 0.5
-    thrust = lookup(tab, C_THRUST, t, False) * p[THRUST_SCALE]
-    if p[MASS_FROM_IMPULSE] > 0.5:
-        m = p[M_LOADED] - p[M_PROP] * impulse_delivered(tab, t) / p[I_TOT]
+    design = p[DESIGN] > 0.5
+    if design:
+        last = int(p[T_LAST_ROW])
+        thrust = lookup_upto(tab, C_THRUST, t, last) * p[THRUST_SCALE]
+        m = p[M_LOADED] - p[M_PROP] * integral_upto(tab, C_THRUST, C_IMPULSE, t, last) / p[I_TOT]
+        inertia = lookup_upto(tab, C_INERTIA, t, last)
     else:
-        m = lookup(tab, C_MASS, t, False)
-    inertia = lookup(tab, C_INERTIA, t, False)
+        thrust = lookup(tab, C_THRUST, t, False) * p[THRUST_SCALE]
+        if p[MASS_FROM_IMPULSE] > 0.5:
+            m = p[M_LOADED] - p[M_PROP] * impulse_delivered(tab, t) / p[I_TOT]
+        else:
+            m = lookup(tab, C_MASS, t, False)
+        inertia = lookup(tab, C_INERTIA, t, False)
     rho, temp = air(p, z)
     wind = p[WIND]
     if p[GUST] != 0.0:
@@ -165,7 +173,6 @@ def forces(t, y, p, tab):
     else:
         gama = math.atan2(uz, ux) if v > 0.0 else th
     # ---- drag (body, and the parachute once open) ------------------------
-    design = p[DESIGN] > 0.5
     mach = 0.0
     if design:
         # a rocket from its parts: drag, normal-force slope and CP at this Mach number
@@ -200,7 +207,7 @@ def forces(t, y, p, tab):
     elif design:
         # corrective moment 0.5 rho V^2 A CN_alpha (CP - CG) sin(alpha), and pitch damping
         # 0.5 rho A d K q|q| from the body's and fins' geometry
-        lever = by_mach(tab, C_CP, mach, p[MACH_DM]) - lookup(tab, C_CG, t, False)
+        lever = by_mach(tab, C_CP, mach, p[MACH_DM]) - lookup_upto(tab, C_CG, t, last)
         k = -0.5 * rho * p[A_REF] * by_mach(tab, C_CNA, mach, p[MACH_DM]) * lever
         q = y[IQ]
         qdot = (k * v2 * math.sin(th - gama) - 0.5 * rho * p[A_REF] * p[D_REF] * p[DAMP_K] * q * abs(q)) / inertia
@@ -518,6 +525,7 @@ class RocketModel(Model):
         if prm.inertia_kgm2 is not None:
             tab[:, C_INERTIA] = prm.inertia_kgm2
         p[DESIGN] = 1.0
+        p[T_LAST_ROW] = motor.time.size - 1
         p[A_REF] = aero.area
         p[D_REF] = aero.diameter
         p[DAMP_K] = damp
@@ -621,12 +629,17 @@ def run(params: RocketParams | None = None, method=None, dt=None, **options):
             # for 567; dt 2 s: the rocket never leaves the pad), so refused rather than warned
             raise InputError("dt", dt, f"a step of at most {burn / 4:.3g} s (the motor burns {burn:.3g} s: at least "
                              "4 steps of thrust; the seed's rule wants one step shorter than the thrust table's interval)")
+    design = params.design is not None and not params.classic
+    if design and "packed" not in options:
+        options["packed"] = MODEL.pack(params)
     res = simulate(MODEL, params, method=method, dt=dt, **options)
     res.meta["warnings"] = warnings_for(res, params) + step_warnings(res, params, dt, method.adaptive)
-    if params.design is not None and not params.classic:
+    if design:
         from .design.flight import stability, stability_warnings
 
-        fig = stability(res, params, MODEL.pack(params))
+        pk = options["packed"]
+        n_t = int(pk.p[T_LAST_ROW]) + 1
+        fig = stability(res, params, (pk.tab[:n_t, 0], pk.tab[:n_t, C_CG]), pk.tab[:, C_CP], pk.p[MACH_DM])
         res.summary.update(fig)
         res.meta["warnings"] += stability_warnings(fig, params)
     return res

@@ -139,13 +139,16 @@ def load_design(spec) -> Design:
 
 _EDITED: dict = {}
 
+#: the RocketParams fields that change a design's parts (physics.DESIGN_EDITS, which cannot be
+#: imported here: physics imports this module)
+DESIGN_EDITS = ("fin_span_m", "fin_root_chord_m", "fin_tip_chord_m", "nose_length_m", "nose_weight_kg")
+
 
 def design_for(prm) -> Design:
     """The design a RocketParams flies: its file's, with the parts its edit fields change (fin span
     and chords, nose length, nose weight), so that sweeps and Monte Carlo runs can vary them."""
     import copy
 
-    from ..physics import DESIGN_EDITS
     from .components import FinSet, MassComponent, NoseCone
 
     base = load_design(prm.design)
@@ -255,7 +258,24 @@ def aero_of(design: Design, site_altitude_m: float = 0.0, isa: bool = True, rows
     return out
 
 
+_TABLES: dict = {}
+
+
 def design_table(design: Design, motor, time, thrust, impulse, site_altitude_m=0.0, isa=True):
+    """:func:`build_table`, kept per design, motor and site (a sweep packs many runs of one design);
+    the table returned is the caller's own copy."""
+    key = (id(design), id(motor), round(float(site_altitude_m), 3), bool(isa))
+    hit = _TABLES.get(key)
+    if hit is None or hit[0] is not design or hit[1] is not motor:
+        if len(_TABLES) > 256:
+            _TABLES.clear()
+        hit = (design, motor, build_table(design, motor, time, thrust, impulse, site_altitude_m, isa))
+        _TABLES[key] = hit
+    tab, aero, struct, damp = hit[2]
+    return tab.copy(), aero, struct, damp
+
+
+def build_table(design: Design, motor, time, thrust, impulse, site_altitude_m=0.0, isa=True):
     """The flight's table for a design: thrust and impulse by time (rows past the curve's end hold
     them), mass, inertia and CG by time, and the aerodynamic columns by Mach (row k: Mach k * MACH_DM).
 
@@ -266,19 +286,20 @@ def design_table(design: Design, motor, time, thrust, impulse, site_altitude_m=0
     n_t = time.size
     rows = max(n_t, int(round(MACH_MAX / MACH_DM)) + 1)
     aero = aero_of(design, site_altitude_m, isa, rows)
+    # the time columns fill rows 0..n_t-1 (the flight reads them up to its T_LAST_ROW); the rows
+    # below repeat the last, so that the array is a plain table to anyone else who reads it
     t = np.empty(rows)
     t[:n_t] = time
-    if rows > n_t:
-        t[n_t:] = time[-1] + 10.0 * np.arange(1, rows - n_t + 1)
+    t[n_t:] = time[-1]
     tab = np.zeros((rows, 10))
     tab[:, 0] = t
     tab[:n_t, 1] = thrust
     tab[:n_t, 2] = impulse
     tab[n_t:, 2] = impulse[-1]
-    mp = flight_table(design.rocket, motor, t)
-    tab[:, 3] = mp["mass"]
-    tab[:, 4] = mp["inertia"]
-    tab[:, 5] = mp["cg"]
+    mp = flight_table(design.rocket, motor, time)
+    for col, name in ((3, "mass"), (4, "inertia"), (5, "cg")):
+        tab[:n_t, col] = mp[name]
+        tab[n_t:, col] = mp[name][-1]
     tab[:, 6] = aero.cn_alpha[:rows]
     tab[:, 7] = aero.cp[:rows]
     tab[:, 8] = aero.cd_off[:rows]
@@ -356,23 +377,22 @@ def apply_defaults(prm) -> dict:
 MARGIN_LOW, MARGIN_HIGH = 1.0, 3.0
 
 
-def stability(res, prm, pk) -> dict:
+def stability(res, prm, cg_table, cp_by_mach, dm) -> dict:
     """CP, CG and the stability margin (calibers) at launch, at rod exit and the least in powered and
-    coasting flight up to apogee; the drag coefficient at Mach 0.3 (motor off)."""
-    from .. import physics as P
+    coasting flight up to apogee; the drag coefficient at Mach 0.3 (motor off).  ``cg_table``: (times,
+    CG) over the burn; ``cp_by_mach``: the CP on the Mach grid of spacing ``dm``."""
     from .mass import motor_count, structure
 
     d = design_for(prm)
-    tab = pk.tab
-    dm = pk.p[P.MACH_DM]
-    aero = aero_of(d, prm.site_altitude_m, prm.atmosphere == "isa", tab.shape[0])
+    aero = aero_of(d, prm.site_altitude_m, prm.atmosphere == "isa", cp_by_mach.size)
     dref = aero.diameter
+    machs = dm * np.arange(cp_by_mach.size)
 
     def cp_at(mach):
-        return np.interp(mach, dm * np.arange(tab.shape[0]), tab[:, P.C_CP])
+        return np.interp(mach, machs, cp_by_mach)
 
     def cg_at(t):
-        return np.interp(t, tab[:, 0], tab[:, P.C_CG])
+        return np.interp(t, cg_table[0], cg_table[1])
 
     out = {"cg_m": float(cg_at(0.0)), "cp_m": float(cp_at(0.0)), "reference_diameter_m": dref,
            "margin_launch_cal": float((cp_at(0.0) - cg_at(0.0)) / dref),
