@@ -32,7 +32,7 @@ import numpy as np
 from ....core.errors import InputError
 from .components import Rocket
 from .layout import layout
-from .ork_tree import cluster_count, read_rocket, resolve_pods
+from .ork_tree import check_autos, cluster_count, read_rocket, resolve_pods
 from .ork_xml import DEPLOY, IGNITION, MAX_BYTES, SEPARATION, Fields, Reader, events, parse_xml, read_source, unpack
 
 __all__ = ["MAX_BYTES", "OrkBranch", "OrkConditions", "OrkEvent", "OrkFile", "OrkMotor", "OrkRecovery",
@@ -412,6 +412,7 @@ def read_ork(path_or_bytes, name: str | None = None) -> OrkFile:
         r.rocket_ref = rocket
         layout(rocket)
         resolve_pods(r)
+        check_autos(r)
         sims = _read_simulations(root.find("simulations"), r, configs)
     except InputError as e:
         where = f"{label}: {e.where}" if e.where else label

@@ -106,7 +106,7 @@ def _nosecone(f, stage_no):
     kw["shape_param"] = f.num("shapeparameter", 1.0)
     f.must_be_false("shapeclipped", "a clipped nose shape")
     f.must_be_false("isflipped", "a flipped nose cone (a tail cone)")
-    kw["aft_radius_m"] = f.num("aftradius", None, auto=True)
+    kw["aft_radius_m"] = f.num("aftradius", None, auto="aft_radius_m")
     kw["shoulder_radius_m"] = f.num("aftshoulderradius", 0.0)
     kw["shoulder_length_m"] = f.num("aftshoulderlength", 0.0)
     kw["shoulder_thickness_m"] = f.num("aftshoulderthickness", 0.0)
@@ -123,8 +123,8 @@ def _transition(f, stage_no):
     kw["shape"] = f.text("shape").lower()
     kw["shape_param"] = f.num("shapeparameter", 1.0)
     f.must_be_false("shapeclipped", "a clipped transition shape")
-    kw["fore_radius_m"] = f.num("foreradius", None, auto=True)
-    kw["aft_radius_m"] = f.num("aftradius", None, auto=True)
+    kw["fore_radius_m"] = f.num("foreradius", None, auto="fore_radius_m")
+    kw["aft_radius_m"] = f.num("aftradius", None, auto="aft_radius_m")
     for end in ("fore", "aft"):
         kw[f"{end}_shoulder_radius_m"] = f.num(f"{end}shoulderradius", 0.0)
         kw[f"{end}_shoulder_length_m"] = f.num(f"{end}shoulderlength", 0.0)
@@ -143,7 +143,7 @@ def _bodytube(f, stage_no):
         raise InputError(f"{f.path}/thickness", "filled", "a wall thickness: motionsim has no solid body tube")
     kw["thickness_m"] = thick
     tag = "radius" if f.has("radius") or not f.has("outerradius") else "outerradius"
-    kw["outer_radius_m"] = f.num(tag, auto=True)
+    kw["outer_radius_m"] = f.num(tag, auto="outer_radius_m")
     mm = _motor_mount(f, kw, stage_no)
     kw.pop("position", None)
     kw.pop("position_from", None)
@@ -235,7 +235,7 @@ def _tubefins(f, stage_no):
     kw["length_m"] = f.num("length")
     kw["thickness_m"] = f.num("thickness")
     tag = "radius" if f.has("radius") or not f.has("outerradius") else "outerradius"
-    kw["outer_radius_m"] = f.num(tag, None, auto=True)
+    kw["outer_radius_m"] = f.num(tag, None, auto="outer_radius_m")
     f.used.add("radiusoffset")   # tube fins always touch the body
     return TubeFinSet(**kw)
 
@@ -281,6 +281,8 @@ def _innertube(f, stage_no):
 
 
 def cluster_count(cl: str) -> int:
+    if (cl or "").strip().lower() == "double":
+        return 2
     m = re.match(r"\s*(\d+)", cl or "")
     return int(m.group(1)) if m else 1
 
@@ -293,9 +295,9 @@ def _ring(kind):
         _off_axis(f)
         kw["ring"] = kind
         kw["length_m"] = f.num("length")
-        kw["outer_radius_m"] = f.num("outerradius", None, auto=True)
+        kw["outer_radius_m"] = f.num("outerradius", None, auto="outer_radius_m")
         if kind == "centeringring":
-            kw["inner_radius_m"] = f.num("innerradius", None, auto=True)
+            kw["inner_radius_m"] = f.num("innerradius", None, auto="inner_radius_m")
         elif kind == "bulkhead":
             kw["inner_radius_m"] = 0.0
         else:
@@ -321,7 +323,7 @@ def _masscomponent(f, stage_no):
 
 def _recovery_common(f, kw):
     _packed(f, kw)
-    kw["cd"] = f.num("cd", None, auto=True)
+    kw["cd"] = f.num("cd", None, auto="cd")
     ev = f.text("deployevent", "ejection")
     kw["deploy_event"] = events(ev, DEPLOY, "deployment event", f"{f.path}/deployevent")
     if kw["deploy_event"] == "current_stage_separation":
@@ -417,6 +419,8 @@ def _read_component(el, path, r: Reader, stage_no: int, external_ok: bool, inner
             r.mounts.append((path, stage_no, comp, mm))
     if tag in ("parachute", "streamer"):
         r.recovery.append((path, comp, el))
+    for t, fname, stored in f.autos:
+        r.autos.append((f"{path}/{t}", comp, fname, stored))
     comp_id = el.findtext("id")
     if comp_id:
         r.ids[comp_id.strip()] = path
@@ -522,6 +526,16 @@ def resolve_pods(r: Reader):
         body = _pod_parent_radius(pod, r)
         own = max(max(fore_radius(c) or 0.0, aft_radius(c) or 0.0) for c in pod.children)
         pod.radial_offset_m = body + own + (off if method == "relative" else 0.0)
+
+
+def check_autos(r: Reader):
+    """Where OpenRocket stored the value it gave an automatic radius, say so if layout differs (its own
+    resolution depends on the order it asks the parts in, and falls back to 0.025 m when they loop)."""
+    for where, comp, fname, stored in r.autos:
+        got = getattr(comp, fname)
+        if got is not None and abs(got - stored) > 1e-6:
+            r.warn(f"{where}: automatic radius taken as {got:g} m from the neighbouring parts; the file stored "
+                   f"{stored:g} m (OpenRocket's value when it saved)")
 
 
 def _pod_parent_radius(pod, r):

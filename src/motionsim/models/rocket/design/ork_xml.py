@@ -156,6 +156,7 @@ class Fields:
     def __init__(self, el: ET.Element, path: str, reader: Reader):
         self.el, self.path, self.r = el, path, reader
         self.used = {"name", "subcomponents"}
+        self.autos = []   # (tag, field, the value OpenRocket stored with "auto")
 
     def has(self, tag) -> bool:
         return self.el.find(tag) is not None
@@ -173,13 +174,17 @@ class Fields:
             return default
         return (n.text or "").strip()
 
-    def num(self, tag, default=REQUIRED, auto=False):
-        """A number (``auto`` accepts ``auto`` / ``auto 0.0125`` and gives None: an automatic value)."""
+    def num(self, tag, default=REQUIRED, auto=None):
+        """A number; ``auto`` (the field it fills) accepts ``auto`` / ``auto 0.0125`` and gives None, an
+        automatic value, keeping what OpenRocket stored to compare after layout."""
         n = self.node(tag, required=default is REQUIRED)
         if n is None:
             return default
         t = (n.text or "").strip()
         if auto and t.lower().startswith("auto"):
+            rest = t[4:].strip()
+            if rest:
+                self.autos.append((tag, auto, self.r.number(rest, f"{self.path}/{tag}")))
             return None
         return self.r.number(t, f"{self.path}/{tag}")
 
@@ -254,6 +259,7 @@ class Reader:
         self.recovery: list = []     # (path, component, element)
         self.stages: list = []       # (path, number, Stage, element)
         self.pods: list = []         # (podset, method, offset, parent)
+        self.autos: list = []        # (path, component, field, stored value) of "auto" radii
 
     def warn(self, msg):
         self.warnings.append(msg)
