@@ -510,3 +510,33 @@ def test_no_nan_or_inf_in_summaries():
     for name in NAMES:
         for s in ork(name).simulations:
             assert all(math.isfinite(v) for v in s.summary.values())
+
+
+POD = """<podset><name>Pods</name><instancecount>2</instancecount>
+<radiusoffset method="{method}">{off}</radiusoffset><angleoffset method="relative">0.0</angleoffset>
+<axialoffset method="bottom">0.0</axialoffset><position type="bottom">0.0</position>
+<subcomponents>
+<nosecone><name>Pod nose</name><finish>normal</finish><material type="bulk" density="1050.0">Polystyrene</material>
+<length>0.05</length><thickness>0.002</thickness><shape>conical</shape><aftradius>0.008</aftradius>
+<aftshoulderradius>0.0</aftshoulderradius><aftshoulderlength>0.0</aftshoulderlength>
+<aftshoulderthickness>0.0</aftshoulderthickness><aftshouldercapped>false</aftshouldercapped><isflipped>false</isflipped>
+</nosecone>
+<bodytube><name>Pod tube</name><finish>normal</finish><material type="bulk" density="680.0">Cardboard</material>
+<length>0.1</length><thickness>0.0005</thickness><radius>auto 0.008</radius></bodytube>
+</subcomponents></podset>
+"""
+
+
+@pytest.mark.parametrize("method, off, want", [("free", "0.05", 0.05), ("relative", "0.01", 0.0125 + 0.008 + 0.01),
+                                               ("surface", "0.0", 0.0125 + 0.008)])
+def test_pod_sets(method, off, want):
+    data = with_xml("A simple model rocket", lambda t: t.replace(
+        "<subcomponents>\n              <parachute>",
+        "<subcomponents>\n" + POD.format(method=method, off=off) + "              <parachute>", 1))
+    o = read_ork(data)
+    pod = next(c for c in o.rocket.walk() if c.kind == "podset")
+    assert (pod.count, pod.radial_offset_m) == (2, pytest.approx(want))
+    nose, tube = pod.children
+    assert tube.outer_radius_m == 0.008 and pod.x == pytest.approx(0.25) and tube.x == pytest.approx(0.30)
+    back = read_toml(write_toml(o.rocket))
+    assert next(c for c in back.walk() if c.kind == "podset").children[1].outer_radius_m == 0.008

@@ -375,6 +375,11 @@ class PodSet(Component):
                isinstance(self.count, int) and 1 <= self.count <= 8)
         positive(self, "radial_offset_m")
 
+    @property
+    def length_along(self) -> float:
+        """The pod's airframe length (as OpenRocket places a pod set)."""
+        return sum(c.length_along for c in self.children)
+
 
 # ---- inside -------------------------------------------------------------------------------
 
