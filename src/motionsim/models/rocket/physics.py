@@ -52,17 +52,16 @@ from __future__ import annotations
 
 import functools
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
 from ...core.errors import InputError
 from ...core.jit import njit
 from ...core.model import EventSpec, Model, Packed, Var
-from ...core.params import Params, param
 from ...core.tables import integral, integral_upto, lookup, lookup_upto
 from ...core.vmath import floor_mod
 from .figures import batch_figures, summary as run_summary
+from .params import DESIGN_EDITS, RHO_SEED, RocketParams, classic_params  # noqa: F401 (the names physics has always given)
 from .motors import load_motor
 
 # ---- parameter indices ------------------------------------------------------
@@ -80,7 +79,6 @@ IX, IZ, ITH, IVX, IVZ, IQ, IROD = range(7)
 # ---- events -----------------------------------------------------------------
 EV_ROD, EV_BURN, EV_APOGEE, EV_EJECT, EV_DEPLOY, EV_LAND = range(6)
 
-RHO_SEED = 1.192      # the density folded into the seed's coefficients (part 3, table 1)
 PI_CLASSIC = 3.14159  # listing 3 lines 515 and 754
 DEG_CLASSIC = 0.01745  # listing 3 line 260
 NEVER = 1.0e30
@@ -131,6 +129,42 @@ def impulse_delivered(tab, t):
 
 
 @njit(cache=True)
+def motor_and_mass(t, p, tab, design):
+    """Thrust, mass and pitch inertia at time t (a design's time columns end at row T_LAST_ROW)."""
+    if design:
+        last = int(p[T_LAST_ROW])
+        thrust = lookup_upto(tab, C_THRUST, t, last) * p[THRUST_SCALE]
+        m = p[M_LOADED] - p[M_PROP] * integral_upto(tab, C_THRUST, C_IMPULSE, t, last) / p[I_TOT]
+        return thrust, m, lookup_upto(tab, C_INERTIA, t, last)
+    thrust = lookup(tab, C_THRUST, t, False) * p[THRUST_SCALE]
+    if p[MASS_FROM_IMPULSE] > 0.5:
+        m = p[M_LOADED] - p[M_PROP] * impulse_delivered(tab, t) / p[I_TOT]
+    else:
+        m = lookup(tab, C_MASS, t, False)
+    return thrust, m, lookup(tab, C_INERTIA, t, False)
+
+
+@njit(cache=True)
+def design_cda(p, tab, mach, thrust):
+    """A design's drag area Cd(Mach) A_ref (m^2), or a given Cd on its reference area."""
+    if p[CD_FIXED] > 0.0:
+        return p[CD_FIXED] * p[A_REF]
+    return by_mach(tab, C_CD_ON if thrust > 0.0 else C_CD_OFF, mach, p[MACH_DM]) * p[A_REF]
+
+
+@njit(cache=True)
+def design_moment(t, p, tab, mach, rho, v, alpha, q):
+    """A design's pitch moment: the corrective 0.5 rho V^2 A CN_alpha (CP - CG) sin(alpha) and the
+    damping 0.5 rho A d K q|q| from the body's and fins' geometry (N m)."""
+    lever = by_mach(tab, C_CP, mach, p[MACH_DM]) - lookup_upto(tab, C_CG, t, int(p[T_LAST_ROW]))
+    k = -0.5 * rho * p[A_REF] * by_mach(tab, C_CNA, mach, p[MACH_DM]) * lever
+    moment = k * v * v * math.sin(alpha) - 0.5 * rho * p[A_REF] * p[D_REF] * p[DAMP_K] * q * abs(q)
+    if p[ZETA] > 0.0 and k < 0.0:
+        moment -= 2.0 * p[ZETA] * math.sqrt(-k * lookup_upto(tab, C_INERTIA, t, int(p[T_LAST_ROW]))) * v * q
+    return moment
+
+
+@njit(cache=True)
 def forces(t, y, p, tab):
     """Everything the rocket feels at (t, y).
 
@@ -142,18 +176,7 @@ def forces(t, y, p, tab):
     vz = y[IVZ]
     classic = p[MODE] > 0.5
     design = p[DESIGN] > 0.5
-    if design:
-        last = int(p[T_LAST_ROW])
-        thrust = lookup_upto(tab, C_THRUST, t, last) * p[THRUST_SCALE]
-        m = p[M_LOADED] - p[M_PROP] * integral_upto(tab, C_THRUST, C_IMPULSE, t, last) / p[I_TOT]
-        inertia = lookup_upto(tab, C_INERTIA, t, last)
-    else:
-        thrust = lookup(tab, C_THRUST, t, False) * p[THRUST_SCALE]
-        if p[MASS_FROM_IMPULSE] > 0.5:
-            m = p[M_LOADED] - p[M_PROP] * impulse_delivered(tab, t) / p[I_TOT]
-        else:
-            m = lookup(tab, C_MASS, t, False)
-        inertia = lookup(tab, C_INERTIA, t, False)
+    thrust, m, inertia = motor_and_mass(t, p, tab, design)
     rho, temp = air(p, z)
     wind = p[WIND]
     if p[GUST] != 0.0:
@@ -173,16 +196,8 @@ def forces(t, y, p, tab):
     else:
         gama = math.atan2(uz, ux) if v > 0.0 else th
     # ---- drag (body, and the parachute once open) ------------------------
-    mach = 0.0
-    if design:
-        # a rocket from its parts: drag, normal-force slope and CP at this Mach number
-        mach = v / math.sqrt(401.87430 * temp)  # speed of sound sqrt(gamma R T), gamma 1.4
-        if p[CD_FIXED] > 0.0:
-            cda = p[CD_FIXED] * p[A_REF]
-        else:
-            cda = by_mach(tab, C_CD_ON if thrust > 0.0 else C_CD_OFF, mach, p[MACH_DM]) * p[A_REF]
-    else:
-        cda = p[CDA]
+    mach = v / math.sqrt(401.87430 * temp) if design else 0.0  # speed of sound sqrt(gamma R T), gamma 1.4
+    cda = design_cda(p, tab, mach, thrust) if design else p[CDA]
     if t >= p[T_DEPLOY]:
         cda += p[CHUTE_CDA]
     drag = 0.5 * rho * cda * v2
@@ -205,14 +220,7 @@ def forces(t, y, p, tab):
     elif on_rod:
         qdot = 0.0
     elif design:
-        # corrective moment 0.5 rho V^2 A CN_alpha (CP - CG) sin(alpha), and pitch damping
-        # 0.5 rho A d K q|q| from the body's and fins' geometry
-        lever = by_mach(tab, C_CP, mach, p[MACH_DM]) - lookup_upto(tab, C_CG, t, last)
-        k = -0.5 * rho * p[A_REF] * by_mach(tab, C_CNA, mach, p[MACH_DM]) * lever
-        q = y[IQ]
-        qdot = (k * v2 * math.sin(th - gama) - 0.5 * rho * p[A_REF] * p[D_REF] * p[DAMP_K] * q * abs(q)) / inertia
-        if p[ZETA] > 0.0 and k < 0.0:
-            qdot -= 2.0 * p[ZETA] * math.sqrt(-k / inertia) * v * q
+        qdot = design_moment(t, p, tab, mach, rho, v, th - gama, y[IQ]) / inertia
     else:
         k = p[CM_RHO] * rho
         qdot = k * v2 * math.sin(th - gama) / inertia
@@ -290,110 +298,6 @@ def _outputs_of(y, f, o):
     o[8] = rho
     o[9] = v / math.sqrt(401.87430 * temp)
 
-
-# ---------------------------------------------------------------------------
-# parameters
-# ---------------------------------------------------------------------------
-
-@dataclass(frozen=True)
-class RocketParams(Params):
-    motor: str = param("seed-c6", help="the motor: seed-c6 (listing 3's thrust table), a shipped name such as "
-                                       "Estes_C6, or a RASP .eng file")
-    dry_mass_kg: float = param(0.0333, "kg", lo=0.0, lo_open=True,
-                               help="rocket without its motor, whose loaded mass is added (the default is listing 3's "
-                                    "burnt-out rocket, as seed-c6 is propellant only)")
-    diameter_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=1.0,
-                                     help="body diameter (with cd: physical drag 0.5 rho Cd A V^2)")
-    cd: float | None = param(None, "", lo=0.0, lo_open=True, hi=5.0, help="drag coefficient on the body's frontal area",
-                             label="Drag coefficient Cd")
-    drag_coeff_kgpm: float = param(1.0e-4, "kg/m", lo=0.0,
-                                   help="the seed's folded drag coefficient, DRAG = C_d V^2 at 1.192 kg/m^3 "
-                                        "(used unless a body diameter and cd are given)", label="Drag constant (listing)")
-    cm: float = param(-3.0e-5, "N m s^2/m^2/rad", lo=-1.0, hi=0.0, hi_open=True,
-                      help="folded moment coefficient: moment = C_m V^2 ALPHA at 1.192 kg/m^3 (negative: restoring)",
-                          label="Restoring moment coefficient (listing)", advanced=True)
-    inertia_kgm2: float | None = param(None, "kg m^2", lo=0.0, lo_open=True,
-                                       help="pitch moment of inertia (default: listing 3's table for seed-c6, "
-                                            "else 1.1e-4 scaled by mass)", label="Pitch inertia", advanced=True)
-    rod_length_m: float = param(1.0, "m", lo=0.0, hi=20.0, help="launch rod length")
-    angle_deg: float = param(90.0, "deg", lo=1.0, hi=179.0,
-                             help="launcher elevation from the horizontal (below 90: tilted toward +x, upwind)", label="Launch angle")
-    wind_mps: float = param(0.0, "m/s", lo=-50.0, hi=50.0, help="steady wind of speed N blowing toward -x", label="Wind")
-    gust_mps: float = param(0.0, "m/s", lo=0.0, hi=30.0,
-                            help="gust amplitude: the wind is N + gust sin(2 pi t / gust period)")
-    gust_period_s: float = param(4.0, "s", lo=0.1, hi=600.0, help="gust period")
-    atmosphere: str = param("isa", choices=("constant", "isa"), help="constant density or the ISA standard atmosphere")
-    density_kgm3: float = param(RHO_SEED, "kg/m^3", lo=0.01, hi=2.0, help="density of the constant atmosphere",
-                                label="Air density (constant)", advanced=True)
-    site_altitude_m: float = param(0.0, "m", lo=-500.0, hi=8000.0, help="launch site altitude (ISA)")
-    gravity_mps2: float = param(9.80665, "m/s^2", lo=0.1, hi=30.0, help="gravitational acceleration", advanced=True)
-    parachute_diameter_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=10.0,
-                                               help="parachute diameter (none: ballistic, no recovery device)")
-    parachute_cd: float = param(0.8, "", lo=0.05, hi=3.0, help="parachute drag coefficient on its disc area")
-    delay_s: float | None = param(None, "s", lo=0.0, hi=30.0,
-                                  help="ejection delay after burnout: one of the motor's (default its longest)", label="Ejection delay")
-    deploy_lag_s: float = param(0.0, "s", lo=0.0, hi=10.0, help="time from ejection to an open parachute",
-                                label="Parachute opening lag", advanced=True)
-    thrust_scale: float = param(1.0, "", lo=0.1, hi=3.0, help="thrust multiplier (dispersion studies)", advanced=True)
-    pitch_damping_ratio: float = param(0.0, "", lo=0.0, hi=2.0,
-                                       help="damping ratio of the pitch (weathercock) oscillation; the seed has none (0)", advanced=True)
-    safe_rod_speed_mps: float = param(13.4, "m/s", lo=0.0, help="warn when the rocket leaves the rod slower (44 ft/s rule)",
-                                      label="Safe rod clear speed", advanced=True)
-    z0_m: float = param(0.0, "m", lo=0.0, hi=1000.0, help="initial altitude of the rocket (listing 3: 1 m)",
-                        label="Start height", advanced=True)
-    classic: bool = param(False, help="listing 3's behaviour (see the module docstring)", label="Listing 3's behaviour", advanced=True)
-    t_end_s: float = param(600.0, "s", lo=0.0, lo_open=True, hi=36000.0, help="longest flight simulated",
-                           label="Longest flight", advanced=True)
-    design: str | None = param(None, help="the rocket from its parts: an OpenRocket .ork or a TOML design (mass, "
-                                          "inertia, drag and stability from its geometry; dry mass, cm and the folded "
-                                          "drag are then not used)", label="Design file")
-    simulation: str | None = param(None, help="an .ork design's stored simulation (number or name): its motor, delay, "
-                                              "rod, launch angle, wind and site replace those left at their defaults",
-                                   label="Stored simulation")
-    fin_span_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=2.0,
-                                     help="a design's fin span, for every fin set (sweeps and studies of a design)",
-                                     advanced=True)
-    fin_root_chord_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=2.0,
-                                           help="a design's fin root chord, for every fin set", advanced=True)
-    fin_tip_chord_m: float | None = param(None, "m", lo=0.0, hi=2.0,
-                                          help="a design's fin tip chord, for every trapezoidal fin set", advanced=True)
-    nose_length_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=5.0, help="a design's nose cone length",
-                                        advanced=True)
-    nose_weight_kg: float | None = param(None, "kg", lo=0.0, hi=10.0,
-                                         help="ballast added in a design's nose cone (to move the CG forward)",
-                                         advanced=True)
-
-    def __post_init__(self):
-        super().__post_init__()
-        if self.design is not None and not isinstance(self.design, str):
-            from .design.flight import register
-
-            object.__setattr__(self, "design", register(self.design))
-        if self.design is None:
-            for name in DESIGN_EDITS:
-                if getattr(self, name) is not None:
-                    raise InputError(name, getattr(self, name), "a design to change (give --design)")
-            if self.simulation is not None:
-                raise InputError("simulation", self.simulation, "a design (.ork) whose stored simulation to fly")
-            if (self.cd is None) != (self.diameter_m is None):
-                raise InputError("cd" if self.cd is None else "diameter_m",
-                                 None, "both cd and diameter_m for physical drag (or neither: the folded coefficient)")
-            return
-        from .design.flight import apply_defaults
-
-        for name, value in apply_defaults(self).items():
-            object.__setattr__(self, name, value)
-
-
-#: the fields that change a design's parts (see design.flight.design_for)
-DESIGN_EDITS = ("fin_span_m", "fin_root_chord_m", "fin_tip_chord_m", "nose_length_m", "nose_weight_kg")
-
-
-def classic_params(angle_deg: float = 90.0, wind_mps: float = 5.0) -> RocketParams:
-    """Listing 3: H = 0.01, Z1 = 1, R = Z1 + 1, D = -1.0E-4, P = -3.0E-5, g = 9.8, its DATA table."""
-    return RocketParams(motor="seed-c6", classic=True, angle_deg=angle_deg, wind_mps=wind_mps,
-                        drag_coeff_kgpm=1.0e-4, cm=-3.0e-5, rod_length_m=1.0, z0_m=1.0,
-                        atmosphere="constant", density_kgm3=RHO_SEED, gravity_mps2=9.8)
 
 
 @functools.lru_cache(maxsize=32)
