@@ -29,12 +29,12 @@ SUFFIX_UNITS = (
     ("_radps", "rad/s"), ("_degps", "deg/s"), ("_mps2", "m/s^2"), ("_npm", "N/m"), ("_nms", "N m s"),
     ("_mps", "m/s"), ("_m2", "m^2"), ("_m3", "m^3"), ("_kg", "kg"), ("_deg", "deg"), ("_rad", "rad"),
     ("_hz", "Hz"), ("_pa", "Pa"), ("_ns", "N s"), ("_m", "m"), ("_s", "s"), ("_n", "N"), ("_k", "K"),
-    ("_w", "W"), ("_g", "g"), ("_pct", "%"),
+    ("_w", "W"), ("_g", "g"), ("_pct", "%"), ("_cal", "cal"),
 )
 
 #: words spelt out (or capitalised) in labels made from names
 WORDS = {
-    "accel": "acceleration", "rms": "r.m.s.", "cg": "CG", "cd": "Cd", "cm": "Cm", "iso": "ISO", "dt": "step",
+    "accel": "acceleration", "rms": "r.m.s.", "cg": "CG", "cd": "Cd", "cm": "Cm", "cp": "CP", "iso": "ISO", "dt": "step",
     "hs": "Hs", "tp": "Tp", "rao": "RAO", "gm": "GM", "kb": "KB", "bm": "BM", "min": "min", "max": "max",
     "vs": "vertical speed", "hspeed": "horizontal speed", "vspeed": "vertical speed", "zeta": "damping ratio",
     "abm4": "ABM4", "rk4": "RK4", "pc2": "PC2", "ap": "autopilot", "lat": "lateral", "alt": "altitude",
@@ -55,7 +55,11 @@ def split_unit(name: str) -> tuple[str, str]:
 
 
 #: whole names said in words
-PHRASES = {"t_end": "run length", "t": "time", "x0": "start x", "z0": "start height", "v0": "start speed"}
+PHRASES = {"t_end": "run length", "t": "time", "x0": "start x", "z0": "start height", "v0": "start speed",
+           "margin_launch": "stability margin at launch", "margin_rod": "stability margin at rod exit",
+           "margin_min": "least stability margin in flight", "cd_mach03": "Cd at Mach 0.3",
+           "cn_alpha": "normal force slope CNα", "cd_off": "Cd (motor off)", "cd_on": "Cd (motor burning)",
+           "cd_friction": "Cd of skin friction", "cd_pressure": "Cd of pressure", "cd_base": "Cd of the base"}
 
 
 def words(stem: str) -> str:

@@ -21,7 +21,7 @@ from .. import programs as registry
 from .. import logbook as flight_log
 from ..core import firstrun, labels
 from ..core.errors import InputError, SimulationError
-from . import previews, runner
+from . import designs, previews, runner
 from .jobs import Busy, Jobs
 from .lander_session import LanderAdapter, LanderHub, _safe, figure_labels, serve_socket
 from .limits import MAX_BODY_BYTES, BodySizeLimit
@@ -64,6 +64,8 @@ def _input_error_response(exc: InputError, prefix=("body", "params")):
     field = exc.field
     if field in ("dt", "method"):
         prefix = ("body",)
+    elif field == "filename":
+        prefix = ("query",)
     return _field_error(field, str(exc), prefix)
 
 
@@ -157,7 +159,7 @@ def create_app(logbook="default", lander_time_scale: float = 1.0) -> FastAPI:
     app = FastAPI(title="motionsim", lifespan=lifespan, version=__version__, docs_url=None, redoc_url=None,
                   description="Simulation of motion after the BYTE series (1977-78): the same parameters and "
                               "summaries as the CLI's --json. Every request is validated: unknown fields are refused.")
-    app.add_middleware(BodySizeLimit, limit=MAX_BODY_BYTES)
+    app.add_middleware(BodySizeLimit, limit=MAX_BODY_BYTES, paths={designs.DESIGN_PATH: designs.MAX_DESIGN_BYTES})
     app.state.programs = progs
     app.state.jobs = Jobs()
     # web/lander_session.py flies the lander model's own session (its scenarios, bodies and autopilot)
@@ -175,6 +177,7 @@ def create_app(logbook="default", lander_time_scale: float = 1.0) -> FastAPI:
         add_program_routes(app, w, study_request)
     add_job_routes(app)
     add_lander_routes(app)
+    designs.add_design_routes(app)
     return app
 
 
@@ -270,23 +273,28 @@ def add_status_route(app, progs):
 def add_program_routes(app, w, study_request):
     """A program's routes: params, run, summary, csv, preview, and (not real-time) study."""
     p, Req = w.program, w.request_model
+    extras = designs.RUN_EXTRAS.get(p.name)   # what a program's run adds (a rocket design's side view, Cd)
 
     def do_run(req):
         params = runner.make_params(p, req.params.model_dump(exclude_unset=False))
-        return runner.run(p, params, method=req.method, dt=req.dt)
+        return params, runner.run(p, params, method=req.method, dt=req.dt)
 
     # the payloads are JSON-safe already (runner.jsonable): returned as JSONResponse, FastAPI does not
     # walk them again (its jsonable_encoder took a fifth of the server's time under load)
     def run_endpoint(req: Req):  # type: ignore[valid-type]
-        return JSONResponse(runner.run_payload(p, do_run(req)))
+        params, res = do_run(req)
+        payload = runner.run_payload(p, res)
+        if extras is not None:
+            payload.update(extras(params, res))
+        return JSONResponse(payload)
 
     def csv_endpoint(req: Req):  # type: ignore[valid-type]
-        res = do_run(req)
+        _, res = do_run(req)
         return Response(runner.to_csv(res), media_type="text/csv",
                         headers={"Content-Disposition": f'attachment; filename="{p.name}.csv"'})
 
     def summary_endpoint(req: Req):  # type: ignore[valid-type]
-        return JSONResponse(runner.summary_of(do_run(req)))
+        return JSONResponse(runner.summary_of(do_run(req)[1]))
 
     def params_endpoint():
         return {"program": p.name, "params": w.describe(), "presets": w.presets,

@@ -12,23 +12,26 @@ WS_BURST = 500
 
 
 class BodySizeLimit:
-    """Refuse request bodies above ``limit`` bytes with 413, whether announced or streamed."""
+    """Refuse request bodies above ``limit`` bytes with 413, whether announced or streamed; ``paths``
+    gives the few routes that take a larger body (a design file) their own limit."""
 
-    def __init__(self, app, limit: int = MAX_BODY_BYTES):
+    def __init__(self, app, limit: int = MAX_BODY_BYTES, paths: dict | None = None):
         self.app = app
-        self.limit = limit
+        self.default = limit
+        self.paths = dict(paths or {})
 
     async def __call__(self, scope, receive, send):
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
+        limit = self.paths.get(scope.get("path", ""), self.default)
         for k, v in scope.get("headers", []):
             if k == b"content-length":
                 try:
                     n = int(v)
                 except ValueError:
-                    n = self.limit + 1
-                if n > self.limit:
-                    return await self._refuse(send)
+                    n = limit + 1
+                if n > limit:
+                    return await self._refuse(send, limit)
         seen = 0
         started = False
 
@@ -37,7 +40,7 @@ class BodySizeLimit:
             msg = await receive()
             if msg["type"] == "http.request":
                 seen += len(msg.get("body", b""))
-                if seen > self.limit:
+                if seen > limit:
                     raise _TooLarge()
             return msg
 
@@ -51,11 +54,11 @@ class BodySizeLimit:
             await self.app(scope, limited_receive, tracking_send)
         except _TooLarge:
             if not started:
-                await self._refuse(send)
+                await self._refuse(send, limit)
 
-    async def _refuse(self, send):
+    async def _refuse(self, send, limit):
         body = json.dumps({"detail": [{"type": "too_large", "loc": ["body"],
-                                       "msg": f"request body larger than {self.limit} bytes"}]}).encode()
+                                       "msg": f"request body larger than {limit} bytes"}]}).encode()
         await send({"type": "http.response.start", "status": 413,
                     "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())]})
         await send({"type": "http.response.body", "body": body})

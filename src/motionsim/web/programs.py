@@ -126,8 +126,21 @@ def _safe_name(v):
     return v
 
 
-def _pyd_field(f, choices=None):
-    """(annotation, Field) for one Params field."""
+def _known_design(v):
+    from ..models.rocket.design.flight import known_design, shipped_designs
+
+    if v is None or known_design(v):
+        return v
+    raise ValueError("a shipped example design (" + ", ".join(shipped_designs()) + ") or the key of a design "
+                     "uploaded to this server (POST /api/rocket/design); never a file's path")
+
+
+#: text fields whose accepted names change while the server runs: (program, field) -> check
+LIVE_NAMES = {("rocket", "design"): _known_design}
+
+
+def _pyd_field(f, choices=None, check=None):
+    """(annotation, Field) for one Params field (``check``: a text field's own validator)."""
     m = f.metadata
     kind = _kind(f)
     if choices is not None:
@@ -154,6 +167,8 @@ def _pyd_field(f, choices=None):
         ann = bool
     elif kind == "str":
         ann = typing.Annotated[str, Field(max_length=64, pattern=NAME_PATTERN), AfterValidator(_safe_name)]
+        if check is not None:   # its own names only (a stricter rule than the pattern's, in its own words)
+            ann = typing.Annotated[str, Field(max_length=64), AfterValidator(check)]
     elif kind == "list":
         ann = typing.Annotated[list[typing.Union[float, typing.Annotated[str, Field(max_length=64, pattern=NAME_PATTERN),
                                                                            AfterValidator(_safe_name)]]], Field(max_length=1000)]
@@ -175,7 +190,7 @@ def build_models(prog: Program):
     fields = {}
     for f in prog.param_fields():
         choices = prog.choices[f.name]() if f.name in prog.choices else None
-        fields[f.name] = _pyd_field(f, choices)
+        fields[f.name] = _pyd_field(f, choices, LIVE_NAMES.get((prog.name, f.name)))
     base = prog.name.capitalize()
     forbid = ConfigDict(extra="forbid")
     params_model = create_model(f"{base}Params", __config__=forbid, __doc__=(prog.params.__doc__ or "").strip()[:500], **fields)

@@ -26,7 +26,29 @@ def make_params(prog: Program, values: dict):
             if isinstance(f.default, tuple) and isinstance(v, list):
                 v = tuple(v)
             kw[f.name] = v
-    return prog.params(**kw)
+    params = prog.params(**kw)
+    _check_derived(prog, params, kw)
+    return params
+
+
+def _check_derived(prog: Program, params, given: dict):
+    """A text value the Params set themselves (a design's stored simulation names its motor) is held
+    to what a request may name: no name from an uploaded file reaches the filesystem either."""
+    import re
+
+    from .programs import NAME_PATTERN, _safe_name
+
+    for name, offered in prog.choices.items():
+        v = getattr(params, name, None)
+        if not isinstance(v, str) or v == given.get(name):
+            continue
+        try:
+            ok = re.match(NAME_PATTERN, v) is not None and _safe_name(v) == v and v in offered()
+        except ValueError:
+            ok = False
+        if not ok:
+            raise InputError(name, v, "one of the names the web app offers (" + ", ".join(map(str, offered()))
+                             + "): the design's stored simulation names one it does not; give the field")
 
 
 def check_size(prog: Program, params, dt):

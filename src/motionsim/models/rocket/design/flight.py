@@ -80,16 +80,30 @@ def register(obj, name: str = "design") -> str:
     return key
 
 
+def known_design(name) -> bool:
+    """Whether ``name`` is a shipped example's name or a key :func:`register` gave in this process
+    (never a path: what a front end that opens no file named in a request accepts)."""
+    if not isinstance(name, str):
+        return False
+    return name in _MEMORY or name in shipped_designs()
+
+
+def forget(key: str) -> None:
+    """Drop a registered design (a front end bounding the uploads it keeps)."""
+    _MEMORY.pop(key, None)
+
+
 def _read_bytes(data: bytes, name: str) -> Design:
     suffix = Path(name).suffix.lower()
     if suffix == ".toml":
         from .toml_io import read_toml
 
         try:
-            text = data.decode("utf-8")
+            data.decode("utf-8")
         except UnicodeDecodeError as e:
             raise InputError("design", name, "a TOML file in UTF-8") from e
-        rocket, motor = _toml(read_toml(text))
+        # the bytes, not their text: a one-line text without "=" would be taken for a file's path
+        rocket, motor = _toml(read_toml(data))
         return Design(rocket=rocket, motor=motor, source=name)
     if suffix == ".ork":
         from .ork import read_ork
