@@ -23,10 +23,13 @@
   ms.fillMethods($("method"));
   if (!prog) { errBox.textContent = `There is no program called ${name}.`; $("run").disabled = true; return; }
   if (prog.study) { $("study-link").href = `/study/${name}`; $("study-link").textContent = "studies →"; }
+  // a page's own additions (the rocket's design box, static/design.js) hear of each form built and each run
+  const tell = (what, detail) => document.dispatchEvent(new CustomEvent(`ms:${what}`, { detail }));
   ms.buildForm(form, prog.params);
+  tell("form", { name, prog, form });
   ms.terms(prog, errBox, form, $("figures"));
   for (const k of Object.keys(prog.presets || {})) $("preset").append(ms.el("option", { value: k, text: k }));
-  $("preset").addEventListener("change", () => { ms.buildForm(form, prog.params); ms.setForm(form, prog.presets[$("preset").value] || {}); });
+  $("preset").addEventListener("change", () => { ms.buildForm(form, prog.params); tell("form", { name, prog, form }); ms.setForm(form, prog.presets[$("preset").value] || {}); });
   let last = null, stop = null;
   function request() {
     const body = { params: ms.readForm(form, prog.params) };
@@ -64,6 +67,7 @@
         for (const e of ev) t.append(ms.el("tr", {}, ...cols2.map(c => ms.el("td", { text: ms.fmt(e[c]) }))));
         $("events").append(t);
       } else $("events").textContent = "none";
+      tell("run", data);
       animate();
     } catch (e) {
       errBox.textContent = e.message; ms.markErrors(form, e); $("status").textContent = "";
