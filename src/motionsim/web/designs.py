@@ -161,7 +161,7 @@ def describe(key: str, motor: str | None = None) -> dict:
 
 def run_extras(params, res) -> dict:
     """What a design's run adds to its answer: the side view with the motor flown, and the drag
-    coefficient and its parts by Mach number up to 1.2 times the flight's highest Mach."""
+    coefficient and its parts by Mach number (motor off) up to 1.2 times the flight's highest Mach."""
     if getattr(params, "design", None) is None or params.classic:
         return {}
     from ..models.rocket.physics import motor_of
@@ -170,7 +170,8 @@ def run_extras(params, res) -> dict:
     aero = flight.aero_of(d, params.site_altitude_m, params.atmosphere == "isa")
     top = max(1.2 * float(res.summary.get("max_mach") or 0.0), 0.1)
     n = int(np.searchsorted(aero.machs, top)) + 1
-    table = {"mach": aero.machs[:n], **{k: getattr(aero, k)[:n] for k in CD_PARTS}}
+    # from the first Mach number above rest: at rest the Reynolds number is zero, skin friction undefined
+    table = {"mach": aero.machs[1:n], **{k: getattr(aero, k)[1:n] for k in CD_PARTS}}
     words = {k: labels.figure_label(k) for k in ("mach", *CD_PARTS)}
     return {"design": runner.jsonable({"key": params.design, "name": d.rocket.name or d.source,
                                        "view": side_view(d.rocket, motor_of(params)), "aero": table,

@@ -5,7 +5,7 @@
 (function () {
   if ((location.pathname.split("/").filter(Boolean).pop() || "") !== "rocket") return;
   const $ = id => document.getElementById(id);
-  const SVG = "http://www.w3.org/2000/svg";
+  const SVG = (() => { const d = document.createElement("div"); d.innerHTML = "<svg></svg>"; return d.firstChild.namespaceURI; })();   // the parser's SVG namespace
   let form = null, current = null;
 
   const fileInput = ms.el("input", { type: "file", id: "design-file", accept: ".ork,.toml" });
@@ -114,7 +114,7 @@
     view.innerHTML = "";
     let x0 = 0, x1 = v.length_m, y0 = -v.radius_m, y1 = v.radius_m;
     for (const s of v.shapes) for (const [x, y] of s.points) { x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y); }
-    const pad = 0.04 * (x1 - x0), r = Math.max(v.radius_m * 0.8, 0.012 * (x1 - x0));
+    const pad = 0.04 * (x1 - x0), r = Math.max(v.radius_m * 0.5, 0.01 * (x1 - x0));
     y0 = Math.min(y0, -2 * r); y1 = Math.max(y1, 2 * r);
     view.setAttribute("viewBox", `${x0 - pad} ${-y1 - pad} ${x1 - x0 + 2 * pad} ${y1 - y0 + 2 * pad}`);
     const add = (tag, attrs) => { const e = document.createElementNS(SVG, tag); for (const [k, a] of Object.entries(attrs)) e.setAttribute(k, a); view.append(e); return e; };
@@ -154,7 +154,7 @@
     const a = d.aero, w = d.labels || {};
     const traces = ["cd_off", "cd_friction", "cd_pressure", "cd_base"].map((k, i) => ({ x: a.mach, y: a[k], name: ms.label(k, w),
       line: { width: i ? 1.4 : 2.4, dash: i ? "dot" : "solid" } }));
-    const layout = ms.plotLayout({ height: 320, xaxis: { title: { text: ms.label("mach", w) }, gridcolor: "#30363d" },
+    const layout = ms.plotLayout({ height: 340, margin: { l: 60, r: 20, t: 50, b: 45 }, legend: { orientation: "h", x: 0, y: 1.16 }, xaxis: { title: { text: ms.label("mach", w) }, gridcolor: "#30363d" },
       yaxis: { title: { text: "Cd" }, gridcolor: "#30363d", rangemode: "tozero" } });
     Plotly.react("cd-plot", traces, layout, { displaylogo: false, responsive: true });
   }
