@@ -184,6 +184,20 @@ def test_a_stored_simulations_motor_is_held_to_the_offered_names(client):
     assert d["field"] == "motor" and "etc/passwd" in d["msg"] and "offers" in d["msg"]
 
 
+def test_the_oldest_upload_is_forgotten_beyond_the_limit(client, monkeypatch):
+    from motionsim.web import designs
+
+    import collections
+
+    monkeypatch.setattr(designs, "MAX_UPLOADS", 2)
+    monkeypatch.setattr(designs, "_uploads", collections.OrderedDict())   # the other tests' uploads stay
+    keys = [upload(client, TOML.encode(), f"keep{k}.toml").json()["design"] for k in range(3)]
+    assert len(set(keys)) == 3
+    assert client.get(f"/api/rocket/designs/{keys[0]}").status_code == 404
+    assert client.post("/api/rocket/run", json={"params": {"design": keys[0]}}).status_code == 422
+    assert client.get(f"/api/rocket/designs/{keys[2]}").status_code == 200
+
+
 # ---------------------------------------------------------------- the page, in a browser
 from test_web_browser import browser, page, server  # noqa: E402,F401  (the browser tests' own fixtures)
 
