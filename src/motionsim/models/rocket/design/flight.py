@@ -135,10 +135,10 @@ def load_design(spec) -> Design:
     if not isinstance(spec, str) or not spec.strip():
         raise InputError("design", spec, "a design file (.ork or .toml) or a shipped example's name")
     spec = spec.strip()
-    if spec.startswith("design-") and spec in _MEMORY:
-        if spec not in _MEMORY:
-            raise InputError("design", spec, "a design registered in this process (upload it again)")
+    if spec in _MEMORY:
         return _MEMORY[spec]
+    if spec.startswith("design-") and not Path(spec).exists():
+        raise InputError("design", spec, "a design registered in this process (upload it again)")
     shipped = shipped_designs()
     if spec in shipped and not Path(spec).exists():
         p = shipped[spec]
