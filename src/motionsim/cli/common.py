@@ -7,8 +7,15 @@ import json
 import math
 import sys
 
+import re
+
 from ..core.errors import InputError
 from ..core.labels import tidy
+
+# a negative number, also in exponent form ("-3e-5", the form --help prints), or a range or list
+# starting with one ("-1e0:2:1"): argparse's own pattern ("-3", "-.5") takes "-3e-5" for a flag
+_NUMBER = r"(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
+NEGATIVE_NUMBER = re.compile(rf"^-{_NUMBER}(?:[:,]-?{_NUMBER})*$")
 
 
 def add_output_options(p: argparse.ArgumentParser):

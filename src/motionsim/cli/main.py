@@ -44,6 +44,13 @@ def command_names() -> list[str]:
 
 
 class _Parser(argparse.ArgumentParser):
+    def __init__(self, *args, **kwargs):
+        from .common import NEGATIVE_NUMBER
+
+        super().__init__(*args, **kwargs)
+        # every program's flags take negative numbers in exponent form too (--cm -3e-5, --wind -2E0)
+        self._negative_number_matcher = NEGATIVE_NUMBER  # (argparse has no public setting for it)
+
     def error(self, message):
         # one line, naming the flag and what is accepted; the usage is one --help away
         print(f"motionsim: error: {message} (see '{self.prog} --help')", file=sys.stderr)

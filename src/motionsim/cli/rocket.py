@@ -1,4 +1,4 @@
-"""``motionsim rocket [fly|best-angle|dispersion]``: model rocket flight planner (part 3).
+"""``motionsim rocket [fly|best-angle|dispersion|motors]``: model rocket flight planner (part 3).
 
 The rocket's flags are RocketParams' fields (:func:`~motionsim.cli.params_cli.add_params`: name, help
 and default from the field's metadata, ``Program.flag_of`` the name), but two: ``--wind`` is made here,
@@ -19,17 +19,13 @@ from ..core.errors import InputError
 from ..core.labels import tidy
 from .common import add_method_options, add_output_options, check_output_names, emit, finite_float, seed_int, shown, warn, wrote
 
-ACTIONS = ("fly", "best-angle", "dispersion")
+ACTIONS = ("fly", "best-angle", "dispersion", "motors")
 #: RocketParams' fields that are not generated flags (see the module docstring)
 OWN_FIELDS = ("wind_mps", "classic")
 #: the namespace attribute that holds the dests of the options given on the command line
 GIVEN = "given_on_command_line"
 # the studies' argument names (in the model's errors) -> their flags
 STUDY_FLAGS = {"winds": "--wind", "angles": "--angles", "samples": "--samples"}
-# a negative number, also in exponent form ("-3e-5"), or a range or list starting with one ("-1e0:2:1"):
-# argparse's own pattern takes "-3e-5" for a flag
-_NUMBER = r"(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
-NEGATIVE_NUMBER = re.compile(rf"^-{_NUMBER}(?:[:,]-?{_NUMBER})*$")
 
 EPILOG = """\
 conventions: x is the range, z the altitude; the wind of speed N blows toward -x, so the
@@ -44,6 +40,8 @@ examples:
   motionsim rocket best-angle --wind 0:10:2 --plot fig3.png
   motionsim rocket dispersion --samples 500 --seed 7 --wind 4 --plot landing.png
   motionsim rocket --list-motors
+  motionsim rocket --motor C6-5 --dry-mass 0.03                a motor of the database by name
+  motionsim rocket motors --class D --diameter 24            the database's motors, filtered
 """
 
 
@@ -66,12 +64,11 @@ def register(sub, help_text):
         "Model rocket flight in the pitch plane (BYTE part 3, listing 3): thrust from a RASP .eng "
         "curve or the listing's table, drag, weathercocking moment, launch rod, wind, parachute."),
         epilog=EPILOG + "\n" + terms_epilog(prog), formatter_class=argparse.RawDescriptionHelpFormatter)
-    p._negative_number_matcher = NEGATIVE_NUMBER  # (argparse has no public setting for it)
     # every default is the Params default, so a TOML value yields only to an option on the command
     # line: each plain option of this parser notes that it was given (see `given`)
     p.register("action", None, _NoteGiven)
-    p.add_argument("action", nargs="?", default="fly", help="fly (default), best-angle or dispersion; "
-                   "or the name of a TOML file with the rocket's keys")
+    p.add_argument("action", nargs="?", default="fly", help="fly (default), best-angle, dispersion or motors (the "
+                   "motor database, filtered); or the name of a TOML file with the rocket's keys")
     p.add_argument("config", nargs="?", help="a TOML file with the rocket's keys (after an action)")
     add_params(p, prog, skip=OWN_FIELDS, title="rocket")
     g = p.add_argument_group("wind, listing 3, motors")
@@ -80,6 +77,11 @@ def register(sub, help_text):
     act.param_field = wind.name
     g.add_argument("--classic", action="store_true", help="listing 3's behaviour (rod, pi, rotation after burnout)")
     g.add_argument("--list-motors", action="store_true", help="list the shipped motors and exit")
+    d = p.add_argument_group("motors (the motor database: motionsim rocket motors; --diameter is then the "
+                             "motor's, in mm; --motor NAME the motors a name matches)")
+    d.add_argument("--class", dest="motor_class", metavar="C", help="impulse class: A, 1/2A, D; several: C,D")
+    d.add_argument("--manufacturer", metavar="NAME", help="manufacturer: Estes, AeroTech (AT), Cesaroni (CTI), ...")
+    d.add_argument("--search", metavar="TEXT", help="text in the manufacturer, designation, type or case")
     s = p.add_argument_group("studies")
     s.add_argument("--angles", default="{:g}:{:g}:{:g}".format(*ANGLES),
                    help="best-angle: elevations searched, lo:hi:step in deg, then a tenth of a degree around the best "
@@ -221,7 +223,7 @@ def main(args) -> int:
         if action.endswith(".toml") or (args.config is None and "." in action):
             config, action = action, "fly"
         else:
-            raise InputError("action", action, "fly, best-angle, dispersion or a .toml file")
+            raise InputError("action", action, "fly, best-angle, dispersion, motors or a .toml file")
     if args.config:
         config = args.config
     cfg = load_toml(config) if config else None
@@ -229,7 +231,52 @@ def main(args) -> int:
         return best_angle_cmd(args, cfg)
     if action == "dispersion":
         return dispersion_cmd(args, cfg)
+    if action == "motors":
+        return motors_cmd(args, cfg)
     return fly(args, cfg)
+
+
+#: the rocket's flags that mean something to ``motionsim rocket motors``
+MOTORS_FIELDS = ("diameter_m", "motor")
+
+
+def motors_cmd(args, cfg) -> int:
+    """The motor database's motors that pass the filters, by total impulse: a table, or ``--json``."""
+    from .. import programs
+    from ..models.rocket.motordb import find_motors, select
+
+    prog = programs.get("rocket")
+    flags = given(args, prog)
+    other = sorted(prog.flag_of(k) for k in flags if k not in MOTORS_FIELDS)
+    if cfg or other or args.out or args.plot:
+        extra = ", ".join(other + (["a TOML file"] if cfg else []) + [f for f, v in (("--out", args.out),
+                                                                                      ("--plot", args.plot)) if v])
+        raise InputError("motors", extra, "only --class, --diameter (mm), --manufacturer, --search, --motor "
+                         "and --json with motors")
+    with model_errors():
+        rows = select(impulse_class=args.motor_class, diameter_mm=flags.get("diameter_m"),
+                      manufacturer=args.manufacturer, search=args.search)
+    if "motor" in flags:
+        named = {(e.manufacturer, e.designation) for e in find_motors(flags["motor"])}
+        rows = [e for e in rows if (e.manufacturer, e.designation) in named]
+    if args.json:
+        import json
+
+        from ..core.results import _clean
+
+        print(json.dumps(_clean({"count": len(rows), "motors": [e.describe() for e in rows]}), indent=2))
+        return 0
+    if not rows:
+        warn("no motor of the database passes these filters")
+        return 0
+    from .common import print_table
+
+    print_table([(e.manufacturer, e.designation, e.impulse_class, e.total_impulse_ns, e.average_thrust_n,
+                  e.burn_time_s, e.diameter_mm, e.length_mm, e.delays, e.launch_mass_kg * 1000) for e in rows],
+                ["manufacturer", "designation", "class", "impulse N s", "avg thrust N", "burn s", "diameter mm",
+                 "length mm", "delays s", "mass g"],
+                title=f"{len(rows)} motor{'s' if len(rows) != 1 else ''} of the motor database, by total impulse")
+    return 0
 
 
 def list_motors() -> int:

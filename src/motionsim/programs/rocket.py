@@ -7,11 +7,27 @@ from ..models import rocket as M
 from ..models.rocket import studies
 
 
+class MotorNames(tuple):
+    """The shipped motors, for a form's list, and ``accepts(name)``: also any name or digest of the motor
+    database (``C6-5``, ``AeroTech H128W``), which a request may type; a front end never opens a file a
+    request names."""
+
+    @property
+    def accepted(self) -> str:
+        return ("a shipped motor (" + ", ".join(self) + ") or a motor of the database by name or digest "
+                "(C6-5, Estes C6, AeroTech H128W: motionsim rocket motors lists them)")
+
+    def accepts(self, name) -> bool:
+        from ..models.rocket.motordb import is_database_name
+
+        return name in self or is_database_name(name)
+
+
 def motors() -> tuple:
-    """The motors a request may name: the shipped ones (a front end never opens a file a request names)."""
+    """The motors a request may name: the shipped ones listed, any of the database's accepted."""
     from ..models.rocket.motors import shipped_names
 
-    return tuple(shipped_names())
+    return MotorNames(shipped_names())
 
 
 #: the words of the rocket's flags and figures, for a newcomer (see ``Program.terms``)

@@ -41,6 +41,8 @@ class WebProgram:
         return self.program.name
 
     def choices_of(self, f):
+        if f.name in self.program.choices:  # (an open list, such as the motors, is no Literal)
+            return list(self.program.choices[f.name]())
         ann = self.params_model.model_fields[f.name].annotation
         if typing.get_origin(ann) is typing.Literal:
             return list(typing.get_args(ann))
@@ -130,6 +132,17 @@ def _pyd_field(f, choices=None):
     """(annotation, Field) for one Params field."""
     m = f.metadata
     kind = _kind(f)
+    if choices is not None and hasattr(choices, "accepts"):
+        # an open list (the motors): the names listed, or any other the program accepts
+        kw = {"description": (m.get("help", "") + " (for example " + ", ".join(map(str, choices)) + ")").strip()}
+
+        def accepted(v, choices=choices):
+            if v is not None and not choices.accepts(v):
+                raise ValueError(getattr(choices, "accepted", "one of " + ", ".join(map(str, choices))))
+            return v
+        ann = typing.Annotated[str, Field(max_length=64, pattern=NAME_PATTERN), AfterValidator(_safe_name),
+                               AfterValidator(accepted)]
+        return (typing.Optional[ann] if f.default is None else ann), Field(f.default, **kw)
     if choices is not None:
         m = {**m, "choices": tuple(choices)}
         kind = "choice"

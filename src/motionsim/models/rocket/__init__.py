@@ -4,12 +4,14 @@
 * :mod:`.figures`: the key figures of a flight (apogee, ranges, speeds), one definition each for a
   single run, a compiled batch and ``run_many``;
 * :mod:`.motors`: RASP ``.eng`` and RockSim ``.rse`` motor files, the shipped motors, the seed's table;
+* :mod:`.motordb`: every motor of OpenRocket's database by name (``C6-5``, ``AeroTech H128W``) or digest;
 * :mod:`.studies`: the best launcher elevation for each wind (figure 3) and Monte Carlo dispersion.
 
 The names other code imports are re-exported here: ``from motionsim.models.rocket import RocketParams, run``.
 """
 
 from .figures import FIGURES, UNITS, Figure, Flights
+from .motordb import Entry, find_motors, resolve_motor
 from .motors import SEED_NAME, Motor, load_motor, parse_eng, read_eng, read_rse, seed_c6, shipped_names
 from .physics import (
     ATM, C_IMPULSE, C_INERTIA, C_MASS, C_THRUST, CDA, CHUTE_CDA, CM_RHO, DEG_CLASSIC, EV_APOGEE, EV_BURN,
@@ -31,5 +33,6 @@ __all__ = [
     "pack_many", "run", "run_many", "step_warnings", "warnings_for",
     "FIGURES", "UNITS", "Figure", "Flights",
     "SEED_NAME", "Motor", "load_motor", "parse_eng", "read_eng", "read_rse", "seed_c6", "shipped_names",
+    "Entry", "find_motors", "resolve_motor",
     "BestAngleRow", "Dispersion", "best_angle", "dispersion", "parse_range",
 ]

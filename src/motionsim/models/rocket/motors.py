@@ -61,6 +61,16 @@ class Motor:
     #: the seed's table only: whole-rocket mass and inertia at each row
     mass_table: np.ndarray | None = field(default=None, repr=False)
     inertia_table: np.ndarray | None = field(default=None, repr=False)
+    #: a motor of the database (:mod:`.motordb`): OpenRocket's digest of the curve, its common name,
+    #: the delay its name gave (``C6-5``: 5 s; None when the name gave none) and notes on the choice
+    digest: str = ""
+    common_name: str = ""
+    name_delay: float | None = None
+    notes: tuple = ()
+
+    @property
+    def manufacturer(self) -> str:
+        return self.maker
 
     @cached_property
     def cumulative_impulse(self) -> np.ndarray:

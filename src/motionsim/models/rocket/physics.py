@@ -63,7 +63,7 @@ from ...core.params import Params, param
 from ...core.tables import integral, lookup
 from ...core.vmath import floor_mod
 from .figures import batch_figures, summary as run_summary
-from .motors import load_motor
+from .motordb import resolve_motor
 
 # ---- parameter indices ------------------------------------------------------
 (MODE, GRAV, WIND, ATM, RHO_C, SITE_ALT, CDA, CM_RHO, CHUTE_CDA, T_DEPLOY, T_EJECT, T_BURN,
@@ -247,7 +247,8 @@ def _outputs_of(y, f, o):
 @dataclass(frozen=True)
 class RocketParams(Params):
     motor: str = param("seed-c6", help="the motor: seed-c6 (listing 3's thrust table), a shipped name such as "
-                                       "Estes_C6, or a RASP .eng file")
+                                       "Estes_C6, a motor of the database by name with or without its delay "
+                                       "(C6-5, Estes C6, AeroTech H128W) or digest, or a RASP .eng file")
     dry_mass_kg: float = param(0.0333, "kg", lo=0.0, lo_open=True,
                                help="rocket without its motor, whose loaded mass is added (the default is listing 3's "
                                     "burnt-out rocket, as seed-c6 is propellant only)")
@@ -310,7 +311,7 @@ def classic_params(angle_deg: float = 90.0, wind_mps: float = 5.0) -> RocketPara
 
 @functools.lru_cache(maxsize=32)
 def _motor(spec):
-    return load_motor(spec)
+    return resolve_motor(spec)
 
 
 def motor_of(prm: RocketParams):
@@ -318,12 +319,19 @@ def motor_of(prm: RocketParams):
 
 
 def ejection_delay(prm: RocketParams, motor) -> float | None:
+    """The delay: delay_s, else the one the motor's name gives (C6-5), else the motor's longest."""
     if motor.plugged:
         if prm.delay_s is not None:
             motor.check_delay(prm.delay_s)
         return None
+    named = motor.name_delay
+    if prm.delay_s is not None and named is not None and abs(prm.delay_s - named) > 1e-9:
+        raise InputError("delay_s", prm.delay_s, f"{named:g} s, the delay of the motor {prm.motor} (or the motor "
+                         "named without its delay)")
     if prm.delay_s is not None:
         return motor.check_delay(prm.delay_s)
+    if named is not None:
+        return motor.check_delay(named)
     return max(motor.delays) if motor.delays else None
 
 
@@ -371,7 +379,7 @@ class RocketModel(Model):
 
     def pack(self, prm: RocketParams) -> Packed:
         motor = motor_of(prm)
-        notes = []
+        notes = list(motor.notes)
         p = np.zeros(NP)
         classic = bool(prm.classic)
         p[MODE] = 1.0 if classic else 0.0
