@@ -91,7 +91,7 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
                 ys[0, N + j] = o[j]
         n_stored = 1
 
-    n_ev, lost, n_steps, en, span = 0, False, 0, 1.0, t1 - t0
+    n_ev, lost, n_steps, en = 0, False, 0, 1.0
 
     # -- the method: adaptive or not, first-same-as-last (its last stage is the next step's first),
     # bidiagonal; the first step (an adaptive method given none: _first_step's); a fixed step not
@@ -106,6 +106,10 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     elif not adaptive and not h > 0.0:
         status = ST_UNDERFLOW  # a fixed step must be > 0 (simulate checks it; so does this)
         t1 = t
+    # an adaptive step underflows below about 45 units in the last place of the time it starts from
+    # (near t = 0, of the first step): the local time scale, not the span, which would let a longer
+    # run step less finely through a kink in the forces (a rocket's rod clearance)
+    h_local = abs(hh)
 
     while True:
         # -- one step
@@ -127,7 +131,7 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
             en = _error_norm(y, y1, err, rtol, atol)
             if en > 1.0:  # rejected: try a shorter step
                 hh = hh * max(0.2, 0.9 * en ** (-0.2))
-                if hh < 1e-14 * max(1.0, abs(span)):
+                if hh < 1e-14 * max(abs(t), h_local):
                     status = ST_UNDERFLOW
                     break
                 continue

@@ -204,10 +204,13 @@ def events(t, y, p, tab, g):
     # the distance along the rod from the positions (smooth inside a step, unlike the latched state)
     g[EV_ROD] = y[IX] * p[ROD_EX] + (y[IZ] - p[Z0]) * p[ROD_EZ] - p[ROD_LEN]
     g[EV_BURN] = t - p[T_BURN]
-    g[EV_APOGEE] = y[IVZ]
+    # on the pad or the rod while the motor burns, a thrust dipping below the weight (Estes A8: 1.08 N at
+    # 16 ms, then 0.3 N) lets the rocket hop and settle back: no apogee and no landing until it flies
+    flying = y[IROD] >= p[ROD_LEN] or t > p[T_BURN]
+    g[EV_APOGEE] = y[IVZ] if flying else 1.0
     g[EV_EJECT] = t - p[T_EJECT]
     g[EV_DEPLOY] = t - p[T_DEPLOY]
-    g[EV_LAND] = y[IZ] - p[Z_GROUND]
+    g[EV_LAND] = y[IZ] - p[Z_GROUND] if flying else 1.0
 
 
 @njit(cache=True)
