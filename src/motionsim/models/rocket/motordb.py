@@ -220,15 +220,15 @@ def find_motors(query: str) -> list[Entry]:
 
 def suggestions(name: str, n: int = 5) -> list[str]:
     """The database's names closest to ``name`` (manufacturer and designation)."""
-    _, rest = split_maker(name.strip())
+    makers, rest = split_maker(name.strip())
     base = _interpretations(rest)[-1][0]
     keys: dict[str, list] = {}
     for e in entries():
-        if e.default_curve:
+        if e.default_curve and (makers is None or e.manufacturer in makers):
             for k in (e.designation.lower(), e.common_name.lower()):
                 keys.setdefault(k, []).append(e)
     out: list[str] = []
-    for k in difflib.get_close_matches(base, list(keys), n=n, cutoff=0.6):
+    for k in difflib.get_close_matches(base, list(keys), n=n, cutoff=0.5):
         for e in keys[k]:
             if e.name not in out:
                 out.append(e.name)
