@@ -97,10 +97,12 @@ static inline void deriv(double t, const double *y, const double *p, const Tab *
 static inline void events(double t, const double *y, const double *p, const Tab *T, double *g) {
     g[0] = y[IX] * p[ROD_EX] + (y[IZ] - p[Z0]) * p[ROD_EZ] - p[ROD_LEN];
     g[1] = t - p[T_BURN];
-    g[2] = y[IVZ];
+    /* no apogee and no landing on the pad or the rod while the motor burns (physics.events) */
+    int flying = y[IROD] >= p[ROD_LEN] || t > p[T_BURN];
+    g[2] = flying ? y[IVZ] : 1.0;
     g[3] = t - p[T_EJECT];
     g[4] = t - p[T_DEPLOY];
-    g[5] = y[IZ] - p[Z_GROUND];
+    g[5] = flying ? y[IZ] - p[Z_GROUND] : 1.0;
 }
 
 static inline void outputs_of(const double *y, const Forces *Fp, double *o) {

@@ -76,7 +76,8 @@ def register(sub, help_text):
                          help=help_of(wind) + f"; best-angle: winds start:stop:step or a,b,c (default {WINDS})")
     act.param_field = wind.name
     g.add_argument("--classic", action="store_true", help="listing 3's behaviour (rod, pi, rotation after burnout)")
-    g.add_argument("--list-motors", action="store_true", help="list the shipped motors and exit")
+    g.add_argument("--list-motors", action="store_true", help="list the shipped motors and exit (the motor "
+                   "database's: motionsim rocket motors)")
     d = p.add_argument_group("motors (the motor database: motionsim rocket motors; --diameter is then the "
                              "motor's, in mm; --motor NAME the motors a name matches)")
     d.add_argument("--class", dest="motor_class", metavar="C", help="impulse class: A, 1/2A, D; several: C,D")

@@ -308,6 +308,10 @@ def database_motor(spec: str, digest: str | None = None) -> Motor:
             raise InputError("motor", spec, "a digest of a curve of the motor database (this one is not there)")
         return motor_of_entry(e)
     named, readings = _named(q)
+    if not named and makers_named(q):
+        raise InputError("motor", spec, f"a motor's designation after its manufacturer, e.g. '{q} "
+                         f"{select(manufacturer=q)[0].designation}' (motionsim rocket motors --manufacturer "
+                         f"'{q}' lists them)")
     if not named:
         close = suggestions(q)
         raise InputError("motor", spec, "a motor of the database (motionsim rocket motors lists them)"
@@ -340,6 +344,13 @@ def _looks_like_file(spec: str) -> bool:
     return low.endswith((".eng", ".rse")) or (":" in low and low.rsplit(":", 1)[0].endswith((".eng", ".rse")))
 
 
+def _is_file(spec: str) -> bool:
+    try:
+        return Path(spec).is_file()
+    except (OSError, ValueError):  # a name too long for a path, a NUL
+        return False
+
+
 def resolve_motor(spec: str, digest: str | None = None) -> Motor:
     """The motor ``--motor`` names: ``seed-c6``, a shipped name (``Estes_C6``), a file (``my.eng``,
     ``my.eng:C6``), a digest or a name of the database (``C6-5``, ``Estes C6``, ``AeroTech H128W``).
@@ -352,7 +363,7 @@ def resolve_motor(spec: str, digest: str | None = None) -> Motor:
         if (s.lower() == SEED_NAME or _looks_like_file(s)
                 or s.lower() in {n.lower() for n in shipped_names()}):
             return load_motor(s)
-        if not is_database_name(s) and Path(s).is_file():  # a file without a suffix
+        if not is_database_name(s) and _is_file(s):  # a file without a suffix
             return load_motor(s)
     try:
         return database_motor(spec, digest)
