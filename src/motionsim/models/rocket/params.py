@@ -19,7 +19,8 @@ RHO_SEED = 1.192      # the density folded into the seed's coefficients (part 3,
 @dataclass(frozen=True)
 class RocketParams(Params):
     motor: str = param("seed-c6", help="the motor: seed-c6 (listing 3's thrust table), a shipped name such as "
-                                       "Estes_C6, or a RASP .eng file")
+                                       "Estes_C6, a motor of the database by name with or without its delay "
+                                       "(C6-5, Estes C6, AeroTech H128W) or digest, or a RASP .eng file")
     dry_mass_kg: float = param(0.0333, "kg", lo=0.0, lo_open=True,
                                help="rocket without its motor, whose loaded mass is added (the default is listing 3's "
                                     "burnt-out rocket, as seed-c6 is propellant only)")

@@ -61,8 +61,8 @@ from ...core.model import EventSpec, Model, Packed, Var
 from ...core.tables import integral, integral_upto, lookup, lookup_upto
 from ...core.vmath import floor_mod
 from .figures import batch_figures, summary as run_summary
+from .motordb import resolve_motor
 from .params import DESIGN_EDITS, RHO_SEED, RocketParams, classic_params  # noqa: F401 (the names physics has always given)
-from .motors import load_motor
 
 # ---- parameter indices ------------------------------------------------------
 (MODE, GRAV, WIND, ATM, RHO_C, SITE_ALT, CDA, CM_RHO, CHUTE_CDA, T_DEPLOY, T_EJECT, T_BURN,
@@ -262,10 +262,13 @@ def events(t, y, p, tab, g):
     # the distance along the rod from the positions (smooth inside a step, unlike the latched state)
     g[EV_ROD] = y[IX] * p[ROD_EX] + (y[IZ] - p[Z0]) * p[ROD_EZ] - p[ROD_LEN]
     g[EV_BURN] = t - p[T_BURN]
-    g[EV_APOGEE] = y[IVZ]
+    # on the pad or the rod while the motor burns, a thrust dipping below the weight (Estes A8: 1.08 N at
+    # 16 ms, then 0.3 N) lets the rocket hop and settle back: no apogee and no landing until it flies
+    flying = y[IROD] >= p[ROD_LEN] or t > p[T_BURN]
+    g[EV_APOGEE] = y[IVZ] if flying else 1.0
     g[EV_EJECT] = t - p[T_EJECT]
     g[EV_DEPLOY] = t - p[T_DEPLOY]
-    g[EV_LAND] = y[IZ] - p[Z_GROUND]
+    g[EV_LAND] = y[IZ] - p[Z_GROUND] if flying else 1.0
 
 
 @njit(cache=True)
@@ -302,7 +305,7 @@ def _outputs_of(y, f, o):
 
 @functools.lru_cache(maxsize=32)
 def _motor(spec):
-    return load_motor(spec)
+    return resolve_motor(spec)
 
 
 def motor_of(prm: RocketParams):
@@ -310,12 +313,19 @@ def motor_of(prm: RocketParams):
 
 
 def ejection_delay(prm: RocketParams, motor) -> float | None:
+    """The delay: delay_s, else the one the motor's name gives (C6-5), else the motor's longest."""
     if motor.plugged:
         if prm.delay_s is not None:
             motor.check_delay(prm.delay_s)
         return None
+    named = motor.name_delay
+    if prm.delay_s is not None and named is not None and abs(prm.delay_s - named) > 1e-9:
+        raise InputError("delay_s", prm.delay_s, f"{named:g} s, the delay of the motor {prm.motor} (or the motor "
+                         "named without its delay)")
     if prm.delay_s is not None:
         return motor.check_delay(prm.delay_s)
+    if named is not None:
+        return motor.check_delay(named)
     return max(motor.delays) if motor.delays else None
 
 
@@ -364,7 +374,7 @@ class RocketModel(Model):
 
     def pack(self, prm: RocketParams) -> Packed:
         motor = motor_of(prm)
-        notes = []
+        notes = list(motor.notes)
         p = np.zeros(NP)
         classic = bool(prm.classic)
         p[MODE] = 1.0 if classic else 0.0
