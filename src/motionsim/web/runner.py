@@ -42,8 +42,10 @@ def _check_derived(prog: Program, params, given: dict):
         v = getattr(params, name, None)
         if not isinstance(v, str) or v == given.get(name):
             continue
+        names = offered()
         try:
-            ok = re.match(NAME_PATTERN, v) is not None and _safe_name(v) == v and v in offered()
+            ok = re.match(NAME_PATTERN, v) is not None and _safe_name(v) == v and (
+                v in names or (hasattr(names, "accepts") and names.accepts(v)))
         except ValueError:
             ok = False
         if not ok:

@@ -67,7 +67,8 @@ from .params import DESIGN_EDITS, RHO_SEED, RocketParams, classic_params  # noqa
 # ---- parameter indices ------------------------------------------------------
 (MODE, GRAV, WIND, ATM, RHO_C, SITE_ALT, CDA, CM_RHO, CHUTE_CDA, T_DEPLOY, T_EJECT, T_BURN,
  ROD_LEN, ROD_EX, ROD_EZ, MASS_FROM_IMPULSE, M_LOADED, M_PROP, I_TOT, THRUST_SCALE, Z_GROUND,
- ZETA, Z0, GUST, GUST_T, DESIGN, A_REF, D_REF, DAMP_K, MACH_DM, CD_FIXED, T_LAST_ROW, NP) = range(33)
+ ZETA, Z0, GUST, GUST_T, DESIGN, A_REF, D_REF, DAMP_K, MACH_DM, CD_FIXED, T_LAST_ROW, BL_K, BL_CP,
+ NP) = range(35)
 # ---- table columns ----------------------------------------------------------
 C_THRUST, C_IMPULSE, C_MASS, C_INERTIA = 1, 2, 3, 4
 # a rocket from its parts (DESIGN): the CG by time (the time columns fill rows 0..T_LAST_ROW), and by
@@ -154,11 +155,16 @@ def design_cda(p, tab, mach, thrust):
 
 @njit(cache=True)
 def design_moment(t, p, tab, mach, rho, v, alpha, q):
-    """A design's pitch moment: the corrective 0.5 rho V^2 A CN_alpha (CP - CG) sin(alpha) and the
-    damping 0.5 rho A d K q|q| from the body's and fins' geometry (N m)."""
+    """A design's pitch moment (N m): the corrective 0.5 rho V^2 A CN_alpha (CP - CG) sin(alpha), the
+    body lift's 0.5 rho V^2 A K sin^2(alpha) about the CG, and the damping 0.5 rho A d K q|q| from the
+    body's and fins' geometry."""
     lever = by_mach(tab, C_CP, mach, p[MACH_DM]) - lookup_upto(tab, C_CG, t, int(p[T_LAST_ROW]))
+    # (body lift: K sin^2(alpha) at the bodies' planform centroid, ahead of the CG: it destabilises)
     k = -0.5 * rho * p[A_REF] * by_mach(tab, C_CNA, mach, p[MACH_DM]) * lever
-    moment = k * v * v * math.sin(alpha) - 0.5 * rho * p[A_REF] * p[D_REF] * p[DAMP_K] * q * abs(q)
+    sa = math.sin(alpha)
+    cg = lookup_upto(tab, C_CG, t, int(p[T_LAST_ROW]))
+    moment = (k * v * v * sa - 0.5 * rho * p[A_REF] * p[D_REF] * p[DAMP_K] * q * abs(q)
+              - 0.5 * rho * v * v * p[A_REF] * p[BL_K] * sa * abs(sa) * (p[BL_CP] - cg))
     if p[ZETA] > 0.0 and k < 0.0:
         moment -= 2.0 * p[ZETA] * math.sqrt(-k * lookup_upto(tab, C_INERTIA, t, int(p[T_LAST_ROW]))) * v * q
     return moment
@@ -443,6 +449,8 @@ class RocketModel(Model):
         p[A_REF] = aero.area
         p[D_REF] = aero.diameter
         p[DAMP_K] = damp
+        p[BL_K] = aero.body_lift_k
+        p[BL_CP] = aero.body_lift_cp
         p[MACH_DM] = GRID_DM
         p[CD_FIXED] = prm.cd if prm.cd is not None else 0.0
         n = motor_count(d.rocket)

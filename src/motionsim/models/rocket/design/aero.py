@@ -209,16 +209,25 @@ class Normal:
 
     def cp_at(self, alpha: float) -> float:
         """The centre of pressure at angle of attack ``alpha`` (rad), body lift included."""
-        a = abs(alpha)
-        if a < 1e-9:
-            return self.cp_m
-        sinc = math.sin(a) / a
-        fins = self.cn_alpha - self.cn_alpha_body
-        x_fins = (self.cn_alpha * self.cp_m - self.cn_alpha_body * self.cp_body_m) / fins if fins else 0.0
-        w = [self.cn_alpha_body * sinc, fins * min(a, STALL_ANGLE) / a, self.body_lift_k * math.sin(a) * sinc]
-        xs = [self.cp_body_m, x_fins, self.body_lift_cp_m]
-        tot = sum(w)
-        return sum(wi * xi for wi, xi in zip(w, xs)) / tot if tot else self.cp_m
+        return float(cp_with_alpha(self.cn_alpha, self.cp_m, self.cn_alpha_body, self.cp_body_m, self.body_lift_k,
+                                   self.body_lift_cp_m, alpha))
+
+
+def cp_with_alpha(cn_alpha, cp_m, cn_alpha_body, cp_body_m, body_lift_k, body_lift_cp_m, alpha):
+    """The centre of pressure at angle of attack ``alpha`` (rad; arrays broadcast): the bodies' share
+    scales with sin(alpha), the fins' with alpha (to their stall), the body lift with sin^2(alpha)."""
+    a = np.abs(np.asarray(alpha, float))
+    small = a < 1e-9
+    a_safe = np.where(small, 1.0, a)
+    sinc = np.where(small, 1.0, np.sin(a_safe) / a_safe)
+    fins = cn_alpha - cn_alpha_body
+    x_fins = np.where(fins != 0, (cn_alpha * cp_m - cn_alpha_body * cp_body_m) / np.where(fins != 0, fins, 1.0), 0.0)
+    w_body = cn_alpha_body * sinc
+    w_fins = fins * np.where(small, 1.0, np.minimum(a_safe, STALL_ANGLE) / a_safe)
+    w_lift = body_lift_k * np.where(small, 0.0, np.sin(a_safe)) * sinc
+    tot = w_body + w_fins + w_lift
+    x = (w_body * cp_body_m + w_fins * x_fins + w_lift * body_lift_cp_m) / np.where(tot != 0, tot, 1.0)
+    return np.where(tot != 0, x, cp_m)
 
 
 def _normal(m: _Model, mach: float) -> Normal:
@@ -469,7 +478,8 @@ def tables(rocket: Rocket, machs, *, speed_of_sound: float = 340.3, kinematic_vi
            ) -> dict[str, np.ndarray]:
     """Aerodynamic tables on a Mach grid: ``mach``, ``cn_alpha``, ``cp_m``, ``cd_off`` (motor off),
     ``cd_on`` (motor burning: the same, as OpenRocket), ``cd_friction``, ``cd_pressure``, ``cd_base``;
-    and, constant, ``body_lift_k``, ``body_lift_cp_m``, ``a_ref``, ``d_ref``."""
+    and, constant, ``body_lift_k``, ``body_lift_cp_m``, ``cn_alpha_body``, ``cp_body_m`` (the bodies'
+    share of the normal force), ``a_ref``, ``d_ref``."""
     _check_conditions(speed_of_sound, kinematic_viscosity)
     ms = np.atleast_1d(np.asarray(machs, dtype=float))
     for mv in ms:
@@ -477,17 +487,20 @@ def tables(rocket: Rocket, machs, *, speed_of_sound: float = 340.3, kinematic_vi
     m = _model(rocket)
     cols = {k: np.zeros(len(ms)) for k in ("cn_alpha", "cp_m", "cd_off", "cd_on", "cd_friction", "cd_pressure",
                                             "cd_base")}
-    nrm = None
+    nrm = first = None
     for i, mv in enumerate(ms):
         nrm = _normal(m, float(mv))
+        first = first or nrm
         d = _drag(m, float(mv), speed_of_sound, kinematic_viscosity)
         cols["cn_alpha"][i], cols["cp_m"][i] = nrm.cn_alpha, nrm.cp_m
         cols["cd_off"][i] = cols["cd_on"][i] = d.cd
         cols["cd_friction"][i], cols["cd_pressure"][i], cols["cd_base"][i] = d.friction, d.pressure, d.base
     cols["mach"] = ms
     n = len(ms)
-    cols["body_lift_k"] = np.full(n, nrm.body_lift_k if nrm else 0.0)
-    cols["body_lift_cp_m"] = np.full(n, nrm.body_lift_cp_m if nrm else 0.0)
+    cols["body_lift_k"] = np.full(n, first.body_lift_k if first else 0.0)
+    cols["body_lift_cp_m"] = np.full(n, first.body_lift_cp_m if first else 0.0)
+    cols["cn_alpha_body"] = np.full(n, first.cn_alpha_body if first else 0.0)
+    cols["cp_body_m"] = np.full(n, first.cp_body_m if first else 0.0)
     cols["a_ref"] = np.full(n, m.a_ref)
     cols["d_ref"] = np.full(n, m.d_ref)
     return cols

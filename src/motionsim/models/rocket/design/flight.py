@@ -231,9 +231,20 @@ class Aero:
     cd_friction: np.ndarray
     cd_pressure: np.ndarray
     cd_base: np.ndarray
+    body_lift_k: float = 0.0
+    body_lift_cp: float = 0.0
+    cn_alpha_body: float = 0.0
+    cp_body: float = 0.0
 
     def at(self, name: str, mach) -> np.ndarray:
         return np.interp(mach, self.machs, getattr(self, name))
+
+    def cp_at(self, mach, alpha) -> np.ndarray:
+        """The CP at Mach number and angle of attack (rad): body lift moves it as the angle grows."""
+        from .aero import cp_with_alpha
+
+        return cp_with_alpha(self.at("cn_alpha", mach), self.at("cp", mach), self.cn_alpha_body, self.cp_body,
+                             self.body_lift_k, self.body_lift_cp, alpha)
 
 
 def mach_grid(rows: int = 0) -> np.ndarray:
@@ -261,7 +272,9 @@ def aero_of(design: Design, site_altitude_m: float = 0.0, isa: bool = True, rows
                cn_alpha=np.asarray(tab["cn_alpha"], float), cp=np.asarray(tab["cp_m"], float),
                cd_off=np.asarray(tab["cd_off"], float), cd_on=np.asarray(tab["cd_on"], float),
                cd_friction=np.asarray(tab["cd_friction"], float), cd_pressure=np.asarray(tab["cd_pressure"], float),
-               cd_base=np.asarray(tab["cd_base"], float))
+               cd_base=np.asarray(tab["cd_base"], float), body_lift_k=float(tab["body_lift_k"][0]),
+               body_lift_cp=float(tab["body_lift_cp_m"][0]), cn_alpha_body=float(tab["cn_alpha_body"][0]),
+               cp_body=float(tab["cp_body_m"][0]))
     for name in ("cn_alpha", "cp", "cd_off", "cd_on"):
         col = getattr(out, name)
         if not np.all(np.isfinite(col)):
@@ -360,7 +373,8 @@ def simulation_values(sim) -> dict:
     motors = sorted(sim.motors, key=lambda m: m.stage)
     if motors:
         m = motors[0]
-        out["motor"] = m.name
+        # the curve the file names by its digest (a designation can have several), else by its name
+        out["motor"] = m.digest if m.digest else f"{m.manufacturer} {m.designation}"
         if m.delay_s is not None and math.isfinite(m.delay_s):
             out["delay_s"] = float(m.delay_s)
     return out
@@ -412,18 +426,22 @@ def stability(res, prm, cg_table, cp_by_mach, dm) -> dict:
            "margin_launch_cal": float((cp_at(0.0) - cg_at(0.0)) / dref),
            "cd_mach03": float(aero.at("cd_off", 0.3)), "cn_alpha": float(aero.at("cn_alpha", 0.0)),
            "dry_mass_kg": float(structure(d.rocket).mass), "motors": motor_count(d.rocket)}
+    # in flight the CP is taken at the angle of attack (body lift moves it forward), as OpenRocket's
+    # stored margin is
     rod = res.event("rod_clear")
     if rod is not None:
         mach = float(np.interp(rod.t, res.t, res["mach"]))
-        out["margin_rod_cal"] = float((cp_at(mach) - cg_at(rod.t)) / dref)
+        alpha = math.radians(float(np.interp(rod.t, res.t, res["alpha"])))
+        out["margin_rod_cal"] = float((aero.cp_at(mach, alpha) - cg_at(rod.t)) / dref)
     else:
         out["margin_rod_cal"] = None
     t = res.t
     ap = res.event("apogee")
     t_top = ap.t if ap is not None else t[-1]
-    sel = (t >= (rod.t if rod is not None else 0.0)) & (t <= t_top)
+    # the powered and coasting climb, while the air flows well past the fins (above 10 m/s)
+    sel = (t >= (rod.t if rod is not None else 0.0)) & (t <= t_top) & (res["airspeed"] > 10.0)
     if sel.any():
-        margin = (cp_at(res["mach"][sel]) - cg_at(t[sel])) / dref
+        margin = (aero.cp_at(res["mach"][sel], np.radians(res["alpha"][sel])) - cg_at(t[sel])) / dref
         out["margin_min_cal"] = float(np.min(margin))
     else:
         out["margin_min_cal"] = None

@@ -3,7 +3,8 @@
 Each component's mass is its material's density times its volume (bulk), area (surface) or
 length (line), its CG the centroid of that volume, its pitch inertia the integral of r^2 dm about
 a lateral axis through its own CG; OpenRocket's overrides replace mass and CG (for the component,
-or with ``override_subcomponents`` for it and all it holds).  The whole rocket adds them with the
+or with ``override_subcomponents`` for it and all it holds; the inertia stays the geometry's, as
+OpenRocket's).  The whole rocket adds them with the
 parallel-axis rule, and the motor's mass falls as it burns (:func:`flight_table`).  Positions are
 metres from the nose tip (call :func:`.layout.layout` first).
 """
@@ -187,8 +188,8 @@ def _with_cg(m: Mass, cg: float) -> Mass:
 
 def _override(c, m: Mass) -> Mass:
     if c.override_mass_kg is not None:
-        scale = c.override_mass_kg / m.mass if m.mass > 0 else 0.0
-        m = Mass(c.override_mass_kg, m.cg, m.inertia * scale)
+        # the inertia stays the geometry's, as OpenRocket keeps it (its stored flights show it)
+        m = Mass(c.override_mass_kg, m.cg, m.inertia)
     if c.override_cg_m is not None:
         m = _with_cg(m, c.x + c.override_cg_m)
     return m
@@ -236,11 +237,32 @@ def parts(rocket) -> list[tuple[str, Mass]]:
     return [(c.name, component_mass(c)) for c in rocket.external()]
 
 
+def stage_mass(stage) -> Mass:
+    """A stage with everything it holds, and its overrides (``override_subcomponents``: the mass is
+    the whole stage's; else it adds to the parts, at the stage's middle).  A CG override is from the
+    stage's fore end."""
+    total = NONE
+    for c in stage.components:
+        total = total + component_mass(c)
+    if not stage.components:
+        return total
+    x0 = stage.components[0].x
+    x1 = stage.components[-1].x + stage.components[-1].length_m
+    if stage.override_mass_kg is not None:
+        if stage.override_subcomponents:
+            total = Mass(stage.override_mass_kg, total.cg, total.inertia)
+        else:
+            total = total + Mass(stage.override_mass_kg, (x0 + x1) / 2, 0.0)
+    if stage.override_cg_m is not None:
+        total = _with_cg(total, x0 + stage.override_cg_m)
+    return total
+
+
 def structure(rocket) -> Mass:
     """The rocket without its motor."""
     total = NONE
-    for _, m in parts(rocket):
-        total = total + m
+    for stage in rocket.stages:
+        total = total + stage_mass(stage)
     return total
 
 

@@ -26,7 +26,7 @@ class Comparison:
         ours, theirs = self.figures[name]
         if ours is None or theirs is None:
             return float("nan")
-        return ours - theirs if name == "margin_rod_cal" else (ours - theirs) / theirs
+        return ours - theirs if name.startswith("margin") else (ours - theirs) / theirs
 
 
 def representable(sim) -> str | None:
@@ -60,6 +60,29 @@ def _stored_cd(data, mach_target=0.3):
     return mach_target, float(cd[i0] + f * (cd[i1] - cd[i0]))
 
 
+def _margin_in_stored_air(design, data, prm):
+    """The margin at OpenRocket's first stored point past the rod, with motionsim's CP at the Mach
+    number and angle of attack OpenRocket had there (its turbulent wind of that instant) and
+    motionsim's CG at that time; beside OpenRocket's stored margin.  This compares the geometry's
+    figures without the wind's random part."""
+    from .flight import aero_of
+
+    margin = np.asarray(data["Stability margin calibers"], float)
+    ok = np.nonzero(np.isfinite(margin))[0]
+    if ok.size == 0:
+        return (None, None)
+    k = ok[0]
+    aero = aero_of(design, prm.site_altitude_m, prm.atmosphere == "isa")
+    from .. import physics as P
+
+    t = float(data["Time"][k])
+    pk = P.MODEL.pack(prm)
+    n = int(pk.p[P.T_LAST_ROW]) + 1
+    cg = float(np.interp(t, pk.tab[:n, 0], pk.tab[:n, P.C_CG]))
+    cp = float(aero.cp_at(float(data["Mach number"][k]), float(data["Angle of attack"][k])))
+    return ((cp - cg) / aero.diameter, float(margin[k]))
+
+
 def compare(path, number: int, method=None, dt=None) -> Comparison:
     """Fly stored simulation ``number`` of the .ork at ``path`` and set its figures beside OpenRocket's."""
     from ..physics import RocketParams, run
@@ -74,12 +97,14 @@ def compare(path, number: int, method=None, dt=None) -> Comparison:
     data = sim.data
     rod = res.event("rod_clear")
     margin = _stored_at(data, "Stability margin calibers", rod.t) if rod is not None else None
+    same_air = _margin_in_stored_air(d, data, prm)
     mach, cd_or = _stored_cd(data)
     ours_cd = float(aero_of(d, prm.site_altitude_m, prm.atmosphere == "isa").at("cd_off", mach)) if mach else None
     figures = {
         "apogee_m": (s["apogee_m"], float(stored["maxaltitude"])),
         "max_speed_mps": (s["max_speed_mps"], float(stored["maxvelocity"])),
         "margin_rod_cal": (s.get("margin_rod_cal"), margin),
+        "margin_rod_same_air_cal": same_air,
         "cd": (ours_cd, cd_or),
         "cd_mach": (mach, mach),
         "time_to_apogee_s": (s["apogee_time_s"], float(stored["timetoapogee"])),
