@@ -37,8 +37,9 @@ def rows(examples: Path):
 
 def table(comparisons, skipped) -> str:
     lines = ["| design | simulation | motor | apogee m (OR) | error | max speed m/s (OR) | error | "
+             "max climb speed m/s (OR) | error | "
              "margin at rod exit cal (OR) | difference | same air: margin (OR) | difference | Cd (OR) at Mach | error |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in comparisons:
         f = c.figures
 
@@ -48,19 +49,22 @@ def table(comparisons, skipped) -> str:
 
         lines.append(f"| {c.design} | {c.simulation} | {c.motor} | {pair('apogee_m', '.2f')} | "
                      f"{100 * c.error('apogee_m'):+.2f} % | {pair('max_speed_mps', '.2f')} | "
-                     f"{100 * c.error('max_speed_mps'):+.2f} % | {pair('margin_rod_cal', '.2f')} | "
+                     f"{100 * c.error('max_speed_mps'):+.2f} % | {pair('max_climb_speed_mps', '.2f')} | "
+                     f"{100 * c.error('max_climb_speed_mps'):+.2f} % | {pair('margin_rod_cal', '.2f')} | "
                      f"{c.error('margin_rod_cal'):+.3f} | {pair('margin_rod_same_air_cal', '.2f')} | "
                      f"{c.error('margin_rod_same_air_cal'):+.3f} | {pair('cd', '.3f')} at {f['cd_mach'][0]:.2f} | "
                      f"{100 * c.error('cd'):+.2f} % |")
     ap = [abs(c.error("apogee_m")) for c in comparisons]
     sp = [abs(c.error("max_speed_mps")) for c in comparisons]
+    sc = [abs(c.error("max_climb_speed_mps")) for c in comparisons]
     mg = [abs(c.error("margin_rod_cal")) for c in comparisons if not math.isnan(c.error("margin_rod_cal"))]
     ma = [abs(c.error("margin_rod_same_air_cal")) for c in comparisons
           if not math.isnan(c.error("margin_rod_same_air_cal"))]
     cd = [abs(c.error("cd")) for c in comparisons if not math.isnan(c.error("cd"))]
     lines.append("")
     lines.append(f"{len(comparisons)} flights. Apogee: mean absolute error {100 * statistics.mean(ap):.2f} %, largest "
-                 f"{100 * max(ap):.2f} %. Max speed: largest {100 * max(sp):.2f} %. Margin at rod exit: largest "
+                 f"{100 * max(ap):.2f} %. Max speed: largest {100 * max(sp):.2f} % "
+                 f"(in the climb: {100 * max(sc):.2f} %). Margin at rod exit: largest "
                  f"difference {max(mg):.3f} cal "
                  f"(in OpenRocket's air of that instant: {max(ma):.3f} cal). Cd: largest {100 * max(cd):.2f} %.")
     for design, sim, why in skipped:

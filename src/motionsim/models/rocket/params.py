@@ -101,6 +101,8 @@ class RocketParams(Params):
                 raise InputError("cd" if self.cd is None else "diameter_m",
                                  None, "both cd and diameter_m for physical drag (or neither: the folded coefficient)")
             return
+        if self.classic:
+            raise InputError("classic", True, "no design: listing 3's rocket is its own (leave out classic or design)")
         from .design.flight import apply_defaults
 
         for name, value in apply_defaults(self).items():

@@ -392,6 +392,8 @@ def apply_defaults(prm) -> dict:
         values = simulation_values(d.simulation(prm.simulation))
     elif d.motor:
         values = {"motor": d.motor}
+    if prm.motor != defaults["motor"]:
+        values.pop("delay_s", None)  # the stored delay is its motor's: another motor keeps its own
     out = {}
     for name, v in values.items():
         if getattr(prm, name) == defaults[name] and v != defaults[name]:

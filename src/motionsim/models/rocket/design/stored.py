@@ -2,7 +2,8 @@
 
 :func:`compare` flies an .ork file's stored simulation from the geometry alone (the design, its
 motor and launch conditions; no stored coefficient is an input) and reads OpenRocket's figures
-beside motionsim's: apogee, maximum speed, the stability margin at rod exit (OpenRocket's stored
+beside motionsim's: apogee, maximum speed (over the flight, and in the climb: a stored flight
+whose recovery motionsim does not fly yet descends at another speed), the stability margin at rod exit (OpenRocket's stored
 margin at the time motionsim's rocket leaves the rod) and the drag coefficient at Mach 0.3 (or,
 when the flight stays slower, at its highest Mach on the way up).
 """
@@ -34,6 +35,12 @@ def representable(sim) -> str | None:
     if len(sim.active_stages) > 1 or len({m.stage for m in sim.motors}) > 1:
         return "several stages (staging comes with recovery events and stages)"
     return None
+
+
+def _climb_max(t, speed, t_apogee):
+    """The highest speed up to apogee (a flight whose recovery differs descends at another speed)."""
+    sel = t <= t_apogee
+    return float(np.max(speed[sel])) if np.any(sel) else None
 
 
 def _stored_at(data, column, t):
@@ -103,6 +110,9 @@ def compare(path, number: int, method=None, dt=None) -> Comparison:
     figures = {
         "apogee_m": (s["apogee_m"], float(stored["maxaltitude"])),
         "max_speed_mps": (s["max_speed_mps"], float(stored["maxvelocity"])),
+        "max_climb_speed_mps": (_climb_max(res.t, res["speed"], s["apogee_time_s"]),
+                                _climb_max(np.asarray(data["Time"], float), np.asarray(data["Total velocity"], float),
+                                           float(stored["timetoapogee"]))),
         "margin_rod_cal": (s.get("margin_rod_cal"), margin),
         "margin_rod_same_air_cal": same_air,
         "cd": (ours_cd, cd_or),

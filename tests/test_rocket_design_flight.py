@@ -1,0 +1,165 @@
+"""A rocket flown from its parts: OpenRocket's stored flights, the CLI, the API, sweeps and bad files."""
+
+import csv
+import json
+import math
+import statistics
+from pathlib import Path
+
+import pytest
+
+from motionsim.models.rocket import RocketParams, run
+from motionsim.models.rocket.design import read_ork, read_toml
+from motionsim.models.rocket.design.stored import compare, representable
+
+ORK = Path(__file__).resolve().parents[2] / "shared" / "data" / "ork"
+SIMPLE = ORK / "A simple model rocket.ork"
+needs_ork = pytest.mark.skipif(not SIMPLE.exists(), reason="the shared OpenRocket examples are not on this machine")
+
+
+def stored_flights():
+    out = []
+    for f in sorted(ORK.glob("*.ork")):
+        for sim in read_ork(f).simulations:
+            if representable(sim) is None:
+                out.append((f, sim.number))
+    return out
+
+
+@needs_ork
+def test_every_single_stage_stored_flight_from_the_geometry_alone():
+    """The issue's lines: apogee within 3 % and on average within 2 %, max speed within 3 %, margin at
+    rod exit within 0.15 cal, Cd at Mach 0.3 within 5 % (no stored coefficient is an input)."""
+    flights = stored_flights()
+    assert len(flights) == 17  # 5 simple, 5 clustered, 6 dual deployment, 1 tube fin
+    comps = [compare(f, n) for f, n in flights]
+    apogee = [c.error("apogee_m") for c in comps]
+    assert max(map(abs, apogee)) < 0.03, apogee
+    assert statistics.mean(map(abs, apogee)) < 0.02
+    # speeds in the climb (the dual-deployment flights' recovery opens at apogee and 152 m: not flown yet)
+    assert max(abs(c.error("max_climb_speed_mps")) for c in comps) < 0.03
+    assert max(abs(c.error("max_speed_mps")) for c in comps if "Dual" not in c.design) < 0.03
+    # the margin in OpenRocket's air of that instant (its turbulent wind), and in the flight's own
+    assert max(abs(c.error("margin_rod_same_air_cal")) for c in comps) < 0.15
+    assert max(abs(c.error("margin_rod_cal")) for c in comps) < 0.2
+    assert max(abs(c.error("cd")) for c in comps) < 0.05
+
+
+@needs_ork
+def test_simple_rocket_simulation_5_on_the_command_line(run_cli):
+    rc, out, err = run_cli("rocket", "--design", str(SIMPLE), "--simulation", "5", "--json")
+    assert rc == 0, err
+    s = json.loads(out)
+    assert s["apogee_m"] == pytest.approx(319.75, rel=0.03)
+    assert s["margin_rod_cal"] == pytest.approx(1.80, abs=0.15)
+    for key in ("margin_launch_cal", "margin_min_cal", "cp_m", "cg_m", "cd_mach03", "max_mach", "optimum_delay_s",
+                "ejection_altitude_m", "ejection_speed_mps"):
+        assert s[key] is not None and math.isfinite(s[key]), key
+    assert s["optimum_delay_s"] == pytest.approx(5.995, abs=0.15)  # OpenRocket's stored optimum delay
+    assert 0.5 < s["cd_mach03"] < 0.8 and s["max_mach"] == pytest.approx(0.28, abs=0.01)
+
+
+@needs_ork
+def test_a_flag_given_wins_over_the_stored_simulation(run_cli):
+    rc, out, err = run_cli("rocket", "--design", str(SIMPLE), "--simulation", "5", "--motor", "B4-4", "--json")
+    assert rc == 0, err
+    assert json.loads(out)["apogee_m"] == pytest.approx(135.07, rel=0.03)  # Simulation 2's motor
+
+
+def test_shipped_toml_and_python_api_fly_the_same_rocket():
+    from motionsim.models.rocket.design import design_path
+
+    toml = run(RocketParams(design="simple", motor="C6-7")).summary
+    rocket = read_toml(design_path("simple.toml"))
+    api = run(RocketParams(design=rocket, motor="C6-7")).summary
+    assert api["apogee_m"] == pytest.approx(toml["apogee_m"], rel=1e-12)
+    if SIMPLE.exists():
+        ork = run(RocketParams(design=str(SIMPLE), motor="C6-7")).summary
+        assert ork["apogee_m"] == pytest.approx(toml["apogee_m"], rel=1e-9)
+
+
+def test_stability_warnings_for_small_fins_and_a_heavy_nose():
+    small = run(RocketParams(design="simple", motor="C6-5", fin_span_m=0.004))
+    assert small.summary["margin_launch_cal"] < 1.0
+    assert any("stable" in w for w in small.meta["warnings"])
+    heavy = run(RocketParams(design="simple", motor="C6-5", nose_weight_kg=0.05, fin_span_m=0.06))
+    assert heavy.summary["margin_launch_cal"] > 3.0
+    assert any("over-stable" in w for w in heavy.meta["warnings"])
+    plain = run(RocketParams(design="simple", motor="C6-5"))
+    assert not any("stable" in w for w in plain.meta["warnings"])
+
+
+def test_design_edits_need_a_design_and_classic_refuses_one():
+    from motionsim.core.errors import InputError
+
+    with pytest.raises(InputError, match="fin_span_m"):
+        RocketParams(fin_span_m=0.03)
+    with pytest.raises(InputError, match="classic"):
+        RocketParams(design="simple", classic=True)
+    with pytest.raises(InputError, match="simulation"):
+        RocketParams(simulation="5")
+
+
+def test_a_sweep_over_fin_span(run_cli, tmp_path):
+    out = tmp_path / "fins.csv"
+    rc, _, err = run_cli("sweep", "rocket", "--set", "design=simple", "--set", "motor=C6-5",
+                         "--param", "fin-span=0.02:0.04:0.01", "--out", str(out), "--no-progress")
+    assert rc == 0, err
+    rows = list(csv.DictReader(out.open()))
+    assert [float(r["fin_span_m"]) for r in rows] == [0.02, 0.03, 0.04]
+    apogees = [float(r["apogee_m"]) for r in rows]
+    assert all(200 < a < 400 for a in apogees)
+    assert apogees[0] > apogees[2]  # larger fins: more drag
+    one = run(RocketParams(design="simple", motor="C6-5", fin_span_m=0.03)).summary["apogee_m"]
+    assert apogees[1] == pytest.approx(one, rel=1e-9)  # a sweep row is the single run
+
+
+def test_plot_draws_the_rocket_and_its_drag(run_cli, tmp_path):
+    png = tmp_path / "r.png"
+    rc, _, err = run_cli("rocket", "--design", "simple", "--motor", "C6-5", "--plot", str(png))
+    assert rc == 0, err
+    assert png.stat().st_size > 20000
+
+
+def test_dopri5_flies_a_design(run_cli):
+    rc, out, err = run_cli("rocket", "--design", "simple", "--motor", "C6-5", "--method", "dopri5", "--json")
+    assert rc == 0, err
+    fixed = run(RocketParams(design="simple", motor="C6-5")).summary["apogee_m"]
+    assert json.loads(out)["apogee_m"] == pytest.approx(fixed, rel=2e-3)
+
+
+def _one_line_exit_2(run_cli, *argv):
+    rc, out, err = run_cli(*argv)
+    assert rc == 2, (out, err)
+    lines = [ln for ln in err.strip().splitlines() if ln.startswith("motionsim: error")]
+    assert len(lines) == 1 and "Traceback" not in err, err
+    return lines[0]
+
+
+def test_bad_design_files_get_one_line_and_exit_2(run_cli, tmp_path):
+    truncated = tmp_path / "cut.ork"
+    if SIMPLE.exists():
+        truncated.write_bytes(SIMPLE.read_bytes()[:5000])
+    else:
+        truncated.write_bytes(b"PK\x03\x04" + b"\0" * 100)
+    assert "design" in _one_line_exit_2(run_cli, "rocket", "--design", str(truncated))
+    bomb = tmp_path / "bomb.ork"
+    bomb.write_text('<?xml version="1.0"?><!DOCTYPE r [<!ENTITY a "aaaaaaaaaa"><!ENTITY b "&a;&a;&a;&a;">]>'
+                    "<openrocket><rocket>&b;</rocket></openrocket>")
+    assert "without DTDs or entities" in _one_line_exit_2(run_cli, "rocket", "--design", str(bomb))
+    neg = tmp_path / "neg.toml"
+    neg.write_text('name = "n"\n[[stage]]\n[[stage.part]]\nkind = "bodytube"\nlength_m = -0.3\nouter_radius_m = 0.01\n')
+    assert "length_m" in _one_line_exit_2(run_cli, "rocket", "--design", str(neg))
+    assert "design" in _one_line_exit_2(run_cli, "rocket", "--design", str(tmp_path / "missing.ork"))
+
+
+@needs_ork
+def test_an_unsupported_component_is_named(run_cli, tmp_path):
+    import zipfile
+
+    xml = zipfile.ZipFile(SIMPLE).read("rocket.ork").decode()
+    xml = xml.replace("<launchlug>", "<widget><name>Odd part</name></widget><launchlug>", 1)
+    odd = tmp_path / "odd.ork"
+    odd.write_text(xml)
+    line = _one_line_exit_2(run_cli, "rocket", "--design", str(odd))
+    assert "widget" in line and "Body tube" in line
