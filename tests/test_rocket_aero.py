@@ -16,7 +16,7 @@ from motionsim.models.rocket.design.components import (
     BodyTube, FinSet, LaunchLug, NoseCone, Parachute, PodSet, RailButton, Rocket, Stage, Streamer, TubeFinSet,
 )
 
-ORK_DIRS = [Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "ork", Path("/work/shared/data/ork")]
+ORK_DIRS = [Path(__file__).resolve().parent / "data" / "ork"]  # the shared examples (its README)
 
 
 def simple_rocket():
@@ -66,12 +66,7 @@ DESIGNS = {"A simple model rocket": simple_rocket, "Dual parachute deployment": 
 @lru_cache(maxsize=None)
 def stored_flights(design):
     """Every stored simulation of an example .ork: {name: {column: array}} (columns from ``types``)."""
-    for d in ORK_DIRS:
-        path = d / f"{design}.ork"
-        if path.exists():
-            break
-    else:
-        pytest.skip(f"OpenRocket example {design}.ork not found")
+    path = ORK_DIRS[0] / f"{design}.ork"
     with zipfile.ZipFile(path) as z:
         root = ET.fromstring(z.read("rocket.ork"))
     out = {}

@@ -12,9 +12,8 @@ from motionsim.models.rocket import RocketParams, run
 from motionsim.models.rocket.design import read_ork, read_toml
 from motionsim.models.rocket.design.stored import compare, representable
 
-ORK = Path(__file__).resolve().parents[2] / "shared" / "data" / "ork"
+ORK = Path(__file__).resolve().parent / "data" / "ork"  # the shared examples (its README)
 SIMPLE = ORK / "A simple model rocket.ork"
-needs_ork = pytest.mark.skipif(not SIMPLE.exists(), reason="the shared OpenRocket examples are not on this machine")
 
 
 def stored_flights():
@@ -26,7 +25,6 @@ def stored_flights():
     return out
 
 
-@needs_ork
 def test_every_single_stage_stored_flight_from_the_geometry_alone():
     """The issue's lines: apogee within 3 % and on average within 2 %, max speed within 3 %, margin at
     rod exit within 0.15 cal, Cd at Mach 0.3 within 5 % (no stored coefficient is an input)."""
@@ -45,7 +43,6 @@ def test_every_single_stage_stored_flight_from_the_geometry_alone():
     assert max(abs(c.error("cd")) for c in comps) < 0.05
 
 
-@needs_ork
 def test_simple_rocket_simulation_5_on_the_command_line(run_cli):
     rc, out, err = run_cli("rocket", "--design", str(SIMPLE), "--simulation", "5", "--json")
     assert rc == 0, err
@@ -59,7 +56,6 @@ def test_simple_rocket_simulation_5_on_the_command_line(run_cli):
     assert 0.5 < s["cd_mach03"] < 0.8 and s["max_mach"] == pytest.approx(0.28, abs=0.01)
 
 
-@needs_ork
 def test_a_flag_given_wins_over_the_stored_simulation(run_cli):
     rc, out, err = run_cli("rocket", "--design", str(SIMPLE), "--simulation", "5", "--motor", "B4-4", "--json")
     assert rc == 0, err
@@ -73,9 +69,8 @@ def test_shipped_toml_and_python_api_fly_the_same_rocket():
     rocket = read_toml(design_path("simple.toml"))
     api = run(RocketParams(design=rocket, motor="C6-7")).summary
     assert api["apogee_m"] == pytest.approx(toml["apogee_m"], rel=1e-12)
-    if SIMPLE.exists():
-        ork = run(RocketParams(design=str(SIMPLE), motor="C6-7")).summary
-        assert ork["apogee_m"] == pytest.approx(toml["apogee_m"], rel=1e-9)
+    ork = run(RocketParams(design=str(SIMPLE), motor="C6-7")).summary
+    assert ork["apogee_m"] == pytest.approx(toml["apogee_m"], rel=1e-9)
 
 
 def test_stability_warnings_for_small_fins_and_a_heavy_nose():
@@ -138,10 +133,7 @@ def _one_line_exit_2(run_cli, *argv):
 
 def test_bad_design_files_get_one_line_and_exit_2(run_cli, tmp_path):
     truncated = tmp_path / "cut.ork"
-    if SIMPLE.exists():
-        truncated.write_bytes(SIMPLE.read_bytes()[:5000])
-    else:
-        truncated.write_bytes(b"PK\x03\x04" + b"\0" * 100)
+    truncated.write_bytes(SIMPLE.read_bytes()[:5000])
     assert "design" in _one_line_exit_2(run_cli, "rocket", "--design", str(truncated))
     bomb = tmp_path / "bomb.ork"
     bomb.write_text('<?xml version="1.0"?><!DOCTYPE r [<!ENTITY a "aaaaaaaaaa"><!ENTITY b "&a;&a;&a;&a;">]>'
@@ -153,7 +145,6 @@ def test_bad_design_files_get_one_line_and_exit_2(run_cli, tmp_path):
     assert "design" in _one_line_exit_2(run_cli, "rocket", "--design", str(tmp_path / "missing.ork"))
 
 
-@needs_ork
 def test_an_unsupported_component_is_named(run_cli, tmp_path):
     import zipfile
 

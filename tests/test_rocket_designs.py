@@ -27,9 +27,8 @@ from motionsim.models.rocket.design import ork_xml
 from motionsim.models.rocket.design.toml_io import RING_KINDS, _kind_fields
 
 ROOT = Path(__file__).resolve().parents[1]
-#: the shared examples: beside the checkout (../shared), or beside the worktrees' parent
-ORK = next((p for p in (ROOT.parent / "shared" / "data" / "ork", ROOT.parents[1] / "shared" / "data" / "ork")
-            if p.is_dir()), ROOT.parent / "shared" / "data" / "ork")
+#: the shared examples, copied into the tests (tests/data/ork/README.md)
+ORK = Path(__file__).resolve().parent / "data" / "ork"
 NAMES = ["A simple model rocket", "Clustered motors", "Dual parachute deployment", "Three stage low power rocket",
          "Tube fin rocket"]
 DOCS = ROOT / "docs" / "rocket-design.md"

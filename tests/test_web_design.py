@@ -11,14 +11,13 @@ from fastapi.testclient import TestClient  # noqa: E402
 from motionsim.web import create_app  # noqa: E402
 from motionsim.web.designs import MAX_DESIGN_BYTES  # noqa: E402
 
-ORK = Path("/work/shared/data/ork")
+ORK = Path(__file__).resolve().parent / "data" / "ork"  # the shared examples (its README)
 SIMPLE = ORK / "A simple model rocket.ork"
 EXAMPLES = sorted(ORK.glob("*.ork"))
 TOML = (Path(__file__).resolve().parents[1] / "src/motionsim/data/designs/simple.toml").read_text()
 TRAPEZOID = ('shape = "trapezoidal"\ncount = 3\nroot_chord_m = 0.0508\ntip_chord_m = 0.0508\nspan_m = 0.03\n'
              'sweep_m = 0.0254\n')
 
-needs_data = pytest.mark.skipif(not SIMPLE.is_file(), reason="the shared OpenRocket examples are not here")
 
 
 @pytest.fixture(scope="module")
@@ -44,7 +43,6 @@ def simple(client):
 
 
 # ---------------------------------------------------------------- uploads
-@needs_data
 @pytest.mark.parametrize("path", EXAMPLES, ids=[p.stem for p in EXAMPLES])
 def test_every_example_uploads_with_its_view_and_simulations(client, path):
     from motionsim.models.rocket.design import read_ork
@@ -67,7 +65,6 @@ def test_every_example_uploads_with_its_view_and_simulations(client, path):
     assert again.status_code == 200 and again.json()["view"] == d["view"]
 
 
-@needs_data
 def test_the_simple_rockets_simulations_are_listed_with_their_values(simple):
     sims = {s["name"]: s for s in simple["simulations"]}
     assert len(sims) == 5
@@ -81,7 +78,6 @@ def test_the_simple_rockets_simulations_are_listed_with_their_values(simple):
     assert any("decal" in w for w in simple["warnings"])  # looks only, named, not silently dropped
 
 
-@needs_data
 def test_flying_the_simple_rockets_simulation_5(client, simple):
     v = next(s for s in simple["simulations"] if s["number"] == 5)["values"]
     params = {**v, "motor": "Estes_C6", "design": simple["design"]}
@@ -170,14 +166,17 @@ def test_a_run_names_only_shipped_or_uploaded_designs(client, design):
     assert d["field"] == "design" and "uploaded to this server" in d["msg"]
 
 
-@needs_data
 def test_a_stored_simulations_motor_is_held_to_the_offered_names(client):
     """A name inside an uploaded file (here a stored simulation's motor) never reaches the filesystem."""
     from motionsim.models.rocket.design import flight
 
     r = upload(client, SIMPLE.read_bytes(), "tampered.ork")
     key = r.json()["design"]
-    flight.load_design(key).simulations[0].motors[0].designation = "../../../../etc/passwd"
+    motor = flight.load_design(key).simulations[0].motors[0]
+    motor.designation = "../../../../etc/passwd"
+    r = client.post("/api/rocket/run", json={"params": {"design": key, "simulation": "1"}})
+    assert r.status_code == 200  # the name is no motor of the database: the curve's digest flies
+    motor.digest = "../../../../etc/passwd"
     r = client.post("/api/rocket/run", json={"params": {"design": key, "simulation": "1"}})
     assert r.status_code == 422
     d = r.json()["detail"][0]
@@ -203,7 +202,6 @@ from test_web_browser import browser, page, server  # noqa: E402,F401  (the brow
 
 
 @pytest.mark.browser
-@needs_data
 def test_the_rocket_page_uploads_draws_and_flies_a_design(server, page):  # noqa: F811
     page.goto(server + "/rocket", wait_until="networkidle")
     page.wait_for_function("window.simRuns >= 1", timeout=60_000)

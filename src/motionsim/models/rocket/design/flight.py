@@ -373,11 +373,25 @@ def simulation_values(sim) -> dict:
     motors = sorted(sim.motors, key=lambda m: m.stage)
     if motors:
         m = motors[0]
-        # the curve the file names by its digest (a designation can have several), else by its name
-        out["motor"] = m.digest if m.digest else f"{m.manufacturer} {m.designation}"
+        out["motor"] = _motor_name(m)
         if m.delay_s is not None and math.isfinite(m.delay_s):
             out["delay_s"] = float(m.delay_s)
     return out
+
+
+def _motor_name(m) -> str:
+    """The shortest name of the database that gives the stored motor's very curve (a designation
+    can have several): with its delay, without, else the curve's digest."""
+    from ....core.errors import MotionsimError
+    from ..motordb import database_motor
+
+    for name in (m.name, f"{m.manufacturer} {m.designation}"):
+        try:  # (the database only: a name from a file never opens a file)
+            if not m.digest or database_motor(name).digest == m.digest:
+                return name
+        except MotionsimError:
+            continue
+    return m.digest
 
 
 def apply_defaults(prm) -> dict:
