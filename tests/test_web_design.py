@@ -73,7 +73,7 @@ def test_the_simple_rockets_simulations_are_listed_with_their_values(simple):
     v = s5["values"]
     assert v["rod_length_m"] == 1.0 and v["motor"] == "Estes C6-7" and v["delay_s"] == 7.0
     assert v["angle_deg"] == 90.0 and v["wind_mps"] == 2.0
-    assert s5["motor_choice"] == "Estes_C6"              # the page's select takes the offered curve
+    assert s5["motor_choice"] == "Estes C6-7"            # the database's curve the file names
     assert s5["stored"]["apogee_m"] == 319.75           # OpenRocket's stored figure
     assert any("decal" in w for w in simple["warnings"])  # looks only, named, not silently dropped
 
@@ -213,7 +213,7 @@ def test_the_rocket_page_uploads_draws_and_flies_a_design(server, page):  # noqa
     assert page.locator("#design-sim option").count() == 6          # "(choose one)" and the five
     page.select_option("#design-sim", label="5: Simulation 5")
     page.wait_for_selector("#design-stored-table")
-    assert page.input_value("select[name=motor]") == "Estes_C6"
+    assert page.input_value("select[name=motor]") == "Estes C6-7"   # the file's motor, added to the list
     assert page.input_value("input[name=delay_s]") == "7"
     assert page.input_value("input[name=rod_length_m]") == "1"
     page.click("#run")

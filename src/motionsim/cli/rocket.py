@@ -315,9 +315,14 @@ def fly(args, cfg) -> int:
         print(f"motor {motor.designation} ({motor.maker}): {motor.total_impulse:.2f} N s, burnout {motor.burnout_time:.3g} s; "
               f"lift-off mass {(dry + motor.total_kg) * 1000:.1f} g"
               + (" (classic listing 3)" if prm.classic else ""))
+        if prm.parachute_diameter_m:
+            recovery = f"parachute {prm.parachute_diameter_m:g} m"
+        elif res.event("deploy") is not None:
+            recovery = "the design's recovery at ejection"
+        else:
+            recovery = "no parachute (ballistic)"
         print(f"launcher {prm.angle_deg:g} deg, rod {prm.rod_length_m:g} m, wind {prm.wind_mps:g} m/s toward -x, "
-              f"atmosphere {prm.atmosphere}, " + (f"parachute {prm.parachute_diameter_m:g} m" if prm.parachute_diameter_m
-                                                   else "no parachute (ballistic)"))
+              f"atmosphere {prm.atmosphere}, {recovery}")
         rows = [(k, _fmt(v)) for k, v in s.items()]
         for k, v in rows:
             print(f"  {k:22s} {v}")

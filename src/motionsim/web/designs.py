@@ -61,13 +61,15 @@ def offered_motors() -> tuple:
 
 
 def motor_choice(name: str | None, offered=None) -> str | None:
-    """The offered motor a file's motor name stands for: the name itself, else its designation without
-    the delay (``Estes C6-7`` -> ``Estes_C6``); None if no offered motor is it."""
+    """The motor a request may name for a file's motor: the name itself when the program accepts it
+    (a database name or digest), else the shipped motor of its designation without the delay
+    (``Estes C6-7`` -> ``Estes_C6``); None if none is it."""
     if not name:
         return None
-    offered = offered_motors() if offered is None else offered
-    if name in offered:
-        return name
+    names = _rocket().choices["motor"]()
+    offered = names if offered is None else offered
+    if name in offered or (hasattr(names, "accepts") and names.accepts(name)):
+        return name  # (a motor of the database by name or digest: the file's very curve)
     base = re.sub(r"-(\d+(\.\d+)?|P)$", "", name.strip()).replace(" ", "_")
     return base if base in offered else None
 
@@ -103,11 +105,15 @@ def register_upload(data: bytes, filename: str) -> str:
 def _motor_for_view(design, motor=None):
     """(motor, its name): ``motor`` (an offered name), else the first stored simulation's motor or a
     TOML's own if offered, else the rocket's default motor."""
-    from ..models.rocket.motors import load_motor
+    from ..models.rocket.physics import motor_of as _motor_of
 
+    def load_motor(name):  # an offered or database name only (checked first: never a path)
+        return _motor_of(_rocket().params(motor=name))
+
+    names_ok = _rocket().choices["motor"]()
     offered = offered_motors()
-    if motor is not None and motor not in offered:
-        raise InputError("motor", motor, "one of " + ", ".join(offered))
+    if motor is not None and motor not in offered and not (hasattr(names_ok, "accepts") and names_ok.accepts(motor)):
+        raise InputError("motor", motor, "one of " + ", ".join(offered) + ", or a motor of the database by name")
     names = [motor] + [flight.simulation_values(s).get("motor") for s in design.simulations[:1]] + [design.motor]
     for n in names:
         pick = motor_choice(n, offered)
