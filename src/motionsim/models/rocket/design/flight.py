@@ -56,6 +56,7 @@ class Design:
                          + "; ".join(s.name for s in sims))
 
 
+@functools.lru_cache(maxsize=1)
 def shipped_designs() -> dict[str, Path]:
     """The example designs shipped with motionsim, by name (``simple``)."""
     from ....data import path
@@ -286,6 +287,19 @@ def aero_of(design: Design, site_altitude_m: float = 0.0, isa: bool = True, rows
 
 
 _TABLES: dict = {}
+_STRUCTURE: dict = {}
+
+
+def _structure(design: Design):
+    """The design's mass without motors (kept per design)."""
+    from .mass import structure
+
+    hit = _STRUCTURE.get(id(design))
+    if hit is None or hit[0] is not design:
+        if len(_STRUCTURE) > 512:
+            _STRUCTURE.clear()
+        hit = _STRUCTURE[id(design)] = (design, structure(design.rocket))
+    return hit[1]
 
 
 def design_table(design: Design, motor, time, thrust, impulse, site_altitude_m=0.0, isa=True):
@@ -425,7 +439,7 @@ def stability(res, prm, cg_table, cp_by_mach, dm) -> dict:
     """CP, CG and the stability margin (calibers) at launch, at rod exit and the least in powered and
     coasting flight up to apogee; the drag coefficient at Mach 0.3 (motor off).  ``cg_table``: (times,
     CG) over the burn; ``cp_by_mach``: the CP on the Mach grid of spacing ``dm``."""
-    from .mass import motor_count, structure
+    from .mass import motor_count
 
     d = design_for(prm)
     aero = aero_of(d, prm.site_altitude_m, prm.atmosphere == "isa", cp_by_mach.size)
@@ -441,7 +455,7 @@ def stability(res, prm, cg_table, cp_by_mach, dm) -> dict:
     out = {"cg_m": float(cg_at(0.0)), "cp_m": float(cp_at(0.0)), "reference_diameter_m": dref,
            "margin_launch_cal": float((cp_at(0.0) - cg_at(0.0)) / dref),
            "cd_mach03": float(aero.at("cd_off", 0.3)), "cn_alpha": float(aero.at("cn_alpha", 0.0)),
-           "dry_mass_kg": float(structure(d.rocket).mass), "motors": motor_count(d.rocket)}
+           "dry_mass_kg": float(_structure(d).mass), "motors": motor_count(d.rocket)}
     # in flight the CP is taken at the angle of attack (body lift moves it forward), as OpenRocket's
     # stored margin is
     rod = res.event("rod_clear")
