@@ -175,7 +175,7 @@ def _value(prog, name, key, v):
     """A flag's or a TOML key's value as the field ``name`` takes it; an error names the ``key``."""
     from .params_cli import field_kind
 
-    if field_kind(prog.params.__dataclass_fields__[name]) is str:
+    if field_kind(prog.params.__dataclass_fields__[name]) in (str, "choice"):
         if not isinstance(v, str):
             raise InputError(key, v, "a text value")
         return v
@@ -315,17 +315,26 @@ def fly(args, cfg) -> int:
         print(f"motor {motor.designation} ({motor.maker}): {motor.total_impulse:.2f} N s, burnout {motor.burnout_time:.3g} s; "
               f"lift-off mass {(dry + motor.total_kg) * 1000:.1f} g"
               + (" (classic listing 3)" if prm.classic else ""))
-        if prm.parachute_diameter_m:
+        devices = res.meta.get("recovery", [])
+        if prm.parachute_diameter_m and len(devices) == 1:
             recovery = f"parachute {prm.parachute_diameter_m:g} m"
-        elif res.event("deploy") is not None:
-            recovery = "the design's recovery at ejection"
+        elif devices:
+            recovery = f"{len(devices)} recovery event{'s' if len(devices) > 1 else ''}"
         else:
             recovery = "no parachute (ballistic)"
         print(f"launcher {prm.angle_deg:g} deg, rod {prm.rod_length_m:g} m, wind {prm.wind_mps:g} m/s toward -x, "
               f"atmosphere {prm.atmosphere}, {recovery}")
-        rows = [(k, _fmt(v)) for k, v in s.items()]
+        rows = [(k, _fmt(v)) for k, v in s.items() if v is not None or not k.startswith(("deploy_", "descent_", "drift_"))]
         for k, v in rows:
             print(f"  {k:22s} {v}")
+        for k, d in enumerate(devices, start=1):
+            if d["opened"]:
+                under = (f", then {d['descent_mps']:.2f} m/s down, drifting {d['drift_m']:.1f} m"
+                         if d.get("descent_mps") is not None else "")
+                print(f"  recovery {k}: {d['name']} opens ({d['event']}) at t = {d['time_s']:.2f} s, "
+                      f"z = {d['altitude_m']:.1f} m, {d['speed_mps']:.1f} m/s{under}")
+            else:
+                print(f"  recovery {k}: {d['name']} ({d['event']}) never opens")
         print("events:")
         for e in res.events:
             spd = math.hypot(e.state["vx"], e.state["vz"])

@@ -99,6 +99,52 @@ FIGURES = (
            lambda f: np.hypot(f.at("ejection", "vx"), f.at("ejection", "vz"))),
 )
 
+
+
+def _next_after(f: Flights, k: int, n_slots: int):
+    """The event that ends slot k's part of the descent: the next slot to open after it, else landing
+    (NaN times where slot k never opened)."""
+    t_k = f.time(f"deploy_{k}")
+    best_t = f.time("landing").copy()
+    best = np.full(t_k.shape, -1)
+    for j in range(1, n_slots + 1):
+        if j == k:
+            continue
+        t_j = f.time(f"deploy_{j}")
+        sooner = (t_j > t_k) & (t_j < best_t)
+        best_t = np.where(sooner, t_j, best_t)
+        best = np.where(sooner, j, best)
+    return best
+
+
+def _under(f: Flights, k: int, var: str, n_slots: int = 3):
+    """A state variable at the end of slot k's part of the descent (its next opening, or landing)."""
+    nxt = _next_after(f, k, n_slots)
+    out = f.at("landing", var).copy()
+    for j in range(1, n_slots + 1):
+        out = np.where(nxt == j, f.at(f"deploy_{j}", var), out)
+    return np.where(np.isnan(f.time(f"deploy_{k}")), np.nan, out)
+
+
+def _slot_figures(k: int) -> tuple:
+    ev = f"deploy_{k}"
+    return (
+        Figure(f"deploy_{k}_time_s", "s", f"time recovery slot {k} opens", lambda f: f.time(ev)),
+        Figure(f"deploy_{k}_altitude_m", "m", f"altitude at which recovery slot {k} opens", lambda f: f.at(ev, "z")),
+        Figure(f"deploy_{k}_speed_mps", "m/s", f"speed at which recovery slot {k} opens",
+               lambda f: np.hypot(f.at(ev, "vx"), f.at(ev, "vz"))),
+        Figure(f"descent_{k}_mps", "m/s", f"descent rate under recovery slot {k} (the sink speed when the next "
+               "device opens, or at landing)", lambda f: -_under(f, k, "vz")),
+        Figure(f"drift_{k}_m", "m", f"range travelled under recovery slot {k} (to the next opening or landing)",
+               lambda f: _under(f, k, "x") - f.at(ev, "x")),
+    )
+
+
+FIGURES = FIGURES + (
+    Figure("landing_speed_mps", "m/s", "speed at landing",
+           lambda f: np.hypot(f.at("landing", "vx"), f.at("landing", "vz"))),
+) + _slot_figures(1) + _slot_figures(2) + _slot_figures(3)
+
 #: each figure's unit, by name
 UNITS = {fig.name: fig.unit for fig in FIGURES}
 

@@ -52,15 +52,42 @@ class RocketParams(Params):
     parachute_diameter_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=10.0,
                                                help="parachute diameter (none: ballistic, no recovery device)")
     parachute_cd: float = param(0.8, "", lo=0.05, hi=3.0, help="parachute drag coefficient on its disc area")
+    parachute_event: str = param("ejection", choices=("ejection", "apogee", "altitude", "time", "after_drogue"),
+                                 help="what opens the parachute: the motor's ejection charge, apogee, an altitude on "
+                                      "the way down (parachute_altitude_m), a time after launch (parachute_time_s) "
+                                      "or the drogue's opening (dual deployment)", label="Parachute opens at")
+    parachute_altitude_m: float = param(150.0, "m", lo=0.0, lo_open=True, hi=30000.0,
+                                        help="altitude on the way down at which the parachute opens (parachute_event "
+                                             "altitude: a main; above the apogee it is refused)", advanced=True)
+    parachute_time_s: float | None = param(None, "s", lo=0.0, hi=3600.0,
+                                           help="time after launch at which the parachute opens (parachute_event time)",
+                                           advanced=True)
+    drogue_diameter_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=10.0,
+                                            help="a drogue parachute's diameter (none: no drogue)", advanced=True)
+    drogue_cd: float = param(0.8, "", lo=0.05, hi=3.0, help="drogue drag coefficient on its disc area", advanced=True)
+    drogue_event: str = param("apogee", choices=("ejection", "apogee", "time"),
+                              help="what opens the drogue: the motor's ejection charge, apogee or a time after launch "
+                                   "(drogue_time_s)", advanced=True)
+    drogue_time_s: float | None = param(None, "s", lo=0.0, hi=3600.0,
+                                        help="time after launch at which the drogue opens (drogue_event time)",
+                                        advanced=True)
     delay_s: float | None = param(None, "s", lo=0.0, hi=30.0,
                                   help="ejection delay after burnout: one of the motor's (default its longest)", label="Ejection delay")
-    deploy_lag_s: float = param(0.0, "s", lo=0.0, hi=10.0, help="time from ejection to an open parachute",
+    deploy_lag_s: float = param(0.0, "s", lo=0.0, hi=10.0,
+                                help="time from a recovery device's event (ejection, apogee, ...) to its opening, "
+                                     "added to a design's own deployment delay",
                                 label="Parachute opening lag", advanced=True)
     thrust_scale: float = param(1.0, "", lo=0.1, hi=3.0, help="thrust multiplier (dispersion studies)", advanced=True)
     pitch_damping_ratio: float = param(0.0, "", lo=0.0, hi=2.0,
                                        help="damping ratio of the pitch (weathercock) oscillation; the seed has none (0)", advanced=True)
     safe_rod_speed_mps: float = param(13.4, "m/s", lo=0.0, help="warn when the rocket leaves the rod slower (44 ft/s rule)",
                                       label="Safe rod clear speed", advanced=True)
+    safe_landing_speed_mps: float = param(6.0, "m/s", lo=0.0, lo_open=True,
+                                          help="warn when the rocket lands faster under its recovery (about 20 ft/s: "
+                                               "the parachute is too small)", advanced=True)
+    safe_deploy_speed_mps: float = param(30.0, "m/s", lo=0.0, lo_open=True,
+                                         help="warn when a parachute opens faster (about 100 ft/s: the limit for a "
+                                              "nylon main; faster, the opening shock may tear it)", advanced=True)
     z0_m: float = param(0.0, "m", lo=0.0, hi=1000.0, help="initial altitude of the rocket (listing 3: 1 m)",
                         label="Start height", advanced=True)
     classic: bool = param(False, help="listing 3's behaviour (see the module docstring)", label="Listing 3's behaviour", advanced=True)

@@ -62,13 +62,22 @@ from ...core.tables import integral, integral_upto, lookup, lookup_upto
 from ...core.vmath import floor_mod
 from .figures import batch_figures, summary as run_summary
 from .motordb import resolve_motor
+from .recovery import altitude_check, device_figures, recovery_warnings
+from .recovery import fill as fill_slots, slots_for as recovery_slots
 from .params import DESIGN_EDITS, RHO_SEED, RocketParams, classic_params  # noqa: F401 (the names physics has always given)
 
 # ---- parameter indices ------------------------------------------------------
-(MODE, GRAV, WIND, ATM, RHO_C, SITE_ALT, CDA, CM_RHO, CHUTE_CDA, T_DEPLOY, T_EJECT, T_BURN,
+(MODE, GRAV, WIND, ATM, RHO_C, SITE_ALT, CDA, CM_RHO, N_DEVICES, T_EJECT, T_BURN,
  ROD_LEN, ROD_EX, ROD_EZ, MASS_FROM_IMPULSE, M_LOADED, M_PROP, I_TOT, THRUST_SCALE, Z_GROUND,
  ZETA, Z0, GUST, GUST_T, DESIGN, A_REF, D_REF, DAMP_K, MACH_DM, CD_FIXED, T_LAST_ROW, BL_K, BL_CP,
- NP) = range(35)
+ DEV0) = range(34)
+# ---- recovery devices: N_DEV slots of DEV_FIELDS entries from DEV0, slot k's at DEV0 + k * DEV_FIELDS:
+# its drag area once open, what opens it (DEV_KIND: one of the K_ kinds; DEV_VALUE: the time, the
+# altitude, or the slot it follows) and the lag from that event to the open device
+N_DEV = 3
+DEV_KIND, DEV_VALUE, DEV_LAG, DEV_CDA, DEV_FIELDS = range(5)
+K_NONE, K_TIME, K_APOGEE, K_ALTITUDE, K_AFTER = range(5)
+NP = DEV0 + N_DEV * DEV_FIELDS
 # ---- table columns ----------------------------------------------------------
 C_THRUST, C_IMPULSE, C_MASS, C_INERTIA = 1, 2, 3, 4
 # a rocket from its parts (DESIGN): the CG by time (the time columns fill rows 0..T_LAST_ROW), and by
@@ -76,10 +85,12 @@ C_THRUST, C_IMPULSE, C_MASS, C_INERTIA = 1, 2, 3, 4
 # and the drag coefficients
 C_CG, C_CNA, C_CP, C_CD_OFF, C_CD_ON, NCOL_DESIGN = 5, 6, 7, 8, 9, 10
 # ---- state ------------------------------------------------------------------
-IX, IZ, ITH, IVX, IVZ, IQ, IROD = range(7)
+IX, IZ, ITH, IVX, IVZ, IQ, IROD, ILATCH = range(8)  # ILATCH + k: slot k's latch (N_DEV of them)
 # ---- events -----------------------------------------------------------------
-EV_ROD, EV_BURN, EV_APOGEE, EV_EJECT, EV_DEPLOY, EV_LAND = range(6)
+EV_ROD, EV_BURN, EV_APOGEE, EV_EJECT, EV_DEPLOY = range(5)  # EV_DEPLOY + k: slot k opens
+EV_LAND = EV_DEPLOY + N_DEV
 
+LATCH_SURE = 0.05  # s: a latch this long past its event no longer reads the trigger
 PI_CLASSIC = 3.14159  # listing 3 lines 515 and 754
 DEG_CLASSIC = 0.01745  # listing 3 line 260
 NEVER = 1.0e30
@@ -171,6 +182,54 @@ def design_moment(t, p, tab, mach, rho, v, alpha, q):
 
 
 @njit(cache=True)
+def slot_open(k, t, y, p, g_first, g_second):
+    """Recovery slot k: its event function (rising through zero as the device opens: its event, then
+    its lag) and its latch's rate (1 once its event has happened).  ``g_first``, ``g_second``: the
+    event functions of slots 0 and 1 (a slot may open after an earlier one).
+
+    An event that depends on the flight (apogee; an altitude on the way down, reached once the
+    rocket descends through it or, when the apogee is lower, at apogee; another device) is latched
+    by a first-order state, the time since the event (as the rod's is); a time needs none."""
+    b = DEV0 + k * DEV_FIELDS
+    kind = p[b + DEV_KIND]
+    lag = p[b + DEV_LAG]
+    if kind == K_TIME:
+        return t - p[b + DEV_VALUE] - lag, 0.0
+    if kind == K_NONE:
+        return -1.0, 0.0
+    flying = y[IROD] >= p[ROD_LEN] or t > p[T_BURN]
+    if kind == K_APOGEE:
+        trig = -y[IVZ] if flying else -1.0
+    elif kind == K_ALTITUDE:
+        trig = min(p[b + DEV_VALUE] - (y[IZ] - p[Z_GROUND]), -y[IVZ]) if flying else -1.0
+    else:
+        trig = g_first if p[b + DEV_VALUE] < 0.5 else g_second
+    d = y[ILATCH + k]
+    if d > LATCH_SURE:
+        return d - lag, 1.0
+    # (just after the event the trigger still counts: inside the step that latches it the state's
+    # interpolation is already above 0 before the event, and the event is located by the trigger)
+    return min(trig, 0.0) + d - lag, (1.0 if trig >= 0.0 or d > 0.0 else 0.0)
+
+
+@njit(cache=True)
+def recovery(t, y, p):
+    """The drag area of the recovery devices open at (t, y) (m^2), and the three slots' event
+    functions and latch rates (see :func:`slot_open`)."""
+    g0, r0 = slot_open(0, t, y, p, -1.0, -1.0)
+    g1, r1 = slot_open(1, t, y, p, g0, -1.0)
+    g2, r2 = slot_open(2, t, y, p, g0, g1)
+    cda = 0.0
+    if g0 >= 0.0:
+        cda += p[DEV0 + DEV_CDA]
+    if g1 >= 0.0:
+        cda += p[DEV0 + DEV_FIELDS + DEV_CDA]
+    if g2 >= 0.0:
+        cda += p[DEV0 + 2 * DEV_FIELDS + DEV_CDA]
+    return cda, g0, g1, g2, r0, r1, r2
+
+
+@njit(cache=True)
 def forces(t, y, p, tab):
     """Everything the rocket feels at (t, y).
 
@@ -204,8 +263,8 @@ def forces(t, y, p, tab):
     # ---- drag (body, and the parachute once open) ------------------------
     mach = v / math.sqrt(401.87430 * temp) if design else 0.0  # speed of sound sqrt(gamma R T), gamma 1.4
     cda = design_cda(p, tab, mach, thrust) if design else p[CDA]
-    if t >= p[T_DEPLOY]:
-        cda += p[CHUTE_CDA]
+    if p[N_DEVICES] > 0.0:
+        cda += recovery(t, y, p)[0]
     drag = 0.5 * rho * cda * v2
     if classic or v == 0.0:
         cg = math.cos(gama)
@@ -252,6 +311,20 @@ def forces(t, y, p, tab):
 @njit(cache=True)
 def deriv(t, y, p, tab, a):
     _deriv_of(forces(t, y, p, tab), a)
+    _latch_rates(t, y, p, a)
+
+
+@njit(cache=True)
+def _latch_rates(t, y, p, a):
+    if p[N_DEVICES] > 0.0:
+        _, _, _, _, r0, r1, r2 = recovery(t, y, p)
+        a[4] = r0
+        a[5] = r1
+        a[6] = r2
+    else:
+        a[4] = 0.0
+        a[5] = 0.0
+        a[6] = 0.0
 
 
 @njit(cache=True)
@@ -273,7 +346,15 @@ def events(t, y, p, tab, g):
     flying = y[IROD] >= p[ROD_LEN] or t > p[T_BURN]
     g[EV_APOGEE] = y[IVZ] if flying else 1.0
     g[EV_EJECT] = t - p[T_EJECT]
-    g[EV_DEPLOY] = t - p[T_DEPLOY]
+    if p[N_DEVICES] > 0.0:
+        _, g0, g1, g2, _, _, _ = recovery(t, y, p)
+        g[EV_DEPLOY] = g0
+        g[EV_DEPLOY + 1] = g1
+        g[EV_DEPLOY + 2] = g2
+    else:
+        g[EV_DEPLOY] = -1.0
+        g[EV_DEPLOY + 1] = -1.0
+        g[EV_DEPLOY + 2] = -1.0
     g[EV_LAND] = y[IZ] - p[Z_GROUND] if flying else 1.0
 
 
@@ -288,6 +369,7 @@ def deriv_outputs(t, y, p, tab, a, o):
     the outputs at each step's end with the step's last derivative)."""
     f = forces(t, y, p, tab)
     _deriv_of(f, a)
+    _latch_rates(t, y, p, a)
     _outputs_of(y, f, o)
 
 
@@ -341,13 +423,18 @@ class RocketModel(Model):
     positions = (Var("x", "m", "range (+ toward the wind's source)"), Var("z", "m", "altitude"),
                  Var("theta", "rad", "body elevation"))
     speeds = (Var("vx", "m/s"), Var("vz", "m/s"), Var("q", "rad/s", "pitch rate"),
-              Var("rod", "m", "distance travelled along the launch rod (latched at its length)"))
+              Var("rod", "m", "distance travelled along the launch rod (latched at its length)"),
+              Var("latch_1", "s", "time since recovery slot 1's event (0 before it)"),
+              Var("latch_2", "s", "time since recovery slot 2's event (0 before it)"),
+              Var("latch_3", "s", "time since recovery slot 3's event (0 before it)"))
     events = (
         EventSpec("rod_clear", direction=1, help="the rocket leaves the launch rod"),
         EventSpec("burnout", direction=1, help="thrust ends"),
         EventSpec("apogee", direction=-1, help="vertical speed through zero"),
         EventSpec("ejection", direction=1, help="ejection charge (burnout + delay)"),
-        EventSpec("deploy", direction=1, help="parachute open"),
+        EventSpec("deploy_1", direction=1, help="recovery slot 1 open (the flags' parachute; a design's first)"),
+        EventSpec("deploy_2", direction=1, help="recovery slot 2 open"),
+        EventSpec("deploy_3", direction=1, help="recovery slot 3 open"),
         EventSpec("landing", direction=-1, terminal=True, help="back on the ground"),
     )
     outputs = (Var("speed", "m/s", "ground-relative"), Var("airspeed", "m/s"), Var("accel", "m/s^2"),
@@ -398,14 +485,9 @@ class RocketModel(Model):
         p[T_BURN] = tb
         delay = ejection_delay(prm, motor)
         p[T_EJECT] = tb + delay if delay is not None else NEVER
-        if prm.parachute_diameter_m is not None:
-            if delay is None:
-                raise InputError("parachute_diameter_m", prm.parachute_diameter_m,
-                                 f"no parachute: {motor.designation} is plugged (no ejection charge)")
-            p[CHUTE_CDA] = prm.parachute_cd * math.pi * prm.parachute_diameter_m ** 2 / 4.0
-            p[T_DEPLOY] = p[T_EJECT] + prm.deploy_lag_s
-        else:
-            p[T_DEPLOY] = NEVER
+        slots, said = recovery_slots(prm)
+        notes.extend(said)
+        fill_slots(p, slots)
         theta0 = prm.angle_deg * (DEG_CLASSIC if classic else math.pi / 180.0)
         if classic:
             p[ROD_LEN] = prm.rod_length_m   # rod top R = Z1 + rod length (listing: Z1 + 1)
@@ -427,7 +509,8 @@ class RocketModel(Model):
             tab = self._pack_design(prm, motor, p, delay, notes)
         else:
             tab = self.table(prm, motor)
-        y0 = np.array([0.0, prm.z0_m, theta0, 0.0, 0.0, 0.0, 0.0])
+        y0 = np.zeros(ILATCH + N_DEV)
+        y0[IZ], y0[ITH] = prm.z0_m, theta0
         weight = p[GRAV] * (tab[0, C_MASS] if classic else p[M_LOADED])
         if motor.peak_thrust * p[THRUST_SCALE] <= weight:
             notes.append(f"peak thrust {motor.peak_thrust * p[THRUST_SCALE]:.3g} N does not exceed the weight "
@@ -436,7 +519,7 @@ class RocketModel(Model):
 
     def _pack_design(self, prm, motor, p, delay, notes):
         """A rocket from its parts: its table (time and Mach columns) and the p entries it sets."""
-        from .design.flight import MACH_DM as GRID_DM, design_for, design_table, recovery_cda
+        from .design.flight import MACH_DM as GRID_DM, design_for, design_table
         from .design.mass import motor_count
 
         d = design_for(prm)
@@ -457,15 +540,6 @@ class RocketModel(Model):
         p[M_LOADED] = struct.mass + n * motor.total_kg
         p[M_PROP] = n * motor.propellant_kg
         p[THRUST_SCALE] = n * prm.thrust_scale
-        if prm.parachute_diameter_m is None:
-            cda, said = recovery_cda(d)
-            notes.extend(said)
-            if cda > 0.0:
-                if delay is None:
-                    notes.append(f"the design's recovery is not flown: {motor.designation} is plugged (no ejection)")
-                else:
-                    p[CHUTE_CDA] = cda
-                    p[T_DEPLOY] = p[T_EJECT] + prm.deploy_lag_s
         return tab
 
     def advice(self, params, method, dt):
@@ -495,7 +569,7 @@ def warnings_for(res, prm: RocketParams) -> list[str]:
         out.append(f"no landing within {prm.t_end_s:g} s")
     ej = res.event("ejection")
     ap = res.event("apogee")
-    if prm.parachute_diameter_m is not None and ej is not None and ap is not None:
+    if prm.parachute_diameter_m is not None and prm.parachute_event == "ejection" and ej is not None and ap is not None:
         dt = ej.t - ap.t
         spd = math.hypot(ej.state["vx"], ej.state["vz"])
         if abs(dt) > 1.0:
@@ -555,7 +629,11 @@ def run(params: RocketParams | None = None, method=None, dt=None, **options):
     if design and "packed" not in options:
         options["packed"] = MODEL.pack(params)
     res = simulate(MODEL, params, method=method, dt=dt, **options)
-    res.meta["warnings"] = warnings_for(res, params) + step_warnings(res, params, dt, method.adaptive)
+    slots = recovery_slots(params)[0]
+    altitude_check(res, slots)
+    res.meta["warnings"] = (warnings_for(res, params) + recovery_warnings(res, params, slots)
+                            + step_warnings(res, params, dt, method.adaptive))
+    res.meta["recovery"] = device_figures(res, slots)
     if design:
         from .design.flight import stability, stability_warnings
 
