@@ -2,8 +2,9 @@
 
 Flies every stored simulation of the shared OpenRocket examples that motionsim can represent (one
 stage; clusters included) from the design, its motor and its launch conditions, and prints the
-table of docs/rocket-validation.md section 3: apogee, maximum speed, stability margin at rod exit,
-Cd at Mach 0.3, each beside OpenRocket's stored figure.
+table of docs/rocket-validation.md section 3: apogee, maximum speed over the flight, flight time,
+the last recovery device's opening altitude, stability margin at rod exit, Cd at Mach 0.3, each
+beside OpenRocket's stored figure.
 
     PYTHONPATH=src python3 docs/validate_ork.py [--examples ../shared/data/ork]
 """
@@ -35,11 +36,16 @@ def rows(examples: Path):
     return out, skipped
 
 
+def pct(c, name) -> str:
+    e = c.error(name)
+    return "-" if math.isnan(e) else f"{100 * e:+.2f} %"
+
+
 def table(comparisons, skipped) -> str:
     lines = ["| design | simulation | motor | apogee m (OR) | error | max speed m/s (OR) | error | "
-             "max climb speed m/s (OR) | error | "
+             "flight time s (OR) | error | last opening m (OR) | error | "
              "margin at rod exit cal (OR) | difference | same air: margin (OR) | difference | Cd (OR) at Mach | error |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in comparisons:
         f = c.figures
 
@@ -49,22 +55,28 @@ def table(comparisons, skipped) -> str:
 
         lines.append(f"| {c.design} | {c.simulation} | {c.motor} | {pair('apogee_m', '.2f')} | "
                      f"{100 * c.error('apogee_m'):+.2f} % | {pair('max_speed_mps', '.2f')} | "
-                     f"{100 * c.error('max_speed_mps'):+.2f} % | {pair('max_climb_speed_mps', '.2f')} | "
-                     f"{100 * c.error('max_climb_speed_mps'):+.2f} % | {pair('margin_rod_cal', '.2f')} | "
+                     f"{100 * c.error('max_speed_mps'):+.2f} % | {pair('flight_time_s', '.2f')} | "
+                     f"{pct(c, 'flight_time_s')} | {pair('last_deploy_altitude_m', '.1f')} | "
+                     f"{pct(c, 'last_deploy_altitude_m')} | {pair('margin_rod_cal', '.2f')} | "
                      f"{c.error('margin_rod_cal'):+.3f} | {pair('margin_rod_same_air_cal', '.2f')} | "
                      f"{c.error('margin_rod_same_air_cal'):+.3f} | {pair('cd', '.3f')} at {f['cd_mach'][0]:.2f} | "
                      f"{100 * c.error('cd'):+.2f} % |")
     ap = [abs(c.error("apogee_m")) for c in comparisons]
     sp = [abs(c.error("max_speed_mps")) for c in comparisons]
-    sc = [abs(c.error("max_climb_speed_mps")) for c in comparisons]
+    ft = [abs(c.error("flight_time_s")) for c in comparisons if not math.isnan(c.error("flight_time_s"))]
+    dual = [c for c in comparisons if "Dual" in c.design]
+    da = [abs(c.error("last_deploy_altitude_m")) for c in dual if not math.isnan(c.error("last_deploy_altitude_m"))]
     mg = [abs(c.error("margin_rod_cal")) for c in comparisons if not math.isnan(c.error("margin_rod_cal"))]
     ma = [abs(c.error("margin_rod_same_air_cal")) for c in comparisons
           if not math.isnan(c.error("margin_rod_same_air_cal"))]
     cd = [abs(c.error("cd")) for c in comparisons if not math.isnan(c.error("cd"))]
     lines.append("")
     lines.append(f"{len(comparisons)} flights. Apogee: mean absolute error {100 * statistics.mean(ap):.2f} %, largest "
-                 f"{100 * max(ap):.2f} %. Max speed: largest {100 * max(sp):.2f} % "
-                 f"(in the climb: {100 * max(sc):.2f} %). Margin at rod exit: largest "
+                 f"{100 * max(ap):.2f} %. Max speed: largest {100 * max(sp):.2f} %. Flight time: largest "
+                 f"{100 * max(ft):.2f} %"
+                 + (f" (dual deployment: {100 * max(abs(c.error('flight_time_s')) for c in dual):.2f} %; the main's "
+                    f"opening altitude: largest {100 * max(da):.2f} %)" if dual and da else "")
+                 + ". Margin at rod exit: largest "
                  f"difference {max(mg):.3f} cal "
                  f"(in OpenRocket's air of that instant: {max(ma):.3f} cal). Cd: largest {100 * max(cd):.2f} %.")
     for design, sim, why in skipped:

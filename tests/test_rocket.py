@@ -134,7 +134,7 @@ def test_ballistic_without_parachute_and_terminal_speed_with_one():
     cda = 0.8 * math.pi * 0.15 ** 2 + 0.62 * math.pi * 0.0125 ** 2
     assert v_land == pytest.approx(math.sqrt(2 * m * 9.80665 / (R.RHO_SEED * cda)), rel=2e-3)
     assert chute.summary["flight_time_s"] > 3 * a3["flight_time_s"]
-    assert chute.event("deploy").t == pytest.approx(1.86 + 5)
+    assert chute.event("deploy_1").t == pytest.approx(1.86 + 5)
 
 
 def test_mass_and_isa_density():

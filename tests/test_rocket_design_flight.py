@@ -34,9 +34,9 @@ def test_every_single_stage_stored_flight_from_the_geometry_alone():
     apogee = [c.error("apogee_m") for c in comps]
     assert max(map(abs, apogee)) < 0.03, apogee
     assert statistics.mean(map(abs, apogee)) < 0.02
-    # speeds in the climb (the dual-deployment flights' recovery opens at apogee and 152 m: not flown yet)
+    # speeds in the climb, and over the whole flight (the dual-deployment flights fly their drogue and main)
     assert max(abs(c.error("max_climb_speed_mps")) for c in comps) < 0.03
-    assert max(abs(c.error("max_speed_mps")) for c in comps if "Dual" not in c.design) < 0.03
+    assert max(abs(c.error("max_speed_mps")) for c in comps) < 0.03
     # the margin in OpenRocket's air of that instant (its turbulent wind), and in the flight's own
     assert max(abs(c.error("margin_rod_same_air_cal")) for c in comps) < 0.15
     assert max(abs(c.error("margin_rod_cal")) for c in comps) < 0.2

@@ -2,16 +2,21 @@
  * motionsim's compiled batch against hand-written C.  Not used by motionsim. */
 #include "../common.h"
 #define N_POS 3
-#define N_VEL 4
-#define N_EV 6
+#define N_VEL 7
+#define N_EV 8
 #define N_OUT 9
-static const int EV_DIR[N_EV] = {1, 1, -1, 1, 1, -1};
-static const int EV_TERM[N_EV] = {0, 0, 0, 0, 0, 1};
-enum { MODE, GRAV, WIND, ATM, RHO_C, SITE_ALT, CDA, CM_RHO, CHUTE_CDA, T_DEPLOY, T_EJECT, T_BURN,
+static const int EV_DIR[N_EV] = {1, 1, -1, 1, 1, 1, 1, -1};
+static const int EV_TERM[N_EV] = {0, 0, 0, 0, 0, 0, 0, 1};
+enum { MODE, GRAV, WIND, ATM, RHO_C, SITE_ALT, CDA, CM_RHO, N_DEVICES, T_EJECT, T_BURN,
        ROD_LEN, ROD_EX, ROD_EZ, MASS_FROM_IMPULSE, M_LOADED, M_PROP, I_TOT, THRUST_SCALE, Z_GROUND,
-       ZETA, Z0, NPAR };
+       ZETA, Z0, GUST, GUST_T, DESIGN, A_REF, D_REF, DAMP_K, MACH_DM, CD_FIXED, T_LAST_ROW, BL_K, BL_CP,
+       DEV0 };
+/* recovery slots: 3 of 5 entries from DEV0 (kind, value, lag, CdA) */
+enum { DEV_KIND, DEV_VALUE, DEV_LAG, DEV_CDA, DEV_FIELDS };
+enum { K_NONE, K_TIME, K_APOGEE, K_ALTITUDE, K_AFTER };
+#define LATCH_SURE 0.05
 enum { C_THRUST = 1, C_IMPULSE = 2, C_MASS = 3, C_INERTIA = 4 };
-enum { IX, IZ, ITH, IVX, IVZ, IQ, IROD };
+enum { IX, IZ, ITH, IVX, IVZ, IQ, IROD, ILATCH };
 #define PI_CLASSIC 3.14159
 
 static inline double density(const double *p, double z) {
@@ -38,7 +43,35 @@ static inline double impulse_delivered(const Tab *T, double t) {
     return TAB(T, i, C_IMPULSE) + f0 * tau + 0.5 * s * tau * tau;
 }
 
-typedef struct { double ax, az, qdot, roddot, gama, v, thrust, m, drag, rho; } Forces;
+/* slot k's event function (rising through zero as it opens) and its latch's rate (physics.slot_open) */
+static inline double slot_open(int k, double t, const double *y, const double *p, double g_first, double g_second,
+                               double *rate) {
+    int b = DEV0 + k * DEV_FIELDS;
+    double kind = p[b + DEV_KIND], lag = p[b + DEV_LAG], trig;
+    *rate = 0.0;
+    if (kind == K_TIME) return t - p[b + DEV_VALUE] - lag;
+    if (kind == K_NONE) return -1.0;
+    int flying = y[IROD] >= p[ROD_LEN] || t > p[T_BURN];
+    if (kind == K_APOGEE) trig = flying ? -y[IVZ] : -1.0;
+    else if (kind == K_ALTITUDE) trig = flying ? fmin(p[b + DEV_VALUE] - (y[IZ] - p[Z_GROUND]), -y[IVZ]) : -1.0;
+    else trig = p[b + DEV_VALUE] < 0.5 ? g_first : g_second;
+    double d = y[ILATCH + k];
+    if (d > LATCH_SURE) { *rate = 1.0; return d - lag; }
+    *rate = (trig >= 0.0 || d > 0.0) ? 1.0 : 0.0;
+    return fmin(trig, 0.0) + d - lag;
+}
+
+/* the open devices' drag area, the slots' event functions g[3] and latch rates r[3] */
+static inline double recovery(double t, const double *y, const double *p, double *g, double *r) {
+    g[0] = slot_open(0, t, y, p, -1.0, -1.0, &r[0]);
+    g[1] = slot_open(1, t, y, p, g[0], -1.0, &r[1]);
+    g[2] = slot_open(2, t, y, p, g[0], g[1], &r[2]);
+    double cda = 0.0;
+    for (int k = 0; k < 3; k++) if (g[k] >= 0.0) cda += p[DEV0 + k * DEV_FIELDS + DEV_CDA];
+    return cda;
+}
+
+typedef struct { double ax, az, qdot, roddot, gama, v, thrust, m, drag, rho, rate[3]; } Forces;
 
 static inline Forces forces(double t, const double *y, const double *p, const Tab *T) {
     Forces F;
@@ -55,8 +88,9 @@ static inline Forces forces(double t, const double *y, const double *p, const Ta
     if (classic && on_rod) gama = th;
     else if (classic && ux != 0.0) { gama = atan(uz / ux); if (ux <= 0.0) gama += PI_CLASSIC; }
     else gama = v > 0.0 ? atan2(uz, ux) : th;
-    double cda = p[CDA];
-    if (t >= p[T_DEPLOY]) cda += p[CHUTE_CDA];
+    double cda = p[CDA], gd[3];
+    F.rate[0] = F.rate[1] = F.rate[2] = 0.0;
+    if (p[N_DEVICES] > 0.0) cda += recovery(t, y, p, gd, F.rate);
     double drag = 0.5 * rho * cda * v2, cg, sg;
     if (classic || v == 0.0) { cg = cos(gama); sg = sin(gama); } else { cg = ux / v; sg = uz / v; }
     double fx = -drag * cg + thrust * cos(th), fz = -drag * sg + thrust * sin(th);
@@ -87,6 +121,7 @@ static inline Forces forces(double t, const double *y, const double *p, const Ta
 
 static inline void deriv_of(const Forces *F, double *a) {
     a[0] = F->ax; a[1] = F->az; a[2] = F->qdot; a[3] = F->roddot;
+    a[4] = F->rate[0]; a[5] = F->rate[1]; a[6] = F->rate[2];
 }
 
 static inline void deriv(double t, const double *y, const double *p, const Tab *T, double *a) {
@@ -101,8 +136,10 @@ static inline void events(double t, const double *y, const double *p, const Tab 
     int flying = y[IROD] >= p[ROD_LEN] || t > p[T_BURN];
     g[2] = flying ? y[IVZ] : 1.0;
     g[3] = t - p[T_EJECT];
-    g[4] = t - p[T_DEPLOY];
-    g[5] = flying ? y[IZ] - p[Z_GROUND] : 1.0;
+    double r[3];
+    if (p[N_DEVICES] > 0.0) recovery(t, y, p, &g[4], r);
+    else g[4] = g[5] = g[6] = -1.0;
+    g[7] = flying ? y[IZ] - p[Z_GROUND] : 1.0;
 }
 
 static inline void outputs_of(const double *y, const Forces *Fp, double *o) {

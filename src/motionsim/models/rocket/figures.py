@@ -145,6 +145,11 @@ FIGURES = FIGURES + (
            lambda f: np.hypot(f.at("landing", "vx"), f.at("landing", "vz"))),
 ) + _slot_figures(1) + _slot_figures(2) + _slot_figures(3)
 
+#: the recovery figures: the landing speed, then each slot's five (a single run without recovery
+#: leaves them out of its summary)
+RECOVERY_FIGURES = tuple(fig.name for fig in FIGURES[FIGURES.index(next(f for f in FIGURES
+                                                                        if f.name == "landing_speed_mps")):])
+
 #: each figure's unit, by name
 UNITS = {fig.name: fig.unit for fig in FIGURES}
 

@@ -60,7 +60,7 @@ from ...core.jit import njit
 from ...core.model import EventSpec, Model, Packed, Var
 from ...core.tables import integral, integral_upto, lookup, lookup_upto
 from ...core.vmath import floor_mod
-from .figures import batch_figures, summary as run_summary
+from .figures import RECOVERY_FIGURES, batch_figures, summary as run_summary
 from .motordb import resolve_motor
 from .recovery import altitude_check, device_figures, recovery_warnings
 from .recovery import fill as fill_slots, slots_for as recovery_slots
@@ -634,6 +634,10 @@ def run(params: RocketParams | None = None, method=None, dt=None, **options):
     res.meta["warnings"] = (warnings_for(res, params) + recovery_warnings(res, params, slots)
                             + step_warnings(res, params, dt, method.adaptive))
     res.meta["recovery"] = device_figures(res, slots)
+    keep = RECOVERY_FIGURES[: 1 + 5 * len(slots)] if slots else ()
+    for name in RECOVERY_FIGURES:
+        if name not in keep:
+            res.summary.pop(name, None)  # a flight without recovery keeps the figures it always had
     if design:
         from .design.flight import stability, stability_warnings
 

@@ -336,29 +336,7 @@ def build_table(design: Design, motor, time, thrust, impulse, site_altitude_m=0.
     return tab, aero, structure(design.rocket), float(aero_mod.damping(design.rocket, about_m=float(mp["cg"][0])))
 
 
-# ---- recovery and a stored simulation's conditions ----------------------------------------------
-
-def recovery_cda(design: Design) -> tuple[float, list[str]]:
-    """The CdA (m^2) of the recovery devices the motor's ejection opens, and a note for each device
-    that opens on another event (flown in a later version: not silently dropped)."""
-    from . import aero
-    from .components import Parachute, Streamer
-
-    cda = 0.0
-    notes = []
-    for c in design.rocket.walk():
-        if not isinstance(c, (Parachute, Streamer)):
-            continue
-        if c.deploy_event != "ejection":
-            when = {"apogee": "at apogee", "altitude": f"at {c.deploy_altitude_m:g} m on the way down",
-                    "launch": "at launch", "never": "never",
-                    "lower_stage_separation": "at stage separation"}.get(c.deploy_event, c.deploy_event)
-            notes.append(f"{c.name} opens {when}: this flight opens recovery devices at the motor's ejection only, "
-                         "so it is not flown")
-            continue
-        cda += aero.parachute_cda(c) if isinstance(c, Parachute) else aero.streamer_cda(c)
-    return cda, notes
-
+# ---- a stored simulation's conditions (its recovery: ..recovery.design_devices) ----------------------------------------------
 
 #: the fields a stored simulation sets, when a run leaves them at their defaults
 SIMULATION_FIELDS = ("motor", "delay_s", "rod_length_m", "angle_deg", "wind_mps", "site_altitude_m")

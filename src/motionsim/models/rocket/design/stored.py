@@ -2,10 +2,11 @@
 
 :func:`compare` flies an .ork file's stored simulation from the geometry alone (the design, its
 motor and launch conditions; no stored coefficient is an input) and reads OpenRocket's figures
-beside motionsim's: apogee, maximum speed (over the flight, and in the climb: a stored flight
-whose recovery motionsim does not fly yet descends at another speed), the stability margin at rod exit (OpenRocket's stored
-margin at the time motionsim's rocket leaves the rod) and the drag coefficient at Mach 0.3 (or,
-when the flight stays slower, at its highest Mach on the way up).
+beside motionsim's: apogee, maximum speed (over the flight, and in the climb), the flight time, the
+landing speed and the altitude at which the last device opens (a dual deployment's main), the
+stability margin at rod exit (OpenRocket's stored margin at the time motionsim's rocket leaves the
+rod) and the drag coefficient at Mach 0.3 (or, when the flight stays slower, at its highest Mach on
+the way up).
 """
 
 from __future__ import annotations
@@ -50,6 +51,17 @@ def _stored_at(data, column, t):
     return float(np.interp(t, tt[ok], col[ok])) if ok.any() else None
 
 
+def _stored_last_deployment(sim):
+    """OpenRocket's altitude at its last recovery-device deployment (None: none stored)."""
+    if not sim.branches:
+        return None
+    b = sim.branches[0]
+    times = [e.time_s for e in b.events if e.kind == "recoverydevicedeployment"]
+    if not times or "Altitude" not in b.data:
+        return None
+    return float(np.interp(max(times), np.asarray(b.data["Time"], float), np.asarray(b.data["Altitude"], float)))
+
+
 def _stored_cd(data, mach_target=0.3):
     """OpenRocket's Cd where its ascent passes Mach ``mach_target`` (or at its highest Mach below it)."""
     mach = np.asarray(data["Mach number"], float)
@@ -90,6 +102,12 @@ def _margin_in_stored_air(design, data, prm):
     return ((cp - cg) / aero.diameter, float(margin[k]))
 
 
+def _last_opened(res):
+    """motionsim's altitude at its last recovery-device opening (None: none opened)."""
+    opened = [d for d in res.meta.get("recovery", []) if d["opened"]]
+    return max(opened, key=lambda d: d["time_s"])["altitude_m"] if opened else None
+
+
 def compare(path, number: int, method=None, dt=None) -> Comparison:
     """Fly stored simulation ``number`` of the .ork at ``path`` and set its figures beside OpenRocket's."""
     from ..physics import RocketParams, run
@@ -118,6 +136,10 @@ def compare(path, number: int, method=None, dt=None) -> Comparison:
         "cd": (ours_cd, cd_or),
         "cd_mach": (mach, mach),
         "time_to_apogee_s": (s["apogee_time_s"], float(stored["timetoapogee"])),
+        "flight_time_s": (s["flight_time_s"], float(stored["flighttime"]) if "flighttime" in stored else None),
+        "landing_speed_mps": (s.get("landing_speed_mps"),
+                              float(stored["groundhitvelocity"]) if "groundhitvelocity" in stored else None),
+        "last_deploy_altitude_m": (_last_opened(res), _stored_last_deployment(sim)),
         "optimum_delay_s": (s["optimum_delay_s"], float(stored["optimumdelay"]) if "optimumdelay" in stored else None),
     }
     motor = ", ".join(m.name + (f" x {m.count}" if m.count > 1 else "") for m in sim.motors)
