@@ -221,14 +221,21 @@ def test_one_definition_of_the_figures_for_a_run_a_batch_and_run_many():
     from motionsim.models.rocket import figures
 
     names = [f.name for f in figures.FIGURES]
-    for prm in (R.RocketParams(angle_deg=85.0, wind_mps=3.0), R.RocketParams(t_end_s=2.0)):
+    dual = R.RocketParams(motor="Estes_C6", dry_mass_kg=0.1, drogue_diameter_m=0.2, parachute_diameter_m=0.5,
+                          parachute_event="altitude", parachute_altitude_m=100.0, wind_mps=2.0)
+    for prm in (dual, R.RocketParams(angle_deg=85.0, wind_mps=3.0), R.RocketParams(t_end_s=2.0)):
         P, Y0, tab = R.pack_many([prm, prm])
         batch = R.batch_summary(run_batch(R.MODEL, P, Y0, tab, prm.t_end_s, method="seed-pc2", dt=0.01), [prm, prm])
         many = R.run_many([prm])
         assert list(batch) == names and list(many) == names + ["status"]
         s = R.run(prm).summary
-        assert list(s)[:len(names)] == names
-        for k in names:
+        # (a run without recovery leaves the recovery figures out of its summary; the dual deployment
+        # has two slots of three)
+        shown = [n for n in names if n in s]
+        assert list(s)[:len(shown)] == shown
+        assert set(names) - set(shown) <= set(figures.RECOVERY_FIGURES)
+        assert len(shown) == (len(names) - 5 if prm is dual else len(names) - len(figures.RECOVERY_FIGURES))
+        for k in shown:
             want = np.nan if s[k] is None else s[k]
             np.testing.assert_array_equal([*batch[k], *many[k]], [want] * 3, err_msg=k)
     assert s["landing_range_m"] is None and s["apogee_time_s"] is None and s["apogee_m"] > 0

@@ -76,7 +76,7 @@ class Slot:
         return any(d.kind == "parachute" for d in self.devices)
 
 
-def flag_devices(prm, delay) -> list[Device]:
+def flag_devices(prm, delay, designation="") -> list[Device]:
     """The devices the flags give: a parachute, and a drogue (none without a diameter)."""
     out = []
     if prm.drogue_diameter_m is not None:
@@ -100,8 +100,8 @@ def flag_devices(prm, delay) -> list[Device]:
                           diameter_m=prm.parachute_diameter_m, cd=prm.parachute_cd))
     for d in out:
         if d.event == "ejection" and delay is None:
-            raise InputError(d.field, getattr(prm, d.field), f"no {d.name} at ejection: {prm.motor} is plugged "
-                             "(no ejection charge; open it at apogee, an altitude or a time)")
+            raise InputError(d.field, getattr(prm, d.field), f"no {d.name}: {designation or prm.motor} is plugged "
+                             "(no ejection charge), or a parachute opening at apogee, an altitude or a time")
     return out
 
 
@@ -197,7 +197,7 @@ def slots_for(prm):
     t_eject = motor.burnout_time + delay if delay is not None else P.NEVER
     notes: list[str] = []
     if prm.parachute_diameter_m is not None or prm.drogue_diameter_m is not None or prm.design is None or prm.classic:
-        devices = flag_devices(prm, delay)
+        devices = flag_devices(prm, delay, motor.designation)
     else:
         from .design.flight import design_for
 
