@@ -44,11 +44,37 @@ class RocketParams(Params):
     gust_mps: float = param(0.0, "m/s", lo=0.0, hi=30.0,
                             help="gust amplitude: the wind is N + gust sin(2 pi t / gust period)")
     gust_period_s: float = param(4.0, "s", lo=0.1, hi=600.0, help="gust period")
+    wind_turbulence: float = param(0.0, "", lo=0.0, hi=1.0,
+                                   help="turbulence intensity: the wind's standard deviation over its average, as "
+                                        "OpenRocket's pink noise (its default 0.1; 0: a steady wind)")
+    wind_seed: int = param(1, "", lo=0, help="random seed of the turbulence (the same seed, the same gusts)",
+                           label="Turbulence seed", advanced=True)
+    wind_shear_exponent: float = param(0.0, "", lo=0.0, hi=1.0,
+                                       help="the wind grows with height z as (z / reference height)^exponent (about "
+                                            "0.14 over open ground; 0: the same wind at every height)",
+                                       label="Wind shear exponent")
+    wind_ref_height_m: float = param(10.0, "m", lo=0.1, hi=1000.0,
+                                     help="the height at which the wind has its given speed (power law)",
+                                     label="Wind reference height", advanced=True)
+    wind_profile: str | None = param(None, help="the wind by altitude above the site, as read off a forecast "
+                                                "sounding: a CSV (altitude_m,speed_mps[,direction_deg]) or TOML "
+                                                "file, or inline 'altitude:speed[:direction], ...' (the direction "
+                                                "the wind blows from, deg)", label="Wind table")
+    wind_angle_deg: float = param(0.0, "deg", lo=-180.0, hi=180.0,
+                                  help="the launcher's lean from the (lowest) wind's direction: 0 into the wind, 90 "
+                                       "across it (no wind in this planar flight), 180 with it",
+                                  label="Launcher to wind angle")
     atmosphere: str = param("isa", choices=("constant", "isa"), help="constant density or the ISA standard atmosphere")
     density_kgm3: float = param(RHO_SEED, "kg/m^3", lo=0.01, hi=2.0, help="density of the constant atmosphere",
                                 label="Air density (constant)", advanced=True)
     site_altitude_m: float = param(0.0, "m", lo=-500.0, hi=8000.0, help="launch site altitude (ISA)")
     gravity_mps2: float = param(9.80665, "m/s^2", lo=0.1, hi=30.0, help="gravitational acceleration", advanced=True)
+    gravity_model: str = param("constant", choices=("constant", "wgs84"),
+                               help="constant gravity, or WGS84's by the site's latitude falling 3.086e-6 m/s^2 per "
+                                    "metre of altitude (as OpenRocket)", advanced=True)
+    latitude_deg: float = param(28.61, "deg", lo=-90.0, hi=90.0,
+                                help="launch site latitude (gravity wgs84; OpenRocket's default site)",
+                                label="Site latitude", advanced=True)
     parachute_diameter_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=10.0,
                                                help="parachute diameter (none: ballistic, no recovery device)")
     parachute_cd: float = param(0.8, "", lo=0.05, hi=3.0, help="parachute drag coefficient on its disc area")
@@ -87,6 +113,9 @@ class RocketParams(Params):
 
     def __post_init__(self):
         super().__post_init__()
+        from .wind import check_wind
+
+        check_wind(self)
         if self.design is not None and not isinstance(self.design, str):
             from .design.flight import register
 
@@ -107,6 +136,7 @@ class RocketParams(Params):
 
         for name, value in apply_defaults(self).items():
             object.__setattr__(self, name, value)
+        check_wind(self)
 
 
 #: the fields that change a design's parts (see design.flight.design_for)

@@ -62,6 +62,7 @@ from ...core.tables import integral, integral_upto, lookup, lookup_upto
 from ...core.vmath import floor_mod
 from .figures import batch_figures, summary as run_summary
 from .motordb import resolve_motor
+from .wind import pack_wind
 from .params import DESIGN_EDITS, RHO_SEED, RocketParams, classic_params  # noqa: F401 (the names physics has always given)
 
 # ---- parameter indices ------------------------------------------------------
@@ -69,6 +70,15 @@ from .params import DESIGN_EDITS, RHO_SEED, RocketParams, classic_params  # noqa
  ROD_LEN, ROD_EX, ROD_EZ, MASS_FROM_IMPULSE, M_LOADED, M_PROP, I_TOT, THRUST_SCALE, Z_GROUND,
  ZETA, Z0, GUST, GUST_T, DESIGN, A_REF, D_REF, DAMP_K, MACH_DM, CD_FIXED, T_LAST_ROW, BL_K, BL_CP,
  NP) = range(35)
+# the wind's shape and gravity's fall with height (wind.py packs them; a table and the turbulence
+# series follow the named entries in p, from index NP on)
+(WIND_MORE, TURB, TURB_DT, TURB_N, TURB_AT, SHEAR, SHEAR_REF, WTAB_N, WTAB_AT, GRAV_DZ,
+ NP_WIND) = range(NP, NP + 11)
+NP = NP_WIND
+#: the indices wind.pack_wind writes
+WIND_INDEX = {"WIND": WIND, "GRAV": GRAV, "GRAV_DZ": GRAV_DZ, "WIND_MORE": WIND_MORE, "TURB": TURB,
+              "TURB_DT": TURB_DT, "TURB_N": TURB_N, "TURB_AT": TURB_AT, "SHEAR": SHEAR, "SHEAR_REF": SHEAR_REF,
+              "WTAB_N": WTAB_N, "WTAB_AT": WTAB_AT, "NP": NP}
 # ---- table columns ----------------------------------------------------------
 C_THRUST, C_IMPULSE, C_MASS, C_INERTIA = 1, 2, 3, 4
 # a rocket from its parts (DESIGN): the CG by time (the time columns fill rows 0..T_LAST_ROW), and by
@@ -171,6 +181,63 @@ def design_moment(t, p, tab, mach, rho, v, alpha, q):
 
 
 @njit(cache=True)
+def turbulence(p, t):
+    """The unit-variance turbulence at time t: its series (a sample every TURB_DT s from index
+    TURB_AT of p, TURB_N of them, then repeating), linear between samples."""
+    n = int(p[TURB_N])
+    at = int(p[TURB_AT])
+    u = t / p[TURB_DT] if t > 0.0 else 0.0
+    k = int(u)
+    f = u - k
+    i = k % n
+    j = i + 1 if i + 1 < n else 0
+    return p[at + i] + f * (p[at + j] - p[at + i])
+
+
+@njit(cache=True)
+def wind_table(p, z):
+    """The table's wind along the plane at altitude z: WTAB_N altitudes from index WTAB_AT of p, then
+    as many speeds; linear between levels, held past the ends."""
+    n = int(p[WTAB_N])
+    at = int(p[WTAB_AT])
+    if z <= p[at]:
+        return p[at + n]
+    if z >= p[at + n - 1]:
+        return p[at + 2 * n - 1]
+    lo = 0
+    hi = n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if p[at + mid] <= z:
+            lo = mid
+        else:
+            hi = mid
+    f = (z - p[at + lo]) / (p[at + hi] - p[at + lo])
+    return p[at + n + lo] + f * (p[at + n + hi] - p[at + n + lo])
+
+
+@njit(cache=True)
+def wind_at(t, z, p):
+    """The average wind along the plane at altitude z (m/s, toward -x): uniform, a power law of the
+    height or the table; times 1 + the turbulence's intensity times its series at time t."""
+    if p[WTAB_N] > 0.0:
+        wind = wind_table(p, z)
+    elif p[SHEAR] != 0.0:
+        wind = p[WIND] * (max(z, 0.0) / p[SHEAR_REF]) ** p[SHEAR]
+    else:
+        wind = p[WIND]
+    if p[TURB] > 0.0:
+        wind *= 1.0 + p[TURB] * turbulence(p, t)
+    return wind
+
+
+@njit(cache=True)
+def gravity(p, z):
+    """Gravity at altitude z: a constant, or (GRAV_DZ > 0) the site's less the free-air gradient."""
+    return p[GRAV] - p[GRAV_DZ] * z
+
+
+@njit(cache=True)
 def forces(t, y, p, tab):
     """Everything the rocket feels at (t, y).
 
@@ -184,7 +251,7 @@ def forces(t, y, p, tab):
     design = p[DESIGN] > 0.5
     thrust, m, inertia = motor_and_mass(t, p, tab, design)
     rho, temp = air(p, z)
-    wind = p[WIND]
+    wind = p[WIND] if p[WIND_MORE] == 0.0 else wind_at(t, z, p)
     if p[GUST] != 0.0:
         wind += p[GUST] * math.sin(2.0 * math.pi * t / p[GUST_T])
     ux = vx + wind
@@ -216,7 +283,7 @@ def forces(t, y, p, tab):
     fx = -drag * cg + thrust * math.cos(th)
     fz = -drag * sg + thrust * math.sin(th)
     ax = fx / m
-    az = fz / m - p[GRAV]
+    az = fz / m - gravity(p, z)
     # ---- moment ------------------------------------------------------------
     if classic:
         if on_rod or thrust == 0.0:
@@ -423,6 +490,7 @@ class RocketModel(Model):
         p[Z0] = prm.z0_m
         p[GUST] = prm.gust_mps
         p[GUST_T] = prm.gust_period_s
+        tail = pack_wind(prm, p, WIND_INDEX)
         if prm.design is not None and not classic:
             tab = self._pack_design(prm, motor, p, delay, notes)
         else:
@@ -432,6 +500,8 @@ class RocketModel(Model):
         if motor.peak_thrust * p[THRUST_SCALE] <= weight:
             notes.append(f"peak thrust {motor.peak_thrust * p[THRUST_SCALE]:.3g} N does not exceed the weight "
                          f"{weight:.3g} N: the rocket stays on the pad")
+        if tail.size:
+            p = np.concatenate((p, tail))
         return Packed(p=p, tab=tab, y0=y0, t0=0.0, t1=prm.t_end_s, notes=notes)
 
     def _pack_design(self, prm, motor, p, delay, notes):
@@ -574,7 +644,11 @@ def pack_many(param_list):
     for pk in packs[1:]:
         if pk.tab.shape != tab.shape or not np.array_equal(pk.tab, tab):
             raise InputError("batch", "tables differ", "parameter sets sharing one motor, mass and inertia")
-    return np.vstack([pk.p for pk in packs]), np.vstack([pk.y0 for pk in packs]), tab
+    # (a row's wind table and turbulence series follow its named entries: shorter rows padded)
+    P = np.zeros((len(packs), max(pk.p.size for pk in packs)))
+    for i, pk in enumerate(packs):
+        P[i, :pk.p.size] = pk.p
+    return P, np.vstack([pk.y0 for pk in packs]), tab
 
 
 def run_many(param_list, method="seed-pc2", dt=0.01, t1=None):
