@@ -361,15 +361,31 @@ def recovery_cda(design: Design) -> tuple[float, list[str]]:
 
 
 #: the fields a stored simulation sets, when a run leaves them at their defaults
-SIMULATION_FIELDS = ("motor", "delay_s", "rod_length_m", "angle_deg", "wind_mps", "site_altitude_m")
+SIMULATION_FIELDS = ("motor", "delay_s", "rod_length_m", "angle_deg", "wind_mps", "site_altitude_m", "wind_turbulence",
+                     "wind_profile", "wind_angle_deg", "gravity_model", "latitude_deg")
 
 
 def simulation_values(sim) -> dict:
     """A stored .ork simulation's launch conditions and motor as RocketParams fields (the sustainer's
-    motor; the rod's angle from the vertical becomes the elevation)."""
+    motor; the rod's angle from the vertical becomes the elevation; its turbulence, its multilevel
+    wind as a table above the site, the rod's direction to the wind, and OpenRocket's WGS84 gravity
+    at its latitude)."""
+    from ..wind import inline_profile
+
     c = sim.conditions
     out = {"rod_length_m": float(c.rod_length_m), "angle_deg": 90.0 - float(c.rod_angle_deg),
-           "wind_mps": float(c.wind_speed_mps), "site_altitude_m": float(c.site_altitude_m)}
+           "wind_mps": float(c.wind_speed_mps), "site_altitude_m": float(c.site_altitude_m),
+           "wind_turbulence": float(c.wind_turbulence), "gravity_model": "wgs84", "latitude_deg": float(c.latitude_deg)}
+    wind_from = float(c.wind_direction_deg)
+    if c.wind_model == "multilevel" and c.wind_levels:
+        shift = float(c.site_altitude_m) if c.wind_levels_ref == "msl" else 0.0
+        levels = sorted((a - shift, s, d) for a, s, d, _sd in c.wind_levels)
+        out["wind_profile"] = inline_profile(levels)
+        del out["wind_mps"]
+        wind_from = levels[0][2]
+    if not c.launch_into_wind and c.rod_angle_deg != 0.0:
+        # the flight's plane holds the rod's lean (a vertical rod's: the wind's)
+        out["wind_angle_deg"] = (float(c.rod_direction_deg) - wind_from + 180.0) % 360.0 - 180.0
     motors = sorted(sim.motors, key=lambda m: m.stage)
     if motors:
         m = motors[0]

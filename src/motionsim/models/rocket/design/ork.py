@@ -104,6 +104,7 @@ class OrkConditions:
     wind_turbulence: float = 0.1         # turbulence intensity (standard deviation / average)
     wind_sd_mps: float | None = None
     wind_levels: list = field(default_factory=list)   # multilevel: (altitude m, speed m/s, direction deg, sd m/s)
+    wind_levels_ref: str = "msl"         # the levels' altitudes: above sea level (msl) or the site (agl)
     site_altitude_m: float = 0.0
     latitude_deg: float = 28.61
     longitude_deg: float = -80.6
@@ -216,6 +217,7 @@ def _conditions(cel: ET.Element, path: str, r: Reader) -> tuple[OrkConditions, s
             if ti is not None:
                 c.wind_turbulence = r.number(ti.strip(), f"{path}/wind/turbulenceintensity")
         elif model == "multilevel":
+            c.wind_levels_ref = (w.get("altituderef") or "msl").lower()
             for lv in w.findall("windlevel"):
                 wp = f"{path}/wind/windlevel"
                 c.wind_levels.append((r.number(lv.get("altitude"), wp + "/@altitude"),
