@@ -14,6 +14,7 @@ from scipy.signal import welch
 
 from motionsim.core.errors import InputError
 from motionsim.models.rocket import physics as P
+from motionsim.models.rocket import wind as W
 from motionsim.models.rocket import RocketParams, run, run_many
 from motionsim.models.rocket.design.flight import simulation_values
 from motionsim.models.rocket.design.ork import OrkConditions, OrkSimulation
@@ -30,6 +31,15 @@ def _p(**kw):
 
 def _run(**kw):
     return run(RocketParams(**{**FLIGHT, **kw}))
+
+
+def _wind(p, t, z):
+    """The compiled step's wind along the plane (m/s) at time t and altitude z."""
+    return W.wind_at(t, z, p, P.WIND_BLOCK)
+
+
+def _gravity(p, z):
+    return W.gravity(p[P.GRAV], p, z, P.WIND_BLOCK)
 
 
 def _flight(**kw):
@@ -49,7 +59,7 @@ def test_same_seed_same_flight_another_seed_another():
 
 def test_no_turbulence_is_the_steady_wind_whatever_the_seed():
     p = _p(wind_mps=5.0)
-    assert p.size == P.NP and p[P.WIND_MORE] == 0.0
+    assert p.size == P.NP and p[P.WIND_BLOCK + W.W_MORE] == 0.0
     assert _flight(wind_seed=3) == _flight(wind_seed=1)
 
 
@@ -57,7 +67,7 @@ def test_no_turbulence_is_the_steady_wind_whatever_the_seed():
 def test_turbulence_intensity_over_a_long_record(seed):
     """std / mean of the wind over 1000 s is the intensity given, within 10 %."""
     p = _p(wind_mps=5.0, wind_turbulence=0.1, wind_seed=seed, t_end_s=1000.0)
-    w = np.array([P.wind_at(t, 10.0, p) for t in np.arange(0.0, 1000.0, 0.01)])
+    w = np.array([_wind(p, t, 10.0) for t in np.arange(0.0, 1000.0, 0.01)])
     assert w.std() / w.mean() == pytest.approx(0.1, rel=0.1)
     assert w.mean() == pytest.approx(5.0, rel=0.02)
 
@@ -79,9 +89,9 @@ def test_turbulence_holds_between_steps_and_a_batch_reads_each_rows_own():
     """The wind at a time does not depend on the step (a series on its own 20 Hz grid), and run_many's
     rows (turbulent or not: the shorter rows are padded) fly as their single runs."""
     p = _p(wind_mps=5.0, wind_turbulence=0.1)
-    s = turbulence_series(1, int(p[P.TURB_N]))
-    assert P.wind_at(0.35, 0.0, p) == pytest.approx(5.0 * (1.0 + 0.1 * s[7]), rel=1e-12)
-    assert P.wind_at(0.375, 0.0, p) == pytest.approx(5.0 * (1.0 + 0.05 * (s[7] + s[8])), rel=1e-12)
+    s = turbulence_series(1, int(p[P.WIND_BLOCK + W.W_TURB_N]))
+    assert _wind(p, 0.35, 0.0) == pytest.approx(5.0 * (1.0 + 0.1 * s[7]), rel=1e-12)
+    assert _wind(p, 0.375, 0.0) == pytest.approx(5.0 * (1.0 + 0.05 * (s[7] + s[8])), rel=1e-12)
     rows = [RocketParams(**FLIGHT, wind_turbulence=0.2, wind_seed=k) for k in (1, 2)] + [RocketParams(**FLIGHT)]
     batch = run_many(rows, dt=0.01)
     for i, prm in enumerate(rows):
@@ -93,26 +103,26 @@ def test_turbulence_holds_between_steps_and_a_batch_reads_each_rows_own():
 def test_power_law_gives_the_closed_form():
     p = _p(wind_mps=4.0, wind_shear_exponent=1.0 / 7.0, wind_ref_height_m=10.0)
     for z in (0.5, 2.0, 10.0, 100.0, 800.0):
-        assert P.wind_at(0.0, z, p) == pytest.approx(4.0 * (z / 10.0) ** (1.0 / 7.0), rel=1e-12)
-    assert P.wind_at(0.0, 0.0, p) == 0.0 and P.wind_at(0.0, -0.01, p) == 0.0
+        assert _wind(p, 0.0, z) == pytest.approx(4.0 * (z / 10.0) ** (1.0 / 7.0), rel=1e-12)
+    assert _wind(p, 0.0, 0.0) == 0.0 and _wind(p, 0.0, -0.01) == 0.0
 
 
 def test_table_gives_the_closed_form_and_holds_past_its_ends():
     p = _p(wind_profile="0:2, 100:6, 300:10")
     for z, w in ((-5.0, 2.0), (0.0, 2.0), (50.0, 4.0), (100.0, 6.0), (200.0, 8.0), (300.0, 10.0), (900.0, 10.0)):
-        assert P.wind_at(0.0, z, p) == pytest.approx(w, rel=1e-12)
+        assert _wind(p, 0.0, z) == pytest.approx(w, rel=1e-12)
 
 
 def test_table_directions_enter_as_their_component_along_the_plane():
     # the plane holds the surface wind (from 270 deg); at 1000 m the wind blows from 360 deg: across it
     p = _p(wind_profile="0:4:270, 1000:8:360")
-    assert P.wind_at(0.0, 0.0, p) == pytest.approx(4.0)
-    assert P.wind_at(0.0, 1000.0, p) == pytest.approx(0.0, abs=1e-12)
-    assert P.wind_at(0.0, 500.0, p) == pytest.approx(2.0)
+    assert _wind(p, 0.0, 0.0) == pytest.approx(4.0)
+    assert _wind(p, 0.0, 1000.0) == pytest.approx(0.0, abs=1e-12)
+    assert _wind(p, 0.0, 500.0) == pytest.approx(2.0)
     # launched 60 deg off the surface wind: cos(60) of it, and 8 cos(30) of the wind at 1000 m
     p = _p(wind_profile="0:4:270, 1000:8:360", wind_angle_deg=60.0)
-    assert P.wind_at(0.0, 0.0, p) == pytest.approx(2.0)
-    assert P.wind_at(0.0, 1000.0, p) == pytest.approx(8.0 * math.cos(math.radians(30.0)))
+    assert _wind(p, 0.0, 0.0) == pytest.approx(2.0)
+    assert _wind(p, 0.0, 1000.0) == pytest.approx(8.0 * math.cos(math.radians(30.0)))
 
 
 def test_a_one_level_table_flies_as_the_uniform_wind(tmp_path):
@@ -191,15 +201,15 @@ def test_wgs84_gravity_at_45_deg_and_its_free_air_gradient():
     assert gravity_wgs84(0.0) == pytest.approx(9.7803253, abs=1e-7)
     assert gravity_wgs84(90.0) == pytest.approx(9.8321849, abs=1e-6)
     p = _p(gravity_model="wgs84", latitude_deg=45.0)
-    assert P.gravity(p, 0.0) == pytest.approx(9.80620, abs=5e-6)
-    assert (P.gravity(p, 0.0) - P.gravity(p, 1000.0)) / 1000.0 == pytest.approx(3.086e-6, rel=1e-9)
+    assert _gravity(p, 0.0) == pytest.approx(9.80620, abs=5e-6)
+    assert (_gravity(p, 0.0) - _gravity(p, 1000.0)) / 1000.0 == pytest.approx(3.086e-6, rel=1e-9)
     high = _p(gravity_model="wgs84", latitude_deg=45.0, site_altitude_m=1500.0)
-    assert P.gravity(high, 0.0) == pytest.approx(P.gravity(p, 1500.0), rel=1e-12)
+    assert _gravity(high, 0.0) == pytest.approx(_gravity(p, 1500.0), rel=1e-12)
 
 
 def test_constant_gravity_is_the_default_and_unchanged():
     p = _p()
-    assert P.gravity(p, 0.0) == P.gravity(p, 5000.0) == 9.80665
+    assert _gravity(p, 0.0) == _gravity(p, 5000.0) == 9.80665
     low = run(RocketParams(motor="C6-5", gravity_model="wgs84", latitude_deg=0.0)).summary["apogee_m"]
     assert low > run(RocketParams(motor="C6-5")).summary["apogee_m"]
 

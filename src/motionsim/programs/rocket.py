@@ -36,6 +36,14 @@ TERMS = {
         "Like a weathervane, the fins turn the rocket's nose toward the way it moves through the air. In a side wind "
         "that way leans into the wind, so once off the rod the rocket turns and flies upwind (toward +x here).",
         "cm", "wind_mps"),
+    "turbulence": term(
+        "The wind's random gusting, as OpenRocket draws it: its standard deviation over its average speed (0.1, "
+        "10 %, is OpenRocket's default). The same seed blows the same gusts, so a flight repeats exactly.",
+        "wind_turbulence", "wind_seed"),
+    "wind shear": term(
+        "The wind grows with height above the ground: a power law (z / reference height)^exponent, the exponent "
+        "about 1/7 over open ground, or a table of speed and direction by altitude read off a forecast sounding.",
+        "wind_shear_exponent", "wind_ref_height_m", "wind_profile"),
     "launch rod": term(
         "The guide rod the rocket slides up at the launcher's elevation (90 deg: vertical); on it the rocket cannot "
         "turn, so it keeps its direction until its fins have air speed enough to steer it.",

@@ -31,12 +31,13 @@ State
 Parameters
     See :class:`RocketParams` (SI units; angles in degrees at the edge only).
 Forces
-    Wind of speed N blows toward -x (optionally with a sinusoidal gust,
-    N + G sin(2 pi t / T)): air-relative velocity (vx + N, vz),
+    Wind N toward -x (its component along the plane; turbulent, by height:
+    :mod:`.wind`), plus an optional gust G sin(2 pi t / T).  Air-relative
+    velocity (vx + N, vz),
     speed V, GAMA its angle.  Drag 0.5 rho CdA V^2 against it (the seed's
     folded DRAG = C_d V^2 is CdA = 2 C_d / 1.192), plus the parachute's
     0.5 rho Cd_p A_p V^2 once deployed.  Thrust T(t) along theta (RASP curve
-    or the seed's table).  Gravity.  Moment C_m (rho/1.192) V^2 sin(theta -
+    or the seed's table).  Gravity (constant or WGS84's).  Moment C_m (rho/1.192) V^2 sin(theta -
     GAMA), C_m < 0, divided by the moment of inertia.
 Events
     ``rod_clear`` (the rod's length travelled), ``burnout``, ``apogee``
@@ -62,7 +63,7 @@ from ...core.tables import integral, integral_upto, lookup, lookup_upto
 from ...core.vmath import floor_mod
 from .figures import batch_figures, summary as run_summary
 from .motordb import resolve_motor
-from .wind import pack_wind
+from .wind import W_BLOCK_SIZE, W_MORE, gravity, pack_wind, wind_at
 from .params import DESIGN_EDITS, RHO_SEED, RocketParams, classic_params  # noqa: F401 (the names physics has always given)
 
 # ---- parameter indices ------------------------------------------------------
@@ -70,15 +71,8 @@ from .params import DESIGN_EDITS, RHO_SEED, RocketParams, classic_params  # noqa
  ROD_LEN, ROD_EX, ROD_EZ, MASS_FROM_IMPULSE, M_LOADED, M_PROP, I_TOT, THRUST_SCALE, Z_GROUND,
  ZETA, Z0, GUST, GUST_T, DESIGN, A_REF, D_REF, DAMP_K, MACH_DM, CD_FIXED, T_LAST_ROW, BL_K, BL_CP,
  NP) = range(35)
-# the wind's shape and gravity's fall with height (wind.py packs them; a table and the turbulence
-# series follow the named entries in p, from index NP on)
-(WIND_MORE, TURB, TURB_DT, TURB_N, TURB_AT, SHEAR, SHEAR_REF, WTAB_N, WTAB_AT, GRAV_DZ,
- NP_WIND) = range(NP, NP + 11)
-NP = NP_WIND
-#: the indices wind.pack_wind writes
-WIND_INDEX = {"WIND": WIND, "GRAV": GRAV, "GRAV_DZ": GRAV_DZ, "WIND_MORE": WIND_MORE, "TURB": TURB,
-              "TURB_DT": TURB_DT, "TURB_N": TURB_N, "TURB_AT": TURB_AT, "SHEAR": SHEAR, "SHEAR_REF": SHEAR_REF,
-              "WTAB_N": WTAB_N, "WTAB_AT": WTAB_AT, "NP": NP}
+WIND_BLOCK = NP  # the wind's and gravity's entries (wind.py's block), then a table and a series
+NP = NP + W_BLOCK_SIZE
 # ---- table columns ----------------------------------------------------------
 C_THRUST, C_IMPULSE, C_MASS, C_INERTIA = 1, 2, 3, 4
 # a rocket from its parts (DESIGN): the CG by time (the time columns fill rows 0..T_LAST_ROW), and by
@@ -181,63 +175,6 @@ def design_moment(t, p, tab, mach, rho, v, alpha, q):
 
 
 @njit(cache=True)
-def turbulence(p, t):
-    """The unit-variance turbulence at time t: its series (a sample every TURB_DT s from index
-    TURB_AT of p, TURB_N of them, then repeating), linear between samples."""
-    n = int(p[TURB_N])
-    at = int(p[TURB_AT])
-    u = t / p[TURB_DT] if t > 0.0 else 0.0
-    k = int(u)
-    f = u - k
-    i = k % n
-    j = i + 1 if i + 1 < n else 0
-    return p[at + i] + f * (p[at + j] - p[at + i])
-
-
-@njit(cache=True)
-def wind_table(p, z):
-    """The table's wind along the plane at altitude z: WTAB_N altitudes from index WTAB_AT of p, then
-    as many speeds; linear between levels, held past the ends."""
-    n = int(p[WTAB_N])
-    at = int(p[WTAB_AT])
-    if z <= p[at]:
-        return p[at + n]
-    if z >= p[at + n - 1]:
-        return p[at + 2 * n - 1]
-    lo = 0
-    hi = n - 1
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if p[at + mid] <= z:
-            lo = mid
-        else:
-            hi = mid
-    f = (z - p[at + lo]) / (p[at + hi] - p[at + lo])
-    return p[at + n + lo] + f * (p[at + n + hi] - p[at + n + lo])
-
-
-@njit(cache=True)
-def wind_at(t, z, p):
-    """The average wind along the plane at altitude z (m/s, toward -x): uniform, a power law of the
-    height or the table; times 1 + the turbulence's intensity times its series at time t."""
-    if p[WTAB_N] > 0.0:
-        wind = wind_table(p, z)
-    elif p[SHEAR] != 0.0:
-        wind = p[WIND] * (max(z, 0.0) / p[SHEAR_REF]) ** p[SHEAR]
-    else:
-        wind = p[WIND]
-    if p[TURB] > 0.0:
-        wind *= 1.0 + p[TURB] * turbulence(p, t)
-    return wind
-
-
-@njit(cache=True)
-def gravity(p, z):
-    """Gravity at altitude z: a constant, or (GRAV_DZ > 0) the site's less the free-air gradient."""
-    return p[GRAV] - p[GRAV_DZ] * z
-
-
-@njit(cache=True)
 def forces(t, y, p, tab):
     """Everything the rocket feels at (t, y).
 
@@ -251,7 +188,7 @@ def forces(t, y, p, tab):
     design = p[DESIGN] > 0.5
     thrust, m, inertia = motor_and_mass(t, p, tab, design)
     rho, temp = air(p, z)
-    wind = p[WIND] if p[WIND_MORE] == 0.0 else wind_at(t, z, p)
+    wind = p[WIND] if p[WIND_BLOCK + W_MORE] == 0.0 else wind_at(t, z, p, WIND_BLOCK)
     if p[GUST] != 0.0:
         wind += p[GUST] * math.sin(2.0 * math.pi * t / p[GUST_T])
     ux = vx + wind
@@ -283,7 +220,7 @@ def forces(t, y, p, tab):
     fx = -drag * cg + thrust * math.cos(th)
     fz = -drag * sg + thrust * math.sin(th)
     ax = fx / m
-    az = fz / m - gravity(p, z)
+    az = fz / m - gravity(p[GRAV], p, z, WIND_BLOCK)
     # ---- moment ------------------------------------------------------------
     if classic:
         if on_rod or thrust == 0.0:
@@ -451,8 +388,6 @@ class RocketModel(Model):
         p = np.zeros(NP)
         classic = bool(prm.classic)
         p[MODE] = 1.0 if classic else 0.0
-        p[GRAV] = prm.gravity_mps2
-        p[WIND] = prm.wind_mps
         p[ATM] = 1.0 if prm.atmosphere == "isa" else 0.0
         p[RHO_C] = prm.density_kgm3
         p[SITE_ALT] = prm.site_altitude_m
@@ -490,7 +425,7 @@ class RocketModel(Model):
         p[Z0] = prm.z0_m
         p[GUST] = prm.gust_mps
         p[GUST_T] = prm.gust_period_s
-        tail = pack_wind(prm, p, WIND_INDEX)
+        p[WIND], p[GRAV], tail = pack_wind(prm, p, WIND_BLOCK)
         if prm.design is not None and not classic:
             tab = self._pack_design(prm, motor, p, delay, notes)
         else:

@@ -1,6 +1,7 @@
 """The wind and gravity a flight packs: turbulence, a wind that grows with height, the launcher's
-direction to the wind, and gravity by latitude and altitude (pure Python; the compiled step reads
-what :func:`pack_wind` writes into ``p``: ``physics.wind_at`` and ``physics.gravity``).
+direction to the wind, and gravity by latitude and altitude: :func:`pack_wind` writes them into a
+block of ``p`` (and a table and a series after it), which the compiled step reads through
+:func:`wind_at` and :func:`gravity`.
 
 * Turbulence, as OpenRocket models it (Niskanen 2009, section 4.1.2): pink noise of spectrum
   1/f^(5/3) (the high-frequency end of the Kaimal spectrum) made by Kasdin's IIR filter of two
@@ -32,6 +33,12 @@ import tomllib
 import numpy as np
 
 from ...core.errors import InputError
+from ...core.jit import njit
+
+# ---- the block of p the compiled step reads (physics.WIND_BLOCK on): the wind along the plane,
+# the turbulence, the power law, the table, gravity's site value and its fall with altitude
+(W_MORE, W_BASE, W_TURB, W_TURB_DT, W_TURB_N, W_TURB_AT, W_SHEAR, W_SHEAR_REF, W_TAB_N, W_TAB_AT, W_GDZ,
+ W_BLOCK_SIZE) = range(12)
 
 #: OpenRocket's turbulence: samples every 0.05 s, Kasdin's filter with two poles, exponent 5/3
 TURB_DT = 0.05
@@ -103,6 +110,66 @@ def gravity_wgs84(latitude_deg: float, altitude_m: float = 0.0) -> float:
     ellipsoid less the free-air gradient (9.80620 at 45 deg and 0 m)."""
     s2 = math.sin(math.radians(latitude_deg)) ** 2
     return G_EQUATOR * (1.0 + G_K * s2) / math.sqrt(1.0 - G_E2 * s2) - G_FREE_AIR * altitude_m
+
+
+# ---- the compiled step's wind and gravity ---------------------------------------------------------
+
+@njit(cache=True)
+def turbulence(p, t, b):
+    """The unit-variance turbulence at time t: its series (a sample every W_TURB_DT s from index
+    W_TURB_AT of p, W_TURB_N of them, then repeating), linear between samples."""
+    n = int(p[b + W_TURB_N])
+    at = int(p[b + W_TURB_AT])
+    u = t / p[b + W_TURB_DT] if t > 0.0 else 0.0
+    k = int(u)
+    f = u - k
+    i = k % n
+    j = i + 1 if i + 1 < n else 0
+    return p[at + i] + f * (p[at + j] - p[at + i])
+
+
+@njit(cache=True)
+def wind_table(p, z, b):
+    """The table's wind along the plane at altitude z: W_TAB_N altitudes from index W_TAB_AT of p,
+    then as many speeds; linear between levels, held past the ends."""
+    n = int(p[b + W_TAB_N])
+    at = int(p[b + W_TAB_AT])
+    if z <= p[at]:
+        return p[at + n]
+    if z >= p[at + n - 1]:
+        return p[at + 2 * n - 1]
+    lo = 0
+    hi = n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if p[at + mid] <= z:
+            lo = mid
+        else:
+            hi = mid
+    f = (z - p[at + lo]) / (p[at + hi] - p[at + lo])
+    return p[at + n + lo] + f * (p[at + n + hi] - p[at + n + lo])
+
+
+@njit(cache=True)
+def wind_at(t, z, p, b):
+    """The wind along the plane at altitude z and time t (m/s, toward -x; ``b``: where the block starts
+    in p): uniform, a power law of the height or the table, times 1 + the intensity times the
+    turbulence."""
+    if p[b + W_TAB_N] > 0.0:
+        wind = wind_table(p, z, b)
+    elif p[b + W_SHEAR] != 0.0:
+        wind = p[b + W_BASE] * (max(z, 0.0) / p[b + W_SHEAR_REF]) ** p[b + W_SHEAR]
+    else:
+        wind = p[b + W_BASE]
+    if p[b + W_TURB] > 0.0:
+        wind *= 1.0 + p[b + W_TURB] * turbulence(p, t, b)
+    return wind
+
+
+@njit(cache=True)
+def gravity(g, p, z, b):
+    """Gravity at altitude z: g at the site less the free-air gradient (W_GDZ; 0: constant gravity)."""
+    return g - p[b + W_GDZ] * z
 
 
 # ---- the wind table ----------------------------------------------------------------------------
@@ -245,32 +312,33 @@ def check_wind(prm) -> None:
                              "0 with a wind profile (its table gives the wind by altitude)")
 
 
-def pack_wind(prm, p, idx) -> np.ndarray:
-    """Write the wind's and gravity's entries of ``p`` (``idx``: the physics' indices by name) and
-    return the tail appended to ``p`` (the table's altitudes and in-plane speeds, then the
-    turbulence series)."""
+def pack_wind(prm, p, b) -> tuple[float, float, np.ndarray]:
+    """Write the wind's block of ``p`` (from index ``b``; the table and the series follow it, from
+    ``p.size`` on); return the steady wind along the plane, gravity at the site and that tail."""
     cos_a = math.cos(math.radians(prm.wind_angle_deg)) if prm.wind_angle_deg != 0.0 else 1.0
-    p[idx["WIND"]] = prm.wind_mps * cos_a
+    wind = prm.wind_mps * cos_a
+    g = prm.gravity_mps2
+    p[b + W_BASE] = wind
     if prm.gravity_model == "wgs84":
-        p[idx["GRAV"]] = gravity_wgs84(prm.latitude_deg, prm.site_altitude_m)
-        p[idx["GRAV_DZ"]] = G_FREE_AIR
-    base = idx["NP"]
+        g = gravity_wgs84(prm.latitude_deg, prm.site_altitude_m)
+        p[b + W_GDZ] = G_FREE_AIR
+    at = p.size
     tail = []
     if prm.wind_profile is not None:
         levels = read_wind_profile(prm.wind_profile)
-        p[idx["WTAB_N"]] = levels.shape[0]
-        p[idx["WTAB_AT"]] = base
+        p[b + W_TAB_N] = levels.shape[0]
+        p[b + W_TAB_AT] = at
         tail += [levels[:, 0], plane_components(levels, prm.wind_angle_deg)]
     elif prm.wind_shear_exponent != 0.0:
-        p[idx["SHEAR"]] = prm.wind_shear_exponent
-        p[idx["SHEAR_REF"]] = prm.wind_ref_height_m
+        p[b + W_SHEAR] = prm.wind_shear_exponent
+        p[b + W_SHEAR_REF] = prm.wind_ref_height_m
     if prm.wind_turbulence > 0.0:
         n = turbulence_samples(prm.t_end_s)
-        p[idx["TURB"]] = prm.wind_turbulence
-        p[idx["TURB_DT"]] = TURB_DT
-        p[idx["TURB_N"]] = n
-        p[idx["TURB_AT"]] = base + sum(a.size for a in tail)
+        p[b + W_TURB] = prm.wind_turbulence
+        p[b + W_TURB_DT] = TURB_DT
+        p[b + W_TURB_N] = n
+        p[b + W_TURB_AT] = at + sum(x.size for x in tail)
         tail.append(turbulence_series(prm.wind_seed, n))
-    shaped = p[idx["WTAB_N"]] > 0 or p[idx["SHEAR"]] != 0.0 or p[idx["TURB"]] > 0.0
-    p[idx["WIND_MORE"]] = 1.0 if shaped else 0.0
-    return np.concatenate(tail) if tail else np.zeros(0)
+    shaped = p[b + W_TAB_N] > 0 or p[b + W_SHEAR] != 0.0 or p[b + W_TURB] > 0.0
+    p[b + W_MORE] = 1.0 if shaped else 0.0
+    return wind, g, (np.concatenate(tail) if tail else np.zeros(0))
