@@ -31,12 +31,13 @@ State
 Parameters
     See :class:`RocketParams` (SI units; angles in degrees at the edge only).
 Forces
-    Wind of speed N blows toward -x (optionally with a sinusoidal gust,
-    N + G sin(2 pi t / T)): air-relative velocity (vx + N, vz),
+    Wind N toward -x (its component along the plane; turbulent, by height:
+    :mod:`.wind`), plus an optional gust G sin(2 pi t / T).  Air-relative
+    velocity (vx + N, vz),
     speed V, GAMA its angle.  Drag 0.5 rho CdA V^2 against it (the seed's
     folded DRAG = C_d V^2 is CdA = 2 C_d / 1.192), plus the parachute's
     0.5 rho Cd_p A_p V^2 once deployed.  Thrust T(t) along theta (RASP curve
-    or the seed's table).  Gravity.  Moment C_m (rho/1.192) V^2 sin(theta -
+    or the seed's table).  Gravity (constant or WGS84's).  Moment C_m (rho/1.192) V^2 sin(theta -
     GAMA), C_m < 0, divided by the moment of inertia.
 Events
     ``rod_clear`` (the rod's length travelled), ``burnout``, ``apogee``
@@ -64,6 +65,7 @@ from .figures import RECOVERY_FIGURES, batch_figures, summary as run_summary
 from .motordb import resolve_motor
 from .recovery import altitude_check, device_figures, recovery_warnings
 from .recovery import fill as fill_slots, slots_for as recovery_slots
+from .wind import W_BLOCK_SIZE, W_MORE, gravity, pack_wind, wind_at
 from .params import DESIGN_EDITS, RHO_SEED, RocketParams, classic_params  # noqa: F401 (the names physics has always given)
 
 # ---- parameter indices ------------------------------------------------------
@@ -77,7 +79,8 @@ from .params import DESIGN_EDITS, RHO_SEED, RocketParams, classic_params  # noqa
 N_DEV = 3
 DEV_KIND, DEV_VALUE, DEV_LAG, DEV_CDA, DEV_FIELDS = range(5)
 K_NONE, K_TIME, K_APOGEE, K_ALTITUDE, K_AFTER = range(5)
-NP = DEV0 + N_DEV * DEV_FIELDS
+WIND_BLOCK = DEV0 + N_DEV * DEV_FIELDS  # the wind's and gravity's entries (wind.py's block), then a table and a series
+NP = WIND_BLOCK + W_BLOCK_SIZE
 # ---- table columns ----------------------------------------------------------
 C_THRUST, C_IMPULSE, C_MASS, C_INERTIA = 1, 2, 3, 4
 # a rocket from its parts (DESIGN): the CG by time (the time columns fill rows 0..T_LAST_ROW), and by
@@ -243,7 +246,7 @@ def forces(t, y, p, tab):
     design = p[DESIGN] > 0.5
     thrust, m, inertia = motor_and_mass(t, p, tab, design)
     rho, temp = air(p, z)
-    wind = p[WIND]
+    wind = p[WIND] if p[WIND_BLOCK + W_MORE] == 0.0 else wind_at(t, z, p, WIND_BLOCK)
     if p[GUST] != 0.0:
         wind += p[GUST] * math.sin(2.0 * math.pi * t / p[GUST_T])
     ux = vx + wind
@@ -275,7 +278,7 @@ def forces(t, y, p, tab):
     fx = -drag * cg + thrust * math.cos(th)
     fz = -drag * sg + thrust * math.sin(th)
     ax = fx / m
-    az = fz / m - p[GRAV]
+    az = fz / m - gravity(p[GRAV], p, z, WIND_BLOCK)
     # ---- moment ------------------------------------------------------------
     if classic:
         if on_rod or thrust == 0.0:
@@ -471,8 +474,6 @@ class RocketModel(Model):
         p = np.zeros(NP)
         classic = bool(prm.classic)
         p[MODE] = 1.0 if classic else 0.0
-        p[GRAV] = prm.gravity_mps2
-        p[WIND] = prm.wind_mps
         p[ATM] = 1.0 if prm.atmosphere == "isa" else 0.0
         p[RHO_C] = prm.density_kgm3
         p[SITE_ALT] = prm.site_altitude_m
@@ -505,6 +506,7 @@ class RocketModel(Model):
         p[Z0] = prm.z0_m
         p[GUST] = prm.gust_mps
         p[GUST_T] = prm.gust_period_s
+        p[WIND], p[GRAV], tail = pack_wind(prm, p, WIND_BLOCK)
         if prm.design is not None and not classic:
             tab = self._pack_design(prm, motor, p, delay, notes)
         else:
@@ -515,6 +517,8 @@ class RocketModel(Model):
         if motor.peak_thrust * p[THRUST_SCALE] <= weight:
             notes.append(f"peak thrust {motor.peak_thrust * p[THRUST_SCALE]:.3g} N does not exceed the weight "
                          f"{weight:.3g} N: the rocket stays on the pad")
+        if tail.size:
+            p = np.concatenate((p, tail))
         return Packed(p=p, tab=tab, y0=y0, t0=0.0, t1=prm.t_end_s, notes=notes)
 
     def _pack_design(self, prm, motor, p, delay, notes):
@@ -656,7 +660,11 @@ def pack_many(param_list):
     for pk in packs[1:]:
         if pk.tab.shape != tab.shape or not np.array_equal(pk.tab, tab):
             raise InputError("batch", "tables differ", "parameter sets sharing one motor, mass and inertia")
-    return np.vstack([pk.p for pk in packs]), np.vstack([pk.y0 for pk in packs]), tab
+    # (a row's wind table and turbulence series follow its named entries: shorter rows padded)
+    P = np.zeros((len(packs), max(pk.p.size for pk in packs)))
+    for i, pk in enumerate(packs):
+        P[i, :pk.p.size] = pk.p
+    return P, np.vstack([pk.y0 for pk in packs]), tab
 
 
 def run_many(param_list, method="seed-pc2", dt=0.01, t1=None):
