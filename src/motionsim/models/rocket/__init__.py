@@ -1,6 +1,10 @@
 """Model rocket flight in the pitch plane (BYTE part 3, listing 3).
 
-* :mod:`.physics`: the compiled forces, deriv/events/outputs, :class:`RocketParams`, ``MODEL``, ``run``;
+* :mod:`.physics`: the compiled forces, deriv/events/outputs, ``MODEL`` and its packing;
+* :mod:`.params`: :class:`RocketParams`; :mod:`.runs`: ``run`` (one flight, its warnings), ``run_many``;
+* :mod:`.recovery`: parachutes and streamers opened by events; :mod:`.wind`: turbulence, wind by height,
+  gravity by latitude;
+* :mod:`.design`: a rocket from its parts (components, OpenRocket and TOML files, mass, aerodynamics);
 * :mod:`.figures`: the key figures of a flight (apogee, ranges, speeds), one definition each for a
   single run, a compiled batch and ``run_many``;
 * :mod:`.motors`: RASP ``.eng`` and RockSim ``.rse`` motor files, the shipped motors, the seed's table;
@@ -21,8 +25,9 @@ from .physics import (
     M_LOADED, M_PROP, MASS_FROM_IMPULSE, MODE, MODEL, NEVER, NP, PI_CLASSIC, RHO_C, RHO_SEED, ROD_EX, ROD_EZ,
     ROD_LEN, SITE_ALT, T_BURN, T_EJECT, THRUST_SCALE, WIND, Z0, Z_GROUND, ZETA, RocketModel,
     RocketParams, batch_summary, classic_params, density, deriv, deriv_outputs, ejection_delay, events, forces,
-    impulse_delivered, motor_of, outputs, pack_many, run, run_many, step_warnings, warnings_for,
+    impulse_delivered, motor_of, outputs,
 )
+from .runs import pack_many, run, run_many, step_warnings, warnings_for
 from .studies import BestAngleRow, Dispersion, best_angle, dispersion, parse_range
 
 __all__ = [

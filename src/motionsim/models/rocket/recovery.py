@@ -8,7 +8,7 @@ delay).  Devices come from the flags (``parachute_*``, ``drogue_*``) or from a d
 Streamer components, whose settings a stored .ork simulation replaces as OpenRocket does.
 
 Devices that share an event and a lag fly as one: their drag areas add.  The flight has
-:data:`~.physics.N_DEV` slots; :func:`plan` orders the devices into them (times first, then apogee,
+:data:`N_DEV` slots; :func:`plan` orders the devices into them (times first, then apogee,
 then altitudes from the highest, then those that follow another) and :func:`fill` writes them into
 the flight's parameters.
 
@@ -29,6 +29,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...core.errors import InputError
+
+# ---- the flight's device slots: N_DEV slots of DEV_FIELDS entries each (physics.DEV0 on): a slot's
+# drag area once open, what opens it (DEV_KIND: one of the K_ kinds; DEV_VALUE: the time, the
+# altitude, or the slot it follows) and the lag from that event to the open device
+N_DEV = 3
+DEV_KIND, DEV_VALUE, DEV_LAG, DEV_CDA, DEV_FIELDS = range(5)
+K_NONE, K_TIME, K_APOGEE, K_ALTITUDE, K_AFTER = range(5)
+NEVER = 1.0e30
 
 #: what can open a device (the flags' and a design's names; ``launch`` is a time of 0 s)
 EVENTS = ("ejection", "apogee", "altitude", "time", "after")
@@ -171,30 +179,26 @@ def plan(devices, t_eject, n_slots) -> list[Slot]:
     return slots
 
 
-def fill(p, slots) -> None:
-    """Write the slots into the flight's parameters (see physics' DEV_ entries)."""
-    from . import physics as P
-
-    kinds = {"time": P.K_TIME, "apogee": P.K_APOGEE, "altitude": P.K_ALTITUDE, "after": P.K_AFTER}
-    for k in range(P.N_DEV):
-        b = P.DEV0 + k * P.DEV_FIELDS
-        p[b:b + P.DEV_FIELDS] = 0.0
+def fill(p, slots, dev0: int, n_devices: int) -> None:
+    """Write the slots into the flight's parameters: the slots from index ``dev0`` (the DEV_ entries
+    above), their number at ``n_devices``."""
+    kinds = {"time": K_TIME, "apogee": K_APOGEE, "altitude": K_ALTITUDE, "after": K_AFTER}
+    for k in range(N_DEV):
+        b = dev0 + k * DEV_FIELDS
+        p[b:b + DEV_FIELDS] = 0.0
     for k, s in enumerate(slots):
-        b = P.DEV0 + k * P.DEV_FIELDS
-        p[b + P.DEV_KIND] = kinds[s.event]
-        p[b + P.DEV_VALUE] = s.value
-        p[b + P.DEV_LAG] = s.lag_s
-        p[b + P.DEV_CDA] = s.cda
-    p[P.N_DEVICES] = float(len(slots))
+        b = dev0 + k * DEV_FIELDS
+        p[b + DEV_KIND] = kinds[s.event]
+        p[b + DEV_VALUE] = s.value
+        p[b + DEV_LAG] = s.lag_s
+        p[b + DEV_CDA] = s.cda
+    p[n_devices] = float(len(slots))
 
 
-def slots_for(prm):
-    """The recovery slots a RocketParams flies (as its pack fills them) and the notes on the devices."""
-    from . import physics as P
-
-    motor = P.motor_of(prm)
-    delay = P.ejection_delay(prm, motor)
-    t_eject = motor.burnout_time + delay if delay is not None else P.NEVER
+def slots_for(prm, motor, delay):
+    """The recovery slots a RocketParams flies with its motor and ejection delay (None: none), as its
+    pack fills them, and the notes on the devices."""
+    t_eject = motor.burnout_time + delay if delay is not None else NEVER
     notes: list[str] = []
     if prm.parachute_diameter_m is not None or prm.drogue_diameter_m is not None or prm.design is None or prm.classic:
         devices = flag_devices(prm, delay, motor.designation)
@@ -208,7 +212,7 @@ def slots_for(prm):
             for dev in [x for x in devices if x.event == "ejection"]:
                 notes.append(f"{dev.name} is not flown: {motor.designation} is plugged (no ejection charge)")
             devices = [x for x in devices if x.event != "ejection"]
-    return plan(devices, t_eject, P.N_DEV), notes
+    return plan(devices, t_eject, N_DEV), notes
 
 
 # ---- after the flight ----------------------------------------------------------------------------

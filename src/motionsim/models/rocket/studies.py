@@ -17,7 +17,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...core.errors import InputError
-from .physics import RocketParams, motor_of, run, run_many
+from .physics import RocketParams, motor_of
+from .runs import run, run_many
 
 #: the best-angle study's defaults, the CLI's and the web study page's: the winds (m/s), the
 #: elevations searched (low, high, step in deg) and the finer step around the best one

@@ -110,7 +110,8 @@ def _last_opened(res):
 
 def compare(path, number: int, method=None, dt=None) -> Comparison:
     """Fly stored simulation ``number`` of the .ork at ``path`` and set its figures beside OpenRocket's."""
-    from ..physics import RocketParams, run
+    from ..physics import RocketParams
+    from ..runs import run
     from .flight import aero_of, design_for
 
     prm = RocketParams(design=str(path), simulation=str(number))
