@@ -28,11 +28,13 @@ def main(argv=None):
 
     from motionsim.models.rocket import RocketParams, run, run_many
 
-    from motionsim.models.rocket.design.flight import load_design, recovery_cda
+    from motionsim.models.rocket.design import Parachute, aero
+    from motionsim.models.rocket.design.flight import load_design
 
     design = RocketParams(design=a.design, motor=a.motor, delay_s=None)
     s = run(design).summary
-    chute = recovery_cda(load_design(a.design))[0]  # the same parachute on both
+    # the same parachute on both (the design's, opened at ejection)
+    chute = sum(aero.parachute_cda(c) for c in load_design(a.design).rocket.walk() if isinstance(c, Parachute))
     cd = RocketParams(motor=a.motor, dry_mass_kg=s["dry_mass_kg"], diameter_m=s["reference_diameter_m"],
                       cd=s["cd_mach03"], inertia_kgm2=1e-3, delay_s=design.delay_s,
                       parachute_diameter_m=(4 * chute / (math.pi * 0.8)) ** 0.5 if chute else None, parachute_cd=0.8)
