@@ -102,14 +102,8 @@ def integral(tab, col, cum_col, x):
 
 
 @njit(cache=True)
-def lookup_upto(tab, col, x, last):
-    """:func:`lookup` (values held past the ends) of a table in the first ``last + 1`` rows of ``tab``
-    (the rows below may hold another table of the same array)."""
-    lr = _row(last)
-    if x <= tab[0, 0]:
-        return tab[0, col]
-    if x >= tab[lr, 0]:
-        return tab[lr, col]
+def segment_upto(tab, x, last):
+    """:func:`segment` over the first ``last + 1`` rows of ``tab``, for x inside them (at least 0)."""
     lo = 0
     hi = last + 1
     while lo < hi:
@@ -118,8 +112,21 @@ def lookup_upto(tab, col, x, last):
             lo = mid + 1
         else:
             hi = mid
-    i0 = _row(max(lo - 1, 0))
-    i1 = _row(max(lo - 1, 0) + 1)
+    return max(lo - 1, 0)
+
+
+@njit(cache=True)
+def lookup_upto(tab, col, x, last):
+    """:func:`lookup` (values held past the ends) of a table in the first ``last + 1`` rows of ``tab``
+    (the rows below may hold another table of the same array)."""
+    lr = _row(last)
+    if x <= tab[0, 0]:
+        return tab[0, col]
+    if x >= tab[lr, 0]:
+        return tab[lr, col]
+    i = segment_upto(tab, x, last)
+    i0 = _row(i)
+    i1 = _row(i + 1)
     x0 = tab[i0, 0]
     return tab[i0, col] + (tab[i1, col] - tab[i0, col]) * (x - x0) / (tab[i1, 0] - x0)
 
@@ -132,16 +139,9 @@ def integral_upto(tab, col, cum_col, x, last):
         return 0.0
     if x >= tab[lr, 0]:
         return tab[lr, cum_col]
-    lo = 0
-    hi = last + 1
-    while lo < hi:
-        mid = (lo + hi) >> 1
-        if tab[_row(mid), 0] <= x:
-            lo = mid + 1
-        else:
-            hi = mid
-    i0 = _row(max(lo - 1, 0))
-    i1 = _row(max(lo - 1, 0) + 1)
+    i = segment_upto(tab, x, last)
+    i0 = _row(i)
+    i1 = _row(i + 1)
     tau = x - tab[i0, 0]
     f0 = tab[i0, col]
     s = (tab[i1, col] - f0) / (tab[i1, 0] - tab[i0, 0])

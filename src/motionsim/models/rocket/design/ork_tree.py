@@ -50,6 +50,13 @@ def _common(f: Fields, default_from: str | None) -> dict:
         kw["position"] = f.r.number((src.text or "0").strip(), f"{f.path}/{src.tag}")
     elif default_from is not None:
         kw["position_from"] = default_from
+    _overrides(f, kw, f.path)
+    return kw
+
+
+def _overrides(f, kw: dict, path: str):
+    """OpenRocket's mass and CG overrides of a component or a stage into ``kw``; a drag override is
+    refused (each part's drag comes from its shape)."""
     m = f.num("overridemass", None)
     if m is not None:
         kw["override_mass_kg"] = m
@@ -59,11 +66,10 @@ def _common(f: Fields, default_from: str | None) -> dict:
         kw["override_cg_m"] = cg
         f.must_be_false("overridesubcomponentscg", "a CG override standing for the subcomponents too")
     if f.has("overridecd"):
-        raise InputError(f"{f.path}/overridecd", f.text("overridecd"),
+        raise InputError(f"{path}/overridecd", f.text("overridecd"),
                          "no drag override: motionsim computes each part's drag from its shape")
     f.used.update({"overridesubcomponentsmass", "overridesubcomponents", "overridesubcomponentscg",
                    "overridesubcomponentscd"})
-    return kw
 
 
 def _thickness(f: Fields, tag="thickness", default=REQUIRED):
@@ -444,19 +450,8 @@ def _read_component(el, path, r: Reader, stage_no: int, external_ok: bool, inner
 def _read_stage(el, path, number, r: Reader) -> Stage:
     f = Fields(el, path, r)
     kw = {"name": f.text("name", f"Stage {number + 1}")}
-    m = f.num("overridemass", None)
-    if m is not None:
-        kw["override_mass_kg"] = m
-        kw["override_subcomponents"] = f.flag("overridesubcomponentsmass", f.flag("overridesubcomponents", False))
-    cg = f.num("overridecg", None)
-    if cg is not None:
-        kw["override_cg_m"] = cg
-        f.must_be_false("overridesubcomponentscg", "a CG override standing for the subcomponents too")
-    if f.has("overridecd"):
-        raise InputError(f"{path}/overridecd", f.text("overridecd"),
-                         "no drag override: motionsim computes each part's drag from its shape")
-    f.used.update({"overridesubcomponentsmass", "overridesubcomponents", "overridesubcomponentscg",
-                   "overridesubcomponentscd", "separationconfiguration"})
+    _overrides(f, kw, path)
+    f.used.add("separationconfiguration")
     if f.has("separationevent"):
         kw["separation_event"] = events(f.text("separationevent"), SEPARATION, "separation event",
                                          f"{path}/separationevent")
