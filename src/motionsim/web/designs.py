@@ -103,8 +103,8 @@ def register_upload(data: bytes, filename: str) -> str:
 
 
 def _motor_for_view(design, motor=None):
-    """(motor, its name): ``motor`` (an offered name), else the first stored simulation's motor or a
-    TOML's own if offered, else the rocket's default motor."""
+    """(motor, its name): ``motor`` (an offered name), else the first stored simulation's motor if
+    offered, else the rocket's default motor."""
     from ..models.rocket.physics import motor_of as _motor_of
 
     def load_motor(name):  # an offered or database name only (checked first: never a path)
@@ -114,7 +114,7 @@ def _motor_for_view(design, motor=None):
     offered = offered_motors()
     if motor is not None and motor not in offered and not (hasattr(names_ok, "accepts") and names_ok.accepts(motor)):
         raise InputError("motor", motor, "one of " + ", ".join(offered) + ", or a motor of the database by name")
-    names = [motor] + [flight.simulation_values(s).get("motor") for s in design.simulations[:1]] + [design.motor]
+    names = [motor] + [flight.simulation_values(s).get("motor") for s in design.simulations[:1]]
     for n in names:
         pick = motor_choice(n, offered)
         if pick is not None:
@@ -127,15 +127,12 @@ def static_stability(design, motor, site_altitude_m: float = 0.0) -> dict:
     """CG, CP and the margin (calibers) at launch with the motor loaded, at Mach 0: the figures a
     run's summary starts from (``margin_launch_cal``), before any flight."""
     from ..models.rocket.design.layout import length
-    from ..models.rocket.design.mass import structure
 
     aero = flight.aero_of(design, site_altitude_m)
     cg = float(flight_table(design.rocket, motor, np.array([0.0]))["cg"][0])
-    cp = float(aero.at("cp", 0.0))
-    return {"cg_m": cg, "cp_m": cp, "margin_launch_cal": (cp - cg) / aero.diameter,
-            "reference_diameter_m": aero.diameter, "length_m": float(length(design.rocket)),
-            "dry_mass_kg": float(structure(design.rocket).mass), "cn_alpha": float(aero.at("cn_alpha", 0.0)),
-            "cd_mach03": float(aero.at("cd_off", 0.3))}
+    out = flight.launch_figures(design, aero, cg)
+    out.pop("motors")
+    return {**out, "length_m": float(length(design.rocket))}
 
 
 def simulations_of(design, offered=None) -> list[dict]:

@@ -138,6 +138,10 @@ class RocketParams(Params):
                                          help="ballast added in a design's nose cone (to move the CG forward)",
                                          advanced=True)
 
+    def design_edits(self) -> tuple:
+        """((field, value), ...) of the edit fields set (DESIGN_EDITS): how this run changes its design."""
+        return tuple((n, getattr(self, n)) for n in DESIGN_EDITS if getattr(self, n) is not None)
+
     def __post_init__(self):
         super().__post_init__()
         from .wind import check_wind

@@ -32,12 +32,11 @@ _MEMORY: dict[str, Design] = {}
 
 @dataclass
 class Design:
-    """A loaded design: the laid-out rocket, the file's stored simulations (an .ork), its default
-    motor (a TOML's ``motor``), and what reading it found worth saying."""
+    """A loaded design: the laid-out rocket, the file's stored simulations (an .ork) and what reading
+    it found worth saying."""
 
     rocket: Rocket
     simulations: list = field(default_factory=list)
-    motor: str | None = None
     warnings: list = field(default_factory=list)
     source: str = ""
 
@@ -104,21 +103,13 @@ def _read_bytes(data: bytes, name: str) -> Design:
         except UnicodeDecodeError as e:
             raise InputError("design", name, "a TOML file in UTF-8") from e
         # the bytes, not their text: a one-line text without "=" would be taken for a file's path
-        rocket, motor = _toml(read_toml(data))
-        return Design(rocket=rocket, motor=motor, source=name)
+        return Design(rocket=read_toml(data), source=name)
     if suffix == ".ork":
         from .ork import read_ork
 
         f = read_ork(data, name=name)
         return Design(rocket=f.rocket, simulations=list(f.simulations), warnings=list(f.warnings), source=name)
     raise InputError("design", name, "an OpenRocket .ork or a TOML .toml design")
-
-
-def _toml(out):
-    """read_toml gives a Rocket, or (Rocket, motor name)."""
-    if isinstance(out, tuple):
-        return out[0], out[1]
-    return out, getattr(out, "motor", None)
 
 
 @functools.lru_cache(maxsize=16)
@@ -154,10 +145,6 @@ def load_design(spec) -> Design:
 
 _EDITED: dict = {}
 
-#: the RocketParams fields that change a design's parts (physics.DESIGN_EDITS, which cannot be
-#: imported here: physics imports this module)
-DESIGN_EDITS = ("fin_span_m", "fin_root_chord_m", "fin_tip_chord_m", "nose_length_m", "nose_weight_kg")
-
 
 def design_for(prm) -> Design:
     """The design a RocketParams flies: its file's, with the parts its edit fields change (fin span
@@ -167,7 +154,7 @@ def design_for(prm) -> Design:
     from .components import FinSet, MassComponent, NoseCone
 
     base = load_design(prm.design)
-    edits = tuple((n, getattr(prm, n)) for n in DESIGN_EDITS if getattr(prm, n) is not None)
+    edits = prm.design_edits()
     if not edits:
         return base
     key = (id(base), edits)
@@ -196,7 +183,7 @@ def design_for(prm) -> Design:
         n = noses[0]
         n.children.append(MassComponent(name="nose weight", mass_kg=e["nose_weight_kg"], length_m=0.0, radius_m=0.0,
                                         position=n.length_m * 0.6, position_from="top"))
-    d = Design(rocket=layout(rocket), simulations=base.simulations, motor=base.motor, warnings=base.warnings,
+    d = Design(rocket=layout(rocket), simulations=base.simulations, warnings=base.warnings,
                source=base.source)
     if len(_EDITED) > 512:
         _EDITED.clear()
@@ -403,17 +390,15 @@ def _motor_name(m) -> str:
 
 
 def apply_defaults(prm) -> dict:
-    """The fields a design sets on ``prm`` (a RocketParams) where they are left at their defaults:
-    a stored simulation's (``prm.simulation``), else a TOML design's own motor."""
+    """The fields a stored simulation (``prm.simulation``) sets on ``prm`` (a RocketParams) where they
+    are left at their defaults."""
     from dataclasses import fields as dc_fields
 
+    d = load_design(prm.design)  # (a design that cannot be read is refused as the Params are made)
+    if prm.simulation is None:
+        return {}
     defaults = {f.name: f.default for f in dc_fields(prm)}
-    d = load_design(prm.design)
-    values = {}
-    if prm.simulation is not None:
-        values = simulation_values(d.simulation(prm.simulation))
-    elif d.motor:
-        values = {"motor": d.motor}
+    values = simulation_values(d.simulation(prm.simulation))
     if prm.motor != defaults["motor"]:
         values.pop("delay_s", None)  # the stored delay is its motor's: another motor keeps its own
     out = {}
@@ -429,27 +414,30 @@ def apply_defaults(prm) -> dict:
 MARGIN_LOW, MARGIN_HIGH = 1.0, 3.0
 
 
+def launch_figures(design: Design, aero: Aero, cg: float) -> dict:
+    """The design's figures before it flies, with its motor loaded (CG ``cg``): CG and CP (at Mach 0),
+    the margin at launch, reference diameter, Cd at Mach 0.3, normal-force slope, dry mass, motors."""
+    from .mass import motor_count
+
+    cp = float(aero.at("cp", 0.0))
+    return {"cg_m": cg, "cp_m": cp, "reference_diameter_m": aero.diameter,
+            "margin_launch_cal": (cp - cg) / aero.diameter, "cd_mach03": float(aero.at("cd_off", 0.3)),
+            "cn_alpha": float(aero.at("cn_alpha", 0.0)), "dry_mass_kg": float(_structure(design).mass),
+            "motors": motor_count(design.rocket)}
+
+
 def stability(res, prm, cg_table, cp_by_mach, dm) -> dict:
     """CP, CG and the stability margin (calibers) at launch, at rod exit and the least in powered and
     coasting flight up to apogee; the drag coefficient at Mach 0.3 (motor off).  ``cg_table``: (times,
     CG) over the burn; ``cp_by_mach``: the CP on the Mach grid of spacing ``dm``."""
-    from .mass import motor_count
-
     d = design_for(prm)
     aero = aero_of(d, prm.site_altitude_m, prm.atmosphere == "isa", cp_by_mach.size)
     dref = aero.diameter
-    machs = dm * np.arange(cp_by_mach.size)
-
-    def cp_at(mach):
-        return np.interp(mach, machs, cp_by_mach)
 
     def cg_at(t):
         return np.interp(t, cg_table[0], cg_table[1])
 
-    out = {"cg_m": float(cg_at(0.0)), "cp_m": float(cp_at(0.0)), "reference_diameter_m": dref,
-           "margin_launch_cal": float((cp_at(0.0) - cg_at(0.0)) / dref),
-           "cd_mach03": float(aero.at("cd_off", 0.3)), "cn_alpha": float(aero.at("cn_alpha", 0.0)),
-           "dry_mass_kg": float(_structure(d).mass), "motors": motor_count(d.rocket)}
+    out = launch_figures(d, aero, float(cg_at(0.0)))
     # in flight the CP is taken at the angle of attack (body lift moves it forward), as OpenRocket's
     # stored margin is
     rod = res.event("rod_clear")
