@@ -10,6 +10,8 @@ from motionsim.core.simulate import simulate
 from motionsim.models import jump as J
 
 # vertical 30 m/s, horizontal 40 m/s: speed 50 m/s along GAMA = atan(30/40)
+#: the course before issue 27 (a 4 m lip, a 15 deg landing ramp): from 30 deg no speed lands clean on it
+OLD_COURSE = {"lip_height_m": 4.0, "landing_slope_deg": 15.0}
 EXAMPLE = J.JumpParams(mass_kg=150.0, cd_kgpm=0.25, speed_mps=50.0, angle_deg=math.degrees(math.atan2(30, 40)))
 
 
@@ -70,19 +72,19 @@ def test_drag_shortens_the_jump():
     (5.0, "crashed", "bus number 1 "),
 ])
 def test_verdicts_over_12_buses(speed, outcome, words):
-    res = J.run(J.JumpParams(obstacle="buses", count=12, angle_deg=30, speed_mps=speed))
+    res = J.run(J.JumpParams(obstacle="buses", count=12, angle_deg=30, speed_mps=speed, **OLD_COURSE))
     assert res.summary["outcome"] == outcome
     assert words in res.summary["verdict"]
 
 
 def test_a_clean_landing_needs_a_flatter_ramp():
     # from 30 deg the descent is too steep for the 15 deg landing ramp; from 20 deg it lands clean
-    v, res = J.solve_speed(J.JumpParams(angle_deg=20))
+    v, res = J.solve_speed(J.JumpParams(angle_deg=20, **OLD_COURSE))
     assert res.summary["outcome"] in ("landed", "hard-landing")
-    ok = J.run(J.JumpParams(angle_deg=20, speed_mps=v + 0.5))
+    ok = J.run(J.JumpParams(angle_deg=20, speed_mps=v + 0.5, **OLD_COURSE))
     assert ok.summary["outcome"] == "landed" and "crowd goes wild" in ok.summary["verdict"]
     assert ok.summary["impact_across_ramp_mps"] <= 10.0
-    steep = J.run(J.JumpParams(angle_deg=30, speed_mps=52.0))
+    steep = J.run(J.JumpParams(angle_deg=30, speed_mps=52.0, **OLD_COURSE))
     assert steep.summary["outcome"] == "hard-landing" and steep.summary["impact_across_ramp_mps"] > 10.0
 
 
@@ -104,7 +106,7 @@ def test_cli_jump_and_solve(run_cli, tmp_path):
     png = tmp_path / "jump.png"
     rc, out, err = run_cli("jump", "--over", "12", "buses", "--angle", "30", "--speed", "45", "--plot", str(png))
     assert rc == 0, err
-    assert "bus number 10" in out and "X" in out and "BBBB" in out     # verdict and the ASCII arc
+    assert "bus number 11" in out and "X" in out and "BBBB" in out     # verdict and the ASCII arc
     assert png.read_bytes()[:4] == b"\x89PNG"
     rc, out, err = run_cli("jump", "--over", "canyon", "--angle", "45", "--solve", "--json")
     assert rc == 0, err
@@ -112,3 +114,27 @@ def test_cli_jump_and_solve(run_cli, tmp_path):
     assert s["outcome"] in ("landed", "hard-landing") and s["solved_speed_mps"] > 300
     rc, _, err = run_cli("jump", "--over", "3", "trucks")
     assert rc == 2 and "N cars, N buses, or canyon" in err
+
+
+def test_the_defaults_can_be_won():
+    """Issue 27: at the default angle some speed from 30 to 90 m/s lands clean over the default 12 buses; the
+    default speed itself is a miss the hint measures (short of the landing ramp)."""
+    d = J.JumpParams()
+    outcomes = {v: J.run(d.replace(speed_mps=v)).summary["outcome"] for v in np.arange(30.0, 90.0, 0.5)}
+    wins = [v for v, o in outcomes.items() if o == "landed"]
+    assert wins, "no winning speed at the default angle"
+    assert 1 <= len(wins) <= 10          # a window to find, not a gift
+    miss = J.run(d).summary
+    assert miss["outcome"] != "landed" and miss["miss_m"] < 0
+    # the hints: short of the window is short, past it long, by the distance to the ramp's ends
+    lo, hi = J.run(d.replace(speed_mps=min(wins) - 2)).summary, J.run(d.replace(speed_mps=max(wins) + 2)).summary
+    assert lo["miss_m"] < 0 and hi["outcome"] == "long" and hi["miss_m"] > 0
+    assert hi["miss_m"] == pytest.approx(hi["touchdown_x_m"] - hi["landing_ramp_end_m"])
+
+
+@pytest.mark.parametrize("obstacle,word", [("cars", "car"), ("buses", "bus")])
+def test_the_verdict_names_what_was_jumped(obstacle, word):
+    res = J.run(J.JumpParams(obstacle=obstacle, count=20, speed_mps=20.0))
+    v = res.summary["verdict"]
+    assert res.summary["outcome"] == "crashed" and f"The {word} is totalled" in v
+    assert ("bus" in v) == (obstacle == "buses") and ("car " in v) == (obstacle == "cars")

@@ -93,16 +93,20 @@ class JumpParams(Params):
     speed_mps: float = param(45.0, "m/s", lo=0.1, hi=5000.0, help="speed at the lip of the take-off ramp", label="Speed at the lip")
     obstacle: str = param("buses", choices=("cars", "buses", "canyon"), help="what to jump")
     count: int = param(12, "", lo=1, hi=500, help="number of cars or buses (ignored for the canyon)", label="Number of cars or buses")
-    mass_kg: float = param(150.0, "kg", lo=1.0, hi=10000.0, help="motorcycle and rider", label="Motorcycle and rider mass")
+    mass_kg: float = param(150.0, "kg", lo=1.0, hi=10000.0, help="motorcycle and rider", label="Motorcycle and rider mass",
+                           advanced=True)
     cd_kgpm: float = param(0.25, "kg/m", lo=0.0, hi=100.0,
-                           help="folded drag coefficient, DRAG = C_d V^2 (table 1: motorcycle and rider 0.25)", label="Drag constant")
+                           help="folded drag coefficient, DRAG = C_d V^2 (table 1: motorcycle and rider 0.25)", label="Drag constant",
+                           advanced=True)
     gravity_mps2: float = param(9.8, "m/s^2", lo=0.1, hi=30.0, help="gravity (the article's 9.8)", advanced=True)
-    wind_mps: float = param(0.0, "m/s", lo=-60.0, hi=60.0, help="head wind (+) or tail wind (-)", label="Head wind")
-    lip_height_m: float = param(4.0, "m", lo=0.0, hi=100.0, help="height of the take-off lip and of the landing ramp's top",
-                                label="Ramp height")
-    gap_m: float = param(2.0, "m", lo=0.0, hi=100.0, help="ground between each ramp and the obstacles", label="Gap to the obstacles")
-    landing_slope_deg: float = param(15.0, "deg", lo=2.0, hi=60.0, help="slope of the landing ramp")
-    canyon_depth_m: float = param(150.0, "m", lo=1.0, hi=2000.0, help="depth of the canyon")
+    wind_mps: float = param(0.0, "m/s", lo=-60.0, hi=60.0, help="head wind (+) or tail wind (-)", label="Head wind",
+                           advanced=True)
+    lip_height_m: float = param(8.0, "m", lo=0.0, hi=100.0, help="height of the take-off lip and of the landing ramp's top",
+                                label="Ramp height", advanced=True)
+    gap_m: float = param(2.0, "m", lo=0.0, hi=100.0, help="ground between each ramp and the obstacles", label="Gap to the obstacles",
+                        advanced=True)
+    landing_slope_deg: float = param(25.0, "deg", lo=2.0, hi=60.0, help="slope of the landing ramp", advanced=True)
+    canyon_depth_m: float = param(150.0, "m", lo=1.0, hi=2000.0, help="depth of the canyon", advanced=True)
     safe_impact_mps: float = param(10.0, "m/s", lo=0.1, help="speed across the landing ramp a rider survives unhurt",
                                    label="Safe impact speed", advanced=True)
     t_end_s: float = param(600.0, "s", lo=0.0, lo_open=True, help="longest flight simulated", label="Longest flight", advanced=True)
@@ -216,7 +220,9 @@ def verdict(res, prm: JumpParams, c: Course | None = None) -> tuple[str, str, di
         return "airborne", f"Still in the air after {prm.t_end_s:g} s. Evel has left the atmosphere of reason.", {}
     x, z, vx, vz = (td.state[k] for k in ("x", "z", "vx", "vz"))
     speed = math.hypot(vx, vz)
-    details = {"touchdown_x_m": x, "touchdown_speed_mps": speed}
+    # signed distance from the landing ramp: < 0 short of it, > 0 beyond it, 0 on it
+    miss = x - c.ramp_start if x < c.ramp_start - FACE else (x - c.ramp_end if x > c.ramp_end else 0.0)
+    details = {"touchdown_x_m": x, "touchdown_speed_mps": speed, "miss_m": miss}
     plural = {"cars": "car", "buses": "bus"}.get(c.obstacle, "")
     if x < 0:
         return "crashed", "Flew backwards off the take-off ramp. The wind is not your friend today.", details
@@ -257,7 +263,7 @@ def verdict(res, prm: JumpParams, c: Course | None = None) -> tuple[str, str, di
             return ("crashed", f"Crashed into the side of {plural} number {k} ({_ordinal(k)} of {c.count}), "
                     f"{c.height - z:.1f} m below its roof.", details)
         return ("crashed", f"Short: landed on the roof of {plural} number {k} ({_ordinal(k)} of {c.count}) at "
-                f"{speed:.1f} m/s. The bus is totalled. So is the motorcycle.", details)
+                f"{speed:.1f} m/s. The {plural} is totalled. So is the motorcycle.", details)
     return ("short", f"Cleared the {c.obstacle} but dropped into the {c.ramp_start - c.last:.1f} m gap in front of "
             "the landing ramp. Ouch.", details)
 
@@ -277,7 +283,7 @@ def run(params: JumpParams | None = None, method=None, dt=None, **options):
     s.update({
         "outcome": outcome, "verdict": message,
         "landing_ramp_start_m": c.ramp_start, "landing_ramp_end_m": c.ramp_end,
-        "impact_across_ramp_mps": details.get("impact_across_ramp_mps"),
+        "impact_across_ramp_mps": details.get("impact_across_ramp_mps"), "miss_m": details.get("miss_m"),
     })
     # keep method and dt last
     for k in ("method", "dt_s"):
