@@ -1,7 +1,7 @@
 """``motionsim jump``: EVEL, the motorcycle ramp jump of part 3.
 
 The flags are the JumpParams' fields (:func:`~motionsim.cli.params_cli.add_params`), but ``obstacle``
-and ``count``, which ``--over`` sets; ``--solve`` and ``--no-picture`` are the command's own.
+and ``count``, which ``--over`` sets; ``--solve``, ``--play`` and ``--no-picture`` are the command's own.
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ examples:
   motionsim jump --over 12 buses --angle 30 --speed 45
   motionsim jump --over 20 cars --angle 25 --speed 38 --plot jump.png
   motionsim jump --over canyon --angle 45 --solve      smallest take-off speed that reaches the ramp
+  motionsim jump --play                                the game: pick angle and speed, try again
 obstacles, as the article sizes them along the jump: a car 6 m, a bus 15 m, the Snake River
 Canyon 1451 m. Drag DRAG = C_d V^2 with the article's C_d {d.cd_kgpm:g} (motorcycle and rider), {d.mass_kg:g} kg.
 """
@@ -44,6 +45,8 @@ def register(sub, help_text):
     p.add_argument("--over", nargs="+", default=None, metavar="WHAT",
                    help=f"N cars, N buses, or canyon (default: {_over_text(d)})")
     p.add_argument("--solve", action="store_true", help="find the smallest take-off speed that lands on the ramp")
+    p.add_argument("--play", action="store_true",
+                   help="play the game: type the angle and the speed, see the jump, try again (q quits)")
     p.add_argument("--no-picture", action="store_true", help="no ASCII picture")
     add_params(p, prog, skip=OVER_FIELDS, title="the jump")
     add_output_options(p)
@@ -78,6 +81,12 @@ def main(args) -> int:
     check_output_names(args)
     over = parse_over(args.over) if args.over is not None else {}
     prm = params_from(args, prog, extra=over, own={f: "--over" for f in OVER_FIELDS})
+    if args.play:
+        if args.solve:
+            raise InputError("--play", "with --solve", "one of --play or --solve")
+        from .jump_play import play
+
+        return play(prm, prog, args.method, args.dt, ascii_picture)
     solved = None
     if args.solve:
         v, res = J.solve_speed(prm, method=args.method, dt=args.dt)
