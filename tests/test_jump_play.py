@@ -12,7 +12,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from motionsim.cli.jump_play import hint
 from motionsim.models import jump as J
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -30,14 +29,14 @@ def _winning_speed():
 def test_the_hint_says_how_far_and_what_to_change(speed, words):
     prm = J.JumpParams(speed_mps=speed)
     s = J.run(prm).summary
-    assert hint(s, prm).startswith(words)
-    assert f"{abs(s['miss_m']):.1f}" in words
+    assert J.hint(s, prm).startswith(words)
+    assert f"{abs(s['miss_m']):.1f}" in words and s["hint"] == J.hint(s, prm)
 
 
 def test_the_hint_for_a_hard_landing_names_the_impact():
     prm = J.JumpParams(angle_deg=30, speed_mps=52.0, lip_height_m=4.0, landing_slope_deg=15.0)
     s = J.run(prm).summary
-    assert s["outcome"] == "hard-landing" and hint(s, prm).startswith("ON THE RAMP but")
+    assert s["outcome"] == "hard-landing" and J.hint(s, prm).startswith("ON THE RAMP but")
 
 
 @pytest.mark.skipif(shutil.which("tmux") is None, reason="needs tmux")

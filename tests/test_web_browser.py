@@ -599,3 +599,39 @@ def assert_words(pg, path):
     assert len(text) > 300, f"{path} shows almost nothing: {text!r}"
     assert not raw, f"{path} shows raw names where labels belong: {raw}"
     assert not tiny, f"{path} shows rounding noise in scientific notation: {tiny}"
+
+
+def test_evel_is_a_game_with_a_crash_and_a_landing(server, page):
+    """Issue 27: angle and speed up front, the physics folded under Advanced; a winning jump at the default
+    angle ends in a landing, a short one in the crash effect with the hint; attempts and the streak counted."""
+    import numpy as np
+
+    from motionsim.models.jump import JumpParams, run
+
+    d = JumpParams()
+    win = next(float(v) for v in np.arange(30.0, 90.0, 0.5) if run(d.replace(speed_mps=float(v))).summary["outcome"] == "landed")
+    page.goto(server + "/evel", wait_until="networkidle")
+    page.wait_for_function("window.evelEndings >= 1", timeout=60_000)     # the demo jump on load
+    assert page.locator("details.advanced input[name=mass_kg]").count() == 1
+    assert page.locator("details.advanced input[name=cd_kgpm]").count() == 1
+    for name in ("angle_deg", "speed_mps"):
+        assert page.locator(f"details.advanced input[name={name}]").count() == 0
+        assert page.locator(f"input[name={name}]").is_visible()
+    page.fill("input[name=speed_mps]", f"{win:g}")
+    page.click("#jump")
+    page.wait_for_function("window.evelEndings >= 2", timeout=60_000)
+    assert page.get_attribute("#anim", "data-ending") == "landing"
+    assert "crowd goes wild" in page.text_content("#verdict")
+    assert page.text_content("#tally") == "Attempts 1 · streak 1 · best 1"
+    page.fill("input[name=speed_mps]", "45")
+    page.click("#jump")
+    page.wait_for_function("document.getElementById('anim').dataset.ending === ''", timeout=60_000)
+    page.wait_for_timeout(400)
+    shot(page, "evel_crash")                                               # mid-crash: flash, parts, shake
+    page.wait_for_function("window.evelEndings >= 3", timeout=60_000)
+    assert page.get_attribute("#anim", "data-ending") == "crash"
+    assert page.evaluate("window.evelEndingFrames") >= 10
+    assert page.text_content("#hint") == run(d).summary["hint"] and "SHORT by" in page.text_content("#hint")
+    assert "The bus is totalled" in page.text_content("#verdict")
+    assert page.text_content("#tally") == "Attempts 2 · streak 0 · best 1"
+    assert page.errors == []

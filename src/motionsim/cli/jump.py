@@ -115,6 +115,8 @@ def main(args) -> int:
             print(f"  {k:22s} {'-' if v is None else f'{shown(v, 2):.2f}'}")
         print()
         print(s["verdict"])
+        if s["outcome"] != "landed":
+            print(s["hint"])
 
     if args.plot:
         plot_jump(res, res.course, args.plot, s["verdict"])

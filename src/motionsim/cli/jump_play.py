@@ -1,9 +1,10 @@
 """``motionsim jump --play``: EVEL as the article's game, in the terminal.
 
-The player types the ramp angle and the take-off speed, sees the jump drawn, reads a hint ("short
-by 12.3 m: more speed") and tries again.  Attempts are counted; each clean landing adds one to the
-streak and one vehicle to the row (the canyon stays the canyon); a miss ends the streak.  Enter
-keeps the last value, ``q`` (or end of input) quits.  Every jump is the model's own run.
+The player types the ramp angle and the take-off speed, sees the jump drawn, reads the run's hint
+("SHORT by 12.3 m: more speed", :func:`~motionsim.models.jump.hint`) and tries again.  Attempts
+are counted; each clean landing adds one to the streak and one vehicle to the row (the canyon
+stays the canyon); a miss ends the streak.  Enter keeps the last value, ``q`` (or end of input)
+quits.  Every jump is the model's own run.
 """
 
 from __future__ import annotations
@@ -12,25 +13,6 @@ from ..core.errors import InputError
 from ..models.jump import course
 
 PROMPTS = (("angle_deg", "Ramp angle, deg"), ("speed_mps", "Speed at the lip, m/s"))
-
-
-def hint(s: dict, prm) -> str:
-    """One line telling the player what to change, from the run's summary."""
-    out, miss = s["outcome"], s.get("miss_m")
-    if out == "landed":
-        return "LANDED!"
-    if out == "airborne":
-        return "Still flying: far too fast."
-    if out == "long":
-        return f"LONG by {miss:.1f} m: less speed (or a flatter ramp)."
-    if out == "hard-landing":
-        return (f"ON THE RAMP but {s['impact_across_ramp_mps']:.1f} m/s across it (safe {prm.safe_impact_mps:g}): "
-                "a flatter ramp angle, or a little less speed.")
-    if miss is not None and miss < 0:
-        return f"SHORT by {-miss:.1f} m: more speed."
-    if "backwards" in s["verdict"]:
-        return "Backwards: more speed."
-    return "SHORT by a hair: hit the front of the landing ramp. A little more speed."
 
 
 def ask(label: str, value: float, read=input) -> float | None:
@@ -83,7 +65,7 @@ def play(prm, prog, method, dt, picture, read=input) -> int:
         res = prog.run(prm, method=method, dt=dt)
         s = res.summary
         print(picture(res, res.course))
-        print(f"Attempt {attempts}: {hint(s, prm)}")
+        print(f"Attempt {attempts}: {s['hint']}")
         print(s["verdict"])
         if s["outcome"] == "landed":
             landings += 1

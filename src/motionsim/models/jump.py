@@ -268,6 +268,25 @@ def verdict(res, prm: JumpParams, c: Course | None = None) -> tuple[str, str, di
             "the landing ramp. Ouch.", details)
 
 
+def hint(s: dict, prm) -> str:
+    """One line telling the player what to change, from the run's summary (the game's hint, terminal and web)."""
+    out, miss = s["outcome"], s.get("miss_m")
+    if out == "landed":
+        return "LANDED!"
+    if out == "airborne":
+        return "Still flying: far too fast."
+    if out == "long":
+        return f"LONG by {miss:.1f} m: less speed (or a flatter ramp)."
+    if out == "hard-landing":
+        return (f"ON THE RAMP but {s['impact_across_ramp_mps']:.1f} m/s across it (safe {prm.safe_impact_mps:g}): "
+                "a flatter ramp angle, or a little less speed.")
+    if miss is not None and miss < 0:
+        return f"SHORT by {-miss:.1f} m: more speed."
+    if "backwards" in s["verdict"]:
+        return "Backwards: more speed."
+    return "SHORT by a hair: hit the front of the landing ramp. A little more speed."
+
+
 def run(params: JumpParams | None = None, method=None, dt=None, **options):
     """One jump; ``result.summary`` is the CLI's --json (with outcome and verdict).
 
@@ -285,6 +304,7 @@ def run(params: JumpParams | None = None, method=None, dt=None, **options):
         "landing_ramp_start_m": c.ramp_start, "landing_ramp_end_m": c.ramp_end,
         "impact_across_ramp_mps": details.get("impact_across_ramp_mps"), "miss_m": details.get("miss_m"),
     })
+    s["hint"] = hint(s, params)
     # keep method and dt last
     for k in ("method", "dt_s"):
         s[k] = s.pop(k)

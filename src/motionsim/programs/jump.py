@@ -38,7 +38,7 @@ TERMS = {
     "touchdown": term(
         "Where the path first meets the ground (ramp, obstacles, gap, canyon or the flat beyond); the run stops "
         "there and the outcome names what was hit.",
-        "touchdown_x_m", "touchdown_z_m", "touchdown_speed_mps", "miss_m", "outcome", "verdict"),
+        "touchdown_x_m", "touchdown_z_m", "touchdown_speed_mps", "miss_m", "outcome", "verdict", "hint"),
     "impact across the ramp": term(
         "The part of the touchdown speed square to the landing ramp's surface: the blow the rider and the forks "
         "take. Above the safe impact speed the landing is a hard one.",

@@ -214,6 +214,7 @@ ms.scenes.jump = {
     const ymax = Math.max(s.yr[1], co ? co.lip : 5, 5) * 1.15;
     const k = Math.min(w / (x1 - x0), (h * 0.85) / (ymax - lo)), base = h * 0.92 + lo * k;
     const X = x => (x - x0) * k, Y = y => base - y * k;
+    s.view = { X, Y, k };  // for effects drawn over the scene (the EVEL page's crash)
     // the ground profile the server's model used (take-off ramp, obstacles or canyon, landing ramp)
     if (co && co.profile) {
       ctx.fillStyle = "#8d6e63"; ctx.beginPath(); ctx.moveTo(X(x0), h);
