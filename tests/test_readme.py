@@ -24,6 +24,7 @@ SKIP = {
     'pip install ".[all,test]" && python -m pytest': "installs the package and runs the whole test suite (this test among it)",
     "motionsim lander": "the real-time game: it waits for the keyboard",
     "motionsim classic lander --seed 1": "listing 1's teletype game: it waits for typed burns",
+    "motionsim jump --play": "EVEL's game: it waits for typed angles and speeds (tests/test_jump_play.py plays it)",
     "dask scheduler --port 8786": "a Dask scheduler: a server that runs until stopped",
     "dask worker tcp://SCHEDULER-HOST:8786 --nworkers 1 --nthreads 2": "a Dask worker for a placeholder host",
     "motionsim sweep rocket --sample 'wind=uniform(0,10)' --samples 1000000 --out mc.csv --scheduler tcp://SCHEDULER-HOST:8786":

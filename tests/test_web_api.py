@@ -476,9 +476,10 @@ def test_api_summary_is_the_cli_json(client, run_cli, prog, argv, params):
 
 def test_evel_run_has_a_verdict_and_the_course(client):
     d = client.post("/api/jump/run", json={"params": {"obstacle": "buses", "count": 12, "angle_deg": 30, "speed_mps": 45}}).json()
-    assert d["summary"]["outcome"] == "crashed" and "bus number 10" in d["summary"]["verdict"]
+    assert d["summary"]["outcome"] == "crashed" and "bus number 11" in d["summary"]["verdict"]
+    assert d["summary"]["hint"].startswith("SHORT by")
     prof = d["meta"]["course"]["profile"]
-    assert prof[2] == [0.0, 4.0]   # the take-off lip the picture draws is the model's
+    assert prof[2] == [0.0, 8.0]   # the take-off lip the picture draws is the model's
     r = client.post("/api/jump/run", json={"params": {"obstacle": "trucks"}})
     assert r.status_code == 422 and detail_fields(r) == ["obstacle"]
 
