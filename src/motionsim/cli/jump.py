@@ -86,7 +86,7 @@ def main(args) -> int:
             raise InputError("--play", "with --solve", "one of --play or --solve")
         from .jump_play import play
 
-        return play(prm, prog, args.method, args.dt, ascii_picture)
+        return play(prm, prog, args.method, args.dt, None if args.no_picture else ascii_picture)
     solved = None
     if args.solve:
         v, res = J.solve_speed(prm, method=args.method, dt=args.dt)

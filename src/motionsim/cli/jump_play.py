@@ -39,7 +39,7 @@ def course_line(prm, c) -> str:
 
 
 def play(prm, prog, method, dt, picture, read=input) -> int:
-    """The game loop (see the module's docstring); ``picture(res, course)`` draws a jump."""
+    """The game loop (see the module's docstring); ``picture(res, course)`` draws a jump (None: no picture)."""
     attempts = landings = streak = best = 0
     print("EVEL, the motorcycle jump (BYTE, January 1978). Pick the ramp angle and the speed; land on the ramp.")
     print("Enter keeps the last value; q quits.")
@@ -64,7 +64,8 @@ def play(prm, prog, method, dt, picture, read=input) -> int:
         attempts += 1
         res = prog.run(prm, method=method, dt=dt)
         s = res.summary
-        print(picture(res, res.course))
+        if picture is not None:
+            print(picture(res, res.course))
         print(f"Attempt {attempts}: {s['hint']}")
         print(s["verdict"])
         if s["outcome"] == "landed":
@@ -72,9 +73,12 @@ def play(prm, prog, method, dt, picture, read=input) -> int:
             streak += 1
             best = max(best, streak)
             more = ""
-            if prm.obstacle != "canyon":
-                prm = prm.replace(count=prm.count + 1)
-                more = f" Next: {prm.count} {prm.obstacle}."
+            try:
+                if prm.obstacle != "canyon":
+                    prm = prm.replace(count=prm.count + 1)
+                    more = f" Next: {prm.count} {prm.obstacle}."
+            except InputError:                      # the longest row there is: stay on it
+                pass
             print(f"Streak {streak} (best {best}).{more}")
         else:
             if streak:
