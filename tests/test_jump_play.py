@@ -91,3 +91,17 @@ def test_play_in_tmux(tmp_path):
 def test_play_and_solve_do_not_mix(run_cli):
     rc, _, err = run_cli("jump", "--play", "--solve")
     assert rc == 2 and "--play" in err and "one of --play or --solve" in err
+
+
+def test_play_loop_counts_rejects_and_quits(capsys):
+    """The loop without a terminal: typed lines in, a bad angle named and asked again, the tally at the end."""
+    from motionsim import programs
+    from motionsim.cli.jump import ascii_picture
+    from motionsim.cli.jump_play import play
+
+    lines = iter(["95", "45", "", "", "q"])
+    rc = play(J.JumpParams(), programs.get("jump"), "seed-pc2", 0.01, ascii_picture, read=lambda prompt: next(lines))
+    out = capsys.readouterr().out
+    assert rc == 0
+    assert "Ramp angle, deg 95 is not accepted: a number in [1.0, 89.0] deg; try again" in out
+    assert out.count("Attempt 1: SHORT by 28.5 m") == 1 and "1 attempt, 0 landings, best streak 0." in out

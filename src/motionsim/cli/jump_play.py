@@ -58,7 +58,8 @@ def play(prm, prog, method, dt, picture, read=input) -> int:
         try:
             trial = prm.replace(**values)
         except InputError as exc:
-            print(f"  {exc}")
+            label = dict(PROMPTS).get(exc.field, exc.field)
+            print(f"  {label} {exc.value:g} is not accepted: {exc.accepted}; try again")
             continue
         prm = trial
         attempts += 1

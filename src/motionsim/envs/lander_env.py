@@ -55,6 +55,7 @@ class Lander1977Env(gym.Env):
         self.max_time_s = float(max_time_s)
         self.safety = safety
         self.shaped_reward = bool(shaped_reward)
+        self.metadata = dict(self.metadata, render_fps=max(1, round(1.0 / (0.01 * self.frame_skip))))  # real time
         self.action_space = spaces.Box(np.array([0.0, -1.0], np.float32), np.array([1.0, 1.0], np.float32), dtype=np.float32)
         self.observation_space = spaces.Box(OBS_LOW, OBS_HIGH, dtype=np.float32)
         self.session = None
