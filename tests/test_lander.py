@@ -110,10 +110,24 @@ def test_verdict_grades():
     assert c["outcome"] == "crash" and c["score"] == 0
     # gravity-regime scaling: depth = 0.2 (E / (rho g))^(1/4)
     assert c["crater_depth_m"] == pytest.approx(0.2 * (0.5 * 1500 * 400 / (1500 * 1.62)) ** 0.25, abs=1e-3)
-    good_full = L.verdict(0.0, 0, 200, 200)["score"]
-    good_empty = L.verdict(0.0, 0, 0, 200)["score"]
-    assert good_full == 1500 and good_empty == 1000
-    assert L.verdict(1.5, 64, 100, 200)["score"] == round(500 + 150 + 100 + 250)
+    perfect_full = L.verdict(0.0, 0, 200, 200)
+    assert perfect_full["score"] == 1450 and L.verdict(0.0, 0, 0, 200)["score"] == 1200
+    assert perfect_full["score_parts"] == {"landing": 1000, "speed": 150, "range": 50, "fuel": 250}
+    assert L.verdict(1.5, 64, 100, 200)["score"] == 500 + 75 + 25 + 125
+
+
+@pytest.mark.parametrize("fuel_frac", np.linspace(0.0, 1.0, 21))
+def test_perfect_beats_good_for_every_fuel_level(fuel_frac):
+    """The worst perfect landing (0.99 m/s, 9.9 m, fuel_frac) outscores the best good one with all the fuel,
+    and a good one with no fuel outscores a long walk with all of it (issue 27: it was perfect 908, good 961)."""
+    worst_perfect = L.verdict(0.999, 9.99, fuel_frac * 200, 200)
+    best_good = L.verdict(1.0, 10.0, 200, 200)
+    assert worst_perfect["outcome"] == "perfect" and best_good["outcome"] == "good"
+    assert worst_perfect["score"] > best_good["score"]
+    worst_good = L.verdict(2.999, 127.9, fuel_frac * 0, 200)
+    assert worst_good["score"] > L.verdict(0.0, 500.0, 200, 200)["score"]   # a long walk
+    assert L.verdict(2.9, 0.0, 200, 200)["score"] > L.verdict(3.0, 0.0, 200, 200)["score"] > \
+        L.verdict(6.0, 0.0, 200, 200)["score"]
 
 
 def _brute_burn(alt, vs, m, fuel, F, q, g, land, ti, dt):
@@ -275,7 +289,8 @@ def test_json_landable_and_logbook(run_cli):
     assert [r["id"] for r in rows] == [s2["logbook_id"], s["logbook_id"]]
     assert rows[0]["outcome"] == s2["outcome"] and rows[0]["score"] == s2["score"]
     rc, out, err = run_cli("logbook", "--best", "--json")
-    assert json.loads(out)[0]["id"] == s2["logbook_id"]
+    best = json.loads(out)
+    assert best["assisted"][0]["id"] == s2["logbook_id"] and best["manual"] == []
     rc, out, err = run_cli("logbook")
     assert rc == 0 and "latest flights" in out
 

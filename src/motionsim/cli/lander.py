@@ -110,8 +110,9 @@ def _add_start_values(p, prog, fields):
 
 def _epilog():
     return ("verdict: the seed's pass line is speed < 3 m/s and |range| < 128 m; perfect (< 1 m/s, < 10 m), good, "
-            "long walk, hard (< 6 m/s), crash (with the crater's depth).  score = 500 for a landing + up to 300 for "
-            "speed, 200 for range, 500 for fuel left.  --body shows the 1977 and the modern gravity; the logbook is "
+            "long walk, hard (< 6 m/s), crash (with the crater's depth).  score = 1000 perfect, 500 good, + up to 150 for "
+            "speed, 50 for range, 250 for fuel left (a perfect landing beats any good one).  --body shows the 1977 "
+            "and the modern gravity; the logbook is "
             "$MOTIONSIM_HOME/logbook.sqlite (default ~/.local/share/motionsim).")
 
 

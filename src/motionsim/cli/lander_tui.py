@@ -166,10 +166,13 @@ def finish(sess, args, log=True):
     if getattr(args, "plot", None) and sess.keep_track:
         plot_track(sess, args.plot)
         wrote(args.plot)
-    fid = None
     if log and not args.no_logbook and sess.done:
-        fid = logbook.add_flight(summary, sess.record, mode=sess.inputs[2])
-        summary["logbook_id"] = fid
+        kind = "assisted" if summary["assisted"] else "manual"
+        best = logbook.best_score(kind)
+        mode = "manual" if kind == "manual" else ("autopilot" if summary["autopilot"] else "assist")
+        summary["logbook_id"] = logbook.add_flight(summary, sess.record, mode=mode)
+        summary["new_record"] = logbook.is_new_record(summary, kind, best)
+        summary["previous_best"] = best
     return summary
 
 

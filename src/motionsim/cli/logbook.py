@@ -1,4 +1,8 @@
-"""``motionsim logbook``: the lander's flights and best scores (a local SQLite file)."""
+"""``motionsim logbook``: the lander's flights and best scores (a local SQLite file).
+
+The best scores are two lists, manual flights and assisted ones (the autopilot or the assist flew
+a part); aborted flights are in neither.
+"""
 
 from __future__ import annotations
 
@@ -10,7 +14,10 @@ from .common import wrote
 def register(sub, help_text):
     p = sub.add_parser("logbook", help=help_text, description=__doc__.split("\n\n")[0] +
                        " Path: $MOTIONSIM_HOME/logbook.sqlite or ~/.local/share/motionsim/logbook.sqlite.")
-    p.add_argument("--best", action="store_true", help="best scores first (default: latest flights first)")
+    p.add_argument("--best", action="store_true", help="the best scores, manual and assisted flights apart "
+                   "(default: latest flights first)")
+    p.add_argument("--kind", choices=("manual", "assisted"), default=None,
+                   help="only manual flights, or only those the autopilot or the assist flew a part of")
     p.add_argument("--limit", type=int, default=20, help="rows to show (default 20)")
     p.add_argument("--json", action="store_true", help="print the rows as JSON")
     p.add_argument("--export", type=int, metavar="ID", help="write flight ID's record (for motionsim lander --replay)")
@@ -37,15 +44,32 @@ def cmd(args) -> int:
         else:
             print(text)
         return 0
-    rows = logbook.flights(args.limit, best=args.best)
+    if args.best and args.kind is None:
+        lists = {k: logbook.flights(args.limit, best=True, kind=k) for k in logbook.KINDS}
+        if args.json:
+            print(json.dumps(lists, indent=2))
+            return 0
+        for k, rows in lists.items():
+            _table(f"best {k} flights ({logbook.db_path()})", rows, f"no finished {k} flights yet")
+        return 0
+    rows = logbook.flights(args.limit, best=args.best, kind=args.kind)
     if args.json:
         print(json.dumps(rows, indent=2))
         return 0
-    if not rows:
+    if not rows and args.kind is None:
         print(f"no flights yet in {logbook.db_path()}: fly one with `motionsim lander`")
         return 0
-    title = ("best scores" if args.best else "latest flights") + f" ({logbook.db_path()})"
+    kind = f" {args.kind}" if args.kind else ""
+    _table(("best" + kind + " flights" if args.best else "latest" + kind + " flights") + f" ({logbook.db_path()})",
+           rows, f"no{kind} flights yet")
+    return 0
+
+
+def _table(title, rows, empty):
     print(title)
+    if not rows:
+        print("  " + empty)
+        return
     fmt = "{:>5} {:16} {:8} {:>10} {:9} {:9} {:>9} {:>8} {:>8} {:>8} {:>5} {:>8}"
     print(fmt.format("id", "flown at (UTC)", "scenario", "seed", "mode", "outcome", "speed m/s", "range m", "fuel kg",
                      "time s", "score", "landable"))
@@ -58,4 +82,3 @@ def cmd(args) -> int:
                          "" if r["seed"] is None else r["seed"], r["mode"] or "", r["outcome"] or "",
                          num(r["touchdown_speed_mps"], 2), num(r["range_m"], 1), num(r["fuel_left_kg"], 1),
                          num(r["flight_time_s"], 1), r["score"], "yes" if r["landable"] else "no"))
-    return 0

@@ -48,8 +48,8 @@ TERMS = {
         "the base.",
         "autopilot", "ap_touchdown_mps", "ap_k_lo", "ap_range_tol_m"),
     "score": term(
-        "500 for a landing, plus up to 300 for a soft touchdown, 200 for landing near the base and 500 for the "
-        "fuel left.",
+        "1000 for a perfect landing, 500 for a good one, plus up to 150 for a soft touchdown, 50 for landing near "
+        "the base and 250 for the fuel left: a perfect landing always beats a good one.",
         "score"),
 }
 

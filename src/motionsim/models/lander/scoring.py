@@ -29,38 +29,47 @@ def crater_depth(mass_kg: float, speed_mps: float, g: float) -> float:
     return 0.2 * (E / (REGOLITH_DENSITY * g)) ** 0.25
 
 
+#: the score's bands: every outcome's lowest score is above the highest of the outcome below it
+BAND = {"perfect": 1000, "good": 500, "long walk": 100, "hard": 50, "crash": 0}
+SPEED_PTS, RANGE_PTS, FUEL_PTS = 150, 50, 250  # within a band: at most 450, less than the gap to the next band
+
+
 def verdict(speed_mps: float, range_m: float, fuel_left_kg: float, fuel_start_kg: float,
             mass_kg: float = 1000.0, g: float = 1.62) -> dict:
     """Graded outcome around the seed's pass line (speed < 3 m/s and |range| < 128 m).
 
     perfect: speed < 1 m/s and |range| < 10 m; good: inside the pass line;
     long walk: speed inside, range outside; hard: 3 <= speed < 6 m/s;
-    crash: 6 m/s or more (with a crater depth).  Score (0..1500): 500 for a
-    landing inside the pass line, up to 300 for speed, 200 for range and 500
-    for the fraction of fuel left; a long walk scores 100 plus the fuel part /5.
+    crash: 6 m/s or more (with a crater depth).  Score: the outcome's band
+    (perfect 1000, good 500, long walk 100, hard 50, crash 0) plus, for a
+    landing inside the pass line, up to 150 for speed, 50 for range and 250 for
+    the fraction of fuel left (at most 450, so a perfect landing always beats a
+    good one, whatever the fuel); a long walk adds up to 100 for the fuel.
+    ``score_parts`` names the parts.
     """
     speed = abs(speed_mps)
     r = abs(range_m)
-    frac = fuel_left_kg / fuel_start_kg if fuel_start_kg > 0 else 0.0
+    frac = min(max(fuel_left_kg / fuel_start_kg, 0.0), 1.0) if fuel_start_kg > 0 else 0.0
     crater = 0.0
+    parts = {}
     if speed < PASS_SPEED and r < PASS_RANGE:
         outcome = "perfect" if (speed < 1.0 and r < 10.0) else "good"
-        score = 500 + 300 * (1 - speed / PASS_SPEED) + 200 * (1 - r / PASS_RANGE) + 500 * frac
+        parts = {"speed": SPEED_PTS * (1 - speed / PASS_SPEED), "range": RANGE_PTS * (1 - r / PASS_RANGE),
+                 "fuel": FUEL_PTS * frac}
     elif speed < PASS_SPEED:
         outcome = "long walk"
-        score = 100 + 100 * frac
+        parts = {"fuel": 100 * frac}
     elif speed < 6.0:
         outcome = "hard"
-        score = 50.0
     else:
         outcome = "crash"
-        score = 0.0
         crater = crater_depth(mass_kg, speed, g)
+    parts = {"landing": BAND[outcome], **{k: round(v) for k, v in parts.items()}}
     msg = MESSAGES[outcome]
     if outcome == "crash":
         msg += f" {crater:.2f} m deep."
-    return {"outcome": outcome, "message": msg, "score": round(score), "crater_depth_m": round(crater, 3),
-            "well": outcome in ("perfect", "good")}
+    return {"outcome": outcome, "message": msg, "score": sum(parts.values()), "score_parts": parts,
+            "crater_depth_m": round(crater, 3), "well": outcome in ("perfect", "good")}
 
 
 def landable(start: LanderParams) -> bool:
@@ -79,15 +88,22 @@ def _r(x, nd=6):
     return round(float(x), nd)
 
 
-def flight_summary(prm: LanderParams, st: dict, t: float, touched: bool, aborted: bool = False, mode=None) -> dict:
-    """The --json summary of a flight from the state at touchdown (or the final state)."""
+def flight_summary(prm: LanderParams, st: dict, t: float, touched: bool, aborted: bool = False, mode=None,
+                   modes=None) -> dict:
+    """The --json summary of a flight from the state at touchdown (or the final state).
+
+    ``modes``: every mode that flew a part of the flight (default: ``mode``, or the start's flags);
+    ``autopilot`` and ``assist`` say whether that mode flew any part, ``assisted`` either.
+    """
+    if modes is None:
+        modes = {mode} if mode else {"autopilot" if prm.autopilot else ("assist" if prm.assist else "manual")}
     mass = max(st["mass"], prm.dry_kg)
     fuel_left = mass - prm.dry_kg
     speed = math.hypot(st["vspeed"], st["hspeed"])
     out = {}
     if touched:
         v = verdict(speed, st["range"], fuel_left, prm.fuel_kg, mass, prm.gravity_mps2)
-        out.update(outcome=v["outcome"], message=v["message"], touchdown_speed_mps=_r(speed),
+        out.update(outcome=v["outcome"], message=v["message"], score_parts=v["score_parts"], touchdown_speed_mps=_r(speed),
                    touchdown_vspeed_mps=_r(st["vspeed"]), touchdown_hspeed_mps=_r(st["hspeed"]))
     else:
         v = {"score": 0, "crater_depth_m": 0.0}
@@ -99,6 +115,7 @@ def flight_summary(prm: LanderParams, st: dict, t: float, touched: bool, aborted
                landable=landable(prm), bound_speed_mps=_r(min(bound_speed(prm), 1e9), 4),
                altitude_m=_r(st["altitude"]), vspeed_mps=_r(st["vspeed"]), hspeed_mps=_r(st["hspeed"]),
                mass_kg=_r(mass), scenario=prm.scenario, seed=prm.seed, body=prm.body,
-               gravity_mps2=prm.gravity_mps2, autopilot=(mode == "autopilot") if mode else prm.autopilot)
+               gravity_mps2=prm.gravity_mps2, autopilot="autopilot" in modes, assist="assist" in modes,
+               assisted=bool({"autopilot", "assist"} & set(modes)), modes=sorted(modes))
     return out
 

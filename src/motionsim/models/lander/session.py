@@ -50,6 +50,7 @@ class LanderSession:
       row), steps; ``LanderSession.replay(record)`` flies it again exactly and
       returns the finished session.
     * ``abort()`` ends the flight (outcome "aborted").
+    * ``modes_used``: every mode that flew any part of the flight (the logbook's manual/assisted flag).
     * ``LanderSession.choices()``: what a front end may offer at the start: the scenarios, the
       bodies, the difficulties (name -> the start's fuel safety factor) and the default difficulty.
     """
@@ -91,6 +92,7 @@ class LanderSession:
         if mode != "manual":
             self._cur = (self._cur[0], self._cur[1], mode, self._cur[3])
         self._apply(*self._cur)
+        self.modes_used = {self._cur[2]}
         self._log()
         if keep_track:
             self.track.append((0.0, *self.stepper.y))
@@ -120,6 +122,8 @@ class LanderSession:
         cv, ch, cm, cc = self._cur
         self._cur = (cv if v is None else v, ch if h is None else h, cm if mode is None else mode, cc if cmd is None else cmd)
         self._apply(*self._cur)
+        if not self.done:
+            self.modes_used.add(self._cur[2])
         self._log()
 
     def set_input(self, vertical: float, horizontal: float = 0.0):
@@ -219,9 +223,9 @@ class LanderSession:
     def result(self) -> dict:
         if self.touchdown is not None:
             t, st = self.touchdown
-            return flight_summary(self.params, st, t, touched=True, mode=self._cur[2])
+            return flight_summary(self.params, st, t, touched=True, modes=self.modes_used)
         return flight_summary(self.params, self._state_dict(self.stepper.y), self.stepper.t, touched=False,
-                              aborted=self.aborted, mode=self._cur[2])
+                              aborted=self.aborted, modes=self.modes_used)
 
     verdict = result
 
