@@ -332,7 +332,10 @@ def test_assist_holds_the_descent_rate_and_hud_warns_low_fuel():
     s.step(1000)
     assert s.state()["vspeed_mps"] == pytest.approx(-1.5, abs=0.01)
     st = s.state()
-    assert st["low_fuel"] and st["hover_s"] < 15
+    assert not st["low_fuel"] and st["fuel_pct"] > 15 and st["hover_s"] > 5   # 19 %, 7 s of hover: not low yet
+    s.step(300)
+    st = s.state()
+    assert st["low_fuel"] and st["fuel_pct"] < 15
     assert any("LOW FUEL" in ln for ln in hud_lines(s))
     apply_key(s, "m")                      # back to manual: keys step the throttle again
     apply_key(s, "w")
@@ -418,6 +421,11 @@ def test_lander_flags_override_the_start_only_when_given(tmp_path):
         return build_params(parser.parse_args(list(argv)))[0]
 
     assert params("--seed", "3") == L.make_scenario("fair", 3)
+    # difficulty levels as on the web: the random starts' fuel safety factor by name; --safety wins
+    for level, safety in L.DIFFICULTIES.items():
+        assert params("--seed", "3", "--difficulty", level) == L.make_scenario("fair", 3, safety=safety)
+    assert params("--seed", "3", "--difficulty", "easy", "--safety", "1.7") == L.make_scenario("fair", 3, safety=1.7)
+    assert params("--seed", "3", "--difficulty", "easy").burn_rate < params("--seed", "3", "--difficulty", "hard").burn_rate
     assert params("--start", "apollo") == L.make_scenario("apollo")
     assert params("--start", "apollo", "--throttle-min", "0.2").throttle_min == 0.2
     assert params("--seed", "3", "--t-end", "50") == L.make_scenario("fair", 3, t_end_s=50.0)  # no start value: fair

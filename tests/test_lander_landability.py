@@ -36,3 +36,33 @@ def test_fair_starts_all_landable_and_autopilot():
     assert landable.all()
     assert fl["well"].mean() >= 0.995
     assert np.all(np.isfinite(fl["t"]))
+
+
+def test_fair_starts_fair_to_a_human(monkeypatch):
+    """Issue 27: every fair start gives 3 s before a full burn is needed, and is landed by the autopilot
+    (all) and by the model of a human (0.5 s reaction, nothing for the first 3 s; at least 99 %).
+    The same human model on starts drawn without the lead and the hover fuel (as before issue 27)
+    fails often: the check can fail."""
+    starts = L.fair_arrays(400, seed=7)
+    lead = L.full_burn_leads(starts)
+    assert lead.min() >= 3.0
+    assert L.fly_batch(starts)["well"].all()
+    hu = L.fly_human(starts)
+    assert hu["well"].mean() >= 0.99
+    from motionsim.models.lander import scenarios
+
+    monkeypatch.setattr(scenarios, "FAIR_LEAD_S", 0.0)
+    monkeypatch.setattr(scenarios, "FAIR_HOVER_S", 0.0)
+    old = L.fair_arrays(400, seed=7)
+    assert (L.full_burn_leads(old) < 1.0).mean() > 0.02
+    assert L.fly_human(old)["well"].mean() < 0.95
+
+
+def test_issue_seed_is_fair_now():
+    """``--seed 1028941247`` started at 10.5 m falling at 9 m/s (lost in 0.68 s); now it has the lead."""
+    prm = L.make_scenario("fair", 1028941247)
+    lead = L.full_burn_lead(prm.altitude_m, prm.vspeed_mps, prm.mass_kg, prm.fuel_kg, prm.max_thrust_n, prm.burn_rate,
+                            prm.gravity_mps2, prm.land_alt_m)
+    assert lead >= 3.0
+    s = L.LanderSession(prm)
+    assert not s.state()["low_fuel"]

@@ -26,9 +26,10 @@ from ..io import PLOT_FORMATS
 from .common import check_output_names, finite_float, positive_float, seed_int, wrote
 
 KEYS_HELP = (
-    "keys: w/up s/down vertical throttle +-10 %, a/left d/right horizontal +-10 % (a pushes left), "
-    "f full, space engines off, x horizontal off, m descent-rate assist (w/s then change the commanded "
-    "rate by 0.5 m/s), t autopilot, p pause, q quit"
+    "keys (models/lander/keys.py, the web page's too): w/up s/down vertical throttle +-10 %, a/left d/right "
+    "horizontal +-10 % (a pushes left), f full, space vertical off, x horizontal off, m descent-rate assist "
+    "(w/s then change the commanded rate by 0.5 m/s), t autopilot, p pause, b abort, q quit; after a flight "
+    "r flies the same start again, n a new one.  A ready screen and a 3 s countdown come before the clock runs."
 )
 
 #: LanderParams' fields that the command's own options set: the start (--start, --seed, --body), the
@@ -72,6 +73,9 @@ def register(sub, help_text):
     s.add_argument(prog.flag_of("seed"), type=seed_int(), default=None, help="seed of the random start (default: drawn, and recorded)")
     s.add_argument("--safety", type=positive_float("--safety"), default=DIFFICULTIES["normal"],
                    help="fuel safety factor S of the random starts (default %(default)s, the listing's)")
+    s.add_argument("--difficulty", choices=list(DIFFICULTIES), default=None,
+                   help="the random starts' fuel safety factor by name, as on the web: "
+                        + ", ".join(f"{k} {v:g}" for k, v in DIFFICULTIES.items()) + " (--safety wins when given)")
     s.add_argument(prog.flag_of("body"), default=None, help="gravity of a body from the seed's table 2 (moon, mars, ...)")
     s.add_argument("--modern-gravity", action="store_true", help="with --body: today's value instead of the 1977 one")
     s.add_argument("--scenario-file", "--toml", dest="toml", metavar="FILE", help="a TOML scenario (keys as the flags)")
@@ -188,6 +192,8 @@ def build_params(args):
         seed = random.SystemRandom().randrange(2**31)
     normal = DIFFICULTIES["normal"]
     safety = args.safety if args.safety != normal else opts.get("safety", normal)
+    if args.difficulty is not None and args.safety == normal:
+        safety = DIFFICULTIES[args.difficulty]
     body = args.body or opts.get("body")
     modern = args.modern_gravity or bool(opts.get("modern_gravity", False))
     over = {**file_over, **overrides}
@@ -269,7 +275,7 @@ def cmd(args) -> int:
     else:
         prm, dt = build_params(args)
         if interactive:
-            return play(prm, dt, args)
+            return play(prm, dt, args, new_start=lambda seed: build_params(argparse.Namespace(**{**vars(args), "seed": seed}))[0])
         if args.out:
             from ..models.lander import run
 

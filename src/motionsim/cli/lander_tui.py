@@ -14,10 +14,17 @@ import sys
 import time
 
 from ..models.lander.hud import hud_lines
+from ..models.lander.keys import KEYMAP, action_of_terminal_key, shown
 from .common import wrote
 
 HUD_HZ = 20.0
 ESC = "\x1b"
+BELL = "\a"
+COUNTDOWN_S = 3.0  # s of the "ready" countdown before the clock runs (wall seconds times --time-scale)
+
+
+def keys_of(action) -> str:
+    return "/".join(shown(k) for k in KEYMAP[action][:2])
 
 
 def draw(out, lines):
@@ -46,36 +53,38 @@ def read_keys(fd, timeout: float) -> list[str]:
 
 
 def apply_key(sess, key) -> str | None:
-    """Change the session's inputs for one key; returns "quit" or "pause" for those."""
+    """Change the session's inputs for one key (the key map of models/lander/keys.py); returns the
+    action for those the game loop handles ("quit", "pause", "abort"), else None."""
+    act = action_of_terminal_key(key)
+    if key == "\x03":
+        act = "quit"
+    if act in ("quit", "pause", "abort"):
+        return act
     v, h, mode, cmd = sess.inputs
-    if key in ("q", "\x03"):
-        return "quit"
-    if key == "p":
-        return "pause"
-    if key in ("w", "up", "k"):
+    if act == "throttle_up":
         if mode == "assist":
             sess.set_vs_command(min(cmd + 0.5, 10.0))
         else:
             sess.set_input(round(v + 0.1, 2), h)
-    elif key in ("s", "down", "j"):
+    elif act == "throttle_down":
         if mode == "assist":
             sess.set_vs_command(max(cmd - 0.5, -5000.0))
         else:
             sess.set_input(round(v - 0.1, 2), h)
-    elif key in ("a", "left", "h"):
+    elif act == "side_left":
         sess.set_input(v, round(h + 0.1, 2))
-    elif key in ("d", "right", "l"):
+    elif act == "side_right":
         sess.set_input(v, round(h - 0.1, 2))
-    elif key == "f":
+    elif act == "full_throttle":
         sess.set_input(1.0, h)
-    elif key == " ":
-        sess.set_input(0.0, 0.0)
-    elif key == "x":
+    elif act == "cut_throttle":
+        sess.set_input(0.0, h)
+    elif act == "cut_side":
         sess.set_input(v, 0.0)
-    elif key == "m":
+    elif act == "assist":
         sess.set_mode("manual" if mode == "assist" else "assist",
                       vs_cmd=min(-0.5, round(sess.state()["vspeed_mps"] * 2) / 2) if mode != "assist" else None)
-    elif key == "t":
+    elif act == "autopilot":
         sess.set_mode("manual" if mode == "autopilot" else "autopilot")
     return None
 
@@ -102,8 +111,29 @@ class RawTerminal:
         sys.stdout.flush()
 
 
-def fly(sess, args, keys=True, title="MOTIONSIM LANDER", replay=None):
-    """Fly one session paced to the wall clock; returns False if the pilot quit."""
+def ready(sess, args, title="MOTIONSIM LANDER") -> bool:
+    """The "ready" screen, then a countdown: the clock runs only after it.  False if the pilot quit."""
+    fd = sys.stdin.fileno()
+    scale = getattr(args, "time_scale", 1.0) or 1.0
+    draw(sys.stdout, hud_lines(sess, title=title) + ["", f"READY?  press any key to start the countdown, "
+                                                         f"{keys_of('quit')} to quit"])
+    while True:
+        ks = read_keys(fd, 1.0)
+        if any(action_of_terminal_key(k) == "quit" or k == "\x03" for k in ks):
+            return False
+        if ks:
+            break
+    end = time.monotonic() + COUNTDOWN_S / scale
+    while (left := end - time.monotonic()) > 0:
+        n = int(left * scale) + 1
+        draw(sys.stdout, hud_lines(sess, title=title) + ["", f"READY?  {n} ..."])
+        if any(action_of_terminal_key(k) == "quit" or k == "\x03" for k in read_keys(fd, min(left, 0.1))):
+            return False
+    return True
+
+
+def fly(sess, args, keys=True, title="MOTIONSIM LANDER", replay=None):  # long: the real-time loop, one piece
+    """Fly one session paced to the wall clock; returns "done", "abort" (the flight aborted) or "quit"."""
     from ..core.realtime import Pacer
 
     fd = sys.stdin.fileno()
@@ -115,16 +145,20 @@ def fly(sess, args, keys=True, title="MOTIONSIM LANDER", replay=None):
     rows = sorted(replay["inputs"], key=lambda r: r[0]) if replay else []
     ri = 0
     total = replay["steps"] if replay else None
+    low = sess.state()["low_fuel"]
     while not sess.done:
         for k in read_keys(fd, 0.0):
-            if k == "q" or k == "\x03":
+            act = "quit" if k == "\x03" else action_of_terminal_key(k)
+            if act in ("quit", "abort"):
                 sess.abort()
-                return False
-            if k == "p":
+                return act
+            if act == "pause":
                 paused = not paused
                 pacer.pause() if paused else pacer.resume()
-            elif keys:
+            elif keys and not paused:
                 apply_key(sess, k)
+                if sess.notice:
+                    sys.stdout.write(BELL)
         n = pacer.due()
         for _ in range(n):
             if replay:
@@ -141,6 +175,10 @@ def fly(sess, args, keys=True, title="MOTIONSIM LANDER", replay=None):
                 break
         now = time.monotonic()
         if now >= next_hud or sess.done:
+            st = sess.state()
+            if st["low_fuel"] and not low:
+                sys.stdout.write(BELL)  # the low-fuel bell, once as the warning comes on
+            low = st["low_fuel"]
             draw(sys.stdout, hud_lines(sess, paused, title))
             next_hud = now + hud_dt
         if sess.done:
@@ -148,7 +186,7 @@ def fly(sess, args, keys=True, title="MOTIONSIM LANDER", replay=None):
         wait = min(next_hud - time.monotonic(), sess.dt / scale)
         read_wait = max(wait, 0.001)
         r, _, _ = select.select([fd], [], [], read_wait)
-    return True
+    return "done"
 
 
 def finish(sess, args, log=True):
@@ -176,37 +214,58 @@ def finish(sess, args, log=True):
     return summary
 
 
-def play(prm, dt, args) -> int:
-    from ..models.lander import LanderSession, make_scenario
+def verdict_lines(sess, summary, title="MOTIONSIM LANDER") -> list[str]:
+    """The verdict screen: the HUD, the verdict, the score and its parts, a new record."""
+    lines = hud_lines(sess, title=title)
+    lines += ["", "VERDICT: " + summary["outcome"].upper() + "   " + summary["message"]]
+    if summary.get("touchdown_speed_mps") is not None:
+        lines.append(f"touchdown {summary['touchdown_speed_mps']:.2f} m/s, range {summary['range_m']:.1f} m, "
+                     f"fuel left {summary['fuel_left_kg']:.1f} kg, time {summary['flight_time_s']:.2f} s, "
+                     f"score {summary['score']}" + (f", logbook #{summary['logbook_id']}" if summary.get("logbook_id") else ""))
+        parts = summary.get("score_parts") or {}
+        if parts:
+            lines.append("score: " + " + ".join(f"{k} {v}" for k, v in parts.items()))
+    kind = "assisted" if summary.get("assisted") else "manual"
+    if summary.get("new_record"):
+        was = summary.get("previous_best")
+        lines.append(f"*** NEW RECORD ({kind} flights): {summary['score']}"
+                     + (f", the best was {was}" if was is not None else ", the first") + " ***")
+    elif summary.get("previous_best") is not None and summary.get("logbook_id"):
+        lines.append(f"best {kind} score so far: {summary['previous_best']}")
+    return lines
+
+
+def play(prm, dt, args, new_start=None) -> int:
+    """The game: ready, fly, verdict; then fly this start again, a new start (``new_start(seed)``), or quit."""
+    from ..models.lander import LanderSession
 
     fd = sys.stdin.fileno()
     mode = "autopilot" if prm.autopilot else ("assist" if prm.assist else "manual")
     with RawTerminal(fd):
         while True:
             sess = LanderSession(prm, dt=dt, mode=mode, keep_track=bool(getattr(args, "plot", None)))
-            flown = fly(sess, args)
+            how = fly(sess, args) if ready(sess, args) else "quit"
+            if how == "quit":  # the program ends: no offer to fly again
+                if sess.n_steps:
+                    finish(sess, args, log=True)
+                draw(sys.stdout, hud_lines(sess) + ["", "Flight aborted.  Goodbye."])
+                break
             summary = finish(sess, args, log=True)
-            lines = hud_lines(sess, title="MOTIONSIM LANDER")
-            lines += ["", "VERDICT: " + summary["outcome"].upper() + "   " + summary["message"]]
-            if summary.get("touchdown_speed_mps") is not None:
-                lines.append(f"touchdown {summary['touchdown_speed_mps']:.2f} m/s, range {summary['range_m']:.1f} m, "
-                             f"fuel left {summary['fuel_left_kg']:.1f} kg, time {summary['flight_time_s']:.2f} s, "
-                             f"score {summary['score']}" + (f", logbook #{summary['logbook_id']}" if summary.get("logbook_id") else ""))
-            lines.append("r: fly again (new start)   q: quit")
+            lines = verdict_lines(sess, summary)
+            lines.append(f"{keys_of('fly_again')}: fly this start again   {keys_of('new_start')}: new start   "
+                         f"{keys_of('quit')}: quit")
             draw(sys.stdout, lines)
-            if not flown:
-                break
-            key = None
-            while key not in ("r", "q", "\x03"):
+            act = None
+            while act not in ("fly_again", "new_start", "quit"):
                 ks = read_keys(fd, 1.0)
-                key = ks[0] if ks else None
-            if key != "r":
+                act = ("quit" if ks[0] == "\x03" else action_of_terminal_key(ks[0])) if ks else None
+            if act == "quit":
+                draw(sys.stdout, lines[:-1] + ["Goodbye."])
                 break
-            if prm.scenario in ("fair", "classic"):
+            if act == "new_start" and new_start is not None and prm.scenario in ("fair", "classic"):
                 import random
 
-                prm = make_scenario(prm.scenario, random.SystemRandom().randrange(2**31)).replace(
-                    gravity_mps2=prm.gravity_mps2, body=prm.body, autopilot=prm.autopilot, assist=prm.assist)
+                prm = new_start(random.SystemRandom().randrange(2**31))
     return 0
 
 

@@ -15,19 +15,20 @@ from .physics import (
 )
 from .scenarios import (
     DIFFICULTIES, GRAVITY_TABLE, SCENARIOS, apollo_start, bodies, classic_arrays, classic_draws, classic_start,
-    fair_arrays, fair_start, gravity_of, make_scenario,
+    FAIR_HOVER_S, FAIR_LEAD_S, fair_arrays, fair_start, full_burn_lead, full_burn_leads, gravity_of, make_scenario,
 )
 from .scoring import MESSAGES, OUTCOMES, REGOLITH_DENSITY, bound_speed, crater_depth, flight_summary, landable, verdict
 from .session import MODES, LanderSession, run
-from .studies import bound_speeds, fly_batch, landability_study
+from .studies import HUMAN_BRAKE, HUMAN_DELAY_S, HUMAN_WAIT_S, bound_speeds, fly_batch, fly_human, landability_study
 
 __all__ = [
     "ABS_H", "ALT", "AP_KLO", "AP_RTOL", "AP_VF", "ASSIST", "AUTO", "DIFFICULTIES", "DRY", "DT", "FHMAX", "FMAX", "G",
-    "GRAVITY_TABLE", "HS", "LAND_ALT", "MASS", "MASS_FIRST", "MESSAGES", "MODEL", "MODES", "NP", "OUTCOMES", "OUT_THR",
-    "PASS_RANGE", "PASS_SPEED", "QN", "REGOLITH_DENSITY", "RNG", "SCENARIOS", "THR_GAP", "THR_H", "THR_MIN", "THR_V",
-    "VS", "VS_CMD", "LanderModel", "LanderParams", "LanderSession", "apollo_start", "best_burn", "bodies", "bound",
-    "bound_speed", "bound_speeds", "burn_distance", "classic_arrays", "classic_draws", "classic_start", "crater_depth",
-    "deriv", "engine_throttle", "events", "fair_arrays", "fair_start", "flight_summary", "fly_batch", "gravity_of",
-    "guidance", "horizontal_dv", "landability_study", "landable", "make_scenario", "outputs", "run", "throttles",
-    "thrusts", "verdict",
+    "FAIR_HOVER_S", "FAIR_LEAD_S", "GRAVITY_TABLE", "HUMAN_BRAKE", "HUMAN_DELAY_S", "HUMAN_WAIT_S", "HS", "LAND_ALT",
+    "MASS", "MASS_FIRST", "MESSAGES", "MODEL", "MODES", "NP", "OUTCOMES", "OUT_THR", "PASS_RANGE", "PASS_SPEED", "QN",
+    "REGOLITH_DENSITY", "RNG", "SCENARIOS", "THR_GAP", "THR_H", "THR_MIN", "THR_V", "VS", "VS_CMD", "LanderModel",
+    "LanderParams", "LanderSession", "apollo_start", "best_burn", "bodies", "bound", "bound_speed", "bound_speeds",
+    "burn_distance", "classic_arrays", "classic_draws", "classic_start", "crater_depth", "deriv", "engine_throttle",
+    "events", "fair_arrays", "fair_start", "flight_summary", "fly_batch", "fly_human", "full_burn_lead",
+    "full_burn_leads", "gravity_of", "guidance", "horizontal_dv", "landability_study", "landable", "make_scenario",
+    "outputs", "run", "throttles", "thrusts", "verdict"
 ]

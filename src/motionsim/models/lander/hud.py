@@ -2,7 +2,25 @@
 
 from __future__ import annotations
 
+from .keys import KEYMAP, shown
 from .scenarios import gravity_of
+
+#: the short names of the actions on the HUD's key line (the key map is models/lander/keys.py)
+SHORT = {"throttle_up": "throttle +", "throttle_down": "throttle -", "full_throttle": "full", "cut_throttle": "off",
+         "side_left": "side <", "side_right": "side >", "cut_side": "side off", "assist": "assist",
+         "autopilot": "autopilot", "pause": "pause", "abort": "abort", "quit": "quit"}
+
+
+def key_lines(actions=None, width: int = 78) -> list[str]:
+    """The key map in lines of at most ``width``: "↑/W throttle +  ↓/S throttle -  ..." (two keys an action)."""
+    acts = actions or [a for a in KEYMAP if a in SHORT]
+    items = ["/".join(shown(k) for k in KEYMAP[a][:2]) + " " + SHORT.get(a, a.replace("_", " ")) for a in acts]
+    lines = [""]
+    for it in items:
+        if lines[-1] and len(lines[-1]) + 2 + len(it) > width:
+            lines.append("")
+        lines[-1] += ("  " if lines[-1] else "") + it
+    return lines
 
 
 def body_line(prm):
@@ -50,8 +68,10 @@ def hud_lines(sess, paused=False, title="MOTIONSIM LANDER") -> list[str]:
         f"THROTTLE H {bar(st['throttle_h'], signed=True)} {100 * st['throttle_h']:+4.0f} %   (set {100 * st['input_h']:+4.0f} %)",
         ("*** LOW FUEL ***" if st["low_fuel"] else ""),
     ]
+    if st.get("notice"):
+        lines.append(st["notice"])
     bl = body_line(prm)
     if bl:
         lines.append(bl)
-    lines.append("w/s vertical  a/d horizontal  f full  space off  x h-off  m assist  t autopilot  p pause  q quit")
+    lines.extend(key_lines())
     return lines

@@ -143,8 +143,10 @@ def guidance(alt, rng, vs, hs, m, dry, g, F, Fh, qn, land_alt, vf, k_lo, r_tol):
     ``vf`` (rocket equation, :func:`burn_distance`, ending early if the fuel
     runs out); the throttle ramps from 0 to full as that height goes from
     ``k_lo`` to 1 times the height left above the landing height.  The burn so
-    rides the full-thrust boundary, the fuel-optimal "coast, then full thrust".
-    Below ``vf`` it holds a descent of ``vf``.  Horizontal: fly a speed that
+    rides the full-thrust boundary, the fuel-optimal "coast, then full thrust",
+    from any state (handed over mid-flight, slow or climbing, it coasts down to
+    that boundary); near the ground it descends no faster than ``vf`` plus 0.4
+    m/s per metre.  Horizontal: fly a speed that
     brings the range to zero in the time left, with a dead band (thrust burns
     fuel).
     """
@@ -155,20 +157,31 @@ def guidance(alt, rng, vs, hs, m, dry, g, F, Fh, qn, land_alt, vf, k_lo, r_tol):
     mdot = F * qn
     uv = _vertical_request(vs, m, dry, g, F, fuel, hh, mdot, vf, k_lo)
     # low and far from base: descend no faster than the range can be closed
-    # (braking sideways at a_h), so the LEM does not land short
-    a_h = min(0.3, 0.5 * Fh / m)
+    # (braking sideways at a_h), so the LEM does not land short; only with the fuel
+    # for that time in a hover beside the braking burn (a soft landing comes first)
+    a_h = min(1.0, 0.5 * Fh / m)
     far = abs(rng) - 100.0
+    a0 = F / m - g
     if hh < 300.0 and far > 0.0 and a_h > 0.0:
         t_h = 2.0 * math.sqrt(far / a_h) + max(0.0, hs * rng) / (abs(rng) * a_h)
+        need = mdot * max(-vs, 0.0) / a0 + m * g * qn * t_h if a0 > 0.0 else 1e30
         vt = max(vf, hh / t_h)
         u3 = m * (g + 1.5 * (-vt - vs)) / F
-        if u3 > uv:
+        if u3 > uv and fuel > 1.2 * need:
             uv = u3
     if uv < 0.0:
         uv = 0.0
     if uv > 1.0:
         uv = 1.0
-    uh = _horizontal_request(rng, vs, hs, m, Fh, hh, vf, a_h, r_tol)
+    # a lean tank, already inside the pass line: when flying on to the base would take the fuel the
+    # vertical burn needs, only stop the drift (the landing comes first)
+    r_aim = rng
+    if a0 > 0.0 and 10.0 < abs(rng) < 120.0:
+        need_v = mdot * math.sqrt(vs * vs + 2.0 * g * max(hh, 0.0)) / a0
+        fuel_h = m * (abs(hs) + 2.0 * math.sqrt(a_h * abs(rng))) * qn
+        if fuel - need_v < 1.5 * fuel_h:
+            r_aim = 0.0
+    uh = _horizontal_request(r_aim, vs, hs, m, Fh, hh, vf, a_h, r_tol)
     return uv, uh
 
 
@@ -176,9 +189,11 @@ def guidance(alt, rng, vs, hs, m, dry, g, F, Fh, qn, land_alt, vf, k_lo, r_tol):
 def _vertical_request(vs, m, dry, g, F, fuel, hh, mdot, vf, k_lo):
     """The autopilot's vertical throttle request before the range limit and the clip to [0, 1]."""
     uv_hold = m * (g + 1.5 * (-vf - vs)) / F
-    if -vs <= vf or hh <= 0.0:
+    if hh <= 0.0:
         uv = uv_hold
     else:
+        # slower than vf (or climbing) high up: coast, the burn below takes over in time; holding vf
+        # from high up would burn the fuel in a hover
         # quick test first: braking all the way at the deceleration of the burn's
         # lightest mass needs less height than any real burn; if even that needs
         # much less height than is left, keep coasting
@@ -207,7 +222,7 @@ def _horizontal_request(rng, vs, hs, m, Fh, hh, vf, a_h, r_tol):
     """The autopilot's horizontal throttle request in [-1, 1]."""
     # time to go: coast-and-brake estimate, at least a few seconds; fly a speed that
     # closes the range in that time, no faster than one that can still be braked
-    # at a_h (0.3 m/s^2 or half the thruster's), and come to a stop sideways over the last 60 m of height
+    # at a_h (1 m/s^2 or half the thruster's), and come to a stop sideways over the last 60 m of height
     vdown = max(-vs, vf)
     tgo = max(2.0 * hh / vdown, 4.0) if hh > 0.0 else 4.0
     hs_des = -rng / (0.5 * tgo)

@@ -8,7 +8,7 @@ import numpy as np
 
 from ...core.errors import InputError
 from ...core.jit import njit
-from .physics import PASS_SPEED, LanderParams, bound, burn_distance
+from .physics import PASS_SPEED, LanderParams, _burn_from, bound, burn_distance
 
 GRAVITY_TABLE = "gravity.csv"
 
@@ -123,16 +123,64 @@ def _stop_burn(alt, vs, m, F, q, g, land):
     return best
 
 
-def fair_arrays(n: int, seed: int | None, safety: float = 1.3, g: float = 1.62) -> dict:
-    """The default start: drawn as the listing's, but landable by construction.
+#: a fair start's lead: a coast of this long (s) before the full-thrust burn still lands, so a
+#: pilot has at least 3 s (and a 0.5 s reaction) before a full burn is needed
+FAIR_LEAD_S = 4.0
+#: a fair start's fuel beyond ``safety`` times the last-moment burn: this many seconds of hover
+#: at the start mass, for a pilot's final approach
+FAIR_HOVER_S = 10.0
 
-    Mass, thrust and speed as listing 1; altitude 1-2 times the stopping
-    distance at the real full-thrust deceleration at the start mass; range
-    uniform within +-V m (the listing puts it at V), no horizontal speed; and
-    the burn rate set so that the fuel (half the mass) lasts ``safety`` times the
-    last-moment full-thrust burn that stops at 4 m, computed with the rocket
-    equation (the listing's formula assumes a 3/4 mass average and fails).
-    Starts the bound still rejects (the horizontal fuel) are drawn again.
+
+@njit(cache=True)
+def full_burn_lead(alt, vs, m, fuel, F, qn, g, land):
+    """How long (s) the LEM can coast from this state before a full-thrust burn is needed to land
+    inside the pass speed: the latest ignition of the coast-then-full-thrust burn (bisection).
+    0 when even a burn now is too late."""
+    if alt <= land:
+        return 0.0
+    mdot = F * qn
+    if _burn_from(alt, vs, m, fuel, F, mdot, g, land)[1] >= PASS_SPEED:
+        return 0.0
+    lo = 0.0
+    hi = (vs + math.sqrt(vs * vs + 2.0 * g * (alt - land))) / g
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        h = alt + vs * mid - 0.5 * g * mid * mid
+        if h > land and _burn_from(h, vs - g * mid, m, fuel, F, mdot, g, land)[1] < PASS_SPEED:
+            lo = mid
+        else:
+            hi = mid
+        if hi - lo < 1e-6:
+            break
+    return lo
+
+
+@njit(cache=True)
+def _leads(alt, vs, m, fuel, F, qn, g, land, out):
+    for i in range(alt.size):
+        out[i] = full_burn_lead(alt[i], vs[i], m[i], fuel[i], F[i], qn[i], g[i], land)
+
+
+def full_burn_leads(starts: dict, land_alt: float = 4.0) -> np.ndarray:
+    """:func:`full_burn_lead` of every start in ``starts`` (arrays as :func:`fair_arrays`)."""
+    out = np.empty(len(starts["mass"]))
+    _leads(*(np.ascontiguousarray(starts[k], float) for k in
+             ("altitude", "vspeed", "mass", "fuel", "thrust", "burn_rate", "gravity")), float(land_alt), out)
+    return out
+
+
+def fair_arrays(n: int, seed: int | None, safety: float = 1.3, g: float = 1.62) -> dict:
+    """The default start: drawn as the listing's, but landable by construction, and by a human.
+
+    Mass, thrust and speed as listing 1; altitude: a coast of ``FAIR_LEAD_S``
+    seconds, then 1-2 times the stopping distance at the full-thrust
+    deceleration of the start mass (the real, lightening LEM stops shorter, so
+    the latest full burn comes after the lead); range uniform within +-V m (the
+    listing puts it at V), no horizontal speed; and the burn rate set so that
+    the fuel (half the mass) lasts ``safety`` times the last-moment full-thrust
+    burn that stops at 4 m, computed with the rocket equation (the listing's
+    formula assumes a 3/4 mass average and fails), plus ``FAIR_HOVER_S`` of
+    hover.  Starts the bound still rejects (the horizontal fuel) are drawn again.
     """
     rng = np.random.default_rng(seed)
     out = {k: np.empty(n) for k in ("mass", "thrust", "vspeed", "altitude", "range", "hspeed", "fuel", "burn_rate", "gravity")}
@@ -143,10 +191,13 @@ def fair_arrays(n: int, seed: int | None, safety: float = 1.3, g: float = 1.62) 
         F = g * M * (4.0 + 4.0 * r[1])
         A = F / M - g
         V = max(F / M * 64.0 * r[2], 1.0)
-        Y = 4.0 + V**2 / (2.0 * A) * (1.0 + r[3])
+        t = FAIR_LEAD_S
+        Vb = V + g * t  # the speed at the end of the lead's coast
+        Y = 4.0 + V * t + 0.5 * g * t * t + Vb**2 / (2.0 * A) * (1.0 + r[3])
         X = V * (2.0 * r[4] - 1.0)
         fuel = M / 2.0
         q = _fair_rate(Y, -V, M, fuel, F, g, 4.0, safety)
+        q = fuel / (fuel / q + M * g * FAIR_HOVER_S)
         sp, T, fh = bound(Y, X, -V, 0.0, M, fuel, F, q, g, 4.0)
         if not sp < PASS_SPEED:
             continue

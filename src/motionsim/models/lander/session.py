@@ -9,11 +9,21 @@ import numpy as np
 from ...core.errors import InputError
 from ...core.status import Status
 from .model import MODEL
-from .physics import ALT, ASSIST, AUTO, HS, MASS, RNG, THR_H, THR_V, VS, VS_CMD, LanderParams
+from .physics import ALT, ASSIST, AUTO, HS, MASS, PASS_SPEED, RNG, THR_H, THR_V, VS, VS_CMD, LanderParams, bound
 from .scenarios import DIFFICULTIES, SCENARIOS, bodies, make_scenario
 from .scoring import flight_summary, landable
 
 MODES = ("manual", "assist", "autopilot")
+LOW_FUEL_PCT = 15.0   # %: less fuel than this share of the start's is low
+LOW_FUEL_HOVER_S = 5.0  # s: less hover than this is low, whatever the share
+
+
+def low_fuel(fuel_kg: float, start_fuel_kg: float, hover_s: float | None) -> bool:
+    """The "LOW FUEL" warning: under 15 % of the start's fuel, or under 5 s of hover left (a fair
+    start's fuel is never low at the start: it has at least 10 s of hover beyond its burn)."""
+    if start_fuel_kg <= 0.0 or (hover_s is None and fuel_kg >= start_fuel_kg):
+        return False
+    return bool(fuel_kg < LOW_FUEL_PCT / 100.0 * start_fuel_kg or (hover_s is not None and hover_s < LOW_FUEL_HOVER_S))
 
 
 class LanderSession:
@@ -30,7 +40,9 @@ class LanderSession:
       horizontal -1..1 (positive pushes left); sticky until changed, clipped.
     * ``set_mode(mode, vs_cmd=None)``: "manual", "assist" (descent-rate hold:
       the engine holds the commanded vertical speed ``vs_cmd`` m/s, up positive)
-      or "autopilot" (the model's :func:`guidance`); ``set_vs_command(mps)``.
+      or "autopilot" (the model's :func:`guidance`); ``set_vs_command(mps)``.  Switching the
+      autopilot on returns ``reach()``: {landable, best_speed_mps, flight_time_s}, the best-burn
+      bound from the state and fuel now.
     * ``step(n=1) -> list[str]``: n physics steps of ``dt`` through
       ``core.realtime.Stepper`` (stops early when done); returns the event names.
     * ``run(max_steps=None)``: step to the end (or max_steps).
@@ -39,7 +51,8 @@ class LanderSession:
       engine burns no fuel), throttle_v,
       throttle_h (what the engines give now, after the autopilot or assist and
       the engine's limits), input_v, input_h (the inputs set), mode, vs_cmd_mps,
-      low_fuel, done, steps.  All values are JSON-ready (finite or None).
+      low_fuel, done, steps, notice (None, or what the autopilot says when it is switched on
+      and no landing is possible any more).  All values are JSON-ready (finite or None).
     * ``done`` (bool), ``touchdown`` (None or (t, state dict) interpolated at the
       crossing of the landing height), ``result()`` / ``verdict()`` -> the
       ``--json`` summary dict (outcome, touchdown_speed_mps, range_m,
@@ -93,6 +106,7 @@ class LanderSession:
             self._cur = (self._cur[0], self._cur[1], mode, self._cur[3])
         self._apply(*self._cur)
         self.modes_used = {self._cur[2]}
+        self.notice = None
         self._log()
         if keep_track:
             self.track.append((0.0, *self.stepper.y))
@@ -133,8 +147,27 @@ class LanderSession:
             raise InputError("throttle", (vertical, horizontal), "finite numbers")
         self._set(v=v, h=h)
 
-    def set_mode(self, mode: str, vs_cmd: float | None = None):
+    def set_mode(self, mode: str, vs_cmd: float | None = None) -> dict | None:
+        """Switch the mode; switching the autopilot on returns :meth:`reach` (and sets ``notice``
+        when no landing is possible any more)."""
         self._set(mode=mode, cmd=None if vs_cmd is None else float(vs_cmd))
+        self.notice = None
+        if mode == "autopilot" and not self.done:
+            r = self.reach()
+            if not r["landable"]:
+                self.notice = (f"AUTOPILOT: no landing is possible from here (the best burn touches down at "
+                               f"{min(r['best_speed_mps'], 999.0):.1f} m/s)")
+            return r
+        return None
+
+    def reach(self) -> dict:
+        """Can a landing inside the pass line still be made from the state and fuel now?  The best-burn
+        bound (coast, then full thrust at the last moment, the range's fuel held back)."""
+        y, p = self.stepper.y, self.params
+        fuel = max(y[MASS] - p.dry_kg, 0.0)
+        sp, T, fh = bound(y[ALT], y[RNG], y[VS], y[HS], y[MASS], fuel, p.max_thrust_n, p.burn_rate, p.gravity_mps2,
+                          p.land_alt_m)
+        return {"landable": bool(sp < PASS_SPEED), "best_speed_mps": float(min(sp, 1e9)), "flight_time_s": float(T)}
 
     def set_vs_command(self, vs_cmd: float):
         self._set(cmd=float(vs_cmd))
@@ -216,8 +249,8 @@ class LanderSession:
             "fuel_pct": 100.0 * fuel / p.fuel_kg if p.fuel_kg > 0 else 0.0, "hover_s": hover_s,
             "throttle_v": float(self._o[2]), "throttle_h": float(self._o[3]),
             "input_v": self._cur[0], "input_h": self._cur[1], "mode": self._cur[2], "vs_cmd_mps": self._cur[3],
-            "low_fuel": bool(fuel <= 0.1 * p.fuel_kg or (hover_s is not None and hover_s < 15.0)), "done": self.done,
-            "steps": self.n_steps,
+            "low_fuel": low_fuel(fuel, p.fuel_kg, hover_s), "done": self.done,
+            "steps": self.n_steps, "notice": self.notice,
         }
 
     def result(self) -> dict:
