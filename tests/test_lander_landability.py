@@ -25,7 +25,7 @@ def test_classic_starts_landable_fraction_and_autopilot():
 
 @pytest.mark.slow
 def test_fair_starts_all_landable_and_autopilot():
-    """10,000 seeded fair starts: every one landable by the bound; the autopilot lands >= 99.5 % well."""
+    """10,000 seeded fair starts: every one landable by the bound, and landed well by the autopilot."""
     starts = L.fair_arrays(10000, seed=2)
     b = L.bound_speeds(starts)
     fl = L.fly_batch(starts)
@@ -34,7 +34,7 @@ def test_fair_starts_all_landable_and_autopilot():
           f"autopilot lands well {100 * fl['well'].mean():.2f} % "
           f"(median touchdown {np.median(fl['speed']):.2f} m/s, median fuel left {np.median(fl['fuel_left']):.0f} kg)")
     assert landable.all()
-    assert fl["well"].mean() >= 0.995
+    assert fl["well"].all()
     assert np.all(np.isfinite(fl["t"]))
 
 

@@ -3,6 +3,9 @@
 Physics steps at 1/dt Hz (100 Hz by default) through ``LanderSession.step``
 (``core.realtime.Stepper``), paced by ``core.realtime.Pacer``; the HUD is drawn
 at 20 Hz.  Keys step the throttle (sticky): terminals send no key-up events.
+The keys are the key map shared with the web page (``models/lander/keys.py``).
+A flight starts with a "ready" screen and a countdown; the bell rings as LOW FUEL
+comes on; the verdict offers the same start again, a new start, or quit.
 """
 
 from __future__ import annotations
