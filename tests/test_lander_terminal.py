@@ -151,3 +151,31 @@ def test_terminal_low_fuel_bell_and_quit_offers_nothing(tmp_path):
             os.close(fd)
         except OSError:
             pass
+
+
+def test_terminal_abort_is_logged_but_in_no_best_list(tmp_path):
+    """b aborts the flight: the verdict says so and offers the start again; the logbook keeps the flight,
+    the best lists do not."""
+    pid, fd = _spawn(tmp_path, "--seed", "12", "--time-scale", "4")
+    try:
+        _read(fd, r"READY\?  press any key")
+        os.write(fd, b"t")                                    # any key starts the countdown
+        _read(fd, r"T\s+0\.[1-9]\d s")
+        os.write(fd, b"b")
+        out = _read(fd, r"VERDICT: ABORTED(.|\n)*R: fly this start again", timeout=30)
+        assert "NEW RECORD" not in out
+        os.write(fd, b"q")
+        _read(fd, r"Goodbye", timeout=30)
+        _, status = os.waitpid(pid, 0)
+        assert os.WEXITSTATUS(status) == 0
+    finally:
+        try:
+            os.close(fd)
+        except OSError:
+            pass
+    env = dict(os.environ, MOTIONSIM_HOME=str(tmp_path / "home"), PYTHONPATH=str(ROOT / "src"))
+    run = lambda *a: json.loads(subprocess.run([sys.executable, "-m", "motionsim", *a], env=env, capture_output=True,
+                                               text=True, cwd=tmp_path).stdout)
+    rows = run("logbook", "--json")
+    assert [r["outcome"] for r in rows] == ["aborted"] and rows[0]["seed"] == 12
+    assert run("logbook", "--best", "--json") == {"manual": [], "assisted": []}
