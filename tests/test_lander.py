@@ -448,3 +448,20 @@ def test_lander_model_errors_name_the_flag(run_cli, tmp_path):
     f.write_text("fuel = 5000\n")
     rc, _, err = run_cli("lander", "--toml", str(f), "--fast")
     assert rc == 2 and f"{f}: --fuel = 5000 is not accepted" in err
+
+
+def test_again_flies_a_logbook_flights_start(run_cli):
+    """--again @ID: the same start as a logbook flight, flown anew (the retry of a start from the logbook)."""
+    rc, out, err = run_cli("lander", "--seed", "7", "--autopilot", "--fast", "--json")
+    s = json.loads(out)
+    rc, out, err = run_cli("lander", "--again", f"@{s['logbook_id']}", "--autopilot", "--fast", "--json")
+    assert rc == 0, err
+    a = json.loads(out)
+    assert a["seed"] == 7 and a["scenario"] == s["scenario"] and a["logbook_id"] != s["logbook_id"]
+    for k in ("touchdown_speed_mps", "range_m", "fuel_left_kg", "flight_time_s", "score"):
+        assert a[k] == s[k]
+    rc, out, err = run_cli("lander", "--again", f"@{s['logbook_id']}", "--fast", "--json")   # by hand, engine off
+    m = json.loads(out)
+    assert m["seed"] == 7 and m["outcome"] == "crash" and not m["assisted"]
+    rc, out, err = run_cli("lander", "--again", "@99999", "--fast")
+    assert rc == 2 and "--again" in err and len(err.strip().splitlines()) == 1

@@ -90,6 +90,8 @@ def register(sub, help_text):
     f.add_argument("--fast", action="store_true", help="no pacing to the wall clock, no game: fly and report")
     f.add_argument("--time-scale", type=positive_float("--time-scale"), default=1.0, help="simulated seconds per wall second")
     f.add_argument("--replay", metavar="FILE", help="fly a recorded flight again (a record file, or @ID from the logbook)")
+    f.add_argument("--again", metavar="FILE", help="fly the start of a recorded flight again, your own way (a record "
+                   "file, or @ID from the logbook)")
     o = p.add_argument_group("output")
     o.add_argument("--json", action="store_true", help="print the JSON summary")
     o.add_argument("--out", metavar="FILE", help="write the trajectory (.csv, .json)")
@@ -213,7 +215,7 @@ def build_params(args):
     return prm, (dt if dt is not None and args.dt == prog.default_dt else args.dt)
 
 
-def _load_record(text):
+def _load_record(text, flag="--replay"):
     from ..core.errors import InputError
     from .. import logbook
 
@@ -221,20 +223,35 @@ def _load_record(text):
         try:
             fid = int(text[1:])
         except ValueError:
-            raise InputError("--replay", text, "a record file or @ID of a logbook flight") from None
+            raise InputError(flag, text, "a record file or @ID of a logbook flight") from None
         rec = logbook.record_of(fid)
         if rec is None:
-            raise InputError("--replay", text, "the id of a flight in the logbook (motionsim logbook)")
+            raise InputError(flag, text, "the id of a flight in the logbook (motionsim logbook)")
         return rec
     try:
         with open(text) as fh:
             return json.load(fh)
     except FileNotFoundError:
-        raise InputError("--replay", text, "an existing record file") from None
+        raise InputError(flag, text, "an existing record file") from None
     except OSError as exc:  # a directory, no permission, ...
-        raise InputError("--replay", text, f"a readable record file ({exc.strerror})") from None
+        raise InputError(flag, text, f"a readable record file ({exc.strerror})") from None
     except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise InputError("--replay", text, f"a JSON record ({exc})") from None
+        raise InputError(flag, text, f"a JSON record ({exc})") from None
+
+
+def again_params(args):
+    """The start of a recorded flight (``--again``), flown with this command's --autopilot, --assist, --throttle."""
+    from ..core.errors import InputError
+    from ..models.lander import LanderParams
+
+    rec = _load_record(args.again, "--again")
+    try:
+        prm = LanderParams(**rec["params"])
+    except (KeyError, TypeError) as exc:
+        raise InputError("--again", args.again, f"a motionsim lander record ({exc})") from None
+    v, h = _parse_throttle(args.throttle) if args.throttle is not None else (0.0, 0.0)
+    prm = prm.replace(autopilot=bool(args.autopilot), assist=bool(args.assist), throttle_v=v, throttle_h=h)
+    return prm, float(rec.get("dt", args.dt))
 
 
 def print_summary(s, prm, out=None):
@@ -273,7 +290,7 @@ def cmd(args) -> int:
         summary = finish(sess, args, log=False)
         prm = sess.params
     else:
-        prm, dt = build_params(args)
+        prm, dt = again_params(args) if args.again else build_params(args)
         if interactive:
             return play(prm, dt, args, new_start=lambda seed: build_params(argparse.Namespace(**{**vars(args), "seed": seed}))[0])
         if args.out:
