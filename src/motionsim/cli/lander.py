@@ -26,9 +26,10 @@ from ..io import PLOT_FORMATS
 from .common import check_output_names, finite_float, positive_float, seed_int, wrote
 
 KEYS_HELP = (
-    "keys: w/up s/down vertical throttle +-10 %, a/left d/right horizontal +-10 % (a pushes left), "
-    "f full, space engines off, x horizontal off, m descent-rate assist (w/s then change the commanded "
-    "rate by 0.5 m/s), t autopilot, p pause, q quit"
+    "keys (models/lander/keys.py, the web page's too): w/up s/down vertical throttle +-10 %, a/left d/right "
+    "horizontal +-10 % (a pushes left), f full, space vertical off, x horizontal off, m descent-rate assist "
+    "(w/s then change the commanded rate by 0.5 m/s), t autopilot, p pause, b abort, q quit; after a flight "
+    "r flies the same start again, n a new one.  A ready screen and a 3 s countdown come before the clock runs."
 )
 
 #: LanderParams' fields that the command's own options set: the start (--start, --seed, --body), the
@@ -72,6 +73,9 @@ def register(sub, help_text):
     s.add_argument(prog.flag_of("seed"), type=seed_int(), default=None, help="seed of the random start (default: drawn, and recorded)")
     s.add_argument("--safety", type=positive_float("--safety"), default=DIFFICULTIES["normal"],
                    help="fuel safety factor S of the random starts (default %(default)s, the listing's)")
+    s.add_argument("--difficulty", choices=list(DIFFICULTIES), default=None,
+                   help="the random starts' fuel safety factor by name, as on the web: "
+                        + ", ".join(f"{k} {v:g}" for k, v in DIFFICULTIES.items()) + " (--safety wins when given)")
     s.add_argument(prog.flag_of("body"), default=None, help="gravity of a body from the seed's table 2 (moon, mars, ...)")
     s.add_argument("--modern-gravity", action="store_true", help="with --body: today's value instead of the 1977 one")
     s.add_argument("--scenario-file", "--toml", dest="toml", metavar="FILE", help="a TOML scenario (keys as the flags)")
@@ -86,6 +90,8 @@ def register(sub, help_text):
     f.add_argument("--fast", action="store_true", help="no pacing to the wall clock, no game: fly and report")
     f.add_argument("--time-scale", type=positive_float("--time-scale"), default=1.0, help="simulated seconds per wall second")
     f.add_argument("--replay", metavar="FILE", help="fly a recorded flight again (a record file, or @ID from the logbook)")
+    f.add_argument("--again", metavar="FILE", help="fly the start of a recorded flight again, your own way (a record "
+                   "file, or @ID from the logbook)")
     o = p.add_argument_group("output")
     o.add_argument("--json", action="store_true", help="print the JSON summary")
     o.add_argument("--out", metavar="FILE", help="write the trajectory (.csv, .json)")
@@ -110,8 +116,9 @@ def _add_start_values(p, prog, fields):
 
 def _epilog():
     return ("verdict: the seed's pass line is speed < 3 m/s and |range| < 128 m; perfect (< 1 m/s, < 10 m), good, "
-            "long walk, hard (< 6 m/s), crash (with the crater's depth).  score = 500 for a landing + up to 300 for "
-            "speed, 200 for range, 500 for fuel left.  --body shows the 1977 and the modern gravity; the logbook is "
+            "long walk, hard (< 6 m/s), crash (with the crater's depth).  score = 1000 perfect, 500 good, + up to 150 for "
+            "speed, 50 for range, 250 for fuel left (a perfect landing beats any good one).  --body shows the 1977 "
+            "and the modern gravity; the logbook is "
             "$MOTIONSIM_HOME/logbook.sqlite (default ~/.local/share/motionsim).")
 
 
@@ -187,6 +194,8 @@ def build_params(args):
         seed = random.SystemRandom().randrange(2**31)
     normal = DIFFICULTIES["normal"]
     safety = args.safety if args.safety != normal else opts.get("safety", normal)
+    if args.difficulty is not None and args.safety == normal:
+        safety = DIFFICULTIES[args.difficulty]
     body = args.body or opts.get("body")
     modern = args.modern_gravity or bool(opts.get("modern_gravity", False))
     over = {**file_over, **overrides}
@@ -206,7 +215,7 @@ def build_params(args):
     return prm, (dt if dt is not None and args.dt == prog.default_dt else args.dt)
 
 
-def _load_record(text):
+def _load_record(text, flag="--replay"):
     from ..core.errors import InputError
     from .. import logbook
 
@@ -214,20 +223,35 @@ def _load_record(text):
         try:
             fid = int(text[1:])
         except ValueError:
-            raise InputError("--replay", text, "a record file or @ID of a logbook flight") from None
+            raise InputError(flag, text, "a record file or @ID of a logbook flight") from None
         rec = logbook.record_of(fid)
         if rec is None:
-            raise InputError("--replay", text, "the id of a flight in the logbook (motionsim logbook)")
+            raise InputError(flag, text, "the id of a flight in the logbook (motionsim logbook)")
         return rec
     try:
         with open(text) as fh:
             return json.load(fh)
     except FileNotFoundError:
-        raise InputError("--replay", text, "an existing record file") from None
+        raise InputError(flag, text, "an existing record file") from None
     except OSError as exc:  # a directory, no permission, ...
-        raise InputError("--replay", text, f"a readable record file ({exc.strerror})") from None
+        raise InputError(flag, text, f"a readable record file ({exc.strerror})") from None
     except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise InputError("--replay", text, f"a JSON record ({exc})") from None
+        raise InputError(flag, text, f"a JSON record ({exc})") from None
+
+
+def again_params(args):
+    """The start of a recorded flight (``--again``), flown with this command's --autopilot, --assist, --throttle."""
+    from ..core.errors import InputError
+    from ..models.lander import LanderParams
+
+    rec = _load_record(args.again, "--again")
+    try:
+        prm = LanderParams(**rec["params"])
+    except (KeyError, TypeError) as exc:
+        raise InputError("--again", args.again, f"a motionsim lander record ({exc})") from None
+    v, h = _parse_throttle(args.throttle) if args.throttle is not None else (0.0, 0.0)
+    prm = prm.replace(autopilot=bool(args.autopilot), assist=bool(args.assist), throttle_v=v, throttle_h=h)
+    return prm, float(rec.get("dt", args.dt))
 
 
 def print_summary(s, prm, out=None):
@@ -266,9 +290,9 @@ def cmd(args) -> int:
         summary = finish(sess, args, log=False)
         prm = sess.params
     else:
-        prm, dt = build_params(args)
+        prm, dt = again_params(args) if args.again else build_params(args)
         if interactive:
-            return play(prm, dt, args)
+            return play(prm, dt, args, new_start=lambda seed: build_params(argparse.Namespace(**{**vars(args), "seed": seed}))[0])
         if args.out:
             from ..models.lander import run
 
