@@ -10,7 +10,7 @@ import pytest
 
 from motionsim.models.rocket import RocketParams, run
 from motionsim.models.rocket.design import read_ork, read_toml
-from motionsim.models.rocket.design.stored import compare, representable
+from motionsim.models.rocket.design.stored import compare, representable, staged
 
 ORK = Path(__file__).resolve().parent / "data" / "ork"  # the shared examples (its README)
 SIMPLE = ORK / "A simple model rocket.ork"
@@ -20,7 +20,7 @@ def stored_flights():
     out = []
     for f in sorted(ORK.glob("*.ork")):
         for sim in read_ork(f).simulations:
-            if representable(sim) is None:
+            if representable(sim) is None and not staged(sim):
                 out.append((f, sim.number))
     return out
 
@@ -41,6 +41,49 @@ def test_every_single_stage_stored_flight_from_the_geometry_alone():
     assert max(abs(c.error("margin_rod_same_air_cal")) for c in comps) < 0.15
     assert max(abs(c.error("margin_rod_cal")) for c in comps) < 0.2
     assert max(abs(c.error("cd")) for c in comps) < 0.05
+
+
+THREE = ORK / "Three stage low power rocket.ork"
+
+
+@pytest.mark.parametrize("number", [1, 2, 3])
+def test_three_stage_rocket_each_stage_flies_and_lands(number):
+    """The issue's line: each stage's figures, the top stage's apogee within 5 % of OpenRocket's stored
+    figure.  The boosters (no recovery device) are figures beside OpenRocket's, not held to it: it
+    flies them tumbling (docs/rocket-validation.md section 3)."""
+    c = compare(THREE, number)
+    assert abs(c.error("apogee_m")) < 0.05, c.figures["apogee_m"]
+    assert abs(c.error("stage_1_apogee_m")) < 0.05
+    assert c.figures["stage_1_apogee_m"][0] == c.figures["apogee_m"][0]
+    assert abs(c.error("flight_time_s")) < 0.05, c.figures["flight_time_s"]
+    ours = [c.figures[f"stage_{k}_apogee_m"][0] for k in (1, 2, 3)]
+    theirs = [c.figures[f"stage_{k}_apogee_m"][1] for k in (1, 2, 3)]
+    assert ours[0] > ours[1] > ours[2] > 0 and theirs[0] > theirs[1] > theirs[2]
+    for k in (2, 3):  # each booster lands on its own, after separating, before the sustainer
+        assert 0 < c.figures[f"stage_{k}_flight_time_s"][0] < c.figures["flight_time_s"][0]
+
+
+def test_staged_flight_summary_and_events():
+    from motionsim.models.rocket.params import RocketParams as P
+
+    res = run(P(design=str(THREE), simulation="3"))
+    s = res.summary
+    names = [e.name for e in res.events]
+    assert names.count("separation") == 2 and names.count("stage_burnout") == 2 and names.count("burnout") == 1
+    # the C6-0 boosters burn 1.86 s each: the sustainer is lit at 3.72 s and burns out 1.86 s later
+    assert s["stage_3_ignition_time_s"] == 0.0
+    assert s["stage_2_ignition_time_s"] == pytest.approx(1.86, abs=0.01)
+    assert s["stage_1_ignition_time_s"] == pytest.approx(3.72, abs=0.02)
+    assert s["burnout_time_s"] == pytest.approx(s["stage_1_ignition_time_s"] + 1.86, abs=0.02)
+    assert s["stage_2_separation_time_s"] == s["stage_1_ignition_time_s"]
+    assert s["optimum_delay_s"] == pytest.approx(s["apogee_time_s"] - s["burnout_time_s"])
+    # the separated stages' own flights: starting where the stack was at separation
+    sep = [e for e in res.events if e.name == "separation"]
+    for k, e in zip((3, 2), sep):
+        f = res.stage_flights[k]
+        assert f.t[0] == pytest.approx(e.t) and f["z"][0] == pytest.approx(e.state["z"])
+        assert f.event("landing") is not None and f["mass"][0] < res["mass"][0]
+    assert [st["name"] for st in res.meta["stages"]] == ["Sustainer", "Booster stage", "Booster stage"]
 
 
 def test_simple_rocket_simulation_5_on_the_command_line(run_cli):

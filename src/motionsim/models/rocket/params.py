@@ -125,6 +125,12 @@ class RocketParams(Params):
     simulation: str | None = param(None, help="an .ork design's stored simulation (number or name): its motor, delay, "
                                               "rod, launch angle, wind and site replace those left at their defaults",
                                    label="Stored simulation")
+    stage_motors: str | None = param(None, help="the motors of a design's stages below the sustainer, from the one "
+                                                "just below it down, separated by ';' (Estes B6-0; Estes B6-0): the "
+                                                "design then flies as stages, the lowest lit at launch, each next by "
+                                                "the ejection charge of the one below; each stage lands on its own "
+                                                "(an .ork simulation gives its own)", label="Booster motors",
+                                     advanced=True)
     fin_span_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=2.0,
                                      help="a design's fin span, for every fin set (sweeps and studies of a design)",
                                      advanced=True)
@@ -157,6 +163,8 @@ class RocketParams(Params):
                     raise InputError(name, getattr(self, name), "a design to change (give --design)")
             if self.simulation is not None:
                 raise InputError("simulation", self.simulation, "a design (.ork) whose stored simulation to fly")
+            if self.stage_motors is not None:
+                raise InputError("stage_motors", self.stage_motors, "a design of several stages (give --design)")
             if (self.cd is None) != (self.diameter_m is None):
                 raise InputError("cd" if self.cd is None else "diameter_m",
                                  None, "both cd and diameter_m for physical drag (or neither: the folded coefficient)")

@@ -83,6 +83,10 @@ def run(params: RocketParams | None = None, method=None, dt=None, **options):
             # for 567; dt 2 s: the rocket never leaves the pad), so refused rather than warned
             raise InputError("dt", dt, f"a step of at most {burn / 4:.3g} s (the motor burns {burn:.3g} s: at least "
                              "4 steps of thrust; the seed's rule wants one step shorter than the thrust table's interval)")
+    from .stages import staged
+
+    if staged(params):
+        return _run_staged(params, method, dt, options)
     design = params.design is not None and not params.classic
     if design and "packed" not in options:
         options["packed"] = MODEL.pack(params)
@@ -108,8 +112,42 @@ def run(params: RocketParams | None = None, method=None, dt=None, **options):
     return res
 
 
+def _run_staged(params, method, dt, options):
+    """A staged flight (:mod:`.stages`): the sustainer's Result with each stage's figures."""
+    from .design.flight import stability, stability_warnings
+    from .stages import fly, stage_summary
+
+    res, figs, pk, slots, boosters = fly(params, method.name, dt, float(options.get("t1") or params.t_end_s))
+    res.summary = MODEL.summary(res)
+    altitude_check(res, slots)
+    res.meta["warnings"] = (warnings_for(res, params) + recovery_warnings(res, params, slots)
+                            + step_warnings(res, params, dt, method.adaptive))
+    res.meta["recovery"] = device_figures(res, slots)
+    keep = RECOVERY_FIGURES[: 1 + 5 * len(slots)] if slots else ()
+    for name in RECOVERY_FIGURES:
+        if name not in keep:
+            res.summary.pop(name, None)
+    n_t = int(pk.p[T_LAST_ROW]) + 1
+    first = res.t <= pk.t1 + 1e-9
+    head = type(res)(t=res.t[first], columns={k: v[first] for k, v in res.columns.items()}, units=res.units,
+                     events=[e for e in res.events if e.t <= pk.t1 + 1e-9])
+    fig = stability(head, params, (pk.tab[:n_t, 0], pk.tab[:n_t, C_CG]), pk.tab[:, C_CP], pk.p[MACH_DM])
+    res.summary.update(fig)
+    res.summary.update(stage_summary(figs))
+    res.meta["warnings"] += stability_warnings(fig, params)
+    res.meta["stages"] = figs
+    # (each separated stage's own flight, for plots: an attribute, not meta, which --json writes)
+    res.stage_flights = {f["stage"]: boosters[f["stage"] - 1] for f in figs if f["stage"] - 1 in boosters}
+    return res
+
+
 def pack_many(param_list):
     """Stack the p rows and initial states of several parameter sets that share one table."""
+    from .stages import staged
+
+    for q in param_list:
+        if staged(q):
+            raise InputError("stage_motors", q.stage_motors, "a single flight (a staged flight is not batched)")
     packs = [MODEL.pack(q) for q in param_list]
     tab = packs[0].tab
     for pk in packs[1:]:

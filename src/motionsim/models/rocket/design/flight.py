@@ -341,7 +341,7 @@ def build_table(design: Design, motor, time, thrust, impulse, site_altitude_m=0.
 
 #: the fields a stored simulation sets, when a run leaves them at their defaults
 SIMULATION_FIELDS = ("motor", "delay_s", "rod_length_m", "angle_deg", "wind_mps", "site_altitude_m", "wind_turbulence",
-                     "wind_profile", "wind_angle_deg", "gravity_model", "latitude_deg")
+                     "wind_profile", "wind_angle_deg", "gravity_model", "latitude_deg", "stage_motors")
 
 
 def simulation_values(sim) -> dict:
@@ -371,6 +371,9 @@ def simulation_values(sim) -> dict:
         out["motor"] = _motor_name(m)
         if m.delay_s is not None and math.isfinite(m.delay_s):
             out["delay_s"] = float(m.delay_s)
+    below = [m for m in motors[1:] if m.stage in (sim.active_stages or [m.stage])]
+    if below:
+        out["stage_motors"] = "; ".join(_motor_name(m) for m in below)
     return out
 
 

@@ -293,6 +293,24 @@ def motor_mass(motor, mass_kg: float, fore_x: float) -> Mass:
     return Mass(mass_kg, fore_x + ln / 2, mass_kg * (r * r / 4 + ln * ln / 12))
 
 
+def cluster_ring(mount) -> float:
+    """The radius of the ring a clustered inner tube's tubes sit on (m; 0 for one tube): adjacent
+    tubes ``cluster_scale`` tube diameters apart, as OpenRocket's ring patterns."""
+    n = mount.tube_count if isinstance(mount, InnerTube) else 1
+    if n <= 1:
+        return 0.0
+    return mount.cluster_scale * mount.outer_radius_m / math.sin(math.pi / n)
+
+
+def cluster_motors(mount, motor, mass_one: float, fore_x: float, count: int) -> Mass:
+    """``count`` motors of ``mass_one`` each, on the mount's cluster ring: their pitch inertia about the
+    axis adds m R^2 / 2 for each (a ring of three or more, about any lateral axis; two tubes averaged
+    over their orientation)."""
+    one = motor_mass(motor, mass_one, fore_x)
+    ring = cluster_ring(mount) if count > 1 else 0.0
+    return Mass(count * one.mass, one.cg, count * (one.inertia + one.mass * ring * ring / 2))
+
+
 def motor_count(rocket) -> int:
     """Motors the mount holds: one, or one per tube of a clustered inner tube."""
     mount = motor_mount(rocket)
@@ -303,9 +321,11 @@ def flight_table(rocket, motor, times) -> dict[str, np.ndarray]:
     """Mass, CG and pitch inertia (about the CG) of rocket and motors at each time."""
     s = structure(rocket)
     fore = motor_fore_x(rocket, motor.length_m)
-    mm = motor_count(rocket) * np.asarray(motor.mass_at(np.asarray(times, float)), float)
+    n = motor_count(rocket)
+    mount = motor_mount(rocket)
+    mm = np.asarray(motor.mass_at(np.asarray(times, float)), float)
     out = {"mass": np.empty(mm.size), "cg": np.empty(mm.size), "inertia": np.empty(mm.size)}
     for k, m in enumerate(mm):
-        tot = s + motor_mass(motor, float(m), fore)
+        tot = s + cluster_motors(mount, motor, float(m), fore, n)
         out["mass"][k], out["cg"][k], out["inertia"][k] = tot.mass, tot.cg, tot.inertia
     return out

@@ -33,9 +33,28 @@ class Comparison:
 
 def representable(sim) -> str | None:
     """Why motionsim cannot fly this stored simulation as OpenRocket did (None: it can)."""
-    if len(sim.active_stages) > 1 or len({m.stage for m in sim.motors}) > 1:
-        return "several stages (staging comes with recovery events and stages)"
+    active = sim.active_stages or sorted({m.stage for m in sim.motors})
+    if len(active) > 1 and sorted({m.stage for m in sim.motors}) != sorted(active):
+        return "several stages, not each with its motor"
     return None
+
+
+def staged(sim) -> bool:
+    """Whether a stored simulation flies several stages."""
+    return len(sim.active_stages) > 1 or len({m.stage for m in sim.motors}) > 1
+
+
+def _stage_figures(res, sim) -> dict:
+    """Each stage's apogee and flight time beside OpenRocket's branch of that stage (stages from the
+    top, as the design lists them and OpenRocket stores its branches)."""
+    out = {}
+    for k, f in enumerate(res.meta.get("stages", []), start=1):
+        b = sim.branches[k - 1] if k - 1 < len(sim.branches) else None
+        alt = np.asarray(b.data.get("Altitude", []), float) if b is not None else np.zeros(0)
+        t = np.asarray(b.data.get("Time", []), float) if b is not None else np.zeros(0)
+        out[f"stage_{k}_apogee_m"] = (f["apogee_m"], float(np.nanmax(alt)) if alt.size else None)
+        out[f"stage_{k}_flight_time_s"] = (f["flight_time_s"], float(t[-1]) if t.size else None)
+    return out
 
 
 def _climb_max(t, speed, t_apogee):
@@ -123,7 +142,8 @@ def compare(path, number: int, method=None, dt=None) -> Comparison:
     data = sim.data
     rod = res.event("rod_clear")
     margin = _stored_at(data, "Stability margin calibers", rod.t) if rod is not None else None
-    same_air = _margin_in_stored_air(d, data, prm)
+    # (a staged flight's first part is not the design's one-motor table: that margin is left out)
+    same_air = (None, None) if staged(sim) else _margin_in_stored_air(d, data, prm)
     mach, cd_or = _stored_cd(data)
     ours_cd = float(aero_of(d, prm.site_altitude_m, prm.atmosphere == "isa").at("cd_off", mach)) if mach else None
     figures = {
@@ -143,5 +163,6 @@ def compare(path, number: int, method=None, dt=None) -> Comparison:
         "last_deploy_altitude_m": (_last_opened(res), _stored_last_deployment(sim)),
         "optimum_delay_s": (s["optimum_delay_s"], float(stored["optimumdelay"]) if "optimumdelay" in stored else None),
     }
+    figures.update(_stage_figures(res, sim))
     motor = ", ".join(m.name + (f" x {m.count}" if m.count > 1 else "") for m in sim.motors)
     return Comparison(design=d.rocket.name, simulation=sim.name, motor=motor, figures=figures)

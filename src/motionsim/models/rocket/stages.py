@@ -1,0 +1,212 @@
+"""A staged flight: the stack flies until a stage separates, then the stack above flies on and the
+separated stage flies on its own from the separation's state, each recovered and landing by itself.
+
+Every part is the same compiled flight (:mod:`.physics`) with its own packed table: the stack's
+structure, motors and aerodynamics (:func:`.design.staging.stack_table`), its motor lit at its
+ignition time, its recovery devices (the sustainer's: the flags' or its stage's components; a
+booster's: its own stage's).  The times of ignition and separation follow from the motors
+(:func:`.design.staging.plan`), so each part of the stack's flight runs between two known times.
+The sustainer's flight (the stack's parts joined) is the run's Result; each stage's figures are in
+its summary (``stage_<k>_apogee_m``..., stages counted from the top as the design lists them: 1 is
+the sustainer) and in ``meta["stages"]``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ...core.errors import InputError
+from ...core.model import Packed
+from ...core.results import EventRecord, Result
+from .motordb import resolve_motor
+from .physics import (
+    A_REF, BL_CP, BL_K, D_REF, DAMP_K, DEV0, I_TOT, ILATCH, M_LOADED, M_PROP, MODEL, N_DEVICES, NEVER,
+    T_BURN, T_EJECT, T_LAST_ROW, THRUST_SCALE, ejection_delay, motor_of,
+)
+from .recovery import N_DEV, design_devices, fill as fill_slots, flag_devices, plan as plan_slots
+
+#: a stage's figures (the summary's ``stage_<k>_<name>``)
+STAGE_FIGURES = ("apogee_m", "apogee_time_s", "ignition_time_s", "burnout_time_s", "separation_time_s",
+                 "landing_range_m", "flight_time_s", "landing_speed_mps")
+
+
+def staged(prm) -> bool:
+    """Whether a RocketParams flies as stages."""
+    return prm.stage_motors is not None and prm.design is not None and not prm.classic
+
+
+def _delay(name, motor):
+    if motor.plugged:
+        return None
+    if motor.name_delay is not None:
+        return motor.name_delay
+    return max(motor.delays) if motor.delays else None
+
+
+def burns(prm):
+    """The staged flight's plan (:func:`.design.staging.plan`): the lowest stage's first."""
+    from .design.flight import design_for
+    from .design.staging import plan
+
+    d = design_for(prm)
+    names = [n.strip() for n in prm.stage_motors.split(";")]
+    if any(not n for n in names):
+        raise InputError("stage_motors", prm.stage_motors, "motor names separated by ';' (Estes B6-0; Estes B6-0)")
+    top = motor_of(prm)
+    motors = [(prm.motor, top, ejection_delay(prm, top))]
+    for n in names:
+        m = resolve_motor(n)
+        motors.append((n, m, _delay(n, m)))
+    if len(d.rocket.stages) < 2:
+        raise InputError("stage_motors", prm.stage_motors, "a design of several stages (this one has one)")
+    return d, plan(d.rocket, motors)
+
+
+def _devices(prm, design, stage_design, stage: int, b):
+    """The recovery slots of a stage flying alone: the sustainer's (flags or its stage's components),
+    a booster's (its stage's components)."""
+    t_eject = b.burnout_s + b.delay if b.delay is not None else NEVER
+    if stage == 0 and (prm.parachute_diameter_m is not None or prm.drogue_diameter_m is not None):
+        devices, notes = flag_devices(prm, b.delay, b.motor.designation), []
+    else:
+        sim = design.simulation(prm.simulation) if prm.simulation is not None else None
+        devices, notes = design_devices(stage_design, sim, prm.deploy_lag_s)
+        if b.delay is None:
+            devices = [x for x in devices if x.event != "ejection"]
+    return plan_slots(devices, t_eject, N_DEV), notes
+
+
+def _pack(base: Packed, tabinfo, b, prm, slots, t0, t1, y0) -> Packed:
+    tab, aero, m0, m_prop, damp, last = tabinfo
+    p = base.p.copy()
+    p[T_LAST_ROW] = last
+    p[A_REF], p[D_REF], p[DAMP_K] = aero.area, aero.diameter, damp
+    p[BL_K], p[BL_CP] = aero.body_lift_k, aero.body_lift_cp
+    p[M_LOADED], p[M_PROP] = m0, m_prop
+    p[I_TOT] = max(b.motor.total_impulse, 1e-12)
+    p[THRUST_SCALE] = b.count * prm.thrust_scale
+    p[T_BURN] = b.burnout_s
+    p[T_EJECT] = b.burnout_s + b.delay if (slots and b.delay is not None) else NEVER
+    fill_slots(p, slots, DEV0, N_DEVICES)
+    return Packed(p=p, tab=tab, y0=np.asarray(y0, float), t0=float(t0), t1=float(t1), notes=[])
+
+
+def _state(res, k=-1):
+    return [float(res[v.name][k]) for v in MODEL.state_vars]
+
+
+def _rename(events, kind):
+    return [EventRecord(kind + e.name, e.t, e.state) if e.name in ("burnout", "ejection") else e for e in events]
+
+
+def _join(parts) -> Result:
+    t = [parts[0].t]
+    cols = {k: [v] for k, v in parts[0].columns.items()}
+    for r in parts[1:]:
+        skip = 1 if r.t.size > 1 and t[-1].size and r.t[0] <= t[-1][-1] else 0
+        t.append(r.t[skip:])
+        for k in cols:
+            cols[k].append(r.columns[k][skip:])
+    events = [e for r in parts for e in r.events]
+    return Result(t=np.concatenate(t), columns={k: np.concatenate(v) for k, v in cols.items()},
+                  units=dict(parts[0].units), events=events, meta=dict(parts[-1].meta))
+
+
+def fly(prm, method, dt, t_end):  # long: the stack's parts in turn, each separated stage on its own
+    """The staged flight: (the sustainer's Result, each stage's figures from the top, the packed
+    table of the first part, the sustainer's recovery slots, each separated stage's Result)."""
+    from ...core.simulate import simulate
+    from .design.staging import stack_table, sub_design
+
+    design, bs = burns(prm)
+    base = MODEL.pack(prm)
+    site, isa = prm.site_altitude_m, prm.atmosphere == "isa"
+    y = np.array(base.y0, float)
+    t = 0.0
+    parts, boosters, notes = [], {}, list(base.notes)
+    first_pack = None
+    landed = False
+    slots: list = []
+    for i, b in enumerate(bs):
+        stack = [x for x in bs if x.stage <= b.stage]
+        sub = sub_design(design, 0, b.stage)
+        last = b.stage == 0
+        t_stop = t_end if last else b.separation_s
+        slots = _devices(prm, design, sub_design(design, 0, 0), 0, bs[-1])[0] if last else []
+        if t_stop > t + 1e-9 and not landed:
+            tabinfo = stack_table(sub, stack, 0, b, t, site, isa)
+            pk = _pack(base, tabinfo, b, prm, slots, t, t_stop, y)
+            first_pack = first_pack or pk
+            r = simulate(MODEL, prm, method=method, dt=min(dt, (t_stop - t) / 2), packed=pk)
+            if not last:
+                r.events = _rename(r.events, "stage_")
+            parts.append(r)
+            landed = r.event("landing") is not None
+            y = np.array(_state(r), float)
+            t = float(r.t[-1])
+        if last or landed:
+            if last:
+                break
+            continue
+        # the stage separates: it flies on alone from the stack's state, its motor's table its own
+        y[ILATCH:ILATCH + N_DEV] = 0.0
+        parts[-1].events.append(EventRecord("separation", t, dict(zip([v.name for v in MODEL.state_vars], y))))
+        alone = sub_design(design, b.stage, b.stage)
+        bslots, said = _devices(prm, design, alone, b.stage, b)
+        notes.extend(said)
+        ti = stack_table(alone, [b], b.stage, b, t, site, isa)
+        pk_b = _pack(base, ti, b, prm, bslots, t, t_end, y.copy())
+        boosters[b.stage] = simulate(MODEL, prm, method=method, dt=dt, packed=pk_b)
+    res = _join(parts)
+    res.meta["notes"] = notes
+    return res, _figures(design, bs, res, boosters), first_pack, slots, boosters
+
+
+def _path_figures(paths, b) -> dict:
+    """A stage's figures from its path (the stack's flight up to its separation, then its own)."""
+    z = np.concatenate([p["z"] for p in paths])
+    t = np.concatenate([p.t for p in paths])
+    k = int(np.argmax(z))
+    top_z, top_t = float(z[k]), float(t[k])
+    for p in paths:  # (the apogee event, located between samples, where the path has it)
+        e = p.event("apogee")
+        if e is not None and e.state["z"] >= top_z - 1e-6:
+            top_z, top_t = e.state["z"], e.t
+    land = paths[-1].event("landing")
+    out = {"apogee_m": top_z, "apogee_time_s": top_t, "ignition_time_s": b.ignition_s,
+           "burnout_time_s": b.burnout_s, "separation_time_s": b.separation_s,
+           "landing_range_m": float(land.state["x"]) if land else None,
+           "flight_time_s": float(land.t) if land else None,
+           "landing_speed_mps": float(math.hypot(land.state["vx"], land.state["vz"])) if land else None}
+    return out
+
+
+def _figures(design, bs, res, boosters) -> list[dict]:
+    out = []
+    for b in sorted(bs, key=lambda x: x.stage):
+        if b.stage == 0:
+            paths = [res]
+        elif b.stage in boosters:
+            sep = b.separation_s
+            upto = res.t <= sep + 1e-9
+            head = Result(t=res.t[upto], columns={k: v[upto] for k, v in res.columns.items()}, units=res.units)
+            paths = [head, boosters[b.stage]]
+        else:
+            continue
+        f = _path_figures(paths, b)
+        f["stage"] = b.stage + 1
+        f["name"] = design.rocket.stages[b.stage].name
+        f["motor"] = b.name if b.count == 1 else f"{b.count} x {b.name}"
+        out.append(f)
+    return out
+
+
+def stage_summary(figs) -> dict:
+    """The summary's ``stage_<k>_<figure>`` entries."""
+    out = {}
+    for f in figs:
+        for name in STAGE_FIGURES:
+            out[f"stage_{f['stage']}_{name}"] = f[name]
+    return out
