@@ -295,6 +295,16 @@ def list_motors() -> int:
     return 0
 
 
+def stage_line(st) -> str:
+    """One stage's figures in words (the summary's stage_<k>_... keys)."""
+    sep = st["separation_time_s"]
+    land = (f"lands {st['landing_range_m']:.1f} m downrange at {st['flight_time_s']:.1f} s, "
+            f"{st['landing_speed_mps']:.1f} m/s" if st["flight_time_s"] is not None else "does not land")
+    return (f"lit {st['ignition_time_s']:.2f} s, burnout {st['burnout_time_s']:.2f} s"
+            + (f", separates {sep:.2f} s" if sep is not None else "")
+            + f"; apogee {st['apogee_m']:.1f} m at {st['apogee_time_s']:.2f} s; {land}")
+
+
 def fly(args, cfg) -> int:
     from ..models import rocket as R
 
@@ -312,9 +322,13 @@ def fly(args, cfg) -> int:
             print(f"design {prm.design}: CG {s['cg_m']:.3f} m, CP {s['cp_m']:.3f} m from the nose tip, stability "
                   f"{s['margin_launch_cal']:.2f} cal at launch, {_fmt(s['margin_rod_cal'])} at rod exit; "
                   f"Cd {s['cd_mach03']:.3f} at Mach 0.3")
-        print(f"motor {motor.designation} ({motor.maker}): {motor.total_impulse:.2f} N s, burnout {motor.burnout_time:.3g} s; "
-              f"lift-off mass {(dry + motor.total_kg) * 1000:.1f} g"
-              + (" (classic listing 3)" if prm.classic else ""))
+        if res.meta.get("stages"):
+            print(f"{len(res.meta['stages'])} stages, motors from the top: "
+                  + ", ".join(st["motor"] for st in res.meta["stages"]) + f"; lift-off mass {res['mass'][0] * 1000:.1f} g")
+        else:
+            print(f"motor {motor.designation} ({motor.maker}): {motor.total_impulse:.2f} N s, burnout "
+                  f"{motor.burnout_time:.3g} s; lift-off mass {(dry + motor.total_kg) * 1000:.1f} g"
+                  + (" (classic listing 3)" if prm.classic else ""))
         devices = res.meta.get("recovery", [])
         if prm.parachute_diameter_m and len(devices) == 1:
             recovery = f"parachute {prm.parachute_diameter_m:g} m"
@@ -324,9 +338,13 @@ def fly(args, cfg) -> int:
             recovery = "no parachute (ballistic)"
         print(f"launcher {prm.angle_deg:g} deg, rod {prm.rod_length_m:g} m, wind {prm.wind_mps:g} m/s toward -x, "
               f"atmosphere {prm.atmosphere}, {recovery}")
-        rows = [(k, _fmt(v)) for k, v in s.items() if v is not None or not k.startswith(("deploy_", "descent_", "drift_"))]
+        stages = res.meta.get("stages", [])
+        rows = [(k, _fmt(v)) for k, v in s.items() if (v is not None or not k.startswith(("deploy_", "descent_", "drift_")))
+                and not (stages and k.startswith("stage_"))]
         for k, v in rows:
             print(f"  {k:22s} {v}")
+        for st in stages:
+            print(f"  stage {st['stage']} {st['name']} ({st['motor']}): {stage_line(st)}")
         for k, d in enumerate(devices, start=1):
             if d["opened"]:
                 under = (f", then {d['descent_mps']:.2f} m/s down, drifting {d['drift_m']:.1f} m"

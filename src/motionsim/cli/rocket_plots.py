@@ -53,7 +53,12 @@ def plot_design_flight(res, prm, path):
     cd.legend(fontsize=7)
     cd.grid(alpha=0.3)
     alt = fig.add_subplot(grid[1, 1])
-    alt.plot(res.t, res["z"])
+    alt.plot(res.t, res["z"], label="sustainer" if getattr(res, "stage_flights", None) else None)
+    flights = getattr(res, "stage_flights", {}) or {}
+    for k, r in sorted(flights.items()):  # each separated stage's own flight
+        alt.plot(r.t, r["z"], lw=0.8, label=f"stage {k}")
+    if flights:
+        alt.legend(fontsize=7)
     alt.set_xlabel("t [s]")
     alt.set_ylabel("altitude [m]")
     alt.grid(alpha=0.3)
@@ -66,6 +71,8 @@ def plot_design_flight(res, prm, path):
     spd.grid(alpha=0.3)
     arc = fig.add_subplot(grid[2, 1])
     arc.plot(res["x"], res["z"])
+    for k, r in sorted(flights.items()):
+        arc.plot(r["x"], r["z"], lw=0.8)
     arc.set_xlabel("range x [m] (+ upwind)")
     arc.set_ylabel("altitude z [m]")
     arc.set_aspect("equal", adjustable="datalim")

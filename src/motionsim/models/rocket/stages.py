@@ -54,13 +54,16 @@ def burns(prm):
     names = [n.strip() for n in prm.stage_motors.split(";")]
     if any(not n for n in names):
         raise InputError("stage_motors", prm.stage_motors, "motor names separated by ';' (Estes B6-0; Estes B6-0)")
+    if len(d.rocket.stages) < 2:
+        raise InputError("stage_motors", prm.stage_motors, "a design of several stages (this one has one)")
+    if len(names) != len(d.rocket.stages) - 1:
+        raise InputError("stage_motors", prm.stage_motors, f"{len(d.rocket.stages) - 1} motors separated by ';', one "
+                         f"for each stage below the sustainer (the design has {len(d.rocket.stages)} stages)")
     top = motor_of(prm)
     motors = [(prm.motor, top, ejection_delay(prm, top))]
     for n in names:
         m = resolve_motor(n)
         motors.append((n, m, _delay(n, m)))
-    if len(d.rocket.stages) < 2:
-        raise InputError("stage_motors", prm.stage_motors, "a design of several stages (this one has one)")
     return d, plan(d.rocket, motors)
 
 
@@ -198,7 +201,10 @@ def _figures(design, bs, res, boosters) -> list[dict]:
         f = _path_figures(paths, b)
         f["stage"] = b.stage + 1
         f["name"] = design.rocket.stages[b.stage].name
-        f["motor"] = b.name if b.count == 1 else f"{b.count} x {b.name}"
+        shown = b.name
+        if len(shown) == 32 and all(ch in "0123456789abcdef" for ch in shown):  # a digest: the motor's own name
+            shown = f"{b.motor.maker} {b.motor.designation}" + (f"-{b.delay:g}" if b.delay is not None else "-P")
+        f["motor"] = shown if b.count == 1 else f"{b.count} x {shown}"
         out.append(f)
     return out
 

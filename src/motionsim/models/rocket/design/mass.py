@@ -302,6 +302,24 @@ def cluster_ring(mount) -> float:
     return mount.cluster_scale * mount.outer_radius_m / math.sin(math.pi / n)
 
 
+def check_clusters(rocket) -> None:
+    """Refuse a cluster whose tubes do not fit inside the body tube that holds them (its ring radius
+    plus a tube's outer radius beyond the body's inner radius)."""
+    from ....core.errors import InputError
+
+    for body in rocket.external():
+        if not isinstance(body, BodyTube):
+            continue
+        inner = body.outer_radius_m - body.thickness_m
+        for c in body.walk():
+            if isinstance(c, InnerTube) and c.tube_count > 1:
+                reach = cluster_ring(c) + c.outer_radius_m
+                if reach > inner + 1e-9:
+                    raise InputError(f"{c.name}.cluster_scale", c.cluster_scale,
+                                     f"a cluster inside {body.name}: its {c.tube_count} tubes reach {reach * 1000:.1f} mm "
+                                     f"from the axis, the body's inside is {inner * 1000:.1f} mm")
+
+
 def cluster_motors(mount, motor, mass_one: float, fore_x: float, count: int) -> Mass:
     """``count`` motors of ``mass_one`` each, on the mount's cluster ring: their pitch inertia about the
     axis adds m R^2 / 2 for each (a ring of three or more, about any lateral axis; two tubes averaged
@@ -319,6 +337,7 @@ def motor_count(rocket) -> int:
 
 def flight_table(rocket, motor, times) -> dict[str, np.ndarray]:
     """Mass, CG and pitch inertia (about the CG) of rocket and motors at each time."""
+    check_clusters(rocket)
     s = structure(rocket)
     fore = motor_fore_x(rocket, motor.length_m)
     n = motor_count(rocket)

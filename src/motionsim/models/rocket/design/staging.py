@@ -20,7 +20,7 @@ import numpy as np
 from ....core.errors import InputError
 from .components import BodyTube, InnerTube, Rocket
 from .layout import layout
-from .mass import Mass, cluster_motors, structure
+from .mass import Mass, check_clusters, cluster_motors, structure
 
 #: the separation events a staged flight flies (``never`` is refused: the stages would never part)
 FLOWN = ("upper_ignition", "ignition", "burnout", "ejection", "launch")
@@ -146,6 +146,7 @@ def stack_table(design, burns: list, first: int, burning: StageBurn, t_start: fl
     from . import aero as aero_mod
     from .flight import MACH_DM, MACH_MAX, aero_of
 
+    check_clusters(design.rocket)
     motor = burning.motor
     time = burning.ignition_s + np.asarray(motor.time, float)
     thrust = np.asarray(motor.thrust, float)

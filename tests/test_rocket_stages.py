@@ -1,0 +1,111 @@
+"""Staged flights and clusters: the stack's mass at separation, the times of ignition and separation, the
+cluster's inertia and thrust, and the bad inputs (one line, exit 2)."""
+
+import copy
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from motionsim.core.errors import InputError
+from motionsim.models.rocket import RocketParams, run
+from motionsim.models.rocket.design import read_ork, write_toml
+from motionsim.models.rocket.design.layout import layout
+from motionsim.models.rocket.design.mass import cluster_motors, cluster_ring
+from motionsim.models.rocket.motordb import resolve_motor
+
+ORK = Path(__file__).resolve().parent / "data" / "ork"
+THREE = ORK / "Three stage low power rocket.ork"
+CLUSTER = ORK / "Clustered motors.ork"
+
+
+def test_three_stages_from_flags_alone():
+    """No stored simulation: the motors from the flags, the stages from the design."""
+    res = run(RocketParams(design=str(THREE), motor="Estes C6-7", stage_motors="Estes C6-0; Estes C6-0"))
+    s = res.summary
+    assert s["stage_1_ignition_time_s"] == pytest.approx(2 * resolve_motor("Estes C6-0").burnout_time, abs=1e-9)
+    assert s["stage_1_apogee_m"] > s["stage_2_apogee_m"] > s["stage_3_apogee_m"] > 0
+    assert s["stage_2_landing_range_m"] is not None and s["stage_3_flight_time_s"] < s["stage_2_flight_time_s"]
+
+
+def test_mass_is_kept_at_each_separation():
+    """The stack's mass just before a separation is the upper stack's plus the separated stage's."""
+    res = run(RocketParams(design=str(THREE), simulation="3"))
+    seps = res.events_named("separation")
+    assert len(seps) == 2
+    for k, e in zip((3, 2), seps):
+        before = res["mass"][res.t <= e.t][-1]   # the stack's last sample, at the separation
+        after = res["mass"][res.t > e.t][0]      # the upper stack's first, one step on (its motor lit)
+        booster = res.stage_flights[k]["mass"][0]
+        assert before == pytest.approx(after + booster, rel=2e-4)
+        assert booster < 0.5 * after
+
+
+def test_a_cluster_ring_inertia_and_summed_thrust():
+    """4 motors on a ring of radius R: pitch inertia 4 (m (r^2/4 + l^2/12) + m R^2 / 2); thrust 4 times
+    one motor's."""
+    rocket = read_ork(CLUSTER).rocket
+    mount = next(c for c in rocket.walk() if getattr(c, "tube_count", 1) == 4)
+    R = cluster_ring(mount)
+    assert R == pytest.approx(1.1 * mount.outer_radius_m * math.sqrt(2))
+    m = resolve_motor("Estes C6-5")
+    got = cluster_motors(mount, m, 0.024, 0.3, 4)
+    r, ln = m.diameter_m / 2, m.length_m
+    assert got.mass == pytest.approx(0.096)
+    assert got.inertia == pytest.approx(4 * 0.024 * (r * r / 4 + ln * ln / 12 + R * R / 2))
+    res = run(RocketParams(design=str(CLUSTER), simulation="4"))
+    k = int(np.argmax(res["thrust"]))
+    assert res["thrust"][k] == pytest.approx(4 * m.thrust_at(res.t[k]), rel=1e-9)
+
+
+def _toml(tmp_path, rocket, name="d.toml"):
+    p = tmp_path / name
+    p.write_text(write_toml(rocket))
+    return str(p)
+
+
+def _no_mount(tmp_path):
+    r = copy.deepcopy(read_ork(THREE).rocket)
+    for c in list(r.stages[2].components[0].children):
+        if c.kind == "innertube":
+            r.stages[2].components[0].children.remove(c)
+    return _toml(tmp_path, layout(r))
+
+
+def _never(tmp_path):
+    r = copy.deepcopy(read_ork(THREE).rocket)
+    r.stages[1].separation_event = "never"
+    return _toml(tmp_path, r)
+
+
+def _wide_cluster(tmp_path):
+    r = copy.deepcopy(read_ork(CLUSTER).rocket)
+    next(c for c in r.walk() if getattr(c, "tube_count", 1) == 4).cluster_scale = 1.6
+    return _toml(tmp_path, r)
+
+
+@pytest.mark.parametrize("make, flags, field", [
+    (lambda tp: str(THREE), ["--stage-motors", "Estes C6-0"], "stage_motors"),            # one motor for two stages
+    (lambda tp: str(THREE), ["--stage-motors", "Estes C6-P; Estes C6-0"], "stage_motors"),  # no charge to light it
+    (lambda tp: str(ORK / "A simple model rocket.ork"), ["--stage-motors", "Estes C6-0"], "stage_motors"),
+    (lambda tp: None, ["--stage-motors", "Estes C6-0"], "stage_motors"),                  # no design
+    (_no_mount, ["--stage-motors", "Estes C6-0; Estes C6-0"], "stage_motors"),            # a stage with no motor
+    (_never, ["--stage-motors", "Estes C6-0; Estes C6-0"], "separation_event"),
+    (_wide_cluster, ["--motor", "Estes C6-5"], "cluster_scale"),                          # outside the body tube
+])
+def test_bad_stages_and_clusters_one_line_exit_2(run_cli, tmp_path, make, flags, field):
+    design = make(tmp_path)
+    argv = ["rocket", *(["--design", design] if design else []), "--motor", "Estes C6-7", *flags]
+    rc, out, err = run_cli(*argv)
+    assert rc == 2, (out, err)
+    lines = [x for x in err.strip().splitlines() if x]
+    assert len(lines) == 1 and (field in lines[0] or field.replace("_", "-") in lines[0]), err
+    assert "Traceback" not in err
+
+
+def test_a_staged_flight_is_not_batched():
+    from motionsim.models.rocket.runs import run_many
+
+    with pytest.raises(InputError, match="stage_motors"):
+        run_many([RocketParams(design=str(THREE), simulation="1")])
