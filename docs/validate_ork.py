@@ -1,10 +1,10 @@
 """motionsim from the geometry alone against OpenRocket's stored flights (docs/rocket-validation.md).
 
-Flies every stored simulation of the shared OpenRocket examples that motionsim can represent (one
-stage; clusters included) from the design, its motor and its launch conditions, and prints the
-table of docs/rocket-validation.md section 3: apogee, maximum speed over the flight, flight time,
-the last recovery device's opening altitude, stability margin at rod exit, Cd at Mach 0.3, each
-beside OpenRocket's stored figure.
+Flies every stored simulation of the shared OpenRocket examples from the design, its motor and its
+launch conditions, and prints the tables of docs/rocket-validation.md section 3: for one stage
+(clusters included) apogee, maximum speed over the flight, flight time, the last recovery device's
+opening altitude, stability margin at rod exit, Cd at Mach 0.3; for several stages each stage's
+apogee and flight time; each beside OpenRocket's stored figure.
 
     PYTHONPATH=src python3 docs/validate_ork.py [--examples ../shared/data/ork]
 """
@@ -23,17 +23,38 @@ sys.path.insert(0, str(ROOT / "src"))
 
 def rows(examples: Path):
     from motionsim.models.rocket.design import read_ork
-    from motionsim.models.rocket.design.stored import compare, representable
+    from motionsim.models.rocket.design.stored import compare, representable, staged
 
-    out, skipped = [], []
+    out, stages, skipped = [], [], []
     for f in sorted(examples.glob("*.ork")):
         for sim in read_ork(f).simulations:
             why = representable(sim)
             if why:
                 skipped.append((f.stem, sim.name, why))
                 continue
-            out.append(compare(f, sim.number))
-    return out, skipped
+            (stages if staged(sim) else out).append(compare(f, sim.number))
+    return out, stages, skipped
+
+
+def stage_table(comparisons) -> str:
+    """Each stage's apogee and flight time (stages from the top: 1 is the sustainer)."""
+    n = max((len([k for k in c.figures if k.endswith("_apogee_m") and k.startswith("stage_")]) for c in comparisons),
+            default=0)
+    head = "| design | simulation | motors (from the top) | " + " | ".join(
+        f"stage {k} apogee m (OR) | error | stage {k} flight time s (OR) | error" for k in range(1, n + 1)) + " |"
+    lines = [head, "|---|---|---|" + "---|" * (4 * n)]
+    for c in comparisons:
+        cells = []
+        for k in range(1, n + 1):
+            for name, fmt in ((f"stage_{k}_apogee_m", ".2f"), (f"stage_{k}_flight_time_s", ".2f")):
+                a, b = c.figures.get(name, (None, None))
+                cells += ["-" if a is None or b is None else f"{a:{fmt}} ({b:{fmt}})", pct(c, name)]
+        lines.append(f"| {c.design} | {c.simulation} | {c.motor} | " + " | ".join(cells) + " |")
+    top = [abs(c.error("stage_1_apogee_m")) for c in comparisons]
+    if top:
+        lines.append("")
+        lines.append(f"{len(comparisons)} staged flights. The top stage's apogee: largest error {100 * max(top):.2f} %.")
+    return "\n".join(lines)
 
 
 def pct(c, name) -> str:
@@ -88,8 +109,11 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--examples", default=str(ROOT.parent / "shared" / "data" / "ork"))
     a = ap.parse_args(argv)
-    comparisons, skipped = rows(Path(a.examples))
+    comparisons, stages, skipped = rows(Path(a.examples))
     print(table(comparisons, skipped))
+    if stages:
+        print()
+        print(stage_table(stages))
 
 
 if __name__ == "__main__":

@@ -109,3 +109,42 @@ def test_a_staged_flight_is_not_batched():
 
     with pytest.raises(InputError, match="stage_motors"):
         run_many([RocketParams(design=str(THREE), simulation="1")])
+
+
+def test_the_web_run_carries_each_stage_and_refuses_a_bad_one():
+    pytest.importorskip("fastapi")
+    from fastapi.testclient import TestClient
+
+    from motionsim.web import create_app
+
+    with TestClient(create_app(logbook=None)) as c:
+        r = c.post("/api/rocket/design", params={"filename": THREE.name}, content=THREE.read_bytes(),
+                   headers={"content-type": "application/octet-stream"})
+        assert r.status_code == 200, r.text
+        key = r.json()["design"]
+        r = c.post("/api/rocket/run", json={"params": {"design": key, "simulation": "2"}})
+        assert r.status_code == 200, r.text
+        d = r.json()
+        assert [st["stage"] for st in d["meta"]["stages"]] == [1, 2, 3]
+        assert d["summary"]["stage_1_apogee_m"] == pytest.approx(479.48, rel=0.05)
+        assert d["summary"]["stage_3_apogee_m"] < d["summary"]["stage_2_apogee_m"]
+        r = c.post("/api/rocket/run", json={"params": {"design": key, "stage_motors": "Estes C6-0"}})
+        assert r.status_code == 422 and "stage_motors" in r.text
+
+
+def test_a_cluster_from_the_flags_scales_like_one_rocket_twice_as_big():
+    """Two motors, twice the dry mass and twice the frontal area: every force and the mass double, so
+    the vertical flight is the same as one motor's (a scaling check of thrust, mass and propellant)."""
+    one = run(RocketParams(motor="Estes C6-5", dry_mass_kg=0.05, cd=0.6, diameter_m=0.03, wind_mps=0.0)).summary
+    two = run(RocketParams(motor="Estes C6-5", motor_count=2, dry_mass_kg=0.1, cd=0.6, diameter_m=0.03 * math.sqrt(2),
+                           wind_mps=0.0)).summary
+    assert two["apogee_m"] == pytest.approx(one["apogee_m"], rel=1e-9)
+    assert two["max_speed_mps"] == pytest.approx(one["max_speed_mps"], rel=1e-9)
+    single = run(RocketParams(motor="Estes C6-5", motor_count=2, dry_mass_kg=0.05, cd=0.6, diameter_m=0.03,
+                              wind_mps=0.0)).summary
+    assert single["apogee_m"] > one["apogee_m"]
+
+
+def test_a_flag_cluster_is_refused_with_a_design(run_cli):
+    rc, out, err = run_cli("rocket", "--design", str(CLUSTER), "--motor", "Estes C6-5", "--motor-count", "4")
+    assert rc == 2 and len(err.strip().splitlines()) == 1 and "motor-count" in err, err

@@ -125,6 +125,10 @@ class RocketParams(Params):
     simulation: str | None = param(None, help="an .ork design's stored simulation (number or name): its motor, delay, "
                                               "rod, launch angle, wind and site replace those left at their defaults",
                                    label="Stored simulation")
+    motor_count: int | None = param(None, "", lo=1, hi=12, help="a cluster without a design: this many of the motor, "
+                                                            "thrust and mass multiplied (a design's cluster is its "
+                                                            "inner tube's)", label="Motors in the cluster",
+                                    advanced=True)
     stage_motors: str | None = param(None, help="the motors of a design's stages below the sustainer, from the one "
                                                 "just below it down, separated by ';' (Estes B6-0; Estes B6-0): the "
                                                 "design then flies as stages, the lowest lit at launch, each next by "
@@ -165,12 +169,17 @@ class RocketParams(Params):
                 raise InputError("simulation", self.simulation, "a design (.ork) whose stored simulation to fly")
             if self.stage_motors is not None:
                 raise InputError("stage_motors", self.stage_motors, "a design of several stages (give --design)")
+            if self.motor_count is not None and self.classic and self.motor_count != 1:
+                raise InputError("motor_count", self.motor_count, "1 for listing 3's rocket (leave out classic)")
             if (self.cd is None) != (self.diameter_m is None):
                 raise InputError("cd" if self.cd is None else "diameter_m",
                                  None, "both cd and diameter_m for physical drag (or neither: the folded coefficient)")
             return
         if self.classic:
             raise InputError("classic", True, "no design: listing 3's rocket is its own (leave out classic or design)")
+        if self.motor_count is not None:
+            raise InputError("motor_count", self.motor_count, "no design: a design's cluster is its inner tube's "
+                             "(cluster = \"4-ring\", or the .ork's)")
         from .design.flight import apply_defaults
 
         for name, value in apply_defaults(self).items():

@@ -455,9 +455,9 @@ class RocketModel(Model):
         if motor.mass_table is not None:
             mass = np.interp(t, motor.mass_table[:, 0], motor.mass_table[:, 1])
             if not prm.classic:
-                mass = prm.dry_mass_kg + motor.mass_at(t)
+                mass = prm.dry_mass_kg + (prm.motor_count or 1) * motor.mass_at(t)
         else:
-            mass = prm.dry_mass_kg + motor.mass_at(t)
+            mass = prm.dry_mass_kg + (prm.motor_count or 1) * motor.mass_at(t)
         cols[:, C_MASS] = mass
         if prm.inertia_kgm2 is not None:
             cols[:, C_INERTIA] = prm.inertia_kgm2
@@ -496,10 +496,11 @@ class RocketModel(Model):
             p[ROD_LEN] = prm.rod_length_m
             p[ROD_EX], p[ROD_EZ] = math.cos(theta0), math.sin(theta0)
         p[MASS_FROM_IMPULSE] = 0.0 if classic else 1.0
-        p[M_LOADED] = prm.dry_mass_kg + motor.total_kg
-        p[M_PROP] = motor.propellant_kg
+        n = prm.motor_count or 1  # (a cluster from the flags; a design's is its mount's)
+        p[M_LOADED] = prm.dry_mass_kg + n * motor.total_kg
+        p[M_PROP] = n * motor.propellant_kg
         p[I_TOT] = max(motor.total_impulse, 1e-12)
-        p[THRUST_SCALE] = prm.thrust_scale
+        p[THRUST_SCALE] = n * prm.thrust_scale
         p[Z_GROUND] = 0.0
         p[ZETA] = 0.0 if classic else prm.pitch_damping_ratio
         p[Z0] = prm.z0_m

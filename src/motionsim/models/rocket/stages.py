@@ -67,6 +67,22 @@ def burns(prm):
     return d, plan(d.rocket, motors)
 
 
+def ignition_notes(prm, design) -> list[str]:
+    """What a stored simulation sets about its motors' ignition that this flight does not follow (each
+    stage is lit at launch, or by the ejection charge of the one below, with no delay)."""
+    if prm.simulation is None:
+        return []
+    out = []
+    lowest = len(design.rocket.stages) - 1
+    for m in design.simulation(prm.simulation).motors:
+        ok = ("automatic", "launch") if m.stage == lowest else ("automatic", "ejection_charge")
+        if m.ignition_event not in ok or m.ignition_delay_s:
+            out.append(f"the motor of stage {m.stage + 1} is set to ignite at {m.ignition_event.replace('_', ' ')}"
+                       f"{f' + {m.ignition_delay_s:g} s' if m.ignition_delay_s else ''}: it is lit "
+                       + ("at launch" if m.stage == lowest else "by the ejection charge of the stage below"))
+    return out
+
+
 def _devices(prm, design, stage_design, stage: int, b):
     """The recovery slots of a stage flying alone: the sustainer's (flags or its stage's components),
     a booster's (its stage's components)."""
@@ -128,7 +144,7 @@ def fly(prm, method, dt, t_end):  # long: the stack's parts in turn, each separa
     site, isa = prm.site_altitude_m, prm.atmosphere == "isa"
     y = np.array(base.y0, float)
     t = 0.0
-    parts, boosters, notes = [], {}, list(base.notes)
+    parts, boosters, notes = [], {}, list(base.notes) + ignition_notes(prm, design)
     first_pack = None
     landed = False
     slots: list = []

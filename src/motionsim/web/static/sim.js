@@ -53,7 +53,10 @@
       window.simRuns = (window.simRuns || 0) + 1; document.body.dataset.runs = window.simRuns;
       ms.markErrors(form, null);
       const words = data.labels || {};
-      ms.figures($("figures"), data.summary, null, words.summary);
+      // a staged flight (the rocket's): its stage_<k>_ figures as one table, a row a stage
+      const stages = (data.meta || {}).stages || [];
+      ms.figures($("figures"), data.summary, stages.length ? Object.keys(data.summary).filter(k => k.startsWith("stage_")) : null, words.summary);
+      if (stages.length) $("figures").append(stageTable(stages));
       $("csv").disabled = false; $("replay").disabled = false;
       const cols = $("cols"); cols.innerHTML = "";
       const keys = Object.keys(data.trajectory.columns).filter(k => !shownInDegrees(data.trajectory, k + "_deg"));
@@ -93,6 +96,14 @@
     const tr = last.trajectory, words = (last.labels || {}).columns || {};
     if (!inDegrees(tr, k)) return ms.label(k, words);
     return (words[k] || k).replace(/\(rad(\/s)?\)$/, (m, per) => per ? "(deg/s)" : "(deg)");
+  }
+  function stageTable(stages) {
+    const cols = [["stage", "Stage"], ["name", "Name"], ["motor", "Motor"], ["ignition_time_s", "Lit (s)"],
+      ["separation_time_s", "Separates (s)"], ["apogee_m", "Apogee (m)"], ["apogee_time_s", "Apogee time (s)"],
+      ["landing_range_m", "Lands at (m)"], ["flight_time_s", "Flight time (s)"], ["landing_speed_mps", "Landing speed (m/s)"]];
+    const t = ms.el("table", { class: "data", id: "stages" }, ms.el("tr", {}, ...cols.map(c => ms.el("th", { text: c[1] }))));
+    for (const st of stages) t.append(ms.el("tr", {}, ...cols.map(c => ms.el("td", { text: typeof st[c[0]] === "string" ? st[c[0]] : ms.fmt(st[c[0]]) }))));
+    return t;
   }
   $("cols").addEventListener("change", plot);
   $("run").addEventListener("click", run);

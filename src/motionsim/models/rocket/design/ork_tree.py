@@ -280,8 +280,8 @@ def _innertube(f, stage_no):
     kw["cluster_scale"] = f.num("clusterscale", 1.0)
     kw["cluster_rotation_deg"] = f.num("clusterrotation", 0.0)
     if cl != "single":
-        f.r.warn(f"{f.path}/clusterconfiguration: a {cl} cluster of {cluster_count(cl)} tubes (recorded; "
-                 "motionsim flies one motor per mount for now)")
+        f.r.warn(f"{f.path}/clusterconfiguration: a {cl} cluster of {cluster_count(cl)} tubes (a motor in each, "
+                 "on its ring; the pattern's turn about the axis does not change an axisymmetric flight)")
     mm = _motor_mount(f, kw, stage_no)
     return InnerTube(**kw), mm
 
