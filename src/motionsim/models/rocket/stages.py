@@ -133,7 +133,7 @@ def _join(parts) -> Result:
                   units=dict(parts[0].units), events=events, meta=dict(parts[-1].meta))
 
 
-def fly(prm, method, dt, t_end):  # long: the stack's parts in turn, each separated stage on its own
+def fly(prm, method, dt, t_end):
     """The staged flight: (the sustainer's Result, each stage's figures from the top, the packed
     table of the first part, the sustainer's recovery slots, each separated stage's Result)."""
     from ...core.simulate import simulate
