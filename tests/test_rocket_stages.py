@@ -148,3 +148,12 @@ def test_a_cluster_from_the_flags_scales_like_one_rocket_twice_as_big():
 def test_a_flag_cluster_is_refused_with_a_design(run_cli):
     rc, out, err = run_cli("rocket", "--design", str(CLUSTER), "--motor", "Estes C6-5", "--motor-count", "4")
     assert rc == 2 and len(err.strip().splitlines()) == 1 and "motor-count" in err, err
+
+
+def test_a_toml_design_of_three_stages_flies_as_the_ork(tmp_path):
+    """The same stages written as TOML fly the same staged flight as the .ork they came from."""
+    flags = dict(motor="Estes C6-7", stage_motors="Estes C6-0; Estes C6-0", wind_mps=0.0)
+    ork = run(RocketParams(design=str(THREE), **flags)).summary
+    toml = run(RocketParams(design=_toml(tmp_path, read_ork(THREE).rocket), **flags)).summary
+    for k in (1, 2, 3):
+        assert toml[f"stage_{k}_apogee_m"] == pytest.approx(ork[f"stage_{k}_apogee_m"], rel=1e-6)
