@@ -49,8 +49,8 @@ THREE = ORK / "Three stage low power rocket.ork"
 @pytest.mark.parametrize("number", [1, 2, 3])
 def test_three_stage_rocket_each_stage_flies_and_lands(number):
     """The issue's line: each stage's figures, the top stage's apogee within 5 % of OpenRocket's stored
-    figure.  The boosters (no recovery device) are figures beside OpenRocket's, not held to it: it
-    flies them tumbling (docs/rocket-validation.md section 3)."""
+    figure; the boosters (no recovery device, tumbling once alone) within 20 % of their branches'
+    (docs/rocket-validation.md section 3)."""
     c = compare(THREE, number)
     assert abs(c.error("apogee_m")) < 0.05, c.figures["apogee_m"]
     assert abs(c.error("stage_1_apogee_m")) < 0.05
@@ -61,6 +61,7 @@ def test_three_stage_rocket_each_stage_flies_and_lands(number):
     assert ours[0] > ours[1] > ours[2] > 0 and theirs[0] > theirs[1] > theirs[2]
     for k in (2, 3):  # each booster lands on its own, after separating, before the sustainer
         assert 0 < c.figures[f"stage_{k}_flight_time_s"][0] < c.figures["flight_time_s"][0]
+        assert abs(c.error(f"stage_{k}_apogee_m")) < 0.2 and abs(c.error(f"stage_{k}_flight_time_s")) < 0.2
 
 
 def test_staged_flight_summary_and_events():

@@ -157,3 +157,39 @@ def test_a_toml_design_of_three_stages_flies_as_the_ork(tmp_path):
     toml = run(RocketParams(design=_toml(tmp_path, read_ork(THREE).rocket), **flags)).summary
     for k in (1, 2, 3):
         assert toml[f"stage_{k}_apogee_m"] == pytest.approx(ork[f"stage_{k}_apogee_m"], rel=1e-6)
+
+
+def test_the_tumbling_drag_of_a_tube_with_fins():
+    """OpenRocket's tumbling body (its technical documentation, 3.5): Cd A_ref = 1.42 x one fin's area
+    x the efficiency of 4 fins (1.81) + 0.56 x the tube's side area."""
+    from motionsim.models.rocket.design import BodyTube, FinSet, Rocket, Stage
+    from motionsim.models.rocket.design.staging import tumble_cd
+
+    fins = FinSet(count=4, root_chord_m=0.06, tip_chord_m=0.02, span_m=0.05, sweep_m=0.03)
+    tube = BodyTube(length_m=0.2, outer_radius_m=0.02, children=[fins])
+    r = layout(Rocket(stages=[Stage(components=[tube])]))
+    fin_area = (0.06 + 0.02) / 2 * 0.05
+    expected = (1.42 * fin_area * 1.81 + 0.56 * 0.2 * 0.04) / (math.pi * 0.02 ** 2)
+    assert tumble_cd(r) == pytest.approx(expected, rel=1e-9)
+
+
+def test_a_separated_booster_without_recovery_tumbles():
+    """Unstable once alone (no nose: its CP ahead of its CG), it tumbles when its angle of attack passes
+    20 degrees, as OpenRocket's boosters do (its stored 'tumble' event), and settles to the closed-form
+    terminal speed sqrt(2 m g / (rho Cd A)) with its tumbling Cd."""
+    from motionsim.models.rocket.design.flight import aero_of, load_design
+    from motionsim.models.rocket.design.staging import sub_design, tumble_cd
+
+    res = run(RocketParams(design=str(THREE), simulation="1"))
+    d = load_design(str(THREE))
+    for k in (2, 3):
+        f = res.stage_flights[k]
+        tumble = f.event("tumble")
+        assert tumble is not None and tumble.t > f.t[0]
+        assert abs(f["alpha"][f.t <= tumble.t][-2]) <= 20.0 + 1e-9 < abs(f["alpha"][f.t <= tumble.t][-1])
+        assert res.meta["stages"][k - 1]["tumbling"] is True
+        alone = sub_design(d, k - 1, k - 1)
+        cda = tumble_cd(alone.rocket) * aero_of(alone).area
+        v_t = math.sqrt(2 * f["mass"][-1] * 9.80665 / (f["density"][-1] * cda))
+        assert f["airspeed"][-1] == pytest.approx(v_t, rel=0.01)
+        assert res.summary[f"stage_{k}_landing_speed_mps"] > res.summary["stage_1_landing_speed_mps"]

@@ -22,7 +22,7 @@ from ...core.model import Packed
 from ...core.results import EventRecord, Result
 from .motordb import resolve_motor
 from .physics import (
-    A_REF, BL_CP, BL_K, D_REF, DAMP_K, DEV0, I_TOT, ILATCH, M_LOADED, M_PROP, MODEL, N_DEVICES, NEVER,
+    A_REF, BL_CP, BL_K, C_CG, CD_FIXED, D_REF, DAMP_K, DEV0, I_TOT, ILATCH, M_LOADED, M_PROP, MODEL, N_DEVICES, NEVER,
     T_BURN, T_EJECT, T_LAST_ROW, THRUST_SCALE, ejection_delay, motor_of,
 )
 from .recovery import N_DEV, design_devices, fill as fill_slots, flag_devices, plan as plan_slots
@@ -112,6 +112,29 @@ def _pack(base: Packed, tabinfo, b, prm, slots, t0, t1, y0) -> Packed:
     return Packed(p=p, tab=tab, y0=np.asarray(y0, float), t0=float(t0), t1=float(t1), notes=[])
 
 
+#: the angle of attack (deg) past which an unstable stage without recovery tumbles (OpenRocket's 20 degrees)
+TUMBLE_ALPHA_DEG = 20.0
+
+
+def _tumble_index(res):
+    """The first sample at which the flight's angle of attack passes TUMBLE_ALPHA_DEG (None: never)."""
+    over = np.nonzero(np.abs(res["alpha"]) > TUMBLE_ALPHA_DEG)[0]
+    return int(over[0]) if over.size and over[0] < res.t.size - 1 else None
+
+
+def _upto(res, k) -> Result:
+    """The flight's first k + 1 samples and the events up to then."""
+    return Result(t=res.t[:k + 1], columns={n: v[:k + 1] for n, v in res.columns.items()}, units=res.units,
+                  events=[e for e in res.events if e.t <= res.t[k]], meta=dict(res.meta))
+
+
+def _unstable(tabinfo, t) -> bool:
+    """Whether a stack's CP (at Mach 0) lies ahead of its CG at time t."""
+    tab, aero, _, _, _, last = tabinfo
+    cg = float(np.interp(t, tab[:last + 1, 0], tab[:last + 1, C_CG]))
+    return float(aero.cp[0]) < cg
+
+
 def _state(res, k=-1):
     return [float(res[v.name][k]) for v in MODEL.state_vars]
 
@@ -137,7 +160,7 @@ def fly(prm, method, dt, t_end):
     """The staged flight: (the sustainer's Result, each stage's figures from the top, the packed
     table of the first part, the sustainer's recovery slots, each separated stage's Result)."""
     from ...core.simulate import simulate
-    from .design.staging import stack_table, sub_design
+    from .design.staging import stack_table, sub_design, tumble_cd
 
     design, bs = burns(prm)
     base = MODEL.pack(prm)
@@ -177,7 +200,19 @@ def fly(prm, method, dt, t_end):
         notes.extend(said)
         ti = stack_table(alone, [b], b.stage, b, t, site, isa)
         pk_b = _pack(base, ti, b, prm, bslots, t, t_end, y.copy())
-        boosters[b.stage] = simulate(MODEL, prm, method=method, dt=dt, packed=pk_b)
+        r_b = simulate(MODEL, prm, method=method, dt=dt, packed=pk_b)
+        k = _tumble_index(r_b) if not bslots and _unstable(ti, t) else None
+        if k is not None:  # from then on it tumbles: OpenRocket's tumbling drag
+            head = _upto(r_b, k)
+            pk_t = Packed(p=pk_b.p.copy(), tab=pk_b.tab, y0=np.array(_state(head), float), t0=float(head.t[-1]),
+                          t1=pk_b.t1, notes=[])
+            pk_t.p[CD_FIXED] = tumble_cd(alone.rocket)
+            tail = simulate(MODEL, prm, method=method, dt=dt, packed=pk_t)
+            head.events.append(EventRecord("tumble", float(head.t[-1]), dict(zip([v.name for v in MODEL.state_vars],
+                                                                                  _state(head)))))
+            r_b = _join([head, tail])
+        r_b.meta["tumbling"] = k is not None
+        boosters[b.stage] = r_b
     res = _join(parts)
     res.meta["notes"] = notes
     return res, _figures(design, bs, res, boosters), first_pack, slots, boosters
@@ -216,6 +251,7 @@ def _figures(design, bs, res, boosters) -> list[dict]:
             continue
         f = _path_figures(paths, b)
         f["stage"] = b.stage + 1
+        f["tumbling"] = bool(b.stage in boosters and boosters[b.stage].meta.get("tumbling"))
         f["name"] = design.rocket.stages[b.stage].name
         shown = b.name
         if len(shown) == 32 and all(ch in "0123456789abcdef" for ch in shown):  # a digest: the motor's own name

@@ -177,3 +177,37 @@ def stack_table(design, burns: list, first: int, burning: StageBurn, t_start: fl
     cg0 = float(np.interp(t_start, time, tab[:n_t, 5]))
     damp = float(aero_mod.damping(rocket, about_m=cg0))
     return tab, aero, m0, burning.count * motor.propellant_kg, damp, n_t - 1
+
+
+#: a tumbling body's drag coefficients (OpenRocket's technical documentation, section 3.5: measured
+#: on tumbling models): a fin's, on its planform area, and a body's, on its side (planform) area; and
+#: the fins' efficiency by their count (index: fins in the set, 1 to 7; more take 7's)
+TUMBLE_CD_FIN, TUMBLE_CD_BODY = 1.42, 0.56
+TUMBLE_FIN_EFFICIENCY = (0.0, 0.5, 1.0, 1.41, 1.81, 1.73, 1.90, 1.85)
+
+
+def tumble_cd(rocket: Rocket) -> float:
+    """The drag coefficient (on the reference area) of the rocket tumbling end over end: the fins'
+    1.42 on one fin's planform area times the efficiency of their count, and the bodies' 0.56 on
+    their side area, summed (the published method of OpenRocket's tumbling stages)."""
+    from . import aero
+    from .components import FinSet, NoseCone, Transition
+    from .mass import fin_planform
+    from .shapes import radius, transition_radius
+
+    fins = body = 0.0
+    for c in rocket.walk():
+        if isinstance(c, FinSet):
+            fins += fin_planform(c)[0] * TUMBLE_FIN_EFFICIENCY[min(c.count, len(TUMBLE_FIN_EFFICIENCY) - 1)]
+    for c in rocket.external():
+        if isinstance(c, NoseCone):
+            x = np.linspace(0.0, c.length_m, 201)
+            body += float(np.trapezoid(2 * radius(c.shape, c.shape_param, x, c.length_m, c.aft_radius_m), x))
+        elif isinstance(c, Transition):
+            x = np.linspace(0.0, c.length_m, 201)
+            r = transition_radius(c.shape, c.shape_param, x, c.length_m, c.fore_radius_m, c.aft_radius_m)
+            body += float(np.trapezoid(2 * r, x))
+        elif isinstance(c, BodyTube):
+            body += 2 * c.outer_radius_m * c.length_m
+    area, _ = aero.reference(rocket)
+    return (TUMBLE_CD_FIN * fins + TUMBLE_CD_BODY * body) / area
