@@ -130,6 +130,13 @@ def test_the_web_run_carries_each_stage_and_refuses_a_bad_one():
         assert d["summary"]["stage_3_apogee_m"] < d["summary"]["stage_2_apogee_m"]
         r = c.post("/api/rocket/run", json={"params": {"design": key, "stage_motors": "Estes C6-0"}})
         assert r.status_code == 422 and "stage_motors" in r.text
+        # the form's own values: the stored simulation's motors as names (digests: 66 characters)
+        two = "; ".join([read_ork(THREE).simulation(1).motors[1].digest] * 2)
+        r = c.post("/api/rocket/run", json={"params": {"design": key, "motor": "Estes A8-5", "stage_motors": two}})
+        assert r.status_code == 200, r.text
+        assert r.json()["summary"]["stage_1_apogee_m"] == pytest.approx(268.35, rel=0.05)
+        r = c.post("/api/rocket/run", json={"params": {"design": key, "stage_motors": "Estes C6-0; ../motor.eng"}})
+        assert r.status_code == 422 and "stage_motors" in r.text
 
 
 def test_a_cluster_from_the_flags_scales_like_one_rocket_twice_as_big():

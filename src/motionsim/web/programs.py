@@ -137,8 +137,21 @@ def _known_design(v):
                      "uploaded to this server (POST /api/rocket/design); never a file's path")
 
 
-#: text fields whose accepted names change while the server runs: (program, field) -> check
-LIVE_NAMES = {("rocket", "design"): _known_design}
+def _motor_names(v):
+    """A staged flight's motors: names separated by ';', each one a name as NAME_PATTERN accepts."""
+    import re
+
+    if v is None:
+        return v
+    for part in v.split(";"):
+        if re.match(NAME_PATTERN, part.strip()) is None or _safe_name(part.strip()) != part.strip():
+            raise ValueError("motor names separated by ';' (Estes C6-0; Estes C6-0)")
+    return v
+
+
+#: text fields with their own rule (names that change while the server runs, lists of names):
+#: (program, field) -> check
+LIVE_NAMES = {("rocket", "design"): _known_design, ("rocket", "stage_motors"): _motor_names}
 
 
 def _pyd_field(f, choices=None, check=None):
@@ -181,7 +194,7 @@ def _pyd_field(f, choices=None, check=None):
     elif kind == "str":
         ann = typing.Annotated[str, Field(max_length=64, pattern=NAME_PATTERN), AfterValidator(_safe_name)]
         if check is not None:   # its own names only (a stricter rule than the pattern's, in its own words)
-            ann = typing.Annotated[str, Field(max_length=64), AfterValidator(check)]
+            ann = typing.Annotated[str, Field(max_length=200), AfterValidator(check)]
     elif kind == "list":
         ann = typing.Annotated[list[typing.Union[float, typing.Annotated[str, Field(max_length=64, pattern=NAME_PATTERN),
                                                                            AfterValidator(_safe_name)]]], Field(max_length=1000)]

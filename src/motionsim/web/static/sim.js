@@ -101,7 +101,7 @@
     const cols = [["stage", "Stage"], ["name", "Name"], ["motor", "Motor"], ["ignition_time_s", "Lit (s)"],
       ["separation_time_s", "Separates (s)"], ["apogee_m", "Apogee (m)"], ["apogee_time_s", "Apogee time (s)"],
       ["landing_range_m", "Lands at (m)"], ["flight_time_s", "Flight time (s)"], ["landing_speed_mps", "Landing speed (m/s)"]];
-    const t = ms.el("table", { class: "data", id: "stages" }, ms.el("tr", {}, ...cols.map(c => ms.el("th", { text: c[1] }))));
+    const t = ms.el("table", { class: "data", id: "stages", style: "grid-column: 1 / -1" }, ms.el("tr", {}, ...cols.map(c => ms.el("th", { text: c[1] }))));
     for (const st of stages) t.append(ms.el("tr", {}, ...cols.map(c => ms.el("td", { text: typeof st[c[0]] === "string" ? st[c[0]] : ms.fmt(st[c[0]]) }))));
     return t;
   }
