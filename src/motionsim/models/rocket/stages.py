@@ -171,7 +171,7 @@ def fly(prm, method, dt, t_end):
     first_pack = None
     landed = False
     slots: list = []
-    for i, b in enumerate(bs):
+    for b in bs:
         stack = [x for x in bs if x.stage <= b.stage]
         sub = sub_design(design, 0, b.stage)
         last = b.stage == 0
