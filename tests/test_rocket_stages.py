@@ -200,3 +200,34 @@ def test_a_separated_booster_without_recovery_tumbles():
         v_t = math.sqrt(2 * f["mass"][-1] * 9.80665 / (f["density"][-1] * cda))
         assert f["airspeed"][-1] == pytest.approx(v_t, rel=0.01)
         assert res.summary[f"stage_{k}_landing_speed_mps"] > res.summary["stage_1_landing_speed_mps"]
+
+
+def test_an_upper_stage_lit_after_a_delay_or_at_burnout():
+    """The plan's times: a stage lit 0.5 s after the charge below separates then (upper ignition);
+    lit at the burnout of a plugged booster, at its burnout; a delay below zero is refused."""
+    from motionsim.models.rocket.design.staging import plan
+
+    rocket = read_ork(THREE).rocket
+    c6, p = resolve_motor("Estes C6-0"), resolve_motor("Estes C6-P")
+    motors = [("Estes C6-7", resolve_motor("Estes C6-7"), 7.0), ("Estes C6-0", c6, 0.0), ("Estes C6-0", c6, 0.0)]
+    bs = {b.stage: b for b in plan(rocket, motors, [("automatic", 0.0), ("ejection_charge", 0.5), ("automatic", 0.0)])}
+    tb = c6.burnout_time
+    assert bs[2].ignition_s == 0.0 and bs[1].ignition_s == pytest.approx(tb + 0.5)
+    assert bs[2].separation_s == pytest.approx(tb + 0.5) and bs[0].ignition_s == pytest.approx(2 * tb + 0.5)
+    motors[1] = ("Estes C6-P", p, None)
+    bs = {b.stage: b for b in plan(rocket, motors, [("burnout", 0.0), ("automatic", 0.0), ("automatic", 0.0)])}
+    assert bs[0].ignition_s == pytest.approx(bs[1].burnout_s)
+    with pytest.raises(InputError, match="ignition"):
+        plan(rocket, motors, [("automatic", -1.0), ("automatic", 0.0), ("automatic", 0.0)])
+    with pytest.raises(InputError, match="plugged"):  # a plugged booster cannot light the stage above by its charge
+        plan(rocket, motors, [("automatic", 0.0)] * 3)
+
+
+def test_a_staged_flight_keeps_the_stored_lighting_times():
+    """A flight of the stored simulation reads its ignition settings: all automatic in the example, so
+    the sustainer is lit at the two boosters' burnouts."""
+    from motionsim.models.rocket.stages import burns
+
+    _, bs = burns(RocketParams(design=str(THREE), simulation="3"))
+    tb = resolve_motor("Estes C6-0").burnout_time
+    assert [b.stage for b in bs] == [2, 1, 0] and bs[2].ignition_s == pytest.approx(2 * tb)

@@ -25,6 +25,7 @@ from .physics import (
     A_REF, BL_CP, BL_K, C_CG, CD_FIXED, D_REF, DAMP_K, DEV0, I_TOT, ILATCH, M_LOADED, M_PROP, MODEL, N_DEVICES, NEVER,
     T_BURN, T_EJECT, T_LAST_ROW, THRUST_SCALE, ejection_delay, motor_of,
 )
+from .design.staging import IGNITIONS
 from .recovery import N_DEV, design_devices, fill as fill_slots, flag_devices, plan as plan_slots
 
 #: a stage's figures (the summary's ``stage_<k>_<name>``)
@@ -64,7 +65,21 @@ def burns(prm):
     for n in names:
         m = resolve_motor(n)
         motors.append((n, m, _delay(n, m)))
-    return d, plan(d.rocket, motors)
+    return d, plan(d.rocket, motors, stored_ignitions(prm, d))
+
+
+def stored_ignitions(prm, design):
+    """A stored simulation's ignition event and delay for each stage (None: no stored simulation;
+    an event this flight does not fly is left at the ejection charge below, and noted)."""
+    if prm.simulation is None:
+        return None
+    by_stage = {m.stage: m for m in design.simulation(prm.simulation).motors}
+    out = []
+    for k in range(len(design.rocket.stages)):
+        m = by_stage.get(k)
+        ev = m.ignition_event if m is not None else "automatic"
+        out.append((ev if ev in IGNITIONS else "automatic", float(m.ignition_delay_s or 0.0) if m else 0.0))
+    return out
 
 
 def ignition_notes(prm, design) -> list[str]:
@@ -75,8 +90,8 @@ def ignition_notes(prm, design) -> list[str]:
     out = []
     lowest = len(design.rocket.stages) - 1
     for m in design.simulation(prm.simulation).motors:
-        ok = ("automatic", "launch") if m.stage == lowest else ("automatic", "ejection_charge")
-        if m.ignition_event not in ok or m.ignition_delay_s:
+        ok = ("automatic", "launch") if m.stage == lowest else IGNITIONS
+        if m.ignition_event not in ok or (m.stage == lowest and m.ignition_delay_s):
             out.append(f"the motor of stage {m.stage + 1} is set to ignite at {m.ignition_event.replace('_', ' ')}"
                        f"{f' + {m.ignition_delay_s:g} s' if m.ignition_delay_s else ''}: it is lit "
                        + ("at launch" if m.stage == lowest else "by the ejection charge of the stage below"))

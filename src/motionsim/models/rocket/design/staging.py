@@ -53,10 +53,17 @@ def stage_mount(stage):
     return inner[-1] if inner else None
 
 
-def plan(rocket: Rocket, motors: list) -> list[StageBurn]:
+#: what lights a stage's motor above the lowest: the ejection charge of the motor below (OpenRocket's
+#: automatic), or that motor's burnout; plus the stage's ignition delay
+IGNITIONS = ("automatic", "ejection_charge", "burnout")
+
+
+def plan(rocket: Rocket, motors: list, ignitions: list | None = None) -> list[StageBurn]:
     """The burn and separation times of a design's stages (``motors``: (name, motor, delay) for each
-    stage from the sustainer down); the lowest first."""
+    stage from the sustainer down; ``ignitions``: (event, delay s) for each, from IGNITIONS, default
+    the ejection charge below with no delay); the lowest first."""
     stages = rocket.stages
+    ignitions = ignitions or [("automatic", 0.0)] * len(stages)
     if len(motors) != len(stages):
         raise InputError("stage_motors", len(motors) - 1, f"{len(stages) - 1} motors, one for each stage below the "
                          f"sustainer of {rocket.name or 'the design'} (it has {len(stages)} stages)")
@@ -73,18 +80,25 @@ def plan(rocket: Rocket, motors: list) -> list[StageBurn]:
         burnout = t_ign + motor.burnout_time
         t_next = None
         if k > 0:
-            if delay is None:
+            ev, lag = ignitions[k - 1]
+            if ev not in IGNITIONS or not (lag >= 0.0 and lag < 1e3):
+                raise InputError(f"{stages[k - 1].name}.ignition", f"{ev} + {lag:g} s", "an upper stage lit by the "
+                                 "ejection charge or the burnout of the motor below, after a delay of 0 s or more")
+            if delay is None and ev != "burnout":
                 raise InputError("stage_motors", name, f"a booster motor with an ejection charge to light the stage "
                                  f"above ({name} is plugged): a -0 motor")
-            t_next = burnout + delay
+            t_next = (burnout if ev == "burnout" else burnout + delay) + lag
         sep = None
         if k > 0:
             ev = stage.separation_event
             if ev not in FLOWN:
                 raise InputError(f"{stage.name}.separation_event", ev, "a separation that happens: one of "
                                  + ", ".join(FLOWN))
+            if ev == "ejection" and delay is None:
+                raise InputError(f"{stage.name}.separation_event", ev, f"a separation that happens ({name} is "
+                                 "plugged: no ejection charge)")
             base = {"upper_ignition": t_next, "ignition": t_ign, "burnout": burnout,
-                    "ejection": burnout + delay, "launch": 0.0}[ev]
+                    "ejection": burnout + (delay or 0.0), "launch": 0.0}[ev]
             sep = base + stage.separation_delay_s
             if sep > t_next + 1e-9:
                 raise InputError(f"{stage.name}.separation_delay_s", stage.separation_delay_s,
