@@ -23,6 +23,23 @@ def run_cli(capsys):
     return run
 
 
+@pytest.fixture
+def as_user():
+    """The CLI as a user without root's powers (tests/unprivileged.py): permission cases fail as for users."""
+    import shutil
+    import tempfile
+
+    import unprivileged
+
+    if unprivileged.how() is None:
+        pytest.skip("running as root, and neither setpriv nor runuser is there to drop root's powers")
+    root = tempfile.mkdtemp(prefix="motionsim-user-")  # (pytest's tmp_path is under a 0700 folder of root's)
+    try:
+        yield unprivileged.Unprivileged(root)
+    finally:
+        shutil.rmtree(root, ignore_errors=True)
+
+
 # Fuzz tests run the same generated inputs every time (a CI run is reproducible; a failure
 # found once is found again). Set HYPOTHESIS_PROFILE=explore for fresh random inputs.
 import os as _os  # noqa: E402

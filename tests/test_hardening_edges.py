@@ -164,10 +164,11 @@ def test_lander_scenario_file_directory_or_binary_is_refused(tmp_path, run_cli, 
 @pytest.mark.parametrize("argv", [("boat", "--t-end", "0.5"), ("suspension", "--t-end", "0.5"),
                                   ("rocket", "--t-end", "1")])
 def test_out_naming_a_directory_is_refused(tmp_path, run_cli, monkeypatch, argv):
-    """Was an IsADirectoryError traceback from os.replace (and EBUSY for --record .)."""
+    """Was an IsADirectoryError traceback from os.replace (and EBUSY for --record .); now refused
+    before the run, naming the flag."""
     monkeypatch.chdir(tmp_path)
     (tmp_path / "dir.csv").mkdir()
-    _refused(run_cli, *argv, "--out", "dir.csv", names=["output file"])
+    _refused(run_cli, *argv, "--out", "dir.csv", names=["--out = 'dir.csv'"])
 
 
 def test_atomic_write_refuses_a_directory(tmp_path):

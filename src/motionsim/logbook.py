@@ -1,8 +1,11 @@
 """The lander's logbook: every flight and the best scores, in a local SQLite file.
 
-Path: ``$MOTIONSIM_HOME/logbook.sqlite`` or ``~/.local/share/motionsim/logbook.sqlite``.
+Path: ``$MOTIONSIM_HOME/logbook.sqlite`` or ``~/.local/share/motionsim/logbook.sqlite``; a
+``MOTIONSIM_HOME`` set but empty is refused (it never silently means the user's own home).
 The database is opened in WAL mode (a game and a web app may write at once);
-each flight row keeps its full record (JSON), so any flight can be replayed.
+each flight row keeps its full record (JSON), so any flight can be replayed.  A logbook that
+cannot be used (read-only, corrupt, truncated, another program's database, locked for longer
+than :data:`LOCK_WAIT_S`) is a :class:`LogbookError`: one line, which costs a flight nothing.
 """
 
 from __future__ import annotations
@@ -11,7 +14,18 @@ import json
 import os
 import sqlite3
 import time
+from contextlib import contextmanager
 from pathlib import Path
+
+from .core.errors import MotionsimError
+
+#: how long a logbook locked by another writer is waited for (s) before it is given up
+LOCK_WAIT_S = 3.0
+
+
+class LogbookError(MotionsimError):
+    """The logbook cannot be opened, read or written: the message says which file and why."""
+
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS flights (
@@ -36,24 +50,64 @@ CREATE INDEX IF NOT EXISTS flights_score ON flights(score DESC);
 
 def db_path() -> Path:
     home = os.environ.get("MOTIONSIM_HOME")
+    if home is not None and not home.strip():
+        raise LogbookError("MOTIONSIM_HOME is set but empty: name a folder, or unset it for "
+                           "~/.local/share/motionsim")
     base = Path(home) if home else Path.home() / ".local" / "share" / "motionsim"
     return base / "logbook.sqlite"
 
 
+def _why(path: Path, exc: Exception) -> LogbookError:
+    text = str(exc) or type(exc).__name__
+    if isinstance(exc, sqlite3.OperationalError) and "locked" in text:
+        text += f" (another program holds it; waited {LOCK_WAIT_S:g} s)"
+    elif isinstance(exc, sqlite3.DatabaseError) and not isinstance(exc, sqlite3.OperationalError):
+        text += " (a damaged file, or not a motionsim logbook)"
+    elif isinstance(exc, sqlite3.OperationalError) and ("no such" in text or "has no column" in text):
+        text += " (not a motionsim logbook)"
+    elif isinstance(exc, OSError):
+        text = exc.strerror or text
+    return LogbookError(f"{path}: {text}")
+
+
 def connect(path: Path | None = None) -> sqlite3.Connection:
+    """The logbook, created if missing, in WAL mode with the flights table; a LogbookError if unusable."""
     path = Path(path) if path else db_path()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    con = sqlite3.connect(str(path), timeout=10)
-    con.execute("PRAGMA journal_mode=WAL")
-    con.executescript(SCHEMA)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        con = sqlite3.connect(str(path), timeout=LOCK_WAIT_S)
+    except (OSError, sqlite3.Error) as exc:
+        raise _why(path, exc) from None
+    try:
+        con.execute("PRAGMA journal_mode=WAL")
+        con.executescript(SCHEMA)
+    except sqlite3.Error as exc:
+        con.close()
+        raise _why(path, exc) from None
     con.row_factory = sqlite3.Row
     return con
 
 
-def add_flight(summary: dict, record: dict, mode: str = "manual", pilot: str | None = None, path=None) -> int:
-    """Store one flight; returns its id."""
+@contextmanager
+def _using(path, write: bool):
+    """A connection for one read or write (None for a read of a logbook not made yet); every
+    sqlite error inside, a LogbookError naming the file."""
+    path = Path(path) if path else db_path()
+    if not write and not path.exists():
+        yield None
+        return
     con = connect(path)
     try:
+        yield con
+    except (sqlite3.Error, ValueError) as exc:  # ValueError: a record that is no JSON
+        raise _why(path, exc) from None
+    finally:
+        con.close()
+
+
+def add_flight(summary: dict, record: dict, mode: str = "manual", pilot: str | None = None, path=None) -> int:
+    """Store one flight; returns its id (a LogbookError when the logbook cannot take it)."""
+    with _using(path, write=True) as con:
         with con:
             cur = con.execute(
                 "INSERT INTO flights (flown_at, pilot, scenario, seed, mode, outcome, touchdown_speed_mps, range_m,"
@@ -64,8 +118,6 @@ def add_flight(summary: dict, record: dict, mode: str = "manual", pilot: str | N
                  summary.get("flight_time_s"), int(summary.get("score") or 0), int(bool(summary.get("landable"))),
                  json.dumps(record)))
             return int(cur.lastrowid)
-    finally:
-        con.close()
 
 
 COLUMNS = ("id", "flown_at", "scenario", "seed", "mode", "outcome", "touchdown_speed_mps", "range_m",
@@ -73,19 +125,20 @@ COLUMNS = ("id", "flown_at", "scenario", "seed", "mode", "outcome", "touchdown_s
 
 
 def flights(limit: int = 20, best: bool = False, path=None) -> list[dict]:
-    con = connect(path)
-    try:
+    with _using(path, write=False) as con:
+        if con is None:
+            return []
         order = "score DESC, id ASC" if best else "id DESC"
-        rows = con.execute(f"SELECT {', '.join(COLUMNS)} FROM flights ORDER BY {order} LIMIT ?", (int(limit),)).fetchall()
+        rows = con.execute(f"SELECT {', '.join(COLUMNS)} FROM flights ORDER BY {order} LIMIT ?",
+                           (min(int(limit), 2**63 - 1),)).fetchall()
         return [dict(r) for r in rows]
-    finally:
-        con.close()
 
 
 def record_of(flight_id: int, path=None) -> dict | None:
-    con = connect(path)
-    try:
+    if not -2**63 <= int(flight_id) < 2**63:  # no SQLite integer: no such flight
+        return None
+    with _using(path, write=False) as con:
+        if con is None:
+            return None
         row = con.execute("SELECT record FROM flights WHERE id = ?", (int(flight_id),)).fetchone()
         return json.loads(row["record"]) if row else None
-    finally:
-        con.close()

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import math
 import sys
 
 from .classic import add_format_option, basic_number
@@ -52,27 +53,30 @@ def register(sub, help_text):
 
 def read_inputs(path):
     from ..core.errors import InputError
+    from ..io import input_text
 
-    rows = []
+    text = input_text(path, "--inputs", "CSV file (time, vertical %, horizontal %)")
     try:
-        fh = open(path, newline="")
-    except FileNotFoundError:
-        raise InputError("--inputs", path, "an existing CSV file (time, vertical %, horizontal %)") from None
-    with fh:
-        for i, rec in enumerate(csv.reader(fh), start=1):
-            if not rec or not "".join(rec).strip() or rec[0].strip().startswith("#"):
-                continue
-            try:
-                t, v, h = (float(x) for x in rec[:3])
-            except ValueError:
-                if i == 1:
-                    continue  # a header
-                raise InputError("row", ",".join(rec), "time, vertical %, horizontal % (numbers)", where=f"{path}:{i}") from None
-            if not (0 <= v <= 100):
-                raise InputError("vertical %", v, "a number in [0, 100]", where=f"{path}:{i}")
-            if not (-100 <= h <= 100):
-                raise InputError("horizontal %", h, "a number in [-100, 100]", where=f"{path}:{i}")
-            rows.append((t, v, h))
+        records = list(csv.reader(text.splitlines()))
+    except csv.Error as exc:  # a field over the csv module's limit, a NUL byte
+        raise InputError("--inputs", path, f"a CSV file: time, vertical %, horizontal % ({exc})") from None
+    rows = []
+    for i, rec in enumerate(records, start=1):
+        if not rec or not "".join(rec).strip() or rec[0].strip().startswith("#"):
+            continue
+        try:
+            t, v, h = (float(x) for x in rec[:3])
+        except ValueError:
+            if i == 1:
+                continue  # a header
+            raise InputError("row", ",".join(rec), "time, vertical %, horizontal % (numbers)", where=f"{path}:{i}") from None
+        if not math.isfinite(t):
+            raise InputError("time", t, "a finite number of seconds", where=f"{path}:{i}")
+        if not (0 <= v <= 100):
+            raise InputError("vertical %", v, "a number in [0, 100]", where=f"{path}:{i}")
+        if not (-100 <= h <= 100):
+            raise InputError("horizontal %", h, "a number in [-100, 100]", where=f"{path}:{i}")
+        rows.append((t, v, h))
     rows.sort(key=lambda r: r[0])
     return rows
 

@@ -73,15 +73,21 @@ def seed_int(name="--seed"):
 
 
 def check_output_names(args):
-    """Refuse bad --out/--plot names before running anything."""
+    """Refuse bad --out/--plot/--record names and targets before running anything (a folder, a
+    read-only place, a missing parent folder, an empty name: :func:`motionsim.io.check_output`)."""
+    from ..io import check_output
+
     out = getattr(args, "out", None)
-    if out and not out.endswith((".csv", ".json", ".parquet")):
+    if out is not None and not out.endswith((".csv", ".json", ".parquet")):
         raise InputError("--out", out, "a file name ending in .csv, .json or .parquet")
     plot = getattr(args, "plot", None)
-    if plot:
+    if plot is not None:
         from ..io import plot_format
 
         plot_format(plot)
+    for flag, target in (("--out", out), ("--plot", plot), ("--record", getattr(args, "record", None))):
+        if target is not None:
+            check_output(target, flag)
 
 
 def emit(result, args, text=None, summary=None, plot_columns=None):

@@ -141,13 +141,11 @@ def load_toml(path) -> dict:
     from ..core.errors import InputError
     from ..models.lander import LanderParams
 
+    from ..io import read_input
+
+    raw = read_input(path, "--scenario-file", "TOML file")
     try:
-        with open(path, "rb") as fh:
-            data = tomllib.load(fh)
-    except FileNotFoundError:
-        raise InputError("--scenario-file", str(path), "an existing TOML file") from None
-    except OSError as exc:  # a directory, no permission, ...
-        raise InputError("--scenario-file", str(path), f"a readable TOML file ({exc.strerror})") from None
+        data = tomllib.loads(raw.decode("utf-8"))
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise InputError("--scenario-file", str(path), f"valid UTF-8 TOML ({exc})") from None
     keys = flag_fields()
@@ -219,14 +217,12 @@ def _load_record(text):
         if rec is None:
             raise InputError("--replay", text, "the id of a flight in the logbook (motionsim logbook)")
         return rec
+    from ..io import read_input
+
+    raw = read_input(text, "--replay", "record file")
     try:
-        with open(text) as fh:
-            return json.load(fh)
-    except FileNotFoundError:
-        raise InputError("--replay", text, "an existing record file") from None
-    except OSError as exc:  # a directory, no permission, ...
-        raise InputError("--replay", text, f"a readable record file ({exc.strerror})") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        return json.loads(raw)
+    except (json.JSONDecodeError, UnicodeDecodeError, RecursionError) as exc:
         raise InputError("--replay", text, f"a JSON record ({exc})") from None
 
 

@@ -168,8 +168,12 @@ def finish(sess, args, log=True):
         wrote(args.plot)
     fid = None
     if log and not args.no_logbook and sess.done:
-        fid = logbook.add_flight(summary, sess.record, mode=sess.inputs[2])
-        summary["logbook_id"] = fid
+        try:
+            fid = logbook.add_flight(summary, sess.record, mode=sess.inputs[2])
+        except logbook.LogbookError as exc:  # the flight's result stands: the logbook's problem is one line
+            print(f"logbook not written: {exc}", file=sys.stderr)
+        else:
+            summary["logbook_id"] = fid
     return summary
 
 

@@ -6,10 +6,14 @@ import json
 
 from .common import wrote
 
+#: the most rows ``--limit`` shows
+MAX_LIMIT = 1_000_000
+
 
 def register(sub, help_text):
     p = sub.add_parser("logbook", help=help_text, description=__doc__.split("\n\n")[0] +
-                       " Path: $MOTIONSIM_HOME/logbook.sqlite or ~/.local/share/motionsim/logbook.sqlite.")
+                       " Path: $MOTIONSIM_HOME/logbook.sqlite or ~/.local/share/motionsim/logbook.sqlite"
+                       " (a MOTIONSIM_HOME set but empty is refused). A logbook that cannot be read is one line, exit 2.")
     p.add_argument("--best", action="store_true", help="best scores first (default: latest flights first)")
     p.add_argument("--limit", type=int, default=20, help="rows to show (default 20)")
     p.add_argument("--json", action="store_true", help="print the rows as JSON")
@@ -22,14 +26,18 @@ def cmd(args) -> int:
     from .. import logbook
     from ..core.errors import InputError
 
-    if args.limit < 1:
-        raise InputError("--limit", args.limit, "a whole number >= 1")
+    if not 1 <= args.limit <= MAX_LIMIT:
+        raise InputError("--limit", args.limit, f"a whole number from 1 to {MAX_LIMIT:,}")
+    if args.export is not None and args.out is not None:
+        from ..io import check_output
+
+        check_output(args.out, "--out")
     if args.export is not None:
         rec = logbook.record_of(args.export)
         if rec is None:
             raise InputError("--export", args.export, "the id of a flight in the logbook")
         text = json.dumps(rec, indent=1)
-        if args.out:
+        if args.out is not None:
             from ..io import atomic_write
 
             atomic_write(args.out, text)

@@ -117,11 +117,11 @@ def load_toml(path) -> dict:
 
     from .. import programs
 
+    from ..io import read_input
+
+    raw = read_input(path, "config", "TOML file")
     try:
-        with open(path, "rb") as fh:
-            data = tomllib.load(fh)
-    except OSError as exc:
-        raise InputError("config", str(path), f"a readable TOML file ({exc.strerror})") from None
+        data = tomllib.loads(raw.decode("utf-8"))
     except tomllib.TOMLDecodeError as exc:
         raise InputError("config", str(path), f"valid TOML ({exc})") from None
     except UnicodeDecodeError as exc:

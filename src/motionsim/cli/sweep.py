@@ -71,6 +71,7 @@ def cmd_sweep(args) -> int:
         raise InputError("--workers", args.workers, "no --workers with --scheduler (the cluster has its own)")
     if args.chunk_size is not None and args.chunk_size < 1:
         raise InputError("--chunk-size", args.chunk_size, "a number of runs >= 1")
+    _check_outputs(args)
     pl = plan(args.program, params=args.param, samples=args.sample, n_samples=args.samples, seed=args.seed,
               fixed=args.set, method=args.method, dt=args.dt, rtol=args.rtol, atol=args.atol,
               chunk_size=args.chunk_size)
@@ -105,6 +106,16 @@ def cmd_sweep(args) -> int:
         if runs is not None:
             print(f"{_count(len(runs), 'run')} stored whole ({st['trajectory_rows']} rows) -> {st['trajectories']}")
     return 0
+
+
+def _check_outputs(args):
+    """The results file (and the trajectories beside it) can be written: known before the sweep runs."""
+    from ..io import check_output
+    from ..sweep.runner import trajectories_path
+
+    check_output(args.out, "--out")
+    if args.trajectories is not None:
+        check_output(trajectories_path(args.out), "--out")
 
 
 def _count(n: int, noun: str) -> str:

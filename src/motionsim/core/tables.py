@@ -194,13 +194,13 @@ class Table:
         """Read a CSV with a header row naming x and the value columns (extra columns refused)."""
         path = Path(path)
         src = str(path)
+        from ..io import input_text
+
+        text = input_text(path, "file", "CSV file")
         try:
-            text = path.read_text()
-        except OSError as exc:
-            raise InputError("file", src, f"a readable CSV file ({exc.strerror})") from None
-        except UnicodeDecodeError as exc:
-            raise InputError("file", src, f"a UTF-8 text CSV (byte {exc.start} is not text)") from None
-        rows = [r for r in csv.reader(text.splitlines()) if r and not r[0].lstrip().startswith("#")]
+            rows = [r for r in csv.reader(text.splitlines()) if r and not r[0].lstrip().startswith("#")]
+        except csv.Error as exc:  # a field over the csv module's limit, a NUL byte
+            raise InputError("file", src, f"a CSV file ({exc})") from None
         if not rows:
             raise InputError("file", src, f"a CSV with a header {','.join((x_name, *columns))} and rows")
         header = [h.strip() for h in rows[0]]

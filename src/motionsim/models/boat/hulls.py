@@ -67,13 +67,13 @@ def load_hull(spec: str) -> Hull:
         raise InputError("hull", spec, "one of " + ", ".join(HULL_PRESETS) + " or a CSV file x,draft[,area]")
     import csv
 
+    from ...io import input_text
+
+    text = input_text(path, "hull", "CSV file")
     try:
-        text = path.read_text()
-    except OSError as exc:
-        raise InputError("hull", spec, f"a readable CSV file ({exc.strerror})") from None
-    except UnicodeDecodeError as exc:
-        raise InputError("hull", spec, f"a UTF-8 text CSV file (byte {exc.start}: {exc.reason})") from None
-    rows = [r for r in csv.reader(text.splitlines()) if r and r[0].strip() and not r[0].lstrip().startswith("#")]
+        rows = [r for r in csv.reader(text.splitlines()) if r and r[0].strip() and not r[0].lstrip().startswith("#")]
+    except csv.Error as exc:  # a field over the csv module's limit, a NUL byte
+        raise InputError("hull", spec, f"a CSV file x,draft[,area] ({exc})") from None
     header = [h.strip().lower() for h in rows[0]] if rows else []
     names = {"x": "x", "x_m": "x", "draft": "draft", "draft_m": "draft", "y": "draft", "area": "area", "area_m2": "area"}
     if not header or any(h not in names for h in header) or [names[h] for h in header][:2] != ["x", "draft"]:

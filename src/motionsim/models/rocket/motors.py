@@ -293,11 +293,10 @@ def parse_eng(text: str, source: str = "<text>") -> list[Motor]:
 
 
 def read_eng(path) -> list[Motor]:
+    from ...io import read_input
+
     path = Path(path)
-    try:
-        data = path.read_bytes()
-    except OSError as exc:
-        raise InputError("motor", str(path), f"a readable .eng file ({exc.strerror})") from None
+    data = read_input(path, "motor", ".eng file")
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError:
@@ -312,10 +311,13 @@ def read_eng(path) -> list[Motor]:
 def read_rse(path) -> list[Motor]:
     import xml.etree.ElementTree as ET
 
+    from ...io import read_input
+
     path = Path(path)
+    data = read_input(path, "motor", ".rse file")
     try:
-        root = ET.parse(path).getroot()
-    except (OSError, ET.ParseError) as exc:
+        root = ET.fromstring(data)
+    except ET.ParseError as exc:
         raise InputError("motor", str(path), f"a RockSim .rse XML file ({exc})") from None
     out = []
     for eng in root.iter("engine"):

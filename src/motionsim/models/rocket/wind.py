@@ -179,8 +179,11 @@ def _bad(value, why: str, where: str | None = None):
 
 
 def _rows_csv(text: str, src: str) -> list[tuple[int, list[str]]]:
-    rows = [(i, r) for i, r in enumerate(csv.reader(text.splitlines()), start=1)
-            if r and any(c.strip() for c in r) and not r[0].lstrip().startswith("#")]
+    try:
+        rows = [(i, r) for i, r in enumerate(csv.reader(text.splitlines()), start=1)
+                if r and any(c.strip() for c in r) and not r[0].lstrip().startswith("#")]
+    except csv.Error as exc:  # a field over the csv module's limit, a NUL byte
+        raise InputError("wind_profile", src, f"a CSV table ({exc})") from None
     if rows:
         head = [c.strip().lower() for c in rows[0][1]]
         try:
@@ -258,13 +261,9 @@ def _parse_cached(text: str, stamp) -> np.ndarray:
     src = text
     if stamp[1] > MAX_FILE_BYTES:
         raise InputError("wind_profile", src, f"a table file of at most {MAX_FILE_BYTES} bytes")
-    try:
-        with open(src, encoding="utf-8") as fh:
-            body = fh.read()
-    except OSError as exc:
-        raise InputError("wind_profile", src, f"a readable file ({exc.strerror})") from None
-    except UnicodeDecodeError as exc:
-        raise InputError("wind_profile", src, f"a UTF-8 text file (byte {exc.start} is not text)") from None
+    from ...io import input_text
+
+    body = input_text(src, "wind_profile", "table file", limit=MAX_FILE_BYTES)
     if src.lower().endswith(".toml"):
         return _levels(_rows_toml(body, src), src, "level")
     return _levels(_rows_csv(body, src), src, "line")

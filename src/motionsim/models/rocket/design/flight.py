@@ -117,7 +117,9 @@ def _load_file(path: str, mtime: float, size: int) -> Design:
     p = Path(path)
     if size > 20_000_000:
         raise InputError("design", path, "a design file under 20 MB")
-    return _read_bytes(p.read_bytes(), p.name)
+    from ....io import read_input
+
+    return _read_bytes(read_input(p, "design", "design file", limit=20_000_000), p.name)
 
 
 def load_design(spec) -> Design:

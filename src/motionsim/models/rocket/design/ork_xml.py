@@ -36,14 +36,9 @@ def read_source(src, name):
     if isinstance(src, (str, os.PathLike)):
         p = Path(src)
         label = name or p.name
-        try:
-            size = p.stat().st_size
-            if size > MAX_BYTES:
-                raise InputError("design", label, f"a file of at most {MAX_BYTES // 2**20} MB (it has {size} bytes)")
-            with open(p, "rb") as fh:
-                return fh.read(MAX_BYTES + 1), label
-        except OSError as e:
-            raise InputError("design", str(src), f"a readable .ork file ({e.strerror or e})") from None
+        from ....io import read_input
+
+        return read_input(p, "design", ".ork file", limit=MAX_BYTES), label
     raise InputError("design", type(src).__name__, "a path, bytes or XML text")
 
 

@@ -185,12 +185,9 @@ def _text_of(src) -> tuple[str, str]:
     elif isinstance(src, os.PathLike) or (isinstance(src, str) and "\n" not in src and "=" not in src):
         p = Path(src)
         label = p.name
-        try:
-            if p.stat().st_size > MAX_BYTES:
-                raise InputError("design", label, f"a TOML design of at most {MAX_BYTES // 2**20} MB")
-            data = p.read_bytes()
-        except OSError as e:
-            raise InputError("design", str(src), f"a readable TOML file ({e.strerror or e})") from None
+        from ....io import read_input
+
+        data = read_input(p, "design", "TOML file", limit=MAX_BYTES)
     elif isinstance(src, str):
         return src, "design"
     else:
