@@ -87,5 +87,9 @@ def test_result_file_survives_kill_at_random_moments(tmp_path):
         assert float(last[1]) == float(last[0]) * 2.0
     leftovers = [p for p in tmp_path.iterdir() if p.name != "result.csv"]
     assert kills == 50
-    # a killed write may leave its temporary file, never a torn result
+    # a killed write may leave its temporary file, never a torn result; the next write removes them
     assert all(p.name.endswith(".tmp") for p in leftovers)
+    from motionsim.core.results import Result
+
+    Result(t=np.arange(3.0), columns={"x": np.zeros(3)}, units={"x": "m"}).save(str(path))
+    assert [p.name for p in tmp_path.iterdir()] == ["result.csv"]

@@ -16,9 +16,11 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import sqlite3
 import threading
 import time
+import uuid
 
 import pytest
 
@@ -52,17 +54,23 @@ def in_tmp(tmp_path, monkeypatch):
 # ---- outputs -----------------------------------------------------------------------------------
 
 @pytest.mark.parametrize("kind", list(TARGETS))
-@pytest.mark.parametrize("target", ["", "folder", "folder/", "missing/x", "/proc/x", "/no-such-top/deeper/x"])
+@pytest.mark.parametrize("target", ["", "folder", "folder/", "missing/x", "/proc/x", "/TOP/deeper/x"])
 def test_an_output_that_cannot_be_written_is_refused_before_the_work(run_cli, in_tmp, kind, target):
+    """A missing folder was made silently, even at /."""
     argv, flag, ext = TARGETS[kind]
     (in_tmp / f"folder{ext}").mkdir()
-    name = target + ext if target and not target.endswith("/") else target.replace("folder", f"folder{ext}")
+    top = f"/motionsim-test-{uuid.uuid4().hex[:12]}"
+    name = target.replace("/TOP", top)
+    name = name + ext if name and not name.endswith("/") else name.replace("folder", f"folder{ext}")
     before = sorted(os.listdir(in_tmp))
-    rc, out, err = run_cli(*argv, name)
+    try:
+        rc, out, err = run_cli(*argv, name)
+        made_at_top = os.path.exists(top)
+    finally:
+        shutil.rmtree(top, ignore_errors=True)
     line = _one_line_refusal(rc, out, err, flag)
-    assert sorted(os.listdir(in_tmp)) == before, "a file or folder was made"
-    assert not os.path.exists("/no-such-top")
-    if target.startswith("missing"):
+    assert sorted(os.listdir(in_tmp)) == before and not made_at_top, "a file or folder was made"
+    if "missing" in target or "TOP" in target:
         assert "does not exist: create it first" in line
 
 
@@ -205,8 +213,8 @@ def test_logbook_numbers_out_of_range(run_cli, in_tmp, argv):
 
 
 def test_a_read_only_logbook_as_a_user_sees_it(as_user):
-    """The user's own logbook made read-only (0444 in a 0555 folder): the flight prints, the note says so;
-    an unreadable one (0000): ``motionsim logbook`` exits 2 in one line."""
+    """The user's own logbook made read-only (0444 in a 0555 folder): the flight prints, the note says so,
+    and ``motionsim logbook`` still lists it; an unreadable one (0000): ``motionsim logbook`` exits 2 in one line."""
     home = as_user.home / "motionsim"
     home.mkdir()
     path = _a_logbook(home, flights=1)
@@ -221,6 +229,8 @@ def test_a_read_only_logbook_as_a_user_sees_it(as_user):
     assert s["outcome"] and "logbook_id" not in s
     notes = [ln for ln in err.splitlines() if ln.startswith("logbook not written: ")]
     assert len(notes) == 1 and "Traceback" not in err, err
+    rc, out, err = as_user.run("logbook", "--json")   # still read (read-only, without its WAL index)
+    assert rc == 0 and [r["seed"] for r in json.loads(out)] == [0], err
     path.chmod(0o000)
     rc, out, err = as_user.run("logbook")
     assert rc == 2 and out == "" and len(err.strip().splitlines()) == 1, err

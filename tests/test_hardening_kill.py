@@ -2,7 +2,8 @@
 
 * result files in .json and .parquet (``Result.save``: temporary file, then rename; the
   .csv case is in test_hardening_core.py): after each kill the file is complete, the old
-  version or the new one, never torn;
+  version or the new one, never torn; and the next write removes the killed writers'
+  temporary files (``.result.json.PID-TOKEN.tmp``): none remains;
 * the lander's logbook (SQLite in WAL mode): a writer adding flights as fast as it can is
   killed; the database then opens, passes ``PRAGMA integrity_check``, and every flight row
   is complete (all its columns, and a record JSON that matches them).
@@ -18,6 +19,7 @@ import sys
 import textwrap
 import time
 
+import numpy as np
 import pytest
 
 KILLS = 50
@@ -125,7 +127,14 @@ def test_result_file_survives_kill_at_random_moments(tmp_path, ext):
     kills = _kill_loop(RESULT_WRITER, [str(path)], check, seed=2 if ext == "json" else 3)
     leftovers = [p.name for p in tmp_path.iterdir() if p.name != path.name]
     assert all(n.endswith(".tmp") for n in leftovers), leftovers
-    print(f"\nkilled the .{ext} result writer {kills} times: the file was complete every time")
+    # the next write of the file removes what the killed writers left (each writer's first write
+    # removed its predecessors'; this one the last's): no temporary file remains
+    from motionsim.core.results import Result
+
+    Result(t=np.arange(3.0), columns={"x": np.zeros(3)}, units={"x": "m"}, meta={}).save(str(path))
+    leftovers = [p.name for p in tmp_path.iterdir() if p.name != path.name]
+    assert leftovers == [], leftovers
+    print(f"\nkilled the .{ext} result writer {kills} times: the file was complete every time, no temporary file left")
     assert kills == KILLS
 
 

@@ -21,10 +21,10 @@ MAX_INPUT_BYTES = 64 * 2**20
 STALE_TEMP_S = 3600.0
 
 
-def atomic_write(path, data, mode="w"):
+def atomic_write(path, data, mode="w", clean: bool = True):
     path = Path(path)
     _refuse_folder(path, "output file")
-    with replacing(path) as tmp:
+    with replacing(path, clean=clean) as tmp:
         with open(tmp, mode) as fh:
             fh.write(data)
             fh.flush()
@@ -32,13 +32,16 @@ def atomic_write(path, data, mode="w"):
 
 
 @contextmanager
-def replacing(path):
+def replacing(path, clean: bool = True):
     """A new, empty temporary file beside ``path`` (its name is yielded) that replaces ``path``
     when the block ends, or is removed when the block raises (Ctrl-C included): for writers that
-    stream into a file (a sweep's output) as for :func:`atomic_write`."""
+    stream into a file (a sweep's output) as for :func:`atomic_write`.  First the temporary files
+    that killed writers of ``path`` left are removed (``clean``: a listing of the folder; a
+    sweep's thousands of chunk files go without, their folder being removed whole)."""
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
-    clean_stale_temps(path)
+    if clean:
+        clean_stale_temps(path)
     try:
         tmp = _new_file_beside(folder, path.name)
     except OSError as exc:  # no such folder, no permission, a read-only file system, /proc, ...

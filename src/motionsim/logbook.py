@@ -88,6 +88,27 @@ def connect(path: Path | None = None) -> sqlite3.Connection:
     return con
 
 
+def _reader(path: Path) -> sqlite3.Connection:
+    """A read-only connection: a logbook the user may read but not write (or whose folder takes no
+    WAL index file, read then as an unchanging file) still lists its flights."""
+    last = None
+    for query in ("mode=ro", "mode=ro&immutable=1"):
+        try:
+            con = sqlite3.connect(f"{path.absolute().as_uri()}?{query}", uri=True, timeout=LOCK_WAIT_S)
+        except sqlite3.Error as exc:
+            last = exc
+            continue
+        try:
+            con.execute("SELECT id FROM flights LIMIT 1").fetchall()
+        except sqlite3.Error as exc:
+            con.close()
+            last = exc
+            continue
+        con.row_factory = sqlite3.Row
+        return con
+    raise _why(path, last)
+
+
 @contextmanager
 def _using(path, write: bool):
     """A connection for one read or write (None for a read of a logbook not made yet); every
@@ -96,7 +117,7 @@ def _using(path, write: bool):
     if not write and not path.exists():
         yield None
         return
-    con = connect(path)
+    con = connect(path) if write else _reader(path)
     try:
         yield con
     except (sqlite3.Error, ValueError) as exc:  # ValueError: a record that is no JSON

@@ -99,7 +99,7 @@ class PartStore:
             df.to_parquet(buf, index=False)
         else:
             df.to_pickle(buf)
-        atomic_write(self.chunk_path(i), buf.getvalue(), mode="wb")
+        atomic_write(self.chunk_path(i), buf.getvalue(), mode="wb", clean=False)  # (the folder goes whole)
 
     def read_chunk(self, i: int) -> pd.DataFrame:
         p = self.chunk_path(i)
