@@ -20,7 +20,7 @@ from pathlib import Path
 from .core.errors import MotionsimError
 
 #: how long a logbook locked by another writer is waited for (s) before it is given up
-LOCK_WAIT_S = 3.0
+LOCK_WAIT_S = 10.0
 
 
 class LogbookError(MotionsimError):
@@ -78,9 +78,11 @@ def connect(path: Path | None = None) -> sqlite3.Connection:
         con = sqlite3.connect(str(path), timeout=LOCK_WAIT_S)
     except (OSError, sqlite3.Error) as exc:
         raise _why(path, exc) from None
-    try:
-        con.execute("PRAGMA journal_mode=WAL")
-        con.executescript(SCHEMA)
+    try:  # (only a new logbook is written to here: a write lock taken per flight is a wait for the others)
+        if con.execute("PRAGMA journal_mode").fetchone()[0].lower() != "wal":
+            con.execute("PRAGMA journal_mode=WAL")
+        if con.execute("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'flights'").fetchone() is None:
+            con.executescript(SCHEMA)
     except sqlite3.Error as exc:
         con.close()
         raise _why(path, exc) from None
