@@ -109,16 +109,20 @@ def test_a_read_only_folder_is_refused_as_a_user_sees_it(as_user, kind):
 
 
 def test_stale_temporary_files_of_an_output_are_removed_by_its_next_write(run_cli, in_tmp):
-    dead = in_tmp / f".j.csv.{2**22 + 12345}-0badc0de.tmp"   # a process id above any pid_max: gone
-    old = in_tmp / ".j.csv.1a2b3c4d.tmp"                       # the old naming, a day old
-    live = in_tmp / f".j.csv.{os.getppid()}-00c0ffee.tmp"     # a writer still running: kept
-    other = in_tmp / f".k.csv.{2**22 + 12345}-0badc0de.tmp"   # another output's: not this write's business
-    for p in (dead, old, live, other):
+    from motionsim.io import _HOST
+
+    gone = 2**22 + 12345                                           # a process id above any pid_max
+    dead = in_tmp / f".j.csv.{gone}-{_HOST}-0badc0de.tmp"          # a writer of this machine that is gone
+    old = in_tmp / ".j.csv.1a2b3c4d.tmp"                           # the old naming, a day old
+    live = in_tmp / f".j.csv.{os.getppid()}-{_HOST}-00c0ffee.tmp"  # a writer still running: kept
+    remote = in_tmp / f".j.csv.{gone}-0f0f0f-0badc0de.tmp"         # another machine's writer, fresh: kept
+    other = in_tmp / f".k.csv.{gone}-{_HOST}-0badc0de.tmp"         # another output's: not this write's business
+    for p in (dead, old, live, remote, other):
         p.write_bytes(b"x" * 1000)
     os.utime(old, (time.time() - 86400, time.time() - 86400))
     rc, _, err = run_cli("jump", "--over", "4", "buses", "--out", "j.csv")
     assert rc == 0, err
-    assert sorted(p.name for p in in_tmp.iterdir() if p.is_file()) == sorted(["j.csv", live.name, other.name])
+    assert sorted(p.name for p in in_tmp.iterdir() if p.is_file()) == sorted(["j.csv", live.name, remote.name, other.name])
 
 
 # ---- the logbook -------------------------------------------------------------------------------

@@ -5,6 +5,7 @@ of a bounded size: a FIFO or a device given as a file is refused instead of read
 from __future__ import annotations
 
 import glob
+import hashlib
 import os
 import secrets
 import stat
@@ -19,6 +20,8 @@ MAX_INPUT_BYTES = 64 * 2**20
 #: a temporary file of an output without a live writer is removed once this old (s); one naming a
 #: dead writer's process at once
 STALE_TEMP_S = 3600.0
+#: this machine, in temporary files' names (a process id is this machine's only)
+_HOST = hashlib.sha1(os.uname().nodename.encode()).hexdigest()[:6] if hasattr(os, "uname") else "host"
 
 
 def atomic_write(path, data, mode="w", clean: bool = True):
@@ -68,7 +71,7 @@ def _new_file_beside(folder: Path, name: str) -> str:
     gives a new file (tempfile.mkstemp's are 0600: every result motionsim wrote was then unreadable
     to anyone else, a results folder shared or served included)."""
     for _ in range(100):
-        tmp = os.path.join(folder, f".{name}.{os.getpid()}-{secrets.token_hex(4)}.tmp")
+        tmp = os.path.join(folder, f".{name}.{os.getpid()}-{_HOST}-{secrets.token_hex(4)}.tmp")
         try:
             os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666))  # (the kernel applies the umask)
         except FileExistsError:
@@ -155,14 +158,15 @@ def check_output(path, flag: str = "--out", mkdir: bool = False):
 
 
 def clean_stale_temps(path) -> list[str]:
-    """Remove the temporary files (``.NAME.PID-TOKEN.tmp``) that writers of ``path`` killed mid-write
-    left: those of a process that is gone, and any older than :data:`STALE_TEMP_S`; returns their names."""
+    """Remove the temporary files (``.NAME.PID-HOST-TOKEN.tmp``) that writers of ``path`` killed mid-write
+    left: those of a process of this machine that is gone, and any older than :data:`STALE_TEMP_S` (a
+    writer on another machine sharing the folder is judged by age only); returns their names."""
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
     removed = []
     for tmp in glob.glob(os.path.join(glob.escape(str(folder)), glob.escape(f".{path.name}.") + "*.tmp")):
-        middle = os.path.basename(tmp)[len(path.name) + 2:-4]
-        pid = middle.split("-", 1)[0] if "-" in middle else ""
+        words = os.path.basename(tmp)[len(path.name) + 2:-4].split("-")
+        pid = words[0] if len(words) == 3 and words[1] == _HOST else ""
         try:
             old = time.time() - os.lstat(tmp).st_mtime > STALE_TEMP_S
             if old or (pid.isdigit() and int(pid) != os.getpid() and not _alive(int(pid))):
