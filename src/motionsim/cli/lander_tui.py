@@ -209,11 +209,15 @@ def finish(sess, args, log=True):
         wrote(args.plot)
     if log and not args.no_logbook and sess.done:
         kind = "assisted" if summary["assisted"] else "manual"
-        best = logbook.best_score(kind)
         mode = "manual" if kind == "manual" else ("autopilot" if summary["autopilot"] else "assist")
-        summary["logbook_id"] = logbook.add_flight(summary, sess.record, mode=mode)
-        summary["new_record"] = logbook.is_new_record(summary, kind, best)
-        summary["previous_best"] = best
+        try:
+            best = logbook.best_score(kind)
+            summary["logbook_id"] = logbook.add_flight(summary, sess.record, mode=mode)
+        except logbook.LogbookError as exc:  # the flight's result stands: the logbook's problem is one line
+            print(f"logbook not written: {exc}", file=sys.stderr)
+        else:
+            summary["new_record"] = logbook.is_new_record(summary, kind, best)
+            summary["previous_best"] = best
     return summary
 
 
