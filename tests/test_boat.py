@@ -11,6 +11,8 @@ from motionsim.models import boat
 from motionsim.models.boat import BoatParams
 
 CALM = dict(height_m=0.0)
+#: the bottle model's own assumption, G at the centre of buoyancy (GM = BM): the closed forms below use it
+KB_SEED = boat.load_hull("seed").kb()
 
 
 # ---- the seed's worked example (part 4) ------------------------------------------
@@ -82,7 +84,7 @@ def test_calm_water_equilibrium_seed_pc2_holds_heun_drifts(mass):
     """In calm water the boat stays at equilibrium to 1e-9 over 60 s with the seed's integrator;
     textbook Heun, in the same test, amplifies any departure (its energy grows): started 1e-9 m off,
     it drifts more than 100-fold at the listing's 0.1 s step, while seed-pc2 stays within 2e-9."""
-    prm = BoatParams(**CALM, mass_kg=mass, t_end_s=60.0)
+    prm = BoatParams(**CALM, kg_m=KB_SEED, mass_kg=mass, t_end_s=60.0)
     for dt in (0.1, 0.01):
         res = boat.run(prm, method="seed-pc2", dt=dt)
         info = res.boat_info
@@ -101,7 +103,7 @@ def test_calm_water_equilibrium_seed_pc2_holds_heun_drifts(mass):
 
 
 def test_cg_off_the_centre_line_floats_heeled_and_stays_there():
-    prm = BoatParams(**CALM, cg_offset_m=0.05, t_end_s=60.0)
+    prm = BoatParams(**CALM, kg_m=KB_SEED, cg_offset_m=0.05, t_end_s=60.0)
     res = boat.run(prm, method="seed-pc2", dt=0.1)
     info = res.boat_info
     assert info.r_eq < 0                      # CG to the right: the right side sinks
@@ -122,7 +124,7 @@ def test_cg_off_the_centre_line_floats_heeled_and_stays_there():
 
 def test_seed_hull_natural_periods():
     """Heave 2 pi sqrt(m / (rho g sum A)) and roll 2 pi sqrt(I / (rho g sum A x^2)): about 1.25 s and 1.11 s."""
-    _, info = boat.pack_info(BoatParams())
+    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED))
     drafts = np.array([0.50, 0.49, 0.47, 0.45, 0.42, 0.39, 0.36, 0.31, 0.27, 0.22])
     xs = np.arange(10) * 0.1 + 0.05
     assert info.heave_period == pytest.approx(2 * math.pi * math.sqrt(drafts.mean() / 9.8), rel=1e-12)
@@ -198,7 +200,7 @@ def linear_rao(info, T, zeta_h=0.0):
 
 
 def test_rao_matches_the_linear_closed_form_and_tends_to_one():
-    prm = BoatParams()
+    prm = BoatParams(kg_m=KB_SEED)
     periods = [0.9, 1.6, 2.0, 3.0, 10.0, 30.0]
     c = boat.rao(prm, periods, height_m=0.01)
     _, info = boat.pack_info(prm)
@@ -214,9 +216,9 @@ def test_rao_matches_the_linear_closed_form_and_tends_to_one():
 
 def test_rao_peaks_near_the_natural_period_and_damping_makes_it_finite():
     periods = np.linspace(1.0, 1.6, 25)
-    und = boat.rao(BoatParams(), periods, height_m=0.005)
-    damped = boat.rao(BoatParams(heave_zeta=0.1), periods, height_m=0.005)
-    _, info = boat.pack_info(BoatParams())
+    und = boat.rao(BoatParams(kg_m=KB_SEED), periods, height_m=0.005)
+    damped = boat.rao(BoatParams(kg_m=KB_SEED, heave_zeta=0.1), periods, height_m=0.005)
+    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED))
     tn = und["natural_heave_period_s"]
     t_peak = periods[np.argmax(und["heave_rao"])]
     # the wave's lift is averaged over the beam (sum k cos(k x) / K): short waves lift less, so the damped
@@ -265,11 +267,11 @@ def test_sea_table_errors_name_the_field():
 
 
 def test_resonance_warning():
-    _, info = boat.pack_info(BoatParams(period_s=1.2))
+    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED, period_s=1.2))
     warn = [n for n in info.notes if n.startswith("warning")]
     assert any("heave natural period 1.25" in n and "leap" in n for n in warn)
     assert any("roll natural period 1.11" in n for n in warn)
-    _, info = boat.pack_info(BoatParams(period_s=3.0))
+    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED, period_s=3.0))
     assert not [n for n in info.notes if n.startswith("warning")]
 
 
@@ -386,7 +388,7 @@ def test_run_front_end_contract():
 
 
 def test_grid_hull_rao_pitch_follows_the_wave_slope_in_long_head_seas():
-    c = boat.rao(BoatParams(grid_length_m=4.0, heading_deg=90), [10.0], height_m=0.02, cycles=6)
+    c = boat.rao(BoatParams(kg_m=KB_SEED, grid_length_m=4.0, heading_deg=90), [10.0], height_m=0.02, cycles=6)
     L = boat.wave_length(10.0)
     assert c["pitch_deg_per_m"][0] == pytest.approx(math.degrees(math.pi / L), rel=0.03)
     assert c["heave_rao"][0] == pytest.approx(1.0, abs=0.02)
@@ -396,7 +398,7 @@ def test_grid_hull_rao_pitch_follows_the_wave_slope_in_long_head_seas():
 def _recurring_events_case():
     """A short wave of 0.14 m at 1.2 s: bottles leave the water every wave, and the whole hull
     first leaves it at about 28 s, after 32 other events."""
-    return BoatParams(height_m=0.14, period_s=1.2, t_end_s=40.0)
+    return BoatParams(kg_m=KB_SEED, height_m=0.14, period_s=1.2, t_end_s=40.0)
 
 
 def test_batch_keeps_the_first_occurrence_of_an_event_after_many_others():
@@ -465,3 +467,41 @@ def test_package_binds_its_physics_module():
     assert phys is boat.physics
     for name in ("deriv", "events", "outputs", "deriv_outputs", "forces", "surface4"):
         assert getattr(phys, name) is getattr(boat, name) and hasattr(getattr(phys, name), "py_func")
+
+
+# ---- the centre of gravity's height: GM = KB + BM - KG ----------------------------
+
+def test_gm_from_kg_sets_the_roll_stiffness_and_a_negative_gm_is_unstable():
+    """Barge-like flat hull, 2 m wide, draft 0.388 m: KB = T/2, BM = sum x^2 / sum d over the bottles;
+    roll stiffness W GM; G at the waterline lowers the roll stiffness by W (T - KB)."""
+    hull = boat.load_hull("flat-bottom")
+    xs, t = hull.x, 0.388
+    at_b = boat.pack_info(BoatParams(hull="flat-bottom", kg_m=t / 2))[1]
+    at_wl = boat.pack_info(BoatParams(hull="flat-bottom"))[1]            # the preset's default: G at the waterline
+    assert at_b.kb == pytest.approx(t / 2, rel=1e-12)
+    assert at_b.bm == pytest.approx((xs ** 2).sum() / (t * xs.size), rel=1e-12)
+    assert at_wl.kg == pytest.approx(t) and at_wl.gm == pytest.approx(at_b.gm - t / 2, rel=1e-12)
+    w = at_wl.mass * 9.8
+    assert at_wl.k_roll == pytest.approx(w * at_wl.gm, rel=1e-12)
+    assert at_wl.k_roll == pytest.approx(at_b.k_roll - w * t / 2, rel=1e-12)
+    r = boat.run(BoatParams(hull="flat-bottom", **CALM, roll0_deg=0.5, t_end_s=20.0))
+    assert boat.observed_period(r.t, r["roll"]) == pytest.approx(at_wl.roll_period, rel=0.01)
+    bad = boat.run(BoatParams(hull="flat-bottom", **CALM, kg_m=1.5, roll0_deg=0.5, t_end_s=10.0))
+    assert bad.summary["gm_m"] < 0 and bad.summary["natural_roll_period_s"] is None
+    assert any("unstable" in n for n in bad.summary["notes"])
+    assert bad.summary["max_roll_deg"] > 10                             # it falls over
+
+
+def test_classic_keeps_g_at_b_and_an_untapered_grid_is_a_prism():
+    assert boat.pack_info(boat.classic_params())[0].p[boat.BG] == 0.0
+    prism = boat.grid_hull(boat.load_hull("seed"), 4.0, 8, taper=1.0)
+    assert np.array_equal(prism.draft, np.tile(boat.load_hull("seed").draft, 8))
+
+
+def test_rao_has_one_default_wave_height():
+    import inspect
+
+    from motionsim.cli import boat as cli_boat
+
+    assert inspect.signature(boat.rao).parameters["height_m"].default == boat.RAO_HEIGHT_M == 0.02
+    assert "RAO_HEIGHT_M" in inspect.getsource(cli_boat)

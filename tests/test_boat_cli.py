@@ -4,9 +4,14 @@ import json
 
 import pytest
 
+from motionsim.models.boat import load_hull
+
+#: G at the centre of buoyancy (the bottle model's assumption, GM = BM), as the figures below
+KB = repr(load_hull("seed").kb())
+
 
 def test_boat_inlet_wind_5_uses_the_table_and_prints_the_implied_depth(run_cli):
-    rc, out, err = run_cli("boat", "--sea", "inlet", "--wind", "5")
+    rc, out, err = run_cli("boat", "--sea", "inlet", "--wind", "5", "--kg", KB)
     assert rc == 0, err
     assert "height 0.2 m, period 2 s, length 5 m (part 4 table 1: inlet, wind 5 m/s)" in out
     assert "implies a water depth of 0.877 m" in out and "deep water gives 6.24 m" in out
@@ -46,8 +51,8 @@ def test_boat_rao_writes_a_comparison_plot(run_cli, tmp_path):
     rc, out, err = run_cli("boat", "rao", "--hull", "seed", "--hull", "deep-vee", "--plot", str(plot))
     assert rc == 0, err
     assert plot.stat().st_size > 5000
-    assert "seed: natural periods heave 1.250 s, roll 1.112 s" in out
-    assert "deep-vee: natural periods heave 1.250 s, roll 0.961 s" in out
+    assert "seed: natural periods heave 1.250 s, roll 1.274 s" in out       # G at the waterline: GM 0.652 m
+    assert "deep-vee: natural periods heave 1.250 s, roll 1.130 s" in out
     assert f"wrote {plot}" in err.splitlines()
 
 
@@ -154,3 +159,13 @@ def test_boat_params_errors_name_the_flag(run_cli):
     assert rc == 2 and "--period = 1e+162 is not accepted: expected a number in (0, 1000] s" in err
     rc, _, err = run_cli("boat", "rao", "--rao-height", "-1")
     assert rc == 2 and "--rao-height" in err
+
+
+def test_boat_rao_csv_has_plain_numbers(run_cli, tmp_path):
+    out = tmp_path / "r.csv"
+    rc, _, err = run_cli("boat", "rao", "--periods", "1:2:2", "--out", str(out))
+    assert rc == 0, err
+    lines = out.read_text().splitlines()
+    assert lines[0] == "hull,period_s,length_m,heave_rao,roll_deg_per_m,roll_rao_slope"
+    assert "np." not in out.read_text()
+    assert [float(v) for v in lines[1].split(",")[1:3]] == [1.0, pytest.approx(1.5602, abs=1e-4)]

@@ -35,7 +35,7 @@ roll 2 pi sqrt(I / (rho g sum A x^2))), with a warning when the wave period is w
 #: the sections of ``--help``: BoatParams' fields by what they set (a field in none lands in "other")
 GROUPS = (
     ("hull", ("bottle_area_m2", "section_length_m", "grid_length_m", "grid_stations", "grid_taper", "cg_offset_m", "axis",
-              "mass_kg", "radius_of_gyration_m", "inertia_rule", "rho_kgm3", "gravity_mps2", "two_pi")),
+              "mass_kg", "kg_m", "radius_of_gyration_m", "inertia_rule", "rho_kgm3", "gravity_mps2", "two_pi")),
     ("waves", ("sea", "wind_mps", "height_m", "length_m", "period_s", "depth_m", "heading_deg", "spectrum", "hs_m", "tp_s",
                "gamma", "components", "seed")),
     ("damping", ("heave_zeta", "roll_damping", "roll_zeta", "roll_quad", "pitch_zeta")),
@@ -71,7 +71,7 @@ def register(sub, help_text):
     r.add_argument("--periods", metavar="A:B:N", default="{:g}:{:g}:{:d}".format(*RAO_PERIODS),
                    help="rao: wave periods from A to B s in N steps (default %(default)s)")
     r.add_argument("--rao-height", type=positive_float("--rao-height", "m"), default=RAO_HEIGHT_M,
-                   help="rao: wave height in m (small: a linear response; default %(default)s)")
+                   help="rao: wave height in m (small: a linear response; default %(default)s, as Python's rao())")
     add_method_options(p, prog.default_method, prog.default_dt)
     add_output_options(p)
     p.set_defaults(func=cmd)
@@ -240,8 +240,8 @@ def write_rao_csv(curves, path):
     buf.write("hull,period_s,length_m,heave_rao,roll_deg_per_m,roll_rao_slope\n")
     for c in curves:
         for i in range(len(c["period_s"])):
-            buf.write(f"{c['hull']},{c['period_s'][i]!r},{c['length_m'][i]!r},{c['heave_rao'][i]!r},"
-                      f"{c['roll_deg_per_m'][i]!r},{c['roll_rao_slope'][i]!r}\n")
+            cells = [float(c[k][i]) for k in ("period_s", "length_m", "heave_rao", "roll_deg_per_m", "roll_rao_slope")]
+            buf.write(c["hull"] + "," + ",".join(repr(v) for v in cells) + "\n")
     atomic_write(path, buf.getvalue())
 
 

@@ -117,7 +117,7 @@ TERMS = {
 
 def rao_point(params, method=None, dt=None) -> dict:
     """The response amplitudes at the params' own wave period (one point of a response curve)."""
-    r = M.rao(params, [params.period_s], method=method, dt=dt)
+    r = M.rao(params, [params.period_s], method=method, dt=dt, height_m=params.height_m)
     return {k: (v[0] if isinstance(v, np.ndarray) else v) for k, v in r.items()}
 
 

@@ -17,7 +17,7 @@ from .hydrostatics import BoatInfo, pack_info
 from .model import DEFAULT_DT, DEFAULT_METHOD, MODEL, BoatModel, attach, run, summarize
 from .params import BoatParams, classic_params
 from .physics import (
-    AMP, C_HEAVE, C_PITCH, C_ROLL1, C_ROLL2, COS_HEAD, DRAFT, GRAV, INERTIA_P, INERTIA_R, KB, LEN, MASS, N_P, N_TAB_COLS, NB,
+    AMP, BG, C_HEAVE, C_PITCH, C_ROLL1, C_ROLL2, COS_HEAD, DRAFT, GRAV, INERTIA_P, INERTIA_R, KB, LEN, MASS, N_P, N_TAB_COLS, NB,
     NW, PER, PHASE, PITCH_ON, SIN_HEAD, TWO_PI, TWO_PI_LISTING, TWO_PI_TRUE, X, YL, bottle_height, deriv, deriv_outputs,
     events, forces, immersion, immersion_in, outputs, surface, surface4, wave_phase,
 )
@@ -28,7 +28,7 @@ from .seas import (
 )
 
 __all__ = [
-    "AMP", "C_HEAVE", "C_PITCH", "C_ROLL1", "C_ROLL2", "COS_HEAD", "DEFAULT_DT", "DEFAULT_METHOD", "DRAFT", "GRAV",
+    "AMP", "BG", "C_HEAVE", "C_PITCH", "C_ROLL1", "C_ROLL2", "COS_HEAD", "DEFAULT_DT", "DEFAULT_METHOD", "DRAFT", "GRAV",
     "HULL_PRESETS", "INERTIA_P", "INERTIA_R", "KB", "LEN", "MASS", "MODEL", "N_P", "N_TAB_COLS", "NB", "NW", "PER", "PHASE",
     "PITCH_ON", "RAO_HEIGHT_M", "RAO_PERIODS", "SEAS", "SIN_HEAD", "TWO_PI", "TWO_PI_LISTING", "TWO_PI_TRUE", "WINDS", "X", "YL",
     "BoatInfo", "BoatModel", "BoatParams", "Hull",

@@ -21,10 +21,17 @@ class Hull:
     area: np.ndarray | None = None     # m^2 per bottle (None: spacing x section length)
     yl: np.ndarray | None = None       # longitudinal position (3-D grid hulls)
     note: str = ""
+    kg_m: float | None = None          # default height of the CG above the keel (None: at the centre of buoyancy)
 
     @property
     def is_grid(self) -> bool:
         return self.yl is not None and bool(np.any(self.yl != 0.0))
+
+    def kb(self, area=None) -> float:
+        """Height of the centre of buoyancy above the keel (the deepest bottle's bottom), bottles of ``area``."""
+        a = np.ones(self.x.size) if area is None else np.asarray(area, float)
+        d = np.maximum(self.draft, 0.0)
+        return float(np.max(d) - np.sum(a * d * d) / (2.0 * np.sum(a * d)))
 
 
 def _preset_xs():
@@ -39,9 +46,17 @@ def _seed_hull() -> Hull:
                 note="part 4 figure 3 (listing 4 DATA; x = 0.85 m draft 0.27 as in the listing)")
 
 
+def _at_waterline(make):
+    """A preset with its CG at the waterline (a small open boat: crew, engine and hull near the water)."""
+    def build():
+        h = make()
+        return Hull(h.name, h.x, h.draft, h.area, h.yl, h.note, float(np.max(h.draft)))
+    return build
+
+
 def _presets() -> dict:
     xs = _preset_xs()
-    return {
+    makers = {
         "seed": _seed_hull,
         "flat-bottom": lambda: Hull("flat-bottom", xs, np.full(xs.size, 0.388),
                                     note="a punt: flat bottom, same displacement as the seed hull"),
@@ -52,6 +67,7 @@ def _presets() -> dict:
         "trihull": lambda: Hull("trihull", xs, np.array([0.75, 0.70, 0.25, 0.10, 0.08, 0.08, 0.10, 0.47, 0.73, 0.62]),
                                 note="centre hull with two sponsons (tri-hull), same displacement as the seed hull"),
     }
+    return {name: _at_waterline(make) for name, make in makers.items()}
 
 
 HULL_PRESETS = ("seed", "flat-bottom", "deep-vee", "catamaran", "trihull")
@@ -109,7 +125,8 @@ def load_hull(spec: str) -> Hull:
 
 
 def grid_hull(section: Hull, length_m: float, stations: int = 10, taper: float = 0.5) -> Hull:
-    """A 3-D grid hull: the section extruded over ``length_m``, draft tapering to ``taper`` at the ends."""
+    """A 3-D grid hull: the section extruded over ``length_m``, draft tapering to ``taper`` at the ends
+    (parabolically; ``taper = 1``: no taper, a prism)."""
     n = int(stations)
     yl = (np.arange(n) + 0.5) / n * length_m - 0.5 * length_m
     shape = 1.0 - (1.0 - taper) * (2.0 * np.abs(yl) / length_m) ** 2
@@ -122,7 +139,7 @@ def grid_hull(section: Hull, length_m: float, stations: int = 10, taper: float =
     if section.area is not None:
         area = np.concatenate([section.area * (length_m / n) for _ in range(n)])
     return Hull(f"{section.name}-grid", np.concatenate(xs), np.concatenate(ds), area, np.concatenate(ys),
-                note=f"{section.name} extruded over {length_m:g} m ({n} stations, end draft x{taper:g})")
+                note=f"{section.name} extruded over {length_m:g} m ({n} stations, end draft x{taper:g})", kg_m=section.kg_m)
 
 
 def _spacing(x: np.ndarray) -> float:

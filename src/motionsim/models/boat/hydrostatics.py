@@ -13,7 +13,7 @@ from .hulls import Hull, _spacing, grid_hull, load_hull
 from .params import BoatParams
 from .physics import (
     C_HEAVE, C_PITCH, C_ROLL1, C_ROLL2, COS_HEAD, DRAFT, GRAV, INERTIA_P, INERTIA_R, KB, MASS, N_P, NB, NW, PITCH_ON,
-    SIN_HEAD, TWO_PI, TWO_PI_TRUE, X, YL, forces,
+    SIN_HEAD, TWO_PI, TWO_PI_TRUE, BG, X, YL, forces,
 )
 from .seas import resolve_wave, wave_table
 
@@ -37,6 +37,11 @@ class BoatInfo:
     damping: dict
     notes: list
     r_eq: float = 0.0
+    kg: float = 0.0          # height of the CG above the keel (m)
+    kb: float = 0.0          # height of the centre of buoyancy above the keel (m)
+    bm: float = 0.0          # metacentric radius: waterplane's second moment / displaced volume (m)
+    gm: float = 0.0          # metacentric height KB + BM - KG (m; < 0: unstable upright)
+    hydro: object = None     # the hydrodynamic coefficients and their figures (None: the bottle model)
 
 
 def _equilibrium_z(draft, kb, weight) -> float:
@@ -54,7 +59,7 @@ def _equilibrium_z(draft, kb, weight) -> float:
     return 0.5 * (lo + hi)
 
 
-def _equilibrium_heeled(bott, weight, z0):
+def _equilibrium_heeled(bott, weight, z0, bg=0.0):
     """(z, r) where buoyancy balances the weight and the moment about the CG vanishes (calm water; Newton)."""
     p = np.zeros(N_P)
     p[NB] = bott.shape[0]
@@ -66,7 +71,7 @@ def _equilibrium_heeled(bott, weight, z0):
 
     def res(z, r):
         f, g, _, _, _, _ = forces(0.0, np.array([z, r, 0.0, 0.0, 0.0, 0.0]), p, tab)
-        return np.array([(f - weight) / weight, g / (weight * span)])
+        return np.array([(f - weight) / weight, (g + f * bg * math.sin(r)) / (weight * span)])
 
     z, r = z0, 0.0
     for _ in range(100):
@@ -88,7 +93,7 @@ def _equilibrium_heeled(bott, weight, z0):
     return float(z), float(r)
 
 
-def _coupled_periods(bott, z, r, mass, inertia):
+def _coupled_periods(bott, z, r, mass, inertia, bg=0.0):
     """Periods (heave-like, roll-like) of the heave-roll system linearised at (z, r) in calm water."""
     p = np.zeros(N_P)
     p[NB] = bott.shape[0]
@@ -98,7 +103,7 @@ def _coupled_periods(bott, z, r, mass, inertia):
 
     def fg(zz, rr):
         f, g, _, _, _, _ = forces(0.0, np.array([zz, rr, 0.0, 0.0, 0.0, 0.0]), p, tab)
-        return np.array([f, g])
+        return np.array([f, g + f * bg * math.sin(rr)])
 
     h = 1e-7
     K = -np.column_stack([(fg(z + h, r) - fg(z - h, r)) / (2 * h), (fg(z, r + h) - fg(z, r - h)) / (2 * h)])
@@ -173,13 +178,13 @@ def _mass_inertia(prm: BoatParams, hull: Hull, bott, mass_disp, inertia, inertia
     return mass, inertia, inertia_p, pitch_on
 
 
-def _equilibrium(prm: BoatParams, bott, mass, notes: list) -> tuple[float, float]:
+def _equilibrium(prm: BoatParams, bott, mass, notes: list, bg=0.0) -> tuple[float, float]:
     """(z, heel) at rest in calm water."""
     off = prm.cg_offset_m
     z_eq = 0.0 if prm.mass_kg is None else _equilibrium_z(bott[:, DRAFT], bott[:, KB], mass * prm.gravity_mps2)
     r_eq = 0.0
     if off != 0.0:
-        eq = _equilibrium_heeled(bott, mass * prm.gravity_mps2, z_eq)
+        eq = _equilibrium_heeled(bott, mass * prm.gravity_mps2, z_eq, bg)
         if eq is None:
             raise InputError("cg_offset_m", off, "a CG position the hull floats with (no equilibrium within 60 deg of heel)")
         z_eq, r_eq = eq
@@ -187,18 +192,34 @@ def _equilibrium(prm: BoatParams, bott, mass, notes: list) -> tuple[float, float
     return z_eq, r_eq
 
 
-def _stiffness(bott, z_eq, r_eq) -> tuple[float, float, float]:
-    """Hydrostatic stiffness in heave, roll and pitch of the bottles wet at rest."""
+def _metacentre(prm: BoatParams, hull: Hull, area, bott, mass) -> tuple[float, float, float, float]:
+    """(KG, KB, BM, BG): heights above the keel of the CG and of the centre of buoyancy, the metacentric
+    radius (rho g sum A x^2 over the weight: the bottles' roll stiffness per unit weight) and KG - KB."""
+    kb = hull.kb(area)
+    kg = prm.kg_m if prm.kg_m is not None else (hull.kg_m if hull.kg_m is not None else kb)
+    bm = float(np.sum(bott[:, KB] * bott[:, X] ** 2)) / (mass * prm.gravity_mps2)
+    bg = kg - kb
+    if abs(bg) < 1e-9:             # G at B (the listing's assumption): no lever at all
+        bg = 0.0
+    return kg, kb, bm, bg
+
+
+def _stiffness(bott, z_eq, r_eq, weight=0.0, bg=0.0) -> tuple[float, float, float]:
+    """Hydrostatic stiffness in heave, roll and pitch of the bottles wet at rest, less the weight's
+    lever ``W BG`` when the CG sits above the centre of buoyancy (roll stiffness W GM)."""
     kb_all = bott[:, KB]
     d_eq = bott[:, DRAFT] - z_eq - math.sin(r_eq) * bott[:, X]
     wet = d_eq > 0
     k_heave = float(np.sum(kb_all[wet]))
     k_roll = float(np.sum(kb_all[wet] * bott[wet, X] ** 2)) * math.cos(r_eq)
     k_pitch = float(np.sum(kb_all[wet] * bott[wet, YL] ** 2))
+    if bg != 0.0:
+        k_roll -= weight * bg * math.cos(r_eq)
+        k_pitch -= weight * bg
     return k_heave, k_roll, k_pitch
 
 
-def _natural_periods(prm: BoatParams, bott, z_eq, r_eq, mass, i_phys, inertia_p, ks, pitch_on, notes: list):
+def _natural_periods(prm: BoatParams, bott, z_eq, r_eq, mass, i_phys, inertia_p, ks, pitch_on, notes: list, bg=0.0):
     """Natural periods (heave, roll, pitch or None), coupled when the boat floats heeled."""
     k_heave, k_roll, k_pitch = ks
     off = prm.cg_offset_m
@@ -209,7 +230,7 @@ def _natural_periods(prm: BoatParams, bott, z_eq, r_eq, mass, i_phys, inertia_p,
     roll_period = 2 * math.pi * math.sqrt(i_phys / k_roll) if k_roll > 0 else math.inf
     if off != 0.0:
         # heeled: heave and roll are coupled; periods of the linearised 2 x 2 system at rest
-        heave_period, roll_period = _coupled_periods(bott, z_eq, r_eq, mass, i_phys)
+        heave_period, roll_period = _coupled_periods(bott, z_eq, r_eq, mass, i_phys, bg)
         notes.append("note: heeled at rest, heave and roll are coupled: the natural periods are those of the "
                      "linearised coupled system")
     pitch_period = 2 * math.pi * math.sqrt(inertia_p / k_pitch) if pitch_on and k_pitch > 0 else None
@@ -220,9 +241,9 @@ def _damping(prm: BoatParams, ks, mass, i_phys, inertia_p, pitch_on):
     """Damping coefficients (heave, roll linear, roll quadratic, pitch) and their summary."""
     k_heave, k_roll, k_pitch = ks
     c_heave = 2 * prm.heave_zeta * math.sqrt(k_heave * mass)
-    c_r1 = 2 * prm.roll_zeta * math.sqrt(k_roll * i_phys) if prm.roll_damping != "none" else 0.0
+    c_r1 = 2 * prm.roll_zeta * math.sqrt(max(k_roll, 0.0) * i_phys) if prm.roll_damping != "none" else 0.0
     c_r2 = prm.roll_quad * i_phys if prm.roll_damping == "quadratic" else 0.0
-    c_p = 2 * prm.pitch_zeta * math.sqrt(k_pitch * inertia_p) if pitch_on else 0.0
+    c_p = 2 * prm.pitch_zeta * math.sqrt(max(k_pitch, 0.0) * inertia_p) if pitch_on else 0.0
     damping = {"heave_zeta": prm.heave_zeta, "roll": prm.roll_damping,
                "roll_zeta": prm.roll_zeta if prm.roll_damping != "none" else 0.0,
                "roll_quad_per_rad": prm.roll_quad if prm.roll_damping == "quadratic" else 0.0}
@@ -231,7 +252,7 @@ def _damping(prm: BoatParams, ks, mass, i_phys, inertia_p, pitch_on):
     return (c_heave, c_r1, c_r2, c_p), damping
 
 
-def _param_array(prm: BoatParams, nb, nw, mass, inertia, inertia_p, pitch_on, coefs) -> np.ndarray:
+def _param_array(prm: BoatParams, nb, nw, mass, inertia, inertia_p, pitch_on, coefs, bg=0.0) -> np.ndarray:
     """The parameter array ``p`` of the physics."""
     c_heave, c_r1, c_r2, c_p = coefs
     hd = math.radians(prm.heading_deg)
@@ -250,6 +271,7 @@ def _param_array(prm: BoatParams, nb, nw, mass, inertia, inertia_p, pitch_on, co
     p[PITCH_ON] = 1.0 if pitch_on else 0.0
     p[COS_HEAD] = 1.0 if prm.heading_deg == 0 else math.cos(hd)
     p[SIN_HEAD] = 0.0 if prm.heading_deg == 0 else math.sin(hd)
+    p[BG] = bg
     return p
 
 
@@ -273,17 +295,21 @@ def pack_info(prm: BoatParams, arithmetic=None) -> tuple[Packed, BoatInfo]:
     bott, mass_disp, inertia, inertia_p = _bottle_rows(prm, hull, area, yl, num)
     mass, inertia, inertia_p, pitch_on = _mass_inertia(prm, hull, bott, mass_disp, inertia, inertia_p)
     notes = []
-    z_eq, r_eq = _equilibrium(prm, bott, mass, notes)
-    ks = _stiffness(bott, z_eq, r_eq)
-    periods = _natural_periods(prm, bott, z_eq, r_eq, mass, inertia, inertia_p, ks, pitch_on, notes)
+    kg, kb, bm, bg = _metacentre(prm, hull, area, bott, mass)
+    z_eq, r_eq = _equilibrium(prm, bott, mass, notes, bg)
+    ks = _stiffness(bott, z_eq, r_eq, mass * prm.gravity_mps2, bg)
+    if kb + bm - kg < 0:
+        notes.append(f"warning: GM = KB + BM - KG = {kb + bm - kg:.3g} m < 0: the boat is unstable upright "
+                     f"(CG {kg:g} m above the keel, metacentre {kb + bm:.3g} m): it lolls to one side or capsizes")
+    periods = _natural_periods(prm, bott, z_eq, r_eq, mass, inertia, inertia_p, ks, pitch_on, notes, bg)
     wave, wnotes = resolve_wave(prm)
     notes += wnotes
     comps, wave = wave_table(prm, wave)
     tab = np.vstack([bott, comps]).astype(float)
     coefs, damping = _damping(prm, ks, mass, inertia, inertia_p, pitch_on)
-    p = _param_array(prm, bott.shape[0], comps.shape[0], mass, inertia, inertia_p, pitch_on, coefs)
+    p = _param_array(prm, bott.shape[0], comps.shape[0], mass, inertia, inertia_p, pitch_on, coefs, bg)
     y0 = np.array([z_eq + prm.z0_m, r_eq + math.radians(prm.roll0_deg), math.radians(prm.pitch0_deg) if pitch_on else 0.0,
                    0.0, 0.0, 0.0])
     _resonance_notes(prm, wave, periods, notes)
-    info = BoatInfo(hull, mass, inertia, inertia_p, z_eq, *ks, *periods, wave, damping, notes, r_eq)
+    info = BoatInfo(hull, mass, inertia, inertia_p, z_eq, *ks, *periods, wave, damping, notes, r_eq, kg, kb, bm, kb + bm - kg)
     return Packed(p=p, tab=tab, y0=y0, t1=prm.t_end_s, notes=notes), info

@@ -72,7 +72,11 @@ def summarize(res, prm: BoatParams, info: BoatInfo, method: str, dt: float) -> d
         "heave_period_s": observed_period(t, z, skip),
         f"{a}_period_s": observed_period(t, ang, skip),
         "natural_heave_period_s": info.heave_period,
-        f"natural_{a}_period_s": info.roll_period,
+        f"natural_{a}_period_s": _finite(info.roll_period),
+        "kg_m": info.kg,
+        "kb_m": info.kb,
+        "bm_m": info.bm,
+        "gm_m": info.gm,
         "left_water": bool(out_ev is not None),
         "first_bottle_out_s": out_ev.t if out_ev else None,
         "max_bottles_out": int(np.max(res["bottles_out"])),
@@ -90,7 +94,7 @@ def summarize(res, prm: BoatParams, info: BoatInfo, method: str, dt: float) -> d
         s["max_roll_deg"] = s["max_pitch_deg"]
         s["rms_roll_deg"] = s["rms_pitch_deg"]
         s["roll_period_s"] = s["pitch_period_s"]
-        s["natural_roll_period_s"] = info.roll_period
+        s["natural_roll_period_s"] = _finite(info.roll_period)
     if info.pitch_period is not None:
         pd = res["pitch_deg"]
         s["max_pitch_deg"] = float(np.max(np.abs(pd)))
@@ -112,13 +116,19 @@ def summarize(res, prm: BoatParams, info: BoatInfo, method: str, dt: float) -> d
     return s
 
 
+def _finite(x):
+    """A period, or None for an unstable mode (no restoring force: no period)."""
+    return x if x is not None and math.isfinite(x) else None
+
+
 def attach(res, info: BoatInfo):
     """Keep the hydrostatics on the result: ``res.boat_info`` (object) and ``res.meta['hydrostatics']`` (JSON)."""
     res.boat_info = info
     res.meta["hydrostatics"] = {
         "mass_kg": info.mass, "inertia_roll_kg_m2": info.inertia_r, "z_eq_m": info.z_eq,
         "heel_eq_deg": math.degrees(info.r_eq), "natural_heave_period_s": info.heave_period,
-        "natural_roll_period_s": info.roll_period, "natural_pitch_period_s": info.pitch_period,
+        "natural_roll_period_s": _finite(info.roll_period), "natural_pitch_period_s": info.pitch_period,
+        "kg_m": info.kg, "kb_m": info.kb, "bm_m": info.bm, "gm_m": info.gm,
         "hull": info.hull.name, "wave": info.wave, "damping": info.damping,
     }
 

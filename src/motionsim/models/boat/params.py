@@ -31,6 +31,9 @@ class BoatParams(Params):
     cg_offset_m: float = param(0.0, "m", lo=-10, hi=10,
                                help="CG across the hull from the centre line (+ right): the boat floats heeled",
                                    label="CG off the centre line")
+    kg_m: float | None = param(None, "m", lo=-10, hi=10,
+                               help="height of the CG above the keel (default: the preset's; a CSV hull: at the centre of "
+                                    "buoyancy, GM = BM)", label="CG height above the keel (KG)")
     radius_of_gyration_m: float | None = param(None, "m", lo=0, lo_open=True,
                                                help="roll radius of gyration (default: sum m x^2, mass spread like the displaced water)")
     inertia_rule: str = param("physical", "", choices=("physical", "listing"),
@@ -81,4 +84,8 @@ def classic_params(**overrides) -> BoatParams:
     base = dict(hull="seed", bottle_area_m2=0.01, rho_kgm3=1.03, gravity_mps2=9.8, inertia_rule="listing", two_pi=TWO_PI_LISTING,
                 height_m=0.2, length_m=5.0, period_s=2.0, roll_damping="none", heave_zeta=0.0, t_end_s=10.0)
     base.update(overrides)
+    if "kg_m" not in overrides:
+        from .hulls import load_hull
+
+        base["kg_m"] = load_hull(base["hull"]).kb()      # the listing's G at the centre of buoyancy: GM = BM
     return BoatParams(**base)

@@ -42,7 +42,8 @@ Parameters
     radius of gyration (default: from the displaced water), wave (regular:
     height, length, period, depth; sea-state table; spectrum), damping.
 Forces
-    Gravity ``-m g``; buoyancy ``k_i max(d_i, 0)`` per bottle; heave damping
+    Gravity ``-m g``; buoyancy ``k_i max(d_i, 0)`` per bottle (its moment about the CG less
+    ``-F BG sin(angle)`` when the CG sits ``BG = KG - KB`` above the centre of buoyancy); heave damping
     ``-c_z dz/dt``; roll damping ``-c_r1 dr/dt - c_r2 dr/dt |dr/dt|``; pitch
     damping ``-c_p dp/dt`` (linear coefficients from the damping ratios given:
     ``c = 2 zeta sqrt(K J)`` with the hydrostatic stiffness K).
@@ -65,7 +66,8 @@ from ...core.vmath import sin4
 # ---- parameter array indices -------------------------------------------------
 NB, NW, MASS, INERTIA_R, INERTIA_P, GRAV, TWO_PI = 0, 1, 2, 3, 4, 5, 6
 C_HEAVE, C_ROLL1, C_ROLL2, C_PITCH, PITCH_ON, COS_HEAD, SIN_HEAD = 7, 8, 9, 10, 11, 12, 13
-N_P = 14
+BG = 14     # height of the CG above the centre of buoyancy (m): the weight's lever when heeled
+N_P = 15
 
 # ---- table columns: bottles first (rows 0..NB-1), then wave components --------
 # bottle rows:  X (lateral, m), YL (longitudinal, m), DRAFT (m), KB (N/m), unused
@@ -186,6 +188,11 @@ def _accel(y, p, fs, a):
     w = y[3]
     q = y[4]
     qp = y[5]
+    if p[BG] != 0.0:
+        # the bottles push up at their own x; heeled, the CG sits BG above the centre of buoyancy and
+        # the bottles (BG below it) swing BG sin(angle) to the high side: GM = BM - BG
+        gr = gr + f * p[BG] * math.sin(y[1])
+        gp = gp + f * p[BG] * math.sin(y[2])
     a[0] = (f - p[C_HEAVE] * w) / p[MASS] - p[GRAV]
     a[1] = ((gr - p[C_ROLL1] * q) - p[C_ROLL2] * q * abs(q)) / p[INERTIA_R]
     if p[PITCH_ON] > 0.0:

@@ -46,13 +46,14 @@ def describe_rao(hulls, periods, height_m, depth_m, method, dt) -> str:
             f"{method or DEFAULT_METHOD}, dt {dt or DEFAULT_DT:g} s, {RAO_CYCLES} wave periods a run (at least 40 s)")
 
 
-def rao(params: BoatParams, periods, method=None, dt=None, cycles=RAO_CYCLES, height_m=None):
+def rao(params: BoatParams, periods, method=None, dt=None, cycles=RAO_CYCLES, height_m=RAO_HEIGHT_M):
     """Sweep the wave period; heave and roll amplitude per unit wave height, from simulations.
 
     Each run lasts ``cycles`` wave periods (at least 40 s); the steady response at the wave
     frequency is fitted by least squares beside the free oscillation at the natural frequency
     (which never dies out without damping).  Wave length from period and depth (deep water
-    by default), height ``height_m`` (default: the params' height; keep it small for a linear RAO).
+    by default), height ``height_m`` (default ``RAO_HEIGHT_M`` = 0.02 m, as ``motionsim boat rao``: small, for
+    a linear RAO; the params' own wave height is not used).
     Returns a dict of arrays: period_s, length_m, heave_rao (heave amplitude / wave amplitude:
     = heave height / wave height), roll_deg_per_m (roll amplitude per metre of wave height),
     roll_rao_slope (roll amplitude / wave slope amplitude k a), pitch_deg_per_m (grid hulls), and the
@@ -60,7 +61,7 @@ def rao(params: BoatParams, periods, method=None, dt=None, cycles=RAO_CYCLES, he
     """
     method = method or DEFAULT_METHOD
     dt = dt or DEFAULT_DT
-    h = params.height_m if height_m is None else height_m
+    h = height_m
     if not h > 0:
         raise InputError("height_m", h, "a wave height > 0 m for a response curve")
     out = {"period_s": [], "length_m": [], "heave_rao": [], "roll_deg_per_m": [], "roll_rao_slope": []}
