@@ -168,4 +168,4 @@ def test_boat_rao_csv_has_plain_numbers(run_cli, tmp_path):
     lines = out.read_text().splitlines()
     assert lines[0] == "hull,period_s,length_m,heave_rao,roll_deg_per_m,roll_rao_slope"
     assert "np." not in out.read_text()
-    assert [float(v) for v in lines[1].split(",")[1:3]] == [1.0, pytest.approx(1.5602, abs=1e-4)]
+    assert [float(v) for v in lines[1].split(",")[1:3]] == [1.0, pytest.approx(9.8 / (2 * 3.141592653589793), rel=1e-9)]
