@@ -267,12 +267,20 @@ def test_sea_table_errors_name_the_field():
 
 
 def test_resonance_warning():
-    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED, period_s=1.2))
+    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED, period_s=1.2, hydrodynamics="none"))
     warn = [n for n in info.notes if n.startswith("warning")]
     assert any("heave natural period 1.25" in n and "leap" in n for n in warn)
     assert any("roll natural period 1.11" in n for n in warn)
-    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED, period_s=3.0))
+    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED, period_s=3.0, hydrodynamics="none"))
     assert not [n for n in info.notes if n.startswith("warning")]
+    # with the water's added mass the resonance moves: heave 1.97 s, roll 1.50 s (G at B)
+    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED, period_s=1.2))
+    assert not [n for n in info.notes if n.startswith("warning")]
+    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED, period_s=2.0))
+    warn = [n for n in info.notes if n.startswith("warning")]
+    assert any("heave natural period 1.97" in n and "leap" not in n for n in warn)
+    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED, period_s=1.6))
+    assert any("roll natural period 1.5" in n for n in info.notes)
 
 
 def test_resonant_wave_without_damping_makes_the_boat_leap():

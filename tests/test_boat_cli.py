@@ -33,7 +33,8 @@ def test_boat_json_summary(run_cli, tmp_path):
         assert key in s
     assert s["method"] == "seed-pc2" and s["dt_s"] == 0.01
     assert s["damping"] == {"heave_zeta": 0.1, "roll": "linear", "roll_zeta": 0.1, "roll_quad_per_rad": 0.0}
-    assert s["natural_heave_period_s"] == pytest.approx(1.25, abs=0.005)
+    assert s["hydrostatic_heave_period_s"] == pytest.approx(1.25, abs=0.005)
+    assert s["natural_heave_period_s"] == pytest.approx(1.97, abs=0.01)             # with added mass
     # a forced run settles to the wave's period
     assert s["heave_period_s"] == pytest.approx(2.0, rel=0.05)
     assert "implies a water depth" in err
@@ -42,7 +43,7 @@ def test_boat_json_summary(run_cli, tmp_path):
     rc, _, err = run_cli("boat", "--t-end", "2", "--out", str(out_json))
     assert rc == 0, err
     saved = json.loads(out_json.read_text())
-    assert saved["meta"]["hydrostatics"]["natural_heave_period_s"] == pytest.approx(1.2502, abs=1e-4)
+    assert saved["meta"]["hydrostatics"]["hydrostatic_heave_period_s"] == pytest.approx(1.2502, abs=1e-4)
     assert len(saved["trajectory"]["t"]) == 201
 
 

@@ -275,13 +275,37 @@ def _param_array(prm: BoatParams, nb, nw, mass, inertia, inertia_p, pitch_on, co
     return p
 
 
-def _resonance_notes(prm: BoatParams, wave: dict, periods, notes: list) -> None:
-    """The seed's warning about resonance, made real: a regular wave within 15 % of a natural period."""
+def _hydro(prm: BoatParams, hull: Hull, area, yl, z_eq, kg, mass, inertia, ks, notes: list):
+    """The strip method's coefficients (roll about the CG) and figures, or None (the bottle model)."""
+    if prm.hydrodynamics == "none":
+        return None
+    if prm.axis != "roll":
+        notes.append("note: hydrodynamics for longitudinal sections (axis pitch) are not modelled: the bottle model")
+        return None
+    from .hydro.build import figures, hull_sections, strip_for, usable
+
+    draft = hull.draft - z_eq
+    coef = strip_for(hull.name, hull_sections(hull.x, yl, draft, area), prm.rho_kgm3, prm.gravity_mps2)
+    if not usable(coef):
+        notes.append(f"note: the strip method gives negative radiation damping for the {hull.name} hull's sections "
+                     "(irregular frequencies of the close-fit method): the bottle model alone")
+        return None
+    coef = coef.about(kg - float(np.max(hull.draft)))
+    return {"coefficients": coef, **figures(coef, mass, inertia, ks[0], ks[1])}
+
+
+def _resonance_notes(prm: BoatParams, wave: dict, periods, notes: list, hydro=None) -> None:
+    """The seed's warning about resonance, made real: a regular wave within 15 % of a natural period (with
+    added mass when the hydrodynamics are modelled)."""
     heave_period, roll_period, pitch_period = periods
+    if hydro is not None:
+        heave_period = hydro["natural_heave_period_s"] or math.inf
+        roll_period = hydro["natural_roll_period_s"] or math.inf
     if prm.spectrum == "none" and wave["height_m"] > 0:
         for name, tn in (("heave", heave_period), (prm.axis, roll_period), ("pitch", pitch_period)):
             if tn and math.isfinite(tn) and abs(wave["period_s"] / tn - 1) < 0.15:
-                undamped = (name == "heave" and prm.heave_zeta == 0) or (name == prm.axis and prm.roll_damping == "none")
+                undamped = (hydro is None and ((name == "heave" and prm.heave_zeta == 0)
+                                               or (name == prm.axis and prm.roll_damping == "none")))
                 notes.append(f"warning: the wave period {wave['period_s']:g} s is within 15 % of the {name} natural period "
                              f"{tn:.3g} s (resonance" + (": without damping the boat will leap out of the water, as the "
                                                           "seed warns)" if undamped else ")"))
@@ -310,6 +334,8 @@ def pack_info(prm: BoatParams, arithmetic=None) -> tuple[Packed, BoatInfo]:
     p = _param_array(prm, bott.shape[0], comps.shape[0], mass, inertia, inertia_p, pitch_on, coefs, bg)
     y0 = np.array([z_eq + prm.z0_m, r_eq + math.radians(prm.roll0_deg), math.radians(prm.pitch0_deg) if pitch_on else 0.0,
                    0.0, 0.0, 0.0])
-    _resonance_notes(prm, wave, periods, notes)
-    info = BoatInfo(hull, mass, inertia, inertia_p, z_eq, *ks, *periods, wave, damping, notes, r_eq, kg, kb, bm, kb + bm - kg)
+    hydro = _hydro(prm, hull, area, yl, z_eq, kg, mass, inertia, ks, notes)
+    _resonance_notes(prm, wave, periods, notes, hydro)
+    info = BoatInfo(hull, mass, inertia, inertia_p, z_eq, *ks, *periods, wave, damping, notes, r_eq, kg, kb, bm, kb + bm - kg,
+                    hydro)
     return Packed(p=p, tab=tab, y0=y0, t1=prm.t_end_s, notes=notes), info

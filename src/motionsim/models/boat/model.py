@@ -73,6 +73,9 @@ def summarize(res, prm: BoatParams, info: BoatInfo, method: str, dt: float) -> d
         f"{a}_period_s": observed_period(t, ang, skip),
         "natural_heave_period_s": info.heave_period,
         f"natural_{a}_period_s": _finite(info.roll_period),
+        "hydrostatic_heave_period_s": info.heave_period,
+        f"hydrostatic_{a}_period_s": _finite(info.roll_period),
+        "hydrodynamics": prm.hydrodynamics if info.hydro is not None else "none",
         "kg_m": info.kg,
         "kb_m": info.kb,
         "bm_m": info.bm,
@@ -89,6 +92,7 @@ def summarize(res, prm: BoatParams, info: BoatInfo, method: str, dt: float) -> d
         "damping": info.damping,
         "max_accel_z_mps2": float(np.max(np.abs(res["accel_z"]))),
     }
+    s.update(hydro_figures(info))
     if a == "pitch":
         # keep the roll names too, for tools that read them
         s["max_roll_deg"] = s["max_pitch_deg"]
@@ -116,6 +120,14 @@ def summarize(res, prm: BoatParams, info: BoatInfo, method: str, dt: float) -> d
     return s
 
 
+def hydro_figures(info: BoatInfo) -> dict:
+    """The figures of the hydrodynamic coefficients (natural periods with added mass, added-mass and damping
+    ratios), or nothing for the bottle model."""
+    if info.hydro is None:
+        return {}
+    return {k: v for k, v in info.hydro.items() if k != "coefficients"}
+
+
 def _finite(x):
     """A period, or None for an unstable mode (no restoring force: no period)."""
     return x if x is not None and math.isfinite(x) else None
@@ -129,8 +141,10 @@ def attach(res, info: BoatInfo):
         "heel_eq_deg": math.degrees(info.r_eq), "natural_heave_period_s": info.heave_period,
         "natural_roll_period_s": _finite(info.roll_period), "natural_pitch_period_s": info.pitch_period,
         "kg_m": info.kg, "kb_m": info.kb, "bm_m": info.bm, "gm_m": info.gm,
+        "hydrostatic_heave_period_s": info.heave_period, "hydrostatic_roll_period_s": _finite(info.roll_period),
         "hull": info.hull.name, "wave": info.wave, "damping": info.damping,
     }
+    res.meta["hydrostatics"].update(hydro_figures(info))
 
 
 def run(params: BoatParams | None = None, method=None, dt=None, **options):

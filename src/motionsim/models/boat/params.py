@@ -41,6 +41,10 @@ class BoatParams(Params):
                                   label="Inertia rule (physical or the listing's)", advanced=True)
     two_pi: float = param(TWO_PI_TRUE, "rad", lo=6.28, hi=6.29, help="2 pi (the listing uses 6.28318)",
                           label="Two pi (listing constant)", advanced=True)
+    hydrodynamics: str = param("strip", "", choices=("strip", "none"),
+                               help="strip: added mass, radiation damping and wave excitation from the hull's sections "
+                                    "(strip method); none: the bottles alone, as the seed",
+                               label="Hydrodynamics (strip or none)")
     # regular wave
     height_m: float = param(0.2, "m", lo=0, help="wave height, crest to trough (0: calm water)", label="Wave height")
     length_m: float | None = param(None, "m", lo=0, lo_open=True,
@@ -82,7 +86,8 @@ class BoatParams(Params):
 def classic_params(**overrides) -> BoatParams:
     """Listing 4 as published: the same model with the listing's numbers and quirks."""
     base = dict(hull="seed", bottle_area_m2=0.01, rho_kgm3=1.03, gravity_mps2=9.8, inertia_rule="listing", two_pi=TWO_PI_LISTING,
-                height_m=0.2, length_m=5.0, period_s=2.0, roll_damping="none", heave_zeta=0.0, t_end_s=10.0)
+                height_m=0.2, length_m=5.0, period_s=2.0, roll_damping="none", heave_zeta=0.0, t_end_s=10.0,
+                hydrodynamics="none")
     base.update(overrides)
     if "kg_m" not in overrides:
         from .hulls import load_hull

@@ -1,0 +1,93 @@
+"""The boat's hydrodynamics: the strip method against closed forms and against Capytaine."""
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from motionsim.models import boat
+from motionsim.models.boat.hydro import HydroCoefficients, linear_rao, natural_period, section_coefficients
+from motionsim.models.boat.hydro.build import OMEGAS, hull_sections, strip_for
+
+DATA = Path(__file__).parent / "data" / "capytaine"
+RHO, G = 1025.0, 9.8
+
+
+def test_semicircle_infinite_frequency_heave_added_mass_is_half_the_displaced_mass_of_a_circle():
+    th = np.linspace(math.pi, 2 * math.pi, 61)
+    c = section_coefficients([np.column_stack([np.cos(th), np.sin(th)])], [1.0, 3.0], h=0.05)
+    assert c["added_mass_inf"][1, 1] == pytest.approx(RHO * math.pi / 2, rel=0.01)
+    # the exciting force by the Haskind relation equals the one from the diffraction potential
+    np.testing.assert_allclose(np.abs(c["excitation_haskind"][:, 1]), np.abs(c["excitation"][:, 1]), rtol=0.01)
+    assert np.all(c["damping"][:, 1, 1] > 0)
+
+
+def _capytaine(name):
+    d = json.loads((DATA / f"{name}.json").read_text())
+    rows = d["rows"][::-1]                                    # ascending omega
+    exc = np.array([np.array(r["excitation_re"]) + 1j * np.array(r["excitation_im"]) for r in rows])
+    a = np.array([r["added_mass"] for r in rows])
+    coef = HydroCoefficients(np.array([r["omega"] for r in rows]), a, np.array([r["damping"] for r in rows]), exc,
+                             a[-1], source=f"capytaine {d['capytaine_version']}", hull=name)
+    return d, coef
+
+
+def _hull_6m(d):
+    """The Capytaine body as bottles: the half-section's drafts at x = 0.05 ... 0.95 m, each 0.1 m x 6 m."""
+    if d["body"] == "barge":
+        xs, dr = np.round(np.arange(0.05, 1.0, 0.1), 2), np.full(10, 0.5)
+    else:
+        h = boat.load_hull("seed")
+        xs, dr = h.x, h.draft
+    return xs, dr
+
+
+@pytest.mark.parametrize("name", ["barge", "seed"])
+def test_strip_method_against_capytaine(name):
+    """Natural periods with added mass within 10 % (heave, roll); linear RAO peak period within 10 % and
+    height within 25 %; G at the centre of buoyancy (GM = BM) as the issue's comparison."""
+    d, capy = _capytaine(name)
+    xs, dr = _hull_6m(d)
+    area = np.full(xs.size, 0.6)
+    strip = strip_for(name, hull_sections(xs, np.zeros(xs.size), dr, area), RHO, G)
+    mass = RHO * 2 * np.sum(area * dr)
+    inertia = RHO * 2 * np.sum(area * dr * xs ** 2)
+    kb_n = RHO * G * area
+    k_heave = 2 * kb_n.sum()
+    k_roll = 2 * np.sum(kb_n * xs ** 2)                        # G at B
+    zg = -(np.max(dr) - boat.Hull(name, xs, dr).kb(area))     # G at B, below the waterline
+    cs, cc = strip.about(zg), capy.about(zg)
+    for dof, inert, k in ((1, mass, k_heave), (2, inertia, k_roll)):
+        ts, _, zs = natural_period(cs, inert, k, dof)
+        tc, _, zc = natural_period(cc, inert, k, dof)
+        print(f"{name} dof {dof}: natural period strip {ts:.3f} s, Capytaine {tc:.3f} s; damping ratio {zs:.3f}, {zc:.3f}")
+        assert ts == pytest.approx(tc, rel=0.10)
+    om = np.linspace(capy.omega[0], capy.omega[-1], 400)
+    rs = linear_rao(cs, mass, inertia, k_heave, k_roll, om)
+    rc = linear_rao(cc, mass, inertia, k_heave, k_roll, om)
+    for key in ("heave", "roll"):
+        s, c = np.abs(rs[key]), np.abs(rc[key])
+        sel = 2 * np.pi / om < 4.0
+        i, j = np.argmax(np.where(sel, s, 0)), np.argmax(np.where(sel, c, 0))
+        print(f"{name} {key} RAO peak: strip {s[i]:.3g} at {2 * np.pi / om[i]:.3f} s, Capytaine {c[j]:.3g} at {2 * np.pi / om[j]:.3f} s")
+        assert 2 * np.pi / om[i] == pytest.approx(2 * np.pi / om[j], rel=0.10)
+        assert s[i] == pytest.approx(c[j], rel=0.25)
+
+
+def test_long_waves_give_a_heave_rao_of_one():
+    _, info = boat.pack_info(boat.BoatParams())
+    coef = info.hydro["coefficients"]
+    r = linear_rao(coef, info.mass, info.inertia_r, info.k_heave, info.k_roll, [2 * math.pi / 30.0])
+    assert abs(r["heave"][0]) == pytest.approx(1.0, abs=0.02)
+
+
+def test_default_boat_reports_both_kinds_of_period():
+    s = boat.run(boat.BoatParams(t_end_s=5.0)).summary
+    assert s["hydrostatic_heave_period_s"] == pytest.approx(1.2502, abs=1e-4)
+    assert s["natural_heave_period_s"] > 1.5 * s["hydrostatic_heave_period_s"]
+    assert 0 < s["damping_ratio_heave"] < 1 and 0 < s["added_mass_ratio_roll"] < 2
+    assert boat.run(boat.BoatParams(t_end_s=5.0, hydrodynamics="none")).summary["natural_heave_period_s"] == \
+        pytest.approx(1.2502, abs=1e-4)
+    assert OMEGAS[0] < 2 * math.pi / 20 and OMEGAS[-1] > 2 * math.pi / 0.5
