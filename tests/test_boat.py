@@ -8,7 +8,14 @@ import pytest
 from motionsim import simulate
 from motionsim.core.errors import InputError
 from motionsim.models import boat
-from motionsim.models.boat import BoatParams
+from motionsim.models.boat import BoatParams as _BoatParams
+
+
+def BoatParams(**kw):  # noqa: N802
+    """The bottle model (hydrodynamics none) unless asked: these are its closed forms; the water's added
+    mass, damping and wave force are tested in test_boat_hydro.py."""
+    return _BoatParams(**{"hydrodynamics": "none", **kw})
+
 
 CALM = dict(height_m=0.0)
 #: the bottle model's own assumption, G at the centre of buoyancy (GM = BM): the closed forms below use it
@@ -274,12 +281,12 @@ def test_resonance_warning():
     _, info = boat.pack_info(BoatParams(kg_m=KB_SEED, period_s=3.0, hydrodynamics="none"))
     assert not [n for n in info.notes if n.startswith("warning")]
     # with the water's added mass the resonance moves: heave 1.97 s, roll 1.50 s (G at B)
-    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED, period_s=1.2))
+    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED, period_s=1.2, hydrodynamics="strip"))
     assert not [n for n in info.notes if n.startswith("warning")]
-    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED, period_s=2.0))
+    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED, period_s=2.0, hydrodynamics="strip"))
     warn = [n for n in info.notes if n.startswith("warning")]
     assert any("heave natural period 1.97" in n and "leap" not in n for n in warn)
-    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED, period_s=1.6))
+    _, info = boat.pack_info(BoatParams(kg_m=KB_SEED, period_s=1.6, hydrodynamics="strip"))
     assert any("roll natural period 1.5" in n for n in info.notes)
 
 

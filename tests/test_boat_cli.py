@@ -52,8 +52,11 @@ def test_boat_rao_writes_a_comparison_plot(run_cli, tmp_path):
     rc, out, err = run_cli("boat", "rao", "--hull", "seed", "--hull", "deep-vee", "--plot", str(plot))
     assert rc == 0, err
     assert plot.stat().st_size > 5000
-    assert "seed: natural periods heave 1.250 s, roll 1.274 s" in out       # G at the waterline: GM 0.652 m
-    assert "deep-vee: natural periods heave 1.250 s, roll 1.130 s" in out
+    # with added mass (strip method), G at the waterline
+    assert "seed: natural periods heave 1.965 s, roll 1.634 s" in out
+    assert "hydrostatic periods heave 1.250 s, roll 1.274 s" in out
+    assert "hydrostatic periods heave 1.250 s, roll 1.130 s" in out
+    assert "linear (coefficients, sway free): peak heave RAO" in out
     assert f"wrote {plot}" in err.splitlines()
 
 

@@ -91,3 +91,52 @@ def test_default_boat_reports_both_kinds_of_period():
     assert boat.run(boat.BoatParams(t_end_s=5.0, hydrodynamics="none")).summary["natural_heave_period_s"] == \
         pytest.approx(1.2502, abs=1e-4)
     assert OMEGAS[0] < 2 * math.pi / 20 and OMEGAS[-1] > 2 * math.pi / 0.5
+
+
+def test_memory_fit_reproduces_the_damping_within_5_percent():
+    from motionsim.models.boat.hydro.timedomain import FIT_OMEGA_MAX, radiation_fits
+
+    for hull in ("seed", "flat-bottom", "deep-vee"):
+        _, info = boat.pack_info(boat.BoatParams(hull=hull))
+        coef = info.hydro["coefficients"]
+        om = coef.omega[coef.omega <= FIT_OMEGA_MAX]
+        for fit, d in zip(radiation_fits(coef), (1, 2)):
+            b = coef.damping[coef.omega <= FIT_OMEGA_MAX, d, d]
+            err = np.max(np.abs(fit.damping(om) - b)) / np.max(b)
+            print(f"{hull} dof {d}: memory fit error {err:.3f} of the peak damping")
+            assert err < 0.05
+            assert np.all(np.roots(np.concatenate([[1.0], fit.q[::-1]])).real < 0)      # stable
+
+
+def _decay_zeta(t, x):
+    """Damping ratio from the log decrement of cycles 2 to 4 (the first carries the start's transient)."""
+    _, v = boat.peaks(t, x)
+    v = v[v > 0]
+    d = [math.log(v[i] / v[i + 1]) for i in range(1, 4)]
+    return float(np.mean([x / math.sqrt(4 * math.pi ** 2 + x * x) for x in d]))
+
+
+def test_free_decay_settles_with_the_damping_ratio_of_the_coefficients():
+    prm = boat.BoatParams(hull="flat-bottom", height_m=0.0, t_end_s=14.0)
+    heave = boat.run(prm.replace(z0_m=0.01))
+    roll = boat.run(prm.replace(roll0_deg=1.0))
+    s = heave.summary
+    zh = _decay_zeta(heave.t, heave["z"] - heave.boat_info.z_eq)
+    zr = _decay_zeta(roll.t, roll["roll"])
+    print(f"heave zeta {zh:.4f} (coefficients {s['damping_ratio_heave']:.4f}), roll {zr:.4f} ({s['damping_ratio_roll']:.4f})")
+    assert zh == pytest.approx(s["damping_ratio_heave"], rel=0.10)
+    assert zr == pytest.approx(s["damping_ratio_roll"], rel=0.10)
+    assert boat.observed_period(roll.t, roll["roll"]) == pytest.approx(s["natural_roll_period_s"], rel=0.02)
+
+
+def test_time_domain_with_memory_matches_the_linear_rao_for_small_waves():
+    """Bottles + A_inf + the fitted memory + the wave force against [-w^2 (M + A) - i w B + C] X = F (sway held,
+    as the time domain has no sway)."""
+    prm = boat.BoatParams()
+    periods = [1.5, 2.2, 3.0]
+    c = boat.rao(prm, periods, height_m=0.002, cycles=20)
+    _, info = boat.pack_info(prm)
+    lr = linear_rao(info.hydro["coefficients"], info.mass, info.inertia_r, info.k_heave, info.k_roll,
+                    2 * np.pi / np.array(periods), sway=False)
+    np.testing.assert_allclose(c["heave_rao"], np.abs(lr["heave"]), rtol=0.03)
+    np.testing.assert_allclose(np.radians(c["roll_deg_per_m"]) * 2, np.abs(lr["roll"]), rtol=0.03)

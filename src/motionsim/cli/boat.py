@@ -129,7 +129,12 @@ def cmd(args) -> int:
         nat = f"  natural periods: heave {info.heave_period:.3f} s, {ang} {info.roll_period:.3f} s"
         if info.pitch_period:
             nat += f", pitch {info.pitch_period:.3f} s"
-        print(nat)
+        print(nat + (" (hydrostatic)" if info.hydro else ""))
+        if info.hydro:
+            h = info.hydro
+            tr = f"{h['natural_roll_period_s']:.3f} s" if h["natural_roll_period_s"] else "none (unstable)"
+            print(f"  with the water's added mass: heave {h['natural_heave_period_s']:.3f} s, {ang} {tr}; radiation "
+                  f"damping ratio heave {h['damping_ratio_heave']:.3g}, {ang} {h['damping_ratio_roll'] or 0:.3g} (strip method)")
         wv = info.wave
         if prm.spectrum == "none":
             print(f"  wave: height {wv['height_m']:g} m, period {wv['period_s']:g} s, length {wv['length_m']:.4g} m ({wv['source']})")
@@ -219,6 +224,11 @@ def cmd_rao(args) -> int:
               f"{args.axis} {c['natural_roll_period_s']:.3f} s; peak heave RAO {c['heave_rao'].max():.3g} at "
               f"{c['period_s'][c['heave_rao'].argmax()]:.3g} s, peak {args.axis} {c['roll_deg_per_m'].max():.3g} deg/m at "
               f"{c['period_s'][c['roll_deg_per_m'].argmax()]:.3g} s")
+        if "linear_heave_rao" in c:
+            lh, lr = c["linear_heave_rao"], c["linear_roll_deg_per_m"]
+            print(f"  linear (coefficients, sway free): peak heave RAO {lh.max():.3g} at {c['period_s'][lh.argmax()]:.3g} s, "
+                  f"peak {args.axis} {lr.max():.3g} deg/m at {c['period_s'][lr.argmax()]:.3g} s; hydrostatic periods "
+                  f"heave {c['hydrostatic_heave_period_s']:.3f} s, {args.axis} {c['hydrostatic_roll_period_s']:.3f} s")
     headers = ["period s"] + [f"{c['hull']} heave" for c in curves] + [f"{c['hull']} {args.axis} deg/m" for c in curves]
     rows = []
     for i, T in enumerate(periods):
@@ -261,6 +271,11 @@ def plot_rao(curves, path, height):
         a1.axvline(c["natural_heave_period_s"], color=line.get_color(), ls=":", lw=0.8)
         line2, = a2.plot(c["period_s"], c["roll_deg_per_m"], marker=".", label=c["hull"])
         a2.axvline(c["natural_roll_period_s"], color=line2.get_color(), ls=":", lw=0.8)
+        if "linear_heave_rao" in c:
+            a1.plot(c["period_s"], c["linear_heave_rao"], color=line.get_color(), ls="--", lw=1.0,
+                    label=f"{c['hull']} linear")
+            a2.plot(c["period_s"], c["linear_roll_deg_per_m"], color=line2.get_color(), ls="--", lw=1.0,
+                    label=f"{c['hull']} linear")
         if "pitch_deg_per_m" in c:
             line3, = axes[2].plot(c["period_s"], c["pitch_deg_per_m"], marker=".", label=c["hull"])
             axes[2].axvline(c["natural_pitch_period_s"], color=line3.get_color(), ls=":", lw=0.8)
@@ -273,7 +288,8 @@ def plot_rao(curves, path, height):
         a.grid(alpha=0.3)
         a.legend()
         a.set_yscale("log")
-    fig.suptitle(f"response amplitude operator (wave height {height:g} m; dotted: natural periods)")
+    fig.suptitle(f"response amplitude operator (wave height {height:g} m; dotted: natural periods;\n"
+                 "dashed: linear, from the hydrodynamic coefficients, sway free)")
     fig.tight_layout()
     save_figure(fig, path)
     plt.close(fig)

@@ -13,7 +13,7 @@ from .hulls import Hull, _spacing, grid_hull, load_hull
 from .params import BoatParams
 from .physics import (
     C_HEAVE, C_PITCH, C_ROLL1, C_ROLL2, COS_HEAD, DRAFT, GRAV, INERTIA_P, INERTIA_R, KB, MASS, N_P, NB, NW, PITCH_ON,
-    SIN_HEAD, TWO_PI, TWO_PI_TRUE, BG, X, YL, forces,
+    SIN_HEAD, TWO_PI, TWO_PI_TRUE, BG, N_RAD, N_TAB_COLS, X, YL, forces,
 )
 from .seas import resolve_wave, wave_table
 
@@ -330,11 +330,16 @@ def pack_info(prm: BoatParams, arithmetic=None) -> tuple[Packed, BoatInfo]:
     notes += wnotes
     comps, wave = wave_table(prm, wave)
     tab = np.vstack([bott, comps]).astype(float)
+    tab = np.hstack([tab, np.zeros((tab.shape[0], N_TAB_COLS - tab.shape[1]))])
     coefs, damping = _damping(prm, ks, mass, inertia, inertia_p, pitch_on)
     p = _param_array(prm, bott.shape[0], comps.shape[0], mass, inertia, inertia_p, pitch_on, coefs, bg)
-    y0 = np.array([z_eq + prm.z0_m, r_eq + math.radians(prm.roll0_deg), math.radians(prm.pitch0_deg) if pitch_on else 0.0,
-                   0.0, 0.0, 0.0])
+    y0 = np.zeros(6 + 2 * N_RAD)
+    y0[:3] = (z_eq + prm.z0_m, r_eq + math.radians(prm.roll0_deg), math.radians(prm.pitch0_deg) if pitch_on else 0.0)
     hydro = _hydro(prm, hull, area, yl, z_eq, kg, mass, inertia, ks, notes)
+    if hydro is not None:
+        from .hydro.timedomain import pack_hydro
+
+        hydro["memory"] = pack_hydro(p, tab, hydro["coefficients"], prm.heading_deg == 0)
     _resonance_notes(prm, wave, periods, notes, hydro)
     info = BoatInfo(hull, mass, inertia, inertia_p, z_eq, *ks, *periods, wave, damping, notes, r_eq, kg, kb, bm, kb + bm - kg,
                     hydro)

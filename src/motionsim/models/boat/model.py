@@ -11,6 +11,7 @@ from ...core.model import EventSpec, Model, Packed, Var
 from .analysis import msdv, observed_period
 from .hydrostatics import BoatInfo, pack_info
 from .params import BoatParams
+from .physics import N_RAD
 
 
 class BoatModel(Model):
@@ -19,7 +20,9 @@ class BoatModel(Model):
     positions = (Var("z", "m", "heave of the CG from the equilibrium waterline"),
                  Var("roll", "rad", "roll angle (pitch for a longitudinal section)"),
                  Var("pitch", "rad", "pitch angle (grid hulls; 0 otherwise)"))
-    speeds = (Var("w", "m/s"), Var("q", "rad/s"), Var("q_pitch", "rad/s"))
+    speeds = (Var("w", "m/s"), Var("q", "rad/s"), Var("q_pitch", "rad/s"),
+              *(Var(f"mem_heave{k}", "m", "heave radiation memory state (Cummins, fitted)") for k in range(N_RAD)),
+              *(Var(f"mem_roll{k}", "rad", "roll radiation memory state (Cummins, fitted)") for k in range(N_RAD)))
     events = (EventSpec("bottle_out", direction=-1, help="a bottle leaves the water"),
               EventSpec("hull_out", direction=-1, help="the whole hull leaves the water"))
     outputs = (Var("roll_deg", "deg"), Var("pitch_deg", "deg"), Var("wave_m", "m", "water surface at the CG"),
@@ -125,7 +128,9 @@ def hydro_figures(info: BoatInfo) -> dict:
     ratios), or nothing for the bottle model."""
     if info.hydro is None:
         return {}
-    return {k: v for k, v in info.hydro.items() if k != "coefficients"}
+    out = {k: v for k, v in info.hydro.items() if k not in ("coefficients", "memory")}
+    out.update({k: v for k, v in info.hydro.get("memory", {}).items() if k.startswith("memory_fit")})
+    return out
 
 
 def _finite(x):

@@ -60,6 +60,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from ...core.jit import njit
 from ...core.vmath import sin4
 
@@ -67,14 +69,24 @@ from ...core.vmath import sin4
 NB, NW, MASS, INERTIA_R, INERTIA_P, GRAV, TWO_PI = 0, 1, 2, 3, 4, 5, 6
 C_HEAVE, C_ROLL1, C_ROLL2, C_PITCH, PITCH_ON, COS_HEAD, SIN_HEAD = 7, 8, 9, 10, 11, 12, 13
 BG = 14     # height of the CG above the centre of buoyancy (m): the weight's lever when heeled
-N_P = 15
+# hydrodynamics (Cummins): on, infinite-frequency added mass (heave kg, roll kg m^2), the memory systems'
+# time scales w0 and companion-form coefficients q (denominator) and c (numerator), N_RAD states each
+HYD_ON, AINF_H, AINF_R, W0_H, W0_R = 15, 16, 17, 18, 19
+N_RAD = 6
+Q_H, C_H, Q_R, C_R = 20, 26, 32, 38
+N_P = 44
+#: the state: z, roll, pitch, their speeds, then the heave and the roll memory states
+S_MEM_H, S_MEM_R = 6, 6 + N_RAD
 
 # ---- table columns: bottles first (rows 0..NB-1), then wave components --------
 # bottle rows:  X (lateral, m), YL (longitudinal, m), DRAFT (m), KB (N/m), unused
-# wave rows:    AMP (m), PER (s), LEN (m), PHASE (rad), unused
+# wave rows:    AMP (m), PER (s), LEN (m), PHASE (rad), unused, then the wave force the hydrodynamics add
+#               to the bottles' per metre of amplitude, heave (N) and roll (N m), in phase with the surface
+#               at the CG (sin) and a quarter period ahead (cos)
 X, YL, DRAFT, KB = 0, 1, 2, 3
 AMP, PER, LEN, PHASE = 0, 1, 2, 3
-N_TAB_COLS = 5
+DH_S, DH_C, DR_S, DR_C = 5, 6, 7, 8
+N_TAB_COLS = 9
 
 TWO_PI_TRUE = 2.0 * math.pi
 TWO_PI_LISTING = 6.28318
@@ -179,11 +191,41 @@ def forces(t, y, p, tab):
 
 @njit(cache=True)
 def deriv(t, y, p, tab, a):
-    _accel(y, p, forces(t, y, p, tab), a)
+    _accel(t, y, p, tab, forces(t, y, p, tab), a)
 
 
 @njit(cache=True)
-def _accel(y, p, fs, a):
+def wave_force(t, p, tab):
+    """The wave force (heave N, roll N m) the hydrodynamics add to the bottles': excitation with the
+    pressure's decay with depth and the diffraction, less what the bottles feel of the same wave."""
+    nb = int(p[NB])
+    fh = 0.0
+    fr = 0.0
+    for c in range(nb, nb + int(p[NW])):
+        th = wave_phase(t, 0.0, 0.0, p, tab, c)
+        s = math.sin(th)
+        co = math.cos(th)
+        fh += tab[c, AMP] * (tab[c, DH_S] * s + tab[c, DH_C] * co)
+        fr += tab[c, AMP] * (tab[c, DR_S] * s + tab[c, DR_C] * co)
+    return fh, fr
+
+
+@njit(cache=True)
+def memory(y, p, s0, w0, qi, ci, u, a):
+    """One memory system: returns its force c . x (times w0) and puts dx/dt in a (companion form)."""
+    mu = 0.0
+    back = 0.0
+    for k in range(N_RAD):
+        mu += p[ci + k] * y[s0 + k]
+        back += p[qi + k] * y[s0 + k]
+    for k in range(N_RAD - 1):
+        a[s0 - 3 + k] = w0 * y[s0 + k + 1]
+    a[s0 - 3 + N_RAD - 1] = u - w0 * back
+    return w0 * mu
+
+
+@njit(cache=True)
+def _accel(t, y, p, tab, fs, a):
     f, gr, gp, _, _, _ = fs
     w = y[3]
     q = y[4]
@@ -193,8 +235,18 @@ def _accel(y, p, fs, a):
         # the bottles (BG below it) swing BG sin(angle) to the high side: GM = BM - BG
         gr = gr + f * p[BG] * math.sin(y[1])
         gp = gp + f * p[BG] * math.sin(y[2])
-    a[0] = (f - p[C_HEAVE] * w) / p[MASS] - p[GRAV]
-    a[1] = ((gr - p[C_ROLL1] * q) - p[C_ROLL2] * q * abs(q)) / p[INERTIA_R]
+    if p[HYD_ON] > 0.0:
+        # Cummins: (m + A_inf) z'' = bottles - weight - memory + wave force (the same for roll)
+        fh, fr = wave_force(t, p, tab)
+        mh = memory(y, p, S_MEM_H, p[W0_H], Q_H, C_H, w, a)
+        mr = memory(y, p, S_MEM_R, p[W0_R], Q_R, C_R, q, a)
+        a[0] = ((f - p[C_HEAVE] * w) - mh + fh - p[MASS] * p[GRAV]) / (p[MASS] + p[AINF_H])
+        a[1] = (((gr - p[C_ROLL1] * q) - p[C_ROLL2] * q * abs(q)) - mr + fr) / (p[INERTIA_R] + p[AINF_R])
+    else:
+        a[0] = (f - p[C_HEAVE] * w) / p[MASS] - p[GRAV]
+        a[1] = ((gr - p[C_ROLL1] * q) - p[C_ROLL2] * q * abs(q)) / p[INERTIA_R]
+        for k in range(2 * N_RAD):
+            a[3 + k] = 0.0
     if p[PITCH_ON] > 0.0:
         a[2] = (gp - p[C_PITCH] * qp) / p[INERTIA_P]
     else:
@@ -210,7 +262,10 @@ def events(t, y, p, tab, g):
 
 @njit(cache=True)
 def outputs(t, y, p, tab, o):
-    _outputs_of(t, y, p, tab, forces(t, y, p, tab), o)
+    fs = forces(t, y, p, tab)
+    a = np.zeros(3 + 2 * N_RAD)
+    _accel(t, y, p, tab, fs, a)
+    _outputs_of(t, y, p, tab, fs, o, a[0])
 
 
 @njit(cache=True)
@@ -218,15 +273,15 @@ def deriv_outputs(t, y, p, tab, a, o):
     """deriv and outputs at one state from one evaluation of forces() (the compiled driver takes
     the outputs at each step's end with the step's last derivative)."""
     fs = forces(t, y, p, tab)
-    _accel(y, p, fs, a)
-    _outputs_of(t, y, p, tab, fs, o)
+    _accel(t, y, p, tab, fs, a)
+    _outputs_of(t, y, p, tab, fs, o, a[0])
 
 
 @njit(cache=True)
-def _outputs_of(t, y, p, tab, fs, o):
+def _outputs_of(t, y, p, tab, fs, o, accel_z):
     f, gr, gp, dmin, dmax, nout = fs
     o[0] = y[1] * 180.0 / math.pi
     o[1] = y[2] * 180.0 / math.pi
     o[2] = surface(t, 0.0, 0.0, p, tab)
-    o[3] = (f - p[C_HEAVE] * y[3]) / p[MASS] - p[GRAV]
+    o[3] = accel_z
     o[4] = nout

@@ -46,6 +46,20 @@ def describe_rao(hulls, periods, height_m, depth_m, method, dt) -> str:
             f"{method or DEFAULT_METHOD}, dt {dt or DEFAULT_DT:g} s, {RAO_CYCLES} wave periods a run (at least 40 s)")
 
 
+def linear_curves(info, periods) -> dict:
+    """The linear frequency-domain RAOs from the hydrodynamic coefficients, sway free (exact for small waves):
+    heave per unit wave height and roll per metre of wave height, and the natural periods with added mass."""
+    from .hydro import linear_rao
+
+    coef = info.hydro["coefficients"]
+    om = 2 * math.pi / np.asarray(periods, float)
+    r = linear_rao(coef, info.mass, info.inertia_r, info.k_heave, info.k_roll, om)
+    return {"linear_heave_rao": np.abs(r["heave"]), "linear_roll_deg_per_m": np.degrees(np.abs(r["roll"])) / 2,
+            "natural_heave_period_s": info.hydro["natural_heave_period_s"],
+            "natural_roll_period_s": info.hydro["natural_roll_period_s"],
+            "hydrostatic_heave_period_s": info.heave_period, "hydrostatic_roll_period_s": info.roll_period}
+
+
 def rao(params: BoatParams, periods, method=None, dt=None, cycles=RAO_CYCLES, height_m=RAO_HEIGHT_M):
     """Sweep the wave period; heave and roll amplitude per unit wave height, from simulations.
 
@@ -57,7 +71,8 @@ def rao(params: BoatParams, periods, method=None, dt=None, cycles=RAO_CYCLES, he
     Returns a dict of arrays: period_s, length_m, heave_rao (heave amplitude / wave amplitude:
     = heave height / wave height), roll_deg_per_m (roll amplitude per metre of wave height),
     roll_rao_slope (roll amplitude / wave slope amplitude k a), pitch_deg_per_m (grid hulls), and the
-    natural periods.
+    natural periods; with the hydrodynamics, also linear_heave_rao and linear_roll_deg_per_m from the coefficients
+    (sway free; the time domain holds the boat in sway) and the natural periods with added mass.
     """
     method = method or DEFAULT_METHOD
     dt = dt or DEFAULT_DT
@@ -90,6 +105,8 @@ def rao(params: BoatParams, periods, method=None, dt=None, cycles=RAO_CYCLES, he
     res_d = {k: np.array(v) for k, v in out.items()}
     res_d["natural_heave_period_s"] = info0.heave_period
     res_d["natural_roll_period_s"] = info0.roll_period
+    if info0.hydro is not None:
+        res_d.update(linear_curves(info0, res_d["period_s"]))
     if info0.pitch_period is not None:
         res_d["natural_pitch_period_s"] = info0.pitch_period
     res_d["hull"] = info0.hull.name

@@ -79,11 +79,12 @@ def strip_for(name, sections, rho, g) -> HydroCoefficients:
 
 
 def usable(coef: HydroCoefficients) -> bool:
-    """Whether the strip method's damping is physical: no radiation damping below -10 % of its peak in heave
-    or roll (Frank's method fails near its irregular frequencies and on sections with shallow bridges
-    between deep hulls)."""
+    """Whether the strip method's damping is physical up to 8 rad/s (periods from 0.79 s): no radiation damping
+    below -10 % of its peak in heave or roll (Frank's method fails near its irregular frequencies, at shorter
+    periods, and on sections with shallow bridges between deep hulls)."""
+    sel = coef.omega <= 8.0
     for d in (1, 2):
-        b = coef.damping[:, d, d]
+        b = coef.damping[sel, d, d]
         if np.min(b) < -0.1 * max(np.max(b), 1e-12):
             return False
     return True

@@ -7,7 +7,7 @@ order n - 1: K falls off as 1/s) is fitted to it over the computed frequencies b
 weighted least squares of Sanathanan and Koerner (1963), with the poles kept stable, and realised
 in companion form on the time scale 1/w0 (w0 the frequency of the largest damping)::
 
-    x' = w0 (F x + e_n u),  mu = w0 c . x        (u the body's speed, mu the memory force)
+    x' = w0 F x + e_n u,  mu = w0 c . x        (u the body's speed, mu the memory force)
 
 (Perez and Fossen, "Time- vs. frequency-domain identification of parametric radiation force models
 for marine structures at zero speed", MIC 2008, survey such fits.)
