@@ -27,9 +27,11 @@ C_DIR = HERE / "c"
 BUILD = Path(os.environ.get("MOTIONSIM_BENCH_BUILD", "/tmp/motionsim-bench-build"))
 METHOD_CODES = {"euler": 0, "semi-implicit-euler": 1, "heun": 2, "seed-pc2": 3, "rk4": 4, "seed-abm4": 5,
                 "seed-abm4-rk4start": 6}
-SKIP_FIELDS = {"t_end", "t1", "dt", "t0", "duration"}
+SKIP_FIELDS = {"t_end", "t1", "dt", "t0", "duration", "kg_m"}   # kg_m: the C boat keeps G at B
 #: parameters set for the benchmarks where a model's defaults make a trivial run
-FIXED = {"reference": {"k_ps2": 4.0, "x0_m": 1.0, "c_ps": 0.1}}
+#: (the boat: the bottle model with G at B, which benchmarks/c/models/boat.h restates)
+FIXED = {"reference": {"k_ps2": 4.0, "x0_m": 1.0, "c_ps": 0.1},
+         "boat": {"hydrodynamics": "none", "kg_m": 0.29523195876288655}}
 
 
 def base_of(name, mod):

@@ -2,7 +2,7 @@
  * motionsim's compiled batch against hand-written C.  Not used by motionsim. */
 #include "../common.h"
 #define N_POS 3
-#define N_VEL 3
+#define N_VEL 15   /* w, q, q_pitch, then the 12 radiation memory states (idle: the bottle model) */
 #define N_EV 2
 #define N_OUT 5
 static const int EV_DIR[N_EV] = {-1, -1};
@@ -47,6 +47,7 @@ static inline void accel(const double *y, const double *p, BoatF F, double *a) {
     a[0] = (F.f - p[C_HEAVE] * w) / p[MASS] - p[GRAV];
     a[1] = ((F.gr - p[C_ROLL1] * q) - p[C_ROLL2] * q * fabs(q)) / p[INERTIA_R];
     a[2] = p[PITCH_ON] > 0.0 ? (F.gp - p[C_PITCH] * qp) / p[INERTIA_P] : 0.0;
+    for (int k = 3; k < N_VEL; k++) a[k] = 0.0;
 }
 
 static inline void deriv(double t, const double *y, const double *p, const Tab *T, double *a) {

@@ -60,8 +60,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from ...core.jit import njit
 from ...core.vmath import sin4
 
@@ -263,9 +261,19 @@ def events(t, y, p, tab, g):
 @njit(cache=True)
 def outputs(t, y, p, tab, o):
     fs = forces(t, y, p, tab)
-    a = np.zeros(3 + 2 * N_RAD)
-    _accel(t, y, p, tab, fs, a)
-    _outputs_of(t, y, p, tab, fs, o, a[0])
+    _outputs_of(t, y, p, tab, fs, o, heave_accel(t, y, p, tab, fs[0]))
+
+
+@njit(cache=True)
+def heave_accel(t, y, p, tab, f):
+    """The CG's vertical acceleration (what deriv puts in a[0]) from the bottles' force f."""
+    if p[HYD_ON] > 0.0:
+        mh = 0.0
+        for k in range(N_RAD):
+            mh += p[C_H + k] * y[S_MEM_H + k]
+        fh, _ = wave_force(t, p, tab)
+        return ((f - p[C_HEAVE] * y[3]) - p[W0_H] * mh + fh - p[MASS] * p[GRAV]) / (p[MASS] + p[AINF_H])
+    return (f - p[C_HEAVE] * y[3]) / p[MASS] - p[GRAV]
 
 
 @njit(cache=True)

@@ -15,8 +15,18 @@ from .statespace import RadiationFit, fit_radiation
 FIT_OMEGA_MAX = 8.0
 
 
+_FITS: dict = {}
+
+
 def radiation_fits(coef: HydroCoefficients) -> tuple[RadiationFit, RadiationFit]:
-    """The heave and roll memory systems fitted to the coefficients (about the CG)."""
+    """The heave and roll memory systems fitted to the coefficients (about the CG; kept for the process)."""
+    key = (coef.hull, coef.roll_axis_m, coef.damping.tobytes(), coef.added_mass.tobytes())
+    if key not in _FITS:
+        _FITS[key] = _fit(coef)
+    return _FITS[key]
+
+
+def _fit(coef: HydroCoefficients) -> tuple[RadiationFit, RadiationFit]:
     sel = coef.omega <= FIT_OMEGA_MAX
     fits = []
     for d in (1, 2):
