@@ -98,8 +98,14 @@ TERMS = {
         "inertia_rule"),
     "metacentric height (GM)": term(
         "Naval architects' measure of a boat's stiffness in roll: at a small roll angle r the righting moment is "
-        "m g GM sin r. Here the bottles give it directly, rho g (sum A x^2) sin r, as if the CG sat at the centre of "
-        "the displaced water (GM = sum A x^2 / displaced volume)."),
+        "m g GM sin r, GM = KB + BM - KG: the centre of buoyancy's height above the keel plus the metacentric "
+        "radius (sum A x^2 / displaced volume) less the CG's height. A negative GM: an unstable boat.",
+        "kg_m", "gm_m"),
+    "added mass and radiation damping": term(
+        "A hull that moves pushes water with it (added mass: longer natural periods) and makes waves that carry "
+        "energy away (radiation damping); the wave pushes it with less than the surface's full height "
+        "(the pressure decays with depth; the hull diffracts it). From the hull's sections by a strip method.",
+        "hydrodynamics", "natural_heave_period_s", "hydrostatic_heave_period_s", "damping_ratio_heave"),
     "two pi": term(
         "2 pi = 6.28319 turns a fraction of a wave cycle (t/period + x/length) into radians for the sine; "
         "listing 4's 6.28318 is an option because the published table was computed with it.",
