@@ -140,3 +140,14 @@ def test_time_domain_with_memory_matches_the_linear_rao_for_small_waves():
                     2 * np.pi / np.array(periods), sway=False)
     np.testing.assert_allclose(c["heave_rao"], np.abs(lr["heave"]), rtol=0.03)
     np.testing.assert_allclose(np.radians(c["roll_deg_per_m"]) * 2, np.abs(lr["roll"]), rtol=0.03)
+
+
+def test_a_section_the_close_fit_method_cannot_do_falls_back_to_the_bottles_and_says_so():
+    """The trihull's shallow bridge between deep hulls and the catamaran's gap give negative damping
+    (the catamaran's at its heave natural period, near its gap resonance): the boat runs as
+    the bottle model with a note."""
+    for hull in ("trihull", "catamaran"):
+        s = boat.run(boat.BoatParams(hull=hull, t_end_s=5.0)).summary
+        assert s["hydrodynamics"] == "none" and "damping_ratio_heave" not in s
+        assert any("strip method gives negative radiation damping" in n for n in s["notes"])
+    assert boat.run(boat.BoatParams(hull="seed", t_end_s=5.0)).summary["hydrodynamics"] == "strip"

@@ -291,7 +291,12 @@ def _hydro(prm: BoatParams, hull: Hull, area, yl, z_eq, kg, mass, inertia, ks, n
                      "(irregular frequencies of the close-fit method): the bottle model alone")
         return None
     coef = coef.about(kg - float(np.max(hull.draft)))
-    return {"coefficients": coef, **figures(coef, mass, inertia, ks[0], ks[1])}
+    figs = figures(coef, mass, inertia, ks[0], ks[1])
+    if any(z is not None and z <= 0 for z in (figs["damping_ratio_heave"], figs["damping_ratio_roll"])):
+        notes.append(f"note: the strip method gives negative radiation damping for the {hull.name} hull's sections "
+                     "at its natural period (a multi-hull's gap resonance): the bottle model alone")
+        return None
+    return {"coefficients": coef, **figs}
 
 
 def _resonance_notes(prm: BoatParams, wave: dict, periods, notes: list, hydro=None) -> None:
