@@ -67,7 +67,7 @@ def test_boat_rao_peak_is_the_same_in_the_cli_and_on_the_web(client, run_cli):
     cli = json.loads(out)
     seed = cli["hulls"][0]
     i = max(range(len(seed["heave_rao"])), key=seed["heave_rao"].__getitem__)
-    assert seed["hull"] == "seed" and seed["period_s"][i] == pytest.approx(1.3)
+    assert seed["hull"] == "seed" and seed["period_s"][i] == pytest.approx(2.2)      # with added mass (strip)
 
     answer, job = page_study(client, "boat")
     rows = [row for row in job["rows"] if row["point"]["hull"] == "seed"]

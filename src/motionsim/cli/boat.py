@@ -223,15 +223,16 @@ def cmd_rao(args) -> int:
 
     print(ran)
     for c in curves:
+        tr = _period(c["natural_roll_period_s"])
         print(f"{c['hull']}: natural periods heave {c['natural_heave_period_s']:.3f} s, "
-              f"{args.axis} {c['natural_roll_period_s']:.3f} s; peak heave RAO {c['heave_rao'].max():.3g} at "
+              f"{args.axis} {tr}; peak heave RAO {c['heave_rao'].max():.3g} at "
               f"{c['period_s'][c['heave_rao'].argmax()]:.3g} s, peak {args.axis} {c['roll_deg_per_m'].max():.3g} deg/m at "
               f"{c['period_s'][c['roll_deg_per_m'].argmax()]:.3g} s")
         if "linear_heave_rao" in c:
             lh, lr = c["linear_heave_rao"], c["linear_roll_deg_per_m"]
             print(f"  linear (coefficients, sway free): peak heave RAO {lh.max():.3g} at {c['period_s'][lh.argmax()]:.3g} s, "
                   f"peak {args.axis} {lr.max():.3g} deg/m at {c['period_s'][lr.argmax()]:.3g} s; hydrostatic periods "
-                  f"heave {c['hydrostatic_heave_period_s']:.3f} s, {args.axis} {c['hydrostatic_roll_period_s']:.3f} s")
+                  f"heave {c['hydrostatic_heave_period_s']:.3f} s, {args.axis} {_period(c['hydrostatic_roll_period_s'])}")
     headers = ["period s"] + [f"{c['hull']} heave" for c in curves] + [f"{c['hull']} {args.axis} deg/m" for c in curves]
     rows = []
     for i, T in enumerate(periods):
@@ -239,6 +240,11 @@ def cmd_rao(args) -> int:
     print_table(rows, headers, title=f"response per unit wave height (wave height {args.rao_height:g} m, "
                 + ("deep water)" if args.depth_m is None else f"depth {args.depth_m:g} m)"))
     return 0
+
+
+def _period(v) -> str:
+    """A natural period for the text, or 'none (unstable)' (no restoring force)."""
+    return f"{v:.3f} s" if v is not None and math.isfinite(v) else "none (unstable)"
 
 
 def write_rao_csv(curves, path):
@@ -273,7 +279,8 @@ def plot_rao(curves, path, height):
         line, = a1.plot(c["period_s"], c["heave_rao"], marker=".", label=c["hull"])
         a1.axvline(c["natural_heave_period_s"], color=line.get_color(), ls=":", lw=0.8)
         line2, = a2.plot(c["period_s"], c["roll_deg_per_m"], marker=".", label=c["hull"])
-        a2.axvline(c["natural_roll_period_s"], color=line2.get_color(), ls=":", lw=0.8)
+        if c["natural_roll_period_s"] is not None and math.isfinite(c["natural_roll_period_s"]):
+            a2.axvline(c["natural_roll_period_s"], color=line2.get_color(), ls=":", lw=0.8)
         if "linear_heave_rao" in c:
             a1.plot(c["period_s"], c["linear_heave_rao"], color=line.get_color(), ls="--", lw=1.0,
                     label=f"{c['hull']} linear")

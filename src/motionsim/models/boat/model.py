@@ -129,7 +129,7 @@ def hydro_figures(info: BoatInfo) -> dict:
     if info.hydro is None:
         return {}
     out = {k: v for k, v in info.hydro.items() if k not in ("coefficients", "memory")}
-    out.update({k: v for k, v in info.hydro.get("memory", {}).items() if k.startswith("memory_fit")})
+    out.update({k: v for k, v in info.hydro.get("memory", {}).items() if k.startswith(("memory_fit", "fastest"))})
     return out
 
 
@@ -179,6 +179,8 @@ def _check_diverged(res, prm: BoatParams, info: BoatInfo, method, dt):
 
     m = get_method(method)
     periods = [p for p in (info.heave_period, info.roll_period, info.pitch_period) if p and math.isfinite(p) and p > 0]
+    if info.hydro is not None and info.hydro.get("memory", {}).get("fastest_memory_rad_s"):
+        periods.append(2.0 * math.pi / info.hydro["memory"]["fastest_memory_rad_s"])   # the radiation memory's fastest pole
     limit = LIMITS.get(m.name)
     if m.adaptive or limit is None or not periods:
         return

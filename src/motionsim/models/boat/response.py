@@ -57,7 +57,8 @@ def linear_curves(info, periods) -> dict:
     return {"linear_heave_rao": np.abs(r["heave"]), "linear_roll_deg_per_m": np.degrees(np.abs(r["roll"])) / 2,
             "natural_heave_period_s": info.hydro["natural_heave_period_s"],
             "natural_roll_period_s": info.hydro["natural_roll_period_s"],
-            "hydrostatic_heave_period_s": info.heave_period, "hydrostatic_roll_period_s": info.roll_period}
+            "hydrostatic_heave_period_s": info.heave_period,
+            "hydrostatic_roll_period_s": info.roll_period if math.isfinite(info.roll_period) else None}
 
 
 def rao(params: BoatParams, periods, method=None, dt=None, cycles=RAO_CYCLES, height_m=RAO_HEIGHT_M):
@@ -104,7 +105,7 @@ def rao(params: BoatParams, periods, method=None, dt=None, cycles=RAO_CYCLES, he
             out.setdefault("pitch_deg_per_m", []).append(math.degrees(pa) / h)
     res_d = {k: np.array(v) for k, v in out.items()}
     res_d["natural_heave_period_s"] = info0.heave_period
-    res_d["natural_roll_period_s"] = info0.roll_period
+    res_d["natural_roll_period_s"] = info0.roll_period if math.isfinite(info0.roll_period) else None
     if info0.hydro is not None:
         res_d.update(linear_curves(info0, res_d["period_s"]))
     if info0.pitch_period is not None:
