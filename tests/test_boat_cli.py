@@ -4,9 +4,14 @@ import json
 
 import pytest
 
+from motionsim.models.boat import load_hull
+
+#: G at the centre of buoyancy (the bottle model's assumption, GM = BM), as the figures below
+KB = repr(load_hull("seed").kb())
+
 
 def test_boat_inlet_wind_5_uses_the_table_and_prints_the_implied_depth(run_cli):
-    rc, out, err = run_cli("boat", "--sea", "inlet", "--wind", "5")
+    rc, out, err = run_cli("boat", "--sea", "inlet", "--wind", "5", "--kg", KB)
     assert rc == 0, err
     assert "height 0.2 m, period 2 s, length 5 m (part 4 table 1: inlet, wind 5 m/s)" in out
     assert "implies a water depth of 0.877 m" in out and "deep water gives 6.24 m" in out
@@ -28,7 +33,8 @@ def test_boat_json_summary(run_cli, tmp_path):
         assert key in s
     assert s["method"] == "seed-pc2" and s["dt_s"] == 0.01
     assert s["damping"] == {"heave_zeta": 0.1, "roll": "linear", "roll_zeta": 0.1, "roll_quad_per_rad": 0.0}
-    assert s["natural_heave_period_s"] == pytest.approx(1.25, abs=0.005)
+    assert s["hydrostatic_heave_period_s"] == pytest.approx(1.25, abs=0.005)
+    assert s["natural_heave_period_s"] == pytest.approx(1.97, abs=0.01)             # with added mass
     # a forced run settles to the wave's period
     assert s["heave_period_s"] == pytest.approx(2.0, rel=0.05)
     assert "implies a water depth" in err
@@ -37,7 +43,7 @@ def test_boat_json_summary(run_cli, tmp_path):
     rc, _, err = run_cli("boat", "--t-end", "2", "--out", str(out_json))
     assert rc == 0, err
     saved = json.loads(out_json.read_text())
-    assert saved["meta"]["hydrostatics"]["natural_heave_period_s"] == pytest.approx(1.2502, abs=1e-4)
+    assert saved["meta"]["hydrostatics"]["hydrostatic_heave_period_s"] == pytest.approx(1.2502, abs=1e-4)
     assert len(saved["trajectory"]["t"]) == 201
 
 
@@ -46,8 +52,11 @@ def test_boat_rao_writes_a_comparison_plot(run_cli, tmp_path):
     rc, out, err = run_cli("boat", "rao", "--hull", "seed", "--hull", "deep-vee", "--plot", str(plot))
     assert rc == 0, err
     assert plot.stat().st_size > 5000
-    assert "seed: natural periods heave 1.250 s, roll 1.112 s" in out
-    assert "deep-vee: natural periods heave 1.250 s, roll 0.961 s" in out
+    # with added mass (strip method), G at the waterline
+    assert "seed: natural periods heave 1.965 s, roll 1.634 s" in out
+    assert "hydrostatic periods heave 1.250 s, roll 1.274 s" in out
+    assert "hydrostatic periods heave 1.250 s, roll 1.130 s" in out
+    assert "linear (coefficients, sway free): peak heave RAO" in out
     assert f"wrote {plot}" in err.splitlines()
 
 
@@ -154,3 +163,13 @@ def test_boat_params_errors_name_the_flag(run_cli):
     assert rc == 2 and "--period = 1e+162 is not accepted: expected a number in (0, 1000] s" in err
     rc, _, err = run_cli("boat", "rao", "--rao-height", "-1")
     assert rc == 2 and "--rao-height" in err
+
+
+def test_boat_rao_csv_has_plain_numbers(run_cli, tmp_path):
+    out = tmp_path / "r.csv"
+    rc, _, err = run_cli("boat", "rao", "--periods", "1:2:2", "--out", str(out))
+    assert rc == 0, err
+    lines = out.read_text().splitlines()
+    assert lines[0] == "hull,period_s,length_m,heave_rao,roll_deg_per_m,roll_rao_slope"
+    assert "np." not in out.read_text()
+    assert [float(v) for v in lines[1].split(",")[1:3]] == [1.0, pytest.approx(9.8 / (2 * 3.141592653589793), rel=1e-9)]

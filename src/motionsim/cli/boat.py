@@ -27,15 +27,18 @@ EPILOG = """examples:
 
 hulls: seed (part 4 figure 3), flat-bottom, deep-vee, catamaran, trihull, or a CSV file with
 columns x,draft[,area] (m, m, m^2; a half-section, mirrored).  The moment of inertia is
-sum(m x^2) (listing 4 summed 2 m x: see `motionsim classic boat`).  Damping: none as the seed
-unless asked for; natural periods come from the hydrostatics (heave 2 pi sqrt(m / (rho g sum A)),
-roll 2 pi sqrt(I / (rho g sum A x^2))), with a warning when the wave period is within 15 %."""
+sum(m x^2) (listing 4 summed 2 m x: see `motionsim classic boat`).  The water's added mass,
+radiation damping (with its memory) and wave force come from the hull's sections by a strip
+method (--hydrodynamics strip, the default; none: the bottles alone, as the seed); natural periods
+with added mass beside the hydrostatic ones (heave 2 pi sqrt(m / (rho g sum A)), roll
+2 pi sqrt(I / (W GM)), GM = KB + BM - KG with --kg the CG above the keel), with a warning when the
+wave period is within 15 %."""
 
 
 #: the sections of ``--help``: BoatParams' fields by what they set (a field in none lands in "other")
 GROUPS = (
     ("hull", ("bottle_area_m2", "section_length_m", "grid_length_m", "grid_stations", "grid_taper", "cg_offset_m", "axis",
-              "mass_kg", "radius_of_gyration_m", "inertia_rule", "rho_kgm3", "gravity_mps2", "two_pi")),
+              "mass_kg", "kg_m", "radius_of_gyration_m", "inertia_rule", "rho_kgm3", "gravity_mps2", "two_pi")),
     ("waves", ("sea", "wind_mps", "height_m", "length_m", "period_s", "depth_m", "heading_deg", "spectrum", "hs_m", "tp_s",
                "gamma", "components", "seed")),
     ("damping", ("heave_zeta", "roll_damping", "roll_zeta", "roll_quad", "pitch_zeta")),
@@ -71,7 +74,7 @@ def register(sub, help_text):
     r.add_argument("--periods", metavar="A:B:N", default="{:g}:{:g}:{:d}".format(*RAO_PERIODS),
                    help="rao: wave periods from A to B s in N steps (default %(default)s)")
     r.add_argument("--rao-height", type=positive_float("--rao-height", "m"), default=RAO_HEIGHT_M,
-                   help="rao: wave height in m (small: a linear response; default %(default)s)")
+                   help="rao: wave height in m (small: a linear response; default %(default)s, as Python's rao())")
     add_method_options(p, prog.default_method, prog.default_dt)
     add_output_options(p)
     p.set_defaults(func=cmd)
@@ -129,7 +132,12 @@ def cmd(args) -> int:
         nat = f"  natural periods: heave {info.heave_period:.3f} s, {ang} {info.roll_period:.3f} s"
         if info.pitch_period:
             nat += f", pitch {info.pitch_period:.3f} s"
-        print(nat)
+        print(nat + (" (hydrostatic)" if info.hydro else ""))
+        if info.hydro:
+            h = info.hydro
+            tr = f"{h['natural_roll_period_s']:.3f} s" if h["natural_roll_period_s"] else "none (unstable)"
+            print(f"  with the water's added mass: heave {h['natural_heave_period_s']:.3f} s, {ang} {tr}; radiation "
+                  f"damping ratio heave {h['damping_ratio_heave']:.3g}, {ang} {h['damping_ratio_roll'] or 0:.3g} (strip method)")
         wv = info.wave
         if prm.spectrum == "none":
             print(f"  wave: height {wv['height_m']:g} m, period {wv['period_s']:g} s, length {wv['length_m']:.4g} m ({wv['source']})")
@@ -215,10 +223,16 @@ def cmd_rao(args) -> int:
 
     print(ran)
     for c in curves:
+        tr = _period(c["natural_roll_period_s"])
         print(f"{c['hull']}: natural periods heave {c['natural_heave_period_s']:.3f} s, "
-              f"{args.axis} {c['natural_roll_period_s']:.3f} s; peak heave RAO {c['heave_rao'].max():.3g} at "
+              f"{args.axis} {tr}; peak heave RAO {c['heave_rao'].max():.3g} at "
               f"{c['period_s'][c['heave_rao'].argmax()]:.3g} s, peak {args.axis} {c['roll_deg_per_m'].max():.3g} deg/m at "
               f"{c['period_s'][c['roll_deg_per_m'].argmax()]:.3g} s")
+        if "linear_heave_rao" in c:
+            lh, lr = c["linear_heave_rao"], c["linear_roll_deg_per_m"]
+            print(f"  linear (coefficients, sway free): peak heave RAO {lh.max():.3g} at {c['period_s'][lh.argmax()]:.3g} s, "
+                  f"peak {args.axis} {lr.max():.3g} deg/m at {c['period_s'][lr.argmax()]:.3g} s; hydrostatic periods "
+                  f"heave {c['hydrostatic_heave_period_s']:.3f} s, {args.axis} {_period(c['hydrostatic_roll_period_s'])}")
     headers = ["period s"] + [f"{c['hull']} heave" for c in curves] + [f"{c['hull']} {args.axis} deg/m" for c in curves]
     rows = []
     for i, T in enumerate(periods):
@@ -226,6 +240,11 @@ def cmd_rao(args) -> int:
     print_table(rows, headers, title=f"response per unit wave height (wave height {args.rao_height:g} m, "
                 + ("deep water)" if args.depth_m is None else f"depth {args.depth_m:g} m)"))
     return 0
+
+
+def _period(v) -> str:
+    """A natural period for the text, or 'none (unstable)' (no restoring force)."""
+    return f"{v:.3f} s" if v is not None and math.isfinite(v) else "none (unstable)"
 
 
 def write_rao_csv(curves, path):
@@ -240,8 +259,8 @@ def write_rao_csv(curves, path):
     buf.write("hull,period_s,length_m,heave_rao,roll_deg_per_m,roll_rao_slope\n")
     for c in curves:
         for i in range(len(c["period_s"])):
-            buf.write(f"{c['hull']},{c['period_s'][i]!r},{c['length_m'][i]!r},{c['heave_rao'][i]!r},"
-                      f"{c['roll_deg_per_m'][i]!r},{c['roll_rao_slope'][i]!r}\n")
+            cells = [float(c[k][i]) for k in ("period_s", "length_m", "heave_rao", "roll_deg_per_m", "roll_rao_slope")]
+            buf.write(c["hull"] + "," + ",".join(repr(v) for v in cells) + "\n")
     atomic_write(path, buf.getvalue())
 
 
@@ -260,7 +279,13 @@ def plot_rao(curves, path, height):
         line, = a1.plot(c["period_s"], c["heave_rao"], marker=".", label=c["hull"])
         a1.axvline(c["natural_heave_period_s"], color=line.get_color(), ls=":", lw=0.8)
         line2, = a2.plot(c["period_s"], c["roll_deg_per_m"], marker=".", label=c["hull"])
-        a2.axvline(c["natural_roll_period_s"], color=line2.get_color(), ls=":", lw=0.8)
+        if c["natural_roll_period_s"] is not None and math.isfinite(c["natural_roll_period_s"]):
+            a2.axvline(c["natural_roll_period_s"], color=line2.get_color(), ls=":", lw=0.8)
+        if "linear_heave_rao" in c:
+            a1.plot(c["period_s"], c["linear_heave_rao"], color=line.get_color(), ls="--", lw=1.0,
+                    label=f"{c['hull']} linear")
+            a2.plot(c["period_s"], c["linear_roll_deg_per_m"], color=line2.get_color(), ls="--", lw=1.0,
+                    label=f"{c['hull']} linear")
         if "pitch_deg_per_m" in c:
             line3, = axes[2].plot(c["period_s"], c["pitch_deg_per_m"], marker=".", label=c["hull"])
             axes[2].axvline(c["natural_pitch_period_s"], color=line3.get_color(), ls=":", lw=0.8)
@@ -273,7 +298,8 @@ def plot_rao(curves, path, height):
         a.grid(alpha=0.3)
         a.legend()
         a.set_yscale("log")
-    fig.suptitle(f"response amplitude operator (wave height {height:g} m; dotted: natural periods)")
+    fig.suptitle(f"response amplitude operator (wave height {height:g} m; dotted: natural periods;\n"
+                 "dashed: linear, from the hydrodynamic coefficients, sway free)")
     fig.tight_layout()
     save_figure(fig, path)
     plt.close(fig)

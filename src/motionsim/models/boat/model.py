@@ -11,6 +11,7 @@ from ...core.model import EventSpec, Model, Packed, Var
 from .analysis import msdv, observed_period
 from .hydrostatics import BoatInfo, pack_info
 from .params import BoatParams
+from .physics import N_RAD
 
 
 class BoatModel(Model):
@@ -19,7 +20,9 @@ class BoatModel(Model):
     positions = (Var("z", "m", "heave of the CG from the equilibrium waterline"),
                  Var("roll", "rad", "roll angle (pitch for a longitudinal section)"),
                  Var("pitch", "rad", "pitch angle (grid hulls; 0 otherwise)"))
-    speeds = (Var("w", "m/s"), Var("q", "rad/s"), Var("q_pitch", "rad/s"))
+    speeds = (Var("w", "m/s"), Var("q", "rad/s"), Var("q_pitch", "rad/s"),
+              *(Var(f"mem_heave{k}", "m", "heave radiation memory state (Cummins, fitted)") for k in range(N_RAD)),
+              *(Var(f"mem_roll{k}", "rad", "roll radiation memory state (Cummins, fitted)") for k in range(N_RAD)))
     events = (EventSpec("bottle_out", direction=-1, help="a bottle leaves the water"),
               EventSpec("hull_out", direction=-1, help="the whole hull leaves the water"))
     outputs = (Var("roll_deg", "deg"), Var("pitch_deg", "deg"), Var("wave_m", "m", "water surface at the CG"),
@@ -72,7 +75,14 @@ def summarize(res, prm: BoatParams, info: BoatInfo, method: str, dt: float) -> d
         "heave_period_s": observed_period(t, z, skip),
         f"{a}_period_s": observed_period(t, ang, skip),
         "natural_heave_period_s": info.heave_period,
-        f"natural_{a}_period_s": info.roll_period,
+        f"natural_{a}_period_s": _finite(info.roll_period),
+        "hydrostatic_heave_period_s": info.heave_period,
+        f"hydrostatic_{a}_period_s": _finite(info.roll_period),
+        "hydrodynamics": prm.hydrodynamics if info.hydro is not None else "none",
+        "kg_m": info.kg,
+        "kb_m": info.kb,
+        "bm_m": info.bm,
+        "gm_m": info.gm,
         "left_water": bool(out_ev is not None),
         "first_bottle_out_s": out_ev.t if out_ev else None,
         "max_bottles_out": int(np.max(res["bottles_out"])),
@@ -85,12 +95,13 @@ def summarize(res, prm: BoatParams, info: BoatInfo, method: str, dt: float) -> d
         "damping": info.damping,
         "max_accel_z_mps2": float(np.max(np.abs(res["accel_z"]))),
     }
+    s.update(hydro_figures(info))
     if a == "pitch":
         # keep the roll names too, for tools that read them
         s["max_roll_deg"] = s["max_pitch_deg"]
         s["rms_roll_deg"] = s["rms_pitch_deg"]
         s["roll_period_s"] = s["pitch_period_s"]
-        s["natural_roll_period_s"] = info.roll_period
+        s["natural_roll_period_s"] = _finite(info.roll_period)
     if info.pitch_period is not None:
         pd = res["pitch_deg"]
         s["max_pitch_deg"] = float(np.max(np.abs(pd)))
@@ -112,15 +123,33 @@ def summarize(res, prm: BoatParams, info: BoatInfo, method: str, dt: float) -> d
     return s
 
 
+def hydro_figures(info: BoatInfo) -> dict:
+    """The figures of the hydrodynamic coefficients (natural periods with added mass, added-mass and damping
+    ratios), or nothing for the bottle model."""
+    if info.hydro is None:
+        return {}
+    out = {k: v for k, v in info.hydro.items() if k not in ("coefficients", "memory")}
+    out.update({k: v for k, v in info.hydro.get("memory", {}).items() if k.startswith(("memory_fit", "fastest"))})
+    return out
+
+
+def _finite(x):
+    """A period, or None for an unstable mode (no restoring force: no period)."""
+    return x if x is not None and math.isfinite(x) else None
+
+
 def attach(res, info: BoatInfo):
     """Keep the hydrostatics on the result: ``res.boat_info`` (object) and ``res.meta['hydrostatics']`` (JSON)."""
     res.boat_info = info
     res.meta["hydrostatics"] = {
         "mass_kg": info.mass, "inertia_roll_kg_m2": info.inertia_r, "z_eq_m": info.z_eq,
         "heel_eq_deg": math.degrees(info.r_eq), "natural_heave_period_s": info.heave_period,
-        "natural_roll_period_s": info.roll_period, "natural_pitch_period_s": info.pitch_period,
+        "natural_roll_period_s": _finite(info.roll_period), "natural_pitch_period_s": info.pitch_period,
+        "kg_m": info.kg, "kb_m": info.kb, "bm_m": info.bm, "gm_m": info.gm,
+        "hydrostatic_heave_period_s": info.heave_period, "hydrostatic_roll_period_s": _finite(info.roll_period),
         "hull": info.hull.name, "wave": info.wave, "damping": info.damping,
     }
+    res.meta["hydrostatics"].update(hydro_figures(info))
 
 
 def run(params: BoatParams | None = None, method=None, dt=None, **options):
@@ -150,6 +179,8 @@ def _check_diverged(res, prm: BoatParams, info: BoatInfo, method, dt):
 
     m = get_method(method)
     periods = [p for p in (info.heave_period, info.roll_period, info.pitch_period) if p and math.isfinite(p) and p > 0]
+    if info.hydro is not None and info.hydro.get("memory", {}).get("fastest_memory_rad_s"):
+        periods.append(2.0 * math.pi / info.hydro["memory"]["fastest_memory_rad_s"])   # the radiation memory's fastest pole
     limit = LIMITS.get(m.name)
     if m.adaptive or limit is None or not periods:
         return
