@@ -19,7 +19,8 @@ these fields and nothing else: no module names guessed, no attribute probed, no 
   figures it explains, whose labels carry it as a tooltip (a plain string is a Term with no keys).
   ``glossary()`` lists them as the CLI's help ("terms:") and ``/api/programs`` show them.
 * ``session``: for the real-time programs, the :class:`LiveSession` class that the terminal game, the
-  web's socket and the Gymnasium environment all drive.
+  web's socket and the Gymnasium environment all drive; ``keys``: its key map (one for the terminal and
+  the web page), a callable giving ``[{action, label, keys, shown, codes}, ...]``.
 * ``default_method``, ``default_dt``: what ``run`` uses when given None; ``default_dt`` is None for a
   program that picks its own step (the suspension's, from its stiffest mode and its road).
 * ``page``, ``url``: the web page (a file of ``web/static``) and its path (``""``: ``/<name>``).
@@ -121,6 +122,7 @@ class Program:
     flags: Mapping[str, str] = field(default_factory=dict)
     terms: Mapping[str, Term | str] = field(default_factory=dict)
     session: type | None = None
+    keys: Callable[[], list] | None = None
     variant_of: str = ""
     page: str = "sim.html"
     url: str = ""

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from ..core.program import Program, term
 from ..models import lander as M
+from ..models.lander.keys import keymap
 
 #: the words of the lander's flags, page and verdict, for a newcomer (see ``Program.terms``)
 TERMS = {
@@ -63,6 +64,7 @@ PROGRAM = Program(
     default_method="semi-implicit-euler",
     default_dt=0.01,
     session=M.LanderSession,
+    keys=keymap,
     page="lander.html",
     flags={"burn_rate_kg_per_ns": "--burn-rate"},
     terms=TERMS,

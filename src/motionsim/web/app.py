@@ -402,7 +402,7 @@ def add_lander_routes(app):
 
     @app.get("/api/lander/options", tags=["lander"], summary="Scenarios, bodies and difficulties for a flight")
     def lander_options():
-        return {"available": True, **LanderAdapter.options(app.state.hub.session_cls)}
+        return {"available": True, **LanderAdapter.options(app.state.hub.session_cls), "keys": app.state.hub.keys}
 
     @app.get("/api/lander/preview", tags=["lander"], summary="An autopilot flight, stepped at full speed (for the home page)")
     def lander_preview():

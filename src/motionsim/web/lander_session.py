@@ -187,6 +187,7 @@ class LanderHub:
 
     def __init__(self, program, logbook=None, time_scale=1.0):
         self.session_cls = program.session
+        self.keys = program.keys() if program.keys else []   # the key map the page shows and obeys
         self.time_scale = float(time_scale)
         self.parked: dict[str, Flight] = {}
         self.live = 0
