@@ -4,13 +4,13 @@ physics: the compiled physics (throttles, thrusts, guidance, deriv/events/output
 bound) and :class:`LanderParams`; model: :class:`LanderModel` (``MODEL``), whose ``module`` is
 physics, the module the compiled driver is bound to; scoring: the verdict and the ``--json``
 summary; scenarios: the starts; session: :class:`LanderSession` (one flight stepped by the caller)
-and :func:`run`; studies: many starts in one batch; hud: the text HUD.
+and :func:`run`; studies: many starts in one batch; hud: the text HUD; terrain: the ground (flat field, hills); keys: the key map.
 """
 
 from .model import MODEL, LanderModel
 from .physics import (
     ABS_H, ALT, AP_KLO, AP_RTOL, AP_VF, ASSIST, AUTO, DRY, DT, FHMAX, FMAX, G, HS, LAND_ALT, MASS, MASS_FIRST, NP,
-    OUT_THR, PASS_RANGE, PASS_SPEED, QN, RNG, THR_GAP, THR_H, THR_MIN, THR_V, VS, VS_CMD, LanderParams, best_burn,
+    OUT_THR, PASS_RANGE, PASS_SPEED, QN, RNG, TERRAIN, THR_GAP, THR_H, THR_MIN, THR_V, VS, VS_CMD, LanderParams, best_burn,
     bound, burn_distance, deriv, engine_throttle, events, guidance, horizontal_dv, outputs, throttles, thrusts,
 )
 from .scenarios import (
@@ -24,7 +24,7 @@ from .studies import bound_speeds, fly_batch, landability_study
 __all__ = [
     "ABS_H", "ALT", "AP_KLO", "AP_RTOL", "AP_VF", "ASSIST", "AUTO", "DIFFICULTIES", "DRY", "DT", "FHMAX", "FMAX", "G",
     "GRAVITY_TABLE", "HS", "LAND_ALT", "MASS", "MASS_FIRST", "MESSAGES", "MODEL", "MODES", "NP", "OUTCOMES", "OUT_THR",
-    "PASS_RANGE", "PASS_SPEED", "QN", "REGOLITH_DENSITY", "RNG", "SCENARIOS", "THR_GAP", "THR_H", "THR_MIN", "THR_V",
+    "PASS_RANGE", "PASS_SPEED", "QN", "REGOLITH_DENSITY", "RNG", "SCENARIOS", "TERRAIN", "THR_GAP", "THR_H", "THR_MIN", "THR_V",
     "VS", "VS_CMD", "LanderModel", "LanderParams", "LanderSession", "apollo_start", "best_burn", "bodies", "bound",
     "bound_speed", "bound_speeds", "burn_distance", "classic_arrays", "classic_draws", "classic_start", "crater_depth",
     "deriv", "engine_throttle", "events", "fair_arrays", "fair_start", "flight_summary", "fly_batch", "gravity_of",

@@ -7,9 +7,10 @@ import numpy as np
 from ...core.model import EventSpec, Model, Packed, Var
 from .physics import (
     AP_KLO, AP_RTOL, AP_VF, ASSIST, AUTO, DRY, DT, FHMAX, FMAX, G, LAND_ALT, MASS_FIRST, NP, OUT_THR, QN, THR_GAP,
-    THR_H, THR_MIN, THR_V, VS_CMD, ABS_H, LanderParams,
+    TERRAIN, THR_H, THR_MIN, THR_V, VS_CMD, ABS_H, LanderParams,
 )
 from .scoring import flight_summary
+from .terrain import contact
 
 
 class LanderModel(Model):
@@ -44,6 +45,7 @@ class LanderModel(Model):
         p[AP_KLO] = prm.ap_k_lo
         p[AP_RTOL] = prm.ap_range_tol_m
         p[OUT_THR] = 1.0
+        p[TERRAIN] = float(prm.terrain)
         y0 = np.array([prm.altitude_m, prm.range_m, prm.vspeed_mps, prm.hspeed_mps, prm.mass_kg])
         notes = []
         if prm.max_thrust_n <= prm.mass_kg * prm.gravity_mps2:
@@ -56,7 +58,8 @@ class LanderModel(Model):
         fin = result.final
         if ev is not None:
             st = ev.state
-            return flight_summary(prm, st, ev.t, touched=True)
+            out = flight_summary(prm, st, ev.t, touched=True)
+            return contact(out, st["range"]) if prm.terrain else out
         return flight_summary(prm, fin, float(result.t[-1]), touched=False)
 
     def advice(self, params, method, dt):

@@ -32,7 +32,9 @@ Forces
     At the dry mass the engines stop (fuel exhaustion).
 Events
     ``touchdown``: altitude falls below the landing height (4 m, the listing's
-    ``IF Y<4``), terminal; speed, range and time are interpolated at the crossing.
+    ``IF Y<4``) over the ground (flat, or with the ``terrain`` flag the hills of
+    :func:`terrain.terrain_height`), terminal; speed, range and time are
+    interpolated at the crossing.
     ``fuel_out``: the mass reaches the dry mass (not terminal).
 Source article
     Stephen P. Smith, "Simulation of Motion", part 1, BYTE 1977: listing 1
@@ -51,11 +53,12 @@ from dataclasses import dataclass
 from ...core.errors import InputError
 from ...core.jit import njit
 from ...core.params import Params, param
+from .terrain import terrain_height
 
 # ---- parameter array indices -------------------------------------------------
 G, FMAX, FHMAX, QN, DRY, THR_V, THR_H, AUTO, ASSIST, VS_CMD, THR_MIN, THR_GAP, ABS_H, MASS_FIRST, DT, \
-    LAND_ALT, AP_VF, AP_KLO, AP_RTOL, OUT_THR = range(20)
-NP = 20
+    LAND_ALT, AP_VF, AP_KLO, AP_RTOL, OUT_THR, TERRAIN = range(21)
+NP = 21
 
 # state indices
 ALT, RNG, VS, HS, MASS = range(5)
@@ -281,7 +284,8 @@ def deriv(t, y, p, tab, a):
 
 @njit(cache=True)
 def events(t, y, p, tab, g):
-    g[0] = y[ALT] - p[LAND_ALT]
+    ground = terrain_height(y[RNG]) if p[TERRAIN] > 0.0 else 0.0
+    g[0] = y[ALT] - p[LAND_ALT] - ground
     g[1] = y[MASS] - p[DRY] - 1e-9 * (1.0 + p[DRY])
 
 
@@ -443,6 +447,8 @@ class LanderParams(Params):
     ap_touchdown_mps: float = param(1.0, "m/s", lo=0.1, hi=2.9, help="autopilot touchdown speed", label="Autopilot touchdown speed")
     ap_k_lo: float = param(0.97, "", lo=0.5, hi=0.999, help="autopilot: burn ramp starts at this fraction of the height",
                            label="Autopilot burn start (fraction of height)", advanced=True)
+    terrain: bool = param(False, "", choices=(False, True), help="hills beyond the landing field (touching a slope is a crash)",
+                          label="Hills off the landing field", advanced=True)
     ap_range_tol_m: float = param(8.0, "m", lo=0, help="autopilot: range dead band", label="Autopilot range dead band", advanced=True)
 
     def __post_init__(self):

@@ -12,6 +12,7 @@ from .model import MODEL
 from .physics import ALT, ASSIST, AUTO, HS, MASS, RNG, THR_H, THR_V, VS, VS_CMD, LanderParams
 from .scenarios import DIFFICULTIES, SCENARIOS, bodies, make_scenario
 from .scoring import flight_summary, landable
+from .terrain import contact, terrain_height
 
 MODES = ("manual", "assist", "autopilot")
 
@@ -94,9 +95,13 @@ class LanderSession:
         self._log()
         if keep_track:
             self.track.append((0.0, *self.stepper.y))
-        if self.stepper.y[ALT] < p.land_alt_m:  # started below the landing height
+        if self.stepper.y[ALT] < p.land_alt_m + self._ground(self.stepper.y[RNG]):  # started below the landing height
             self.touchdown = (0.0, self._state_dict(self.stepper.y))
             self.done = True
+
+    def _ground(self, x) -> float:
+        """The ground's height at range x: the hills of ``terrain_height`` with the terrain flag, else 0."""
+        return float(terrain_height(x)) if self.params.terrain else 0.0
 
     # -- inputs --------------------------------------------------------------
     def _apply(self, v, h, mode, cmd):
@@ -162,11 +167,12 @@ class LanderSession:
                 self.fuel_out_state = self._state_dict(y1)
             if self.keep_track:
                 self.track.append((st.t, *y1))
-            if "touchdown" in crossed or y1[ALT] < land:
-                s = (y0[ALT] - land) / (y0[ALT] - y1[ALT]) if y0[ALT] != y1[ALT] else 1.0
+            if "touchdown" in crossed or y1[ALT] < land + self._ground(y1[RNG]):
+                g0, g1 = y0[ALT] - land - self._ground(y0[RNG]), y1[ALT] - land - self._ground(y1[RNG])
+                s = g0 / (g0 - g1) if g0 != g1 else 1.0
                 s = min(max(s, 0.0), 1.0)
                 yt = y0 + s * (y1 - y0)
-                yt[ALT] = land
+                yt[ALT] = land + self._ground(yt[RNG])
                 self.touchdown = (t0 + s * self.dt, self._state_dict(yt))
                 if "touchdown" not in names:
                     names.append("touchdown")
@@ -219,7 +225,8 @@ class LanderSession:
     def result(self) -> dict:
         if self.touchdown is not None:
             t, st = self.touchdown
-            return flight_summary(self.params, st, t, touched=True, mode=self._cur[2])
+            out = flight_summary(self.params, st, t, touched=True, mode=self._cur[2])
+            return contact(out, st["range"]) if self.params.terrain else out
         return flight_summary(self.params, self._state_dict(self.stepper.y), self.stepper.t, touched=False,
                               aborted=self.aborted, mode=self._cur[2])
 
