@@ -334,7 +334,7 @@ def test_lander_flown_by_keyboard_until_a_verdict(server, page):
     page.evaluate("""Object.defineProperty(document, 'hidden', {configurable: true, get: () => false});
                      document.dispatchEvent(new Event('visibilitychange'))""")
     page.wait_for_function(f"window.landerDebug.frames > {frames}")
-    page.keyboard.press("KeyX")      # cut the engine: the LEM falls to a verdict
+    page.keyboard.press("Space")     # cut the engine (the key map's cut_throttle): the LEM falls to a verdict
     wait_for_hud(page, "throttle", "0 %")
     assert hud_throttle(page) == 0
     shot(page, "lander_flight_keyboard")
@@ -434,8 +434,8 @@ def test_lander_autopilot_and_replay(server, page):
     page.fill("#seed", "11")
     page.click("#start")
     page.wait_for_selector("#verdict-title", timeout=120_000)
-    assert page.text_content("#verdict-title").strip() in ("perfect", "good")
-    page.keyboard.press("KeyR")   # replay: the recorded flight drawn again
+    assert page.get_attribute("#verdict-title", "data-outcome") in ("perfect", "good")
+    page.click("#replay")         # replay: the recorded flight drawn again
     page.wait_for_function("document.getElementById('overlay').classList.contains('hidden')")
     page.wait_for_timeout(500)
     shot(page, "lander_replay")

@@ -6,10 +6,12 @@ is hidden or the socket is gone (a dropped session is parked and can be
 resumed with its token for ``PARK_SECONDS``).
 
 Protocol (JSON text messages)
-    client -> server: ``{"type": "start", "scenario", "body", "difficulty", "seed", "autopilot"}``,
+    client -> server: ``{"type": "start", "scenario", "body", "difficulty", "seed", "autopilot", "hold"}``
+    (``hold``: the flight waits, paused, for a ``resume``: the page's ready screen and countdown; a fair
+    or classic start without a seed gets a random one, sent back in ``started.start``),
     ``{"type": "input", "vertical": 0..1, "horizontal": -1..1}``, ``{"type": "pause"}``,
     ``{"type": "resume"}``, ``{"type": "autopilot", "on": bool}``, ``{"type": "reattach", "token"}``,
-    ``{"type": "abort"}``.
+    ``{"type": "abort"}`` (ends the flight: an "aborted" verdict).
     server -> client: ``{"type": "hello", "options"}``, ``{"type": "started", "token", "info"}``,
     ``{"type": "state", ...}`` 50 times a second, ``{"type": "paused"}``, ``{"type": "verdict",
     "verdict", "history"}``, ``{"type": "error", "field", "msg"}``.
@@ -20,11 +22,13 @@ from __future__ import annotations
 import asyncio
 import json
 import math
+import secrets
 import time
 import uuid
 
 from ..core.errors import InputError, MotionsimError
 from ..core.realtime import Pacer
+from ..models.lander.terrain import profile, terrain_height
 from .limits import WS_MAX_MESSAGE_BYTES, RateLimiter
 
 PHYSICS_DT = 0.01
@@ -53,7 +57,7 @@ class LanderAdapter:
             opts["body"] = body
         if difficulty is not None:
             opts["safety"] = session_cls.choices()["difficulties"][difficulty]
-        self.session = session_cls(scenario or "fair", seed, **opts)
+        self.session = session_cls(scenario or "fair", seed, terrain=True, **opts)   # the web's world has hills
 
     @staticmethod
     def options(session_cls) -> dict:
@@ -71,22 +75,37 @@ class LanderAdapter:
         return bool(self.session.done)
 
     def state(self) -> dict:
-        return self.session.state()
+        s = self.session.state()
+        s["ground_m"] = float(terrain_height(s["range_m"]))   # the ground under the LEM (height above it on the HUD)
+        return s
 
     def verdict(self) -> dict:
         return dict(self.session.result())
 
     def info(self) -> dict:
+        """The start's figures and the ground the page draws (sampled from the physics' own terrain)."""
         prm = self.session.params
-        return {k: getattr(prm, k) for k in INFO_KEYS}
+        out = {k: getattr(prm, k) for k in INFO_KEYS}
+        out.update(range_m=prm.range_m, vspeed_mps=prm.vspeed_mps, hspeed_mps=prm.hspeed_mps, land_alt_m=prm.land_alt_m,
+                   terrain=ground_profile())
+        return out
 
     def record(self):
         """The session's own flight record (replays exactly)."""
         return self.session.record
 
+    def abort(self):
+        self.session.abort()
+
     def set_autopilot(self, on: bool):
         """Hand the controls to the model's autopilot (its guidance law, inside its physics), or take them back."""
         self.session.set_mode("autopilot" if on else "manual")
+
+
+def ground_profile() -> dict:
+    """The ground sampled for drawing: every 4 m within 3 km of the base, every 40 m out to 24 km."""
+    near, far_l, far_r = profile(-3000.0, 3000.0, 4.0), profile(-24000.0, -3040.0, 40.0), profile(3040.0, 24000.0, 40.0)
+    return {**near, "x": far_l["x"] + near["x"] + far_r["x"], "h": far_l["h"] + near["h"] + far_r["h"]}
 
 
 def clamp(x, lo, hi):
@@ -238,6 +257,8 @@ class LanderHub:
                 raise InputError(name, val, "one of " + ", ".join(map(str, allowed or [])))
         if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**63):
             raise InputError("seed", seed, "an integer in [0, 2**63)")
+        if seed is None and (scenario or "fair") in ("fair", "classic"):
+            seed = secrets.randbelow(2**31)   # a random start, named so that it can be flown again
         adapter = LanderAdapter(self.session_cls, scenario=scenario, body=body, difficulty=difficulty, seed=seed)
         return Flight(adapter, autopilot=bool(msg.get("autopilot")), time_scale=self.time_scale,
                       start={"scenario": scenario, "body": body, "difficulty": difficulty, "seed": seed})
@@ -313,8 +334,10 @@ class _Connection:
         elif kind == "autopilot":
             if flight is not None:
                 flight.autopilot = bool(msg.get("on"))
-        elif kind == "abort":
-            self.flight = None
+        elif kind == "abort":   # the flight ends where it is, with an "aborted" verdict
+            if flight is not None and not flight.finished:
+                flight.adapter.abort()
+                await self.finish(flight)
         elif kind == "ping":
             await self.send({"type": "pong", "t": msg.get("t") if isinstance(msg.get("t"), (int, float)) else None})
         else:
@@ -325,7 +348,7 @@ class _Connection:
         if self.flight is not None and not self.flight.finished:
             self.flight.finished = True
         flight = self.flight = await asyncio.to_thread(self.hub.new_flight, msg)
-        if not self.hidden:
+        if not self.hidden and not msg.get("hold"):   # hold: the clock waits for a "resume" (the page's countdown)
             flight.pacer.resume()
         await self.send({"type": "started", "token": flight.token, "info": flight.adapter.info(),
                          "start": flight.start, "state": flight.frame()})
@@ -376,12 +399,16 @@ class _Connection:
             return
         await self.send(f.frame())
         if f.adapter.done:
-            f.finished = True
-            verdict = f.adapter.verdict()
-            entry = self.hub.log(f, verdict)
-            await self.send({"type": "verdict", "verdict": _safe(verdict), "logbook": _safe(entry),
-                             "history": _safe(f.history_for_graphs()), "start": f.start,
-                             "labels": figure_labels(verdict)})
+            await self.finish(f)
+
+    async def finish(self, f: Flight):
+        """The flight is over: log it and send the verdict."""
+        f.finished = True
+        verdict = f.adapter.verdict()
+        entry = self.hub.log(f, verdict)
+        await self.send({"type": "verdict", "verdict": _safe(verdict), "logbook": _safe(entry),
+                         "history": _safe(f.history_for_graphs()), "start": f.start,
+                         "labels": figure_labels(verdict)})
 
     async def stepper(self):
         self.hub.register(self.tick)

@@ -7,9 +7,9 @@ pad.dz = v => { const a = Math.abs(v); return a < pad.deadzone ? 0 : Math.sign(v
 pad.loadCalib = id => { try { return JSON.parse(localStorage.getItem("motionsim.pad." + id) || "null"); } catch (e) { return null; } };
 pad.saveCalib = (id, c) => { try { localStorage.setItem("motionsim.pad." + id, JSON.stringify(c)); } catch (e) { /* private mode */ } };
 pad.current = () => { const l = pad.list(); return pad.index === null ? null : l.find(p => p.index === pad.index) || null; };
-// returns {connectedNow, anyButton, throttle (null = untouched), horizontal (null = untouched), ramp}
+// returns {connectedNow, anyButton, pauseButton, throttle (null = untouched), horizontal (null = untouched), ramp}
 pad.poll = function () {
-  const out = { connectedNow: false, anyButton: false, throttle: null, horizontal: null, ramp: 0 };
+  const out = { connectedNow: false, anyButton: false, pauseButton: false, throttle: null, horizontal: null, ramp: 0 };
   if (pad.index === null) {
     for (const p of pad.list()) if (p.buttons.some(b => b.pressed || b.value > 0.5)) {
       pad.index = p.index; pad.id = p.id; pad.calib = pad.loadCalib(p.id); out.connectedNow = true; break;
@@ -18,7 +18,8 @@ pad.poll = function () {
   }
   const p = pad.current();
   if (!p) { pad.index = null; return out; }
-  out.anyButton = p.buttons.some((b, i) => i !== 6 && i !== 7 && b.pressed);
+  out.anyButton = p.buttons.some((b, i) => i !== 6 && i !== 7 && i !== 9 && b.pressed);
+  out.pauseButton = !!(p.buttons[9] && p.buttons[9].pressed);   // Start (standard mapping): pause / resume
   const read = (src) => src.type === "axis" ? (p.axes[src.index] || 0) : ((p.buttons[src.index] || {}).value || 0);
   if (pad.calib) {
     const c = pad.calib;
