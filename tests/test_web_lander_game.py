@@ -145,13 +145,7 @@ def test_a_random_start_is_flown_again_by_its_seed_and_the_keys_are_the_servers(
     info = page.evaluate("window.__lander.info")
     assert first["seed"] is not None                          # a random start has a seed, so it can be flown again
     assert len(info["terrain"]["x"]) == len(info["terrain"]["h"]) > 1000   # the ground, sampled by the server
-    page.wait_for_function("window.__lander.phase === 'flying'")
-    page.click('#touch [data-tap="full_throttle"]')           # touch controls fly too
-    page.wait_for_function("window.landerDebug.latest && window.landerDebug.latest.input_v === 1")
-    page.keyboard.press("Space")                              # cut_throttle
-    page.wait_for_function("window.landerDebug.latest && window.landerDebug.latest.input_v === 0")
-    assert page.evaluate("window.__lander.repeatShare") < 0.3  # frames interpolated between server states
-    page.keyboard.press("KeyB")                               # abort
+    page.keyboard.press("KeyB")                               # abort (here before the clock runs)
     page.wait_for_selector("#verdict-title")
     assert page.get_attribute("#verdict-title", "data-outcome") == "aborted"
     page.keyboard.press("KeyR")                               # fly this start again
@@ -163,6 +157,25 @@ def test_a_random_start_is_flown_again_by_its_seed_and_the_keys_are_the_servers(
     page.keyboard.press("KeyN")                               # a new start
     page.wait_for_selector("#ready-title")
     assert page.evaluate("window.__lander.start")["seed"] != first["seed"]
+    page.keyboard.press("KeyB")
+    page.wait_for_selector("#verdict-title")
+    page.select_option("#scenario", "custom")                 # a long fall: time to try the controls
+    page.click("#start")
+    page.wait_for_function("window.__lander.phase === 'flying'")
+    page.click('#touch [data-tap="full_throttle"]')           # touch controls fly too
+    page.wait_for_function("window.landerDebug.latest && window.landerDebug.latest.input_v === 1")
+    page.keyboard.press("Space")                              # cut_throttle
+    page.wait_for_function("window.landerDebug.latest && window.landerDebug.latest.input_v === 0")
+    assert page.evaluate("window.__lander.repeatShare") < 0.3  # frames interpolated between server states
+    page.keyboard.press("KeyM")                               # the descent-rate hold, as in the terminal
+    page.wait_for_function("window.landerDebug.latest && window.landerDebug.latest.mode === 'assist'")
+    cmd = page.evaluate("window.landerDebug.latest.vs_cmd_mps")
+    page.keyboard.down("ArrowDown")                           # down: descend faster
+    page.wait_for_function(f"window.landerDebug.latest.vs_cmd_mps < {cmd} - 0.5")
+    page.keyboard.up("ArrowDown")
+    assert "descent-rate hold" in page.text_content("#hud-assist")
+    page.keyboard.press("KeyM")
+    page.wait_for_function("window.landerDebug.latest.mode === 'manual'")
     assert page.errors == []
 
 

@@ -10,7 +10,8 @@ Protocol (JSON text messages)
     (``hold``: the flight waits, paused, for a ``resume``: the page's ready screen and countdown; a fair
     or classic start without a seed gets a random one, sent back in ``started.start``),
     ``{"type": "input", "vertical": 0..1, "horizontal": -1..1}``, ``{"type": "pause"}``,
-    ``{"type": "resume"}``, ``{"type": "autopilot", "on": bool}``, ``{"type": "reattach", "token"}``,
+    ``{"type": "resume"}``, ``{"type": "autopilot", "on": bool}``, ``{"type": "assist", "on": bool, "vs_cmd"}``,
+    ``{"type": "reattach", "token"}``,
     ``{"type": "abort"}`` (ends the flight: an "aborted" verdict).
     server -> client: ``{"type": "hello", "options"}``, ``{"type": "started", "token", "info"}``,
     ``{"type": "state", ...}`` 50 times a second, ``{"type": "paused"}``, ``{"type": "verdict",
@@ -96,6 +97,10 @@ class LanderAdapter:
 
     def abort(self):
         self.session.abort()
+
+    def set_assist(self, on: bool, vs_cmd: float | None = None):
+        """The descent-rate hold on (holding ``vs_cmd`` m/s, up positive) or off."""
+        self.session.set_mode("assist" if on else "manual", vs_cmd=vs_cmd)
 
     def set_autopilot(self, on: bool):
         """Hand the controls to the model's autopilot (its guidance law, inside its physics), or take them back."""
@@ -334,6 +339,9 @@ class _Connection:
         elif kind == "autopilot":
             if flight is not None:
                 flight.autopilot = bool(msg.get("on"))
+        elif kind == "assist":   # the descent-rate hold: the engine holds vs_cmd (m/s, up positive)
+            if flight is not None:
+                flight.adapter.set_assist(bool(msg.get("on")), _num(msg, "vs_cmd", -200, 20) if "vs_cmd" in msg else None)
         elif kind == "abort":   # the flight ends where it is, with an "aborted" verdict
             if flight is not None and not flight.finished:
                 flight.adapter.abort()
@@ -341,7 +349,7 @@ class _Connection:
         elif kind == "ping":
             await self.send({"type": "pong", "t": msg.get("t") if isinstance(msg.get("t"), (int, float)) else None})
         else:
-            raise InputError("type", kind, "one of start, input, pause, resume, autopilot, reattach, abort, ping")
+            raise InputError("type", kind, "one of start, input, pause, resume, autopilot, assist, reattach, abort, ping")
 
     async def start(self, msg: dict):
         self.hub.expire()

@@ -7,7 +7,7 @@
   const view = $("view"), hud = $("hud"), overlay = $("overlay"), box = $("overlay-box");
   const scene = ms.landerView(view), sound = ms.landerSound;
   const input = { v: 0, h: 0, sentV: -1, sentH: -9, sentAt: 0 };
-  const keys = new Set(), touchHeld = new Set();
+  const keys = new Set(), touchHeld = new Set(), assist = { cmd: -2, sent: -2, at: 0 };
   let ws = null, token = null, latest = null, prev = null, latestAt = 0, prevAt = 0, paused = false, lastVerdict = null, replayStop = null;
   let available = true, retry = 0, info = null, lastStart = null, phase = "idle", countdownTimer = null, drawnAlt = null;
   let ACTION_CODES = {}, CODE_ACTION = {};
@@ -65,6 +65,7 @@
   function start(opts) {
     opts = opts || {};
     sound.init();
+    if (document.activeElement && document.activeElement.blur) document.activeElement.blur();   // keys fly, not a button
     if (replayStop) { replayStop(); replayStop = null; }
     $("error").textContent = "";
     const msg = { type: "start", autopilot: $("autopilot").checked, hold: true };
@@ -126,7 +127,11 @@
     else if ((a === "abort" || a === "quit") && flying()) { clearInterval(countdownTimer); send({ type: "abort" }); }
     else if (a === "fly_again" && phase === "over") start({ same: true });
     else if (a === "new_start" && !flying()) start({ fresh: true });
-    else if (a === "assist") $("error").textContent = "the descent-rate hold is in the terminal game only, for now";
+    else if (a === "assist" && phase === "flying" && latest) {   // the descent-rate hold, from the speed now
+      const on = latest.mode !== "assist";
+      assist.cmd = Math.min(-0.5, Math.round(2 * (latest.vspeed_mps || 0)) / 2); assist.sent = assist.cmd;
+      send({ type: "assist", on, vs_cmd: assist.cmd });
+    }
   }
   document.addEventListener("keydown", e => {
     if (e.target && ["INPUT", "SELECT", "TEXTAREA"].includes(e.target.tagName) && e.code !== "Enter") return;
@@ -192,8 +197,15 @@
   }
   function tick(now) {
     const dt = Math.min(0.1, (now - lastNow) / 1000); lastNow = now;
-    if (held("throttle_up")) input.v += 0.8 * dt;        // hold-to-ramp: 80 % per second
-    if (held("throttle_down")) input.v -= 0.8 * dt;
+    const holding = phase === "flying" && latest && latest.mode === "assist";
+    if (holding) {   // the descent-rate hold: up/down change the commanded vertical speed, 2 m/s per second
+      if (held("throttle_up")) assist.cmd = Math.min(10, assist.cmd + 2 * dt);
+      if (held("throttle_down")) assist.cmd = Math.max(-200, assist.cmd - 2 * dt);
+      if (Math.abs(assist.cmd - assist.sent) > 0.05 && now - assist.at > 100 && send({ type: "assist", on: true, vs_cmd: assist.cmd })) { assist.sent = assist.cmd; assist.at = now; }
+    } else {
+      if (held("throttle_up")) input.v += 0.8 * dt;        // hold-to-ramp: 80 % per second
+      if (held("throttle_down")) input.v -= 0.8 * dt;
+    }
     const padH = pollPad(dt);
     if (padH !== null && padH !== undefined) input.h = padH;
     else if (held("side_left")) input.h = Math.min(1, input.h + 4 * dt);
@@ -244,6 +256,7 @@
       row("side thrust", `${(100 * thrH).toFixed(0)} %`, "side"), bar(thrH, true),
       s.low_fuel ? `<div class="warn" id="hud-lowfuel">LOW FUEL</div>` : "",
       s.autopilot ? `<div class="muted">autopilot</div>` : "",
+      s.mode === "assist" ? `<div class="muted" id="hud-assist">descent-rate hold ${ms.fmt(s.vs_cmd_mps, 1)} m/s</div>` : "",
       paused && phase === "flying" ? `<div class="warn">PAUSED</div>` : "",
     ].join("");
   }
