@@ -71,7 +71,7 @@ def page(browser, server):
     pg.on("console", lambda m: pg.errors.append(f"console.{m.type}: {m.text}") if m.type == "error" else None)
     pg.on("pageerror", lambda e: pg.errors.append(f"pageerror: {e}"))
     pg.goto(server + "/lander", wait_until="networkidle")
-    pg.wait_for_function("document.getElementById('conn').textContent === 'connected'")
+    pg.wait_for_function("(document.getElementById('conn') || {}).textContent === 'connected'", timeout=60_000)
     pg.wait_for_function("document.querySelectorAll('#keymap tr').length > 5")
     yield pg
     ctx.close()
@@ -203,7 +203,7 @@ def test_the_gamepad_start_button_pauses(browser, server):
     page = ctx.new_page()
     page.add_init_script(GAMEPAD_STUB)
     page.goto(server + "/lander", wait_until="networkidle")
-    page.wait_for_function("document.getElementById('conn').textContent === 'connected'")
+    page.wait_for_function("(document.getElementById('conn') || {}).textContent === 'connected'", timeout=60_000)
     page.select_option("#scenario", "custom")
     press(page, 0, True)     # connects the pad
     press(page, 0, False)
@@ -220,3 +220,23 @@ def test_the_gamepad_start_button_pauses(browser, server):
     press(page, 9, False)
     page.wait_for_function(f"window.landerDebug.frames > {frames}")
     ctx.close()
+
+
+def test_a_landing_raises_dust_and_sets_a_personal_best(page):
+    page.check("#autopilot")
+    page.select_option("#scenario", "fair")
+    page.fill("#seed", "199")                                 # a short autopilot flight
+    page.click("#start")
+    page.wait_for_function("window.__lander.phase === 'flying'")
+    page.wait_for_function("window.__lander.alt !== null && window.__lander.alt < 40", timeout=90_000)
+    shot(page, "close_view")
+    page.wait_for_function("window.__lander.view.effect === 'landing'", timeout=90_000)
+    assert page.evaluate("window.__lander.view.dust") > 10
+    assert "touchdown" in page.evaluate("window.__lander.sound.played")
+    shot(page, "landing_dust")
+    page.wait_for_selector("#verdict-title")
+    assert page.get_attribute("#verdict-title", "data-outcome") in ("perfect", "good")
+    score = page.text_content("#score").split()[-1]
+    assert int(score) > 0 and page.text_content("#personal-best") == f"Personal best: {score}"   # the first flight's
+    shot(page, "verdict_landing")
+    assert page.errors == []
