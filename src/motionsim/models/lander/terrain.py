@@ -53,6 +53,8 @@ def contact(summary: dict, range_m: float) -> dict:
     out = dict(summary, ground_m=round(float(terrain_height(range_m)), 3),
                ground_slope_deg=round(math.degrees(math.atan(abs(s))), 2), terrain_crash=False)
     if abs(s) > SLOPE_LIMIT:
+        if "score_parts" in out:
+            out["score_parts"] = {k: 0 for k in out["score_parts"]}
         out.update(outcome="crash", score=0, terrain_crash=True,
                    message=f"You came down on a {out['ground_slope_deg']:.0f} degree slope off the landing field: "
                            "the LEM tipped over.")

@@ -5,6 +5,7 @@
 ms.landerVerdict = (function () {
   const TITLES = { perfect: "Perfect landing!", good: "Landed", "long walk": "Landed, a long walk from base", hard: "Hard landing",
     crash: "Crashed", aborted: "Flight aborted", "in flight": "Out of time" };
+  const PARTS = { landing: "Landing", speed: "Soft touchdown", range: "Near the base", fuel: "Fuel saved" };   // score_parts
   let ui = null;
   function bestKey(v, start) {
     const st = start || {};
@@ -22,7 +23,7 @@ ms.landerVerdict = (function () {
     const g = ms.el("div", { class: "parts", id: "score-parts" });
     const row = (k, val, key) => g.append(ms.el("span", { text: k, "data-key": key || "" }), ms.el("span", { class: "v", text: val }));
     if (v.score_parts && typeof v.score_parts === "object")
-      for (const [k, val] of Object.entries(v.score_parts)) row(ms.label(k, labels).replace(/\s*\[.*\]$/, ""), `${ms.fmt(val, 0)} points`, k);
+      for (const [k, val] of Object.entries(v.score_parts)) row(PARTS[k] || ms.label(k, labels).replace(/\s*\[.*\]$/, ""), `${ms.fmt(val, 0)} points`, "part_" + k);
     if (typeof v.touchdown_speed_mps === "number") row("Touchdown speed", `${ms.fmt(v.touchdown_speed_mps, 2)} m/s`, "touchdown_speed_mps");
     if (typeof v.range_m === "number") row("Distance from the base", `${ms.fmt(Math.abs(v.range_m), 1)} m`, "range_m");
     if (typeof v.fuel_left_pct === "number") row("Fuel left", `${ms.fmt(v.fuel_left_pct, 0)} %`, "fuel_left_pct");
