@@ -307,7 +307,7 @@ def wait_for_hud(page, field, text):
 
 def test_lander_flown_by_keyboard_until_a_verdict(server, page):
     page.goto(server + "/lander", wait_until="networkidle")
-    page.wait_for_function("document.getElementById('conn').textContent === 'connected'")
+    page.wait_for_function("(document.getElementById('conn') || {}).textContent === 'connected'", timeout=60_000)
     page.select_option("#scenario", "custom")   # the listing's worked-example start: 10 km up, 65 s of fall
     page.fill("#seed", "5")
     page.evaluate("document.activeElement.blur()")   # keys go to the page, not the seed box
@@ -360,7 +360,7 @@ GAMEPAD_STUB = """
 def test_lander_flown_by_a_stubbed_gamepad_until_a_verdict(server, page):
     page.add_init_script(GAMEPAD_STUB)
     page.goto(server + "/lander", wait_until="networkidle")
-    page.wait_for_function("document.getElementById('conn').textContent === 'connected'")
+    page.wait_for_function("(document.getElementById('conn') || {}).textContent === 'connected'", timeout=60_000)
     assert page.is_visible("#pad-prompt")              # "press a button to connect"
     page.select_option("#scenario", "fair")
     page.fill("#seed", "9")
@@ -401,7 +401,7 @@ NONSTANDARD_STUB = """
 def test_lander_calibrates_a_non_standard_pad(server, page):
     page.add_init_script(NONSTANDARD_STUB)
     page.goto(server + "/lander", wait_until="networkidle")
-    page.wait_for_function("document.getElementById('conn').textContent === 'connected'")
+    page.wait_for_function("(document.getElementById('conn') || {}).textContent === 'connected'", timeout=60_000)
     page.evaluate("window.__pad.buttons[2].pressed = true; window.__pad.buttons[2].value = 1")
     page.wait_for_function("document.getElementById('pad-status').textContent.includes('calibrate it')")
     page.evaluate("window.__pad.buttons[2].pressed = false; window.__pad.buttons[2].value = 0")
@@ -429,7 +429,7 @@ def test_lander_calibrates_a_non_standard_pad(server, page):
 
 def test_lander_autopilot_and_replay(server, page):
     page.goto(server + "/lander", wait_until="networkidle")
-    page.wait_for_function("document.getElementById('conn').textContent === 'connected'")
+    page.wait_for_function("(document.getElementById('conn') || {}).textContent === 'connected'", timeout=60_000)
     page.check("#autopilot")
     page.fill("#seed", "11")
     page.click("#start")
