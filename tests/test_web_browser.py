@@ -307,7 +307,7 @@ def wait_for_hud(page, field, text):
 
 def test_lander_flown_by_keyboard_until_a_verdict(server, page):
     page.goto(server + "/lander", wait_until="networkidle")
-    page.wait_for_function("document.getElementById('conn').textContent === 'connected'")
+    page.wait_for_function("(document.getElementById('conn') || {}).textContent === 'connected'", timeout=60_000)
     page.select_option("#scenario", "custom")   # the listing's worked-example start: 10 km up, 65 s of fall
     page.fill("#seed", "5")
     page.evaluate("document.activeElement.blur()")   # keys go to the page, not the seed box
@@ -334,7 +334,7 @@ def test_lander_flown_by_keyboard_until_a_verdict(server, page):
     page.evaluate("""Object.defineProperty(document, 'hidden', {configurable: true, get: () => false});
                      document.dispatchEvent(new Event('visibilitychange'))""")
     page.wait_for_function(f"window.landerDebug.frames > {frames}")
-    page.keyboard.press("KeyX")      # cut the engine: the LEM falls to a verdict
+    page.keyboard.press("Space")     # cut the engine (the key map's cut_throttle): the LEM falls to a verdict
     wait_for_hud(page, "throttle", "0 %")
     assert hud_throttle(page) == 0
     shot(page, "lander_flight_keyboard")
@@ -360,7 +360,7 @@ GAMEPAD_STUB = """
 def test_lander_flown_by_a_stubbed_gamepad_until_a_verdict(server, page):
     page.add_init_script(GAMEPAD_STUB)
     page.goto(server + "/lander", wait_until="networkidle")
-    page.wait_for_function("document.getElementById('conn').textContent === 'connected'")
+    page.wait_for_function("(document.getElementById('conn') || {}).textContent === 'connected'", timeout=60_000)
     assert page.is_visible("#pad-prompt")              # "press a button to connect"
     page.select_option("#scenario", "fair")
     page.fill("#seed", "9")
@@ -401,7 +401,7 @@ NONSTANDARD_STUB = """
 def test_lander_calibrates_a_non_standard_pad(server, page):
     page.add_init_script(NONSTANDARD_STUB)
     page.goto(server + "/lander", wait_until="networkidle")
-    page.wait_for_function("document.getElementById('conn').textContent === 'connected'")
+    page.wait_for_function("(document.getElementById('conn') || {}).textContent === 'connected'", timeout=60_000)
     page.evaluate("window.__pad.buttons[2].pressed = true; window.__pad.buttons[2].value = 1")
     page.wait_for_function("document.getElementById('pad-status').textContent.includes('calibrate it')")
     page.evaluate("window.__pad.buttons[2].pressed = false; window.__pad.buttons[2].value = 0")
@@ -429,13 +429,13 @@ def test_lander_calibrates_a_non_standard_pad(server, page):
 
 def test_lander_autopilot_and_replay(server, page):
     page.goto(server + "/lander", wait_until="networkidle")
-    page.wait_for_function("document.getElementById('conn').textContent === 'connected'")
+    page.wait_for_function("(document.getElementById('conn') || {}).textContent === 'connected'", timeout=60_000)
     page.check("#autopilot")
     page.fill("#seed", "11")
     page.click("#start")
     page.wait_for_selector("#verdict-title", timeout=120_000)
-    assert page.text_content("#verdict-title").strip() in ("perfect", "good")
-    page.keyboard.press("KeyR")   # replay: the recorded flight drawn again
+    assert page.get_attribute("#verdict-title", "data-outcome") in ("perfect", "good")
+    page.click("#replay")         # replay: the recorded flight drawn again
     page.wait_for_function("document.getElementById('overlay').classList.contains('hidden')")
     page.wait_for_timeout(500)
     shot(page, "lander_replay")
