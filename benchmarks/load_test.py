@@ -14,7 +14,13 @@ Any error (a status other than 200, an exception, a socket closed by the server)
 Prints requests/frames, errors and p50/p95/max latency for each kind of client; exit code 0
 only with no error.
 
-Usage: PYTHONPATH=src python3 benchmarks/load_test.py [--clients 50] [--duration 30]
+``--availability``: while one request of the largest size the web app computes runs (the boat's
+irregular sea, MAX_WORK component-steps), 20 clients GET parameters in a loop and one lander
+socket flies: the GETs' p99 latency (target: under 1 s) and the socket's state frames per
+second (target: 45 or more); then a request over the cost cap (issue 28's boat probe: 400 k steps
+x 2000 components) and the adaptive probe (about 1e12 steps) must get 422 at once.
+
+Usage: PYTHONPATH=src python3 benchmarks/load_test.py [--clients 50] [--duration 30] [--availability]
 """
 
 from __future__ import annotations
@@ -181,6 +187,124 @@ async def run_load(port, clients, duration):
     return api, lander, time.monotonic() - t0
 
 
+#: the largest request the web app computes (100 k steps x 40 wave components = MAX_WORK), and two
+#: over the caps (issue 28's probes)
+MAX_REQUEST = {"params": {"spectrum": "jonswap", "components": 40, "t_end_s": 1000.0}, "dt": 0.01}
+OVER_CAP = {"boat": {"params": {"spectrum": "jonswap", "components": 2000, "t_end_s": 4000}, "dt": 0.01},
+            "reference": {"params": {"k_ps2": 1e8, "x0_m": 1, "t_end_s": 4e6}, "method": "dopri5", "dt": 10}}
+
+
+#: what the GET clients ask for, in turn: each program's parameters, the lander's options
+GETS = [f"/api/{p}/params" for p in BODIES] + ["/api/lander/options"]
+
+
+#: seconds of the same load before the large request, for comparison
+BASELINE_S = 5.0
+
+
+async def get_client(base, stop, stats, k):
+    import httpx
+
+    i = k
+    async with httpx.AsyncClient(base_url=base, timeout=30.0) as c:
+        while not stop.is_set():
+            t0 = time.monotonic()
+            i += 1
+            try:
+                r = await c.get(GETS[i % len(GETS)])
+                if r.status_code != 200:
+                    stats["errors"].append(f"GET: {r.status_code}")
+            except Exception as exc:  # noqa: BLE001
+                stats["errors"].append(f"GET: {type(exc).__name__}: {exc}")
+            stats["latency"].append(time.monotonic() - t0)
+
+
+async def frame_counter(ws_url, stop, stats):
+    import websockets
+
+    async with websockets.connect(ws_url, max_size=2**20, open_timeout=30) as ws:
+        await ws.send(json.dumps({"type": "start", "scenario": "custom", "seed": 7, "autopilot": True}))
+        while not stop.is_set():
+            try:
+                msg = json.loads(await asyncio.wait_for(ws.recv(), timeout=0.5))
+            except asyncio.TimeoutError:
+                continue
+            if msg.get("type") == "state":
+                stats["times"].append(time.monotonic())
+            elif msg.get("type") == "verdict":
+                await ws.send(json.dumps({"type": "start", "scenario": "custom", "seed": 7, "autopilot": True}))
+            elif msg.get("type") == "error":
+                stats["errors"].append(f"lander: {msg}")
+
+
+async def run_availability(port, getters=20):
+    """The availability figures (see the module's doc) as a dict."""
+    import httpx
+
+    base = f"http://127.0.0.1:{port}"
+    ws_url = f"ws://127.0.0.1:{port}/ws/lander"
+    async with httpx.AsyncClient(base_url=base, timeout=300.0) as c:
+        for body in (BODIES["boat"], {"params": {"spectrum": "jonswap", "t_end_s": 1.0}}):
+            r = await c.post("/api/boat/summary", json=body)
+            if r.status_code != 200:
+                raise RuntimeError(f"warm-up boat: {r.status_code} {r.text[:300]}")
+        r = await c.post("/api/reference/summary", json={"params": {"k_ps2": 4.0, "x0_m": 1.0}, "method": "dopri5"})
+        if r.status_code != 200:
+            raise RuntimeError(f"warm-up reference: {r.status_code} {r.text[:300]}")
+        stop = asyncio.Event()
+        gets = {"latency": [], "errors": []}
+        frames = {"times": [], "errors": []}
+        tasks = [asyncio.ensure_future(get_client(base, stop, gets, k)) for k in range(getters)]
+        tasks.append(asyncio.ensure_future(frame_counter(ws_url, stop, frames)))
+        await asyncio.sleep(1.0)                      # the socket flying, the getters going
+        gets["latency"].clear()
+        tb = time.monotonic()
+        await asyncio.sleep(BASELINE_S)               # the same clients with no run going: the machine's own pace
+        base_lat = list(gets["latency"])
+        gets["latency"].clear()
+        t0 = time.monotonic()
+        base_frames = sum(1 for t in frames["times"] if tb <= t <= t0) / (t0 - tb)
+        r = await c.post("/api/boat/summary", json=MAX_REQUEST)
+        big = {"status": r.status_code, "seconds": time.monotonic() - t0}
+        t1 = time.monotonic()
+        stop.set()
+        await asyncio.gather(*tasks, return_exceptions=True)
+        during = [t for t in frames["times"] if t0 <= t <= t1]
+        gaps = [b - a for a, b in zip(during, during[1:])]
+        refused = {}
+        for prog, body in OVER_CAP.items():
+            t2 = time.monotonic()
+            r = await c.post(f"/api/{prog}/summary", json=body)
+            refused[prog] = {"status": r.status_code, "seconds": time.monotonic() - t2}
+    return {"big": big, "gets": gets, "frames_per_s": len(during) / max(t1 - t0, 1e-9),
+            "baseline": {"latency": base_lat, "frames_per_s": base_frames},
+            "max_frame_gap_s": max(gaps or [float("nan")]), "frame_errors": frames["errors"], "refused": refused,
+            "getters": getters}
+
+
+def availability_report(a) -> str:
+    g = a["gets"]["latency"]
+    lines = [
+        f"availability: one maximum-size request (boat, irregular sea, 100 k steps x 40 components) "
+        f"answered {a['big']['status']} in {a['big']['seconds']:.1f} s; meanwhile",
+        f"  {a['getters']} clients' GETs (/api/<program>/params, /api/lander/options): {len(g)} answered, {len(a['gets']['errors'])} errors; "
+        f"p50 {1000 * pct(g, 0.5):.0f} ms, p99 {1000 * pct(g, 0.99):.0f} ms, max {1000 * max(g or [float('nan')]):.0f} ms",
+        f"  the lander's socket: {a['frames_per_s']:.1f} state frames/s, longest gap "
+        f"{1000 * a['max_frame_gap_s']:.0f} ms, {len(a['frame_errors'])} errors",
+        f"  the same clients for {BASELINE_S:g} s before it, no run going: GET p50 "
+        f"{1000 * pct(a['baseline']['latency'], 0.5):.0f} ms, p99 {1000 * pct(a['baseline']['latency'], 0.99):.0f} ms; "
+        f"{a['baseline']['frames_per_s']:.1f} frames/s",
+        "  over the cost cap: " + "; ".join(f"{k} {v['status']} in {1000 * v['seconds']:.0f} ms" for k, v in a["refused"].items()),
+        f"  machine load {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores",
+    ]
+    return "\n".join(lines)
+
+
+def availability_ok(a) -> bool:
+    return (a["big"]["status"] == 200 and not a["gets"]["errors"] and pct(a["gets"]["latency"], 0.99) < 1.0
+            and a["frames_per_s"] >= 45 and all(v["status"] == 422 and v["seconds"] < 1.0 for v in a["refused"].values()))
+
+
 def report(api, lander, wall, clients, duration):
     n_api = clients // 2
     lines = [
@@ -197,14 +321,17 @@ def report(api, lander, wall, clients, duration):
     return "\n".join(lines)
 
 
-def load_test(clients=50, duration=30.0):
-    """Start a server, run the load, stop the server; returns (api, lander, wall, text)."""
+def load_test(clients=50, duration=30.0, availability=False):
+    """Start a server, run the load, stop the server; returns (api, lander, wall, text), or with
+    ``availability`` the dict of :func:`run_availability`."""
     port = free_port()
     with tempfile.TemporaryDirectory(prefix="motionsim-load-") as home:
         proc = start_server(port, home)
         try:
             if not listens_on_loopback_only(port):
                 raise RuntimeError("the server listens on more than the loopback address")
+            if availability:
+                return asyncio.run(asyncio.wait_for(run_availability(port), timeout=600))
             api, lander, wall = asyncio.run(run_load(port, clients, duration))
         finally:
             proc.terminate()
@@ -220,7 +347,15 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--clients", type=int, default=50, help="concurrent clients, half API, half lander (50)")
     ap.add_argument("--duration", type=float, default=30.0, help="seconds of load (30)")
+    ap.add_argument("--availability", action="store_true",
+                    help="one maximum-size request, 20 GET clients and a lander socket meanwhile; the caps' 422s")
     args = ap.parse_args(argv)
+    if args.availability:
+        a = load_test(availability=True)
+        print(availability_report(a))
+        for e in (a["gets"]["errors"] + a["frame_errors"])[:10]:
+            print("  error:", e)
+        return 0 if availability_ok(a) else 1
     if not (2 <= args.clients <= 200 and 0 < args.duration <= 120):
         ap.error("--clients in [2, 200] and --duration in (0, 120] s: the test is bounded")
     api, lander, wall, text = load_test(args.clients, args.duration)

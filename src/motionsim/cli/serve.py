@@ -17,6 +17,22 @@ def is_loopback(host: str) -> bool:
         return False
 
 
+def served_names(host: str) -> tuple:
+    """The names a request's Host header may give besides loopback's: the address bound, and for a
+    wildcard bind (0.0.0.0, ::) this machine's own name and addresses.  Any other name is refused
+    (403): a page elsewhere that points its own name at this server (DNS rebinding) gets nothing."""
+    names = [host]
+    if host in ("0.0.0.0", "::"):
+        import socket
+
+        try:
+            me = socket.gethostname()
+            names += [me, socket.getfqdn()] + [ai[4][0] for ai in socket.getaddrinfo(me, None)]
+        except OSError:
+            pass
+    return tuple(dict.fromkeys(names))
+
+
 def register(sub, help_text):
     p = sub.add_parser("serve", help=help_text, description=(
         "Start the local web app: play the lander with keyboard or gamepad, run and watch every simulation. "
@@ -45,7 +61,7 @@ def cmd_serve(args) -> int:
     except ImportError as exc:
         raise InputError("serve", exc.name, 'the web extra: pip install "motionsim[web]"') from None
 
-    app = create_app()
+    app = create_app(hosts=served_names(args.host))
     config = uvicorn.Config(app, host=args.host, port=args.port, log_level="warning", ws_max_size=16384)
     server = uvicorn.Server(config)
     import threading

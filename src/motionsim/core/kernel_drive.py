@@ -13,7 +13,7 @@ from motionsim.core.stepping import all_finite, bidiagonal, crossed, fsal, logge
 
 @njit(cache=True)
 def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
-          ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only):
+          ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only, halt):
     """Integrate from t0 to t1 (or a terminal event).
 
     h: the fixed step, or an adaptive method's first step (h <= 0: chosen by _first_step).
@@ -26,14 +26,19 @@ def drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
     recurs, e.g. a wheel hopping, cannot then crowd out the first occurrence of another).
     ostats[3, N_OUT]: running max, min and sum of squares (time weighted) of OUTPUTS (not kept
     when the run stores its states without the outputs: OUTPUTS is then not evaluated at all).
+    halt: int64[1], read every HALT_EVERY steps: not 0 ends the run, CANCELLED (another thread
+    raises it: a web request whose client left or whose time ran out).
     Returns (status, n_stored, n_events, t_end, n_steps).
     """
     # the stages' scratch, two separate blocks: LLVM then knows that they do not overlap
     K = np.empty((max(b.size, 4), N))
     hist = np.empty((4, N))
     return _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
-                  ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only, K, hist)
+                  ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats, first_only, K, hist, halt)
 
+
+#: how often (in steps, a power of 2) the run reads its halt flag: a poll costs an atomic read
+HALT_EVERY = 1024
 
 #: the kind and flags of ABM4's RK4 start steps (see _drive)
 _ERK_KIND = np.int64(ERK)
@@ -46,7 +51,7 @@ _FALSE, _TRUE = np.bool_(False), np.bool_(True)
 # long: see above
 @njit(cache=True)
 def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
-           ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats_out, first_only, K, hist):
+           ev_dir, ev_term, store, ts, ys, ev_t, ev_y, ev_k, ostats_out, first_only, K, hist, halt):
     """:func:`drive`'s step loop, on borrowed views of its arrays (the caller owns the memory)."""
     # (borrowed: views of them are then free of reference counting)
     p, tab, A, b, c, berr = borrow(p), borrow(tab), borrow(A), borrow(b), borrow(c), borrow(berr)
@@ -137,6 +142,9 @@ def _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
                 continue
         t_new = t + hh
         n_steps += 1
+        if (n_steps & (HALT_EVERY - 1)) == 0 and claim(halt, 0) != 0:  # (an atomic read: never hoisted out of the loop)
+            status = ST_CANCELLED
+            break
         if not all_finite(y1) or not all_finite(f1):
             status = ST_NONFINITE
             break
@@ -251,14 +259,15 @@ def _error_norm(y, y1, err, rtol, atol):
     return en
 
 
-#: run()'s integer header: kind, start, cap, width, cap_e, stages, events (the rest of wsi: run_layout)
-RUN_HEAD = 7
+#: run()'s integer header: kind, start, cap, width, cap_e, stages, events, the halt flag's address
+#: (the rest of wsi: run_layout)
+RUN_HEAD = 8
 
 
 @njit(cache=True, forceinline=True)  # (cached: simulate.Runner calls it from Python too)
 def run_layout(wsi):
     """Where run()'s parts lie in its two arrays, from wsi's header (kind, start, cap, width,
-    cap_e, s = the method's stages, ne = max(N_EV, 1)):
+    cap_e, s = the method's stages, ne = max(N_EV, 1), then the address of the int64 halt flag):
     ws (floats): the tableau's A (s x s), b, c, berr (s each); ts (cap); ys (cap x width: the
     state, then the outputs when width is N + N_OUT); the event log's ev_t (cap_e) and ev_y
     (cap_e x N); ostats (3 x max(N_OUT, 1)); then the stages' scratch (K: max(s, 4) x N, hist: 4 x N);
@@ -286,12 +295,12 @@ def _scratch_at(f_k, s):
     return f_h, f_h + 4 * N
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def run(y0, p, tab, ws, wsi, t0, t1, h, rtol, atol, hmax):
     """:func:`drive` storing every step, with everything but the run's own numbers (and the
     stages' scratch) packed in two arrays made once (``core.simulate.Runner``; their layout:
     :func:`run_layout`): few arguments to dispatch, no allocation, nothing reference counted.
-    Returns what drive returns.
+    Returns what drive returns.  The GIL is released: other threads run while it steps.
     """
     ws = borrow(ws)  # borrowed: the caller owns them (views of them are then free of reference counting)
     wsi = borrow(wsi)
@@ -310,16 +319,17 @@ def run(y0, p, tab, ws, wsi, t0, t1, h, rtol, atol, hmax):
     return _drive(y0, t0, t1, h, p, tab, kind, start, A, b, c, berr, rtol, atol, hmax,
                   wsi[i_dir:i_term], wsi[i_term:i_ek], True, ws[f_ts:f_ys], block(ws, f_ys, cap, width),
                   ws[f_et:f_ey], block(ws, f_ey, cap_e, N), wsi[i_ek:i_end], block(ws, f_os, 3, n_o), False,
-                  block(ws, f_k, max(s, 4), N), block(ws, f_h, 4, N))
+                  block(ws, f_k, max(s, 4), N), block(ws, f_h, 4, N), ints_at(wsi[7], 1))
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def run_at(packed_at, runner_at, t0, t1, h, rtol, atol, hmax):
     """:func:`run`, its five arrays given by address: ``packed_at`` is that of a ``Packed``'s
     header (int64: y0's address and length, p's address and length, tab's address, rows and
     columns), ``runner_at`` that of a ``Runner``'s (ws's address and length, wsi's).
     Kept because two ints unbox faster than five arrays: a short Runner call, 4.3 -> 3.1 us.
-    Nothing is checked: the owners of the headers keep them and their arrays alive and right."""
+    Nothing is checked: the owners of the headers keep them and their arrays alive and right.
+    The GIL is released while it runs (a web server's other requests go on meanwhile)."""
     hp = ints_at(packed_at, 7)
     hr = ints_at(runner_at, 4)
     rows, cols = hp[5], hp[6]
@@ -384,6 +394,7 @@ def batch(Y0, t0, t1, h, P, tabs, tab_idx, kind, start, A, b, c, berr, rtol, ato
         ev_t = np.empty(cap)
         ev_y = np.empty((cap, N))
         ev_k = np.empty(cap, np.int64)
+        halt = np.zeros(1, np.int64)  # (a batch is not cancelled from outside: never raised)
         while True:
             r0 = claim(taken, chunk)
             if r0 >= n_runs:
@@ -391,7 +402,7 @@ def batch(Y0, t0, t1, h, P, tabs, tab_idx, kind, start, A, b, c, berr, rtol, ato
             for r in range(r0, min(r0 + chunk, n_runs)):
                 st, _, n_ev, te, ns = drive(Y0[r], t0, t1, h, P[r], tabs[tab_idx[r]], kind, start, A, b, c, berr,
                                             rtol, atol, hmax, ev_dir, ev_term, False, ts, ys,
-                                            ev_t, ev_y, ev_k, ostats[r], True)
+                                            ev_t, ev_y, ev_k, ostats[r], True, halt)
                 status[r] = st
                 t_end[r] = te
                 n_steps[r] = ns

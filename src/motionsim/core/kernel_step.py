@@ -34,6 +34,7 @@ ST_EVENT = int(Status.EVENT)
 ST_NONFINITE = int(Status.NONFINITE)
 ST_FULL = int(Status.FULL)
 ST_UNDERFLOW = int(Status.UNDERFLOW)
+ST_CANCELLED = int(Status.CANCELLED)
 
 ERK = KIND_CODES["erk"]
 SEMI_IMPLICIT_EULER = KIND_CODES["semi_implicit_euler"]

@@ -7,11 +7,14 @@ packs them for the compiled driver and unpacks a :class:`~.results.Result`.
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
+import dataclasses
 import math
 
 import numpy as np
 
-from .errors import InputError, SimulationError
+from .errors import InputError, MotionsimError, SimulationError
 from .firstrun import first_run_arithmetic, note_compile
 from .methods import get_method
 from .model import address_of
@@ -22,6 +25,50 @@ from .status import Status
 MAX_STEPS = 20_000_000
 #: the longest event log simulate() keeps (it starts at max_events and grows 8x when that fills up)
 MAX_EVENT_LOG = 1_000_000
+
+
+class Cancelled(MotionsimError):
+    """A run stopped because its stop flag was raised (see :func:`budget`)."""
+
+
+class StepCap(InputError):
+    """An adaptive run reached its budget's step cap at time ``t_reached`` (s), from ``t0``."""
+
+    def __init__(self, field, value, accepted, t0=0.0, t_reached=0.0, steps=0):
+        super().__init__(field, value, accepted)
+        self.t0, self.t_reached, self.steps = t0, t_reached, steps
+
+
+@dataclasses.dataclass
+class Budget:
+    """What a caller allows the runs made under :func:`budget` (a web request's share).
+
+    stop: int64[1] the compiled driver reads every few thousand steps; another thread sets it to 1
+    to cancel the run (a client gone, its time over): the run raises :class:`Cancelled`.
+    max_steps: the most steps (stored rows) an adaptive run may take before it is refused."""
+
+    stop: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(1, np.int64))
+    max_steps: int | None = None
+
+    def cancel(self):
+        self.stop[0] = 1
+
+    @property
+    def cancelled(self) -> bool:
+        return bool(self.stop[0])
+
+
+_BUDGET: contextvars.ContextVar[Budget | None] = contextvars.ContextVar("motionsim_budget", default=None)
+
+
+@contextlib.contextmanager
+def budget(b: Budget):
+    """Runs started inside (in this thread or context) obey ``b``: its stop flag and step cap."""
+    token = _BUDGET.set(b)
+    try:
+        yield b
+    finally:
+        _BUDGET.reset(token)
 
 
 def check_step(dt, t0, t1):
@@ -63,13 +110,17 @@ class Runner:
         spec = model.event_spec
         s, ne = tableau.shape[1], spec.shape[1]
         # everything but the run's own numbers, in the compiled run()'s two arrays (kernel_drive.py: run_layout)
-        head = np.array([m.kind_code, m.start_code, cap, width, max_events, s, ne], np.int64)
+        head = np.array([m.kind_code, m.start_code, cap, width, max_events, s, ne, 0], np.int64)
         f_ts, f_ys, f_et, f_ey, f_os, f_end, i_dir, i_term, i_ek, i_end = (int(v) for v in kern.run_layout(head))
         ws = np.zeros(f_end)
         ws[:f_ts] = tableau.ravel()
         wsi = np.zeros(i_end, np.int64)
         wsi[:head.size] = head
         wsi[i_dir:i_ek] = spec.ravel()
+        # the stop flag the driver polls: the budget's this runner is made under (core.simulate.budget), else its own
+        b = _BUDGET.get()
+        self.stop = b.stop if b is not None else np.zeros(1, np.int64)
+        wsi[7] = address_of(self.stop)
         if arithmetic is not None:
             ws = arithmetic.array(ws)
         self._ws, self._wsi = ws, wsi
@@ -160,6 +211,10 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
         n_e = max_events
         warnings.append(f"more than {max_events:,} events: those after t = {float(ev_t[-1]):.6g} s are not listed")
     names = [v.name for v in model.state_vars]
+    if status == Status.CANCELLED:
+        raise Cancelled(f"{model.name}: run cancelled at t = {float(t_stop):.6g} s")
+    if status == Status.FULL:
+        warnings.append(f"trajectory storage full: the run stopped at t = {float(t_stop):.6g} s, before its end")
     if status in (Status.NONFINITE, Status.UNDERFLOW):
         raise _failed(model, params, method, dt, Status(status), float(ts[-1]), {nm: float(ys[-1, j]) for j, nm in enumerate(names)})
     columns, units = _columns(model, ys, outputs)
@@ -219,14 +274,21 @@ def _run_growing(model, method, outputs, cap, max_events, arithmetic, pk, t_end,
     """Run, again with more storage or a longer event log while the run needs them.  Returns the
     Runner (its buffers hold the run) and what it returned."""
     runner = None
+    b = _BUDGET.get()
+    most = 50_000_000 if b is None or b.max_steps is None else int(b.max_steps) + 3
+    cap = min(cap, most)
     while True:
         if runner is None or runner.cap != cap or runner.max_events != max_events:
             runner = Runner(model, method, outputs, cap, max_events, arithmetic)
         got = runner(pk, t_end, dt if dt is not None else 0.0, rtol, atol, dt_max)
         status, n_e = got[0], got[2]
-        if status == Status.FULL and cap < 50_000_000:
-            cap *= 4
+        if status == Status.FULL and cap < most:
+            cap = min(cap * 4, most)
             continue
+        if status == Status.FULL and b is not None and b.max_steps is not None:
+            raise StepCap("t_end", t_end, f"a run of at most {b.max_steps:,} steps here (its {method.name} steps "
+                                          f"reached t = {float(got[3]):.6g} s): a shorter run, or the CLI",
+                          t0=float(pk.t0), t_reached=float(got[3]), steps=int(got[4]))
         if n_e > max_events and max_events < MAX_EVENT_LOG:
             max_events = min(8 * max_events, MAX_EVENT_LOG)  # the log filled up: run again, none lost
             continue

@@ -13,6 +13,7 @@ class Status(IntEnum):
     NONFINITE = 2   #: a non-finite (or diverged) value appeared
     FULL = 3        #: the trajectory storage is full
     UNDERFLOW = 4   #: the adaptive step shrank to nothing (or a fixed step was not > 0)
+    CANCELLED = 5   #: its stop flag was raised (a web request cancelled or over its time)
 
     @property
     def text(self) -> str:
@@ -26,4 +27,5 @@ _TEXT = {
     Status.NONFINITE: "a non-finite value appeared",
     Status.FULL: "trajectory storage full",
     Status.UNDERFLOW: "adaptive step underflow",
+    Status.CANCELLED: "cancelled",
 }

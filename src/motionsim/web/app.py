@@ -6,6 +6,7 @@ its page, its parameters and presets, its runs and its studies (the plain grid, 
 
 import collections
 import contextlib
+import json
 import math
 import threading
 from pathlib import Path
@@ -22,9 +23,9 @@ from .. import logbook as flight_log
 from ..core import firstrun, labels
 from ..core.errors import InputError, SimulationError
 from . import designs, previews, runner
-from .jobs import Busy, Jobs
+from .jobs import Busy, ClientGone, Jobs, RunPool
 from .lander_session import LanderAdapter, LanderHub, _safe, figure_labels, serve_socket
-from .limits import MAX_BODY_BYTES, BodySizeLimit
+from .limits import MAX_BODY_BYTES, MAX_WORK, RUN_SECONDS, BodySizeLimit, HostCheck
 from .programs import study_request_model, web_programs
 
 STATIC = Path(__file__).with_name("static")
@@ -112,7 +113,7 @@ def study_runs(w, base, req):
         else:
             checked = mode.points(runner.make_params(prog, base), req.grid, runner.MAX_STUDY_RUNS)
     for _, prm in checked:
-        runner.check_size(prog, prm, req.dt)
+        runner.check_size(prog, prm, req.dt, req.method)
     dt = req.dt
     if dt is None and mode is not None and mode.common_dt is not None:
         dt = mode.common_dt([q for _, q in checked], req.method or prog.default_method)
@@ -132,12 +133,15 @@ def _warm(hub, models):
         pass
 
 
-def create_app(logbook="default", lander_time_scale: float = 1.0) -> FastAPI:
+def create_app(logbook="default", lander_time_scale: float = 1.0, hosts=(), run_seconds: float = RUN_SECONDS,
+               ) -> FastAPI:
     """Build the web app.
 
     logbook: "default" (the lander's SQLite logbook), None, or a callable ``(flight, verdict) -> entry``
     with ``.listing()`` and ``.best()``.
     lander_time_scale: simulated seconds per wall second of the real-time lander (1 in play; tests fly faster).
+    hosts: names the Host header may give besides the loopback ones (``motionsim serve --host``'s).
+    run_seconds: the longest one run request computes before it is cancelled.
     """
     progs = web_programs()
     if logbook == "default":
@@ -153,6 +157,7 @@ def create_app(logbook="default", lander_time_scale: float = 1.0) -> FastAPI:
         threading.Thread(target=_warm, args=(app.state.hub, models), name="motionsim-warm", daemon=True).start()
         yield
         app.state.jobs.shutdown()
+        app.state.runs.shutdown()
 
     # docs_url/redoc_url off: FastAPI's Swagger and ReDoc pages load their scripts from a CDN, and
     # the app must work offline; the schema itself is at /openapi.json.
@@ -160,8 +165,10 @@ def create_app(logbook="default", lander_time_scale: float = 1.0) -> FastAPI:
                   description="Simulation of motion after the BYTE series (1977-78): the same parameters and "
                               "summaries as the CLI's --json. Every request is validated: unknown fields are refused.")
     app.add_middleware(BodySizeLimit, limit=MAX_BODY_BYTES, paths={designs.DESIGN_PATH: designs.MAX_DESIGN_BYTES})
+    app.add_middleware(HostCheck, hosts=tuple(hosts))   # (added last: it runs first)
     app.state.programs = progs
     app.state.jobs = Jobs()
+    app.state.runs = RunPool(seconds=run_seconds)
     # web/lander_session.py flies the lander model's own session (its scenarios, bodies and autopilot)
     app.state.hub = LanderHub(registry.get("lander"), logbook=logbook, time_scale=lander_time_scale)
     app.state.preview_cache = {}
@@ -191,6 +198,16 @@ def add_error_handlers(app):
     @app.exception_handler(SimulationError)
     async def _sim_error(request: Request, exc: SimulationError):
         return _field_error("simulation", str(exc), ("body",))
+
+    @app.exception_handler(Busy)
+    async def _busy(request: Request, exc: Busy):
+        return JSONResponse(status_code=503, headers={"Retry-After": "5"}, content={"detail": [{
+            "type": "busy", "loc": ["body"], "field": "", "msg": "the server is computing as many runs as it takes "
+                                                                   "at once: try again in a few seconds"}]})
+
+    @app.exception_handler(ClientGone)
+    async def _gone(request: Request, exc: ClientGone):   # (nobody reads it: the client has left)
+        return Response(status_code=499)
 
     @app.exception_handler(RequestValidationError)
     async def _validation(request: Request, exc: RequestValidationError):
@@ -243,8 +260,20 @@ def _study_names(study) -> list:
     return [n for n in names if n]
 
 
+def _once(build):
+    """A GET handler answering ``build()``'s JSON, made at the first request and kept: the programs'
+    descriptions do not change while the server runs, and making them costs tens of milliseconds
+    of the interpreter (many clients asking at once would otherwise queue behind each other)."""
+    kept = []
+
+    async def handler():   # (on the event loop: no thread to hand it to, once made)
+        if not kept:
+            kept.append(json.dumps(runner.jsonable(build()), allow_nan=False, separators=(",", ":")).encode())
+        return Response(kept[0], media_type="application/json")
+    return handler
+
+
 def add_programs_route(app, progs):
-    @app.get("/api/programs", tags=["programs"], summary="The programs, their parameters and availability")
     def programs():
         out = []
         for w in progs.values():
@@ -256,8 +285,11 @@ def add_programs_route(app, progs):
                         "variant_of": p.variant_of, "terms": p.glossary(), "labels": w.words(_study_names(p.study))})
         return {"version": __version__, "programs": out,
                 "lander_session": True,
-                "limits": {"max_steps": runner.MAX_STEPS, "max_points": runner.MAX_POINTS,
+                "limits": {"max_steps": runner.MAX_STEPS, "max_work": MAX_WORK, "max_points": runner.MAX_POINTS,
                            "max_study_runs": runner.MAX_STUDY_RUNS, "max_body_bytes": MAX_BODY_BYTES}}
+
+    app.add_api_route("/api/programs", _once(programs), methods=["GET"], tags=["programs"],
+                      summary="The programs, their parameters and availability")
 
 
 def add_status_route(app, progs):
@@ -280,21 +312,28 @@ def add_program_routes(app, w, study_request):
         return params, runner.run(p, params, method=req.method, dt=req.dt)
 
     # the payloads are JSON-safe already (runner.jsonable): returned as JSONResponse, FastAPI does not
-    # walk them again (its jsonable_encoder took a fifth of the server's time under load)
-    def run_endpoint(req: Req):  # type: ignore[valid-type]
+    # walk them again (its jsonable_encoder took a fifth of the server's time under load).
+    # Each run is computed in the app's run pool (web/jobs.py: off the event loop, bounded, timed,
+    # cancelled if its client leaves), the payload made there too.
+    def run_payload(req):
         params, res = do_run(req)
         payload = runner.run_payload(p, res)
         if extras is not None:
             payload.update(extras(params, res))
-        return JSONResponse(payload)
+        return payload
 
-    def csv_endpoint(req: Req):  # type: ignore[valid-type]
-        _, res = do_run(req)
-        return Response(runner.to_csv(res), media_type="text/csv",
+    def csv_text(req):
+        return runner.to_csv(do_run(req)[1])
+
+    async def run_endpoint(req: Req, request: Request):  # type: ignore[valid-type]
+        return JSONResponse(await app.state.runs.run(request, lambda: run_payload(req)))
+
+    async def csv_endpoint(req: Req, request: Request):  # type: ignore[valid-type]
+        return Response(await app.state.runs.run(request, lambda: csv_text(req)), media_type="text/csv",
                         headers={"Content-Disposition": f'attachment; filename="{p.name}.csv"'})
 
-    def summary_endpoint(req: Req):  # type: ignore[valid-type]
-        return JSONResponse(runner.summary_of(do_run(req)[1]))
+    async def summary_endpoint(req: Req, request: Request):  # type: ignore[valid-type]
+        return JSONResponse(await app.state.runs.run(request, lambda: runner.summary_of(do_run(req)[1])))
 
     def params_endpoint():
         return {"program": p.name, "params": w.describe(), "presets": w.presets,
@@ -310,7 +349,7 @@ def add_program_routes(app, w, study_request):
         return app.state.preview_cache[p.name]
 
     tag = [p.name]
-    app.add_api_route(f"/api/{p.name}/params", params_endpoint, methods=["GET"], tags=tag,
+    app.add_api_route(f"/api/{p.name}/params", _once(params_endpoint), methods=["GET"], tags=tag,
                       summary=f"{p.title}: parameters (unit, range, help) and presets")
     app.add_api_route(f"/api/{p.name}/run", run_endpoint, methods=["POST"], tags=tag,
                       summary=f"{p.title}: run; the summary equals the CLI's --json, plus the trajectory")

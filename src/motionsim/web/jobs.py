@@ -1,11 +1,17 @@
-"""Background studies with progress: a small, bounded job table."""
+"""Where the web app computes: a bounded pool for single runs (off the event loop, each with its
+time limit, cancelled when its client goes away) and a small job table for studies."""
 
 from __future__ import annotations
 
+import asyncio
 import threading
 import time
 import uuid
 from concurrent.futures import ThreadPoolExecutor
+
+from ..core.errors import InputError
+from ..core.simulate import Budget, Cancelled, budget
+from .limits import MAX_STEPS_ADAPTIVE, RUN_SECONDS, RUN_WAITING, RUN_WORKERS
 
 MAX_JOBS_RUNNING = 2
 MAX_JOBS_KEPT = 50
@@ -13,6 +19,77 @@ MAX_JOBS_KEPT = 50
 
 class Busy(Exception):
     pass
+
+
+class ClientGone(Exception):
+    """The client closed the connection before its run ended (the run was cancelled)."""
+
+
+class RunPool:
+    """Runs of the web's requests in ``workers`` threads, at most ``waiting`` more queued: beyond that
+    :class:`Busy` (the app answers 503).  Threads, not processes: the compiled driver releases the
+    GIL while it steps, so the event loop (the lander's 50 Hz frames, every other request) goes
+    on, and a run is cancelled through its stop flag, which the driver reads every 1024 steps."""
+
+    def __init__(self, workers: int = RUN_WORKERS, waiting: int = RUN_WAITING, seconds: float = RUN_SECONDS):
+        self.pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="motionsim-run")
+        self.slots = workers + waiting
+        self.seconds = float(seconds)
+        self.lock = threading.Lock()
+        self.taken = 0
+
+    def _release(self, _future):
+        with self.lock:
+            self.taken -= 1
+
+    async def run(self, request, fn):
+        """``fn()`` in a worker, under a :class:`~motionsim.core.simulate.Budget`; its result.  Raises
+        Busy (no slot), ClientGone (the client left: the run is cancelled) or InputError (over
+        its time: cancelled)."""
+        with self.lock:
+            if self.taken >= self.slots:
+                raise Busy()
+            self.taken += 1
+        b = Budget(max_steps=MAX_STEPS_ADAPTIVE)
+
+        def work():
+            with budget(b):
+                return fn()
+
+        try:
+            cf = self.pool.submit(work)
+        except RuntimeError:  # shut down
+            self._release(None)
+            raise Busy() from None
+        cf.add_done_callback(self._release)  # (the slot is free when the thread is, not when the request is)
+        fut = asyncio.wrap_future(cf)
+        gone = asyncio.ensure_future(_disconnected(request)) if request is not None else None
+        waiters = {fut} | ({gone} if gone is not None else set())
+        done, _ = await asyncio.wait(waiters, timeout=self.seconds, return_when=asyncio.FIRST_COMPLETED)
+        if gone is not None and gone not in done:
+            gone.cancel()
+        if fut in done:
+            try:
+                return fut.result()
+            except Cancelled:
+                raise ClientGone() from None
+        b.cancel()
+        fut.add_done_callback(lambda f: f.exception())  # (its Cancelled is expected: not "never retrieved")
+        if gone is not None and gone in done:
+            raise ClientGone()
+        raise InputError("time", f"over {self.seconds:g} s", f"a run the web app computes within {self.seconds:g} s "
+                                              "(it was cancelled then): a shorter run, a longer step, or the CLI")
+
+    def shutdown(self):
+        self.pool.shutdown(wait=False, cancel_futures=True)
+
+
+async def _disconnected(request):
+    """Return when the client has closed the connection (its request body was read before)."""
+    while True:
+        msg = await request.receive()
+        if msg.get("type") == "http.disconnect":
+            return
 
 
 class Jobs:

@@ -258,9 +258,19 @@ def parse(text) -> dict:
         msg = json.loads(text)
     except ValueError:
         raise InputError("message", text[:40], "a JSON object") from None
+    except RecursionError:   # (nested deeper than Python's JSON reader goes)
+        exc = Unreadable("message", text[:40], "a JSON object nested a few levels at most")
+        exc.code = 1007
+        raise exc from None
     if not isinstance(msg, dict) or not isinstance(msg.get("type"), str):
         raise InputError("type", msg if not isinstance(msg, dict) else msg.get("type"), "a JSON object with a 'type'")
     return msg
+
+
+class Unreadable(InputError):
+    """A message the socket cannot take at all (binary, nested past reading): an error, then the close."""
+
+    code = 1003
 
 
 def _num(msg, key, lo, hi):
@@ -346,13 +356,22 @@ class _Connection:
 
         try:
             while True:
-                text = await self.ws.receive_text()
+                got = await self.ws.receive()
+                if got.get("type") == "websocket.disconnect":
+                    break
+                text = got.get("text")
                 if not self.limiter.allow():
                     await self.send({"type": "error", "field": "rate", "msg": "too many messages: slow down"})
                     await self.ws.close(code=1008)
                     break
                 try:
+                    if text is None:
+                        raise Unreadable("message", "a binary frame", "JSON text messages only")
                     await self.handle(parse(text))
+                except Unreadable as exc:   # an error message and a proper close; the flight is parked
+                    await self.error(exc)
+                    await self.ws.close(code=exc.code, reason=str(exc)[:120])
+                    break
                 except InputError as exc:
                     await self.error(exc)
                 self.wake.set()

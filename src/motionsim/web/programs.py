@@ -13,7 +13,7 @@ import math
 import typing
 from dataclasses import dataclass
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, create_model
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, create_model
 
 from .. import programs
 from ..core import labels
@@ -172,10 +172,10 @@ def _pyd_field(f, choices=None, check=None):
         kw["description"] += " (one of " + ", ".join(map(str, choices)) + ")"
         ann = typing.Literal[choices] if all(isinstance(c, (str, int, bool)) for c in choices) else typing.Any
     elif kind == "float":
-        ann = float
+        ann = Float
         kw["allow_inf_nan"] = False
     elif kind == "int":
-        ann = int
+        ann = Int
     elif kind == "bool":
         ann = bool
     elif kind == "str":
@@ -183,7 +183,7 @@ def _pyd_field(f, choices=None, check=None):
         if check is not None:   # its own names only (a stricter rule than the pattern's, in its own words)
             ann = typing.Annotated[str, Field(max_length=64), AfterValidator(check)]
     elif kind == "list":
-        ann = typing.Annotated[list[typing.Union[float, typing.Annotated[str, Field(max_length=64, pattern=NAME_PATTERN),
+        ann = typing.Annotated[list[typing.Union[Float, typing.Annotated[str, Field(max_length=64, pattern=NAME_PATTERN),
                                                                            AfterValidator(_safe_name)]]], Field(max_length=1000)]
     else:
         ann = typing.Union[float, int, bool, None]
@@ -196,6 +196,18 @@ def _pyd_field(f, choices=None, check=None):
         default = None
         ann = typing.Optional[ann]
     return ann, Field(default, **kw)
+
+
+def _not_bool(v):
+    """A number field refuses true and false (JSON's booleans are not 1 and 0 here)."""
+    if isinstance(v, bool):
+        raise ValueError("a number, not true or false")
+    return v
+
+
+#: a float (or int) field of a request: JSON numbers only
+Float = typing.Annotated[float, BeforeValidator(_not_bool)]
+Int = typing.Annotated[int, BeforeValidator(_not_bool)]
 
 
 def build_models(prog: Program):
@@ -212,7 +224,7 @@ def build_models(prog: Program):
         f"{base}RunRequest", __config__=forbid,
         params=(params_model, Field(default_factory=params_model, description="model parameters (SI units, degrees in *_deg)")),
         method=(method_ann, Field(None, description="integration method (default: the model's)")),
-        dt=(typing.Optional[float], Field(None, gt=0, le=10, allow_inf_nan=False, description="step in s (default: the model's)")),
+        dt=(typing.Optional[Float], Field(None, gt=0, le=10, allow_inf_nan=False, description="step in s (default: the model's)")),
     )
     return params_model, request
 
@@ -233,7 +245,7 @@ def study_request_model(progs) -> type[BaseModel]:
               Field(..., description="parameter name -> values; the runs are the product of the lists")),
         metrics=(list[str], Field(default_factory=list, max_length=20, description="summary keys to collect (default: all)")),
         method=(typing.Optional[typing.Literal[tuple(METHODS)]], None),
-        dt=(typing.Optional[float], Field(None, gt=0, le=10, allow_inf_nan=False)),
+        dt=(typing.Optional[Float], Field(None, gt=0, le=10, allow_inf_nan=False)),
         mode=(typing.Literal[tuple(modes)], Field("grid", description=mode_help)),
     )
 

@@ -12,9 +12,15 @@ import numpy as np
 
 from ..core import labels
 from ..core.errors import InputError
+from ..core.methods import get_method
 from ..core.program import Program
 from ..core.results import _clean
+from ..core.simulate import Budget, StepCap, budget
+from .limits import MAX_STEPS_ADAPTIVE, MAX_WORK
 from .programs import MAX_CSV_ROWS, MAX_POINTS, MAX_STEPS, MAX_STUDY_RUNS
+
+#: the steps an adaptive run takes first, to tell from how far they got how many its whole run needs
+PROBE_STEPS = 2000
 
 
 def make_params(prog: Program, values: dict):
@@ -53,9 +59,17 @@ def _check_derived(prog: Program, params, given: dict):
                              + "): the design's stored simulation names one it does not; give the field")
 
 
-def check_size(prog: Program, params, dt):
-    """Refuse runs beyond MAX_STEPS fixed steps, with the field to change (a program that picks its
-    own step when given none is not checked then: its step suits its run)."""
+def work_per_step(prog: Program, params) -> int:
+    """What one step of this run costs, in units of a plain model's step (the model's
+    ``work_per_step``: the boat's wave components, say)."""
+    f = getattr(prog.model, "work_per_step", None)
+    return max(1, int(f(params))) if f is not None else 1
+
+
+def check_size(prog: Program, params, dt, method=None):
+    """Refuse runs beyond MAX_STEPS fixed steps or MAX_WORK (steps times each step's work), with the
+    field to change (a program that picks its own step when given none is not checked then: its
+    step suits its run; an adaptive run is measured as it starts: :func:`run`)."""
     try:
         pk = prog.model.pack(params)
     except InputError:
@@ -64,17 +78,94 @@ def check_size(prog: Program, params, dt):
         return
     span = float(pk.t1) - float(pk.t0)
     if not math.isfinite(span):
-        raise InputError("t_end", span, "a finite run length")
+        raise InputError(_span_field(prog), span, "a finite run length")
+    m = get_method(method or prog.default_method)
     step = dt if dt is not None else prog.default_dt
-    if step and span / step > MAX_STEPS:
+    if m.adaptive or not step:
+        return
+    if span / step > MAX_STEPS:
         raise InputError("dt", step, f"a step of at least {span / MAX_STEPS:.3g} s for this run of {span:g} s "
                                       f"(the web app runs at most {MAX_STEPS} steps; use the CLI for longer runs)")
+    work = work_per_step(prog, params)
+    if span / step * work > MAX_WORK:
+        raise InputError("dt", step, f"a step of at least {span * work / MAX_WORK:.3g} s for this run of {span:g} s "
+                                     f"with {work} wave components (the web app computes at most {MAX_WORK:,} "
+                                     "component-steps a run; fewer components, a shorter run, or the CLI)")
 
 
 def run(prog: Program, params, method=None, dt=None):
-    """The program's own run (``Program.run``), after the size check."""
-    check_size(prog, params, dt)
+    """The program's own run (``Program.run``), after the size check.  An adaptive run first takes
+    PROBE_STEPS steps: a run that would need more than MAX_STEPS_ADAPTIVE steps (or MAX_WORK) at
+    the pace of its start is refused then.  Arithmetic that overflows on a parameter's extreme
+    value is refused as that parameter's, and so is a run given such a value whose figures come out
+    not finite."""
+    check_size(prog, params, dt, method)
+    try:
+        if get_method(method or prog.default_method).adaptive:
+            res = _run_adaptive(prog, params, method, dt)
+        else:
+            res = prog.run(params, method=method, dt=dt)
+    except (ArithmeticError, np.linalg.LinAlgError) as exc:
+        raise _overflow_error(prog, params, f"the model's arithmetic overflows ({type(exc).__name__}: {exc})") from None
+    bad = [k for k, v in dict(res.summary).items() if isinstance(v, float) and not math.isfinite(v)]
+    if bad and _extreme(prog, params)[0] > EXTREME:
+        raise _overflow_error(prog, params, "its figures come out not finite (" + ", ".join(bad[:4]) + ")")
+    return res
+
+
+def _run_adaptive(prog: Program, params, method, dt):
+    try:
+        with budget(Budget(stop=_outer_stop(), max_steps=PROBE_STEPS)):
+            return prog.run(params, method=method, dt=dt)   # (a short run: done within its probe)
+    except StepCap as cap:
+        pk = prog.model.pack(params)
+        span, got = float(pk.t1) - float(pk.t0), max(cap.t_reached - cap.t0, 1e-300)
+        need = span / got * cap.steps
+        work = work_per_step(prog, params)
+        if need > MAX_STEPS_ADAPTIVE or need * work > MAX_WORK:
+            raise InputError(_span_field(prog), span, f"a run the web app can compute: its {cap.steps} first "
+                                            f"{get_method(method or prog.default_method).name} steps reached "
+                                            f"t = {cap.t_reached:.3g} s, so about {need:.3g} steps for "
+                                            f"{span:g} s (at most {MAX_STEPS_ADAPTIVE:,} here): a shorter "
+                                            "run, a looser tolerance, or the CLI") from None
     return prog.run(params, method=method, dt=dt)
+
+
+def _span_field(prog: Program) -> str:
+    """The field that sets a run's length (``t_end_s`` in most programs)."""
+    names = [f.name for f in dataclasses.fields(prog.params) if f.name.startswith("t_end")]
+    return names[0] if names else "t_end"
+
+
+def _outer_stop():
+    """The stop flag of the budget this thread runs under (the request's), else a new one."""
+    from ..core.simulate import _BUDGET
+
+    b = _BUDGET.get()
+    return b.stop if b is not None else np.zeros(1, np.int64)
+
+
+#: a parameter this many decades from 1 (1e30, 1e-30) is of no physical size in SI units
+EXTREME = 30
+
+
+def _extreme(prog: Program, params):
+    """(decades from 1, name, value) of the parameter given furthest from 1 in magnitude."""
+    worst, name, val = 0.0, "params", None
+    for f in dataclasses.fields(prog.params):
+        v = getattr(params, f.name, None)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or v == 0 or not math.isfinite(v):
+            continue
+        size = abs(math.log10(abs(v)))
+        if size > worst:
+            worst, name, val = size, f.name, v
+    return worst, name, val
+
+
+def _overflow_error(prog: Program, params, why: str) -> InputError:
+    """The InputError of a run a parameter of extreme size broke: it names that parameter."""
+    _, name, val = _extreme(prog, params)
+    return InputError(name, val, f"a value of physical size: with it {why}")
 
 
 def summary_of(res) -> dict:

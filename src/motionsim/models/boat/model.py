@@ -39,6 +39,11 @@ class BoatModel(Model):
         attach(result, info)
         return summarize(result, prm, info, result.meta.get("method", ""), result.meta.get("dt", 0.0))
 
+    def work_per_step(self, params: BoatParams) -> int:
+        """How many wave components each evaluation of the forces sums (a web request's cost is its
+        steps times this)."""
+        return int(params.components) if params.spectrum != "none" else 1
+
     def advice(self, params, method, dt):
         return ("the boat left the water or the step is too long: try a smaller step dt, damping "
                 "(roll_damping = linear, heave_zeta = 0.1) or a wave period away from the natural periods")
