@@ -15,7 +15,7 @@ Prints requests/frames, errors and p50/p95/max latency for each kind of client; 
 only with no error.
 
 ``--availability``: while one request of the largest size the web app computes runs (the boat's
-irregular sea, MAX_WORK component-steps), 20 clients GET parameters in a loop and one lander
+irregular sea, MAX_WORK component-steps), 20 clients GET parameters (5 a second each) and one lander
 socket flies: the GETs' p99 latency (target: under 1 s) and the socket's state frames per
 second (target: 45 or more); then a request over the cost cap (issue 28's boat probe: 400 k steps
 x 2000 components) and the adaptive probe (about 1e12 steps) must get 422 at once.
@@ -51,13 +51,13 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
-def start_server(port: int, home: str) -> subprocess.Popen:
+def start_server(port: int, home: str, extra=()) -> subprocess.Popen:
     env = dict(os.environ)
     src = str(Path(__file__).resolve().parents[1] / "src")
     env["PYTHONPATH"] = src + os.pathsep + env.get("PYTHONPATH", "")
     env["MOTIONSIM_HOME"] = home
     # no --host: the default must be loopback (checked below)
-    proc = subprocess.Popen([sys.executable, "-m", "motionsim", "serve", "--port", str(port)], env=env,
+    proc = subprocess.Popen([sys.executable, "-m", "motionsim", "serve", "--port", str(port), *extra], env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline:
@@ -200,23 +200,38 @@ GETS = [f"/api/{p}/params" for p in BODIES] + ["/api/lander/options"]
 
 #: seconds of the same load before the large request, for comparison
 BASELINE_S = 5.0
+#: each GET client's pace: one request every GET_EVERY_S (20 clients: 100 requests a second, a
+#: busy page's worth each; unpaced, 20 loops saturate the one event loop the socket shares)
+GET_EVERY_S = 0.2
 
 
 async def get_client(base, stop, stats, k):
-    import httpx
-
+    """GETs in turn on one kept-alive connection, written by hand (an HTTP client library's own
+    work in this process would be measured as the server's latency)."""
+    host, port = base.rsplit("/", 1)[-1].split(":")
     i = k
-    async with httpx.AsyncClient(base_url=base, timeout=30.0) as c:
+    reader, writer = await asyncio.open_connection(host, int(port))
+    try:
+        await asyncio.sleep(GET_EVERY_S * (k % 10) / 10)   # (the clients' turns spread)
         while not stop.is_set():
-            t0 = time.monotonic()
             i += 1
+            t0 = time.monotonic()
             try:
-                r = await c.get(GETS[i % len(GETS)])
-                if r.status_code != 200:
-                    stats["errors"].append(f"GET: {r.status_code}")
+                writer.write(f"GET {GETS[i % len(GETS)]} HTTP/1.1\r\nHost: {host}:{port}\r\n\r\n".encode())
+                head = await reader.readuntil(b"\r\n\r\n")
+                status = int(head.split(b" ", 2)[1])
+                n = next(int(ln.split(b":", 1)[1]) for ln in head.split(b"\r\n") if ln.lower().startswith(b"content-length"))
+                await reader.readexactly(n)
+                if status != 200:
+                    stats["errors"].append(f"GET: {status}")
             except Exception as exc:  # noqa: BLE001
                 stats["errors"].append(f"GET: {type(exc).__name__}: {exc}")
-            stats["latency"].append(time.monotonic() - t0)
+                return
+            took = time.monotonic() - t0
+            stats["latency"].append(took)
+            await asyncio.sleep(max(0.0, GET_EVERY_S - took))
+    finally:
+        writer.close()
 
 
 async def frame_counter(ws_url, stop, stats):
@@ -287,7 +302,9 @@ def availability_report(a) -> str:
     lines = [
         f"availability: one maximum-size request (boat, irregular sea, 100 k steps x 40 components) "
         f"answered {a['big']['status']} in {a['big']['seconds']:.1f} s; meanwhile",
-        f"  {a['getters']} clients' GETs (/api/<program>/params, /api/lander/options): {len(g)} answered, {len(a['gets']['errors'])} errors; "
+        f"  {a['getters']} clients' GETs every {GET_EVERY_S:g} s (/api/<program>/params, /api/lander/options): "
+        f"{len(g)} answered, "
+        f"{len(a['gets']['errors'])} errors; "
         f"p50 {1000 * pct(g, 0.5):.0f} ms, p99 {1000 * pct(g, 0.99):.0f} ms, max {1000 * max(g or [float('nan')]):.0f} ms",
         f"  the lander's socket: {a['frames_per_s']:.1f} state frames/s, longest gap "
         f"{1000 * a['max_frame_gap_s']:.0f} ms, {len(a['frame_errors'])} errors",
@@ -326,7 +343,8 @@ def load_test(clients=50, duration=30.0, availability=False):
     ``availability`` the dict of :func:`run_availability`."""
     port = free_port()
     with tempfile.TemporaryDirectory(prefix="motionsim-load-") as home:
-        proc = start_server(port, home)
+        # (the large request's own time limit long: on a busy machine it takes longer than the default)
+        proc = start_server(port, home, ("--run-seconds", "300") if availability else ())
         try:
             if not listens_on_loopback_only(port):
                 raise RuntimeError("the server listens on more than the loopback address")

@@ -40,6 +40,8 @@ def register(sub, help_text):
     p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1, loopback only)")
     p.add_argument("--port", type=int, default=8000, help="port (default 8000; 0 picks a free one)")
     p.add_argument("--open", action="store_true", help="open the app in the default browser")
+    p.add_argument("--run-seconds", type=float, default=None,
+                   help="longest a run request computes before it is cancelled (default 30 s)")
     p.add_argument("--allow-remote", action="store_true",
                    help="allow a non-loopback --host (anyone who can reach it can use the app)")
     p.set_defaults(func=cmd_serve)
@@ -61,7 +63,12 @@ def cmd_serve(args) -> int:
     except ImportError as exc:
         raise InputError("serve", exc.name, 'the web extra: pip install "motionsim[web]"') from None
 
-    app = create_app(hosts=served_names(args.host))
+    kw = {}
+    if args.run_seconds is not None:
+        if not 0 < args.run_seconds <= 3600:
+            raise InputError("--run-seconds", args.run_seconds, "a time in (0, 3600] s")
+        kw["run_seconds"] = args.run_seconds
+    app = create_app(hosts=served_names(args.host), **kw)
     config = uvicorn.Config(app, host=args.host, port=args.port, log_level="warning", ws_max_size=16384)
     server = uvicorn.Server(config)
     import threading

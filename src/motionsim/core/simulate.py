@@ -211,12 +211,7 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
         n_e = max_events
         warnings.append(f"more than {max_events:,} events: those after t = {float(ev_t[-1]):.6g} s are not listed")
     names = [v.name for v in model.state_vars]
-    if status == Status.CANCELLED:
-        raise Cancelled(f"{model.name}: run cancelled at t = {float(t_stop):.6g} s")
-    if status == Status.FULL:
-        warnings.append(f"trajectory storage full: the run stopped at t = {float(t_stop):.6g} s, before its end")
-    if status in (Status.NONFINITE, Status.UNDERFLOW):
-        raise _failed(model, params, method, dt, Status(status), float(ts[-1]), {nm: float(ys[-1, j]) for j, nm in enumerate(names)})
+    _check_status(model, params, method, dt, Status(status), float(t_stop), ts, ys, names, warnings)
     columns, units = _columns(model, ys, outputs)
     events = [EventRecord(model.events[int(ev_k[e])].name, float(ev_t[e]), {nm: float(ev_y[e, j]) for j, nm in enumerate(names)})
               for e in range(n_e)]
@@ -247,6 +242,17 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     if warnings:
         res.summary.setdefault("warnings", warnings)
     return res
+
+
+def _check_status(model, params, method, dt, status, t_stop, ts, ys, names, warnings):
+    """Raise for a run cancelled (:class:`Cancelled`), diverged or whose step underflowed; warn of
+    one whose storage filled up before its end."""
+    if status == Status.CANCELLED:
+        raise Cancelled(f"{model.name}: run cancelled at t = {t_stop:.6g} s")
+    if status == Status.FULL:
+        warnings.append(f"trajectory storage full: the run stopped at t = {t_stop:.6g} s, before its end")
+    if status in (Status.NONFINITE, Status.UNDERFLOW):
+        raise _failed(model, params, method, dt, status, float(ts[-1]), {nm: float(ys[-1, j]) for j, nm in enumerate(names)})
 
 
 def _step_warnings(model, params, method, dt):

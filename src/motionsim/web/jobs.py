@@ -4,6 +4,7 @@ time limit, cancelled when its client goes away) and a small job table for studi
 from __future__ import annotations
 
 import asyncio
+import os
 import threading
 import time
 import uuid
@@ -29,10 +30,12 @@ class RunPool:
     """Runs of the web's requests in ``workers`` threads, at most ``waiting`` more queued: beyond that
     :class:`Busy` (the app answers 503).  Threads, not processes: the compiled driver releases the
     GIL while it steps, so the event loop (the lander's 50 Hz frames, every other request) goes
-    on, and a run is cancelled through its stop flag, which the driver reads every 1024 steps."""
+    on, and a run is cancelled through its stop flag, which the driver reads every 1024 steps.
+    The workers run at a lower scheduling priority (nice +10, Linux: per thread) so that on a busy
+    machine the event loop's thread, the lander's real-time frames, gets the CPU first."""
 
     def __init__(self, workers: int = RUN_WORKERS, waiting: int = RUN_WAITING, seconds: float = RUN_SECONDS):
-        self.pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="motionsim-run")
+        self.pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="motionsim-run", initializer=_nicer)
         self.slots = workers + waiting
         self.seconds = float(seconds)
         self.lock = threading.Lock()
@@ -82,6 +85,15 @@ class RunPool:
 
     def shutdown(self):
         self.pool.shutdown(wait=False, cancel_futures=True)
+
+
+def _nicer():
+    """Lower this worker thread's priority (a thread id is a process id to Linux's setpriority)."""
+    try:
+        tid = threading.get_native_id()
+        os.setpriority(os.PRIO_PROCESS, tid, min(19, os.getpriority(os.PRIO_PROCESS, tid) + 10))
+    except (AttributeError, OSError):  # (elsewhere: the same priority as the loop)
+        pass
 
 
 async def _disconnected(request):
