@@ -41,7 +41,7 @@ def register(sub, help_text):
     p.add_argument("--port", type=int, default=8000, help="port (default 8000; 0 picks a free one)")
     p.add_argument("--open", action="store_true", help="open the app in the default browser")
     p.add_argument("--run-seconds", type=float, default=None,
-                   help="longest a run request computes before it is cancelled (default 30 s)")
+                   help="longest a run request computes before it is cancelled (default 60 s)")
     p.add_argument("--allow-remote", action="store_true",
                    help="allow a non-loopback --host (anyone who can reach it can use the app)")
     p.set_defaults(func=cmd_serve)

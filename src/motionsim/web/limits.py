@@ -19,7 +19,7 @@ LOOPBACK_HOSTS = ("localhost", "127.0.0.1", "::1")
 RUN_WORKERS = 2
 RUN_WAITING = 32
 #: the longest a run request may compute before it is cancelled (s)
-RUN_SECONDS = 30.0
+RUN_SECONDS = 60.0
 #: the most work one run may ask for: steps times the work of each step (the boat's irregular sea
 #: sums its wave components at every evaluation of the forces: a step costs one unit a component)
 MAX_WORK = 4_000_000
