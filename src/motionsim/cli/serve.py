@@ -17,6 +17,22 @@ def is_loopback(host: str) -> bool:
         return False
 
 
+def served_names(host: str) -> tuple:
+    """The names a request's Host header may give besides loopback's: the address bound, and for a
+    wildcard bind (0.0.0.0, ::) this machine's own name and addresses.  Any other name is refused
+    (403): a page elsewhere that points its own name at this server (DNS rebinding) gets nothing."""
+    names = [host]
+    if host in ("0.0.0.0", "::"):
+        import socket
+
+        try:
+            me = socket.gethostname()
+            names += [me, socket.getfqdn()] + [ai[4][0] for ai in socket.getaddrinfo(me, None)]
+        except OSError:
+            pass
+    return tuple(dict.fromkeys(names))
+
+
 def register(sub, help_text):
     p = sub.add_parser("serve", help=help_text, description=(
         "Start the local web app: play the lander with keyboard or gamepad, run and watch every simulation. "
@@ -24,6 +40,8 @@ def register(sub, help_text):
     p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1, loopback only)")
     p.add_argument("--port", type=int, default=8000, help="port (default 8000; 0 picks a free one)")
     p.add_argument("--open", action="store_true", help="open the app in the default browser")
+    p.add_argument("--run-seconds", type=float, default=None,
+                   help="longest a run request computes before it is cancelled (default 60 s)")
     p.add_argument("--allow-remote", action="store_true",
                    help="allow a non-loopback --host (anyone who can reach it can use the app)")
     p.set_defaults(func=cmd_serve)
@@ -45,7 +63,12 @@ def cmd_serve(args) -> int:
     except ImportError as exc:
         raise InputError("serve", exc.name, 'the web extra: pip install "motionsim[web]"') from None
 
-    app = create_app()
+    kw = {}
+    if args.run_seconds is not None:
+        if not 0 < args.run_seconds <= 3600:
+            raise InputError("--run-seconds", args.run_seconds, "a time in (0, 3600] s")
+        kw["run_seconds"] = args.run_seconds
+    app = create_app(hosts=served_names(args.host), **kw)
     config = uvicorn.Config(app, host=args.host, port=args.port, log_level="warning", ws_max_size=16384)
     server = uvicorn.Server(config)
     import threading
