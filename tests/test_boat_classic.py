@@ -246,9 +246,12 @@ def test_reduced_precision_reference_reproduces_all_forty_values():
     assert diff == set(THREE_LAST_DIGIT)
 
 
-def test_classic_boat_with_a_wave_too_long_for_the_machine_runs(run_cli):
+def test_classic_boat_with_a_wave_too_long_for_the_machine_is_refused(run_cli):
     """The CLI fuzzer's case: a wave length of 1.8e308 m rounds to infinity in 47 bits (it raised
-    OverflowError, a traceback); the wave is then flat along its length and the run goes on."""
+    OverflowError, a traceback); no sea has such a wave, so the length is refused in one line (the
+    longest accepted wave still runs)."""
     rc, out, err = run_cli("classic", "boat", "--length", "1.7976931348623095e+308", "--t-end", "0.3")
+    assert rc == 2 and "Traceback" not in err and err.strip().startswith("motionsim: error:") and "length" in err
+    rc, out, err = run_cli("classic", "boat", "--length", "1e5", "--t-end", "0.3")
     assert rc == 0 and "Traceback" not in err
     assert len([ln for ln in out.splitlines() if ln[:1].isdigit()]) == 3

@@ -151,6 +151,6 @@ def test_boat_no_flags_is_the_params_defaults():
 
 def test_boat_params_errors_name_the_flag(run_cli):
     rc, _, err = run_cli("boat", "--period", "1e162")
-    assert rc == 2 and "--period = 1e+162 is not accepted: expected a number in (0, 1000] s" in err
+    assert rc == 2 and "--period = 1e+162 is not accepted: expected a number in [0.1, 1000] s" in err
     rc, _, err = run_cli("boat", "rao", "--rao-height", "-1")
     assert rc == 2 and "--rao-height" in err

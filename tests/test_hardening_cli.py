@@ -15,6 +15,8 @@ from __future__ import annotations
 import argparse
 import contextlib
 import io
+import json
+import math
 import os
 import re
 
@@ -196,7 +198,8 @@ def argv_strategy(name, parser):
 NAMING = re.compile(r"(argument [-\w/]+|unrecognized arguments|the following arguments are required|"
                     r"invalid choice|[\w ()/\-\[\]'.]+ = .* is not accepted: expected|expected one argument|"
                     r"not allowed with argument|ambiguous option|"
-                    r"at t = [-+\d.e]+ s)")  # a SimulationError: the time, the state and the advice
+                    r"at t = [-+\d.e]+ s|"  # a SimulationError: the time, the state and the advice
+                    r"which is not a physical result)")  # a summary refused by core.checks, with advice
 
 
 def _run(argv):
@@ -219,6 +222,22 @@ def check_clear(argv, rc, out, err):
         errors = [ln for ln in lines if ln.startswith("motionsim: error:")]
         assert len(errors) == 1 and lines[-1] == errors[0], (argv, err)
         assert NAMING.search(errors[0]), (argv, errors[0])
+    if rc == 0 and "--json" in argv and out.lstrip().startswith(("{", "[")):
+        check_figures_sane(argv, json.loads(out))
+
+
+def check_figures_sane(argv, data, path="$"):
+    """Every number of a JSON answer at exit 0 finite and of a physical magnitude (core.checks.ABSURD)."""
+    from motionsim.core.checks import ABSURD
+
+    if isinstance(data, dict):
+        for k, v in data.items():
+            check_figures_sane(argv, v, f"{path}.{k}")
+    elif isinstance(data, list):
+        for i, v in enumerate(data):
+            check_figures_sane(argv, v, f"{path}[{i}]")
+    elif isinstance(data, (int, float)) and not isinstance(data, bool):
+        assert math.isfinite(data) and abs(data) <= ABSURD, (argv, path, data)
 
 
 def _files(tmp):

@@ -35,26 +35,34 @@ def test_rocket_step_longer_than_a_quarter_of_the_burn_is_refused(run_cli, dt):
     rc, out, err = run_cli("rocket", "--dt", dt, "--json")
     assert rc == 2 and out.strip() == "" and "Traceback" not in err
     msg = err.strip().splitlines()[-1]
-    assert msg.startswith("motionsim: error: dt =") and "at most 0.425 s" in msg and "burns 1.7 s" in msg
+    assert msg.startswith("motionsim: error: dt =") and "at most 0.425 s" in msg and "burn lasts 1.7 s" in msg
     rc, out, err = run_cli("rocket", "--dt", "0.4", "--json")  # allowed, with the seed's warning
     assert rc == 0 and "use dt <= 0.1 s" in err and json.loads(out)["dt_s"] == 0.4
 
 
-def test_boat_long_step_stops_with_time_and_advice(run_cli):
+def _refused_step(run_cli, *argv):
+    """The longest step a refused run names (exit 2, one line, before any run)."""
+    rc, out, err = run_cli(*argv)
+    assert rc == 2 and out.strip() == "" and "Traceback" not in err, (rc, err)
+    msg = err.strip().splitlines()[-1]
+    assert msg.startswith("motionsim: error: dt ="), msg
+    return float(re.search(r"a step of at most ([\d.e-]+) s", msg).group(1)), msg
+
+
+def test_boat_long_step_is_refused_with_the_step_to_use(run_cli):
     """seed-pc2 at 5 s against a 1.1 s natural roll period: was exit 0 with max heave 87 km."""
-    t, msg = _diverged(run_cli, "boat", "--dt", "5", "--t-end", "100", "--json")
-    assert 0 < t <= 100
-    step = float(re.search(r"use a step dt of ([\d.e-]+) s or shorter", msg).group(1))
-    rc, out, err = run_cli("boat", "--dt", str(step), "--t-end", "20", "--json")  # the advice works
+    step, msg = _refused_step(run_cli, "boat", "--dt", "5", "--t-end", "100", "--json")
+    assert "natural roll period" in msg and 0.3 < step < 0.4  # omega dt = 2 at T = 1.11 s
+    step = 0.01
+    rc, out, err = run_cli("boat", "--dt", str(step), "--t-end", "20", "--json")  # a step well inside works
     assert rc == 0
     s = json.loads(out)
     assert s["max_heave_m"] < 1.0 and s["dt_s"] == step
 
 
-def test_quarter_car_at_0_2_s_stops_with_time_and_advice(run_cli):
-    t, msg = _diverged(run_cli, "suspension", "--model", "quarter", "--dt", "0.2", "--json")
-    assert 0 < t < 20
-    assert "use a step dt of 0.01 s" in msg
+def test_quarter_car_at_0_2_s_is_refused_with_the_step_to_use(run_cli):
+    step, msg = _refused_step(run_cli, "suspension", "--model", "quarter", "--dt", "0.2", "--json")
+    assert "stiffest mode" in msg and 0.01 < step < 0.1  # rk4: omega dt <= 2.83 at the 11 Hz wheel hop
 
 
 def test_boat_step_limit_is_not_triggered_by_a_good_step(run_cli):

@@ -72,6 +72,8 @@ def register(sub, help_text):
 ARITHMETICS = ("tek4051", "ieee")
 #: most steps the interpreted 4051 arithmetic may take (about 10 ms each)
 MAX_INTERPRETED_STEPS = 5000
+#: most rows a run prints (listing 4 prints one each 0.1 s)
+MAX_PRINTED_ROWS = 100_000
 
 
 def rows(height=0.2, length=5.0, period=2.0, dt=0.1, t_end=10.0, arithmetic="tek4051"):
@@ -88,6 +90,9 @@ def rows(height=0.2, length=5.0, period=2.0, dt=0.1, t_end=10.0, arithmetic="tek
     if ar is not None and t_end / dt > MAX_INTERPRETED_STEPS:
         raise InputError("--dt", dt, f"with --arithmetic tek4051 (interpreted) at most {MAX_INTERPRETED_STEPS} steps: "
                          f"a step of at least {t_end / MAX_INTERPRETED_STEPS:.3g} s, or --arithmetic ieee")
+    if t_end / max(dt, 0.1) > MAX_PRINTED_ROWS:
+        raise InputError("--t-end", t_end, f"at most {MAX_PRINTED_ROWS:,} printed rows (one each 0.1 s): an end time "
+                         f"of at most {MAX_PRINTED_ROWS * max(dt, 0.1):g} s")
     prm = boat.classic_params(height_m=height, length_m=length, period_s=period, t_end_s=t_end)
     res = boat.run(prm, method="seed-pc2", dt=dt, arithmetic=ar)
     deg = 57.296 if ar is None else ar.number(57.296)  # line 560: PRINT T, Z, R*57.296

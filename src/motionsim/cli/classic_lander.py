@@ -216,8 +216,8 @@ def play_round(seed, args, inputs, keys, out):
 def cmd(args) -> int:
     from ..core.errors import InputError
 
-    if args.rounds < 1:
-        raise InputError("--rounds", args.rounds, "a whole number >= 1")
+    if not 1 <= args.rounds <= 1000:
+        raise InputError("--rounds", args.rounds, "a whole number in [1, 1000]")
     inputs = read_inputs(args.inputs) if args.inputs else None
     keys = None
     if inputs is None and not args.autopilot and sys.stdin.isatty() and not args.fast:

@@ -203,7 +203,19 @@ def build_params(args):
         err = as_cli_error(exc, prog, OWN_FLAGS)
         from_file = exc.field in file_over and exc.field not in overrides and err.where is None
         raise (InputError(err.field, err.value, err.accepted, str(args.toml)) if from_file else err) from None
-    return prm, (dt if dt is not None and args.dt == prog.default_dt else args.dt)
+    dt = dt if dt is not None and args.dt == prog.default_dt else args.dt
+    _check_work(prm, dt)
+    return prm, dt
+
+
+def _check_work(prm, dt):
+    """Refuse a step that would take more than the driver's most steps to fly the longest flight."""
+    from ..core.errors import InputError
+    from ..core.simulate import MAX_STEPS
+
+    if isinstance(dt, (int, float)) and dt > 0 and prm.t_end_s / dt > MAX_STEPS:
+        raise InputError("--dt", dt, f"a step of at least {prm.t_end_s / MAX_STEPS:.3g} s (at most {MAX_STEPS:,} "
+                         f"steps in a flight of up to {prm.t_end_s:g} s; --t-end sets that)")
 
 
 def _load_record(text):
@@ -282,6 +294,9 @@ def cmd(args) -> int:
         else:
             _paced_teletype(sess, args)
         summary = finish(sess, args, log=args.steps is None)
+    from ..core.checks import check_figures
+
+    check_figures("lander", summary, advice="start nearer the presets (motionsim lander --start fair)")
     if args.json:
         from ..core.results import _clean
 

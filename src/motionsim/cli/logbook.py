@@ -22,8 +22,8 @@ def cmd(args) -> int:
     from .. import logbook
     from ..core.errors import InputError
 
-    if args.limit < 1:
-        raise InputError("--limit", args.limit, "a whole number >= 1")
+    if not 1 <= args.limit <= 1_000_000:
+        raise InputError("--limit", args.limit, "a whole number in [1, 1000000]")
     if args.export is not None:
         rec = logbook.record_of(args.export)
         if rec is None:

@@ -93,13 +93,16 @@ def cmd_sweep(args) -> int:
         st["trajectories"], st["trajectory_rows"] = str(path), n_rows
         wrote(path)
     if args.json:
-        keys = ("out", "rows", "n_chunks", "skipped", "wall_s", "runs_per_s", "n_invalid", "seed", "hash", "method", "dt_s")
+        keys = ("out", "rows", "n_chunks", "skipped", "wall_s", "runs_per_s", "n_invalid", "n_diverged", "seed", "hash", "method",
+                "dt_s")
         more = {k: st[k] for k in ("trajectories", "trajectory_rows") if k in st}
         print(json.dumps({k: st[k] for k in keys} | {"computed": len(st["computed"])} | more, indent=2))
     else:
         seed = f", seed {st['seed']}" if st["seed"] is not None else ""
         n_c = len(st["computed"])
-        print(f"{_count(st['rows'], 'run')} ({_count(n_c, 'chunk')} computed, {st['skipped']} resumed) in "
+        marked = "".join(f", {st[k]:,} {word}" for k, word in (("n_invalid", "invalid"), ("n_diverged", "diverged"))
+                         if st[k])
+        print(f"{_count(st['rows'], 'run')}{marked} ({_count(n_c, 'chunk')} computed, {st['skipped']} resumed) in "
               f"{st['wall_s']:.2f} s, {_rate(st['runs_per_s'])} runs/s ({st['method']}, dt {st['dt_s']:g} s{seed}) "
               f"-> {st['out']}")
         if runs is not None:

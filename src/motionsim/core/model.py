@@ -143,6 +143,12 @@ class Model:
 
         return kernels_for(self.module, self.n_pos, self.n_vel, len(self.events), len(self.outputs), self.fast_rk4)
 
+    #: the documented physical range of key figures, ``{figure: (lo, hi)}`` (core/checks.py): a run
+    #: whose summary leaves it (or holds a non-finite or absurd number) is an error with advice
+    figure_ranges: dict = {}
+
+    # Optional: ``time_scales(params) -> [core.checks.TimeScale]`` lets simulate() refuse a fixed step
+    # too long for the model's periods and intervals (core/checks.py).
     # Optional: ``fastest_mode(params) -> float`` (rad/s) lets simulate() warn, with the
     # step to use, when the step is too long for the method (core/stability.py).
 

@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 
+from .checks import check_step as step_fits, check_summary
 from .errors import InputError, SimulationError
 from .firstrun import first_run_arithmetic, note_compile
 from .methods import get_method
@@ -140,10 +141,9 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     t_end = pk.t1 if t1 is None else float(t1)
     if not (math.isfinite(t_end) and t_end > t0):
         raise InputError("t_end", t_end, f"an end time after the start ({t0:g} s)")
-    if dt is None and method.adaptive:
-        pass  # the driver chooses the first step
-    else:
+    if not (dt is None and method.adaptive):  # (else the driver chooses the first step)
         check_step(dt, t0, t_end)
+        step_fits(model, params, method, dt)
     warnings = _step_warnings(model, params, method, dt)
     cap = int(math.ceil((t_end - t0) / dt)) + 3 if not method.adaptive else 20000
     first_run = arithmetic is None
@@ -187,6 +187,7 @@ def simulate(model, params=None, method="rk4", dt=0.01, t1=None, rtol=1e-9, atol
     res = Result(t=ts.copy(), columns=columns, units=units, events=events, meta=meta)
     # the model's summary reads its outputs: a run without them (outputs=False) has none
     res.summary = model.summary(res) if outputs and hasattr(model, "summary") else {}
+    check_summary(model, params, method, dt, res.summary)
     res.summary.setdefault("method", method.name)
     res.summary.setdefault("dt_s", dt)
     if warnings:

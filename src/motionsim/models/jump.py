@@ -103,9 +103,10 @@ class JumpParams(Params):
     gap_m: float = param(2.0, "m", lo=0.0, hi=100.0, help="ground between each ramp and the obstacles", label="Gap to the obstacles")
     landing_slope_deg: float = param(15.0, "deg", lo=2.0, hi=60.0, help="slope of the landing ramp")
     canyon_depth_m: float = param(150.0, "m", lo=1.0, hi=2000.0, help="depth of the canyon")
-    safe_impact_mps: float = param(10.0, "m/s", lo=0.1, help="speed across the landing ramp a rider survives unhurt",
+    safe_impact_mps: float = param(10.0, "m/s", hi=1000.0, lo=0.1, help="speed across the landing ramp a rider survives unhurt",
                                    label="Safe impact speed", advanced=True)
-    t_end_s: float = param(600.0, "s", lo=0.0, lo_open=True, help="longest flight simulated", label="Longest flight", advanced=True)
+    t_end_s: float = param(600.0, "s", hi=36000.0, lo=0.0, lo_open=True, help="longest flight simulated",
+                           label="Longest flight", advanced=True)
 
     def __post_init__(self):
         super().__post_init__()
@@ -182,6 +183,15 @@ class JumpModel(Model):
         p = np.array([prm.mass_kg, prm.cd_kgpm, prm.gravity_mps2, prm.wind_mps])
         y0 = np.array([0.0, prm.lip_height_m, prm.speed_mps * math.cos(a), prm.speed_mps * math.sin(a)])
         return Packed(p=p, tab=c.profile, y0=y0, t0=0.0, t1=prm.t_end_s)
+
+    def time_scales(self, prm: JumpParams) -> list:
+        """The flight without drag, lip to level ground: the step must cross it in 8 steps or more."""
+        from ..core.checks import span
+
+        a = math.radians(prm.angle_deg)
+        vz, g = prm.speed_mps * math.sin(a), prm.gravity_mps2
+        return [span("the flight (without drag, to the lip's level ground)",
+                     (vz + math.sqrt(vz * vz + 2.0 * g * prm.lip_height_m)) / g, 8.0)]
 
     def summary(self, res) -> dict:
         td = res.event("touchdown")

@@ -19,6 +19,7 @@ Source article
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -49,13 +50,13 @@ def outputs(t, y, p, tab, o):
 
 @dataclass(frozen=True)
 class ReferenceParams(Params):
-    accel_mps2: float = param(0.0, "m/s^2", help="constant acceleration", label="Constant acceleration")
-    k_ps2: float = param(0.0, "1/s^2", lo=0, help="spring constant per unit mass", label="Spring per unit mass")
-    c_ps: float = param(0.0, "1/s", lo=0, help="damping per unit mass", label="Damping per unit mass")
-    x0_m: float = param(0.0, "m", help="initial position", label="Start position")
-    v0_mps: float = param(0.0, "m/s", help="initial speed", label="Start speed")
-    ground_m: float | None = param(None, "m", help="height of the ground event (None: no ground)", label="Ground height")
-    t_end_s: float = param(10.0, "s", lo=0, lo_open=True, help="end time")
+    accel_mps2: float = param(0.0, "m/s^2", lo=-1e6, hi=1e6, help="constant acceleration", label="Constant acceleration")
+    k_ps2: float = param(0.0, "1/s^2", hi=1e12, lo=0, help="spring constant per unit mass", label="Spring per unit mass")
+    c_ps: float = param(0.0, "1/s", hi=1e12, lo=0, help="damping per unit mass", label="Damping per unit mass")
+    x0_m: float = param(0.0, "m", lo=-1e9, hi=1e9, help="initial position", label="Start position")
+    v0_mps: float = param(0.0, "m/s", lo=-1e9, hi=1e9, help="initial speed", label="Start speed")
+    ground_m: float | None = param(None, "m", lo=-1e9, hi=1e9, help="height of the ground event (None: no ground)", label="Ground height")
+    t_end_s: float = param(10.0, "s", hi=1e9, lo=0, lo_open=True, help="end time")
 
 
 class ReferenceModel(Model):
@@ -70,6 +71,12 @@ class ReferenceModel(Model):
     def pack(self, prm: ReferenceParams) -> Packed:
         p = np.array([prm.accel_mps2, prm.k_ps2, prm.c_ps, prm.ground_m or 0.0, prm.ground_m is not None])
         return Packed(p=p, tab=np.zeros((2, 2)), y0=np.array([prm.x0_m, prm.v0_mps]), t1=prm.t_end_s)
+
+    def time_scales(self, prm: ReferenceParams) -> list:
+        """The spring's period (none without a spring)."""
+        from ..core.checks import period
+
+        return [period("the spring's period", 2.0 * math.pi / math.sqrt(prm.k_ps2))] if prm.k_ps2 > 0 else []
 
 
 MODEL = ReferenceModel()

@@ -29,6 +29,7 @@ import numpy as np
 
 from ..core.errors import InputError, MotionsimError
 from ..core.status import Status
+from .checks import mark_diverged
 
 #: a row's status column: the driver's status (core.status.Status) by its short name; -1 a row refused before running
 STATUS = {int(st): st.name.lower() for st in Status} | {-1: "invalid"}
@@ -131,8 +132,9 @@ def compute_chunk(task: dict) -> dict:
         if program.batch_figures is not None:
             figures.add(idx_a, program.batch_figures(out, [params_rows[i] for i in idx]) or {})
     cols = figures.placed(_columns(model, rows, acc))
+    n_diverged = mark_diverged(model, cols, figures.cols)
     return {"index": task.get("index", 0), "columns": cols, "invalid": first_error,
-            "n_invalid": int((acc["status"] == -1).sum())}
+            "n_invalid": int((acc["status"] == -1).sum()), "n_diverged": n_diverged}
 
 
 def _pack_runs(program, base, rows: dict, n: int):

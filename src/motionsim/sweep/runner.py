@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from .. import __version__
 from ..core.errors import InputError
 from . import engine
+from .checks import check_grid
 from .spec import SweepSpec, _value, default_chunk_size, grid_values, parse_assignment, parse_sample, resolve_name
 from .store import PartStore
 
@@ -102,6 +103,8 @@ def plan(program: str, params=(), samples=(), n_samples: int = 0, seed: int | No
                      fixed=fixed_d, method=method, dt=dt, rtol=rtol, atol=atol)
     if spec.n_runs > 100_000_000:
         raise InputError("sweep", spec.n_runs, "at most 100,000,000 runs")
+    centres = {k: v for k, v in firsts.items() if k in sampled}
+    check_grid(prog, base.replace(**centres) if centres else base, spec, engine.coerce)
     spec.chunk_size = int(chunk_size) if chunk_size else default_chunk_size(spec.n_runs)
     if spec.chunk_size < 1:
         raise InputError("--chunk-size", chunk_size, "a number of runs >= 1")
@@ -211,7 +214,7 @@ def run_sweep(pl: Plan, out, resume: bool = False, workers: int = 0, scheduler: 
     todo = [i for i in range(n_chunks) if i not in done]
     runs_done = sum(spec.chunk_bounds(i)[1] - spec.chunk_bounds(i)[0] for i in done)
     stats = {"n_runs": spec.n_runs, "n_chunks": n_chunks, "skipped": len(done), "computed": [], "n_invalid": 0,
-             "first_invalid": "", "seed": spec.seed, "hash": manifest["hash"], "out": str(store.out)}
+             "n_diverged": 0, "first_invalid": "", "seed": spec.seed, "hash": manifest["hash"], "out": str(store.out)}
     bar = _Progress(progress, spec.n_runs, runs_done, f"{spec.program} sweep")
     t0 = time.perf_counter()
     saved = len(done)
@@ -223,6 +226,7 @@ def run_sweep(pl: Plan, out, resume: bool = False, workers: int = 0, scheduler: 
         saved += 1
         stats["computed"].append(i)
         stats["n_invalid"] += res["n_invalid"]
+        stats["n_diverged"] += res.get("n_diverged", 0)
         if res["invalid"] and not stats["first_invalid"]:
             stats["first_invalid"] = res["invalid"]
         lo, hi = spec.chunk_bounds(i)

@@ -25,6 +25,8 @@ class BoatModel(Model):
     outputs = (Var("roll_deg", "deg"), Var("pitch_deg", "deg"), Var("wave_m", "m", "water surface at the CG"),
                Var("accel_z", "m/s^2", "vertical acceleration of the CG"), Var("bottles_out", "", "bottles out of the water"))
     Params = BoatParams
+    #: a section that rolls past 180 degrees has capsized; heave past 100 m is no wave's (hs <= 30 m)
+    figure_ranges = {"max_roll_deg": (-180.0, 180.0), "max_heave_m": (-100.0, 100.0), "rms_roll_deg": (0.0, 180.0)}
 
     def pack(self, params: BoatParams) -> Packed:
         return pack_info(params)[0]
@@ -38,6 +40,15 @@ class BoatModel(Model):
         _, info = pack_info(prm)
         attach(result, info)
         return summarize(result, prm, info, result.meta.get("method", ""), result.meta.get("dt", 0.0))
+
+    def time_scales(self, params: BoatParams) -> list:
+        """The natural periods of heave, roll and pitch."""
+        from ...core.checks import period
+
+        info = pack_info(params)[1]
+        named = (("the natural heave period", info.heave_period), ("the natural roll period", info.roll_period),
+                 ("the natural pitch period", info.pitch_period))
+        return [period(w, s) for w, s in named if s and math.isfinite(s) and s > 0]
 
     def advice(self, params, method, dt):
         return ("the boat left the water or the step is too long: try a smaller step dt, damping "

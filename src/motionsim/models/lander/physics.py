@@ -407,21 +407,25 @@ def bound(alt, rng, vs, hs, m, fuel, F, qn, g, land):
 # ---- parameters -------------------------------------------------------------
 @dataclass(frozen=True)
 class LanderParams(Params):
-    gravity_mps2: float = param(1.62, "m/s^2", lo=0, lo_open=True, help="surface gravity", label="Surface gravity")
+    gravity_mps2: float = param(1.62, "m/s^2", hi=100, lo=0, lo_open=True, help="surface gravity", label="Surface gravity")
     body: str = param("moon", "", help="the body the gravity is from (label)")
-    mass_kg: float = param(1000.0, "kg", lo=0, lo_open=True, help="start mass, fuel included", label="Start mass, fuel included")
-    fuel_kg: float = param(500.0, "kg", lo=0, help="fuel at the start")
-    max_thrust_n: float = param(10000.0, "N", lo=0, help="thrust of the vertical engine at full throttle", label="Full thrust")
-    max_hthrust_n: float | None = param(None, "N", help="horizontal thruster at full throttle (unset: as the vertical, the listing's)",
+    mass_kg: float = param(1000.0, "kg", hi=1e7, lo=0, lo_open=True, help="start mass, fuel included", label="Start mass, fuel included")
+    fuel_kg: float = param(500.0, "kg", hi=1e7, lo=0, help="fuel at the start")
+    max_thrust_n: float = param(10000.0, "N", hi=1e9, lo=0, help="thrust of the vertical engine at full throttle", label="Full thrust")
+    max_hthrust_n: float | None = param(None, "N", lo=0, hi=1e9,
+                                        help="horizontal thruster at full throttle (unset: as the vertical, the listing's)",
                                         label="Full side thrust")
-    burn_rate_kg_per_ns: float | None = param(None, "kg/(N s)", help="fuel per N of thrust per s (listing's I; unset: 1/exhaust velocity)",
+    burn_rate_kg_per_ns: float | None = param(None, "kg/(N s)", lo=0, hi=1,
+                                              help="fuel per N of thrust per s (listing's I; unset: 1/exhaust velocity)",
                                               label="Burn rate", advanced=True)
-    exhaust_velocity_mps: float | None = param(None, "m/s", help="exhaust velocity v_e: the burn rate is 1/v_e when none is given",
+    exhaust_velocity_mps: float | None = param(None, "m/s", lo=0, lo_open=True, hi=1e5,
+                                               help="exhaust velocity v_e: the burn rate is 1/v_e when none is given",
                                                advanced=True)
-    altitude_m: float = param(10000.0, "m", help="start altitude", label="Start altitude")
-    vspeed_mps: float = param(-100.0, "m/s", help="start vertical speed (up positive)", label="Start vertical speed")
-    range_m: float = param(100.0, "m", help="start range to base (positive to the left)", label="Start range to base")
-    hspeed_mps: float = param(0.0, "m/s", help="start horizontal speed (positive to the left)", label="Start horizontal speed")
+    altitude_m: float = param(10000.0, "m", lo=0, hi=1e6, help="start altitude", label="Start altitude")
+    vspeed_mps: float = param(-100.0, "m/s", lo=-1e4, hi=1e4, help="start vertical speed (up positive)", label="Start vertical speed")
+    range_m: float = param(100.0, "m", lo=-1e6, hi=1e6, help="start range to base (positive to the left)", label="Start range to base")
+    hspeed_mps: float = param(0.0, "m/s", lo=-1e4, hi=1e4, help="start horizontal speed (positive to the left)",
+                              label="Start horizontal speed")
     throttle_v: float = param(0.0, "", lo=0, hi=1, help="vertical throttle (fixed input)", label="Vertical throttle")
     throttle_h: float = param(0.0, "", lo=-1, hi=1, help="horizontal throttle (fixed input; positive pushes left)", label="Side throttle")
     throttle_min: float = param(0.0, "", lo=0, hi=1, help="lowest non-zero engine setting, a fraction of full thrust (Apollo: 0.10)",
@@ -431,13 +435,14 @@ class LanderParams(Params):
     autopilot: bool = param(False, "", choices=(False, True), help="fly by the guidance law")
     assist: bool = param(False, "", choices=(False, True), help="descent-rate hold (vertical input = commanded speed)",
                          label="Descent-rate hold")
-    vs_cmd_mps: float = param(-2.0, "m/s", help="commanded vertical speed in assist mode", label="Commanded vertical speed")
+    vs_cmd_mps: float = param(-2.0, "m/s", lo=-1e3, hi=1e3, help="commanded vertical speed in assist mode",
+                              label="Commanded vertical speed")
     abs_h_burn: bool = param(True, "", choices=(False, True), help="|horizontal thrust| burns fuel (fix of listing line 310)",
                              label="Side thrust burns fuel", advanced=True)
     mass_first: bool = param(False, "", choices=(False, True), help="listing's order: fuel off before the speed step",
                              label="Listing's order of steps", advanced=True)
-    land_alt_m: float = param(4.0, "m", lo=0, help="touchdown height (listing: Y<4)", label="Touchdown height", advanced=True)
-    t_end_s: float = param(3600.0, "s", lo=0, lo_open=True, help="longest flight simulated")
+    land_alt_m: float = param(4.0, "m", hi=1000, lo=0, help="touchdown height (listing: Y<4)", label="Touchdown height", advanced=True)
+    t_end_s: float = param(3600.0, "s", hi=86400, lo=0, lo_open=True, help="longest flight simulated")
     scenario: str = param("custom", "", help="scenario name (label)")
     seed: int | None = param(None, "", help="seed of the random start (label)")
     ap_touchdown_mps: float = param(1.0, "m/s", lo=0.1, hi=2.9, help="autopilot touchdown speed", label="Autopilot touchdown speed")

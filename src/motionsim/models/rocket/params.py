@@ -21,20 +21,20 @@ class RocketParams(Params):
     motor: str = param("seed-c6", help="the motor: seed-c6 (listing 3's thrust table), a shipped name such as "
                                        "Estes_C6, a motor of the database by name with or without its delay "
                                        "(C6-5, Estes C6, AeroTech H128W) or digest, or a RASP .eng file")
-    dry_mass_kg: float = param(0.0333, "kg", lo=0.0, lo_open=True,
+    dry_mass_kg: float = param(0.0333, "kg", lo=0.001, hi=1000.0,
                                help="rocket without its motor, whose loaded mass is added (the default is listing 3's "
                                     "burnt-out rocket, as seed-c6 is propellant only)")
     diameter_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=1.0,
                                      help="body diameter (with cd: physical drag 0.5 rho Cd A V^2)")
     cd: float | None = param(None, "", lo=0.0, lo_open=True, hi=5.0, help="drag coefficient on the body's frontal area",
                              label="Drag coefficient Cd")
-    drag_coeff_kgpm: float = param(1.0e-4, "kg/m", lo=0.0,
+    drag_coeff_kgpm: float = param(1.0e-4, "kg/m", hi=10.0, lo=0.0,
                                    help="the seed's folded drag coefficient, DRAG = C_d V^2 at 1.192 kg/m^3 "
                                         "(used unless a body diameter and cd are given)", label="Drag constant (listing)")
     cm: float = param(-3.0e-5, "N m s^2/m^2/rad", lo=-1.0, hi=0.0, hi_open=True,
                       help="folded moment coefficient: moment = C_m V^2 ALPHA at 1.192 kg/m^3 (negative: restoring)",
                           label="Restoring moment coefficient (listing)", advanced=True)
-    inertia_kgm2: float | None = param(None, "kg m^2", lo=0.0, lo_open=True,
+    inertia_kgm2: float | None = param(None, "kg m^2", hi=1e4, lo=0.0, lo_open=True,
                                        help="pitch moment of inertia (default: listing 3's table for seed-c6, "
                                             "else 1.1e-4 scaled by mass)", label="Pitch inertia", advanced=True)
     rod_length_m: float = param(1.0, "m", lo=0.0, hi=20.0, help="launch rod length")
@@ -106,12 +106,12 @@ class RocketParams(Params):
     thrust_scale: float = param(1.0, "", lo=0.1, hi=3.0, help="thrust multiplier (dispersion studies)", advanced=True)
     pitch_damping_ratio: float = param(0.0, "", lo=0.0, hi=2.0,
                                        help="damping ratio of the pitch (weathercock) oscillation; the seed has none (0)", advanced=True)
-    safe_rod_speed_mps: float = param(13.4, "m/s", lo=0.0, help="warn when the rocket leaves the rod slower (44 ft/s rule)",
+    safe_rod_speed_mps: float = param(13.4, "m/s", hi=1000.0, lo=0.0, help="warn when the rocket leaves the rod slower (44 ft/s rule)",
                                       label="Safe rod clear speed", advanced=True)
-    safe_landing_speed_mps: float = param(6.0, "m/s", lo=0.0, lo_open=True,
+    safe_landing_speed_mps: float = param(6.0, "m/s", hi=1000.0, lo=0.0, lo_open=True,
                                           help="warn when the rocket lands faster under its recovery (about 20 ft/s: "
                                                "the parachute is too small)", advanced=True)
-    safe_deploy_speed_mps: float = param(30.0, "m/s", lo=0.0, lo_open=True,
+    safe_deploy_speed_mps: float = param(30.0, "m/s", hi=1000.0, lo=0.0, lo_open=True,
                                          help="warn when a parachute opens faster (about 100 ft/s: the limit for a "
                                               "nylon main; faster, the opening shock may tear it)", advanced=True)
     z0_m: float = param(0.0, "m", lo=0.0, hi=1000.0, help="initial altitude of the rocket (listing 3: 1 m)",

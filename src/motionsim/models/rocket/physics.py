@@ -420,6 +420,9 @@ def ejection_delay(prm: RocketParams, motor) -> float | None:
 
 
 class RocketModel(Model):
+    #: far past any model rocket's (Mach 3, 100 km, 1000 g)
+    figure_ranges = {"max_speed_mps": (0.0, 1e4), "max_mach": (0.0, 30.0), "apogee_m": (None, 2e5),
+                     "max_accel_mps2": (None, 1e5)}
     name = "rocket"
     module = __name__
     positions = (Var("x", "m", "range (+ toward the wind's source)"), Var("z", "m", "altitude"),
@@ -544,6 +547,13 @@ class RocketModel(Model):
         p[M_PROP] = n * motor.propellant_kg
         p[THRUST_SCALE] = n * prm.thrust_scale
         return tab
+
+    def time_scales(self, params) -> list:
+        """The motor's burn, to cross in 4 steps at least: with fewer the flight is ruined, not merely
+        coarse (dt 1 s: apogee 352 m for 567; dt 2 s: the rocket never leaves the pad)."""
+        from ...core.checks import span
+
+        return [span("the motor's burn", motor_of(params).burnout_time, 4.0)]
 
     def advice(self, params, method, dt):
         return ("the pitch motion is the fastest (about sqrt(|C_m| rho/1.192 V^2 / I) rad/s): "

@@ -76,13 +76,6 @@ def run(params: RocketParams | None = None, method=None, dt=None, **options):
     params = params or RocketParams()
     method = get_method(method or "seed-pc2")
     dt = dt or 0.01
-    if not method.adaptive and isinstance(dt, (int, float)) and dt > 0:
-        burn = motor_of(params).burnout_time
-        if dt > burn / 4:
-            # fewer than 4 steps of thrust: the flight is ruined, not merely coarse (dt 1 s: apogee 352 m
-            # for 567; dt 2 s: the rocket never leaves the pad), so refused rather than warned
-            raise InputError("dt", dt, f"a step of at most {burn / 4:.3g} s (the motor burns {burn:.3g} s: at least "
-                             "4 steps of thrust; the seed's rule wants one step shorter than the thrust table's interval)")
     design = params.design is not None and not params.classic
     if design and "packed" not in options:
         options["packed"] = MODEL.pack(params)

@@ -177,6 +177,11 @@ def dispersion(base: RocketParams, samples=200, seed=1, wind_sd=1.0, wind_dir_sd
     """
     if not (isinstance(samples, int) and 2 <= samples <= 100000):
         raise InputError("samples", samples, "an integer in [2, 100000]")
+    # spreads the draws' clipping (thrust 0.5-1.5, drag 0.3-3) meets only past 3.3 sd: a wider one is refused
+    for name, v, hi in (("thrust_sd", thrust_sd, 0.15), ("cd_sd", cd_sd, 0.2), ("wind_sd", wind_sd, 20.0),
+                        ("wind_dir_sd", wind_dir_sd_deg, 90.0)):
+        if not (isinstance(v, (int, float)) and 0.0 <= v <= hi):
+            raise InputError(name, v, f"a spread in [0, {hi:g}]")
     rng = np.random.default_rng(seed)
     w = base.wind_mps + wind_sd * rng.standard_normal(samples)
     wd = wind_dir_sd_deg * rng.standard_normal(samples)

@@ -6,6 +6,8 @@ model of a Params through the models' own registration), so there is no import c
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ...core.errors import InputError
@@ -72,5 +74,15 @@ class CarModel(Model):
     def summary(self, result):
         return ride.summary_of(self, result)
 
+    #: a car's body travels centimetres, a few tenths of a metre at most
+    figure_ranges = {"max_travel_m": (0.0, 10.0), "max_body_accel_mps2": (0.0, 1e4)}
+
     def advice(self, params, method, dt):
         return ride.advice_text(self, params, method, dt)
+
+    def time_scales(self, params) -> list:
+        """The period of the stiffest mode (the fastest eigenvalue of the linearised car)."""
+        from ...core.checks import period
+
+        rate = ride.max_rate(self, self.pack(params))
+        return [period("the stiffest mode", 2.0 * math.pi / rate)] if rate > 0 else []

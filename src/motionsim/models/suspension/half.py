@@ -151,19 +151,20 @@ class HalfCarParams(SuspensionParams):
                                           label="Rear spring")
     damper_front_nspm: float | None = param(None, "N s/m", lo=0, hi=1e8, help="front damper (default: damper)", label="Front damper")
     damper_rear_nspm: float | None = param(None, "N s/m", lo=0, hi=1e8, help="rear damper (default: damper)", label="Rear damper")
-    cg_to_front_m: float = param(1.1, "m", lo=0, lo_open=True, help="a: front axle ahead of the CG", label="CG to front axle")
-    cg_to_rear_m: float = param(1.5, "m", lo=0, lo_open=True, help="b: rear axle behind the CG", label="CG to rear axle")
-    radius_of_gyration_m: float = param(1.2, "m", lo=0, lo_open=True, help="pitch radius of gyration (I = m r^2)",
+    cg_to_front_m: float = param(1.1, "m", hi=10, lo=0, lo_open=True, help="a: front axle ahead of the CG", label="CG to front axle")
+    cg_to_rear_m: float = param(1.5, "m", hi=10, lo=0, lo_open=True, help="b: rear axle behind the CG", label="CG to rear axle")
+    radius_of_gyration_m: float = param(1.2, "m", hi=10, lo=0, lo_open=True, help="pitch radius of gyration (I = m r^2)",
                                         label="Pitch radius of gyration")
     wheel_mass_kg: float = param(60.0, "kg", lo=0, lo_open=True, hi=1e5, help="each wheel's unsprung mass")
     tyre_stiffness_npm: float = param(200000.0, "N/m", lo=0, lo_open=True, hi=1e9, help="each tyre's vertical stiffness")
     tyre_damping_nspm: float = param(0.0, "N s/m", lo=0, hi=1e8, help="each tyre's damping", advanced=True)
     wheels: str = param("tyre", "", choices=WHEELS, help="tyre: wheel masses on tyres; road: wheels follow the road (2 DOF)",
                         label="Wheels (tyres or road)")
-    load_position_m: float = param(-0.8, "m",
+    load_position_m: float = param(-0.8, "m", lo=-10, hi=10,
                                    help="where the load sits, ahead of the CG (negative: behind it; the default is the back seat)",
                                        label="Load ahead of the CG")
-    seat_position_m: float = param(0.0, "m", help="where comfort is evaluated, ahead of the CG", label="Seat ahead of the CG")
+    seat_position_m: float = param(0.0, "m", lo=-10, hi=10, help="where comfort is evaluated, ahead of the CG",
+                                   label="Seat ahead of the CG")
 
     def geometry(self):
         """Mass, inertia, a, b, seat position with the load in place."""

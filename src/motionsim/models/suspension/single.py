@@ -123,21 +123,22 @@ class SuspensionParams(Params):
                               label="Spring constant")
     damper_nspm: float = param(2000.0, "N s/m", lo=0, hi=1e8, help="shock absorber damping constant (listing: K2 = -2000)",
                                label="Shock absorber damping")
-    speed_mps: float = param(10.0, "m/s", lo=0, lo_open=True, help="forward speed (listing: U = 10)")
+    speed_mps: float = param(10.0, "m/s", hi=100, lo=0, lo_open=True, help="forward speed (listing: U = 10)")
     load_kg: float = param(0.0, "kg", lo=0, hi=1e6,
                            help="extra load on the body, e.g. a box in the back seat (the half car carries it at load_position_m)",
                                label="Load carried")
-    gravity_mps2: float = param(9.80665, "m/s^2", lo=0, help="gravitational acceleration (listing: 9.8)", advanced=True)
+    gravity_mps2: float = param(9.80665, "m/s^2", hi=100, lo=0, help="gravitational acceleration (listing: 9.8)", advanced=True)
     road: str = param("seed", "", help=("the road: seed (part 2's table 2), a CSV file (x_m,height_m), bump, pothole, step, washboard "
                                     "(e.g. bump:height=0.05,length=1,at=10), or iso-A ... iso-H (ISO 8608 random road)"))
     road_length_m: float | None = param(None, "m", lo=0, lo_open=True, hi=100_000,
                                         help=f"length of a generated road (default {SHAPE_LENGTH:g} m for a shape, "
                                              f"{ISO_LENGTH:g} m for an ISO road)", label="Road length")
     road_seed: int = param(0, "", lo=0, help="random seed of an ISO 8608 road", label="Random road seed")
-    start_m: float = param(0.0, "m", help="position along the road at t = 0", label="Start position on the road", advanced=True)
-    initial_offset_m: float = param(0.0, "m", help="body displaced from static equilibrium at t = 0 (free decay)",
+    start_m: float = param(0.0, "m", lo=-1e5, hi=1e5, help="position along the road at t = 0",
+                           label="Start position on the road", advanced=True)
+    initial_offset_m: float = param(0.0, "m", lo=-1, hi=1, help="body displaced from static equilibrium at t = 0 (free decay)",
                                     label="Start offset from rest")
-    t_end_s: float | None = param(None, "s", lo=0, lo_open=True, help="end time (default: when the car reaches the road's end)",
+    t_end_s: float | None = param(None, "s", hi=1e5, lo=0, lo_open=True, help="end time (default: when the car reaches the road's end)",
                                   label="Run length", advanced=True)
     wheel_speed: str = param("slope", "", choices=WHEEL_SPEEDS,
                              help=("the wheel's vertical speed: slope (road slope x speed) or difference (listing 2's "

@@ -133,6 +133,10 @@ def compare(vs, method="rk4", dt=None):
     return sorted(vs, key=lambda v: v.summary["weighted_rms_accel_mps2"])
 
 
+#: most values of a tuning grid's axis (100 x 100 = 10,000 runs at most)
+MAX_GRID = 100
+
+
 def grid_values(spec, base, default_lo, default_hi, n_default, name):
     """lo:hi:n (geometric) or a comma list; default base x [default_lo, default_hi]."""
     if spec is None:
@@ -141,15 +145,16 @@ def grid_values(spec, base, default_lo, default_hi, n_default, name):
         if ":" in spec:
             lo, hi, n = spec.split(":")
             lo, hi, n = float(lo), float(hi), int(n)
-            if not (0 < lo <= hi and n >= 1 and math.isfinite(hi)):
+            if not (0 < lo <= hi and 1 <= n <= MAX_GRID and math.isfinite(hi)):
                 raise ValueError
             return list(np.geomspace(lo, hi, n)) if n > 1 else [lo]
         vals = [float(v) for v in spec.split(",")]
-        if any(not (math.isfinite(v) and v >= 0) for v in vals):
+        if len(vals) > MAX_GRID or any(not (math.isfinite(v) and v >= 0) for v in vals):
             raise ValueError
         return vals
     except ValueError:
-        raise InputError(name, spec, "lo:hi:n (geometric grid, 0 < lo <= hi) or a comma list of values >= 0") from None
+        raise InputError(name, spec, f"lo:hi:n (geometric grid, 0 < lo <= hi, n <= {MAX_GRID}) or a comma list of at "
+                         f"most {MAX_GRID} values >= 0") from None
 
 
 def tune(base, springs, dampers, travel_limit, method="rk4", dt=None):
