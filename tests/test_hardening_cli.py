@@ -107,7 +107,7 @@ SUFFIX = {
     "rocket": ["--t-end", "1"],
     "boat": ["--t-end", "0.5"],
     "suspension": ["--t-end", "0.5"],
-    "lander": ["--fast", "--no-logbook", "--steps", "20"],
+    "lander": ["--fast", "--no-logbook", "--json"],  # whole flights, to touchdown (or --steps, --t-end)
     "classic lander": ["--fast", "--autopilot"],
     "classic boat": ["--t-end", "0.3"],  # the 4051 arithmetic is interpreted: ~10 ms a step
 }
@@ -223,7 +223,11 @@ def check_clear(argv, rc, out, err):
         assert len(errors) == 1 and lines[-1] == errors[0], (argv, err)
         assert NAMING.search(errors[0]), (argv, errors[0])
     if rc == 0 and "--json" in argv and out.lstrip().startswith(("{", "[")):
-        check_figures_sane(argv, json.loads(out))
+        data = json.loads(out)
+        check_figures_sane(argv, data)
+        if argv[0] == "lander" and not {"--steps", "--t-end", "--replay"} & set(argv):
+            # a flight ends at touchdown (its touchdown speed given), or at the longest flight (3600 s)
+            assert data.get("touchdown_speed_mps") is not None or data["flight_time_s"] >= 3600 - 1e-6, (argv, data)
 
 
 def check_figures_sane(argv, data, path="$"):

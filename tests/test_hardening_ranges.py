@@ -88,7 +88,7 @@ def test_a_sweep_names_the_row_it_refuses():
 
     with pytest.raises(InputError) as e:
         plan("rocket", params=["angle=80:90:5", "dry-mass=0.03,1e-300"])
-    assert "row" in str(e.value) or "dry_mass" in str(e.value)
+    assert "rows 1, 3, 5 of the sweep" in str(e.value) and "dry-mass" in str(e.value)
     with pytest.raises(InputError) as e:
         plan("jump", params=["speed=10:50:20"], dt=2.0)
     assert "row 0" in str(e.value) and "speed=10.0" in str(e.value)

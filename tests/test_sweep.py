@@ -95,7 +95,7 @@ def test_names_without_unit_suffix_and_cli_flags():
 
 
 def test_out_of_range_grid_refused_before_running():
-    with pytest.raises(InputError, match="k_ps2 = -1"):
+    with pytest.raises(InputError, match=r"--param k = -1.0 .* refused at row 0 of the sweep"):
         plan("reference", params=["k=-1:1:1"])
 
 

@@ -41,33 +41,51 @@ def out_of_range(values: np.ndarray, meta) -> np.ndarray:
     return bad
 
 
-def _strides(spec) -> dict[str, int]:
+def _strides(grids: dict, n_samples: int) -> dict[str, int]:
     """Rows between two values of each grid (the first grid slowest; samples fastest)."""
-    out, stride = {}, spec.n_samples if spec.samples else 1
-    for name in reversed(list(spec.grids)):
+    out, stride = {}, max(int(n_samples), 1)
+    for name in reversed(list(grids)):
         out[name] = stride
-        stride *= len(spec.grids[name])
+        stride *= len(grids[name])
     return out
 
 
-def check_grid(program, base, spec, coerce):
-    """Refuse a sweep whose grid holds a point its single run would refuse (see the module docstring).
+def _rows_of(k: int, stride: int, size: int, n_total: int, n_bad: int, most: int = 5) -> str:
+    """The first rows of a sweep holding value k of a grid (its stride and size): "rows 1, 3, 5"."""
+    rows = []
+    for block in range(0, n_total, stride * size):
+        rows += range(block + k * stride, block + (k + 1) * stride)
+        if len(rows) > most:
+            break
+    more = len(rows) > most or n_bad > 1
+    return ("row " if len(rows) == 1 and not more else "rows ") + ", ".join(map(str, rows[:most])) + (", ..." if more else "")
 
-    coerce(params_cls, name, value): a grid value as the field's type (the sweep engine's)."""
+
+def check_ranges(program, grids: dict, n_samples: int = 0):
+    """Refuse a grid value its field's range refuses, naming the rows of the sweep that hold it."""
     flag_of = program.flag_of
     metas = {f.name: f.metadata for f in fields(program.params) if f.metadata}
-    strides = _strides(spec)
-    for name, vals in spec.grids.items():
+    strides = _strides(grids, n_samples)
+    n_total = max(int(n_samples), 1) * int(np.prod([len(v) for v in grids.values()]))
+    for name, vals in grids.items():
         meta = metas.get(name) or {}
         if meta.get("choices") or not vals or not isinstance(vals[0], (int, float)):
             continue
         bad = np.nonzero(out_of_range(np.asarray(vals, float), meta))[0]
         if bad.size:
             k = int(bad[0])
-            rows = ", ".join(str(int(j) * strides[name]) for j in bad[:5]) + (", ..." if bad.size > 5 else "")
+            rows = _rows_of(k, strides[name], len(vals), n_total, bad.size)
             raise InputError(f"--param {flag_of(name).lstrip('-')}", vals[k],
-                             f"{accepted_text(meta)} (as the single run; refused at rows {rows} of the sweep)")
-    _check_points(program, base, spec, strides, flag_of, coerce)
+                             f"{accepted_text(meta)} (as the single run; refused at {rows} of the sweep)")
+
+
+def check_grid(program, base, spec, coerce):
+    """Refuse a sweep whose grid holds a point its single run would refuse (see the module docstring).
+
+    coerce(params_cls, name, value): a grid value as the field's type (the sweep engine's)."""
+    check_ranges(program, spec.grids, spec.n_samples if spec.samples else 1)
+    strides = _strides(spec.grids, spec.n_samples if spec.samples else 1)
+    _check_points(program, base, spec, strides, program.flag_of, coerce)
 
 
 def _check_points(program, base, spec, strides, flag_of, coerce):

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from .. import __version__
 from ..core.errors import InputError
 from . import engine
-from .checks import check_grid
+from .checks import check_grid, check_ranges
 from .spec import SweepSpec, _value, default_chunk_size, grid_values, parse_assignment, parse_sample, resolve_name
 from .store import PartStore
 
@@ -80,6 +80,7 @@ def plan(program: str, params=(), samples=(), n_samples: int = 0, seed: int | No
         raise InputError("--samples", n_samples, "a number of draws >= 1 with --sample")
     if n_samples and not sampled:
         raise InputError("--samples", n_samples, "--sample NAME=DIST(...) to draw from")
+    check_ranges(prog, grids, n_samples if sampled else 1)
     # check before running anything: the first run, each grid's ends, each draw's centre (with the
     # others at their first values: some parameters are only valid together, e.g. the boat's sea and wind)
     firsts = {name: engine.coerce(P, name, vals[0]) for name, vals in grids.items()}
