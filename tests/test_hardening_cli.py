@@ -225,6 +225,11 @@ def check_clear(argv, rc, out, err):
     if rc == 0 and "--json" in argv and out.lstrip().startswith(("{", "[")):
         data = json.loads(out)
         check_figures_sane(argv, data)
+        if argv[0] in ("jump", "boat", "rocket", "suspension") and isinstance(data, dict):
+            from motionsim import programs
+            from motionsim.core.checks import check_figures
+
+            check_figures(argv[0], data, programs.get(argv[0]).model.figure_ranges)  # the documented range
         if argv[0] == "lander" and not {"--steps", "--t-end", "--replay"} & set(argv):
             # a flight ends at touchdown (its touchdown speed given), or at the longest flight (3600 s)
             assert data.get("touchdown_speed_mps") is not None or data["flight_time_s"] >= 3600 - 1e-6, (argv, data)

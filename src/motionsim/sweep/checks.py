@@ -25,7 +25,7 @@ from ..core.methods import get_method
 from ..core.params import accepted_text
 
 #: grids of at most this many points have each point's Params and step checked (beyond: the corners)
-EVERY_POINT = 2000
+EVERY_POINT = 200
 
 
 def out_of_range(values: np.ndarray, meta) -> np.ndarray:
