@@ -416,7 +416,7 @@ def test_lander_flags_override_the_start_only_when_given(tmp_path):
 
 def test_lander_model_errors_name_the_flag(run_cli, tmp_path):
     rc, _, err = run_cli("lander", "--mass", "-1", "--fast")
-    assert rc == 2 and "--mass = -1.0 is not accepted: expected a number > 0 kg" in err
+    assert rc == 2 and "--mass = -1.0 is not accepted: expected a number in (0, 10000000.0] kg" in err
     rc, _, err = run_cli("lander", "--seed", "1", "--ap-k-lo", "2", "--fast")
     assert rc == 2 and "--ap-k-lo = 2.0 is not accepted" in err
     rc, _, err = run_cli("lander", "--mass-first", "maybe", "--fast")

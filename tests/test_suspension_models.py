@@ -168,8 +168,9 @@ def test_half_car_load_in_back_moves_cg():
 
 
 def test_quarter_car_recommended_step_is_stable_and_accurate():
-    """At the step the check names (0.01 s) the seed's ABM4 agrees with a fine RK4 run; at 0.05 s it diverges."""
-    from motionsim.core.errors import SimulationError
+    """At the step the check names (0.01 s) the seed's ABM4 agrees with a fine RK4 run; 0.05 s, past its
+    stability bound on the wheel hop, is refused before the run."""
+    from motionsim.core.errors import InputError
     from motionsim.models.suspension.ride import check_step
 
     prm = quarter_car.QuarterCarParams()
@@ -179,9 +180,9 @@ def test_quarter_car_recommended_step_is_stable_and_accurate():
     fine = quarter_car.run(prm, method="rk4", dt=0.001).summary
     ok = quarter_car.run(prm, method="seed-abm4", dt=0.01).summary
     assert ok["max_travel_m"] == pytest.approx(fine["max_travel_m"], rel=0.02)
-    with pytest.raises(SimulationError) as exc:
+    with pytest.raises(InputError) as exc:
         quarter_car.run(prm, method="seed-abm4", dt=0.05)
-    assert "0.01" in str(exc.value)
+    assert exc.value.field == "dt" and "stiffest mode" in str(exc.value)
 
 
 def test_half_car_rear_wheel_sees_the_road_a_wheelbase_later():

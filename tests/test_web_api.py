@@ -213,7 +213,8 @@ def test_bad_input_gets_422_naming_the_field(client, body, field):
 
 
 def test_simulation_error_is_422_not_500(client):
-    r = client.post("/api/reference/run", json={"params": {"k_ps2": 1e8, "x0_m": 1, "t_end_s": 50}, "method": "euler", "dt": 0.001})
+    # omega dt = 0.5: inside the step Euler is allowed, growing 12 % a step until it overflows
+    r = client.post("/api/reference/run", json={"params": {"k_ps2": 2.5e5, "x0_m": 1, "t_end_s": 50}, "method": "euler", "dt": 0.001})
     assert r.status_code == 422
     assert detail_fields(r) == ["simulation"]
 
