@@ -148,11 +148,17 @@ def test_results_carry_units_method_and_step(tmp_path):
 def test_nonfinite_run_stops_with_time_and_advice():
     from motionsim.core.errors import SimulationError
 
-    # a stiff spring (omega = 100 rad/s) with explicit Euler at dt = 0.1 s blows up
+    from motionsim.core.errors import InputError
+
+    # a stiff spring (omega = 100 rad/s) with explicit Euler at omega dt = 0.5, the longest step allowed:
+    # the energy grows 25 % a step and the run blows up
     with pytest.raises(SimulationError) as exc:
-        simulate(MODEL, ReferenceParams(k_ps2=1e4, x0_m=1.0, t_end_s=1e6), method="euler", dt=0.1)
+        simulate(MODEL, ReferenceParams(k_ps2=1e4, x0_m=1.0, t_end_s=1e4), method="euler", dt=0.005)
     msg = str(exc.value)
     assert "non-finite" in msg and "t = " in msg and "step" in msg
+    # at dt = 0.1 s (omega dt = 10) it is refused before it runs
+    with pytest.raises(InputError, match="at most 0.005 s"):
+        simulate(MODEL, ReferenceParams(k_ps2=1e4, x0_m=1.0, t_end_s=1e6), method="euler", dt=0.1)
 
 
 def test_batch_matches_single_runs():
@@ -277,10 +283,11 @@ def test_step_too_long_for_fastest_mode_warns_with_safe_step():
             return prm.k_ps2 ** 0.5
 
     model = Stiff()
-    r = simulate(model, ReferenceParams(k_ps2=2500.0, x0_m=0.01, t_end_s=0.2), method="seed-pc2", dt=0.05)
+    # Heun at omega dt = 0.75: past its accuracy limit (0.5), inside the step refused (1.0, core/checks.py)
+    r = simulate(model, ReferenceParams(k_ps2=2500.0, x0_m=0.01, t_end_s=0.2), method="heun", dt=0.015)
     assert r.meta["warnings"] and "use dt <=" in r.meta["warnings"][0]
     assert "warnings" in r.summary
-    ok = simulate(model, ReferenceParams(k_ps2=2500.0, x0_m=0.01, t_end_s=0.2), method="seed-pc2", dt=0.01)
+    ok = simulate(model, ReferenceParams(k_ps2=2500.0, x0_m=0.01, t_end_s=0.2), method="heun", dt=0.005)
     assert not ok.meta["warnings"]
     # the safe step the warning names is indeed stable
     assert step_warning("rk4", 50.0, 0.02) is None
