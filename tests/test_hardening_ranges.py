@@ -133,3 +133,9 @@ def test_figure_checks():
     rows = bad_rows({"a": np.array([1.0, np.inf, 3.0, np.nan]), "b": np.array([0.0, 0.0, 500.0, 0.0])},
                     {"b": (None, 100.0)}, names=("a",))
     assert rows.tolist() == [False, True, True, True]
+
+
+def test_a_mass_past_floats_is_an_error_not_a_traceback(run_cli):
+    """The fuzzer's case: classic suspension --mass 1e-320 raised LinAlgError from the mode analysis."""
+    rc, out, err = run_cli("classic", "suspension", "--mass", "1e-320")
+    assert rc == 2 and "Traceback" not in err and err.strip().splitlines()[-1].startswith("motionsim: error:")

@@ -84,5 +84,8 @@ class CarModel(Model):
         """The period of the stiffest mode (the fastest eigenvalue of the linearised car)."""
         from ...core.checks import period
 
-        rate = ride.max_rate(self, self.pack(params))
-        return [period("the stiffest mode", 2.0 * math.pi / rate)] if rate > 0 else []
+        try:
+            rate = ride.max_rate(self, self.pack(params))
+        except (np.linalg.LinAlgError, ValueError):  # a matrix past floats (a mass of 1e-320 kg): no mode to judge
+            return []
+        return [period("the stiffest mode", 2.0 * math.pi / rate)] if math.isfinite(rate) and rate > 0 else []
