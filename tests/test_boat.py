@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from motionsim import simulate
-from motionsim.core.errors import InputError
+from motionsim.core.errors import InputError, SimulationError
 from motionsim.models import boat
 from motionsim.models.boat import BoatParams as _BoatParams
 
@@ -501,10 +501,10 @@ def test_gm_from_kg_sets_the_roll_stiffness_and_a_negative_gm_is_unstable():
     assert at_wl.k_roll == pytest.approx(at_b.k_roll - w * t / 2, rel=1e-12)
     r = boat.run(BoatParams(hull="flat-bottom", **CALM, roll0_deg=0.5, t_end_s=20.0))
     assert boat.observed_period(r.t, r["roll"]) == pytest.approx(at_wl.roll_period, rel=0.01)
-    bad = boat.run(BoatParams(hull="flat-bottom", **CALM, kg_m=1.5, roll0_deg=0.5, t_end_s=10.0))
-    assert bad.summary["gm_m"] < 0 and bad.summary["natural_roll_period_s"] is None
-    assert any("unstable" in n for n in bad.summary["notes"])
-    assert bad.summary["max_roll_deg"] > 10                             # it falls over
+    info = boat.pack_info(BoatParams(hull="flat-bottom", **CALM, kg_m=1.5))[1]
+    assert info.gm < 0
+    with pytest.raises(SimulationError, match="unstable and capsizes: GM = -"):  # it falls over: an error, no figure
+        boat.run(BoatParams(hull="flat-bottom", **CALM, kg_m=1.5, roll0_deg=0.5, t_end_s=10.0))
 
 
 def test_classic_keeps_g_at_b_and_an_untapered_grid_is_a_prism():

@@ -67,6 +67,9 @@ def test_boat_rao_json_and_csv(run_cli, tmp_path):
     d = json.loads(out)
     (c,) = d["hulls"]
     assert c["hull"] == "catamaran" and c["period_s"] == [2.0, 11.0, 20.0]
+    # at 2 s the undamped bottles (the catamaran has no strip coefficients) meet heave resonance and
+    # capsize: that period has no answer (null), and a note says why
+    assert c["heave_rao"][0] is None and "no steady response at 2 s" in c["notes"][0]
     assert c["heave_rao"][-1] == pytest.approx(1.0, abs=0.02)
     assert len(f.read_text().splitlines()) == 4
 
@@ -160,7 +163,7 @@ def test_boat_no_flags_is_the_params_defaults():
 
 def test_boat_params_errors_name_the_flag(run_cli):
     rc, _, err = run_cli("boat", "--period", "1e162")
-    assert rc == 2 and "--period = 1e+162 is not accepted: expected a number in (0, 1000] s" in err
+    assert rc == 2 and "--period = 1e+162 is not accepted: expected a number in [0.1, 1000] s" in err
     rc, _, err = run_cli("boat", "rao", "--rao-height", "-1")
     assert rc == 2 and "--rao-height" in err
 

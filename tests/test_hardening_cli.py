@@ -15,6 +15,8 @@ from __future__ import annotations
 import argparse
 import contextlib
 import io
+import json
+import math
 import os
 import re
 
@@ -105,7 +107,7 @@ SUFFIX = {
     "rocket": ["--t-end", "1"],
     "boat": ["--t-end", "0.5"],
     "suspension": ["--t-end", "0.5"],
-    "lander": ["--fast", "--no-logbook", "--steps", "20"],
+    "lander": ["--fast", "--no-logbook", "--json"],  # whole flights, to touchdown (or --steps, --t-end)
     "classic lander": ["--fast", "--autopilot"],
     "classic boat": ["--t-end", "0.3"],  # the 4051 arithmetic is interpreted: ~10 ms a step
 }
@@ -196,7 +198,8 @@ def argv_strategy(name, parser):
 NAMING = re.compile(r"(argument [-\w/]+|unrecognized arguments|the following arguments are required|"
                     r"invalid choice|[\w ()/\-\[\]'.]+ = .* is not accepted: expected|expected one argument|"
                     r"not allowed with argument|ambiguous option|"
-                    r"at t = [-+\d.e]+ s)")  # a SimulationError: the time, the state and the advice
+                    r"at t = [-+\d.e]+ s|"  # a SimulationError: the time, the state and the advice
+                    r"which is not a physical result)")  # a summary refused by core.checks, with advice
 
 
 def _run(argv):
@@ -219,6 +222,31 @@ def check_clear(argv, rc, out, err):
         errors = [ln for ln in lines if ln.startswith("motionsim: error:")]
         assert len(errors) == 1 and lines[-1] == errors[0], (argv, err)
         assert NAMING.search(errors[0]), (argv, errors[0])
+    if rc == 0 and "--json" in argv and out.lstrip().startswith(("{", "[")):
+        data = json.loads(out)
+        check_figures_sane(argv, data)
+        if argv[0] in ("jump", "boat", "rocket", "suspension") and isinstance(data, dict):
+            from motionsim import programs
+            from motionsim.core.checks import check_figures
+
+            check_figures(argv[0], data, programs.get(argv[0]).model.figure_ranges)  # the documented range
+        if argv[0] == "lander" and not {"--steps", "--t-end", "--replay"} & set(argv):
+            # a flight ends at touchdown (its touchdown speed given), or at the longest flight (3600 s)
+            assert data.get("touchdown_speed_mps") is not None or data["flight_time_s"] >= 3600 - 1e-6, (argv, data)
+
+
+def check_figures_sane(argv, data, path="$"):
+    """Every number of a JSON answer at exit 0 finite and of a physical magnitude (core.checks.ABSURD)."""
+    from motionsim.core.checks import ABSURD
+
+    if isinstance(data, dict):
+        for k, v in data.items():
+            check_figures_sane(argv, v, f"{path}.{k}")
+    elif isinstance(data, list):
+        for i, v in enumerate(data):
+            check_figures_sane(argv, v, f"{path}[{i}]")
+    elif isinstance(data, (int, float)) and not isinstance(data, bool):
+        assert math.isfinite(data) and abs(data) <= ABSURD, (argv, path, data)
 
 
 def _files(tmp):

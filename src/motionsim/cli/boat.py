@@ -194,6 +194,8 @@ def parse_periods(text):
 
 
 def cmd_rao(args) -> int:
+    import numpy as np
+
     from ..core.errors import InputError
     from ..models import boat
 
@@ -216,18 +218,21 @@ def cmd_rao(args) -> int:
     if args.json:
         data = {"ran": ran, "wave_height_m": args.rao_height, "periods_s": periods.tolist(), "depth_m": args.depth_m,
                 "method": args.method, "dt_s": args.dt, "hulls": [
-                    {k: (v.tolist() if hasattr(v, "tolist") else v) for k, v in c.items()} for c in curves]}
+                    {k: _json_cells(v) for k, v in c.items()} for c in curves]}
         print(json.dumps(data, indent=2))
         return 0
     from .common import print_table
 
     print(ran)
     for c in curves:
+        for note in c.get("notes", []):
+            print(note, file=sys.stderr)
+    for c in curves:
         tr = _period(c["natural_roll_period_s"])
         print(f"{c['hull']}: natural periods heave {c['natural_heave_period_s']:.3f} s, "
-              f"{args.axis} {tr}; peak heave RAO {c['heave_rao'].max():.3g} at "
-              f"{c['period_s'][c['heave_rao'].argmax()]:.3g} s, peak {args.axis} {c['roll_deg_per_m'].max():.3g} deg/m at "
-              f"{c['period_s'][c['roll_deg_per_m'].argmax()]:.3g} s")
+              f"{args.axis} {tr}; peak heave RAO {np.nanmax(c['heave_rao']):.3g} at "
+              f"{c['period_s'][np.nanargmax(c['heave_rao'])]:.3g} s, peak {args.axis} {np.nanmax(c['roll_deg_per_m']):.3g} deg/m at "
+              f"{c['period_s'][np.nanargmax(c['roll_deg_per_m'])]:.3g} s")
         if "linear_heave_rao" in c:
             lh, lr = c["linear_heave_rao"], c["linear_roll_deg_per_m"]
             print(f"  linear (coefficients, sway free): peak heave RAO {lh.max():.3g} at {c['period_s'][lh.argmax()]:.3g} s, "
@@ -240,6 +245,15 @@ def cmd_rao(args) -> int:
     print_table(rows, headers, title=f"response per unit wave height (wave height {args.rao_height:g} m, "
                 + ("deep water)" if args.depth_m is None else f"depth {args.depth_m:g} m)"))
     return 0
+
+
+def _json_cells(v):
+    """A curve for JSON: NaN (a period with no steady response) as null."""
+    if hasattr(v, "tolist"):
+        v = v.tolist()
+    if isinstance(v, list):
+        return [None if isinstance(x, float) and not math.isfinite(x) else x for x in v]
+    return v
 
 
 def _period(v) -> str:
@@ -260,7 +274,7 @@ def write_rao_csv(curves, path):
     for c in curves:
         for i in range(len(c["period_s"])):
             cells = [float(c[k][i]) for k in ("period_s", "length_m", "heave_rao", "roll_deg_per_m", "roll_rao_slope")]
-            buf.write(c["hull"] + "," + ",".join(repr(v) for v in cells) + "\n")
+            buf.write(c["hull"] + "," + ",".join(repr(v) if math.isfinite(v) else "" for v in cells) + "\n")
     atomic_write(path, buf.getvalue())
 
 

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from ...core.errors import InputError
+from ...core.errors import InputError, SimulationError
 from .analysis import fit_amplitude
 from .model import DEFAULT_DT, DEFAULT_METHOD, run
 from .params import BoatParams
@@ -82,12 +82,17 @@ def rao(params: BoatParams, periods, method=None, dt=None, cycles=RAO_CYCLES, he
         raise InputError("height_m", h, "a wave height > 0 m for a response curve")
     out = {"period_s": [], "length_m": [], "heave_rao": [], "roll_deg_per_m": [], "roll_rao_slope": []}
     info0 = None
+    failed = []
     for T in periods:
         L = wave_length(T, params.depth_m, params.gravity_mps2)
         t_end = max(40.0, cycles * T)
         prm = params.replace(period_s=float(T), length_m=L, height_m=h, sea=None, wind_mps=None, spectrum="none",
                              t_end_s=t_end)
-        res = run(prm, method=method, dt=dt)
+        try:
+            res = run(prm, method=method, dt=dt)
+        except SimulationError as exc:  # no steady response (the undamped bottles capsize): a gap, said once
+            failed.append((float(T), L, exc))
+            continue
         info = res.boat_info
         info0 = info0 or info
         sel = res.t >= t_end * 0.25
@@ -103,7 +108,14 @@ def rao(params: BoatParams, periods, method=None, dt=None, cycles=RAO_CYCLES, he
         if info.pitch_period is not None:
             pa = fit_amplitude(t, res["pitch"][sel], om, 2 * math.pi / info.pitch_period)
             out.setdefault("pitch_deg_per_m", []).append(math.degrees(pa) / h)
+    if info0 is None:
+        raise failed[0][2]
+    for T, L, _ in failed:  # the periods without an answer: NaN in the curves, named in the notes
+        i = int(np.searchsorted(out["period_s"], T)) if out["period_s"] == sorted(out["period_s"]) else len(out["period_s"])
+        for k, v in out.items():
+            v.insert(i, T if k == "period_s" else L if k == "length_m" else math.nan)
     res_d = {k: np.array(v) for k, v in out.items()}
+    res_d["notes"] = [f"no steady response at {T:g} s: {exc}" for T, _, exc in failed]
     res_d["natural_heave_period_s"] = info0.heave_period
     res_d["natural_roll_period_s"] = info0.roll_period if math.isfinite(info0.roll_period) else None
     if info0.hydro is not None:
