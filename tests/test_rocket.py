@@ -179,17 +179,21 @@ def test_dispersion_reproducible_with_ellipse(run_cli, tmp_path):
     rc2, out2, _ = run_cli(*args)
     s = json.loads(out)
     assert json.loads(out2) == s
-    assert s["samples"] == 120 and s["ellipse_semi_major_m"] >= s["ellipse_semi_minor_m"] > 0
+    assert s["samples"] == s["landed"] == 120
+    assert s["ellipse_2sigma_semi_major_m"] == pytest.approx(2 * s["ellipse_1sigma_semi_major_m"])
+    assert s["ellipse_1sigma_semi_major_m"] >= s["ellipse_1sigma_semi_minor_m"] > 0
     # the wind blows toward -x but the ballistic rocket turns into it while burning: it lands upwind (+x)
     assert s["mean_landing_x_m"] > 0
     import csv
     pts = np.array([[float(r["x_m"]), float(r["y_m"])] for r in csv.DictReader(open(tmp_path / "d.csv"))])
     from motionsim.models.rocket.studies import dispersion
     d = dispersion(R.RocketParams(wind_mps=4.0), samples=120, seed=4)
+    assert np.allclose(pts, d.points)
     inv = np.linalg.inv(d.cov)
     dev = pts - d.mean
-    inside = np.einsum("ij,jk,ik->i", dev, inv, dev) <= -2 * math.log(0.05)
-    assert 0.85 <= inside.mean() <= 1.0                       # the 95 % ellipse holds about 95 %
+    inside = np.einsum("ij,jk,ik->i", dev, inv, dev) <= 4.0
+    assert inside.mean() == pytest.approx(s["inside_2sigma"])
+    assert 0.78 <= inside.mean() <= 0.95                       # the 2-sigma ellipse holds about 86.5 %
 
 
 def test_bad_inputs_one_line(run_cli):

@@ -16,8 +16,8 @@ import re
 from contextlib import contextmanager
 
 from ..core.errors import InputError
-from .rocket_plots import _fmt, plot_best_angle, plot_design_flight, plot_dispersion, plot_flight
-from .common import add_method_options, add_output_options, check_output_names, emit, finite_float, seed_int, shown, warn, wrote
+from .rocket_plots import _fmt, plot_best_angle, plot_design_flight, plot_flight
+from .common import add_method_options, add_output_options, check_output_names, emit, shown, warn, wrote
 
 ACTIONS = ("fly", "best-angle", "dispersion", "motors")
 #: RocketParams' fields that are not generated flags (see the module docstring)
@@ -25,7 +25,9 @@ OWN_FIELDS = ("wind_mps", "classic")
 #: the namespace attribute that holds the dests of the options given on the command line
 GIVEN = "given_on_command_line"
 # the studies' argument names (in the model's errors) -> their flags
-STUDY_FLAGS = {"winds": "--wind", "angles": "--angles", "samples": "--samples"}
+STUDY_FLAGS = {"winds": "--wind", "angles": "--angles", "samples": "--samples", "wind_sd": "--wind-sd",
+               "wind_dir_sd_deg": "--wind-dir-sd", "angle_sd_deg": "--angle-sd", "thrust_sd": "--thrust-sd",
+               "mass_sd": "--mass-sd", "cd_sd": "--cd-sd"}
 
 EPILOG = """\
 conventions: x is the range, z the altitude; the wind of speed N blows toward -x, so the
@@ -38,7 +40,7 @@ examples:
                    --parachute-diameter 0.3 --delay 5 --wind 3
   motionsim rocket my_rocket.toml                           keys as the flags (dry_mass = 0.048 ...)
   motionsim rocket best-angle --wind 0:10:2 --plot fig3.png
-  motionsim rocket dispersion --samples 500 --seed 7 --wind 4 --plot landing.png
+  motionsim rocket dispersion --samples 1000 --seed 7 --wind 4 --plot landing.png
   motionsim rocket --list-motors
   motionsim rocket --motor C6-5 --dry-mass 0.03                a motor of the database by name
   motionsim rocket motors --class D --diameter 24            the database's motors, filtered
@@ -57,6 +59,7 @@ def register(sub, help_text):
     from .. import programs
     from ..models.rocket.studies import ANGLES, WINDS
     from .params_cli import add_params, help_of, terms_epilog
+    from .rocket_dispersion import add_options as add_dispersion_options
 
     prog = programs.get("rocket")
     wind = next(f for f in prog.param_fields() if f.name == "wind_mps")
@@ -87,15 +90,7 @@ def register(sub, help_text):
     s.add_argument("--angles", default="{:g}:{:g}:{:g}".format(*ANGLES),
                    help="best-angle: elevations searched, lo:hi:step in deg, then a tenth of a degree around the best "
                         "(default %(default)s)")
-    s.add_argument("--samples", type=int, default=200, help="dispersion: number of flights (default %(default)s)")
-    s.add_argument("--seed", type=seed_int(), default=1, help="dispersion: random seed (default %(default)s)")
-    s.add_argument("--wind-sd", type=finite_float("--wind-sd", "m/s"), default=1.0,
-                   help="dispersion: wind speed sd, m/s (default %(default)s)")
-    s.add_argument("--wind-dir-sd", type=finite_float("--wind-dir-sd", "deg"), default=15.0,
-                   help="dispersion: wind direction sd, deg (default %(default)s)")
-    s.add_argument("--thrust-sd", type=finite_float("--thrust-sd"), default=0.05,
-                   help="dispersion: thrust sd, fraction (default %(default)s)")
-    s.add_argument("--cd-sd", type=finite_float("--cd-sd"), default=0.10, help="dispersion: drag sd, fraction (default %(default)s)")
+    add_dispersion_options(s)
     add_output_options(p)
     add_method_options(p, prog.default_method, prog.default_dt)
     p.set_defaults(func=main)
@@ -431,31 +426,8 @@ def _write_rows(path, rows):
 
 
 def dispersion_cmd(args, cfg) -> int:
-    from ..models.rocket.studies import dispersion
+    from .rocket_dispersion import dispersion_cmd as run
 
     base = params_from(args, cfg)
     with model_errors():
-        d = dispersion(base, samples=args.samples, seed=args.seed, wind_sd=args.wind_sd, wind_dir_sd_deg=args.wind_dir_sd,
-                       thrust_sd=args.thrust_sd, cd_sd=args.cd_sd, method=args.method, dt=args.dt)
-    summary = {**d.summary(), "method": args.method, "dt_s": args.dt}
-    if args.plot:
-        plot_dispersion(d, args.plot)
-        wrote(args.plot)
-    if args.out:
-        rows = [{"x_m": float(p[0]), "y_m": float(p[1]), "apogee_m": float(a), "wind_mps": float(w),
-                 "wind_dir_deg": float(wd), "thrust_scale": float(t), "cd_scale": float(c)}
-                for p, a, w, wd, t, c in zip(d.points, d.apogee_m, d.wind_mps, d.wind_dir_deg, d.thrust_scale, d.cd_scale)]
-        _write_rows(args.out, rows)
-        wrote(args.out)
-    if args.json:
-        import json
-
-        from ..core.results import _clean
-
-        print(json.dumps(_clean(summary), indent=2))
-    else:
-        for k, v in summary.items():
-            print(f"  {k:26s} {_fmt(v)}")
-        print("x along the mean wind axis (the wind blows toward -x), y across it; "
-              f"ellipse: {d.level:.0%} of landings")
-    return 0
+        return run(args, base, _write_rows)

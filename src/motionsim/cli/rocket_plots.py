@@ -175,6 +175,9 @@ def plot_best_angle(base, rows, path, method, dt):
     plt.close(fig)
 
 def plot_dispersion(d, path):
+    """The landing points on a map of the field: the pad, range rings, the wind's arrow, the mean
+    landing point and the 1- and 2-sigma ellipses (all from the study :class:`~motionsim.models.rocket.
+    dispersion.Dispersion`)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -183,21 +186,48 @@ def plot_dispersion(d, path):
 
     from ..io import save_figure
 
-    major, minor, ang = d.ellipse
-    th = np.linspace(0, 2 * np.pi, 200)
-    c, s = math.cos(math.radians(ang)), math.sin(math.radians(ang))
-    ex = d.mean[0] + major * np.cos(th) * c - minor * np.sin(th) * s
-    ey = d.mean[1] + major * np.cos(th) * s + minor * np.sin(th) * c
-    fig, ax = plt.subplots(figsize=(7, 6))
-    ax.scatter(d.points[:, 0], d.points[:, 1], s=8, alpha=0.6, label="landing points")
-    ax.plot(ex, ey, "r-", label=f"{d.level:.0%} ellipse")
-    ax.plot(0, 0, "k^", ms=9, label="launch pad")
-    ax.set_xlabel("x [m] (wind blows toward -x)")
-    ax.set_ylabel("y [m]")
-    ax.set_aspect("equal", adjustable="datalim")
-    ax.grid(alpha=0.3)
-    ax.legend()
-    ax.set_title(f"dispersion: {d.samples} flights, seed {d.seed}")
+    s = d.summary()
+    th = np.linspace(0, 2 * np.pi, 241)
+    fig, ax = plt.subplots(figsize=(11, 7.5))
+    reach = max(s["max_distance_from_pad_m"], 1.0)
+    ring = float(10 ** math.floor(math.log10(reach / 3)))
+    ring *= 5 if reach / ring > 15 else 2 if reach / ring > 6 else 1
+    for r in np.arange(ring, reach + ring, ring):
+        ax.plot(r * np.cos(th), r * np.sin(th), color="0.8", lw=0.7, zorder=0)
+        ax.annotate(f"{r:g} m", (r * math.cos(math.radians(100)), r * math.sin(math.radians(100))), fontsize=7,
+                    color="0.5")
+    ax.scatter(d.points[:, 0], d.points[:, 1], s=6, alpha=0.5, color="#1f5fbf", label=f"{d.landed} landings")
+    styles = {1: ("#d62728", 0.18), 2: ("#ff7f0e", 0.10)}
+    for k in (1, 2):
+        major, minor, ang = d.ellipse(k)
+        c, sn = math.cos(math.radians(ang)), math.sin(math.radians(ang))
+        ex = d.mean[0] + major * np.cos(th) * c - minor * np.sin(th) * sn
+        ey = d.mean[1] + major * np.cos(th) * sn + minor * np.sin(th) * c
+        color, alpha = styles[k]
+        ax.fill(ex, ey, color=color, alpha=alpha, zorder=1)
+        ax.plot(ex, ey, color=color, lw=1.6, label=f"{k}-sigma ellipse: {major:.0f} x {minor:.0f} m,\n"
+                f"holds {s[f'inside_{k}sigma']:.0%} of landings")
+    ax.plot(*d.mean, "kx", ms=10, mew=2, label=f"mean landing point,\n{s['mean_landing_distance_m']:.0f} m from the pad")
+    ax.plot(0, 0, "k^", ms=10, label="launch pad")
+    far = int(np.argmax(np.hypot(d.points[:, 0], d.points[:, 1])))
+    ax.plot(*d.points[far], "o", mfc="none", mec="k", ms=9,
+            label=f"farthest landing: {s['max_distance_from_pad_m']:.0f} m")
+    wind = float(np.mean(d.draws.get("wind_mps", [0.0]))) if d.draws else 0.0
+    if wind:
+        ax.annotate("", xy=(0.80, 0.92), xytext=(0.95, 0.92), xycoords="axes fraction",
+                    arrowprops={"arrowstyle": "-|>", "color": "0.2", "lw": 2})
+        ax.text(0.875, 0.95, f"wind {wind:.1f} m/s", transform=ax.transAxes, ha="center", fontsize=8)
+    ax.set_xlabel("x [m] along the mean wind (+ upwind; the wind blows toward -x)")
+    ax.set_ylabel("y [m] across the wind")
+    lo = np.minimum(d.points.min(axis=0), 0.0)
+    hi = np.maximum(d.points.max(axis=0), 0.0)
+    mid, half = (lo + hi) / 2, 0.55 * float(np.max(hi - lo)) + 1.0
+    ax.set_xlim(mid[0] - half, mid[0] + half)
+    ax.set_ylim(mid[1] - half, mid[1] + half)
+    ax.set_aspect("equal", adjustable="box")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    ax.set_title(f"where it lands: {d.landed} of {d.samples} flights, seed {d.seed}; major axis "
+                 f"{s['ellipse_angle_deg']:.0f} deg from +x", fontsize=10)
     fig.tight_layout()
     save_figure(fig, path)
     plt.close(fig)

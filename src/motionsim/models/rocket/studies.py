@@ -2,11 +2,12 @@
 
 * :func:`best_angle`: the article's figure 3 study, the launcher elevation
   that gives the highest apogee for each steady wind.
-* :func:`dispersion`: Monte Carlo over wind (speed and direction), thrust and
-  drag coefficient; landing points and their 95 % ellipse.
+* :func:`dispersion`: Monte Carlo over wind (speed and direction), launcher
+  elevation, motor impulse, mass and drag coefficient; landing points and
+  their 1- and 2-sigma ellipses (:mod:`.dispersion`).
 
-Both run their flights with :func:`.physics.run_many`, i.e.
-``core.batch.run_batch``: the same compiled physics as a single flight.
+Both run their flights on ``core.batch.run_batch``: the same compiled physics
+as a single flight.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...core.errors import InputError
+from .dispersion import SPREADS, Dispersion, dispersion  # noqa: F401 (the studies in one place)
 from .physics import RocketParams, motor_of
 from .runs import run, run_many
 
@@ -122,81 +124,3 @@ def best_angle(base: RocketParams, winds, lo=ANGLES[0], hi=ANGLES[1], step=ANGLE
         grids[float(w)] = (coarse.copy(), ap.copy())
     return rows, grids
 
-
-@dataclass
-class Dispersion:
-    samples: int
-    seed: int
-    points: np.ndarray          # (n, 2) landing points, m: x along the mean wind axis (+ upwind), y across
-    apogee_m: np.ndarray
-    wind_mps: np.ndarray
-    wind_dir_deg: np.ndarray
-    thrust_scale: np.ndarray
-    cd_scale: np.ndarray
-    mean: np.ndarray
-    cov: np.ndarray
-    level: float = 0.95
-
-    @property
-    def ellipse(self):
-        """(semi-major, semi-minor, angle of the major axis from +x in degrees) at ``level``."""
-        k = -2.0 * math.log(1.0 - self.level)  # chi-square quantile with 2 degrees of freedom
-        vals, vecs = np.linalg.eigh(self.cov)
-        vals = np.clip(vals, 0.0, None)
-        major = math.sqrt(k * vals[1])
-        minor = math.sqrt(k * vals[0])
-        ang = math.degrees(math.atan2(vecs[1, 1], vecs[0, 1]))
-        if ang > 90:
-            ang -= 180
-        if ang <= -90:
-            ang += 180
-        return major, minor, ang
-
-    def summary(self) -> dict:
-        major, minor, ang = self.ellipse
-        d = np.hypot(self.points[:, 0], self.points[:, 1])
-        return {
-            "samples": self.samples, "seed": self.seed,
-            "mean_landing_x_m": float(self.mean[0]), "mean_landing_y_m": float(self.mean[1]),
-            "ellipse_level": self.level, "ellipse_semi_major_m": major, "ellipse_semi_minor_m": minor,
-            "ellipse_angle_deg": ang, "max_distance_from_pad_m": float(d.max()),
-            "mean_apogee_m": float(np.mean(self.apogee_m)), "sd_apogee_m": float(np.std(self.apogee_m, ddof=1)),
-        }
-
-
-def dispersion(base: RocketParams, samples=200, seed=1, wind_sd=1.0, wind_dir_sd_deg=15.0, thrust_sd=0.05,
-               cd_sd=0.10, method="seed-pc2", dt=0.01, level=0.95) -> Dispersion:
-    """Monte Carlo landing points.
-
-    Each sample draws the wind speed (normal, mean ``base.wind_mps``, sd ``wind_sd``), the wind's
-    direction (normal deviation, sd ``wind_dir_sd_deg``, from the mean wind axis), a thrust
-    multiplier (1 +- ``thrust_sd``) and a drag multiplier (1 +- ``cd_sd``).  The model is planar:
-    each flight is computed in the plane of its own wind and its landing point turned by that
-    wind's direction (exact by symmetry for a vertical launcher; for a tilted one the tilt is
-    taken to lie in each sample's wind plane).
-    """
-    if not (isinstance(samples, int) and 2 <= samples <= 100000):
-        raise InputError("samples", samples, "an integer in [2, 100000]")
-    rng = np.random.default_rng(seed)
-    w = base.wind_mps + wind_sd * rng.standard_normal(samples)
-    wd = wind_dir_sd_deg * rng.standard_normal(samples)
-    ts = np.clip(1.0 + thrust_sd * rng.standard_normal(samples), 0.5, 1.5)
-    cs = np.clip(1.0 + cd_sd * rng.standard_normal(samples), 0.3, 3.0)
-    plist = []
-    for i in range(samples):
-        kw = {"wind_mps": float(np.clip(w[i], -50, 50)), "thrust_scale": float(ts[i])}
-        if base.cd is not None:
-            kw["cd"] = base.cd * float(cs[i])
-        else:
-            kw["drag_coeff_kgpm"] = base.drag_coeff_kgpm * float(cs[i])
-        plist.append(base.replace(**kw))
-    out = run_many(plist, method=method, dt=dt)
-    x = out["landing_range_m"]
-    ok = np.isfinite(x)
-    if ok.sum() < 2:
-        raise InputError("dispersion", int(ok.sum()), f"at least 2 flights that land within {base.t_end_s:g} s")
-    phi = np.radians(wd)
-    pts = np.column_stack([x * np.cos(phi), x * np.sin(phi)])[ok]
-    return Dispersion(samples=int(ok.sum()), seed=seed, points=pts, apogee_m=out["apogee_m"][ok],
-                      wind_mps=w[ok], wind_dir_deg=wd[ok], thrust_scale=ts[ok], cd_scale=cs[ok],
-                      mean=pts.mean(axis=0), cov=np.cov(pts.T), level=level)
