@@ -199,10 +199,8 @@ def plot_dispersion(d, path):
     ax.scatter(d.points[:, 0], d.points[:, 1], s=6, alpha=0.5, color="#1f5fbf", label=f"{d.landed} landings")
     styles = {1: ("#d62728", 0.18), 2: ("#ff7f0e", 0.10)}
     for k in (1, 2):
-        major, minor, ang = d.ellipse(k)
-        c, sn = math.cos(math.radians(ang)), math.sin(math.radians(ang))
-        ex = d.mean[0] + major * np.cos(th) * c - minor * np.sin(th) * sn
-        ey = d.mean[1] + major * np.cos(th) * sn + minor * np.sin(th) * c
+        major, minor, _ = d.ellipse(k)
+        ex, ey = d.outline(k, 241).T
         color, alpha = styles[k]
         ax.fill(ex, ey, color=color, alpha=alpha, zorder=1)
         ax.plot(ex, ey, color=color, lw=1.6, label=f"{k}-sigma ellipse: {major:.0f} x {minor:.0f} m,\n"

@@ -22,6 +22,7 @@ from .. import logbook as flight_log
 from ..core import firstrun, labels
 from ..core.errors import InputError, SimulationError
 from . import designs, previews, runner
+from .dispersion import add_dispersion_routes
 from .jobs import Busy, Jobs
 from .lander_session import LanderAdapter, LanderHub, _safe, figure_labels, serve_socket
 from .limits import MAX_BODY_BYTES, BodySizeLimit
@@ -178,6 +179,7 @@ def create_app(logbook="default", lander_time_scale: float = 1.0) -> FastAPI:
     add_job_routes(app)
     add_lander_routes(app)
     designs.add_design_routes(app)
+    add_dispersion_routes(app)
     return app
 
 

@@ -83,6 +83,14 @@ class Dispersion:
             ang += 180.0
         return k * math.sqrt(vals[1]), k * math.sqrt(vals[0]), ang
 
+    def outline(self, k: float = 1.0, n: int = 121) -> np.ndarray:
+        """The k-sigma ellipse as n points (x, y) around it, closed (the plot's and the web page's curve)."""
+        major, minor, ang = self.ellipse(k)
+        th = np.linspace(0.0, 2.0 * np.pi, n)
+        c, s = math.cos(math.radians(ang)), math.sin(math.radians(ang))
+        u, v = major * np.cos(th), minor * np.sin(th)
+        return np.column_stack([self.mean[0] + u * c - v * s, self.mean[1] + u * s + v * c])
+
     def inside(self, k: float) -> float:
         """The share of the landing points inside the k-sigma ellipse."""
         dev = self.points - self.mean
@@ -121,7 +129,7 @@ def check_spreads(base: RocketParams, spreads: dict) -> dict:
     out = {}
     for name, v in spreads.items():
         if name not in SPREADS:
-            raise InputError("spread", name, "one of " + ", ".join(SPREADS))
+            raise InputError(name, v, "a spread's name: one of " + ", ".join(SPREADS))
         _, hi, unit, what = SPREADS[name]
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not (0.0 <= v <= hi):
             raise InputError(name, v, f"a standard deviation of {what} in [0, {hi:g}]{' ' + unit if unit else ''}")
