@@ -110,10 +110,24 @@ def test_verdict_grades():
     assert c["outcome"] == "crash" and c["score"] == 0
     # gravity-regime scaling: depth = 0.2 (E / (rho g))^(1/4)
     assert c["crater_depth_m"] == pytest.approx(0.2 * (0.5 * 1500 * 400 / (1500 * 1.62)) ** 0.25, abs=1e-3)
-    good_full = L.verdict(0.0, 0, 200, 200)["score"]
-    good_empty = L.verdict(0.0, 0, 0, 200)["score"]
-    assert good_full == 1500 and good_empty == 1000
-    assert L.verdict(1.5, 64, 100, 200)["score"] == round(500 + 150 + 100 + 250)
+    perfect_full = L.verdict(0.0, 0, 200, 200)
+    assert perfect_full["score"] == 1450 and L.verdict(0.0, 0, 0, 200)["score"] == 1200
+    assert perfect_full["score_parts"] == {"landing": 1000, "speed": 150, "range": 50, "fuel": 250}
+    assert L.verdict(1.5, 64, 100, 200)["score"] == 500 + 75 + 25 + 125
+
+
+@pytest.mark.parametrize("fuel_frac", np.linspace(0.0, 1.0, 21))
+def test_perfect_beats_good_for_every_fuel_level(fuel_frac):
+    """The worst perfect landing (0.99 m/s, 9.9 m, fuel_frac) outscores the best good one with all the fuel,
+    and a good one with no fuel outscores a long walk with all of it (issue 27: it was perfect 908, good 961)."""
+    worst_perfect = L.verdict(0.999, 9.99, fuel_frac * 200, 200)
+    best_good = L.verdict(1.0, 10.0, 200, 200)
+    assert worst_perfect["outcome"] == "perfect" and best_good["outcome"] == "good"
+    assert worst_perfect["score"] > best_good["score"]
+    worst_good = L.verdict(2.999, 127.9, fuel_frac * 0, 200)
+    assert worst_good["score"] > L.verdict(0.0, 500.0, 200, 200)["score"]   # a long walk
+    assert L.verdict(2.9, 0.0, 200, 200)["score"] > L.verdict(3.0, 0.0, 200, 200)["score"] > \
+        L.verdict(6.0, 0.0, 200, 200)["score"]
 
 
 def _brute_burn(alt, vs, m, fuel, F, q, g, land, ti, dt):
@@ -275,7 +289,8 @@ def test_json_landable_and_logbook(run_cli):
     assert [r["id"] for r in rows] == [s2["logbook_id"], s["logbook_id"]]
     assert rows[0]["outcome"] == s2["outcome"] and rows[0]["score"] == s2["score"]
     rc, out, err = run_cli("logbook", "--best", "--json")
-    assert json.loads(out)[0]["id"] == s2["logbook_id"]
+    best = json.loads(out)
+    assert best["assisted"][0]["id"] == s2["logbook_id"] and best["manual"] == []
     rc, out, err = run_cli("logbook")
     assert rc == 0 and "latest flights" in out
 
@@ -317,7 +332,10 @@ def test_assist_holds_the_descent_rate_and_hud_warns_low_fuel():
     s.step(1000)
     assert s.state()["vspeed_mps"] == pytest.approx(-1.5, abs=0.01)
     st = s.state()
-    assert st["low_fuel"] and st["hover_s"] < 15
+    assert not st["low_fuel"] and st["fuel_pct"] > 15 and st["hover_s"] > 5   # 19 %, 7 s of hover: not low yet
+    s.step(300)
+    st = s.state()
+    assert st["low_fuel"] and st["fuel_pct"] < 15
     assert any("LOW FUEL" in ln for ln in hud_lines(s))
     apply_key(s, "m")                      # back to manual: keys step the throttle again
     apply_key(s, "w")
@@ -403,6 +421,11 @@ def test_lander_flags_override_the_start_only_when_given(tmp_path):
         return build_params(parser.parse_args(list(argv)))[0]
 
     assert params("--seed", "3") == L.make_scenario("fair", 3)
+    # difficulty levels as on the web: the random starts' fuel safety factor by name; --safety wins
+    for level, safety in L.DIFFICULTIES.items():
+        assert params("--seed", "3", "--difficulty", level) == L.make_scenario("fair", 3, safety=safety)
+    assert params("--seed", "3", "--difficulty", "easy", "--safety", "1.7") == L.make_scenario("fair", 3, safety=1.7)
+    assert params("--seed", "3", "--difficulty", "easy").burn_rate < params("--seed", "3", "--difficulty", "hard").burn_rate
     assert params("--start", "apollo") == L.make_scenario("apollo")
     assert params("--start", "apollo", "--throttle-min", "0.2").throttle_min == 0.2
     assert params("--seed", "3", "--t-end", "50") == L.make_scenario("fair", 3, t_end_s=50.0)  # no start value: fair
@@ -425,3 +448,20 @@ def test_lander_model_errors_name_the_flag(run_cli, tmp_path):
     f.write_text("fuel = 5000\n")
     rc, _, err = run_cli("lander", "--toml", str(f), "--fast")
     assert rc == 2 and f"{f}: --fuel = 5000 is not accepted" in err
+
+
+def test_again_flies_a_logbook_flights_start(run_cli):
+    """--again @ID: the same start as a logbook flight, flown anew (the retry of a start from the logbook)."""
+    rc, out, err = run_cli("lander", "--seed", "7", "--autopilot", "--fast", "--json")
+    s = json.loads(out)
+    rc, out, err = run_cli("lander", "--again", f"@{s['logbook_id']}", "--autopilot", "--fast", "--json")
+    assert rc == 0, err
+    a = json.loads(out)
+    assert a["seed"] == 7 and a["scenario"] == s["scenario"] and a["logbook_id"] != s["logbook_id"]
+    for k in ("touchdown_speed_mps", "range_m", "fuel_left_kg", "flight_time_s", "score"):
+        assert a[k] == s[k]
+    rc, out, err = run_cli("lander", "--again", f"@{s['logbook_id']}", "--fast", "--json")   # by hand, engine off
+    m = json.loads(out)
+    assert m["seed"] == 7 and m["outcome"] == "crash" and not m["assisted"]
+    rc, out, err = run_cli("lander", "--again", "@99999", "--fast")
+    assert rc == 2 and "--again" in err and len(err.strip().splitlines()) == 1

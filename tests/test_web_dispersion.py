@@ -15,7 +15,7 @@ from motionsim.web.app import create_app  # noqa: E402
 
 @pytest.fixture(scope="module")
 def client():
-    return TestClient(create_app(logbook=None))
+    return TestClient(create_app(logbook=None, run_seconds=600))  # (a cold cache compiles the batch first)
 
 
 def test_the_study_answers_the_cli_figures_with_points_and_ellipses(client):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from ..core.program import Program, term
 from ..models import lander as M
+from ..models.lander.keys import keymap
 
 #: the words of the lander's flags, page and verdict, for a newcomer (see ``Program.terms``)
 TERMS = {
@@ -48,8 +49,8 @@ TERMS = {
         "the base.",
         "autopilot", "ap_touchdown_mps", "ap_k_lo", "ap_range_tol_m"),
     "score": term(
-        "500 for a landing, plus up to 300 for a soft touchdown, 200 for landing near the base and 500 for the "
-        "fuel left.",
+        "1000 for a perfect landing, 500 for a good one, plus up to 150 for a soft touchdown, 50 for landing near "
+        "the base and 250 for the fuel left: a perfect landing always beats a good one.",
         "score"),
 }
 
@@ -63,6 +64,7 @@ PROGRAM = Program(
     default_method="semi-implicit-euler",
     default_dt=0.01,
     session=M.LanderSession,
+    keys=keymap,
     page="lander.html",
     flags={"burn_rate_kg_per_ns": "--burn-rate"},
     terms=TERMS,

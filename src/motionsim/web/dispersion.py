@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from fastapi import Request
 from fastapi.responses import HTMLResponse, JSONResponse
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
@@ -58,9 +59,10 @@ def study(w, req: DispersionRequest) -> dict:
 
 
 def add_dispersion_routes(app):
-    def endpoint(req: DispersionRequest):
+    async def endpoint(req: DispersionRequest, request: Request):
+        # (in the app's run pool, as a run: its workers, its time limit, cancelled if the client leaves)
         try:
-            return JSONResponse(study(app.state.programs["rocket"], req))
+            return JSONResponse(await app.state.runs.run(request, lambda: study(app.state.programs["rocket"], req)))
         except InputError as exc:
             spread = exc.field in SPREADS or exc.field in req.spreads
             where = ["body", "spreads"] if spread else ["body"] if exc.field in TOP else ["body", "params"]

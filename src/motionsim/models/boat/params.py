@@ -31,6 +31,9 @@ class BoatParams(Params):
     cg_offset_m: float = param(0.0, "m", lo=-10, hi=10,
                                help="CG across the hull from the centre line (+ right): the boat floats heeled",
                                    label="CG off the centre line")
+    kg_m: float | None = param(None, "m", lo=-10, hi=10,
+                               help="height of the CG above the keel (default: the preset's; a CSV hull: at the centre of "
+                                    "buoyancy, GM = BM)", label="CG height above the keel (KG)")
     radius_of_gyration_m: float | None = param(None, "m", lo=0, lo_open=True,
                                                help="roll radius of gyration (default: sum m x^2, mass spread like the displaced water)")
     inertia_rule: str = param("physical", "", choices=("physical", "listing"),
@@ -38,6 +41,10 @@ class BoatParams(Params):
                                   label="Inertia rule (physical or the listing's)", advanced=True)
     two_pi: float = param(TWO_PI_TRUE, "rad", lo=6.28, hi=6.29, help="2 pi (the listing uses 6.28318)",
                           label="Two pi (listing constant)", advanced=True)
+    hydrodynamics: str = param("strip", "", choices=("strip", "none"),
+                               help="strip: added mass, radiation damping and wave excitation from the hull's sections "
+                                    "(strip method); none: the bottles alone, as the seed",
+                               label="Hydrodynamics (strip or none)")
     # regular wave
     height_m: float = param(0.2, "m", lo=0, help="wave height, crest to trough (0: calm water)", label="Wave height")
     length_m: float | None = param(None, "m", lo=0, lo_open=True,
@@ -79,6 +86,11 @@ class BoatParams(Params):
 def classic_params(**overrides) -> BoatParams:
     """Listing 4 as published: the same model with the listing's numbers and quirks."""
     base = dict(hull="seed", bottle_area_m2=0.01, rho_kgm3=1.03, gravity_mps2=9.8, inertia_rule="listing", two_pi=TWO_PI_LISTING,
-                height_m=0.2, length_m=5.0, period_s=2.0, roll_damping="none", heave_zeta=0.0, t_end_s=10.0)
+                height_m=0.2, length_m=5.0, period_s=2.0, roll_damping="none", heave_zeta=0.0, t_end_s=10.0,
+                hydrodynamics="none")
     base.update(overrides)
+    if "kg_m" not in overrides:
+        from .hulls import load_hull
+
+        base["kg_m"] = load_hull(base["hull"]).kb()      # the listing's G at the centre of buoyancy: GM = BM
     return BoatParams(**base)
