@@ -23,6 +23,7 @@ from .. import logbook as flight_log
 from ..core import firstrun, labels
 from ..core.errors import InputError, SimulationError
 from . import designs, previews, runner
+from .dispersion import add_dispersion_routes
 from .jobs import Busy, ClientGone, Jobs, RunPool
 from .lander_session import LanderAdapter, LanderHub, _safe, figure_labels, serve_socket
 from .limits import MAX_BODY_BYTES, MAX_WORK, RUN_SECONDS, BodySizeLimit, HostCheck
@@ -185,6 +186,7 @@ def create_app(logbook="default", lander_time_scale: float = 1.0, hosts=(), run_
     add_job_routes(app)
     add_lander_routes(app)
     designs.add_design_routes(app)
+    add_dispersion_routes(app)
     return app
 
 
