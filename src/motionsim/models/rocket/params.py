@@ -135,6 +135,11 @@ class RocketParams(Params):
                                                 "the ejection charge of the one below; each stage lands on its own "
                                                 "(an .ork simulation gives its own)", label="Booster motors",
                                      advanced=True)
+    stage_ignitions: str | None = param(None, help="what lights each stage above the lowest, from the sustainer down, "
+                                                   "separated by ';': automatic, ejection_charge, burnout or launch, "
+                                                   "each with an optional '+ delay s' (launch + 4: an air-start 4 s "
+                                                   "after launch); default the design's (or the .ork simulation's)",
+                                        label="Stage ignitions", advanced=True)
     fin_span_m: float | None = param(None, "m", lo=0.0, lo_open=True, hi=2.0,
                                      help="a design's fin span, for every fin set (sweeps and studies of a design)",
                                      advanced=True)
@@ -167,8 +172,9 @@ class RocketParams(Params):
                     raise InputError(name, getattr(self, name), "a design to change (give --design)")
             if self.simulation is not None:
                 raise InputError("simulation", self.simulation, "a design (.ork) whose stored simulation to fly")
-            if self.stage_motors is not None:
-                raise InputError("stage_motors", self.stage_motors, "a design of several stages (give --design)")
+            for name in ("stage_motors", "stage_ignitions"):
+                if getattr(self, name) is not None:
+                    raise InputError(name, getattr(self, name), "a design of several stages (give --design)")
             if self.motor_count is not None and self.classic and self.motor_count != 1:
                 raise InputError("motor_count", self.motor_count, "1 for listing 3's rocket (leave out classic)")
             if (self.cd is None) != (self.diameter_m is None):
@@ -185,6 +191,8 @@ class RocketParams(Params):
         for name, value in apply_defaults(self).items():
             object.__setattr__(self, name, value)
         check_wind(self)
+        if self.stage_ignitions is not None and self.stage_motors is None:
+            raise InputError("stage_ignitions", self.stage_ignitions, "a staged flight (give stage_motors too)")
 
 
 #: the fields that change a design's parts (see design.flight.design_for)

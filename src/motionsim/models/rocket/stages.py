@@ -25,7 +25,7 @@ from .physics import (
     A_REF, BL_CP, BL_K, C_CG, CD_FIXED, D_REF, DAMP_K, DEV0, I_TOT, ILATCH, M_LOADED, M_PROP, MODEL, N_DEVICES, NEVER,
     T_BURN, T_EJECT, T_LAST_ROW, THRUST_SCALE, ejection_delay, motor_of,
 )
-from .design.staging import IGNITIONS
+from .design.ignition import ALTITUDE, IGNITIONS, ignition_event
 from .recovery import N_DEV, design_devices, fill as fill_slots, flag_devices, plan as plan_slots
 
 #: a stage's figures (the summary's ``stage_<k>_<name>``)
@@ -46,8 +46,9 @@ def _delay(name, motor):
     return max(motor.delays) if motor.delays else None
 
 
-def burns(prm):
-    """The staged flight's plan (:func:`.design.staging.plan`): the lowest stage's first."""
+def burns(prm, lit=None):
+    """The staged flight's plan (:func:`.design.staging.plan`): the lowest stage's first (``lit``:
+    the ignitions to fly, default :func:`ignitions`; a stage lit at an altitude is left unlit)."""
     from .design.flight import design_for
     from .design.staging import plan
 
@@ -65,7 +66,46 @@ def burns(prm):
     for n in names:
         m = resolve_motor(n)
         motors.append((n, m, _delay(n, m)))
-    return d, plan(d.rocket, motors, stored_ignitions(prm, d))
+    ign = lit if lit is not None else ignitions(prm, d)
+    return d, plan(d.rocket, motors, [(e[0], e[1]) if e[0] != ALTITUDE else ("launch", UNLIT_S - 40.0 * k)
+                                      for k, e in enumerate(ign)])
+
+
+#: the time a stage lit at an altitude is first left unlit until (s; past the flights that climb
+#: through it; each stage below such a one 40 s earlier, so that its motor has burnt out by then)
+UNLIT_S = 999.0
+
+
+def ignitions(prm, design):
+    """Each stage's ignition (event, delay s), from the sustainer down: the flag's (``stage_ignitions``),
+    else the stored simulation's, else the design's stages' own (``ignition_event``, ``ignition_delay_s``)."""
+    stages = design.rocket.stages
+    if prm.stage_ignitions is None:
+        stored = stored_ignitions(prm, design)
+        if stored is not None:
+            return stored
+        out = []
+        for st in stages:
+            ev, h = ignition_event(st.ignition_event) or ("automatic", None)
+            out.append((ev, float(st.ignition_delay_s), h))
+        return out
+    accepted = (f"{len(stages) - 1} ignitions separated by ';', from the sustainer down to the stage above the lowest: "
+                f"each one of {', '.join(IGNITIONS)} or altitude <m>, with an optional '+ delay s' (launch + 4)")
+    items = [x.strip() for x in prm.stage_ignitions.split(";")]
+    if len(items) != len(stages) - 1:
+        raise InputError("stage_ignitions", prm.stage_ignitions, accepted)
+    out = []
+    for item in items:
+        ev, _, lag = (x.strip() for x in item.partition("+"))
+        try:
+            lag_s = float(lag) if lag else 0.0
+        except ValueError:
+            raise InputError("stage_ignitions", prm.stage_ignitions, accepted) from None
+        parsed = ignition_event(ev)
+        if parsed is None or not (0.0 <= lag_s < 1e3):
+            raise InputError("stage_ignitions", prm.stage_ignitions, accepted)
+        out.append((parsed[0], lag_s, parsed[1]))
+    return out + [("automatic", 0.0)]
 
 
 def stored_ignitions(prm, design):
@@ -171,13 +211,45 @@ def _join(parts) -> Result:
                   units=dict(parts[0].units), events=events, meta=dict(parts[-1].meta))
 
 
+def _crossing(res, h):
+    """The first time the path climbs through the altitude h (None: it never does)."""
+    z, vz = res["z"], res["vz"]
+    up = np.nonzero((z[1:] >= h) & (z[:-1] < h) & (vz[1:] > 0))[0]
+    if not up.size:
+        return None
+    k = int(up[0])
+    return float(res.t[k] + (h - z[k]) / (z[k + 1] - z[k]) * (res.t[k + 1] - res.t[k]))
+
+
 def fly(prm, method, dt, t_end):
     """The staged flight: (the sustainer's Result, each stage's figures from the top, the packed
-    table of the first part, the sustainer's recovery slots, each separated stage's Result)."""
+    table of the first part, the sustainer's recovery slots, each separated stage's Result).
+
+    A stage lit at an altitude: the flight is flown first with it unlit (its path up to its ignition
+    does not depend on when that is), then again lit at the time the stack climbs through it."""
+    design, _ = burns(prm)
+    ign = list(ignitions(prm, design))
+    for k in range(len(ign) - 1, -1, -1):
+        if ign[k][0] != ALTITUDE:
+            continue
+        res = _fly(prm, method, dt, t_end, ign)[0]
+        t_h = _crossing(res, ign[k][2])
+        name = design.rocket.stages[k].name
+        below = next(b for b in burns(prm, ign)[1] if b.stage == k + 1)
+        if t_h is None or t_h < below.burnout_s - 1e-9:
+            got = (f"it climbs to {float(np.max(res['z'])):.0f} m unlit" if t_h is None else
+                   f"it passes it at {t_h:.2f} s, the motor below burns until {below.burnout_s:.2f} s")
+            raise InputError(f"{name}.ignition", f"altitude {ign[k][2]:g} m", "an altitude the stack climbs through "
+                             f"after the burnout of the motor below ({got})")
+        ign[k] = ("launch", t_h + ign[k][1], None)
+    return _fly(prm, method, dt, t_end, ign)
+
+
+def _fly(prm, method, dt, t_end, ign):  # long: the stack's parts and each separated stage, in turn
     from ...core.simulate import simulate
     from .design.staging import stack_table, sub_design, tumble_cd
 
-    design, bs = burns(prm)
+    design, bs = burns(prm, ign)
     base = MODEL.pack(prm)
     site, isa = prm.site_altitude_m, prm.atmosphere == "isa"
     y = np.array(base.y0, float)

@@ -389,7 +389,8 @@ class InnerTube(Component):
     """An inner tube; ``motor_mount`` makes it hold the motor, its aft end ``overhang_m`` behind
     the tube's aft end (OpenRocket's motor overhang).  ``cluster`` names OpenRocket's cluster
     configuration (``single``, ``2``, ``3-ring``, ``4-ring``, ...; tubes spaced by ``cluster_scale``
-    tube diameters, the pattern turned by ``cluster_rotation_deg``)."""
+    tube diameters, or on a ring of ``cluster_radius_m``, the pattern turned by ``cluster_rotation_deg``),
+    or ``cluster_positions_m`` gives each tube's (y, z) offset from the axis."""
 
     length_m: float = 0.075
     outer_radius_m: float = 0.0095
@@ -399,6 +400,8 @@ class InnerTube(Component):
     cluster: str = "single"
     cluster_scale: float = 1.0
     cluster_rotation_deg: float = 0.0
+    cluster_radius_m: float | None = None
+    cluster_positions_m: list | None = None
     position_from: str = "bottom"
 
     kind = "innertube"
@@ -406,6 +409,8 @@ class InnerTube(Component):
     @property
     def tube_count(self) -> int:
         """Tubes in the cluster (``4-ring``: 4), each holding its own motor when a mount."""
+        if self.cluster_positions_m:
+            return len(self.cluster_positions_m)
         m = re.match(r"\s*(\d+)", self.cluster or "")
         return int(m.group(1)) if m else 1
 
@@ -547,16 +552,17 @@ SEPARATION_EVENTS = ("upper_ignition", "ignition", "burnout", "ejection", "launc
 
 @dataclass
 class Stage:
-    """A stage: its external components from fore to aft; a lower stage separates from the one
-    above at ``separation_event`` (OpenRocket's: the upper stage's ignition, ...) plus
-    ``separation_delay_s``.  Mass and CG overrides as a component's (``override_subcomponents``:
-    the mass stands for the whole stage)."""
+    """A stage: its external components from fore to aft; its motor lit at ``ignition_event`` plus
+    ``ignition_delay_s`` (see design.staging.IGNITIONS); a lower stage separates from the one above at
+    ``separation_event`` plus ``separation_delay_s``; mass and CG overrides as a component's."""
 
     name: str = "Sustainer"
     components: list = field(default_factory=list)
     separation_event: str = "upper_ignition"
     separation_delay_s: float = 0.0
     separation_altitude_m: float = 200.0
+    ignition_event: str = "automatic"
+    ignition_delay_s: float = 0.0
     override_mass_kg: float | None = None
     override_cg_m: float | None = None
     override_subcomponents: bool = False

@@ -219,8 +219,7 @@ def component_mass(c, body_radius: float = 0.0) -> Mass:
         for ch in c.children:
             one = one + component_mass(ch, r)
         n = c.tube_count
-        ring = c.cluster_scale * c.outer_radius_m / math.sin(math.pi / n) if n > 1 else 0.0
-        return Mass(one.mass * n, one.cg, n * (one.inertia + one.mass * ring * ring / 2))
+        return Mass(one.mass * n, one.cg, n * (one.inertia + one.mass * cluster_spread(c)))
     if c.override_subcomponents:
         total = own
         for ch in c.children:
@@ -294,39 +293,89 @@ def motor_mass(motor, mass_kg: float, fore_x: float) -> Mass:
 
 
 def cluster_ring(mount) -> float:
-    """The radius of the ring a clustered inner tube's tubes sit on (m; 0 for one tube): adjacent
-    tubes ``cluster_scale`` tube diameters apart, as OpenRocket's ring patterns."""
+    """The radius of the ring a clustered inner tube's tubes sit on (m; 0 for one tube): its
+    ``cluster_radius_m``, else adjacent tubes ``cluster_scale`` tube diameters apart, as OpenRocket's
+    ring patterns."""
     n = mount.tube_count if isinstance(mount, InnerTube) else 1
     if n <= 1:
         return 0.0
+    if mount.cluster_radius_m is not None:
+        return mount.cluster_radius_m
     return mount.cluster_scale * mount.outer_radius_m / math.sin(math.pi / n)
 
 
-def check_clusters(rocket) -> None:
-    """Refuse a cluster whose tubes do not fit inside the body tube that holds them (its ring radius
-    plus a tube's outer radius beyond the body's inner radius)."""
+def cluster_offsets(mount) -> list[tuple[float, float]]:
+    """Each tube's (y, z) offset from the axis (m): the given positions, else the ring's, the first
+    at ``cluster_rotation_deg`` from the y axis."""
+    if not isinstance(mount, InnerTube) or mount.tube_count <= 1:
+        return [(0.0, 0.0)]
+    if mount.cluster_positions_m:
+        return [(float(y), float(z)) for y, z in mount.cluster_positions_m]
+    n, ring, a0 = mount.tube_count, cluster_ring(mount), math.radians(mount.cluster_rotation_deg)
+    return [(ring * math.cos(a0 + 2 * math.pi * k / n), ring * math.sin(a0 + 2 * math.pi * k / n)) for k in range(n)]
+
+
+def cluster_spread(mount) -> float:
+    """The mean of r^2 / 2 over the cluster's tubes (m^2; r: a tube's distance from the axis): what a
+    tube's mass adds to the pitch inertia per kg, averaged over the roll angle (R^2 / 2 on a ring)."""
+    if not isinstance(mount, InnerTube) or mount.tube_count <= 1:
+        return 0.0
+    if not mount.cluster_positions_m:
+        return cluster_ring(mount) ** 2 / 2
+    return sum(y * y + z * z for y, z in cluster_offsets(mount)) / (2 * mount.tube_count)
+
+
+def _check_cluster(c, inner: float, body_name: str) -> None:
     from ....core.errors import InputError
 
+    pos = c.cluster_positions_m
+    if pos is not None:
+        ok = isinstance(pos, (list, tuple)) and len(pos) >= 1 and all(
+            isinstance(p, (list, tuple)) and len(p) == 2 and all(
+                isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in p) for p in pos)
+        if not ok:
+            raise InputError(f"{c.name}.cluster_positions_m", pos, "a list of (y, z) offsets from the axis in metres")
+    if c.cluster_radius_m is not None and not (math.isfinite(c.cluster_radius_m) and c.cluster_radius_m > 0):
+        raise InputError(f"{c.name}.cluster_radius_m", c.cluster_radius_m, "a finite ring radius > 0 (m)")
+    field = "cluster_positions_m" if pos else "cluster_radius_m" if c.cluster_radius_m is not None else "cluster_scale"
+    value = pos if pos else getattr(c, field)
+    offs = cluster_offsets(c)
+    reach = max(math.hypot(y, z) for y, z in offs) + c.outer_radius_m
+    if reach > inner + 1e-9:
+        raise InputError(f"{c.name}.{field}", value, f"a cluster inside {body_name}: its {c.tube_count} tubes reach "
+                         f"{reach * 1000:.1f} mm from the axis, the body's inside is {inner * 1000:.1f} mm")
+    given = pos is not None or c.cluster_radius_m is not None
+    pairs = [math.hypot(a[0] - b[0], a[1] - b[1]) for i, a in enumerate(offs) for b in offs[i + 1:]] if given else []
+    gap = min(pairs, default=math.inf)
+    if gap < 2 * c.outer_radius_m - 1e-9:
+        raise InputError(f"{c.name}.{field}", value, f"tubes that do not overlap: two of them are {gap * 1000:.1f} mm "
+                         f"apart, a tube is {2000 * c.outer_radius_m:.1f} mm across")
+    if pos and math.hypot(sum(y for y, _ in offs), sum(z for _, z in offs)) / len(offs) > 1e-6:
+        raise InputError(f"{c.name}.cluster_positions_m", pos, "positions centred on the axis (their mean at (0, 0)): "
+                         "the flight model has no thrust off the axis")
+
+
+def check_clusters(rocket) -> None:
+    """Refuse a cluster whose tubes do not fit inside the body tube that holds them (a tube's distance
+    from the axis plus its outer radius beyond the body's inner radius), whose tubes overlap, or whose
+    given positions are not centred on the axis."""
     for body in rocket.external():
         if not isinstance(body, BodyTube):
             continue
         inner = body.outer_radius_m - body.thickness_m
         for c in body.walk():
-            if isinstance(c, InnerTube) and c.tube_count > 1:
-                reach = cluster_ring(c) + c.outer_radius_m
-                if reach > inner + 1e-9:
-                    raise InputError(f"{c.name}.cluster_scale", c.cluster_scale,
-                                     f"a cluster inside {body.name}: its {c.tube_count} tubes reach {reach * 1000:.1f} mm "
-                                     f"from the axis, the body's inside is {inner * 1000:.1f} mm")
+            if isinstance(c, InnerTube) and (c.tube_count > 1 or c.cluster_positions_m is not None
+                                             or c.cluster_radius_m is not None):
+                _check_cluster(c, inner, body.name)
 
 
 def cluster_motors(mount, motor, mass_one: float, fore_x: float, count: int) -> Mass:
-    """``count`` motors of ``mass_one`` each, on the mount's cluster ring: their pitch inertia about the
-    axis adds m R^2 / 2 for each (a ring of three or more, about any lateral axis; two tubes averaged
-    over their orientation)."""
+    """``count`` motors of ``mass_one`` each, on the mount's cluster: their pitch inertia about the
+    axis adds m r^2 / 2 for each (:func:`cluster_spread`: exact for a ring of three or more about any
+    lateral axis; otherwise averaged over the roll angle)."""
     one = motor_mass(motor, mass_one, fore_x)
-    ring = cluster_ring(mount) if count > 1 else 0.0
-    return Mass(count * one.mass, one.cg, count * (one.inertia + one.mass * ring * ring / 2))
+    spread = cluster_spread(mount) if count > 1 else 0.0
+    return Mass(count * one.mass, one.cg, count * (one.inertia + one.mass * spread))
 
 
 def motor_count(rocket) -> int:

@@ -19,6 +19,7 @@ import numpy as np
 
 from ....core.errors import InputError
 from .components import BodyTube, InnerTube, Rocket
+from .ignition import IGNITIONS
 from .layout import layout
 from .mass import Mass, check_clusters, cluster_motors, structure
 
@@ -53,11 +54,6 @@ def stage_mount(stage):
     return inner[-1] if inner else None
 
 
-#: what lights a stage's motor above the lowest: the ejection charge of the motor below (OpenRocket's
-#: automatic), or that motor's burnout; plus the stage's ignition delay
-IGNITIONS = ("automatic", "ejection_charge", "burnout")
-
-
 def plan(rocket: Rocket, motors: list, ignitions: list | None = None) -> list[StageBurn]:
     """The burn and separation times of a design's stages (``motors``: (name, motor, delay) for each
     stage from the sustainer down; ``ignitions``: (event, delay s) for each, from IGNITIONS, default
@@ -83,11 +79,16 @@ def plan(rocket: Rocket, motors: list, ignitions: list | None = None) -> list[St
             ev, lag = ignitions[k - 1]
             if ev not in IGNITIONS or not (lag >= 0.0 and lag < 1e3):
                 raise InputError(f"{stages[k - 1].name}.ignition", f"{ev} + {lag:g} s", "an upper stage lit by the "
-                                 "ejection charge or the burnout of the motor below, after a delay of 0 s or more")
-            if delay is None and ev != "burnout":
+                                 "ejection charge or the burnout of the motor below, or at launch, after a delay of "
+                                 "0 s or more (under 1000 s)")
+            if delay is None and ev in ("automatic", "ejection_charge"):
                 raise InputError("stage_motors", name, f"a booster motor with an ejection charge to light the stage "
                                  f"above ({name} is plugged): a -0 motor")
-            t_next = (burnout if ev == "burnout" else burnout + delay) + lag
+            if ev == "launch" and lag < burnout - 1e-9:
+                raise InputError(f"{stages[k - 1].name}.ignition", f"{ev} + {lag:g} s", "an air-start at or after the "
+                                 f"burnout of the motor below ({burnout:.3g} s): two stages burning at once are not "
+                                 "flown")
+            t_next = {"burnout": burnout, "launch": 0.0}.get(ev, burnout + (delay or 0.0)) + lag
         sep = None
         if k > 0:
             ev = stage.separation_event

@@ -42,6 +42,7 @@ from ....core.errors import InputError
 from .components import EXTERNAL, KINDS, PodSet, Ring, Rocket, SEPARATION_EVENTS, Stage
 from .layout import layout
 from .materials import TABLE, Material
+from .ignition import IGNITIONS, ignition_event
 
 MAX_BYTES = 2 * 1024 * 1024
 
@@ -50,8 +51,8 @@ RING_KINDS = ("centeringring", "bulkhead", "engineblock", "tubecoupler")
 #: TOML key for a field whose name does not carry its unit
 _RENAME = {"position": "position_m", "points": "points_m"}
 _UNNAME = {v: k for k, v in _RENAME.items()}
-_STAGE_FIELDS = ("name", "separation_event", "separation_delay_s", "separation_altitude_m", "override_mass_kg",
-                 "override_cg_m", "override_subcomponents")
+_STAGE_FIELDS = ("name", "separation_event", "separation_delay_s", "separation_altitude_m", "ignition_event",
+                 "ignition_delay_s", "override_mass_kg", "override_cg_m", "override_subcomponents")
 
 
 def _kind_fields(cls) -> dict:
@@ -101,7 +102,8 @@ def _value(key_path: str, fname: str, ann: str, default, v):
         ok = isinstance(v, list) and all(isinstance(p, list) and len(p) == 2 and all(
             isinstance(c, (int, float)) and not isinstance(c, bool) for c in p) for p in v)
         if not ok:
-            raise InputError(key_path, v, "a list of [x, y] points in metres")
+            what = "[y, z] offsets from the axis" if fname == "cluster_positions_m" else "[x, y] points"
+            raise InputError(key_path, v, f"a list of {what} in metres")
         return [(float(a), float(b)) for a, b in v]
     return v
 
@@ -167,6 +169,11 @@ def _stage(tbl, path: str) -> Stage:
         if k not in _STAGE_FIELDS:
             raise InputError(kp, v, "a stage key: " + ", ".join(_STAGE_FIELDS) + ", part")
         kw[k] = _value(kp, k, ann[k][0], ann[k][1], v)
+    if ignition_event(kw.get("ignition_event", "automatic")) is None:
+        raise InputError(f"{path}.ignition_event", kw["ignition_event"], "one of " + ", ".join(IGNITIONS)
+                         + ", or altitude <m> (on the way up, above the site)")
+    if not (0.0 <= kw.get("ignition_delay_s", 0.0) < 1e3):
+        raise InputError(f"{path}.ignition_delay_s", kw["ignition_delay_s"], "a delay of 0 s or more (under 1000 s)")
     if not parts:
         raise InputError(f"{path}.part", None, "a stage with at least one part (nosecone, bodytube, transition)")
     try:
@@ -285,6 +292,8 @@ def _emit(v, fname, default) -> str | None:
 
 def _skip(comp, fname) -> bool:
     """Keys that do not apply to this part (or follow from others) are left out."""
+    if fname in ("cluster_radius_m", "cluster_positions_m") and getattr(comp, fname) is None:
+        return True
     if fname == "override_subcomponents" and comp.override_mass_kg is None:
         return True
     if isinstance(comp, Ring) and fname == "inner_radius_m" and comp.thickness_m is not None:
@@ -330,6 +339,7 @@ def write_toml(rocket: Rocket) -> str:
             if f.name in ("name", "components"):
                 continue
             if (i == 0 and f.name.startswith("separation_")) or (
+                    f.name.startswith("ignition_") and getattr(st, f.name) == f.default) or (
                     f.name == "override_subcomponents" and st.override_mass_kg is None):
                 continue
             txt = _emit(getattr(st, f.name), f.name, f.default)
