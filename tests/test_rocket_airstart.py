@@ -91,6 +91,29 @@ def test_an_air_start_at_an_altitude_on_the_way_up(tmp_path):
     assert toml["stage_1_ignition_time_s"] == pytest.approx(t_ign, rel=1e-9)
 
 
+def test_two_stages_burning_at_once(tmp_path):
+    """A two-stage rocket whose sustainer is lit at launch with its booster (separating at the booster's
+    burnout): the thrust is the two motors' summed while both burn, the sustainer's alone after, and the
+    stack's mass at the separation is the sustainer's plus the booster's."""
+    from motionsim.models.rocket.design.layout import layout
+
+    r = copy.deepcopy(read_ork(THREE).rocket)
+    r.stages = [r.stages[0], r.stages[2]]
+    r.stages[1].separation_event = "burnout"
+    res = run(RocketParams(design=_toml(tmp_path, layout(r)), motor="Estes C6-7", stage_motors="Estes B6-0",
+                           stage_ignitions="launch", wind_mps=0.0, angle_deg=90.0))
+    top, low = resolve_motor("Estes C6-7"), resolve_motor("Estes B6-0")
+    s = res.summary
+    assert s["stage_1_ignition_time_s"] == s["stage_2_ignition_time_s"] == 0.0
+    assert s["stage_2_separation_time_s"] == pytest.approx(low.burnout_time)
+    for t_k, th in zip(res.t, res["thrust"]):
+        want = top.thrust_at(t_k) + (low.thrust_at(t_k) if t_k < low.burnout_time else 0.0)
+        assert th == pytest.approx(want, rel=1e-9, abs=1e-9)
+    sep = res.event("separation").t
+    before, after = res["mass"][res.t <= sep][-1], res["mass"][res.t > sep][0]
+    assert before == pytest.approx(after + res.stage_flights[2]["mass"][0], rel=0.01)
+
+
 def _three_ring(positions=False):
     r = copy.deepcopy(read_ork(CLUSTER).rocket)
     mount = next(c for c in r.walk() if isinstance(c, InnerTube) and c.tube_count == 4)
@@ -159,7 +182,7 @@ def _stage_edit(**kw):
     (_cluster_edit(cluster_positions_m=[(0.02, 0.0), (-0.02, 0.0)]), [], "cluster_positions_m"),  # outside
     (_cluster_edit(cluster_positions_m=[(0.014, 0.0), (0.0, 0.014)]), [], "cluster_positions_m"),  # off the axis
     (lambda tp: str(THREE), ["--stage-motors", BOOSTERS, "--stage-ignitions", "launch + 1; automatic"],
-     "ignition"),                                                                          # before the burnout below
+     "separation_event"),                                          # the middle stage would part before the lowest
     (lambda tp: str(THREE), ["--stage-motors", BOOSTERS, "--stage-ignitions", "soon; automatic"], "stage_ignitions"),
     (lambda tp: str(THREE), ["--stage-motors", BOOSTERS, "--stage-ignitions", "launch + 9"], "stage_ignitions"),
     (lambda tp: str(THREE), ["--stage-ignitions", "launch + 9; automatic"], "stage_ignitions"),  # not staged

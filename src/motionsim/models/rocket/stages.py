@@ -125,10 +125,14 @@ def stored_ignitions(prm, design):
 def ignition_notes(prm, design) -> list[str]:
     """What a stored simulation sets about its motors' ignition that this flight does not follow (each
     stage is lit at launch, or by the ejection charge of the one below, with no delay)."""
+    lowest = len(design.rocket.stages) - 1
     if prm.simulation is None:
+        st = design.rocket.stages[lowest]
+        if prm.stage_ignitions is None and (st.ignition_event not in ("automatic", "launch") or st.ignition_delay_s):
+            return [f"the lowest stage is set to ignite at {st.ignition_event} + {st.ignition_delay_s:g} s: it is lit "
+                    "at launch"]
         return []
     out = []
-    lowest = len(design.rocket.stages) - 1
     for m in design.simulation(prm.simulation).motors:
         ok = ("automatic", "launch") if m.stage == lowest else IGNITIONS
         if m.ignition_event not in ok or (m.stage == lowest and m.ignition_delay_s):
@@ -159,9 +163,14 @@ def _pack(base: Packed, tabinfo, b, prm, slots, t0, t1, y0) -> Packed:
     p[A_REF], p[D_REF], p[DAMP_K] = aero.area, aero.diameter, damp
     p[BL_K], p[BL_CP] = aero.body_lift_k, aero.body_lift_cp
     p[M_LOADED], p[M_PROP] = m0, m_prop
-    p[I_TOT] = max(b.motor.total_impulse, 1e-12)
-    p[THRUST_SCALE] = b.count * prm.thrust_scale
-    p[T_BURN] = b.burnout_s
+    if isinstance(b, list):  # motors burning at once: the table's thrust their sum, counts included
+        p[I_TOT], p[THRUST_SCALE] = max(float(tab[last, 2]), 1e-12), prm.thrust_scale
+        p[T_BURN] = max(x.burnout_s for x in b)
+        b = next(x for x in b if x.stage == min(y.stage for y in b))
+    else:
+        p[I_TOT] = max(b.motor.total_impulse, 1e-12)
+        p[THRUST_SCALE] = b.count * prm.thrust_scale
+        p[T_BURN] = b.burnout_s
     p[T_EJECT] = b.burnout_s + b.delay if (slots and b.delay is not None) else NEVER
     fill_slots(p, slots, DEV0, N_DEVICES)
     return Packed(p=p, tab=tab, y0=np.asarray(y0, float), t0=float(t0), t1=float(t1), notes=[])
@@ -265,8 +274,9 @@ def _fly(prm, method, dt, t_end, ign):  # long: the stack's parts and each separ
         t_stop = t_end if last else b.separation_s
         slots = _devices(prm, design, sub_design(design, 0, 0), 0, bs[-1])[0] if last else []
         if t_stop > t + 1e-9 and not landed:
-            tabinfo = stack_table(sub, stack, 0, b, t, site, isa)
-            pk = _pack(base, tabinfo, b, prm, slots, t, t_stop, y)
+            lit = [x for x in stack if x is b or t - 1e-9 < x.burnout_s and x.ignition_s < t_stop - 1e-9]
+            tabinfo = stack_table(sub, stack, 0, b if len(lit) == 1 else lit, t, site, isa)
+            pk = _pack(base, tabinfo, b if len(lit) == 1 else lit, prm, slots, t, t_stop, y)
             first_pack = first_pack or pk
             r = simulate(MODEL, prm, method=method, dt=min(dt, (t_stop - t) / 2), packed=pk)
             if not last:

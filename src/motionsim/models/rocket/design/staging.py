@@ -84,10 +84,6 @@ def plan(rocket: Rocket, motors: list, ignitions: list | None = None) -> list[St
             if delay is None and ev in ("automatic", "ejection_charge"):
                 raise InputError("stage_motors", name, f"a booster motor with an ejection charge to light the stage "
                                  f"above ({name} is plugged): a -0 motor")
-            if ev == "launch" and lag < burnout - 1e-9:
-                raise InputError(f"{stages[k - 1].name}.ignition", f"{ev} + {lag:g} s", "an air-start at or after the "
-                                 f"burnout of the motor below ({burnout:.3g} s): two stages burning at once are not "
-                                 "flown")
             t_next = {"burnout": burnout, "launch": 0.0}.get(ev, burnout + (delay or 0.0)) + lag
         sep = None
         if k > 0:
@@ -101,10 +97,15 @@ def plan(rocket: Rocket, motors: list, ignitions: list | None = None) -> list[St
             base = {"upper_ignition": t_next, "ignition": t_ign, "burnout": burnout,
                     "ejection": burnout + (delay or 0.0), "launch": 0.0}[ev]
             sep = base + stage.separation_delay_s
-            if sep > t_next + 1e-9:
+            if sep > t_next + 1e-9 and ignitions[k - 1][0] != "launch":  # (lit at a time: both may burn at once)
                 raise InputError(f"{stage.name}.separation_delay_s", stage.separation_delay_s,
                                  "a separation at or before the ignition of the stage above (it is lit at "
                                  f"{t_next:.3g} s)")
+            below = out[-1].separation_s if out and out[-1].separation_s is not None else 0.0
+            if sep < below - 1e-9:
+                raise InputError(f"{stage.name}.separation_event", f"{ev} + {stage.separation_delay_s:g} s",
+                                 f"a separation at or after the stage below has left it (at {below:.3g} s; this one "
+                                 f"would part at {sep:.3g} s)")
         out.append(StageBurn(k, name, motor, delay, count, t_ign, burnout, sep))
         if t_next is not None:
             t_ign = t_next
@@ -157,15 +158,32 @@ def stack_table(design, burns: list, first: int, burning: StageBurn, t_start: fl
     flight's time, from ``t_start``); the others' masses as they are at each time.
 
     Returns (table, aero, loaded mass at t_start less nothing burnt of the burning motor, the burning
-    motors' propellant, the pitch-damping coefficient about the CG at t_start, the last time row)."""
-    from . import aero as aero_mod
-    from .flight import MACH_DM, MACH_MAX, aero_of
-
+    motors' propellant, the pitch-damping coefficient about the CG at t_start, the last time row);
+    ``burning`` a list: those motors burning at once (the thrust column their sum, counts included)."""
     check_clusters(design.rocket)
+    if isinstance(burning, (list, tuple)):
+        return _together(design, burns, first, list(burning), t_start, site_altitude_m, isa)
     motor = burning.motor
     time = burning.ignition_s + np.asarray(motor.time, float)
     thrust = np.asarray(motor.thrust, float)
     impulse = np.asarray(motor.cumulative_impulse, float)
+    return _table(design, burns, first, [burning], t_start, site_altitude_m, isa, time, thrust, impulse)
+
+
+def _together(design, burns, first, burning, t_start, site_altitude_m, isa):
+    """The table of a stack with several motors burning at once: their thrust (each times its cluster's
+    count) summed on the union of their times, its impulse the summed thrust's integral."""
+    time = np.unique(np.concatenate([b.ignition_s + np.asarray(b.motor.time, float) for b in burning]))
+    thrust = sum(b.count * np.interp(time - b.ignition_s, b.motor.time, b.motor.thrust, left=0.0, right=0.0)
+                 for b in burning)
+    impulse = np.concatenate(([0.0], np.cumsum(np.diff(time) * (thrust[1:] + thrust[:-1]) / 2)))
+    return _table(design, burns, first, burning, t_start, site_altitude_m, isa, time, thrust, impulse)
+
+
+def _table(design, burns, first, burning, t_start, site_altitude_m, isa, time, thrust, impulse):
+    from . import aero as aero_mod
+    from .flight import MACH_DM, MACH_MAX, aero_of
+
     if t_start < time[0] - 1e-12:  # not lit yet: no thrust from the start until it is
         time = np.concatenate(([t_start], time))
         thrust = np.concatenate(([0.0], thrust))
@@ -186,12 +204,12 @@ def stack_table(design, burns: list, first: int, burning: StageBurn, t_start: fl
     tab[:, 7] = aero.cp[:rows]
     tab[:, 8] = aero.cd_off[:rows]
     tab[:, 9] = aero.cd_on[:rows]
-    # the loaded mass the flight's impulse law starts from: the burning motor full, the others as at t_start
-    m0 = stack_mass(rocket, [b for b in burns if b is not burning], first, t_start).mass \
-        + burning.count * motor.total_kg
+    # the loaded mass the flight's impulse law starts from: the burning motors full, the others as at t_start
+    m0 = stack_mass(rocket, [b for b in burns if all(b is not x for x in burning)], first, t_start).mass \
+        + sum(b.count * b.motor.total_kg for b in burning)
     cg0 = float(np.interp(t_start, time, tab[:n_t, 5]))
     damp = float(aero_mod.damping(rocket, about_m=cg0))
-    return tab, aero, m0, burning.count * motor.propellant_kg, damp, n_t - 1
+    return tab, aero, m0, sum(b.count * b.motor.propellant_kg for b in burning), damp, n_t - 1
 
 
 #: a tumbling body's drag coefficients (OpenRocket's technical documentation, section 3.5: measured
