@@ -216,4 +216,16 @@ def test_the_web_refuses_a_bad_air_start_with_422():
         key = r.json()["design"]
         r = c.post("/api/rocket/run", json={"params": {"design": key, "stage_motors": BOOSTERS,
                                                        "stage_ignitions": "launch + 0.5; automatic"}})
-        assert r.status_code == 422 and "ignition" in r.text
+        # (lit at 0.5 s, the sustainer would leave the middle stage before the lowest has left it)
+        assert r.status_code == 422 and "separation_event" in r.text
+        r = c.post("/api/rocket/run", json={"params": {"design": key, "stage_motors": BOOSTERS, "motor": "Estes C6-7",
+                                                       "stage_ignitions": "launch + 8; automatic"}})
+        assert r.status_code == 200, r.text
+        assert r.json()["summary"]["stage_1_ignition_time_s"] == 8.0
+        r, mount = _three_ring()
+        mount.cluster_radius_m = 0.02  # past the body tube's inside
+        r = c.post("/api/rocket/design", params={"filename": "wide.toml"}, content=write_toml(r).encode(),
+                   headers={"content-type": "application/octet-stream"})
+        if r.status_code == 200:
+            r = c.post("/api/rocket/run", json={"params": {"design": r.json()["design"], "motor": "Estes C6-5"}})
+        assert r.status_code == 422 and "cluster_radius_m" in r.text, r.text

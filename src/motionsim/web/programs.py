@@ -137,7 +137,7 @@ def _known_design(v):
                      "uploaded to this server (POST /api/rocket/design); never a file's path")
 
 
-def _motor_names(v):
+def _motor_names(v, what="motor names separated by ';' (Estes C6-0; Estes C6-0)"):
     """A staged flight's motors: names separated by ';', each one a name as NAME_PATTERN accepts."""
     import re
 
@@ -145,13 +145,19 @@ def _motor_names(v):
         return v
     for part in v.split(";"):
         if re.match(NAME_PATTERN, part.strip()) is None or _safe_name(part.strip()) != part.strip():
-            raise ValueError("motor names separated by ';' (Estes C6-0; Estes C6-0)")
+            raise ValueError(what)
     return v
+
+
+def _ignitions(v):
+    """A staged flight's ignitions: events separated by ';' (launch + 4; automatic)."""
+    return _motor_names(v, "ignition events separated by ';' (launch + 4; automatic)")
 
 
 #: text fields with their own rule (names that change while the server runs, lists of names):
 #: (program, field) -> check
-LIVE_NAMES = {("rocket", "design"): _known_design, ("rocket", "stage_motors"): _motor_names}
+LIVE_NAMES = {("rocket", "design"): _known_design, ("rocket", "stage_motors"): _motor_names,
+              ("rocket", "stage_ignitions"): _ignitions}
 
 
 def _pyd_field(f, choices=None, check=None):
