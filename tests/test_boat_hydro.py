@@ -151,3 +151,50 @@ def test_a_section_the_close_fit_method_cannot_do_falls_back_to_the_bottles_and_
         assert s["hydrodynamics"] == "none" and "damping_ratio_heave" not in s
         assert any("strip method gives negative radiation damping" in n for n in s["notes"])
     assert boat.run(boat.BoatParams(hull="seed", t_end_s=5.0)).summary["hydrodynamics"] == "strip"
+
+
+@pytest.mark.parametrize("name", ["barge", "seed"])
+def test_capytaine_extra_against_the_stored_reference(name):
+    """The [bem] extra (Capytaine on the mesh made from the bottles, on its own frequency grid) against the
+    stored reference: natural periods within 3 % (heave, roll), RAO peak period within 3 % and height within
+    10 %; G at B.  Runs only where Capytaine is installed (about a minute a hull at 0.2 m panels, then cached)."""
+    pytest.importorskip("capytaine")
+    from motionsim.models.boat.hydro.bem import bem_for
+
+    d, capy = _capytaine(name)
+    xs, dr = _hull_6m(d)
+    area = np.full(xs.size, 0.6)
+    bem = bem_for(name, hull_sections(xs, np.zeros(xs.size), dr, area), RHO, G)
+    print(f"{name}: {bem.info['faces']} faces (the reference {d['faces']}), {bem.omega.size} frequencies")
+    mass = RHO * 2 * np.sum(area * dr)
+    inertia = RHO * 2 * np.sum(area * dr * xs ** 2)
+    k_heave = 2 * RHO * G * area.sum()
+    k_roll = 2 * np.sum(RHO * G * area * xs ** 2)
+    zg = -(np.max(dr) - boat.Hull(name, xs, dr).kb(area))
+    cb, cc = bem.about(zg), capy.about(zg)
+    for dof, inert, k in ((1, mass, k_heave), (2, inertia, k_roll)):
+        tb, _, zb = natural_period(cb, inert, k, dof)
+        tc, _, zc = natural_period(cc, inert, k, dof)
+        print(f"{name} dof {dof}: natural period bem {tb:.3f} s, reference {tc:.3f} s; damping ratio {zb:.3f}, {zc:.3f}")
+        assert tb == pytest.approx(tc, rel=0.03)
+    om = np.linspace(capy.omega[0], capy.omega[-1], 400)
+    rb = linear_rao(cb, mass, inertia, k_heave, k_roll, om)
+    rc = linear_rao(cc, mass, inertia, k_heave, k_roll, om)
+    for key in ("heave", "roll"):
+        b, c = np.abs(rb[key]), np.abs(rc[key])
+        sel = 2 * np.pi / om < 4.0
+        i, j = np.argmax(np.where(sel, b, 0)), np.argmax(np.where(sel, c, 0))
+        print(f"{name} {key} RAO peak: bem {b[i]:.3g} at {2 * np.pi / om[i]:.3f} s, reference {c[j]:.3g} at {2 * np.pi / om[j]:.3f} s")
+        assert 2 * np.pi / om[i] == pytest.approx(2 * np.pi / om[j], rel=0.03)
+        assert b[i] == pytest.approx(c[j], rel=0.10)
+
+
+def test_bem_without_the_extra_is_one_clear_input_error(monkeypatch):
+    """Asking for bem where Capytaine is not installed: an InputError naming the extra (the CLI's exit 2)."""
+    import sys
+
+    from motionsim.core.errors import InputError
+
+    monkeypatch.setitem(sys.modules, "capytaine", None)          # import capytaine then raises ImportError
+    with pytest.raises(InputError, match=r"motionsim\[bem\]"):
+        boat.pack_info(boat.BoatParams(hydrodynamics="bem"))

@@ -29,10 +29,10 @@ hulls: seed (part 4 figure 3), flat-bottom, deep-vee, catamaran, trihull, or a C
 columns x,draft[,area] (m, m, m^2; a half-section, mirrored).  The moment of inertia is
 sum(m x^2) (listing 4 summed 2 m x: see `motionsim classic boat`).  The water's added mass,
 radiation damping (with its memory) and wave force come from the hull's sections by a strip
-method (--hydrodynamics strip, the default; none: the bottles alone, as the seed); natural periods
-with added mass beside the hydrostatic ones (heave 2 pi sqrt(m / (rho g sum A)), roll
-2 pi sqrt(I / (W GM)), GM = KB + BM - KG with --kg the CG above the keel), with a warning when the
-wave period is within 15 %."""
+method (--hydrodynamics strip, the default; bem: Capytaine, the [bem] extra; none: the bottles alone,
+as the seed); natural periods with added mass beside the hydrostatic ones (heave
+2 pi sqrt(m / (rho g sum A)), roll 2 pi sqrt(I / (W GM)), GM = KB + BM - KG with --kg the CG above
+the keel), with a warning when the wave period is within 15 %."""
 
 
 #: the sections of ``--help``: BoatParams' fields by what they set (a field in none lands in "other")

@@ -276,7 +276,7 @@ def _param_array(prm: BoatParams, nb, nw, mass, inertia, inertia_p, pitch_on, co
 
 
 def _hydro(prm: BoatParams, hull: Hull, area, yl, z_eq, kg, mass, inertia, ks, notes: list):
-    """The strip method's coefficients (roll about the CG) and figures, or None (the bottle model)."""
+    """The coefficients (strip method or Capytaine; roll about the CG) and figures, or None (the bottle model)."""
     if prm.hydrodynamics == "none":
         return None
     if prm.axis != "roll":
@@ -285,8 +285,14 @@ def _hydro(prm: BoatParams, hull: Hull, area, yl, z_eq, kg, mass, inertia, ks, n
     from .hydro.build import figures, hull_sections, strip_for, usable
 
     draft = hull.draft - z_eq
-    coef = strip_for(hull.name, hull_sections(hull.x, yl, draft, area), prm.rho_kgm3, prm.gravity_mps2)
-    if not usable(coef):
+    sections = hull_sections(hull.x, yl, draft, area)
+    if prm.hydrodynamics == "bem":
+        from .hydro.bem import bem_for
+
+        coef = bem_for(hull.name, sections, prm.rho_kgm3, prm.gravity_mps2)
+    else:
+        coef = strip_for(hull.name, sections, prm.rho_kgm3, prm.gravity_mps2)
+    if coef.source == "strip" and not usable(coef):
         notes.append(f"note: the strip method gives negative radiation damping for the {hull.name} hull's sections "
                      "(irregular frequencies of the close-fit method): the bottle model alone")
         return None

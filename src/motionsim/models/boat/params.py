@@ -41,10 +41,10 @@ class BoatParams(Params):
                                   label="Inertia rule (physical or the listing's)", advanced=True)
     two_pi: float = param(TWO_PI_TRUE, "rad", lo=6.28, hi=6.29, help="2 pi (the listing uses 6.28318)",
                           label="Two pi (listing constant)", advanced=True)
-    hydrodynamics: str = param("strip", "", choices=("strip", "none"),
+    hydrodynamics: str = param("strip", "", choices=("strip", "bem", "none"),
                                help="strip: added mass, radiation damping and wave excitation from the hull's sections "
-                                    "(strip method); none: the bottles alone, as the seed",
-                               label="Hydrodynamics (strip or none)")
+                                    "(strip method); bem: the same from Capytaine (the [bem] extra); none: the bottles "
+                                    "alone, as the seed", label="Hydrodynamics (strip, bem or none)")
     # regular wave
     height_m: float = param(0.2, "m", lo=0, help="wave height, crest to trough (0: calm water)", label="Wave height")
     length_m: float | None = param(None, "m", lo=0, lo_open=True,
