@@ -20,7 +20,7 @@ def ask(label: str, value: float, read=input) -> float | None:
     while True:
         try:
             text = read(f"{label} [{value:g}]: ").strip()
-        except EOFError:
+        except (EOFError, OSError):  # end of input, or no input to read: the game ends
             return None
         if text.lower() in ("q", "quit", "exit"):
             return None
