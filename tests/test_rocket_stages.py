@@ -231,3 +231,11 @@ def test_a_staged_flight_keeps_the_stored_lighting_times():
     _, bs = burns(RocketParams(design=str(THREE), simulation="3"))
     tb = resolve_motor("Estes C6-0").burnout_time
     assert [b.stage for b in bs] == [2, 1, 0] and bs[2].ignition_s == pytest.approx(2 * tb)
+
+
+def test_a_staged_flight_refuses_a_step_longer_than_a_quarter_burn():
+    """The step is checked against every stage's burn before any part flies (the parts' own steps
+    are cut to fit between separations, so only the user's step can say it is too long)."""
+    with pytest.raises(InputError, match=r"at most 0\.18\d s .*motor's burn lasts 0\.73 s") as exc:
+        run(RocketParams(design=str(THREE), simulation=1), dt=1.0)
+    assert exc.value.field == "dt"

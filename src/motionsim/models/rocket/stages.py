@@ -236,7 +236,8 @@ def fly(prm, method, dt, t_end):
 
     A stage lit at an altitude: the flight is flown first with it unlit (its path up to its ignition
     does not depend on when that is), then again lit at the time the stack climbs through it."""
-    design, _ = burns(prm)
+    design, bs0 = burns(prm)
+    _check_step(design, bs0, method, dt)
     ign = list(ignitions(prm, design))
     for k in range(len(ign) - 1, -1, -1):
         if ign[k][0] != ALTITUDE:
@@ -252,6 +253,21 @@ def fly(prm, method, dt, t_end):
                              f"after the burnout of the motor below ({got})")
         ign[k] = ("launch", t_h + ign[k][1], None)
     return _fly(prm, method, dt, t_end, ign)
+
+
+def _check_step(design, bs, method, dt):
+    """The user's step against each stage's burn (4 steps across the shortest), before any part flies."""
+    from ...core.checks import span, step_refusal
+    from ...core.methods import get_method
+
+    m = get_method(method) if isinstance(method, str) else method
+    if dt is None or getattr(m, "adaptive", False):
+        return
+    scales = [span(f"the {design.rocket.stages[b.stage].name} motor's burn", b.burnout_s - b.ignition_s)
+              for b in bs if b.burnout_s > b.ignition_s]
+    text = step_refusal(scales, m.name, float(dt))
+    if text:
+        raise InputError("dt", dt, text)
 
 
 def _fly(prm, method, dt, t_end, ign):  # long: the stack's parts and each separated stage, in turn
