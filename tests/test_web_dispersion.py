@@ -50,3 +50,9 @@ def test_the_page_is_served(client):
     r = client.get("/rocket/dispersion")
     assert r.status_code == 200 and "/static/dispersion.js" in r.text
     assert client.get("/static/dispersion.js").status_code == 200
+
+
+def test_the_rocket_page_lists_the_dispersion_page(client):
+    progs = {p["name"]: p for p in client.get("/api/programs").json()["programs"]}
+    assert progs["rocket"]["pages"] == [{"href": "/rocket/dispersion", "label": "landing dispersion"}]
+    assert progs["boat"]["pages"] == []

@@ -23,7 +23,7 @@ from .. import logbook as flight_log
 from ..core import firstrun, labels
 from ..core.errors import InputError, SimulationError
 from . import designs, previews, runner
-from .dispersion import add_dispersion_routes
+from .dispersion import PAGES as DISPERSION_PAGES, add_dispersion_routes
 from .jobs import Busy, ClientGone, Jobs, RunPool
 from .lander_session import LanderAdapter, LanderHub, _safe, figure_labels, serve_socket
 from .limits import MAX_BODY_BYTES, MAX_WORK, RUN_SECONDS, BodySizeLimit, HostCheck
@@ -284,6 +284,7 @@ def add_programs_route(app, progs):
                         "page": p.page_url(), "realtime": p.session is not None,
                         "params": w.describe(), "presets": w.presets,
                         "study": p.study is not None, "study_preset": p.study,
+                        "pages": DISPERSION_PAGES.get(p.name, []),
                         "variant_of": p.variant_of, "terms": p.glossary(), "labels": w.words(_study_names(p.study))})
         return {"version": __version__, "programs": out,
                 "lander_session": True,

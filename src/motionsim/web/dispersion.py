@@ -21,6 +21,8 @@ from . import runner
 
 API = "/api/rocket/dispersion"
 PAGE = "/rocket/dispersion"
+#: the pages this module adds, by program: /api/programs lists them, the program's page links them
+PAGES = {"rocket": [{"href": PAGE, "label": "landing dispersion"}]}
 #: the most flights one request flies (the CLI has no such bound)
 MAX_SAMPLES = 2000
 #: the request's own fields (an error naming another is the rocket's parameter, or a spread)

@@ -23,6 +23,11 @@
   ms.fillMethods($("method"));
   if (!prog) { errBox.textContent = `There is no program called ${name}.`; $("run").disabled = true; return; }
   if (prog.study) { $("study-link").href = `/study/${name}`; $("study-link").textContent = "studies →"; }
+  for (const pg of prog.pages || []) {  // a program's own further pages (the rocket's landing dispersion)
+    const a = document.createElement("a");
+    a.href = pg.href; a.className = "muted"; a.textContent = `${pg.label} →`;
+    $("study-link").after(a);
+  }
   // a page's own additions (the rocket's design box, static/design.js) hear of each form built and each run
   const tell = (what, detail) => document.dispatchEvent(new CustomEvent(`ms:${what}`, { detail }));
   ms.buildForm(form, prog.params);
