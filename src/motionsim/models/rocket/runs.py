@@ -86,14 +86,7 @@ def run(params: RocketParams | None = None, method=None, dt=None, **options):
     res = simulate(MODEL, params, method=method, dt=dt, **options)
     motor = motor_of(params)
     slots = recovery_slots(params, motor, ejection_delay(params, motor))[0]
-    altitude_check(res, slots)
-    res.meta["warnings"] = (warnings_for(res, params) + recovery_warnings(res, params, slots)
-                            + step_warnings(res, params, dt, method.adaptive))
-    res.meta["recovery"] = device_figures(res, slots)
-    keep = RECOVERY_FIGURES[: 1 + 5 * len(slots)] if slots else ()
-    for name in RECOVERY_FIGURES:
-        if name not in keep:
-            res.summary.pop(name, None)  # a flight without recovery keeps the figures it always had
+    _recovery_figures(res, params, slots, method, dt)
     if design:
         from .design.flight import stability, stability_warnings
 
@@ -105,13 +98,8 @@ def run(params: RocketParams | None = None, method=None, dt=None, **options):
     return res
 
 
-def _run_staged(params, method, dt, options):
-    """A staged flight (:mod:`.stages`): the sustainer's Result with each stage's figures."""
-    from .design.flight import stability, stability_warnings
-    from .stages import fly, stage_summary
-
-    res, figs, pk, slots, boosters = fly(params, method.name, dt, float(options.get("t1") or params.t_end_s))
-    res.summary = MODEL.summary(res)
+def _recovery_figures(res, params, slots, method, dt):
+    """The warnings and each recovery device's figures of a flight (staged or not), in place."""
     altitude_check(res, slots)
     res.meta["warnings"] = (warnings_for(res, params) + recovery_warnings(res, params, slots)
                             + step_warnings(res, params, dt, method.adaptive))
@@ -119,7 +107,17 @@ def _run_staged(params, method, dt, options):
     keep = RECOVERY_FIGURES[: 1 + 5 * len(slots)] if slots else ()
     for name in RECOVERY_FIGURES:
         if name not in keep:
-            res.summary.pop(name, None)
+            res.summary.pop(name, None)  # a flight without recovery keeps the figures it always had
+
+
+def _run_staged(params, method, dt, options):
+    """A staged flight (:mod:`.stages`): the sustainer's Result with each stage's figures."""
+    from .design.flight import stability, stability_warnings
+    from .stages import fly, stage_summary
+
+    res, figs, pk, slots, boosters = fly(params, method.name, dt, float(options.get("t1") or params.t_end_s))
+    res.summary = MODEL.summary(res)
+    _recovery_figures(res, params, slots, method, dt)
     n_t = int(pk.p[T_LAST_ROW]) + 1
     first = res.t <= pk.t1 + 1e-9
     head = type(res)(t=res.t[first], columns={k: v[first] for k, v in res.columns.items()}, units=res.units,
