@@ -50,9 +50,9 @@ def _refused_step(run_cli, *argv):
 
 
 def test_boat_long_step_is_refused_with_the_step_to_use(run_cli):
-    """seed-pc2 at 5 s against a 1.1 s natural roll period: was exit 0 with max heave 87 km."""
+    """seed-pc2 at 5 s against the 1.25 s natural heave period: was exit 0 with max heave 87 km."""
     step, msg = _refused_step(run_cli, "boat", "--dt", "5", "--t-end", "100", "--json")
-    assert "natural roll period" in msg and 0.3 < step < 0.4  # omega dt = 2 at T = 1.11 s
+    assert "natural heave period" in msg and 0.3 < step < 0.4  # omega dt = 2 at T = 1.25 s
     step = 0.01
     rc, out, err = run_cli("boat", "--dt", str(step), "--t-end", "20", "--json")  # a step well inside works
     assert rc == 0

@@ -358,7 +358,7 @@ def test_a_run_without_outputs_has_the_same_states_and_events():
     """outputs=False stores the states only, and the driver then skips the model's outputs."""
     from motionsim.models import boat
 
-    prm = boat.BoatParams(height_m=0.14, period_s=1.2, t_end_s=10.0)
+    prm = boat.BoatParams(height_m=0.14, period_s=1.2, t_end_s=10.0, hydrodynamics="none")  # bottles leave the water
     full = simulate(boat.MODEL, prm, method="seed-pc2", dt=0.01)
     bare = simulate(boat.MODEL, prm, method="seed-pc2", dt=0.01, outputs=False)
     states = [v.name for v in boat.MODEL.state_vars]

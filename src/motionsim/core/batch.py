@@ -3,12 +3,17 @@
 from __future__ import annotations
 
 import math
+import threading
 
 import numba
 import numpy as np
 
 from .methods import get_method
 from .simulate import check_step
+
+#: one parallel batch at a time in this process: numba's default threading layer (workqueue) aborts
+#: the process when two threads launch parallel kernels at once (the web app's run and study pools)
+PARALLEL = threading.Lock()
 
 
 def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, atol=1e-12, dt_max=math.inf,
@@ -67,7 +72,8 @@ def run_batch(model, P, Y0, tab, t1, method="rk4", dt=0.01, t0=0.0, rtol=1e-9, a
         from .firstrun import note_batch_compile
 
         note_batch_compile(model, kern)
-        batch_for(kern, args, literal_kind=not (model.fast_rk4 and method.name == "rk4"))(*args)
+        with PARALLEL:
+            batch_for(kern, args, literal_kind=not (model.fast_rk4 and method.name == "rk4"))(*args)
     finally:
         numba.set_parallel_chunksize(old)
     dur = np.maximum(t_end - t0, 1e-300)

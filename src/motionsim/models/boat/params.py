@@ -23,9 +23,9 @@ class BoatParams(Params):
                               label="3-D hull end draft (fraction)", advanced=True)
     axis: str = param("roll", "", choices=("roll", "pitch"),
                       help="roll (lateral sections) or pitch (longitudinal sections: the angle is pitch)", label="Motion (roll or pitch)")
-    rho_kgm3: float = param(1025.0, "kg/m^3", hi=20000, lo=0, lo_open=True, help="water density (sea water; fresh water is 1000)",
+    rho_kgm3: float = param(1025.0, "kg/m^3", hi=20000, lo=1.0, help="water density (sea water; fresh water is 1000)",
                             label="Water density", advanced=True)
-    gravity_mps2: float = param(9.8, "m/s^2", hi=100, lo=0, lo_open=True,
+    gravity_mps2: float = param(9.8, "m/s^2", hi=100, lo=0.01,
                                 help="gravitational acceleration (the seed's value)", advanced=True)
     mass_kg: float | None = param(None, "kg", hi=1e9, lo=0, lo_open=True,
                                   help="mass (default: the displaced water at the equilibrium drafts)")

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ....core.errors import SimulationError
+
 from ..physics import (
     AINF_H, AINF_R, C_H, C_R, DH_C, DH_S, DR_C, DR_S, HYD_ON, KB, LEN, N_RAD, NB, NW, PER, Q_H, Q_R, TWO_PI, W0_H,
     W0_R, X,
@@ -31,7 +33,11 @@ def _fit(coef: HydroCoefficients) -> tuple[RadiationFit, RadiationFit]:
     fits = []
     for d in (1, 2):
         b = np.maximum(coef.damping[sel, d, d], 0.0)
-        fits.append(fit_radiation(coef.omega[sel], b, coef.added_mass[sel, d, d], coef.added_mass_inf[d, d], N_RAD))
+        try:
+            fits.append(fit_radiation(coef.omega[sel], b, coef.added_mass[sel, d, d], coef.added_mass_inf[d, d], N_RAD))
+        except np.linalg.LinAlgError as exc:
+            raise SimulationError(f"boat: the radiation memory of hull {coef.hull} cannot be fitted ({exc}): "
+                                  "try --hydrodynamics none (the bottles alone)") from None
     return fits[0], fits[1]
 
 
