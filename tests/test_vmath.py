@@ -58,7 +58,7 @@ def test_the_compiled_boat_calls_the_vector_sine():
 
     deriv = inline_clone(boat.deriv)
     pk = boat.MODEL.pack(boat.BoatParams())
-    dy = np.empty(6)
+    dy = np.empty(boat.MODEL.n_pos + boat.MODEL.n_vel)  # (deriv writes every speed, the memory states too)
     deriv(0.3, np.asarray(pk.y0, float), pk.p, pk.tab, dy)
     asm = "".join(deriv.inspect_asm().values())
     assert "_ZGVdN4v_sin" in asm
