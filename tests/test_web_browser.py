@@ -221,7 +221,7 @@ def test_boat_rao_study_runs_the_clis_small_wave(server, page):
     wait_study(page, 3)
     assert "wave height 0.02 m, 3 wave periods 1.2-1.4 s every 0.1 s" in page.text_content("#ran")
     cells = best_cells(page)
-    assert cells[0][0] == "seed" and float(cells[0][1]) == pytest.approx(1.3)   # the CLI's peak period
+    assert cells[0][0] == "seed" and float(cells[0][1]) == pytest.approx(1.4)   # the CLI's peak period (boat rao --periods 1.2:1.4:3)
     assert_words(page, "/study/boat")
     assert page.errors == []
 

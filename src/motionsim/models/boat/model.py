@@ -199,8 +199,8 @@ def _check_diverged(res, prm: BoatParams, info: BoatInfo, method, dt):
 
     m = get_method(method)
     periods = [p for p in (info.heave_period, info.roll_period, info.pitch_period) if p and math.isfinite(p) and p > 0]
-    if info.hydro is not None and info.hydro.get("memory", {}).get("fastest_memory_rad_s"):
-        periods.append(2.0 * math.pi / info.hydro["memory"]["fastest_memory_rad_s"])   # the radiation memory's fastest pole
+    if info.hydro is not None and info.hydro.get("memory", {}).get("fastest_memory_radps"):
+        periods.append(2.0 * math.pi / info.hydro["memory"]["fastest_memory_radps"])   # the radiation memory's fastest pole
     limit = LIMITS.get(m.name)
     if m.adaptive or limit is None or not periods:
         return

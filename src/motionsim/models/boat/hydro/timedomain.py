@@ -69,5 +69,5 @@ def pack_hydro(p: np.ndarray, tab: np.ndarray, coef: HydroCoefficients, beam_sea
         b = coef.damping[coef.omega <= FIT_OMEGA_MAX, d, d]
         err.append(float(np.max(np.abs(fit.damping(om) - b)) / max(np.max(b), 1e-12)))
     fastest = max(float(np.max(np.abs(np.roots(np.concatenate([[1.0], f.q[::-1]]))))) * f.w0 for f in (fh, fr))
-    return {"memory_states": 2 * N_RAD, "fastest_memory_rad_s": fastest, "memory_fit_error_heave": err[0], "memory_fit_error_roll": err[1],
+    return {"memory_states": 2 * N_RAD, "fastest_memory_radps": fastest, "memory_fit_error_heave": err[0], "memory_fit_error_roll": err[1],
             "beam_seas_excitation": bool(beam_seas), "fit_omega_max": FIT_OMEGA_MAX}
